@@ -1,0 +1,56 @@
+"""rotlib: a small rotation library for the 3D-orientation lecture.
+
+Pure Python on numpy (nothing else at run time), so it runs in CPython >= 3.11
+and in the browser's Pyodide kernel alike. ``import rotlib`` needs numpy
+alone; the 3D helpers in :mod:`rotlib.viz` import pythreejs and ipywidgets
+only when used.
+
+Conventions
+-----------
+- Angles are in radians; frames are right-handed.
+- Column vectors and active rotations: ``p' = R @ p``, as the lecture's
+  R_x, R_y, R_z.
+- Quaternions are scalar-first ``[w, x, y, z]`` with the Hamilton product.
+  ``q`` and ``-q`` are the same rotation; conversions *to* quaternions return
+  the canonical one with ``w >= 0``. Where a rotation is meant, non-unit (but
+  non-zero) quaternions are normalized first.
+- Every function broadcasts over leading batch dimensions: vectors
+  ``(..., 3)``, quaternions ``(..., 4)``, rotation matrices ``(..., 3, 3)``,
+  homogeneous transforms ``(..., 4, 4)``, Euler angles ``(..., 3)``.
+- Euler sequences as in scipy: three letters from ``xyz``, no letter twice in
+  a row; lowercase = fixed (extrinsic) axes, uppercase = moving (intrinsic)
+  axes, the lecture's "Euler angles". All 12 sequences in both kinds.
+- Bad input (wrong shapes, zero or non-finite quaternions, zero axes, unknown
+  or mixed-case Euler sequences, matrices that are not rotations) raises
+  ``ValueError`` naming the argument, the defect and what was expected.
+
+Example
+-------
+>>> import numpy as np, rotlib
+>>> q = rotlib.axis_angle_to_quat([0, 0, 1], np.pi / 2)   # 90 deg about z
+>>> np.round(rotlib.quat_rotate(q, [1, 0, 0]), 12) + 0.0
+array([0., 1., 0.])
+"""
+
+from ._validation import (  # noqa: F401
+    check_angle,
+    check_axis,
+    check_euler_seq,
+    check_matrix,
+    check_quat,
+    check_transform,
+    check_vector,
+)
+from .matrix import *  # noqa: F401,F403
+from .homogeneous import *  # noqa: F401,F403
+from .quaternion import *  # noqa: F401,F403
+from .axis_angle import *  # noqa: F401,F403
+from .expmap import *  # noqa: F401,F403
+from .euler import *  # noqa: F401,F403
+from .interpolation import *  # noqa: F401,F403
+from .spline import *  # noqa: F401,F403
+from .statistics import *  # noqa: F401,F403
+from .constraints import *  # noqa: F401,F403
+from .chain import *  # noqa: F401,F403
+
+__version__ = "0.1.0"
