@@ -9,7 +9,7 @@ PY     := $(VENV)/bin/python
 PIP    := $(VENV)/bin/pip
 STAMP  := $(VENV)/.installed
 
-.PHONY: serve test site bench clean-site
+.PHONY: serve test site bench chromium
 
 $(STAMP): pyproject.toml .ci/constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -28,8 +28,12 @@ site: $(STAMP)
 serve: site
 	$(PY) site/serve.py
 
+# Unit tests, the static notebook checks, every notebook executed by nbmake, and
+# the browser tests (JupyterLab and the built JupyterLite site).
 test: $(STAMP) chromium
-	$(PY) -m pytest
+	$(PY) -m pytest tests notebooks --nbmake --nbmake-timeout=300
 
-bench: $(STAMP)
+bench: $(STAMP) chromium
 	$(PY) tests/benchmarks/bench_rotlib.py
+	$(PY) tests/benchmarks/bench_site.py
+	$(PY) tests/benchmarks/bench_slider_latency.py
