@@ -7,10 +7,14 @@ instead of a silent wrong answer or a broadcasting error deep inside numpy.
 
 Each helper returns the argument as a float ``ndarray`` so callers can use it
 directly. They are deliberately cheap: the single-rotation path of a slider
-callback goes through them 60 times a second.
+callback goes through them 60 times a second. For that path the ``*_floats``
+helpers return plain Python floats for a single quaternion / vector / matrix
+(and ``None`` for batched input), with exactly the same checks and messages.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -20,6 +24,7 @@ ROTATION_TOL = 1e-6
 QUAT_ZERO_TOL = 1e-12
 
 _EULER_LETTERS = frozenset("xyz")
+_isfinite = math.isfinite
 
 
 def _as_float_array(x, name: str) -> np.ndarray:
@@ -35,6 +40,11 @@ def _check_finite(a: np.ndarray, name: str, what: str) -> None:
         raise ValueError(f"Expected finite {what} for {name}, got NaN or inf in {a.tolist() if a.size <= 16 else 'array'}")
 
 
+def _shape_error(a: np.ndarray, trailing: tuple[int, ...], name: str, what: str) -> ValueError:
+    dims = ", ".join(str(d) for d in trailing)
+    return ValueError(f"Expected {what} {name} with shape (..., {dims}), got {a.shape}")
+
+
 def check_shape(x, trailing: tuple[int, ...], name: str, what: str) -> np.ndarray:
     """Return ``x`` as a finite float array whose shape ends with ``trailing``.
 
@@ -44,8 +54,7 @@ def check_shape(x, trailing: tuple[int, ...], name: str, what: str) -> np.ndarra
     a = _as_float_array(x, name)
     n = len(trailing)
     if a.ndim < n or a.shape[a.ndim - n:] != trailing:
-        dims = ", ".join(str(d) for d in trailing)
-        raise ValueError(f"Expected {what} {name} with shape (..., {dims}), got {a.shape}")
+        raise _shape_error(a, trailing, name, what)
     _check_finite(a, name, what)
     return a
 
@@ -62,13 +71,68 @@ def check_angle(theta, name: str = "angle") -> np.ndarray:
     return a
 
 
+def angle_float(theta, name: str = "angle"):
+    """A single finite angle as a Python float, or ``None`` if ``theta`` is an array.
+
+    The fast path of the single-rotation functions; same checks as :func:`check_angle`.
+    """
+    if type(theta) is float or type(theta) is int:
+        f = float(theta)
+    else:
+        a = _as_float_array(theta, name)
+        if a.ndim != 0:
+            return None
+        f = float(a)
+    if not _isfinite(f):
+        raise ValueError(f"Expected finite angle for {name}, got {f}")
+    return f
+
+
+def _zero_axis_error(name: str) -> ValueError:
+    return ValueError(f"Expected non-zero rotation {name}, got a zero vector (a rotation axis needs a direction)")
+
+
 def check_axis(axis, name: str = "axis") -> np.ndarray:
     """A finite, non-zero ``(..., 3)`` axis, returned normalized to unit length."""
     a = check_vector(axis, name)
-    n = np.linalg.norm(a, axis=-1, keepdims=True)
+    n = np.sqrt(np.sum(a * a, axis=-1, keepdims=True))
     if (n < QUAT_ZERO_TOL).any():
-        raise ValueError(f"Expected non-zero rotation {name}, got a zero vector (a rotation axis needs a direction)")
+        raise _zero_axis_error(name)
+    if not np.isfinite(n).all():  # overflow of huge but finite entries: rescale first
+        a = a / np.abs(a).max(axis=-1, keepdims=True)
+        n = np.sqrt(np.sum(a * a, axis=-1, keepdims=True))
     return a / n
+
+
+def vector_floats(v, name: str = "v"):
+    """A single finite vector as three Python floats, or ``None`` for batched input."""
+    a = _as_float_array(v, name)
+    if a.shape != (3,):
+        if a.ndim < 1 or a.shape[-1] != 3:
+            raise _shape_error(a, (3,), name, "vector")
+        return None
+    x, y, z = a.tolist()
+    if not (_isfinite(x) and _isfinite(y) and _isfinite(z)):
+        raise ValueError(f"Expected finite vector for {name}, got NaN or inf in {[x, y, z]}")
+    return x, y, z
+
+
+def axis_floats(axis, name: str = "axis"):
+    """A single non-zero axis as three Python floats of unit length, or ``None`` for batched input."""
+    f = vector_floats(axis, name)
+    if f is None:
+        return None
+    x, y, z = f
+    n = math.sqrt(x * x + y * y + z * z)
+    if n < QUAT_ZERO_TOL:
+        raise _zero_axis_error(name)
+    if not _isfinite(n):
+        return tuple(check_axis(f, name).tolist())
+    return x / n, y / n, z / n
+
+
+def _zero_quat_error(name: str) -> ValueError:
+    return ValueError(f"Expected non-zero quaternion {name}, got a zero quaternion (it represents no rotation)")
 
 
 def check_quat(q, name: str = "q", normalize: bool = True) -> np.ndarray:
@@ -78,26 +142,123 @@ def check_quat(q, name: str = "q", normalize: bool = True) -> np.ndarray:
     the result is scaled to unit norm; non-unit input is accepted, as the
     documentation of every rotation function says.
     """
+    a, n2 = check_quat_norm2(q, name)
+    return a / np.sqrt(n2) if normalize else a
+
+
+def check_quat_norm2(q, name: str = "q") -> tuple[np.ndarray, np.ndarray]:
+    """Like ``check_quat(q, normalize=False)``, also returning ``|q|^2`` with shape ``(..., 1)``.
+
+    Lets the batched conversions fold the normalization into one scale factor
+    instead of dividing the whole array.
+    """
     a = check_shape(q, (4,), name, "quaternion")
-    n = np.sqrt(np.sum(a * a, axis=-1, keepdims=True))
-    if (n < QUAT_ZERO_TOL).any():
-        raise ValueError(f"Expected non-zero quaternion {name}, got a zero quaternion (it represents no rotation)")
-    return a / n if normalize else a
+    n2 = np.sum(a * a, axis=-1, keepdims=True)
+    if (n2 < QUAT_ZERO_TOL * QUAT_ZERO_TOL).any():
+        raise _zero_quat_error(name)
+    if not np.isfinite(n2).all():  # overflow of huge but finite entries: rescale first
+        a = a / np.abs(a).max(axis=-1, keepdims=True)
+        n2 = np.sum(a * a, axis=-1, keepdims=True)
+    return a, n2
+
+
+def quat_floats(q, name: str = "q", normalize: bool = True):
+    """A single quaternion as four Python floats ``(w, x, y, z)``, or ``None`` for batched input.
+
+    The fast path of the single-rotation functions: the same checks and messages
+    as :func:`check_quat`, without numpy overhead.
+    """
+    a = _as_float_array(q, name)
+    if a.shape != (4,):
+        if a.ndim < 1 or a.shape[-1] != 4:
+            raise _shape_error(a, (4,), name, "quaternion")
+        return None
+    w, x, y, z = a.tolist()
+    n2 = w * w + x * x + y * y + z * z
+    if not _isfinite(n2):  # NaN/inf (raises) or overflow (rescaled) on the general path
+        return tuple(check_quat(a, name, normalize).tolist())
+    if n2 < QUAT_ZERO_TOL * QUAT_ZERO_TOL:
+        raise _zero_quat_error(name)
+    if normalize:
+        n = math.sqrt(n2)
+        return w / n, x / n, y / n, z / n
+    return w, x, y, z
+
+
+def _not_orthonormal_error(name: str, err: float, tol: float) -> ValueError:
+    return ValueError(
+        f"Expected rotation matrix {name} (orthonormal, R^T R = I), got max |R^T R - I| = {err:.3g} > {tol:g}"
+    )
+
+
+def _reflection_error(name: str) -> ValueError:
+    return ValueError(f"Expected rotation matrix {name} with det = +1, got det = -1 (a reflection, not a rotation)")
 
 
 def check_matrix(R, name: str = "R", tol: float = ROTATION_TOL) -> np.ndarray:
-    """A ``(..., 3, 3)`` rotation matrix: orthonormal (||R^T R - I|| <= tol) with det = +1."""
+    """A ``(..., 3, 3)`` rotation matrix: orthonormal (||R^T R - I|| <= tol) with det = +1.
+
+    The Gram matrix R^T R is formed from column dot products and the
+    determinant's sign from the triple product (c0 x c1) . c2, elementwise:
+    several times faster than batched ``matmul`` and ``linalg.det`` on
+    stacks of 3x3 matrices.
+    """
     a = check_shape(R, (3, 3), name, "rotation matrix")
-    err = np.abs(np.swapaxes(a, -1, -2) @ a - np.eye(3)).max(axis=(-2, -1))
-    if (err > tol).any():
-        raise ValueError(
-            f"Expected rotation matrix {name} (orthonormal, R^T R = I), "
-            f"got max |R^T R - I| = {float(np.max(err)):.3g} > {tol:g}"
-        )
-    det = np.linalg.det(a)
+    if a.shape == (3, 3):
+        _check_rotation_floats(a.tolist(), name, tol)
+        return a
+    c0, c1, c2 = a[..., 0], a[..., 1], a[..., 2]
+    g00 = np.sum(c0 * c0, axis=-1)
+    err = np.abs(g00 - 1.0)
+    for g in (np.sum(c1 * c1, axis=-1), np.sum(c2 * c2, axis=-1)):
+        g -= 1.0
+        np.maximum(err, np.abs(g, out=g), out=err)
+    for g in (np.sum(c0 * c1, axis=-1), np.sum(c0 * c2, axis=-1), np.sum(c1 * c2, axis=-1)):
+        np.maximum(err, np.abs(g, out=g), out=err)
+    if not (err <= tol).all():
+        raise _not_orthonormal_error(name, float(np.max(err)), tol)
+    # For an orthonormal matrix det = +-1, so the sign of the triple product decides.
+    det = (
+        c2[..., 0] * (c0[..., 1] * c1[..., 2] - c0[..., 2] * c1[..., 1])
+        + c2[..., 1] * (c0[..., 2] * c1[..., 0] - c0[..., 0] * c1[..., 2])
+        + c2[..., 2] * (c0[..., 0] * c1[..., 1] - c0[..., 1] * c1[..., 0])
+    )
     if (det < 0).any():
-        raise ValueError(f"Expected rotation matrix {name} with det = +1, got det = -1 (a reflection, not a rotation)")
+        raise _reflection_error(name)
     return a
+
+
+def _check_rotation_floats(rows, name: str, tol: float) -> None:
+    (a, b, c), (d, e, f), (g, h, i) = rows
+    err = max(
+        abs(a * a + d * d + g * g - 1.0),
+        abs(b * b + e * e + h * h - 1.0),
+        abs(c * c + f * f + i * i - 1.0),
+        abs(a * b + d * e + g * h),
+        abs(a * c + d * f + g * i),
+        abs(b * c + e * f + h * i),
+    )
+    if not err <= tol:
+        raise _not_orthonormal_error(name, err, tol)
+    if a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g) < 0:
+        raise _reflection_error(name)
+
+
+def matrix_floats(R, name: str = "R", tol: float = ROTATION_TOL):
+    """A single rotation matrix as a nested list of Python floats (rows), or ``None`` for batched input.
+
+    Same checks and messages as :func:`check_matrix`.
+    """
+    a = _as_float_array(R, name)
+    if a.shape != (3, 3):
+        if a.ndim < 2 or a.shape[-2:] != (3, 3):
+            raise _shape_error(a, (3, 3), name, "rotation matrix")
+        return None
+    rows = a.tolist()
+    if not all(_isfinite(v) for row in rows for v in row):
+        raise ValueError(f"Expected finite rotation matrix for {name}, got NaN or inf in {rows}")
+    _check_rotation_floats(rows, name, tol)
+    return rows
 
 
 def check_transform(T, name: str = "T") -> np.ndarray:

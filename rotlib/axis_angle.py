@@ -1,2 +1,147 @@
-"""(placeholder: being written)"""
-__all__ = []
+r"""Axis-angle: a unit rotation axis ``r`` and an angle ``theta`` (radians, right-hand rule).
+
+Conventions
+-----------
+- ``axis`` has shape ``(..., 3)`` and is normalized (any non-zero length is
+  accepted; a zero axis raises ``ValueError``); ``angle`` is a scalar or
+  ``(...)`` array; both broadcast against each other.
+- Conversions *from* rotations return ``angle`` in ``[0, pi]`` and a unit
+  axis. For the identity (angle 0) the axis is arbitrary: ``[1, 0, 0]`` is
+  returned. At exactly ``pi``, ``(r, pi)`` and ``(-r, pi)`` are the same
+  rotation; the axis of the canonical quaternion is returned.
+- The quaternion of ``(r, theta)`` is ``[cos(theta/2), sin(theta/2) r]``
+  (slide "Quaternion"), returned canonical (``w >= 0``).
+
+Example
+-------
+>>> import numpy as np
+>>> R = axis_angle_to_matrix([0, 0, 1], np.pi / 2)
+>>> np.round(R @ [1, 0, 0], 12) + 0.0
+array([0., 1., 0.])
+>>> axis, angle = matrix_to_axis_angle(R)
+>>> axis, round(float(angle), 12)
+(array([0., 0., 1.]), 1.570796326795)
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._validation import angle_float, axis_floats, check_angle, check_axis
+from .quaternion import _canonical, _canonical_floats, matrix_to_quat, quat_normalize
+
+__all__ = [
+    "axis_angle_to_matrix",
+    "matrix_to_axis_angle",
+    "axis_angle_to_quat",
+    "quat_to_axis_angle",
+]
+
+#: Axis returned for the identity rotation, where any axis is right.
+DEFAULT_AXIS = (1.0, 0.0, 0.0)
+
+
+def axis_angle_to_matrix(axis, angle) -> np.ndarray:
+    r"""Rodrigues' formula: ``R = I + sin(theta) K + (1 - cos(theta)) K^2``, ``K = [r]_x``.
+
+    Equivalently ``R = cos(theta) I + sin(theta) [r]_x + (1 - cos(theta)) r r^T``.
+    ``axis`` (..., 3) is normalized; ``angle`` broadcasts against its batch shape.
+
+    >>> np.round(axis_angle_to_matrix([1, 0, 0], np.pi / 2), 12) + 0.0
+    array([[ 1.,  0.,  0.],
+           [ 0.,  0., -1.],
+           [ 0.,  1.,  0.]])
+    """
+    r = axis_floats(axis, "axis")
+    t = angle_float(angle, "angle") if r is not None else None
+    if t is not None:
+        x, y, z = r
+        c, s = math.cos(t), math.sin(t)
+        C = 1.0 - c
+        xs, ys, zs = x * s, y * s, z * s
+        xC, yC, zC = x * C, y * C, z * C
+        xyC, yzC, zxC = x * yC, y * zC, z * xC
+        return np.array([
+            [x * xC + c, xyC - zs, zxC + ys],
+            [xyC + zs, y * yC + c, yzC - xs],
+            [zxC - ys, yzC + xs, z * zC + c],
+        ])
+    u = check_axis(axis, "axis")
+    t = check_angle(angle, "angle")
+    shape = np.broadcast_shapes(u.shape[:-1], t.shape)
+    c, s = np.cos(t), np.sin(t)
+    C = 1.0 - c
+    x, y, z = u[..., 0], u[..., 1], u[..., 2]
+    out = np.empty(shape + (3, 3))
+    xs, ys, zs = x * s, y * s, z * s
+    xC, yC, zC = x * C, y * C, z * C
+    out[..., 0, 0] = x * xC + c
+    out[..., 1, 1] = y * yC + c
+    out[..., 2, 2] = z * zC + c
+    for (i, j), p, q in (((0, 1), x * yC, zs), ((1, 2), y * zC, xs), ((2, 0), z * xC, ys)):
+        np.subtract(p, q, out=out[..., i, j])
+        np.add(p, q, out=out[..., j, i])
+    return out
+
+
+def axis_angle_to_quat(axis, angle) -> np.ndarray:
+    r"""``q = [cos(theta/2), sin(theta/2) r]``, made canonical (``w >= 0``).
+
+    Angles outside ``[-pi, pi]`` give the same rotation as their
+    representative in that range; the canonical sign makes e.g. the
+    quaternion of ``(r, 3pi/2)`` equal that of ``(-r, pi/2)``.
+
+    >>> np.round(axis_angle_to_quat([0, 0, 2], np.pi), 12) + 0.0
+    array([0., 0., 0., 1.])
+    """
+    r = axis_floats(axis, "axis")
+    t = angle_float(angle, "angle") if r is not None else None
+    if t is not None:
+        c, s = math.cos(0.5 * t), math.sin(0.5 * t)
+        return np.array(_canonical_floats(c, s * r[0], s * r[1], s * r[2]))
+    u = check_axis(axis, "axis")
+    t = check_angle(angle, "angle")
+    half = 0.5 * t
+    shape = np.broadcast_shapes(u.shape[:-1], t.shape)
+    out = np.empty(shape + (4,))
+    out[..., 0] = np.cos(half)
+    np.multiply(np.sin(half)[..., None], u, out=out[..., 1:])
+    return _canonical(out)
+
+
+def quat_to_axis_angle(q):
+    r"""``(axis, angle)`` of the rotation ``q`` (normalized first), angle in ``[0, pi]``.
+
+    ``theta = 2 atan2(|v|, w)`` for the canonical ``q = [w, v]`` (``w >= 0``),
+    accurate at every angle (``arccos(w)`` loses half the digits near 0).
+    ``axis = v / |v|``, or ``[1, 0, 0]`` for the identity.
+
+    >>> axis, angle = quat_to_axis_angle([0, 0, 0, 1])
+    >>> axis, float(angle) == np.pi
+    (array([0., 0., 1.]), True)
+    """
+    a = _canonical(quat_normalize(q))
+    v = a[..., 1:]
+    vn = np.sqrt(np.sum(v * v, axis=-1))
+    angle = 2.0 * np.arctan2(vn, a[..., 0])
+    zero = vn == 0
+    axis = v / np.where(zero, 1.0, vn)[..., None]
+    if zero.any():
+        axis[zero] = DEFAULT_AXIS
+    return axis, angle
+
+
+def matrix_to_axis_angle(R):
+    r"""``(axis, angle)`` of the rotation matrix ``R`` (..., 3, 3), angle in ``[0, pi]``.
+
+    Goes through :func:`matrix_to_quat` (Shepperd's max-pivot method), which
+    stays accurate near ``pi``, where the classic ``cos(theta) = (tr R - 1)/2``
+    and ``r = (R - R^T)^\vee / (2 sin(theta))`` break down.
+
+    >>> axis, angle = matrix_to_axis_angle(np.diag([-1.0, 1.0, -1.0]))   # 180 deg about y
+    >>> axis, float(angle) == np.pi
+    (array([0., 1., 0.]), True)
+    """
+    return quat_to_axis_angle(matrix_to_quat(R))

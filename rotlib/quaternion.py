@@ -1,2 +1,544 @@
-"""(placeholder: being written)"""
-__all__ = []
+r"""Quaternions: the algebra of the slides, and conversion to and from rotation matrices.
+
+Conventions
+-----------
+- Scalar-first ``q = [w, x, y, z] = [w, v]``, the Hamilton product, arrays of
+  shape ``(..., 4)`` that broadcast over leading batch dimensions.
+- A unit quaternion ``q = [cos(theta/2), sin(theta/2) r]`` rotates a point
+  ``p`` about the unit axis ``r`` by ``theta`` as ``q [0, p] q^-1`` (active
+  rotation, the same ``p' = R p`` as :func:`quat_to_matrix`).
+- ``q`` and ``-q`` are the same rotation (the double cover); conversions *to*
+  quaternions return the canonical one with ``w >= 0``
+  (:func:`quat_canonical`).
+- Where a rotation is meant (:func:`quat_rotate`, :func:`quat_to_matrix`)
+  non-unit, non-zero quaternions are normalized first. The algebra
+  (:func:`quat_multiply`, :func:`quat_conjugate`, :func:`quat_inverse`) works
+  on any non-zero quaternion as it is. Zero or non-finite quaternions raise
+  ``ValueError``.
+- Composition: first rotating by ``q1`` and then by ``q2`` is
+  ``q3 = q2 q1`` (``quat_multiply(q2, q1)``), as the slides say.
+
+Every function has a fast path for a single quaternion / matrix that works
+on Python floats (the slider callbacks of the notebooks call it 60 times a
+second); it uses the same formula as the batched path, and the tests check
+that the two agree.
+
+Example
+-------
+>>> import numpy as np
+>>> q = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]     # 90 deg about z
+>>> np.round(quat_rotate(q, [1, 0, 0]), 12) + 0.0
+array([0., 1., 0.])
+>>> Quaternion.from_axis_angle([0, 0, 1], np.pi / 2)
+Quaternion(w=0.7071, x=0, y=0, z=0.7071)  # 90.0° about [0, 0, 1]
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._validation import (
+    check_matrix,
+    check_quat,
+    check_quat_norm2,
+    check_vector,
+    matrix_floats,
+    quat_floats,
+    vector_floats,
+)
+
+__all__ = [
+    "quat_multiply",
+    "quat_conjugate",
+    "quat_inverse",
+    "quat_normalize",
+    "quat_rotate",
+    "quat_to_matrix",
+    "matrix_to_quat",
+    "quat_identity",
+    "quat_canonical",
+    "Quaternion",
+]
+
+_sqrt = math.sqrt
+
+
+def quat_identity(shape=()) -> np.ndarray:
+    """The identity quaternion ``[1, 0, 0, 0]``, repeated over ``shape``.
+
+    >>> quat_identity()
+    array([1., 0., 0., 0.])
+    >>> quat_identity(2).shape
+    (2, 4)
+    """
+    if isinstance(shape, (int, np.integer)):
+        shape = (int(shape),)
+    q = np.zeros(tuple(shape) + (4,))
+    q[..., 0] = 1.0
+    return q
+
+
+def quat_multiply(q1, q2) -> np.ndarray:
+    r"""The Hamilton product ``q1 q2`` (slide "Multiplication").
+
+    .. math::
+        \begin{bmatrix} w_1 \\ \mathbf v_1 \end{bmatrix}
+        \begin{bmatrix} w_2 \\ \mathbf v_2 \end{bmatrix} =
+        \begin{bmatrix} w_1 w_2 - \mathbf v_1 \cdot \mathbf v_2 \\
+        w_1 \mathbf v_2 + w_2 \mathbf v_1 + \mathbf v_1 \times \mathbf v_2 \end{bmatrix}
+
+    Associative, not commutative; ``|q1 q2| = |q1| |q2|``. Inputs are not
+    normalized (this is the algebra); for unit quaternions ``quat_multiply(q2, q1)``
+    is "first q1, then q2". Broadcasts over leading dimensions.
+
+    >>> quat_multiply([0, 1, 0, 0], [0, 0, 1, 0])   # i j = k
+    array([0., 0., 0., 1.])
+    """
+    f1 = quat_floats(q1, "q1", normalize=False)
+    f2 = quat_floats(q2, "q2", normalize=False) if f1 is not None else None
+    if f2 is not None:
+        w1, x1, y1, z1 = f1
+        w2, x2, y2, z2 = f2
+        return np.array([
+            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+        ])
+    a = check_quat(q1, "q1", normalize=False)
+    b = check_quat(q2, "q2", normalize=False)
+    w1, x1, y1, z1 = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
+    w2, x2, y2, z2 = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2
+    out[..., 1] = w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2
+    out[..., 2] = w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2
+    out[..., 3] = w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2
+    return out
+
+
+def quat_conjugate(q) -> np.ndarray:
+    r"""The conjugate ``q* = [w, -v]`` (slide "Conjugate"); ``(q1 q2)* = q2* q1*``.
+
+    >>> quat_conjugate([1, 2, 3, 4])
+    array([ 1., -2., -3., -4.])
+    """
+    a = check_quat(q, "q", normalize=False)
+    out = -a
+    out[..., 0] = a[..., 0]
+    return out
+
+
+def quat_inverse(q) -> np.ndarray:
+    r"""The inverse ``q^{-1} = q* / |q|^2``, so that ``q q^{-1} = [1, 0, 0, 0]`` for any non-zero ``q``.
+
+    Note: the lecture's slide writes ``q^{-1} = q* / |q|``. That is only right
+    for unit quaternions (where it equals ``q*``); for ``|q| != 1`` it gives
+    ``q q^{-1} = [|q|, 0, 0, 0]``. The correct denominator is ``|q|^2``.
+
+    >>> quat_inverse([2, 0, 0, 0]) + 0.0
+    array([0.5, 0. , 0. , 0. ])
+    """
+    a, n2 = check_quat_norm2(q, "q")
+    out = a / -n2
+    out[..., 0] *= -1.0
+    return out
+
+
+def quat_normalize(q) -> np.ndarray:
+    """``q / |q|``, the unit quaternion of the same rotation. Zero quaternions raise ``ValueError``.
+
+    >>> quat_normalize([0, 0, 0, 2])
+    array([0., 0., 0., 1.])
+    """
+    return check_quat(q, "q", normalize=True)
+
+
+def quat_canonical(q) -> np.ndarray:
+    """The sign of ``q`` (same rotation) with ``w >= 0``; at ``w == 0`` the first non-zero of x, y, z is positive.
+
+    Not normalized (use :func:`quat_normalize` for that).
+
+    >>> quat_canonical([-1, 0, 0, 0]) + 0.0
+    array([1., 0., 0., 0.])
+    """
+    a = check_quat(q, "q", normalize=False)
+    return _canonical(a.copy())
+
+
+def _canonical(a: np.ndarray) -> np.ndarray:
+    """Flip (in place) the quaternions of ``a`` that are not canonical."""
+    w = a[..., 0]
+    flip = w < 0
+    tie = w == 0
+    if tie.any():
+        # Only rotations by exactly pi get here: make the first non-zero of x, y, z positive.
+        x, y, z = a[..., 1], a[..., 2], a[..., 3]
+        flip |= tie & ((x < 0) | ((x == 0) & ((y < 0) | ((y == 0) & (z < 0)))))
+    if flip.ndim == 0:
+        if flip:
+            np.negative(a, out=a)
+    else:
+        a[flip] *= -1.0
+    return a
+
+
+def _canonical_floats(w, x, y, z):
+    if w < 0 or (w == 0 and (x < 0 or (x == 0 and (y < 0 or (y == 0 and z < 0))))):
+        return -w, -x, -y, -z
+    return w, x, y, z
+
+
+def quat_rotate(q, v) -> np.ndarray:
+    r"""Rotate vectors ``v`` (..., 3) by the rotation ``q``: the vector part of ``q [0, v] q^{-1}``.
+
+    Evaluated as ``v + w t + u x t`` with ``t = 2 u x v`` (``q = [w, u]`` normalized),
+    which is the expansion of the slide "Quaternion Rotation" and equals
+    ``quat_to_matrix(q) @ v``. ``q`` and ``v`` broadcast against each other.
+
+    >>> np.round(quat_rotate([1, 1, 0, 0], [0, 1, 0]), 12) + 0.0   # 90 deg about x
+    array([0., 0., 1.])
+    """
+    f = quat_floats(q, "q")
+    p = vector_floats(v, "v") if f is not None else None
+    if p is not None:
+        w, x, y, z = f
+        px, py, pz = p
+        tx = 2.0 * (y * pz - z * py)
+        ty = 2.0 * (z * px - x * pz)
+        tz = 2.0 * (x * py - y * px)
+        return np.array([
+            px + w * tx + (y * tz - z * ty),
+            py + w * ty + (z * tx - x * tz),
+            pz + w * tz + (x * ty - y * tx),
+        ])
+    a = check_quat(q, "q")
+    p = check_vector(v, "v")
+    w, x, y, z = a[..., 0, None], a[..., 1], a[..., 2], a[..., 3]
+    px, py, pz = p[..., 0], p[..., 1], p[..., 2]
+    t = np.empty(np.broadcast_shapes(a.shape[:-1], p.shape[:-1]) + (3,))
+    t[..., 0] = y * pz - z * py
+    t[..., 1] = z * px - x * pz
+    t[..., 2] = x * py - y * px
+    t *= 2.0
+    out = w * t
+    out += p
+    tx, ty, tz = t[..., 0], t[..., 1], t[..., 2]
+    out[..., 0] += y * tz - z * ty
+    out[..., 1] += z * tx - x * tz
+    out[..., 2] += x * ty - y * tx
+    return out
+
+
+def quat_to_matrix(q) -> np.ndarray:
+    r"""The rotation matrix ``R`` (..., 3, 3) of ``q``, for column vectors: ``p' = R p``.
+
+    .. math::
+        R(q) = \begin{bmatrix}
+        1 - 2y^2 - 2z^2 & 2xy - 2wz & 2xz + 2wy \\
+        2xy + 2wz & 1 - 2x^2 - 2z^2 & 2yz - 2wx \\
+        2xz - 2wy & 2yz + 2wx & 1 - 2x^2 - 2y^2 \end{bmatrix}
+
+    Note: the lecture's slide "Matrix form" prints the *transpose* of this
+    matrix (``2xy + 2wz`` in the first row), i.e. the row-vector convention
+    ``p'^T = p^T R``. With the column vectors used everywhere else in the
+    lecture (``p' = R p``) the matrix is the one above; it agrees with
+    :func:`quat_rotate`.
+
+    Non-unit ``q`` is normalized: the products are scaled by ``2 / |q|^2``
+    instead of dividing ``q`` first, which saves a pass over the array.
+
+    >>> np.round(quat_to_matrix([1, 0, 0, 1]), 12) + 0.0       # 90 deg about z
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
+    """
+    f = quat_floats(q, "q", normalize=False)
+    if f is not None:
+        w, x, y, z = f
+        s = 2.0 / (w * w + x * x + y * y + z * z)
+        xs, ys, zs = x * s, y * s, z * s
+        wx, wy, wz = w * xs, w * ys, w * zs
+        xx, xy, xz = x * xs, x * ys, x * zs
+        yy, yz, zz = y * ys, y * zs, z * zs
+        return np.array([
+            [1.0 - (yy + zz), xy - wz, xz + wy],
+            [xy + wz, 1.0 - (xx + zz), yz - wx],
+            [xz - wy, yz + wx, 1.0 - (xx + yy)],
+        ])
+    a, n2 = check_quat_norm2(q, "q")
+    s = 2.0 / n2[..., 0]
+    w, x, y, z = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
+    xs, ys, zs = x * s, y * s, z * s
+    out = np.empty(a.shape[:-1] + (3, 3))
+    xx, yy, zz = x * xs, y * ys, z * zs
+    np.subtract(1.0, yy + zz, out=out[..., 0, 0])
+    np.subtract(1.0, xx + zz, out=out[..., 1, 1])
+    np.subtract(1.0, xx + yy, out=out[..., 2, 2])
+    del xx, yy, zz
+    for (i, j), p, r in (((0, 1), x * ys, w * zs), ((0, 2), x * zs, w * ys), ((1, 2), y * zs, w * xs)):
+        # r is the antisymmetric part: R[i, j] = p -/+ r
+        sign = -1.0 if (i, j) != (0, 2) else 1.0
+        if sign < 0:
+            np.subtract(p, r, out=out[..., i, j])
+            np.add(p, r, out=out[..., j, i])
+        else:
+            np.add(p, r, out=out[..., i, j])
+            np.subtract(p, r, out=out[..., j, i])
+    return out
+
+
+def matrix_to_quat(R) -> np.ndarray:
+    r"""The canonical unit quaternion (``w >= 0``) of the rotation matrix ``R`` (..., 3, 3).
+
+    Shepperd's method: of ``4w^2 = 1 + tr R``, ``4x^2 = 1 + 2R_{00} - tr R``,
+    ``4y^2 = 1 + 2R_{11} - tr R``, ``4z^2 = 1 + 2R_{22} - tr R`` it takes the
+    largest (always >= 1), so the square root and the division are well
+    conditioned for every rotation, including 180 degree turns where ``w = 0``.
+    The other three components come from the off-diagonal sums and
+    differences (``4wx = R_{21} - R_{12}``, ``4xy = R_{10} + R_{01}``, ...).
+    The result is normalized, which absorbs round-off in ``R``.
+
+    ``R`` must be a rotation (``|R^T R - I| <= 1e-6``, ``det R = +1``), or
+    ``ValueError`` is raised.
+
+    >>> matrix_to_quat(np.diag([1.0, -1.0, -1.0]))   # 180 deg about x
+    array([0., 1., 0., 0.])
+    """
+    rows = matrix_floats(R, "R")
+    if rows is not None:
+        return np.array(_matrix_to_quat_floats(rows))
+    a = check_matrix(R, "R")
+    r00, r01, r02 = a[..., 0, 0], a[..., 0, 1], a[..., 0, 2]
+    r10, r11, r12 = a[..., 1, 0], a[..., 1, 1], a[..., 1, 2]
+    r20, r21, r22 = a[..., 2, 0], a[..., 2, 1], a[..., 2, 2]
+    shape = a.shape[:-2]
+    # K[i, j] = 4 q_i q_j for an exact rotation; row k is 4 q_k q, the best conditioned for k = argmax q_k^2.
+    K = np.empty(shape + (4, 4))
+    tr = r00 + r11 + r22
+    np.add(1.0, tr, out=K[..., 0, 0])
+    for i, rii in ((1, r00), (2, r11), (3, r22)):
+        np.subtract(1.0 + 2.0 * rii, tr, out=K[..., i, i])
+    for (i, j), v in (
+        ((0, 1), r21 - r12), ((0, 2), r02 - r20), ((0, 3), r10 - r01),
+        ((1, 2), r10 + r01), ((1, 3), r02 + r20), ((2, 3), r21 + r12),
+    ):
+        K[..., i, j] = v
+        K[..., j, i] = v
+    k = np.argmax(np.diagonal(K, axis1=-2, axis2=-1), axis=-1)
+    q = np.take_along_axis(K, k[..., None, None], axis=-2)[..., 0, :]
+    # Row k has the sign of q_k; fold normalization and the w >= 0 sign into one scale.
+    scale = 1.0 / np.sqrt(np.sum(q * q, axis=-1, keepdims=True))
+    scale[q[..., :1] < 0] *= -1.0
+    q *= scale
+    if shape == ():
+        q = q.reshape(4)
+    return _canonical(q)
+
+
+def _matrix_to_quat_floats(rows):
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rows
+    tr = r00 + r11 + r22
+    k = 0
+    d = tr
+    if r00 > d:
+        k, d = 1, r00
+    if r11 > d:
+        k, d = 2, r11
+    if r22 > d:
+        k = 3
+    if k == 0:
+        q = (1.0 + tr, r21 - r12, r02 - r20, r10 - r01)
+    elif k == 1:
+        q = (r21 - r12, 1.0 + 2.0 * r00 - tr, r10 + r01, r02 + r20)
+    elif k == 2:
+        q = (r02 - r20, r10 + r01, 1.0 + 2.0 * r11 - tr, r21 + r12)
+    else:
+        q = (r10 - r01, r02 + r20, r21 + r12, 1.0 + 2.0 * r22 - tr)
+    w, x, y, z = q
+    n = _sqrt(w * w + x * x + y * y + z * z)
+    return _canonical_floats(w / n, x / n, y / n, z / n)
+
+
+class Quaternion:
+    r"""A quaternion ``[w, x, y, z]`` with the notation of the slides, a thin layer over the functions.
+
+    ``q1 * q2`` is the Hamilton product, ``q.conjugate()`` is ``q*``,
+    ``q.inverse()`` is ``q* / |q|^2``, ``q.rotate(p)`` is ``q [0, p] q^{-1}``.
+    Every method calls the functional API (:func:`quat_multiply`, ...), so
+    there is one implementation. ``Quaternion`` objects can be passed to any
+    function expecting a ``(4,)`` array (they implement ``__array__``).
+
+    There is deliberately no ``==``: ``q`` and ``-q`` are the same rotation
+    but different quaternions, and floats rarely compare equal. Use
+    :meth:`isclose` (same rotation, up to sign) or compare ``.array``.
+
+    >>> q1 = Quaternion.from_axis_angle([0, 0, 1], np.pi / 2)
+    >>> q2 = Quaternion.from_axis_angle([1, 0, 0], np.pi / 2)
+    >>> q3 = q2 * q1                     # first q1, then q2
+    >>> np.round(q3.rotate([1, 0, 0]), 12) + 0.0
+    array([0., 0., 1.])
+    """
+
+    __slots__ = ("_q",)
+    __array_priority__ = 100.0  # so ndarray * Quaternion defers to __rmul__
+
+    def __init__(self, w=1.0, x=0.0, y=0.0, z=0.0):
+        self._q = check_quat([w, x, y, z], "Quaternion", normalize=False)
+
+    @classmethod
+    def from_array(cls, q) -> "Quaternion":
+        """Wrap a ``(4,)`` array ``[w, x, y, z]`` (not normalized)."""
+        a = check_quat(q, "q", normalize=False)
+        if a.shape != (4,):
+            raise ValueError(f"Expected a single quaternion q with shape (4,), got {a.shape}")
+        return cls._wrap(a)
+
+    @classmethod
+    def _wrap(cls, a) -> "Quaternion":
+        obj = cls.__new__(cls)
+        obj._q = a
+        return obj
+
+    @classmethod
+    def identity(cls) -> "Quaternion":
+        return cls._wrap(quat_identity())
+
+    @classmethod
+    def from_axis_angle(cls, axis, angle) -> "Quaternion":
+        """``[cos(angle/2), sin(angle/2) r]`` for the unit axis ``r`` (canonical, ``w >= 0``)."""
+        from .axis_angle import axis_angle_to_quat
+
+        return cls.from_array(axis_angle_to_quat(axis, angle))
+
+    @classmethod
+    def from_matrix(cls, R) -> "Quaternion":
+        """The canonical quaternion of a rotation matrix (:func:`matrix_to_quat`)."""
+        return cls.from_array(matrix_to_quat(R))
+
+    @classmethod
+    def from_expmap(cls, v) -> "Quaternion":
+        """The quaternion of a rotation vector (:func:`rotlib.expmap_to_quat`)."""
+        from .expmap import expmap_to_quat
+
+        return cls.from_array(expmap_to_quat(v))
+
+    @property
+    def array(self) -> np.ndarray:
+        """A copy of ``[w, x, y, z]`` as a numpy array of shape (4,)."""
+        return self._q.copy()
+
+    def __array__(self, dtype=None, copy=None):
+        if copy is False:
+            raise ValueError("Quaternion cannot be viewed as an array without copying")
+        return self._q.astype(dtype) if dtype is not None else self._q.copy()
+
+    def __len__(self) -> int:
+        return 4
+
+    def __iter__(self):
+        return iter(self._q.tolist())
+
+    w = property(lambda self: float(self._q[0]), doc="Scalar part.")
+    x = property(lambda self: float(self._q[1]), doc="First vector component.")
+    y = property(lambda self: float(self._q[2]), doc="Second vector component.")
+    z = property(lambda self: float(self._q[3]), doc="Third vector component.")
+
+    @property
+    def vector(self) -> np.ndarray:
+        """The vector part ``v = [x, y, z]``."""
+        return self._q[1:].copy()
+
+    def __mul__(self, other):
+        if isinstance(other, Quaternion):
+            return Quaternion._wrap(quat_multiply(self._q, other._q))
+        if isinstance(other, (int, float, np.integer, np.floating)):
+            return Quaternion.from_array(self._q * float(other))
+        return NotImplemented
+
+    def __rmul__(self, other):
+        if isinstance(other, (int, float, np.integer, np.floating)):
+            return Quaternion.from_array(self._q * float(other))
+        return NotImplemented
+
+    def __neg__(self) -> "Quaternion":
+        return Quaternion._wrap(-self._q)
+
+    def __abs__(self) -> float:
+        return self.norm()
+
+    def norm(self) -> float:
+        """``|q| = sqrt(w^2 + x^2 + y^2 + z^2)``."""
+        return float(np.sqrt(np.dot(self._q, self._q)))
+
+    def conjugate(self) -> "Quaternion":
+        """``q* = [w, -v]``."""
+        return Quaternion._wrap(quat_conjugate(self._q))
+
+    def inverse(self) -> "Quaternion":
+        """``q^{-1} = q* / |q|^2`` (not the slide's ``q* / |q|``, which fails for non-unit ``q``)."""
+        return Quaternion._wrap(quat_inverse(self._q))
+
+    def normalized(self) -> "Quaternion":
+        """``q / |q|``."""
+        return Quaternion._wrap(quat_normalize(self._q))
+
+    def canonical(self) -> "Quaternion":
+        """The same rotation with ``w >= 0``."""
+        return Quaternion._wrap(quat_canonical(self._q))
+
+    def rotate(self, v) -> np.ndarray:
+        """Rotate vector(s) ``v`` (..., 3): ``q [0, v] q^{-1}`` (normalizing ``q``)."""
+        return quat_rotate(self._q, v)
+
+    def to_matrix(self) -> np.ndarray:
+        """The 3x3 rotation matrix for column vectors, ``p' = R p``."""
+        return quat_to_matrix(self._q)
+
+    def to_axis_angle(self):
+        """``(axis, angle)`` with angle in [0, pi] (:func:`rotlib.quat_to_axis_angle`)."""
+        from .axis_angle import quat_to_axis_angle
+
+        return quat_to_axis_angle(self._q)
+
+    def to_expmap(self) -> np.ndarray:
+        """The rotation vector (:func:`rotlib.quat_to_expmap`)."""
+        from .expmap import quat_to_expmap
+
+        return quat_to_expmap(self._q)
+
+    def isclose(self, other, atol: float = 1e-9) -> bool:
+        """True if ``self`` and ``other`` are the same *rotation*: equal up to sign and normalization."""
+        a = quat_normalize(self._q)
+        b = quat_normalize(other)
+        return bool(min(np.abs(a - b).max(), np.abs(a + b).max()) <= atol)
+
+    def __eq__(self, other):
+        raise TypeError(
+            "Quaternion does not define ==: q and -q are the same rotation. "
+            "Use q1.isclose(q2) (same rotation) or np.allclose(q1.array, q2.array)."
+        )
+
+    __hash__ = None
+
+    def __repr__(self) -> str:
+        def fmt(v: float) -> str:
+            s = f"{v:.4f}".rstrip("0").rstrip(".")
+            return "0" if s in ("-0", "") else s
+
+        w, x, y, z = self._q.tolist()
+        text = f"Quaternion(w={fmt(w)}, x={fmt(x)}, y={fmt(y)}, z={fmt(z)})"
+        n = math.sqrt(w * w + x * x + y * y + z * z)
+        vn = math.sqrt(x * x + y * y + z * z)
+        angle = 2.0 * math.degrees(math.atan2(vn, abs(w)))
+        if vn < 1e-12 * n:
+            comment = "identity rotation" if abs(n - 1) < 1e-9 else f"|q| = {n:.4g}, no rotation"
+        else:
+            sgn = 1.0 if w >= 0 else -1.0
+            axis = ", ".join(fmt(sgn * c / vn) for c in (x, y, z))
+            comment = f"{angle:.1f}° about [{axis}]"
+            if abs(n - 1) > 1e-9:
+                comment += f", |q| = {n:.4g}"
+        return f"{text}  # {comment}"

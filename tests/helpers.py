@@ -1,0 +1,59 @@
+"""Shared assertions for the rotlib tests.
+
+Quaternions are compared up to sign (``q`` and ``-q`` are the same rotation);
+rotation matrices entry-wise. Import as ``from helpers import assert_quat_close``
+(``tests/`` is on ``sys.path`` through ``tests/conftest.py`` or pytest's rootdir
+insertion).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def _as_array(x):
+    return np.asarray(x, dtype=float)
+
+
+def assert_quat_close(q1, q2, atol: float = 1e-9, normalize: bool = False, msg: str = "") -> None:
+    """Assert that quaternions (..., 4) are equal up to sign, per quaternion, within ``atol`` (max-abs).
+
+    With ``normalize=True`` both are scaled to unit norm first (compare rotations,
+    not quaternions).
+    """
+    a, b = np.broadcast_arrays(_as_array(q1), _as_array(q2))
+    assert a.shape[-1:] == (4,), f"expected quaternions (..., 4), got {a.shape}"
+    if normalize:
+        a = a / np.linalg.norm(a, axis=-1, keepdims=True)
+        b = b / np.linalg.norm(b, axis=-1, keepdims=True)
+    err = np.minimum(np.abs(a - b).max(axis=-1), np.abs(a + b).max(axis=-1))
+    worst = int(np.argmax(err)) if err.ndim else 0
+    if not np.all(err <= atol):
+        fa, fb = a.reshape(-1, 4)[worst], b.reshape(-1, 4)[worst]
+        raise AssertionError(
+            f"quaternions differ (up to sign) by {float(np.max(err)):.3g} > atol={atol:g} "
+            f"at flat index {worst}: {fa.tolist()} vs {fb.tolist()} {msg}"
+        )
+
+
+def assert_rot_close(R1, R2, atol: float = 1e-9, msg: str = "") -> None:
+    """Assert that (..., 3, 3) (or (..., 4, 4)) matrices agree entry-wise within ``atol``."""
+    a, b = np.broadcast_arrays(_as_array(R1), _as_array(R2))
+    assert a.shape[-2:] in ((3, 3), (4, 4)), f"expected matrices (..., 3, 3), got {a.shape}"
+    err = np.abs(a - b).max(axis=(-2, -1))
+    if not np.all(err <= atol):
+        worst = int(np.argmax(err)) if err.ndim else 0
+        n = a.shape[-1]
+        raise AssertionError(
+            f"matrices differ by {float(np.max(err)):.3g} > atol={atol:g} at flat index {worst}:\n"
+            f"{a.reshape(-1, n, n)[worst]}\nvs\n{b.reshape(-1, n, n)[worst]} {msg}"
+        )
+
+
+def assert_is_rotation(R, atol: float = 1e-9) -> None:
+    """Assert that (..., 3, 3) matrices are orthonormal with det = +1."""
+    a = _as_array(R)
+    err = np.abs(np.swapaxes(a, -1, -2) @ a - np.eye(3)).max()
+    assert err <= atol, f"not orthonormal: max |R^T R - I| = {err:.3g}"
+    det = np.linalg.det(a)
+    assert np.all(np.abs(det - 1) <= atol), f"det != 1: {det}"
