@@ -1,2 +1,382 @@
-"""(placeholder: being written)"""
-__all__ = []
+"""Fixed angles and Euler angles: three rotations about coordinate axes.
+
+Conventions (as scipy.spatial.transform):
+
+- ``seq`` is three letters from ``xyz`` with no letter twice in a row, so
+  there are 12 sequences: six Tait-Bryan (``xyz``, ``xzy``, ``yxz``, ``yzx``,
+  ``zxy``, ``zyx``) and six proper Euler (``xyx``, ``xzx``, ``yxy``, ``yzy``,
+  ``zxz``, ``zyz``).
+- lowercase = **fixed** (extrinsic) axes, the lecture's "fixed angles":
+  ``"xyz"`` with angles ``(a, b, c)`` means R = R_z(c) R_y(b) R_x(a)
+  (first a about the world x axis, then b about the world y axis, ...).
+- UPPERCASE = **moving** (intrinsic) axes, the lecture's "Euler angles":
+  ``"XYZ"`` with ``(a, b, c)`` means R = E_x(a) E_y(b) E_z(c) = R_x(a) R_y(b) R_z(c)
+  (a about x, then b about the *new* y, then c about the newest z).
+- Hence the lecture's identity R_z(90) R_y(60) R_x(30) = E_x(30) E_y(60) E_z(90):
+  ``euler_to_matrix([30, 60, 90] deg, "xyz") == euler_to_matrix([90, 60, 30] deg, "ZYX")``.
+  Moving-axis rotations written in reverse order equal the fixed-axis ones.
+- Angles are radians, ``(..., 3)`` in the order of the letters of ``seq``.
+- :func:`matrix_to_euler` returns the first and third angle in (-pi, pi] and
+  the middle one in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler).
+
+Gimbal lock: when the middle angle is +-pi/2 (Tait-Bryan) or 0/pi (proper
+Euler) the first and third axes coincide, and only their sum (or difference)
+is determined. :func:`matrix_to_euler` then still returns angles that
+reproduce ``R``, sets the third angle to 0 and emits one
+:class:`GimbalLockWarning` per call. :func:`euler_jacobian` and
+:func:`euler_singular_values` show the lost degree of freedom numerically.
+
+Implementation note: every sequence is reduced to one of two canonical ones
+(XYZ or XYX, intrinsic) by relabelling the axes with a permutation matrix P,
+R_seq(angles) = P R_canonical(+-angles) P^T; extrinsic sequences are the
+intrinsic ones read backwards. The inverse uses well-conditioned entry
+combinations, (1 +- sin b) cos(a +- c) and (1 +- sin b) sin(a +- c), so it stays
+exact at and next to gimbal lock.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+
+from ._validation import check_euler_seq, check_matrix, check_quat, check_shape
+
+__all__ = [
+    "GimbalLockWarning",
+    "GIMBAL_LOCK_TOL",
+    "EULER_SEQUENCES",
+    "euler_to_matrix",
+    "matrix_to_euler",
+    "euler_to_quat",
+    "quat_to_euler",
+    "euler_jacobian",
+    "euler_singular_values",
+]
+
+#: Distance (radians) of the middle angle from its singular value below which
+#: an orientation counts as gimbal-locked. At 1e-7 from lock the first and
+#: third angle are still determined to ~1e-9, so they are returned as they are.
+GIMBAL_LOCK_TOL = 1e-9
+
+#: The 24 valid sequences: 12 extrinsic (lowercase) and 12 intrinsic (uppercase).
+EULER_SEQUENCES = tuple(
+    s
+    for low in ("xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz")
+    for s in (low, low.upper())
+)
+
+
+class GimbalLockWarning(UserWarning):
+    """The Euler angles are not unique: two rotation axes coincide (gimbal lock).
+
+    The returned angles still reproduce the rotation; the third one was set to 0.
+    """
+
+
+_AXIS = {"x": 0, "y": 1, "z": 2}
+_EVEN = {(0, 1, 2), (1, 2, 0), (2, 0, 1)}
+
+
+def _frame(intrinsic_seq: str):
+    """Relabelling of an intrinsic sequence onto XYZ (Tait-Bryan) or XYX (proper).
+
+    Returns (idx, proper, e, sigma): canonical axis r is world axis idx[r] with
+    sign sigma[r]; e = +-1 multiplies the angles (Tait-Bryan only, for odd
+    permutations, because P then has det -1 and P R_n(t) P^T = R_Pn(-t)).
+    """
+    i, j = _AXIS[intrinsic_seq[0]], _AXIS[intrinsic_seq[1]]
+    proper = intrinsic_seq[0] == intrinsic_seq[2]
+    k = 3 - i - j if proper else _AXIS[intrinsic_seq[2]]
+    parity = 1 if (i, j, k) in _EVEN else -1
+    if proper:
+        # A signed permutation with det +1 (z -> parity * e_k): angles unchanged.
+        return (i, j, k), True, 1, (1, 1, parity)
+    return (i, j, k), False, parity, (1, 1, 1)
+
+
+_FRAMES = {low: _frame(low) for low in ("xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz")}
+
+
+def _intrinsic_angles(angles: np.ndarray, low: str, intrinsic: bool):
+    """(intrinsic sequence, a, b, c) with R = R_seq0(a) R_seq1(b) R_seq2(c)."""
+    if intrinsic:
+        return low, angles[..., 0], angles[..., 1], angles[..., 2]
+    # Fixed axes: R_l3(c) R_l2(b) R_l1(a) is the moving-axis sequence l3 l2 l1.
+    return low[::-1], angles[..., 2], angles[..., 1], angles[..., 0]
+
+
+def _canonical_entries(ca, sa, cb, sb, cc, sc, proper):
+    """The nine entries (row-major) of R_x(a) R_y(b) R_z(c) or R_x(a) R_y(b) R_x(c)."""
+    if proper:
+        return (
+            cb, sb * sc, sb * cc,
+            sa * sb, ca * cc - sa * cb * sc, -ca * sc - sa * cb * cc,
+            -ca * sb, sa * cc + ca * cb * sc, -sa * sc + ca * cb * cc,
+        )
+    return (
+        cb * cc, -cb * sc, sb,
+        ca * sc + sa * sb * cc, ca * cc - sa * sb * sc, -sa * cb,
+        sa * sc - ca * sb * cc, sa * cc + ca * sb * sc, ca * cb,
+    )
+
+
+def _entry_order(frame):
+    """Flat output index and sign for each canonical entry (r, s)."""
+    idx, _, _, sigma = frame
+    return [(3 * idx[r] + idx[s], sigma[r] * sigma[s]) for r in range(3) for s in range(3)]
+
+
+_ORDERS = {low: _entry_order(f) for low, f in _FRAMES.items()}
+
+
+def euler_to_matrix(angles, seq: str) -> np.ndarray:
+    """Rotation matrix of Euler / fixed angles: ``(..., 3)`` -> ``(..., 3, 3)``.
+
+    ``"xyz"`` (fixed axes): R = R_z(c) R_y(b) R_x(a);
+    ``"XYZ"`` (moving axes): R = R_x(a) R_y(b) R_z(c).
+
+    >>> import numpy as np
+    >>> R = euler_to_matrix(np.deg2rad([30, 60, 90]), "xyz")   # R_z(90) R_y(60) R_x(30)
+    >>> np.allclose(R, euler_to_matrix(np.deg2rad([90, 60, 30]), "ZYX"))  # E_z(90)E_y(60)E_x(30)
+    True
+    """
+    low, intrinsic = check_euler_seq(seq)
+    ang = check_shape(angles, (3,), "angles", "Euler angles")
+    iseq, a, b, c = _intrinsic_angles(ang, low, intrinsic)
+    frame = _FRAMES[iseq]
+    e, proper = frame[2], frame[1]
+    order = _ORDERS[iseq]
+    if ang.ndim == 1:
+        # Slider path: plain floats are ~10x cheaper than numpy scalars.
+        a, b, c = float(a), float(b), float(c)
+        vals = _canonical_entries(
+            math.cos(a), e * math.sin(a), math.cos(b), e * math.sin(b), math.cos(c), e * math.sin(c), proper
+        )
+        flat = [0.0] * 9
+        for (pos, sign), v in zip(order, vals):
+            flat[pos] = sign * v
+        return np.array(flat).reshape(3, 3)
+    cos, sin = np.cos(ang), np.sin(ang)
+    if e < 0:
+        sin = -sin
+    if intrinsic:
+        ca, cb, cc = cos[..., 0], cos[..., 1], cos[..., 2]
+        sa, sb, sc = sin[..., 0], sin[..., 1], sin[..., 2]
+    else:
+        ca, cb, cc = cos[..., 2], cos[..., 1], cos[..., 0]
+        sa, sb, sc = sin[..., 2], sin[..., 1], sin[..., 0]
+    vals = _canonical_entries(ca, sa, cb, sb, cc, sc, proper)
+    out = np.empty(ang.shape[:-1] + (9,))
+    for (pos, sign), v in zip(order, vals):
+        if sign > 0:
+            out[..., pos] = v
+        else:
+            np.negative(v, out=out[..., pos])
+    return out.reshape(ang.shape[:-1] + (3, 3))
+
+
+def _wrap(x):
+    """Map angles to (-pi, pi]."""
+    return np.pi - np.mod(np.pi - x, 2.0 * np.pi)
+
+
+def _matrix_to_intrinsic(R: np.ndarray, iseq: str, zero_first: bool):
+    """Angles (a, b, c) of R = R_seq0(a) R_seq1(b) R_seq2(c) and the gimbal-lock mask.
+
+    At lock c = 0, or a = 0 when ``zero_first`` (the caller's third angle is
+    the first one here, for fixed-axis sequences).
+    """
+    idx, proper, e, sigma = _FRAMES[iseq]
+    # Canonical-frame entries P^T R P, read off without building P.
+    def m(r, s):
+        v = R[..., idx[r], idx[s]]
+        return v if sigma[r] * sigma[s] > 0 else -v
+
+    if proper:
+        cb = np.clip(m(0, 0), -1.0, 1.0)
+        sb = np.hypot(m(0, 1), m(0, 2))
+        lock = sb < GIMBAL_LOCK_TOL
+        upper = cb >= 0  # near b = 0 the sum a + c is well conditioned, near pi the difference
+        num_s, den_s = m(2, 1) - m(1, 2), m(1, 1) + m(2, 2)  # (1 + cos b) (sin, cos)(a + c)
+        num_d, den_d = m(2, 1) + m(1, 2), m(1, 1) - m(2, 2)  # (1 - cos b) (sin, cos)(a - c)
+        a_only = (m(1, 0), -m(2, 0))  # sin b (sin a, cos a)
+        c_only = (m(0, 1), m(0, 2))  # sin b (sin c, cos c)
+    else:
+        sb = np.clip(m(0, 2), -1.0, 1.0)
+        cb = np.hypot(m(0, 0), m(0, 1))
+        lock = cb < GIMBAL_LOCK_TOL
+        upper = sb >= 0
+        num_s, den_s = m(2, 1) + m(1, 0), m(1, 1) - m(2, 0)  # (1 + sin b) (sin, cos)(a + c)
+        num_d, den_d = m(2, 1) - m(1, 0), m(1, 1) + m(2, 0)  # (1 - sin b) (sin, cos)(a - c)
+        a_only = (-m(1, 2), m(2, 2))  # cos b (sin a, cos a)
+        c_only = (-m(0, 1), m(0, 0))  # cos b (sin c, cos c)
+    b = np.arctan2(sb, cb)
+    comb = np.where(upper, np.arctan2(num_s, den_s), np.arctan2(num_d, den_d))
+    # comb = a + c (upper) or a - c (lower), i.e. a = comb -+ c and c = +-(comb - a)
+    sgn = np.where(upper, 1.0, -1.0)
+    if zero_first:
+        a = np.where(lock, 0.0, np.arctan2(*a_only))
+        c = sgn * (comb - a)
+    else:
+        c = np.where(lock, 0.0, np.arctan2(*c_only))
+        a = comb - sgn * c
+    if e < 0:
+        a, b, c = -a, -b, -c
+    return _wrap(a), b, _wrap(c), lock
+
+
+def _warn_lock(lock, seq, stacklevel):
+    if np.any(lock):
+        n = int(np.count_nonzero(lock))
+        warnings.warn(
+            f"Gimbal lock in Euler sequence {seq!r} ({n} rotation{'s' if n != 1 else ''}): the first and third "
+            "axes coincide, so only their combined angle is determined; the third angle was set to 0.",
+            GimbalLockWarning,
+            stacklevel=stacklevel + 1,
+        )
+
+
+def _matrix_to_euler(R: np.ndarray, seq: str, stacklevel: int) -> np.ndarray:
+    low, intrinsic = check_euler_seq(seq)
+    iseq = low if intrinsic else low[::-1]
+    a, b, c, lock = _matrix_to_intrinsic(R, iseq, zero_first=not intrinsic)
+    out = np.stack([a, b, c] if intrinsic else [c, b, a], axis=-1)
+    _warn_lock(lock, seq, stacklevel + 1)
+    return out
+
+
+def matrix_to_euler(R, seq: str) -> np.ndarray:
+    """Euler / fixed angles of a rotation matrix: ``(..., 3, 3)`` -> ``(..., 3)``.
+
+    First and third angle in (-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan) or
+    [0, pi] (proper Euler). At gimbal lock (middle angle within
+    ``GIMBAL_LOCK_TOL`` of +-pi/2, resp. 0 or pi) the third angle is set to 0,
+    the first absorbs the rotation, and one :class:`GimbalLockWarning` is
+    emitted for the whole batch.
+
+    >>> import numpy as np
+    >>> np.round(np.rad2deg(matrix_to_euler(euler_to_matrix(np.deg2rad([10, 20, 30]), "ZYX"), "ZYX")), 9)
+    array([10., 20., 30.])
+    """
+    check_euler_seq(seq)
+    R = check_matrix(R, "R")
+    return _matrix_to_euler(R, seq, stacklevel=2)
+
+
+def euler_to_quat(angles, seq: str) -> np.ndarray:
+    """Unit quaternion ``[w, x, y, z]`` (canonical, w >= 0) of Euler / fixed angles.
+
+    The product of the three elementary quaternions [cos(t/2), sin(t/2) e_axis],
+    in the same order as the matrices of :func:`euler_to_matrix`.
+
+    >>> import numpy as np
+    >>> np.round(euler_to_quat([0, 0, np.pi / 2], "xyz"), 6) + 0.0   # 90 deg about z
+    array([0.707107, 0.      , 0.      , 0.707107])
+    """
+    low, intrinsic = check_euler_seq(seq)
+    ang = check_shape(angles, (3,), "angles", "Euler angles")
+    iseq = low if intrinsic else low[::-1]
+    idx, proper, e, sigma = _FRAMES[iseq]
+    half = 0.5 * (ang if intrinsic else ang[..., ::-1])
+    cos, sin = np.cos(half), e * np.sin(half)
+    ca, cb, cc = cos[..., 0], cos[..., 1], cos[..., 2]
+    sa, sb, sc = sin[..., 0], sin[..., 1], sin[..., 2]
+    if proper:  # q_x(a) q_y(b) q_x(c)
+        w, x, y, z = cb * (ca * cc - sa * sc), cb * (ca * sc + sa * cc), sb * (ca * cc + sa * sc), sb * (sa * cc - ca * sc)
+        sv = sigma
+    else:  # q_x(a) q_y(b) q_z(c)
+        w = ca * cb * cc - sa * sb * sc
+        x = sa * cb * cc + ca * sb * sc
+        y = ca * sb * cc - sa * cb * sc
+        z = sa * sb * cc + ca * cb * sc
+        sv = (e, e, e)  # P q_v with det P = e: P R_n(t) P^T = R_Pn(e t)
+    out = np.empty(ang.shape[:-1] + (4,))
+    out[..., 0] = w
+    for r, v in enumerate((x, y, z)):
+        out[..., 1 + idx[r]] = v if sv[r] > 0 else -v
+    return np.where(out[..., :1] < 0, -out, out)
+
+
+def quat_to_euler(q, seq: str) -> np.ndarray:
+    """Euler / fixed angles of a quaternion ``[w, x, y, z]`` (normalized first).
+
+    Same ranges and gimbal-lock rule as :func:`matrix_to_euler`.
+
+    >>> import numpy as np
+    >>> np.round(quat_to_euler([np.cos(0.25), 0, 0, np.sin(0.25)], "xyz"), 12) + 0.0
+    array([0. , 0. , 0.5])
+    """
+    check_euler_seq(seq)
+    q = check_quat(q, "q")
+    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    # The standard unit-quaternion matrix (column vectors), written out here so
+    # that this module needs numpy alone.
+    R = np.empty(q.shape[:-1] + (3, 3))
+    R[..., 0, 0] = 1 - 2 * (y * y + z * z)
+    R[..., 0, 1] = 2 * (x * y - w * z)
+    R[..., 0, 2] = 2 * (x * z + w * y)
+    R[..., 1, 0] = 2 * (x * y + w * z)
+    R[..., 1, 1] = 1 - 2 * (x * x + z * z)
+    R[..., 1, 2] = 2 * (y * z - w * x)
+    R[..., 2, 0] = 2 * (x * z - w * y)
+    R[..., 2, 1] = 2 * (y * z + w * x)
+    R[..., 2, 2] = 1 - 2 * (x * x + y * y)
+    return _matrix_to_euler(R, seq, stacklevel=2)
+
+
+def _elementary(axis: int, theta: np.ndarray) -> np.ndarray:
+    """R_x, R_y or R_z of an angle array: (...) -> (..., 3, 3)."""
+    c, s = np.cos(theta), np.sin(theta)
+    out = np.zeros(np.shape(theta) + (3, 3))
+    i, j = (axis + 1) % 3, (axis + 2) % 3
+    out[..., axis, axis] = 1.0
+    out[..., i, i] = c
+    out[..., j, j] = c
+    out[..., j, i] = s
+    out[..., i, j] = -s
+    return out
+
+
+def euler_jacobian(angles, seq: str) -> np.ndarray:
+    """The 3x3 map J from Euler-angle rates to angular velocity: omega = J @ d(angles)/dt.
+
+    omega is the angular velocity **in the fixed (world) frame**, defined by
+    dR/dt R^T = [omega]_x. For moving axes ``"XYZ"`` with R = R_x(a) R_y(b) R_z(c),
+    the columns are the current rotation axes: e_x, R_x(a) e_y, R_x(a) R_y(b) e_z.
+    For fixed axes ``"xyz"`` (R = R_z(c) R_y(b) R_x(a)) they are
+    R_z(c) R_y(b) e_x, R_z(c) e_y, e_z. det J = +-cos(b) (Tait-Bryan) or +-sin(b)
+    (proper Euler), so J is singular exactly at gimbal lock.
+
+    >>> import numpy as np
+    >>> abs(round(float(np.linalg.det(euler_jacobian([0.3, np.pi / 2, 0.2], "XYZ"))), 12))
+    0.0
+    """
+    low, intrinsic = check_euler_seq(seq)
+    ang = check_shape(angles, (3,), "angles", "Euler angles")
+    iseq, a, b, _ = _intrinsic_angles(ang, low, intrinsic)
+    u1, u2, u3 = (_AXIS[ch] for ch in iseq)
+    R1 = _elementary(u1, a)
+    R12 = R1 @ _elementary(u2, b)
+    J = np.empty(ang.shape[:-1] + (3, 3))
+    J[..., :, 0] = 0.0
+    J[..., u1, 0] = 1.0
+    J[..., :, 1] = R1[..., :, u2]
+    J[..., :, 2] = R12[..., :, u3]
+    if not intrinsic:
+        J = J[..., ::-1].copy()  # columns belong to (c, b, a); reorder to (a, b, c)
+    return J
+
+
+def euler_singular_values(angles, seq: str) -> np.ndarray:
+    """Singular values of :func:`euler_jacobian`, ``(..., 3)`` sorted descending.
+
+    The smallest one falls to 0 as the middle angle approaches +-pi/2
+    (Tait-Bryan) or 0/pi (proper Euler): a degree of freedom is lost.
+
+    >>> import numpy as np
+    >>> np.round(euler_singular_values([0.0, 0.0, 0.0], "xyz"), 12)
+    array([1., 1., 1.])
+    """
+    return np.linalg.svd(euler_jacobian(angles, seq), compute_uv=False)
