@@ -1,2 +1,113 @@
-"""(placeholder: being written)"""
-__all__ = []
+r"""Homogeneous coordinates: translation, scaling and rotation as 4x4 matrices (the lecture's review).
+
+Conventions
+-----------
+- A point is the column ``[x, y, z, 1]``; a transform ``T`` (..., 4, 4) maps
+  it to ``T @ [x, y, z, 1]``. Composite transformations are matrix products
+  applied right to left, as in the lecture's
+  ``p = T(x0, y0, z0) R(theta0) R(phi0) R(sigma0) T(0, h0, 0) ... x``.
+- Functions broadcast over leading batch dimensions: translations ``(..., 3)``,
+  rotations ``(..., 3, 3)``, transforms ``(..., 4, 4)``.
+
+Example
+-------
+>>> import numpy as np
+>>> from rotlib.matrix import rot_z
+>>> T = translation([1, 0, 0]) @ homogeneous(rot_z(np.pi / 2))   # rotate, then translate
+>>> np.round(transform_points(T, [1, 0, 0]), 12) + 0.0
+array([1., 1., 0.])
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import check_matrix, check_shape, check_transform, check_vector
+
+__all__ = ["translation", "scaling", "homogeneous", "transform_points"]
+
+
+def translation(t) -> np.ndarray:
+    r"""The translation matrix ``T(t_x, t_y, t_z)`` (..., 4, 4) for ``t`` (..., 3).
+
+    .. math:: \begin{bmatrix} 1 & 0 & 0 & t_x \\ 0 & 1 & 0 & t_y \\ 0 & 0 & 1 & t_z \\ 0 & 0 & 0 & 1 \end{bmatrix}
+
+    >>> translation([1, 2, 3])[:3, 3]
+    array([1., 2., 3.])
+    """
+    a = check_vector(t, "t")
+    out = np.zeros(a.shape[:-1] + (4, 4))
+    out[..., 0, 0] = out[..., 1, 1] = out[..., 2, 2] = out[..., 3, 3] = 1.0
+    out[..., :3, 3] = a
+    return out
+
+
+def scaling(s) -> np.ndarray:
+    r"""The scaling matrix ``diag(s_x, s_y, s_z, 1)`` (..., 4, 4).
+
+    ``s`` is either a scalar (uniform scaling) or per-axis factors (..., 3).
+    (A batch of uniform factors is ``np.repeat(s[..., None], 3, -1)``.)
+
+    >>> np.diag(scaling([2, 3, 4]))
+    array([2., 3., 4., 1.])
+    >>> np.diag(scaling(2))
+    array([2., 2., 2., 1.])
+    """
+    a = np.asarray(s, dtype=float) if np.ndim(s) == 0 else None
+    if a is not None:
+        a = check_shape(np.repeat(a[None], 3), (3,), "s", "scale factors")
+    else:
+        a = check_shape(s, (3,), "s", "scale factors")
+    out = np.zeros(a.shape[:-1] + (4, 4))
+    out[..., 0, 0] = a[..., 0]
+    out[..., 1, 1] = a[..., 1]
+    out[..., 2, 2] = a[..., 2]
+    out[..., 3, 3] = 1.0
+    return out
+
+
+def homogeneous(R, t=None) -> np.ndarray:
+    r"""The rigid transform ``[[R, t], [0, 1]]`` (..., 4, 4): rotate by ``R``, then translate by ``t``.
+
+    ``R`` (..., 3, 3) must be a rotation matrix (``ValueError`` otherwise);
+    ``t`` (..., 3) defaults to zero; batch shapes broadcast.
+
+    >>> homogeneous(np.eye(3), [1, 2, 3])[:, 3]
+    array([1., 2., 3., 1.])
+    """
+    a = check_matrix(R, "R")
+    shape = a.shape[:-2]
+    if t is not None:
+        tv = check_vector(t, "t")
+        shape = np.broadcast_shapes(shape, tv.shape[:-1])
+    out = np.zeros(shape + (4, 4))
+    out[..., :3, :3] = a
+    if t is not None:
+        out[..., :3, 3] = tv
+    out[..., 3, 3] = 1.0
+    return out
+
+
+def transform_points(T, p) -> np.ndarray:
+    r"""Apply transforms ``T`` (..., 4, 4) to points ``p`` (..., 3): ``T @ [x, y, z, 1]``, back to 3D.
+
+    For affine ``T`` (last row ``[0, 0, 0, 1]``, all of this module's
+    transforms) this is ``A p + t``. Otherwise (a projective ``T``) the
+    result is divided by the homogeneous coordinate ``w``, which must not be
+    zero. ``T`` and ``p`` broadcast.
+
+    >>> transform_points(translation([1, 2, 3]), [[0, 0, 0], [1, 1, 1]])
+    array([[1., 2., 3.],
+           [2., 3., 4.]])
+    """
+    M = check_transform(T, "T")
+    x = check_vector(p, "p")
+    out = np.matmul(M[..., :3, :3], x[..., None])[..., 0]
+    out += M[..., :3, 3]
+    last = M[..., 3, :]
+    if not (np.all(last[..., :3] == 0) and np.all(last[..., 3] == 1)):
+        w = np.sum(last[..., :3] * x, axis=-1) + last[..., 3]
+        if np.any(w == 0):
+            raise ValueError("Expected transform T to map points p to finite points, got homogeneous w = 0 (a point at infinity)")
+        out /= w[..., None]
+    return out
