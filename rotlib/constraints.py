@@ -247,13 +247,18 @@ def _clamp(q, axis, max_swing, lo, hi):
     sgn = np.where(cd < 0, -1.0, 1.0)  # pick the representative ±r on q's hemisphere
     big_a = n * np.abs(cd)
     denom = np.hypot(big_a, b)
-    c_star = np.where(denom > SINGULAR_TOL, big_a / np.where(denom > SINGULAR_TOL, denom, 1.0), 1.0)
-    c = np.maximum(c_star, cos_m)
-    c = np.minimum(c, 1.0)
-    sin_part = np.sqrt(np.maximum(1.0 - c * c, 0.0))
-    safe_b = np.where(b > SINGULAR_TOL, b, 1.0)
-    # b == 0 only for a pure twist, where c_star = 1 and sin_part = 0 anyway.
-    r_perp = np.where((b > SINGULAR_TOL)[..., None], perp / safe_b[..., None], 0.0) * sin_part[..., None]
+    ok = denom > SINGULAR_TOL
+    safe_d = np.where(ok, denom, 1.0)
+    # Unconstrained optimum (c, s) = (A, b) / sqrt(A² + b²); s from b directly, not sqrt(1 - c²),
+    # which would lose a tiny swing entirely.
+    c = np.where(ok, big_a / safe_d, 1.0)
+    s = np.where(ok, b / safe_d, 0.0)
+    limited = c < cos_m
+    c = np.where(limited, cos_m, c)
+    s = np.where(limited, np.sin(max_swing / 2.0), s)
+    safe_b = np.where(b > 0, b, 1.0)
+    # b == 0 only for a pure twist, where s = 0 anyway.
+    r_perp = perp * (s / safe_b)[..., None]
 
     r = np.empty(q.shape)
     r[..., 0] = sgn * c * np.cos(psi / 2.0)
