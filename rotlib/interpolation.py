@@ -1,2 +1,406 @@
-"""(placeholder: being written)"""
-__all__ = []
+r"""Interpolating orientations: the lecture's schemes, side by side.
+
+Every scheme takes its own representation (quaternions ``(..., 4)``,
+matrices ``(..., 3, 3)``, Euler angles / rotation vectors ``(..., 3)``) and an
+interpolation parameter ``t``; :func:`interpolate` takes two rotations (as
+matrices or quaternions), runs any scheme of :data:`INTERPOLATION_METHODS`
+and returns matrices, so a notebook can compare them frame by frame.
+
+The rule for ``t``
+------------------
+``t`` is a scalar or an array; it broadcasts (numpy rules) against the batch
+dimensions of the two end points, and the result has the broadcast shape
+followed by the representation's own shape. So two single rotations with
+``t = np.linspace(0, 1, n)`` give ``n`` samples ``(n, 4)`` (or ``(n, 3, 3)``); a
+batch of ``m`` pairs with a scalar ``t`` gives ``(m, 4)``; a batch of ``m`` pairs
+with ``t`` of shape ``(m,)`` gives one sample per pair; for every ``t`` against
+every pair pass ``t[:, None]`` (result ``(n, m, 4)``). ``t = 0`` gives the first
+end point and ``t = 1`` the second; ``t`` outside [0, 1] *extrapolates* along
+the same path (for slerp: keeps turning at the same angular velocity).
+
+Quaternions are normalized first (a rotation is meant). The quaternion
+schemes take the short arc by default (``shortest=True``: ``q1`` is replaced
+by ``-q1`` when ``q0 . q1 < 0``, the same rotation on the near half of the
+4D sphere); with ``shortest=False`` they follow the given signs, which shows
+the "long way round". Their results are *not* made canonical: the path starts
+at ``q0`` and ends at ``+-q1``, continuous in between.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._validation import (
+    check_angle,
+    check_axis,
+    check_euler_seq,
+    check_matrix,
+    check_quat,
+    check_shape,
+    check_t,
+    check_vector,
+    quat_floats,
+)
+from .axis_angle import axis_angle_to_matrix, matrix_to_axis_angle
+from .euler import euler_to_matrix, matrix_to_euler
+from .expmap import expmap_to_matrix, matrix_to_expmap
+from .quaternion import matrix_to_quat, quat_to_matrix
+
+__all__ = [
+    "INTERPOLATION_METHODS",
+    "slerp",
+    "nlerp",
+    "quat_lerp",
+    "matrix_lerp",
+    "euler_lerp",
+    "axis_angle_interp",
+    "expmap_lerp",
+    "interpolate",
+]
+
+#: The schemes :func:`interpolate` knows, in the lecture's order.
+INTERPOLATION_METHODS = ("matrix", "euler", "axis_angle", "quat_lerp", "nlerp", "slerp", "expmap")
+
+#: Below this angle between the end points slerp's sin(k theta)/sin(theta)
+#: uses its series k (1 + (1 - k^2) theta^2 / 6) (next term ~theta^4 < 1e-24).
+SLERP_SMALL_ANGLE = 1e-6
+
+
+def _batch_shape(t: np.ndarray, *batches) -> tuple:
+    try:
+        return np.broadcast_shapes(t.shape, *batches)
+    except ValueError:
+        shapes = ", ".join(str(b) for b in batches)
+        raise ValueError(
+            f"Expected t (shape {t.shape}) to broadcast against the end points' batch shapes {shapes}; "
+            "for every t against every pair use t[:, None]"
+        ) from None
+
+
+def _prepare_quats(q0, q1, t, shortest):
+    a = check_quat(q0, "q0")
+    b = check_quat(q1, "q1")
+    t = check_t(t)
+    shape = _batch_shape(t, a.shape[:-1], b.shape[:-1])
+    dot = np.sum(a * b, axis=-1)
+    if shortest:
+        flip = dot < 0
+        if flip.any():
+            b = np.where(flip[..., None], -b, b)
+            dot = np.abs(dot)
+    return a, b, dot, t, shape
+
+
+def _float_path(q0, q1, t):
+    """Python floats for one pair and a scalar t (the slider path), else None."""
+    f0 = quat_floats(q0, "q0")
+    if f0 is None:
+        return None
+    f1 = quat_floats(q1, "q1")
+    if f1 is None:
+        return None
+    if type(t) is not float and type(t) is not int:
+        if isinstance(t, (np.ndarray, np.generic)) and t.ndim == 0:
+            t = float(t)
+        else:
+            return None
+    t = float(t)
+    if not math.isfinite(t):
+        check_t(t)
+    return f0, f1, t
+
+
+def slerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
+    r"""Spherical linear interpolation (slide "SLERP"): constant angular velocity on the great circle.
+
+    .. math::
+        \mathrm{slerp}(q_0, q_1, t) = q_0 \frac{\sin((1-t)\theta)}{\sin\theta}
+                                    + q_1 \frac{\sin(t\theta)}{\sin\theta},
+        \qquad \cos\theta = q_0 \cdot q_1
+
+    The rotation angle from ``q0`` grows linearly in ``t``: it is ``2 t theta``.
+    ``theta`` is computed as ``2 atan2(|q0 - q1|, |q0 + q1|)``, accurate for
+    nearly equal end points (``arccos`` of the dot product loses half the
+    digits there); for ``theta < 1e-6`` the ratios use their series, so equal
+    end points give ``q0`` instead of 0/0. Antipodal input (``q1 = -q0``, the
+    same rotation) is the zero arc with ``shortest=True``; with
+    ``shortest=False`` it is a full 360 degree turn about an axis perpendicular to ``q0``'s.
+
+    >>> import numpy as np
+    >>> q = slerp([1, 0, 0, 0], [0, 0, 0, 1], 0.5)   # halfway to 180 deg about z
+    >>> np.round(q, 6) + 0.0
+    array([0.707107, 0.      , 0.      , 0.707107])
+    """
+    fast = _float_path(q0, q1, t)
+    if fast is not None:
+        (w0, x0, y0, z0), (w1, x1, y1, z1), t = fast
+        d = w0 * w1 + x0 * x1 + y0 * y1 + z0 * z1
+        if shortest and d < 0:
+            w1, x1, y1, z1 = -w1, -x1, -y1, -z1
+        if not shortest and d < 0 and math.sqrt((w0 + w1) ** 2 + (x0 + x1) ** 2 + (y0 + y1) ** 2 + (z0 + z1) ** 2) < 1e-12:
+            pass  # exactly antipodal and the long way: let the array path handle it
+        else:
+            m = math.sqrt((w0 - w1) ** 2 + (x0 - x1) ** 2 + (y0 - y1) ** 2 + (z0 - z1) ** 2)
+            p = math.sqrt((w0 + w1) ** 2 + (x0 + x1) ** 2 + (y0 + y1) ** 2 + (z0 + z1) ** 2)
+            theta = 2.0 * math.atan2(m, p)
+            if theta < SLERP_SMALL_ANGLE:
+                th2 = theta * theta / 6.0
+                s0 = (1.0 - t) * (1.0 + (1.0 - (1.0 - t) ** 2) * th2)
+                s1 = t * (1.0 + (1.0 - t * t) * th2)
+            else:
+                s = math.sin(theta)
+                s0, s1 = math.sin((1.0 - t) * theta) / s, math.sin(t * theta) / s
+            return np.array([s0 * w0 + s1 * w1, s0 * x0 + s1 * x1, s0 * y0 + s1 * y1, s0 * z0 + s1 * z1])
+    a, b, dot, t, shape = _prepare_quats(q0, q1, t, shortest)
+    m = np.sqrt(np.sum((a - b) ** 2, axis=-1))
+    p = np.sqrt(np.sum((a + b) ** 2, axis=-1))
+    theta = 2.0 * np.arctan2(m, p)
+    antipodal = p < 1e-12  # only reachable with shortest=False
+    if np.any(antipodal):
+        # Any great circle through q0 reaches -q0: take the one through q0 (x) [0, e] for a fixed e.
+        perp = np.stack([-a[..., 1], a[..., 0], -a[..., 3], a[..., 2]], axis=-1)  # orthogonal to a
+        b = np.where(antipodal[..., None], perp, b)
+        theta = np.where(antipodal, np.pi / 2, theta)  # b is now 90 deg away; scale t below
+    k = t if not np.any(antipodal) else np.where(antipodal, 2.0 * t, t)
+    small = theta < SLERP_SMALL_ANGLE
+    if np.all(small):
+        th2 = theta * theta / 6.0
+        s0 = (1.0 - k) * (1.0 + (1.0 - (1.0 - k) ** 2) * th2)
+        s1 = k * (1.0 + (1.0 - k * k) * th2)
+    else:
+        sin_theta = np.sin(theta)
+        if np.any(small):
+            th2 = theta * theta / 6.0
+            safe = np.where(small, 1.0, sin_theta)
+            s0 = np.where(small, (1.0 - k) * (1.0 + (1.0 - (1.0 - k) ** 2) * th2), np.sin((1.0 - k) * theta) / safe)
+            s1 = np.where(small, k * (1.0 + (1.0 - k * k) * th2), np.sin(k * theta) / safe)
+        else:
+            s0 = np.sin((1.0 - k) * theta) / sin_theta
+            s1 = np.sin(k * theta) / sin_theta
+    s0 = np.broadcast_to(s0, shape)[..., None]
+    s1 = np.broadcast_to(s1, shape)[..., None]
+    out = s0 * a
+    out += s1 * b
+    return out
+
+
+def nlerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
+    r"""Normalized linear interpolation: ``((1-t) q0 + t q1) / |(1-t) q0 + t q1|``.
+
+    The same path as slerp, but the angular velocity is not constant: faster in
+    the middle than at the ends (the chord is cut into equal pieces, the arc is
+    not). With ``shortest=False`` and ``q1 = -q0`` the chord passes through
+    zero at ``t = 0.5`` and ``ValueError`` is raised there.
+
+    >>> import numpy as np
+    >>> np.round(nlerp([1, 0, 0, 0], [0, 0, 0, 1], 0.5), 6) + 0.0
+    array([0.707107, 0.      , 0.      , 0.707107])
+    """
+    q = quat_lerp(q0, q1, t, shortest=shortest)
+    n = np.sqrt(np.sum(q * q, axis=-1, keepdims=True))
+    if np.any(n < 1e-12):
+        raise ValueError("nlerp passes through the zero quaternion (q1 = -q0 with shortest=False at t = 0.5)")
+    return q / n
+
+
+def quat_lerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
+    """Plain linear interpolation of the quaternion components, ``(1-t) q0 + t q1``, **not** normalized.
+
+    The end points are normalized, the in-between points are inside the unit
+    sphere (norm ``cos(theta/2)`` at ``t = 0.5``) and, projected back onto the
+    sphere, unevenly spaced: the lecture's "direct linear interpolation does
+    not work". See :func:`nlerp` for the normalized version.
+
+    >>> import numpy as np
+    >>> q = quat_lerp([1, 0, 0, 0], [0, 0, 0, 1], 0.5)
+    >>> q, round(float(np.linalg.norm(q)), 6)
+    (array([0.5, 0. , 0. , 0.5]), 0.707107)
+    """
+    a, b, _, t, shape = _prepare_quats(q0, q1, t, shortest)
+    t = np.broadcast_to(t, shape)[..., None]
+    out = (1.0 - t) * a
+    out += t * b
+    return out
+
+
+def matrix_lerp(R0, R1, t) -> np.ndarray:
+    """Entry-wise linear interpolation of rotation matrices, ``(1-t) R0 + t R1``: fails on purpose.
+
+    The in-between matrices are in general not rotations (not orthonormal,
+    det != 1). The lecture's example, +90 deg to -90 deg about y, gives
+    diag(0, 1, 0) halfway: every point is flattened onto the y axis.
+
+    >>> import numpy as np
+    >>> Ry = lambda a: np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
+    >>> np.round(matrix_lerp(Ry(np.pi / 2), Ry(-np.pi / 2), 0.5), 12) + 0.0
+    array([[0., 0., 0.],
+           [0., 1., 0.],
+           [0., 0., 0.]])
+    """
+    A = check_matrix(R0, "R0")
+    B = check_matrix(R1, "R1")
+    t = check_t(t)
+    shape = _batch_shape(t, A.shape[:-2], B.shape[:-2])
+    t = np.broadcast_to(t, shape)[..., None, None]
+    out = (1.0 - t) * A
+    out += t * B
+    return out
+
+
+def euler_lerp(e0, e1, t, seq: str = "xyz") -> np.ndarray:
+    """Linear interpolation of Euler / fixed angles ``(..., 3)`` of the sequence ``seq``.
+
+    Each angle moves independently, ``(1-t) e0 + t e1``; the result is angles
+    (use ``euler_to_matrix(result, seq)`` for the rotations). The path depends
+    on the sequence and on which of the equivalent angle triples the end
+    points are given in (a jump from +179 deg to -179 deg goes the long way):
+    the lecture's "interpolate? sometimes". ``seq`` is checked so that a wrong
+    sequence fails here, not later.
+
+    >>> euler_lerp([0.0, 0.0, 0.0], [1.0, 2.0, -1.0], 0.25)
+    array([ 0.25,  0.5 , -0.25])
+    """
+    check_euler_seq(seq)
+    a = check_shape(e0, (3,), "e0", "Euler angles")
+    b = check_shape(e1, (3,), "e1", "Euler angles")
+    t = check_t(t)
+    shape = _batch_shape(t, a.shape[:-1], b.shape[:-1])
+    t = np.broadcast_to(t, shape)[..., None]
+    return (1.0 - t) * a + t * b
+
+
+def _perpendicular(u: np.ndarray) -> np.ndarray:
+    """A unit vector perpendicular to each unit vector u (..., 3): u x e for the least aligned basis vector e."""
+    k = np.argmin(np.abs(u), axis=-1)
+    e = np.eye(3)[k]
+    p = np.cross(u, e)
+    return p / np.linalg.norm(p, axis=-1, keepdims=True)
+
+
+def axis_angle_interp(axis1, angle1, axis2, angle2, t):
+    r"""The lecture's axis-angle interpolation: rotate the axis, lerp the angle.
+
+    .. math::
+        \theta_k = (1-k)\theta_1 + k\theta_2, \quad
+        \mathbf B = \mathbf A_1 \times \mathbf A_2, \quad
+        \phi = \cos^{-1}\frac{\mathbf A_1\cdot\mathbf A_2}{|\mathbf A_1||\mathbf A_2|}, \quad
+        \mathbf A_k = \mathbf R_B(k\phi)\,\mathbf A_1
+
+    (``k`` is ``t``). Returns ``(axis_k, angle_k)``, the axis of unit length.
+    ``phi`` is evaluated as ``atan2(|B|, A1 . A2)`` (same value, accurate near 0
+    and pi). Parallel axes (``B = 0``, ``phi = 0``) keep ``A1``. Antiparallel axes
+    (``B = 0``, ``phi = pi``) have no unique B: a fixed perpendicular to ``A1``
+    (``A1 x e`` for the basis vector ``e`` least aligned with it) is used.
+    This is not slerp: the two rotations' axes and angles are interpolated
+    separately, so the in-between rotations differ from slerp's, and the
+    result depends on the signs chosen for ``(A, theta)`` vs ``(-A, -theta)``.
+
+    >>> import numpy as np
+    >>> axis, angle = axis_angle_interp([1, 0, 0], 0.0, [0, 1, 0], np.pi, 0.5)
+    >>> np.round(axis, 6) + 0.0, round(float(angle), 6)
+    (array([0.707107, 0.707107, 0.      ]), 1.570796)
+    """
+    A1 = check_axis(axis1, "axis1")
+    A2 = check_axis(axis2, "axis2")
+    th1 = check_angle(angle1, "angle1")
+    th2 = check_angle(angle2, "angle2")
+    t = check_t(t)
+    shape = _batch_shape(t, A1.shape[:-1], A2.shape[:-1], th1.shape, th2.shape)
+    angle = (1.0 - t) * th1 + t * th2
+    B = np.cross(A1, A2)
+    nB = np.linalg.norm(B, axis=-1)
+    phi = np.arctan2(nB, np.sum(A1 * A2, axis=-1))
+    degenerate = nB < 1e-12
+    if np.any(degenerate):
+        safe = np.where(degenerate, 1.0, nB)[..., None]
+        Bhat = np.where(degenerate[..., None], _perpendicular(np.broadcast_to(A1, B.shape)), B / safe)
+    else:
+        Bhat = B / nB[..., None]
+    # Rodrigues' formula for R_B(k phi) A1; the (1 - cos) (B . A1) B term vanishes since B is perpendicular to A1.
+    kphi = np.broadcast_to(t * phi, shape)[..., None]
+    axis = np.cos(kphi) * A1 + np.sin(kphi) * np.cross(Bhat, A1)
+    return axis / np.linalg.norm(axis, axis=-1, keepdims=True), np.broadcast_to(angle, shape)
+
+
+def expmap_lerp(v0, v1, t) -> np.ndarray:
+    """Linear interpolation of rotation vectors (exponential map), ``(1-t) v0 + t v1``.
+
+    Good when the two are close; the interpolated angle is not the slerp
+    angle in general, and near the ``|v| = pi`` boundary two nearby rotations
+    can have very different vectors (``v`` and ``-v`` at ``pi``).
+
+    >>> expmap_lerp([0.0, 0.0, 0.0], [0.0, 0.0, 1.0], 0.5)
+    array([0. , 0. , 0.5])
+    """
+    a = check_vector(v0, "v0")
+    b = check_vector(v1, "v1")
+    t = check_t(t)
+    shape = _batch_shape(t, a.shape[:-1], b.shape[:-1])
+    t = np.broadcast_to(t, shape)[..., None]
+    return (1.0 - t) * a + t * b
+
+
+def _as_rotation(x, name):
+    """('quat', q) or ('matrix', R) from a (..., 4) quaternion or (..., 3, 3) rotation matrix."""
+    a = np.asarray(x, dtype=float) if not isinstance(x, np.ndarray) else x
+    if a.ndim >= 2 and a.shape[-2:] == (3, 3):
+        return "matrix", check_matrix(a, name)
+    if a.ndim >= 1 and a.shape[-1] == 4:
+        return "quat", check_quat(a, name)
+    raise ValueError(f"Expected {name} to be a rotation matrix (..., 3, 3) or a quaternion (..., 4), got shape {a.shape}")
+
+
+def _sandwich_matrix(q: np.ndarray) -> np.ndarray:
+    """The matrix of p -> q [0, p] q* for a non-unit q: |q|^2 times the rotation of q / |q|."""
+    n2 = np.sum(q * q, axis=-1)[..., None, None]
+    return n2 * quat_to_matrix(q)
+
+
+def interpolate(R0, R1, t, method: str = "slerp", seq: str = "xyz") -> np.ndarray:
+    """Interpolate between two rotations with any scheme; always returns matrices ``(..., 3, 3)``.
+
+    ``R0`` and ``R1`` are rotation matrices ``(..., 3, 3)`` (the one
+    representation every scheme converts from) or quaternions ``(..., 4)``.
+    ``t`` follows the module's broadcasting rule: the result has shape
+    ``broadcast(t.shape, batch shapes) + (3, 3)``. ``method`` is one of
+    :data:`INTERPOLATION_METHODS` (``"lerp"`` is accepted for ``"quat_lerp"``):
+
+    - ``"matrix"``: entry-wise lerp of the matrices (not rotations in between);
+    - ``"euler"``: lerp of the angles ``matrix_to_euler(R, seq)``, then back;
+    - ``"axis_angle"``: the lecture's scheme (:func:`axis_angle_interp`);
+    - ``"quat_lerp"``: plain quaternion lerp; the matrix is that of ``p -> q p q*``
+      with the *un-normalized* q, i.e. ``|q|^2 R``: the object shrinks in between;
+    - ``"nlerp"``, ``"slerp"``: shortest-arc quaternion interpolation;
+    - ``"expmap"``: lerp of the rotation vectors ``matrix_to_expmap(R)``.
+
+    >>> import numpy as np
+    >>> Rs = interpolate(np.eye(3), np.diag([1.0, -1.0, -1.0]), np.linspace(0, 1, 5), method="slerp")
+    >>> Rs.shape
+    (5, 3, 3)
+    """
+    if method == "lerp":
+        method = "quat_lerp"
+    if method not in INTERPOLATION_METHODS:
+        raise ValueError(f"Expected method to be one of {INTERPOLATION_METHODS}, got {method!r}")
+    kind0, a = _as_rotation(R0, "R0")
+    kind1, b = _as_rotation(R1, "R1")
+    t = check_t(t)
+    if method in ("quat_lerp", "nlerp", "slerp"):
+        qa = a if kind0 == "quat" else matrix_to_quat(a)
+        qb = b if kind1 == "quat" else matrix_to_quat(b)
+        if method == "quat_lerp":
+            return _sandwich_matrix(quat_lerp(qa, qb, t))
+        return quat_to_matrix((nlerp if method == "nlerp" else slerp)(qa, qb, t))
+    Ma = a if kind0 == "matrix" else quat_to_matrix(a)
+    Mb = b if kind1 == "matrix" else quat_to_matrix(b)
+    if method == "matrix":
+        return matrix_lerp(Ma, Mb, t)
+    if method == "euler":
+        e = euler_lerp(matrix_to_euler(Ma, seq), matrix_to_euler(Mb, seq), t, seq)
+        return euler_to_matrix(e, seq)
+    if method == "axis_angle":
+        axis, angle = axis_angle_interp(*matrix_to_axis_angle(Ma), *matrix_to_axis_angle(Mb), t)
+        return axis_angle_to_matrix(axis, angle)
+    return expmap_to_matrix(expmap_lerp(matrix_to_expmap(Ma), matrix_to_expmap(Mb), t))
