@@ -1,0 +1,210 @@
+r"""Pure-numpy geometry behind the 3D views (testable without a browser).
+
+Everything here returns numpy arrays in rotlib's conventions (column vectors,
+quaternions ``[w, x, y, z]``); :mod:`rotlib.viz.scene` turns them into
+pythreejs objects. Angles in radians.
+
+- :func:`quat_between` the shortest rotation taking one direction to another
+  (how an arrow or a bone is aimed).
+- :func:`segment_matrix` the 4x4 placing a unit cylinder (three.js's, along
+  +y, centred) between two points.
+- :func:`gimbal_axes`, :func:`gimbal_ring_rotations` the nested gimbal of an
+  Euler sequence: outer ring first.
+- :func:`trail_points` where a body-fixed vector points under a sequence of
+  rotations (points on a sphere).
+- :func:`cone_rim_points`, :func:`cone_mesh`, :func:`twist_arc_points` the
+  swing cone ``angle(axis, R axis) <= half_angle`` and the twist range.
+- :func:`circle_points` a circle of given normal and radius.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validation import check_axis, check_euler_seq, check_quat, check_shape, check_vector
+
+__all__ = [
+    "AXIS_COLORS",
+    "AXIS_VECTORS",
+    "quat_between",
+    "perpendicular",
+    "segment_matrix",
+    "gimbal_axes",
+    "gimbal_ring_rotations",
+    "trail_points",
+    "circle_points",
+    "cone_rim_points",
+    "cone_mesh",
+    "twist_arc_points",
+]
+
+#: x red, y green, z blue (the same hues as rotlib.viz.plot.PALETTE).
+AXIS_COLORS = {"x": "#d62728", "y": "#2ca02c", "z": "#1f77b4"}
+AXIS_VECTORS = {"x": np.array([1.0, 0.0, 0.0]), "y": np.array([0.0, 1.0, 0.0]), "z": np.array([0.0, 0.0, 1.0])}
+
+
+def _unit(v, name):
+    a = check_vector(v, name)
+    n = np.linalg.norm(a, axis=-1, keepdims=True)
+    if np.any(n < 1e-12):
+        raise ValueError(f"Expected {name} to be a non-zero vector, got {a.tolist()}")
+    return a / n
+
+
+def perpendicular(axis) -> np.ndarray:
+    """A unit vector perpendicular to ``axis`` (3,), chosen deterministically.
+
+    ``normalize(axis × e)`` with ``e`` the coordinate axis least aligned with
+    ``axis``, so it is never degenerate.
+    """
+    a = check_axis(axis, "axis")
+    e = np.zeros(3)
+    e[int(np.argmin(np.abs(a)))] = 1.0
+    p = np.cross(a, e)
+    return p / np.linalg.norm(p)
+
+
+def quat_between(a, b) -> np.ndarray:
+    r"""The shortest-arc unit quaternion ``q`` with ``q a q^{-1} ∥ b`` (single vectors).
+
+    ``q ∝ [1 + a·b, a × b]`` for unit ``a``, ``b``; for opposite vectors
+    (where that is zero) a half turn about an axis perpendicular to ``a``.
+
+    >>> np.round(quat_between([0, 1, 0], [1, 0, 0]), 6) + 0.0
+    array([ 0.707107,  0.      ,  0.      , -0.707107])
+    """
+    ua, ub = _unit(a, "a"), _unit(b, "b")
+    d = float(ua @ ub)
+    if d < -1.0 + 1e-12:
+        return np.concatenate([[0.0], perpendicular(ua)])
+    q = np.concatenate([[1.0 + d], np.cross(ua, ub)])
+    return q / np.linalg.norm(q)
+
+
+def segment_matrix(p0, p1, radius=1.0) -> np.ndarray:
+    """4x4 transform taking three.js's unit cylinder (height 1 along +y, centred) onto the segment p0 -> p1.
+
+    The cylinder's radius is scaled by ``radius``. A zero-length segment gives
+    a zero-height (invisible) cylinder at ``p0`` instead of failing.
+    """
+    from ..quaternion import quat_to_matrix
+
+    a, b = check_vector(p0, "p0"), check_vector(p1, "p1")
+    d = b - a
+    length = float(np.linalg.norm(d))
+    R = quat_to_matrix(quat_between([0, 1, 0], d)) if length > 1e-12 else np.eye(3)
+    T = np.eye(4)
+    T[:3, :3] = R @ np.diag([radius, length, radius])
+    T[:3, 3] = (a + b) / 2
+    return T
+
+
+def gimbal_axes(seq):
+    """Rotation axes and ring normals of the gimbal for an Euler sequence, outer ring first.
+
+    Moving axes (``"ZYX"``: ``R = R_z(a) R_y(b) R_x(c)``) nest in the order
+    written: the outer ring turns about z with the first angle. Fixed axes
+    (``"xyz"``: ``R = R_z(c) R_y(b) R_x(a)``, the same rotation as ``"ZYX"``
+    with the angles reversed) nest in reverse. Returns ``(letters, angle_index,
+    axes (3, 3), normals (3, 3))``: ring ``i`` turns about ``axes[i]`` (in its
+    parent's frame) by ``angles[angle_index[i]]``; at rest it lies in the plane
+    with normal ``normals[i]``, which contains its own axis and the axis of
+    the ring inside it (the inner ring: the plane of its axis and the third axis).
+    """
+    low, intrinsic = check_euler_seq(seq)
+    letters = low if intrinsic else low[::-1]
+    index = (0, 1, 2) if intrinsic else (2, 1, 0)
+    axes = np.array([AXIS_VECTORS[c] for c in letters])
+    normals = np.empty((3, 3))
+    for i in range(2):
+        n = np.cross(axes[i], axes[i + 1])
+        normals[i] = n / np.linalg.norm(n)
+    normals[2] = axes[1]
+    return letters, index, axes, normals
+
+
+def gimbal_ring_rotations(angles, seq) -> np.ndarray:
+    """World rotation matrices (3, 3, 3) of the three ring frames, outer ring first.
+
+    ``rings[2]`` (the inner ring, which carries the body) equals
+    ``euler_to_matrix(angles, seq)``: the gimbal *is* the Euler-angle product.
+    """
+    from ..axis_angle import axis_angle_to_matrix
+
+    a = check_shape(angles, (3,), "angles", "Euler angles (3,)")
+    if a.shape != (3,):
+        raise ValueError(f"Expected angles of shape (3,), got {a.shape}")
+    _, index, axes, _ = gimbal_axes(seq)
+    out = np.empty((3, 3, 3))
+    R = np.eye(3)
+    for i in range(3):
+        R = R @ axis_angle_to_matrix(axes[i], a[index[i]])
+        out[i] = R
+    return out
+
+
+def trail_points(qs, vector=(1.0, 0.0, 0.0), radius=1.0) -> np.ndarray:
+    """Where the body-fixed direction ``vector`` points after each rotation ``qs`` (..., 4).
+
+    Points on the sphere of ``radius``: ``radius * quat_rotate(q, v/|v|)``,
+    shape ``(..., 3)``. With ``qs`` sampled at equal times, the spacing of
+    the points shows the angular speed.
+    """
+    from ..quaternion import quat_rotate
+
+    q = check_quat(qs, "qs")
+    v = _unit(vector, "vector")
+    return radius * quat_rotate(q, v)
+
+
+def circle_points(normal, radius=1.0, n=64, center=(0.0, 0.0, 0.0)) -> np.ndarray:
+    """``n`` points (n, 3) on the circle of ``radius`` about ``center`` in the plane with ``normal``."""
+    nrm = check_axis(normal, "normal")
+    u = perpendicular(nrm)
+    w = np.cross(nrm, u)
+    t = np.linspace(0.0, 2 * np.pi, n, endpoint=False)[:, None]
+    return check_vector(center, "center") + radius * (np.cos(t) * u + np.sin(t) * w)
+
+
+def cone_rim_points(axis, half_angle, length=1.0, n=48) -> np.ndarray:
+    """Rim (n, 3) of the cone with apex at the origin around ``axis``: every point makes ``half_angle`` with it.
+
+    The points are at distance ``length`` from the apex (the slant height),
+    so the cone is the set of directions the bone may swing to.
+    """
+    a = check_axis(axis, "axis")
+    h = float(half_angle)
+    if not (0.0 <= h <= np.pi):
+        raise ValueError(f"Expected half_angle in [0, pi] radians, got {half_angle}")
+    u = perpendicular(a)
+    w = np.cross(a, u)
+    t = np.linspace(0.0, 2 * np.pi, n, endpoint=False)[:, None]
+    return length * (np.cos(h) * a + np.sin(h) * (np.cos(t) * u + np.sin(t) * w))
+
+
+def cone_mesh(axis, half_angle, length=1.0, n=48):
+    """Vertices (n+1, 3) and triangle indices (n, 3) of the cone surface (apex = vertex 0)."""
+    rim = cone_rim_points(axis, half_angle, length, n)
+    verts = np.vstack([np.zeros((1, 3)), rim])
+    i = np.arange(n)
+    faces = np.stack([np.zeros(n, dtype=int), 1 + i, 1 + (i + 1) % n], axis=1)
+    return verts, faces
+
+
+def twist_arc_points(axis, twist_min, twist_max, radius=0.5, offset=0.0, n=32, reference=None) -> np.ndarray:
+    """Arc (n, 3) of the allowed twist angles about ``axis``, from ``twist_min`` to ``twist_max``.
+
+    The arc lies in the plane perpendicular to ``axis`` at distance ``offset``
+    along it; angle 0 points along ``reference`` (default
+    :func:`perpendicular`), positive angles turn right-handedly about ``axis``.
+    """
+    a = check_axis(axis, "axis")
+    lo, hi = float(twist_min), float(twist_max)
+    if not hi >= lo:
+        raise ValueError(f"Expected twist_min <= twist_max, got {twist_min} > {twist_max}")
+    u = perpendicular(a) if reference is None else _unit(reference, "reference")
+    u = u - (u @ a) * a
+    u /= np.linalg.norm(u)
+    w = np.cross(a, u)
+    t = np.linspace(lo, hi, n)[:, None]
+    return offset * a + radius * (np.cos(t) * u + np.sin(t) * w)

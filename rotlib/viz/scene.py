@@ -1,0 +1,523 @@
+"""pythreejs building blocks: a scene with labelled axes, a body with its triad,
+a gimbal, an orientation trail, a swing cone, an articulated chain, an arrow.
+
+Every object is built once; its ``set_...`` methods update the existing
+three.js objects (a trait or two per call), so a slider callback never
+rebuilds the scene. Conventions change only in :mod:`rotlib.viz.convert`.
+
+Every child model that jupyter-threejs would otherwise create on the
+JavaScript side is passed explicitly (a light's ``target`` and ``shadow`` with
+its ``camera``); no ``Line2`` is used. That avoids the "can not be
+instantiated" failure of pythreejs 2.4.2 with @jupyter-widgets/base
+6.0.3-6.0.5 (pythreejs #389/#400) and the console error "Error setting state:
+t.on is not a function" seen with current versions.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pythreejs as three
+
+from .._validation import check_shape, check_transform, check_vector
+from .convert import matrix_to_threejs, to_threejs_quaternion
+from .geometry import (
+    AXIS_COLORS,
+    cone_mesh,
+    gimbal_axes,
+    quat_between,
+    segment_matrix,
+    trail_points,
+    twist_arc_points,
+)
+
+__all__ = [
+    "Scene3D",
+    "make_scene",
+    "Triad",
+    "Body",
+    "body_with_triad",
+    "Arrow",
+    "arrow",
+    "Gimbal",
+    "gimbal",
+    "Trail",
+    "orientation_trail",
+    "SwingCone",
+    "swing_cone",
+    "ChainView",
+    "chain_view",
+]
+
+BODY_COLOR = "#f2a541"
+NEUTRAL = "#888888"
+
+# Shared geometries and materials (one model each per kernel, however many
+# objects use them): keeps a humanoid chain at a few hundred models, not thousands.
+_CACHE: dict = {}
+
+
+def _cached(key, factory):
+    obj = _CACHE.get(key)
+    if obj is None or getattr(obj, "comm", None) is None:
+        obj = factory()
+        _CACHE[key] = obj
+    return obj
+
+
+def _lambert(color, opacity=1.0):
+    return _cached(
+        ("lambert", color, opacity),
+        lambda: three.MeshLambertMaterial(color=color, transparent=opacity < 1.0, opacity=opacity),
+    )
+
+
+def _basic(color, opacity=1.0, double=False):
+    return _cached(
+        ("basic", color, opacity, double),
+        lambda: three.MeshBasicMaterial(
+            color=color, transparent=opacity < 1.0, opacity=opacity, depthWrite=opacity >= 1.0,
+            side="DoubleSide" if double else "FrontSide",
+        ),
+    )
+
+
+def _line_material(color, opacity=1.0):
+    return _cached(
+        ("line", color, opacity),
+        lambda: three.LineBasicMaterial(color=color, linewidth=2, transparent=opacity < 1.0, opacity=opacity),
+    )
+
+
+def _cylinder():
+    return _cached("cylinder", lambda: three.CylinderBufferGeometry(1, 1, 1, 16, 1))
+
+
+def _cone():
+    return _cached("cone", lambda: three.CylinderBufferGeometry(0, 1, 1, 16, 1))
+
+
+def _sphere():
+    return _cached("sphere", lambda: three.SphereBufferGeometry(1, 16, 12))
+
+
+def _float32(points):
+    return np.ascontiguousarray(points, dtype=np.float32)
+
+
+def _as_object3d(obj):
+    return obj.root if hasattr(obj, "root") else obj
+
+
+def _set_matrix(obj, M):
+    with obj.hold_sync():
+        obj.matrixAutoUpdate = False
+        obj.matrix = matrix_to_threejs(M)
+
+
+def _label(text, color, position, size=0.2):
+    texture = three.TextTexture(string=text, color=color, size=64, squareTexture=True, minFilter="LinearFilter")
+    material = three.SpriteMaterial(map=texture, transparent=True, depthTest=False)
+    return three.Sprite(material=material, position=tuple(float(c) for c in position), scale=(size, size, 1.0))
+
+
+class _Displayable:
+    """Shows ``self.widget`` when it is the last value of a cell."""
+
+    widget = None
+
+    def _repr_mimebundle_(self, **kwargs):
+        return self.widget._repr_mimebundle_(**kwargs)
+
+    def _ipython_display_(self):
+        from IPython.display import display
+
+        display(self.widget)
+
+
+class Scene3D(_Displayable):
+    """A pythreejs view: renderer with orbit controls, camera, lights, labelled world axes.
+
+    Attributes: ``renderer`` (the widget, also ``widget``), ``scene``,
+    ``camera``, ``controls``, ``lights``, ``axes`` (a :class:`Triad` or None).
+    ``add(obj)`` puts a rotlib.viz object (or any pythreejs Object3D) in the
+    scene and returns it.
+    """
+
+    def __init__(self, width=420, height=320, axes=True, axis_length=1.5, camera_position=(2.6, 1.9, 3.2),
+                 background="#ffffff", up=(0.0, 1.0, 0.0), fov=45.0):
+        self.axes = Triad(length=axis_length, labels=True, radius=0.012, opacity=0.9) if axes else None
+        # The light's target and shadow (with its camera) are passed explicitly
+        # so jupyter-threejs creates no child model on the JavaScript side.
+        key = three.DirectionalLight(
+            color="#ffffff", intensity=0.75, position=(3.0, 5.0, 4.0),
+            target=three.Object3D(),
+            shadow=three.DirectionalLightShadow(camera=three.OrthographicCamera(-5, 5, 5, -5, 0.5, 50)),
+        )
+        ambient = three.AmbientLight(color="#ffffff", intensity=0.55)
+        self.lights = (key, ambient)
+        self.camera = three.PerspectiveCamera(
+            position=tuple(float(c) for c in camera_position), up=tuple(float(c) for c in up),
+            fov=fov, aspect=width / height, near=0.05, far=100.0, children=[key],
+        )
+        children = [self.camera, ambient]
+        if self.axes is not None:
+            children.append(self.axes.root)
+        self.scene = three.Scene(children=children, background=background)
+        self.controls = three.OrbitControls(controlling=self.camera)
+        self.renderer = three.Renderer(
+            scene=self.scene, camera=self.camera, controls=[self.controls],
+            width=int(width), height=int(height), antialias=True,
+        )
+        self.widget = self.renderer
+
+    def add(self, *objects):
+        """Add rotlib.viz objects or pythreejs Object3Ds; returns the (first) object."""
+        self.scene.add([_as_object3d(o) for o in objects])
+        return objects[0] if len(objects) == 1 else objects
+
+    def remove(self, *objects):
+        self.scene.remove([_as_object3d(o) for o in objects])
+
+
+def make_scene(width=420, height=320, axes=True, **kw) -> Scene3D:
+    """A :class:`Scene3D` with world axes x red, y green, z blue, labelled.
+
+    >>> view = make_scene()                       # doctest: +SKIP
+    >>> body = view.add(body_with_triad())        # doctest: +SKIP
+    >>> body.set_quaternion([0.92, 0, 0.38, 0])   # doctest: +SKIP
+    """
+    return Scene3D(width=width, height=height, axes=axes, **kw)
+
+
+class Arrow:
+    """An arrow from ``origin`` along ``vector`` (its length is |vector|).
+
+    ``set(vector, origin=None)`` moves the existing meshes. A zero vector
+    hides the arrow.
+    """
+
+    def __init__(self, vector=(1.0, 0.0, 0.0), origin=(0.0, 0.0, 0.0), color=NEUTRAL, radius=0.02,
+                 head_length=None, opacity=1.0):
+        self.radius = float(radius)
+        self.head_length = float(head_length) if head_length is not None else 6.0 * self.radius
+        material = _lambert(color, opacity)
+        self.shaft = three.Mesh(_cylinder(), material, scale=(self.radius, 1.0, self.radius))
+        hr = 2.2 * self.radius
+        self.head = three.Mesh(_cone(), material, scale=(hr, self.head_length, hr))
+        self.root = three.Object3D(children=[self.shaft, self.head])
+        self.set(vector, origin)
+
+    def set(self, vector, origin=None):
+        v = check_vector(vector, "vector")
+        length = float(np.linalg.norm(v))
+        if length < 1e-9:
+            self.root.visible = False
+            return
+        head = min(self.head_length, 0.5 * length)
+        shaft = length - head
+        with self.root.hold_sync():
+            self.root.visible = True
+            self.root.quaternion = to_threejs_quaternion(quat_between([0, 1, 0], v))
+            if origin is not None:
+                self.root.position = tuple(float(c) for c in check_vector(origin, "origin"))
+        with self.shaft.hold_sync():
+            self.shaft.scale = (self.radius, max(shaft, 1e-6), self.radius)
+            self.shaft.position = (0.0, shaft / 2, 0.0)
+        hr = 2.2 * self.radius
+        with self.head.hold_sync():
+            self.head.scale = (hr, head, hr)
+            self.head.position = (0.0, shaft + head / 2, 0.0)
+
+
+def arrow(vector=(1.0, 0.0, 0.0), origin=(0.0, 0.0, 0.0), color=NEUTRAL, **kw) -> Arrow:
+    """An :class:`Arrow` (e.g. a rotation axis, or an exponential-map vector whose length is the angle)."""
+    return Arrow(vector, origin, color, **kw)
+
+
+class Triad:
+    """Three arrows along the local x (red), y (green), z (blue) axes, optionally labelled."""
+
+    def __init__(self, length=1.0, labels=False, radius=0.025, opacity=1.0, label_names=("x", "y", "z")):
+        self.arrows = []
+        children = []
+        for name, vec, text in zip("xyz", np.eye(3), label_names):
+            a = Arrow(length * vec, color=AXIS_COLORS[name], radius=radius, opacity=opacity)
+            self.arrows.append(a)
+            children.append(a.root)
+            if labels:
+                children.append(_label(text, AXIS_COLORS[name], (length + 0.15) * vec))
+        self.root = three.Object3D(children=children)
+
+
+class Body:
+    """A rigid body (an airplane-like shape or a box) with its local axes triad.
+
+    ``set_quaternion(q)``, ``set_matrix(M)`` (3x3, any matrix: shears and
+    flattening show) and ``set_transform(T)`` (4x4) update the existing
+    object. The airplane's nose points along local +x, its wings span z, its
+    fin points up +y.
+    """
+
+    def __init__(self, shape="airplane", size=1.0, triad=True, color=BODY_COLOR, triad_length=None):
+        parts = []
+        mat = _lambert(color)
+        s = float(size)
+        if shape == "airplane":
+            parts = [
+                three.Mesh(three.BoxBufferGeometry(1.0 * s, 0.14 * s, 0.14 * s), mat),
+                three.Mesh(three.BoxBufferGeometry(0.28 * s, 0.03 * s, 1.0 * s), mat, position=(0.05 * s, 0, 0)),
+                three.Mesh(three.BoxBufferGeometry(0.16 * s, 0.26 * s, 0.03 * s), mat,
+                           position=(-0.42 * s, 0.16 * s, 0)),
+                three.Mesh(three.CylinderBufferGeometry(0, 0.07 * s, 0.2 * s, 12), mat,
+                           position=(0.6 * s, 0, 0), quaternion=(0.0, 0.0, -np.sqrt(0.5), np.sqrt(0.5))),
+            ]
+        elif shape == "box":
+            parts = [three.Mesh(three.BoxBufferGeometry(0.9 * s, 0.5 * s, 0.3 * s), mat)]
+        elif shape not in (None, "none"):
+            raise ValueError(f"Expected shape 'airplane', 'box' or 'none', got {shape!r}")
+        self.triad = Triad(length=triad_length or 0.8 * s) if triad else None
+        children = parts + ([self.triad.root] if self.triad else [])
+        self.parts = parts
+        self.root = three.Object3D(children=children)
+
+    def set_quaternion(self, q, position=None):
+        """Orient by the unit quaternion ``q`` = [w, x, y, z] (normalized if not unit)."""
+        with self.root.hold_sync():
+            self.root.matrixAutoUpdate = True
+            self.root.quaternion = to_threejs_quaternion(q)
+            self.root.scale = (1.0, 1.0, 1.0)
+            if position is not None:
+                self.root.position = tuple(float(c) for c in check_vector(position, "position"))
+
+    def set_matrix(self, M):
+        """Apply the 3x3 matrix ``M`` (any finite matrix, not only a rotation) or a 4x4 transform."""
+        _set_matrix(self.root, M)
+
+    set_transform = set_matrix
+
+
+def body_with_triad(shape="airplane", size=1.0, triad=True, **kw) -> Body:
+    """A :class:`Body`; call ``view.add(body)`` then ``body.set_quaternion(q)`` in a slider callback."""
+    return Body(shape=shape, size=size, triad=triad, **kw)
+
+
+class Gimbal:
+    """Three nested rings (torus meshes) colored by their rotation axis, with axles and a body inside.
+
+    ``set_angles(a, b, c)`` (radians, in the order of ``seq``) turns the
+    rings; the body's orientation is then ``euler_to_matrix([a, b, c], seq)``.
+    When the middle angle reaches +-90 deg (Tait-Bryan) or 0/180 deg (proper
+    Euler), two rings become coplanar and the outer and inner axles align:
+    gimbal lock.
+    """
+
+    def __init__(self, seq="ZYX", radius=1.2, body=True, tube=0.035):
+        self.seq = seq
+        self.letters, self.index, self.axes, normals = gimbal_axes(seq)
+        self.frames = []
+        self.rings = []
+        inner_children = []
+        if body:
+            self.body = Body(size=0.8 * radius, triad=True)
+            inner_children.append(self.body.root)
+        else:
+            self.body = None
+        child = None
+        radii = [radius, 0.84 * radius, 0.68 * radius]
+        # Build from the inside out so each ring frame holds the next one.
+        for i in (2, 1, 0):
+            color = AXIS_COLORS[self.letters[i]]
+            ring = three.Mesh(
+                three.TorusBufferGeometry(radii[i], tube, 12, 72), _lambert(color),
+                quaternion=to_threejs_quaternion(quat_between([0, 0, 1], normals[i])),
+            )
+            axle_len = 2 * radii[i] + 0.24 * radius
+            axle = three.Mesh(
+                _cylinder(), _lambert(color),
+                matrixAutoUpdate=False,
+                matrix=matrix_to_threejs(segment_matrix(-axle_len / 2 * self.axes[i], axle_len / 2 * self.axes[i],
+                                                        0.4 * tube)),
+            )
+            children = [ring, axle] + ([child] if child is not None else inner_children)
+            frame = three.Object3D(children=children)
+            self.frames.insert(0, frame)
+            self.rings.insert(0, ring)
+            child = frame
+        self.root = child
+
+    def set_angles(self, a, b, c):
+        """Euler angles in radians, in the order written in ``seq``."""
+        angles = check_shape([a, b, c], (3,), "angles", "Euler angles")
+        for i, frame in enumerate(self.frames):
+            theta = angles[self.index[i]]
+            axis = self.axes[i]
+            frame.quaternion = tuple(float(v) for v in np.append(np.sin(theta / 2) * axis, np.cos(theta / 2)))
+
+
+def gimbal(seq="ZYX", radius=1.2, **kw) -> Gimbal:
+    """A :class:`Gimbal` for an Euler sequence (uppercase moving axes, lowercase fixed axes)."""
+    return Gimbal(seq=seq, radius=radius, **kw)
+
+
+class Trail:
+    """The path of a body-fixed vector's tip on a sphere, with equal-time markers.
+
+    ``set_path(qs)``: ``qs`` (n, 4) rotations sampled at equal times; the
+    line follows all samples, a marker sits on every ``marker_every``-th.
+    ``set_current(q)`` moves the highlighted dot (e.g. from a Play control).
+    """
+
+    def __init__(self, qs=None, vector=(1.0, 0.0, 0.0), color="#9467bd", radius=1.0, marker_every=1,
+                 marker_radius=0.03, sphere=True):
+        self.vector = check_vector(vector, "vector")
+        self.radius = float(radius)
+        self.marker_every = int(marker_every)
+        self.marker_radius = float(marker_radius)
+        self.color = color
+        self.line = three.Line(
+            three.BufferGeometry(attributes={"position": three.BufferAttribute(_float32(np.zeros((2, 3))))}),
+            _line_material(color),
+        )
+        self.markers = three.Object3D()
+        self.current = three.Mesh(_sphere(), _lambert(color), scale=(2.2 * marker_radius,) * 3, visible=False)
+        children = [self.line, self.markers, self.current]
+        if sphere:
+            children.insert(0, three.Mesh(three.SphereBufferGeometry(self.radius, 32, 16),
+                                          _basic("#bbbbbb", 0.12)))
+            children.insert(1, three.LineSegments(three.WireframeGeometry(three.SphereBufferGeometry(self.radius, 16, 8)),
+                                                  _line_material("#cccccc", 0.5)))
+        self.root = three.Object3D(children=children)
+        self.points = np.zeros((0, 3))
+        if qs is not None:
+            self.set_path(qs)
+
+    def set_path(self, qs):
+        pts = trail_points(qs, self.vector, self.radius).reshape(-1, 3)
+        self.points = pts
+        attr = self.line.geometry.attributes["position"]
+        if attr.array.shape == pts.shape:
+            attr.array = _float32(pts)
+        else:
+            self.line.geometry = three.BufferGeometry(attributes={"position": three.BufferAttribute(_float32(pts))})
+        marks = pts[:: max(self.marker_every, 1)]
+        if self.marker_every > 1 and len(pts) and (len(pts) - 1) % self.marker_every:
+            marks = np.vstack([marks, pts[-1:]])
+        meshes = list(self.markers.children)
+        if len(meshes) != len(marks):
+            mat = _lambert(self.color)
+            meshes = [three.Mesh(_sphere(), mat, scale=(self.marker_radius,) * 3) for _ in marks]
+            self.markers.children = meshes
+        for m, p in zip(meshes, marks):
+            m.position = tuple(float(c) for c in p)
+
+    def set_current(self, q):
+        p = trail_points(q, self.vector, self.radius).reshape(3)
+        with self.current.hold_sync():
+            self.current.visible = True
+            self.current.position = tuple(float(c) for c in p)
+
+
+def orientation_trail(qs=None, vector=(1.0, 0.0, 0.0), color="#9467bd", **kw) -> Trail:
+    """A :class:`Trail` of the tip of ``vector`` (default the body's x axis) under the rotations ``qs``."""
+    return Trail(qs=qs, vector=vector, color=color, **kw)
+
+
+class SwingCone:
+    """The swing limit as a translucent cone around ``axis`` and the twist range as an arc.
+
+    ``set_limits(half_angle=None, twist_min=None, twist_max=None)`` reshapes
+    the existing meshes. The cone's apex is at the joint (the origin of the
+    object); every rim point makes ``half_angle`` with ``axis``.
+    """
+
+    def __init__(self, axis=(1.0, 0.0, 0.0), half_angle=np.pi / 4, twist_min=-np.pi / 4, twist_max=np.pi / 4,
+                 length=1.0, color="#17becf", twist_color="#ff7f0e", n=48):
+        self.axis = check_vector(axis, "axis") / np.linalg.norm(check_vector(axis, "axis"))
+        self.length = float(length)
+        self.n = int(n)
+        self.half_angle, self.twist_min, self.twist_max = float(half_angle), float(twist_min), float(twist_max)
+        verts, faces = cone_mesh(self.axis, self.half_angle, self.length, self.n)
+        self._cone_attr = three.BufferAttribute(_float32(verts))
+        self.cone = three.Mesh(
+            three.BufferGeometry(attributes={"position": self._cone_attr},
+                                 index=three.BufferAttribute(np.ascontiguousarray(faces.ravel(), dtype=np.uint32))),
+            _basic(color, 0.28, double=True),
+        )
+        rim = np.vstack([verts[1:], verts[1:2]])
+        self._rim_attr = three.BufferAttribute(_float32(rim))
+        self.rim = three.Line(three.BufferGeometry(attributes={"position": self._rim_attr}), _line_material(color))
+        arc = twist_arc_points(self.axis, self.twist_min, self.twist_max, radius=0.3 * self.length,
+                               offset=0.35 * self.length)
+        self._arc_attr = three.BufferAttribute(_float32(arc))
+        self.arc = three.Line(three.BufferGeometry(attributes={"position": self._arc_attr}),
+                              _line_material(twist_color))
+        self.axis_arrow = Arrow(self.length * 1.15 * self.axis, color=NEUTRAL, radius=0.01)
+        self.root = three.Object3D(children=[self.cone, self.rim, self.arc, self.axis_arrow.root])
+
+    def set_limits(self, half_angle=None, twist_min=None, twist_max=None):
+        if half_angle is not None:
+            self.half_angle = float(half_angle)
+            verts, _ = cone_mesh(self.axis, self.half_angle, self.length, self.n)
+            self._cone_attr.array = _float32(verts)
+            self._rim_attr.array = _float32(np.vstack([verts[1:], verts[1:2]]))
+        if twist_min is not None or twist_max is not None:
+            self.twist_min = self.twist_min if twist_min is None else float(twist_min)
+            self.twist_max = self.twist_max if twist_max is None else float(twist_max)
+            arc = twist_arc_points(self.axis, self.twist_min, self.twist_max, radius=0.3 * self.length,
+                                   offset=0.35 * self.length)
+            self._arc_attr.array = _float32(arc)
+
+
+def swing_cone(axis=(1.0, 0.0, 0.0), half_angle=np.pi / 4, twist_min=-np.pi / 4, twist_max=np.pi / 4,
+               **kw) -> SwingCone:
+    """A :class:`SwingCone` (the lecture's cone constraint around the bone ``axis`` plus its twist limit)."""
+    return SwingCone(axis, half_angle, twist_min, twist_max, **kw)
+
+
+class ChainView:
+    """An articulated chain: joints (spheres with small triads) and bones (cylinders).
+
+    ``parents[i]`` is joint i's parent index (-1 for the root); the default is
+    a serial chain. ``set_transforms(T)`` takes the joints' world transforms
+    (n, 4, 4), e.g. from forward kinematics; bones run from each parent's
+    origin to its child's.
+    """
+
+    def __init__(self, n_joints=None, parents=None, bone_radius=0.035, joint_radius=0.06, frames=True,
+                 frame_length=0.25, color="#7f7f7f", joint_color=BODY_COLOR):
+        if parents is None:
+            if n_joints is None:
+                raise ValueError("Expected n_joints or parents for chain_view")
+            parents = [-1] + list(range(int(n_joints) - 1))
+        self.parents = [int(p) for p in parents]
+        n = len(self.parents)
+        if n_joints is not None and int(n_joints) != n:
+            raise ValueError(f"Expected {n_joints} parents, got {n}")
+        if any(not (-1 <= p < i) for i, p in enumerate(self.parents)):
+            raise ValueError(f"Expected parents[i] in [-1, i) (a parent before its child), got {self.parents}")
+        self.bone_radius = float(bone_radius)
+        self.joints = []
+        jmat = _lambert(joint_color)
+        for _ in range(n):
+            kids = [three.Mesh(_sphere(), jmat, scale=(joint_radius,) * 3)]
+            if frames:
+                kids.append(Triad(length=frame_length, radius=0.012).root)
+            self.joints.append(three.Object3D(children=kids, matrixAutoUpdate=False))
+        bmat = _lambert(color)
+        self.bones = {i: three.Mesh(_cylinder(), bmat, matrixAutoUpdate=False)
+                      for i, p in enumerate(self.parents) if p >= 0}
+        self.root = three.Object3D(children=self.joints + list(self.bones.values()))
+
+    def set_transforms(self, T):
+        T = check_transform(T, "T")
+        if T.shape != (len(self.parents), 4, 4):
+            raise ValueError(f"Expected T of shape ({len(self.parents)}, 4, 4), one transform per joint, got {T.shape}")
+        for joint, Ti in zip(self.joints, T):
+            joint.matrix = matrix_to_threejs(Ti)
+        for i, bone in self.bones.items():
+            bone.matrix = matrix_to_threejs(segment_matrix(T[self.parents[i], :3, 3], T[i, :3, 3], self.bone_radius))
+
+
+def chain_view(n_joints=None, parents=None, **kw) -> ChainView:
+    """A :class:`ChainView`; ``view.add(chain_view(4)).set_transforms(T)`` with T (4, 4, 4)."""
+    return ChainView(n_joints=n_joints, parents=parents, **kw)
