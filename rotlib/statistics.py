@@ -1,2 +1,172 @@
-"""(placeholder: being written)"""
-__all__ = []
+r"""Measuring and sampling rotations: angular distance, angular velocity, uniform random rotations, the mean.
+
+Conventions: quaternions ``[w, x, y, z]`` ``(..., 4)``, normalized first; all
+results are invariant under ``q -> -q`` (the double cover), so a quaternion
+and its negative give the same distance, velocity and mean.
+
+Example
+-------
+>>> import numpy as np
+>>> q = random_quat(1000, rng=0)
+>>> d = angular_distance(q, -q)          # q and -q are the same rotation
+>>> bool(np.max(d) < 1e-15)
+True
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._validation import check_quat, check_t, quat_floats
+from .expmap import quat_to_expmap
+from .quaternion import _canonical, quat_multiply
+
+__all__ = ["angular_distance", "angular_velocity", "random_quat", "quat_mean"]
+
+
+def angular_distance(q1, q2) -> np.ndarray:
+    r"""The angle (radians, in [0, pi]) of the rotation that takes ``q1`` to ``q2``.
+
+    With ``r = q1^{-1} q2 = [w, v]``: ``angle = 2 atan2(|v|, |w|)``. The
+    ``|w|`` makes it sign-invariant (``q2`` and ``-q2`` give the same), and
+    ``atan2`` keeps full relative precision near 0, where
+    ``2 arccos(|q1 . q2|)`` returns ~1e-8 for equal inputs. Broadcasts.
+
+    >>> import numpy as np
+    >>> round(float(angular_distance([1, 0, 0, 0], [np.cos(0.3), np.sin(0.3), 0, 0])), 12)
+    0.6
+    """
+    f1 = quat_floats(q1, "q1")
+    f2 = quat_floats(q2, "q2") if f1 is not None else None
+    if f2 is not None:
+        w1, x1, y1, z1 = f1
+        w2, x2, y2, z2 = f2
+        # conj(q1) q2
+        w = w1 * w2 + x1 * x2 + y1 * y2 + z1 * z2
+        x = w1 * x2 - x1 * w2 - y1 * z2 + z1 * y2
+        y = w1 * y2 + x1 * z2 - y1 * w2 - z1 * x2
+        z = w1 * z2 - x1 * y2 + y1 * x2 - z1 * w2
+        return np.float64(2.0 * math.atan2(math.sqrt(x * x + y * y + z * z), abs(w)))
+    a = check_quat(q1, "q1")
+    b = check_quat(q2, "q2")
+    conj = a * np.array([1.0, -1.0, -1.0, -1.0])
+    r = quat_multiply(conj, b)
+    v = np.sqrt(np.sum(r[..., 1:] ** 2, axis=-1))
+    return 2.0 * np.arctan2(v, np.abs(r[..., 0]))
+
+
+def angular_velocity(qs, dt, frame: str = "world") -> np.ndarray:
+    r"""Angular velocity between consecutive samples ``qs`` ``(..., N, 4)`` -> ``(..., N-1, 3)``.
+
+    ``omega_k = log(Delta_k) / dt_k`` with the rotation vector (:func:`rotlib.quat_to_expmap`,
+    the short way, ``|.| <= pi``) of
+
+    - ``frame="world"`` (default, the fixed frame, as :func:`rotlib.euler_jacobian`):
+      ``Delta_k = q_{k+1} q_k^{-1}``, so ``q_{k+1} = exp(omega_k dt) q_k``;
+    - ``frame="body"`` (the moving frame): ``Delta_k = q_k^{-1} q_{k+1}``, so
+      ``q_{k+1} = q_k exp(omega_k dt)``.
+
+    This is the constant angular velocity that carries ``q_k`` to
+    ``q_{k+1}`` in ``dt`` (exact for slerp samples). ``dt`` is a positive
+    scalar or an array broadcasting against ``(..., N-1)``.
+
+    >>> import numpy as np
+    >>> qs = [[1, 0, 0, 0], [np.cos(0.05), 0, 0, np.sin(0.05)]]   # 0.1 rad about z
+    >>> np.round(angular_velocity(qs, 0.1), 12) + 0.0
+    array([[0., 0., 1.]])
+    """
+    q = check_quat(qs, "qs")
+    if q.ndim < 2 or q.shape[-2] < 2:
+        raise ValueError(f"Expected qs with shape (..., N, 4) and N >= 2 samples, got {q.shape}")
+    d = check_t(dt, "dt")
+    if np.any(d <= 0):
+        raise ValueError(f"Expected dt > 0 (the time between samples), got {d.tolist() if d.size <= 8 else 'array'}")
+    if frame not in ("world", "body"):
+        raise ValueError(f"Expected frame 'world' or 'body', got {frame!r}")
+    prev, nxt = q[..., :-1, :], q[..., 1:, :]
+    conj = np.array([1.0, -1.0, -1.0, -1.0])
+    delta = quat_multiply(nxt, prev * conj) if frame == "world" else quat_multiply(prev * conj, nxt)
+    try:
+        return quat_to_expmap(delta) / d[..., None]
+    except ValueError:
+        raise ValueError(f"Expected dt to broadcast against the {q.shape[-2] - 1} intervals, got shape {d.shape}") from None
+
+
+def _as_generator(rng):
+    if rng is None:
+        return np.random.default_rng()
+    if isinstance(rng, (int, np.integer)):
+        return np.random.default_rng(int(rng))
+    if hasattr(rng, "standard_normal"):
+        return rng
+    raise ValueError(f"Expected rng to be None, an int seed or a numpy Generator, got {type(rng).__name__}")
+
+
+def random_quat(shape=(), rng=None) -> np.ndarray:
+    r"""Uniformly distributed random rotations (Haar measure on SO(3)) as canonical quaternions.
+
+    Four independent standard normals, normalized: the Gaussian is
+    rotation-invariant, so the direction is uniform on the 4D unit sphere,
+    which is the uniform distribution of rotations. The rotation angle
+    ``theta`` then has the density ``(1 - cos theta) / pi`` on [0, pi]
+    (cumulative ``(theta - sin theta) / pi``): small rotations are rare.
+
+    ``shape`` is an int or tuple (result ``shape + (4,)``); ``rng`` is
+    ``None``, an int seed, or a ``numpy.random.Generator``.
+
+    >>> random_quat(3, rng=1).shape
+    (3, 4)
+    """
+    if isinstance(shape, (int, np.integer)):
+        shape = (int(shape),)
+    try:
+        shape = tuple(int(s) for s in shape)
+    except TypeError:
+        raise ValueError(f"Expected shape to be an int or a tuple of ints, got {shape!r}") from None
+    if any(s < 0 for s in shape):
+        raise ValueError(f"Expected non-negative sizes in shape, got {shape}")
+    gen = _as_generator(rng)
+    g = gen.standard_normal(shape + (4,))
+    n = np.sqrt(np.sum(g * g, axis=-1, keepdims=True))
+    while np.any(n < 1e-12):  # probability ~1e-48 per sample, but never divide by 0
+        bad = (n < 1e-12)[..., 0]
+        g[bad] = gen.standard_normal((int(bad.sum()), 4))
+        n = np.sqrt(np.sum(g * g, axis=-1, keepdims=True))
+    return _canonical(g / n)
+
+
+def quat_mean(qs, weights=None) -> np.ndarray:
+    r"""The (weighted) mean rotation of ``qs`` ``(..., N, 4)``, Markley's method -> ``(..., 4)``.
+
+    The mean is the unit eigenvector of the largest eigenvalue of
+    ``M = sum_i w_i q_i q_i^T`` (Markley et al. 2007, "Averaging
+    quaternions"): it minimizes the weighted sum of squared chordal
+    distances ``|R - R_i|_F^2``. ``M`` is the same for ``q_i`` and ``-q_i``, so
+    the mean does not depend on the signs. Returned canonical (``w >= 0``).
+    ``weights`` ``(..., N)`` must be non-negative with a positive sum.
+
+    >>> import numpy as np
+    >>> q = quat_mean([[1, 0, 0, 0], [np.cos(0.2), np.sin(0.2), 0, 0], [-np.cos(0.1), -np.sin(0.1), 0, 0]])
+    >>> np.round(q, 6) + 0.0
+    array([0.995004, 0.099833, 0.      , 0.      ])
+    """
+    q = check_quat(qs, "qs")
+    if q.ndim < 2 or q.shape[-2] < 1:
+        raise ValueError(f"Expected qs with shape (..., N, 4) and N >= 1, got {q.shape}")
+    if weights is None:
+        M = np.einsum("...ni,...nj->...ij", q, q)
+    else:
+        w = check_t(weights, "weights")
+        try:
+            w = np.broadcast_to(w, q.shape[:-1])
+        except ValueError:
+            raise ValueError(f"Expected weights with shape {q.shape[:-1]} (one per quaternion), got {w.shape}") from None
+        if np.any(w < 0):
+            raise ValueError("Expected non-negative weights, got a negative weight")
+        if np.any(np.sum(w, axis=-1) <= 0):
+            raise ValueError("Expected weights with a positive sum, got all zero")
+        M = np.einsum("...n,...ni,...nj->...ij", w, q, q)
+    _, vecs = np.linalg.eigh(M)
+    return _canonical(np.ascontiguousarray(vecs[..., :, -1]))
