@@ -1,2 +1,148 @@
-"""(placeholder: being written)"""
-__all__ = []
+r"""Quaternion splines through keyframes: squad (Shoemake 1987).
+
+Between keyframes ``q_i`` and ``q_{i+1}``, with local parameter ``h`` in [0, 1],
+
+.. math::
+    \mathrm{squad}(q_i, q_{i+1}, s_i, s_{i+1}, h) =
+    \mathrm{slerp}\big(\mathrm{slerp}(q_i, q_{i+1}, h),\ \mathrm{slerp}(s_i, s_{i+1}, h),\ 2h(1-h)\big)
+
+with Shoemake's intermediate control points
+
+.. math::
+    s_i = q_i \exp\!\Big(-\frac{\log(q_i^{-1} q_{i+1}) + \log(q_i^{-1} q_{i-1})}{4}\Big),
+    \qquad s_0 = q_0,\ s_{K-1} = q_{K-1}.
+
+``log`` of a unit quaternion is the pure quaternion ``[0, (theta/2) r]`` (half
+the rotation vector) and ``exp`` its inverse. The curve passes through every
+keyframe, and its angular velocity is continuous at the interior keyframes
+for equally spaced keys (C1). With only two keyframes it is slerp.
+
+Before anything else the keyframes are made sign-consistent
+(``q_i . q_{i+1} >= 0``, flipping ``q_{i+1}`` to ``-q_{i+1}`` where needed), so
+every segment takes the short arc. The returned quaternions follow those
+signs (continuous in t), not the canonical ``w >= 0``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import check_quat, check_t
+from .expmap import expmap_to_quat, quat_to_expmap
+from .interpolation import slerp
+from .quaternion import quat_multiply
+
+__all__ = ["squad_control_points", "squad_segment", "squad", "quat_spline", "make_sign_consistent"]
+
+_CONJ = np.array([1.0, -1.0, -1.0, -1.0])
+
+
+def _check_keyframes(keyframes) -> np.ndarray:
+    q = check_quat(keyframes, "keyframes")
+    if q.ndim != 2 or q.shape[0] < 2:
+        raise ValueError(f"Expected keyframes with shape (K, 4) and K >= 2, got {q.shape}")
+    return q
+
+
+def make_sign_consistent(keyframes) -> np.ndarray:
+    """Flip signs along the sequence so that neighbours are on the same hemisphere: ``q_i . q_{i+1} >= 0``.
+
+    The rotations are unchanged (``q`` and ``-q`` are the same); ``q_0`` keeps its sign.
+
+    >>> make_sign_consistent([[1, 0, 0, 0], [-1, 0, 0, 0]]) + 0.0
+    array([[1., 0., 0., 0.],
+           [1., 0., 0., 0.]])
+    """
+    q = _check_keyframes(keyframes)
+    flips = np.sum(q[1:] * q[:-1], axis=-1) < 0
+    # the sign of q_i is the parity of the flips up to i
+    sign = np.concatenate([[1.0], np.where(np.cumsum(flips) % 2 == 1, -1.0, 1.0)])
+    return q * sign[:, None]
+
+
+def squad_control_points(keyframes) -> np.ndarray:
+    """Shoemake's intermediate quaternions ``s_i`` ``(K, 4)`` for sign-consistent keyframes.
+
+    ``s_i = q_i exp(-(log(q_i^-1 q_{i+1}) + log(q_i^-1 q_{i-1})) / 4)`` for the
+    interior keys, ``s_0 = q_0`` and ``s_{K-1} = q_{K-1}`` at the ends.
+
+    >>> import numpy as np
+    >>> squad_control_points([[1, 0, 0, 0], [0, 0, 0, 1]]) + 0.0     # two keys: s_i = q_i
+    array([[1., 0., 0., 0.],
+           [0., 0., 0., 1.]])
+    """
+    q = make_sign_consistent(keyframes)
+    s = q.copy()
+    if q.shape[0] > 2:
+        qi, prev, nxt = q[1:-1], q[:-2], q[2:]
+        inv = qi * _CONJ
+        # log(q) = rotation vector / 2, exp(u) = expmap_to_quat(2 u): the 1/4 becomes 1/4 of the vectors
+        v = quat_to_expmap(quat_multiply(inv, nxt)) + quat_to_expmap(quat_multiply(inv, prev))
+        s[1:-1] = quat_multiply(qi, expmap_to_quat(-0.25 * v))
+    return s
+
+
+def squad_segment(q0, q1, s0, s1, h) -> np.ndarray:
+    """One squad segment: ``slerp(slerp(q0, q1, h), slerp(s0, s1, h), 2h(1-h))``, broadcasting like slerp.
+
+    The quaternions are used with the signs given (no short-arc flip), as the
+    spline needs after :func:`make_sign_consistent`.
+
+    >>> import numpy as np
+    >>> q = squad_segment([1, 0, 0, 0], [0, 0, 0, 1], [1, 0, 0, 0], [0, 0, 0, 1], 0.5)  # = slerp
+    >>> np.round(q, 6) + 0.0
+    array([0.707107, 0.      , 0.      , 0.707107])
+    """
+    h = check_t(h, "h")
+    a = slerp(q0, q1, h, shortest=False)
+    b = slerp(s0, s1, h, shortest=False)
+    return slerp(a, b, 2.0 * h * (1.0 - h), shortest=False)
+
+
+def quat_spline(keyframes, times, t=None) -> np.ndarray:
+    """Evaluate the piecewise squad through ``keyframes`` ``(K, 4)``; returns ``t.shape + (4,)``.
+
+    Two ways to call it:
+
+    - ``quat_spline(keyframes, t)``: keyframe ``i`` at parameter ``i``, ``t`` in [0, K-1];
+    - ``quat_spline(keyframes, times, t)``: keyframe ``i`` at ``times[i]`` (strictly increasing).
+
+    ``t`` outside the range is clamped to the first / last keyframe. Each segment
+    maps its time interval linearly to ``h`` in [0, 1]; Shoemake's control points
+    assume equal spacing, so with unequal intervals the path is the same but the
+    angular velocity jumps at the keys by the ratio of neighbouring intervals.
+
+    >>> import numpy as np
+    >>> keys = [[1, 0, 0, 0], [np.cos(0.5), np.sin(0.5), 0, 0], [np.cos(0.5), 0, np.sin(0.5), 0]]
+    >>> np.allclose(quat_spline(keys, 1.0), keys[1])
+    True
+    """
+    q = make_sign_consistent(keyframes)
+    K = q.shape[0]
+    if t is None:
+        t = times
+        times = np.arange(K, dtype=float)
+    else:
+        times = check_t(times, "times")
+        if times.shape != (K,):
+            raise ValueError(f"Expected times with shape ({K},), one per keyframe, got {times.shape}")
+        if np.any(np.diff(times) <= 0):
+            raise ValueError(f"Expected strictly increasing times, got {times.tolist()}")
+    t = check_t(t, "t")
+    s = squad_control_points(q)
+    tc = np.clip(t, times[0], times[-1])
+    i = np.clip(np.searchsorted(times, tc, side="right") - 1, 0, K - 2)
+    h = (tc - times[i]) / (times[i + 1] - times[i])
+    return squad_segment(q[i], q[i + 1], s[i], s[i + 1], h)
+
+
+def squad(keyframes, t) -> np.ndarray:
+    """The squad spline through ``keyframes`` ``(K, 4)`` at parameter ``t`` in [0, K-1] (keyframe i at i).
+
+    Same as ``quat_spline(keyframes, t)``.
+
+    >>> import numpy as np
+    >>> squad([[1, 0, 0, 0], [0, 0, 0, 1]], np.linspace(0, 1, 3)).shape
+    (3, 4)
+    """
+    return quat_spline(keyframes, t)
