@@ -95,7 +95,8 @@ def _zero_axis_error(name: str) -> ValueError:
 def check_axis(axis, name: str = "axis") -> np.ndarray:
     """A finite, non-zero ``(..., 3)`` axis, returned normalized to unit length."""
     a = check_vector(axis, name)
-    n = np.sqrt(np.sum(a * a, axis=-1, keepdims=True))
+    with np.errstate(over="ignore"):
+        n = np.sqrt(np.sum(a * a, axis=-1, keepdims=True))
     if (n < QUAT_ZERO_TOL).any():
         raise _zero_axis_error(name)
     if not np.isfinite(n).all():  # overflow of huge but finite entries: rescale first
@@ -153,13 +154,35 @@ def check_quat_norm2(q, name: str = "q") -> tuple[np.ndarray, np.ndarray]:
     instead of dividing the whole array.
     """
     a = check_shape(q, (4,), name, "quaternion")
-    n2 = np.sum(a * a, axis=-1, keepdims=True)
+    with np.errstate(over="ignore"):
+        n2 = np.sum(a * a, axis=-1, keepdims=True)
     if (n2 < QUAT_ZERO_TOL * QUAT_ZERO_TOL).any():
         raise _zero_quat_error(name)
     if not np.isfinite(n2).all():  # overflow of huge but finite entries: rescale first
         a = a / np.abs(a).max(axis=-1, keepdims=True)
         n2 = np.sum(a * a, axis=-1, keepdims=True)
     return a, n2
+
+
+def check_quat_shape(q, name: str = "q") -> np.ndarray:
+    """``q`` as a float array of shape ``(..., 4)``, *without* the finite and non-zero checks.
+
+    For the chunked batched kernels, which test ``|q|^2`` of each chunk with
+    :func:`norm2_valid` (NaN or inf in any component makes it non-finite) and
+    call :func:`check_quat_norm2` for the precise error only when that fails:
+    one pass over the data instead of three.
+    """
+    a = _as_float_array(q, name)
+    if a.ndim < 1 or a.shape[-1] != 4:
+        raise _shape_error(a, (4,), name, "quaternion")
+    return a
+
+
+def norm2_valid(n2: np.ndarray) -> bool:
+    """True if every squared norm is finite and not below ``QUAT_ZERO_TOL**2`` (NaN fails both tests)."""
+    if n2.size == 0:
+        return True
+    return bool(n2.min() >= QUAT_ZERO_TOL * QUAT_ZERO_TOL) and _isfinite(n2.max())
 
 
 def quat_floats(q, name: str = "q", normalize: bool = True):
@@ -195,35 +218,62 @@ def _reflection_error(name: str) -> ValueError:
     return ValueError(f"Expected rotation matrix {name} with det = +1, got det = -1 (a reflection, not a rotation)")
 
 
+#: Matrices per chunk when checking stacks of rotation matrices (temporaries stay in cache).
+MATRIX_CHUNK = 8192
+
+
+def rotation_defects(C: np.ndarray) -> tuple[float, bool]:
+    """For component-major matrices ``C`` (3, 3, m) (``C[i, j]`` = all ``R_ij``): ``(max |R^T R - I|, any det < 0)``.
+
+    The Gram matrix R^T R comes from column dot products and the sign of the
+    determinant from the triple product ``(c0 x c1) . c2`` (for an
+    orthonormal matrix det = +-1, so the sign decides): several times faster
+    than batched ``matmul`` and ``linalg.det`` on stacks of 3x3 matrices.
+    NaN or inf entries make the error NaN or inf.
+    """
+    if C.shape[-1] == 0:
+        return 0.0, False
+    c0, c1, c2 = C[:, 0], C[:, 1], C[:, 2]
+    gd = np.einsum("ijm,ijm->jm", C, C)
+    gd -= 1.0
+    err = max(
+        float(np.abs(gd).max()),
+        float(np.abs(np.einsum("im,im->m", c0, c1)).max()),
+        float(np.abs(np.einsum("im,im->m", c0, c2)).max()),
+        float(np.abs(np.einsum("im,im->m", c1, c2)).max()),
+    )
+    det = c2[0] * (c0[1] * c1[2] - c0[2] * c1[1])
+    det += c2[1] * (c0[2] * c1[0] - c0[0] * c1[2])
+    det += c2[2] * (c0[0] * c1[1] - c0[1] * c1[0])
+    return err, bool((det < 0).any())
+
+
 def check_matrix(R, name: str = "R", tol: float = ROTATION_TOL) -> np.ndarray:
     """A ``(..., 3, 3)`` rotation matrix: orthonormal (||R^T R - I|| <= tol) with det = +1.
 
-    The Gram matrix R^T R is formed from column dot products and the
-    determinant's sign from the triple product (c0 x c1) . c2, elementwise:
-    several times faster than batched ``matmul`` and ``linalg.det`` on
-    stacks of 3x3 matrices.
+    Stacks are checked in chunks with :func:`rotation_defects`.
     """
-    a = check_shape(R, (3, 3), name, "rotation matrix")
+    a = _as_float_array(R, name)
+    if a.ndim < 2 or a.shape[-2:] != (3, 3):
+        raise _shape_error(a, (3, 3), name, "rotation matrix")
     if a.shape == (3, 3):
-        _check_rotation_floats(a.tolist(), name, tol)
+        rows = a.tolist()
+        if not all(_isfinite(v) for row in rows for v in row):
+            _check_finite(a, name, "rotation matrix")
+        _check_rotation_floats(rows, name, tol)
         return a
-    c0, c1, c2 = a[..., 0], a[..., 1], a[..., 2]
-    g00 = np.sum(c0 * c0, axis=-1)
-    err = np.abs(g00 - 1.0)
-    for g in (np.sum(c1 * c1, axis=-1), np.sum(c2 * c2, axis=-1)):
-        g -= 1.0
-        np.maximum(err, np.abs(g, out=g), out=err)
-    for g in (np.sum(c0 * c1, axis=-1), np.sum(c0 * c2, axis=-1), np.sum(c1 * c2, axis=-1)):
-        np.maximum(err, np.abs(g, out=g), out=err)
-    if not (err <= tol).all():
-        raise _not_orthonormal_error(name, float(np.max(err)), tol)
-    # For an orthonormal matrix det = +-1, so the sign of the triple product decides.
-    det = (
-        c2[..., 0] * (c0[..., 1] * c1[..., 2] - c0[..., 2] * c1[..., 1])
-        + c2[..., 1] * (c0[..., 2] * c1[..., 0] - c0[..., 0] * c1[..., 2])
-        + c2[..., 2] * (c0[..., 0] * c1[..., 1] - c0[..., 1] * c1[..., 0])
-    )
-    if (det < 0).any():
+    flat = a.reshape(-1, 9)
+    worst, reflection = 0.0, False
+    with np.errstate(over="ignore", invalid="ignore"):
+        for i in range(0, flat.shape[0], MATRIX_CHUNK):
+            err, refl = rotation_defects(flat[i:i + MATRIX_CHUNK].T.reshape(3, 3, -1))
+            if not err <= worst:
+                worst = err
+            reflection = reflection or refl
+    if not worst <= tol:
+        _check_finite(a, name, "rotation matrix")
+        raise _not_orthonormal_error(name, worst, tol)
+    if reflection:
         raise _reflection_error(name)
     return a
 
@@ -259,6 +309,14 @@ def matrix_floats(R, name: str = "R", tol: float = ROTATION_TOL):
         raise ValueError(f"Expected finite rotation matrix for {name}, got NaN or inf in {rows}")
     _check_rotation_floats(rows, name, tol)
     return rows
+
+
+def check_vector_shape(v, name: str = "v") -> np.ndarray:
+    """``v`` as a float array of shape ``(..., 3)`` without the finite check (see :func:`check_quat_shape`)."""
+    a = _as_float_array(v, name)
+    if a.ndim < 1 or a.shape[-1] != 3:
+        raise _shape_error(a, (3,), name, "vector")
+    return a
 
 
 def check_transform(T, name: str = "T") -> np.ndarray:

@@ -43,8 +43,13 @@ from ._validation import (
     check_matrix,
     check_quat,
     check_quat_norm2,
+    check_quat_shape,
     check_vector,
+    check_vector_shape,
+    ROTATION_TOL,
     matrix_floats,
+    norm2_valid,
+    rotation_defects,
     quat_floats,
     vector_floats,
 )
@@ -191,12 +196,44 @@ def _canonical_floats(w, x, y, z):
     return w, x, y, z
 
 
+#: Rotations per chunk in the batched kernels: the temporaries of one chunk stay in the CPU cache.
+CHUNK = 8192
+
+
+def _chunked(kernel, inputs, width: int):
+    """Run ``kernel(cols, o)`` over chunks of the (n, k_i) ``inputs``; return the (n, width) result or None.
+
+    Each chunk is transposed to component-major order, so every component is
+    a contiguous row (fast, vectorized ufuncs), and the kernel writes the
+    component rows of the output through ``o = out_chunk.T``. Working in
+    chunks keeps the dozen temporaries in cache instead of streaming each of
+    them through main memory. ``kernel`` returns False for invalid input
+    (NaN, inf, zero norm), and the caller then produces the precise error.
+    """
+    n = inputs[0].shape[0]
+    out = np.empty((n, width))
+    with np.errstate(over="ignore", invalid="ignore"):  # overflow and NaN are detected, then reported
+        for i in range(0, n, CHUNK):
+            cols = [x[i:i + CHUNK].T.copy() for x in inputs]
+            if not kernel(cols, out[i:i + CHUNK].T):
+                return None
+    return out
+
+
+def _flat(a: np.ndarray, shape: tuple, k: int) -> np.ndarray:
+    """``a`` broadcast to the batch ``shape`` and flattened to (n, k) (a copy only when broadcasting)."""
+    if a.shape[:-1] != shape:
+        a = np.broadcast_to(a, shape + (k,))
+    return a.reshape(-1, k)
+
+
 def quat_rotate(q, v) -> np.ndarray:
     r"""Rotate vectors ``v`` (..., 3) by the rotation ``q``: the vector part of ``q [0, v] q^{-1}``.
 
     Evaluated as ``v + w t + u x t`` with ``t = 2 u x v`` (``q = [w, u]`` normalized),
     which is the expansion of the slide "Quaternion Rotation" and equals
-    ``quat_to_matrix(q) @ v``. ``q`` and ``v`` broadcast against each other.
+    ``quat_to_matrix(q) @ v``. ``q`` and ``v`` broadcast against each other;
+    a single ``q`` applied to many vectors goes through its matrix.
 
     >>> np.round(quat_rotate([1, 1, 0, 0], [0, 1, 0]), 12) + 0.0   # 90 deg about x
     array([0., 0., 1.])
@@ -214,22 +251,57 @@ def quat_rotate(q, v) -> np.ndarray:
             py + w * ty + (z * tx - x * tz),
             pz + w * tz + (x * ty - y * tx),
         ])
-    a = check_quat(q, "q")
-    p = check_vector(v, "v")
-    w, x, y, z = a[..., 0, None], a[..., 1], a[..., 2], a[..., 3]
-    px, py, pz = p[..., 0], p[..., 1], p[..., 2]
-    t = np.empty(np.broadcast_shapes(a.shape[:-1], p.shape[:-1]) + (3,))
-    t[..., 0] = y * pz - z * py
-    t[..., 1] = z * px - x * pz
-    t[..., 2] = x * py - y * px
-    t *= 2.0
-    out = w * t
-    out += p
-    tx, ty, tz = t[..., 0], t[..., 1], t[..., 2]
-    out[..., 0] += y * tz - z * ty
-    out[..., 1] += z * tx - x * tz
-    out[..., 2] += x * ty - y * tx
-    return out
+    a = check_quat_shape(q, "q")
+    b = check_vector_shape(v, "v")
+    shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1])
+    if a.size == 4:
+        # One rotation, many vectors: p' = p R^T as one BLAS matrix product.
+        R = quat_to_matrix(a.reshape(4))
+        b = check_vector(b, "v")
+        return (b.reshape(-1, 3) @ R.T).reshape(shape + (3,))
+    out = _chunked(_rotate_kernel, [_flat(a, shape, 4), _flat(b, shape, 3)], 3)
+    if out is None:
+        a = check_quat(a, "q")  # raises the precise error, or rescales huge entries
+        b = check_vector(b, "v")
+        out = _chunked(_rotate_kernel_checked, [_flat(a, shape, 4), _flat(b, shape, 3)], 3)
+    return out.reshape(shape + (3,))
+
+
+def _rotate_kernel(cols, o, checked=False):
+    (w, x, y, z), (px, py, pz) = cols
+    n2 = w * w
+    n2 += x * x
+    n2 += y * y
+    n2 += z * z
+    if not checked and not (norm2_valid(n2) and math.isfinite(float(cols[1].sum()))):
+        return False
+    # unit q: scale u by 1/|q|, and w too (w appears linearly below)
+    r = np.sqrt(n2, out=n2)
+    np.divide(1.0, r, out=r)
+    x = x * r
+    y = y * r
+    z = z * r
+    w = w * r
+    tx = y * pz
+    tx -= z * py
+    tx *= 2.0
+    ty = z * px
+    ty -= x * pz
+    ty *= 2.0
+    tz = x * py
+    tz -= y * px
+    tz *= 2.0
+    for k, (pk, tk, a1, b1, a2, b2) in enumerate(((px, tx, y, tz, z, ty), (py, ty, z, tx, x, tz), (pz, tz, x, ty, y, tx))):
+        ok = o[k]
+        np.multiply(w, tk, out=ok)
+        ok += pk
+        ok += a1 * b1
+        ok -= a2 * b2
+    return True
+
+
+def _rotate_kernel_checked(cols, o):
+    return _rotate_kernel(cols, o, checked=True)
 
 
 def quat_to_matrix(q) -> np.ndarray:
@@ -268,26 +340,35 @@ def quat_to_matrix(q) -> np.ndarray:
             [xy + wz, 1.0 - (xx + zz), yz - wx],
             [xz - wy, yz + wx, 1.0 - (xx + yy)],
         ])
-    a, n2 = check_quat_norm2(q, "q")
-    s = 2.0 / n2[..., 0]
-    w, x, y, z = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
+    a = check_quat_shape(q, "q")
+    out = _chunked(_to_matrix_kernel, [a.reshape(-1, 4)], 9)
+    if out is None:
+        a, _ = check_quat_norm2(a, "q")  # raises the precise error, or rescales huge entries
+        out = _chunked(_to_matrix_kernel, [a.reshape(-1, 4)], 9)
+    return out.reshape(a.shape[:-1] + (3, 3))
+
+
+def _to_matrix_kernel(cols, o):
+    w, x, y, z = cols[0]
+    n2 = w * w
+    n2 += x * x
+    n2 += y * y
+    n2 += z * z
+    if not norm2_valid(n2):
+        return False
+    s = np.divide(2.0, n2, out=n2)
     xs, ys, zs = x * s, y * s, z * s
-    out = np.empty(a.shape[:-1] + (3, 3))
     xx, yy, zz = x * xs, y * ys, z * zs
-    np.subtract(1.0, yy + zz, out=out[..., 0, 0])
-    np.subtract(1.0, xx + zz, out=out[..., 1, 1])
-    np.subtract(1.0, xx + yy, out=out[..., 2, 2])
-    del xx, yy, zz
-    for (i, j), p, r in (((0, 1), x * ys, w * zs), ((0, 2), x * zs, w * ys), ((1, 2), y * zs, w * xs)):
-        # r is the antisymmetric part: R[i, j] = p -/+ r
-        sign = -1.0 if (i, j) != (0, 2) else 1.0
-        if sign < 0:
-            np.subtract(p, r, out=out[..., i, j])
-            np.add(p, r, out=out[..., j, i])
-        else:
-            np.add(p, r, out=out[..., i, j])
-            np.subtract(p, r, out=out[..., j, i])
-    return out
+    np.subtract(1.0, np.add(yy, zz, out=o[0]), out=o[0])
+    np.subtract(1.0, np.add(xx, zz, out=o[4]), out=o[4])
+    np.subtract(1.0, np.add(xx, yy, out=o[8]), out=o[8])
+    # (i, j) flat index pairs of R[i, j] = p - r and R[j, i] = p + r
+    for ij, ji, p, r in ((1, 3, np.multiply(x, ys, out=xx), w * zs),
+                         (5, 7, np.multiply(y, zs, out=yy), w * xs),
+                         (6, 2, np.multiply(z, xs, out=zz), w * ys)):
+        np.subtract(p, r, out=o[ij])
+        np.add(p, r, out=o[ji])
+    return True
 
 
 def matrix_to_quat(R) -> np.ndarray:
@@ -310,32 +391,51 @@ def matrix_to_quat(R) -> np.ndarray:
     rows = matrix_floats(R, "R")
     if rows is not None:
         return np.array(_matrix_to_quat_floats(rows))
-    a = check_matrix(R, "R")
-    r00, r01, r02 = a[..., 0, 0], a[..., 0, 1], a[..., 0, 2]
-    r10, r11, r12 = a[..., 1, 0], a[..., 1, 1], a[..., 1, 2]
-    r20, r21, r22 = a[..., 2, 0], a[..., 2, 1], a[..., 2, 2]
-    shape = a.shape[:-2]
-    # K[i, j] = 4 q_i q_j for an exact rotation; row k is 4 q_k q, the best conditioned for k = argmax q_k^2.
-    K = np.empty(shape + (4, 4))
-    tr = r00 + r11 + r22
-    np.add(1.0, tr, out=K[..., 0, 0])
-    for i, rii in ((1, r00), (2, r11), (3, r22)):
-        np.subtract(1.0 + 2.0 * rii, tr, out=K[..., i, i])
-    for (i, j), v in (
-        ((0, 1), r21 - r12), ((0, 2), r02 - r20), ((0, 3), r10 - r01),
-        ((1, 2), r10 + r01), ((1, 3), r02 + r20), ((2, 3), r21 + r12),
-    ):
-        K[..., i, j] = v
-        K[..., j, i] = v
-    k = np.argmax(np.diagonal(K, axis1=-2, axis2=-1), axis=-1)
-    q = np.take_along_axis(K, k[..., None, None], axis=-2)[..., 0, :]
-    # Row k has the sign of q_k; fold normalization and the w >= 0 sign into one scale.
-    scale = 1.0 / np.sqrt(np.sum(q * q, axis=-1, keepdims=True))
-    scale[q[..., :1] < 0] *= -1.0
-    q *= scale
-    if shape == ():
-        q = q.reshape(4)
-    return _canonical(q)
+    a = np.asarray(R, dtype=float)  # shape checked by matrix_floats
+    out = _chunked(_from_matrix_kernel, [a.reshape(-1, 9)], 4)
+    if out is None:
+        check_matrix(a, "R")  # raises the precise error
+        raise AssertionError("unreachable: the chunk check and check_matrix disagree")
+    out = out.reshape(a.shape[:-2] + (4,))
+    if (out[..., 0] == 0).any():
+        _canonical(out)
+    return out
+
+
+def _from_matrix_kernel(cols, o):
+    C = cols[0].reshape(3, 3, -1)
+    err, reflection = rotation_defects(C)
+    if not err <= ROTATION_TOL or reflection:
+        return False
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = C
+    tr = r00 + r11
+    tr += r22
+    # K[i, j] = 4 q_i q_j for an exact rotation; row k = argmax K[k, k] is 4 q_k q, the best conditioned.
+    k = np.argmax(np.stack((tr, r00, r11, r22)), axis=0)
+    k00 = 1.0 + tr
+    k11 = 2.0 * r00
+    k11 += 1.0 - tr
+    k22 = 2.0 * r11
+    k22 += 1.0 - tr
+    k33 = 2.0 * r22
+    k33 += 1.0 - tr
+    k01, k02, k03 = r21 - r12, r02 - r20, r10 - r01
+    k12, k13, k23 = r10 + r01, r02 + r20, r21 + r12
+    q0 = np.choose(k, (k00, k01, k02, k03))
+    q1 = np.choose(k, (k01, k11, k12, k13))
+    q2 = np.choose(k, (k02, k12, k22, k23))
+    q3 = np.choose(k, (k03, k13, k23, k33))
+    # Row k has the sign of q_k; fold the normalization and the w >= 0 sign into one scale.
+    n = q0 * q0
+    n += q1 * q1
+    n += q2 * q2
+    n += q3 * q3
+    np.sqrt(n, out=n)
+    np.copysign(n, q0, out=n)
+    np.divide(1.0, n, out=n)
+    for j, qj in enumerate((q0, q1, q2, q3)):
+        np.multiply(qj, n, out=o[j])
+    return True
 
 
 def _matrix_to_quat_floats(rows):
