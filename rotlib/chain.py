@@ -431,7 +431,9 @@ class KinematicChain:
         batch = ang.shape[:-1] if root is None else np.broadcast_shapes(ang.shape[:-1], root.shape[:-1])
         # Joint-major local transforms L_j = T(offset_j) R_j, (n_joints, ..., 4, 4)
         L = np.empty((self.n_joints,) + batch + (4, 4))
-        L[..., :3, :3] = self._local_rotations_jm(ang)
+        R = self._local_rotations_jm(ang)
+        # joint-major arrays broadcast behind the joint axis: pad the angles' batch on the left
+        L[..., :3, :3] = R.reshape((self.n_joints,) + (1,) * (len(batch) - ang.ndim + 1) + R.shape[1:])
         L[..., :3, 3] = self._offsets.reshape((self.n_joints,) + (1,) * len(batch) + (3,))
         L[..., 3, :3] = 0.0
         L[..., 3, 3] = 1.0

@@ -1,0 +1,337 @@
+"""Tests for rotlib.chain: the lecture's composite product, batching, limits, the humanoid preset, bad input."""
+
+from __future__ import annotations
+
+import time
+import warnings
+from collections import Counter
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from helpers import assert_rot_close
+from rotlib import clamp_swing_twist, euler_to_matrix, matrix_to_quat, quat_to_matrix
+from rotlib.chain import ConeTwistLimit, Joint, KinematicChain, compose_terms, humanoid, lecture_arm
+
+PI = np.pi
+
+
+# ----------------------------------------------------------------------------- the lecture's matrices, by hand
+
+def T(x, y, z):
+    M = np.eye(4)
+    M[:3, 3] = (x, y, z)
+    return M
+
+
+def Rx(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
+
+
+def Ry(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1.0]])
+
+
+def Rz(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+
+def lecture_partial_products(root, ang, h):
+    """The lecture's p = T(x0,y0,z0) R(θ0)R(φ0)R(σ0) T(0,h0,0) ... R(θ3)R(φ3) x, prefix by prefix.
+
+    Axes as documented in lecture_arm: θ about z, φ about x, σ about y; joint3's φ3 about y.
+    """
+    t0, f0, s0, t1, f1, s1, t2, t3, f3 = ang
+    h0, h1, h2, h3 = h
+    M0 = T(*root) @ Rz(t0) @ Rx(f0) @ Ry(s0)
+    M1 = M0 @ T(0, h0, 0) @ Rz(t1) @ Rx(f1) @ Ry(s1)
+    M2 = M1 @ T(0, h1, 0) @ Rz(t2)
+    M3 = M2 @ T(0, h2, 0) @ Rz(t3) @ Ry(f3)
+    x = np.array([h3, 0, 0, 1.0])
+    p = M3 @ x
+    return [M0, M1, M2, M3], p
+
+
+# ----------------------------------------------------------------------------- lecture formula
+
+def test_forward_kinematics_equals_the_lecture_product_built_by_hand():
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        h = rng.uniform(0.1, 2.0, 4)
+        root = rng.uniform(-3, 3, 3)
+        ang = rng.uniform(-PI, PI, 9)
+        arm = lecture_arm(h)
+        W = arm.forward_kinematics(root, ang)
+        mats, p = lecture_partial_products(root, ang, h)
+        assert W.shape == (5, 4, 4)
+        for j in range(4):
+            assert_rot_close(W[j], mats[j], atol=1e-12)
+        np.testing.assert_allclose(arm.joint_positions(root, ang)[-1], p[:3], atol=1e-12)
+        np.testing.assert_allclose(W[-1] @ [0, 0, 0, 1], p, atol=1e-12)
+
+
+def test_product_terms_are_the_lecture_formula_term_by_term():
+    arm = lecture_arm()
+    rng = np.random.default_rng(1)
+    root, ang = rng.normal(size=3), rng.uniform(-PI, PI, 9)
+    terms = arm.product_terms(root, ang, "tip")
+    labels = [lbl for lbl, _ in terms]
+    assert labels == [
+        "T(x0, y0, z0)", "R_z(θ0)", "R_x(φ0)", "R_y(σ0)", "T(0, h0, 0)", "R_z(θ1)", "R_x(φ1)", "R_y(σ1)",
+        "T(0, h1, 0)", "R_z(θ2)", "T(0, h2, 0)", "R_z(θ3)", "R_y(φ3)", "T(h3, 0, 0)",
+    ]
+    by_hand = [T(*root), Rz(ang[0]), Rx(ang[1]), Ry(ang[2]), T(0, 1.0, 0), Rz(ang[3]), Rx(ang[4]), Ry(ang[5]),
+               T(0, 0.8, 0), Rz(ang[6]), T(0, 0.6, 0), Rz(ang[7]), Ry(ang[8]), T(0.25, 0, 0)]
+    for (lbl, M), H in zip(terms, by_hand):
+        assert_rot_close(M, H, atol=1e-14, msg=lbl)
+    W = arm.forward_kinematics(root, ang)
+    for j, name in enumerate(arm.joint_names):
+        assert_rot_close(compose_terms(arm.product_terms(root, ang, name)), W[j], atol=1e-12, msg=name)
+
+
+def test_product_terms_of_the_humanoid_compose_to_forward_kinematics():
+    hum = humanoid()
+    rng = np.random.default_rng(2)
+    root, ang = rng.normal(size=3), rng.uniform(-1, 1, hum.n_dofs)
+    W = hum.forward_kinematics(root, ang)
+    for j in ("hand_end_l", "toe_end_r", "head_end", "knee_l"):
+        terms = hum.product_terms(root, ang, j)
+        assert terms[0][0] == "T(x0, y0, z0)"
+        assert_rot_close(compose_terms(terms), W[hum.index(j)], atol=1e-12, msg=j)
+    assert [lbl for lbl, _ in hum.product_terms(root, ang, "knee_l")][-3:] == ["R_y(hip_l.y)", "T(0, -0.42, 0)", "R_x(knee_l.x)"]
+
+
+def test_swapping_two_rotation_factors_changes_the_result():
+    arm = lecture_arm()
+    ang = np.array([0.5, 0.7, 0.0, 0.3, -0.4, 0.2, 0.6, 0.1, 0.2])
+    terms = arm.product_terms([0, 0, 0], ang, "tip")
+    p = compose_terms(terms)[:3, 3]
+    swapped = list(terms)
+    swapped[1], swapped[2] = swapped[2], swapped[1]           # R_z(θ0) R_x(φ0) -> R_x(φ0) R_z(θ0)
+    p_swapped = compose_terms(swapped)[:3, 3]
+    assert np.linalg.norm(p - p_swapped) > 0.1
+    # the same as a chain: root dofs "xzy" instead of "zxy" with the angles swapped accordingly
+    j = list(arm.joints)
+    j[0] = Joint("root", None, (0, 0, 0), "xzy")
+    other = KinematicChain(j)
+    ang2 = ang.copy()
+    ang2[[0, 1]] = ang[[1, 0]]
+    np.testing.assert_allclose(other.joint_positions([0, 0, 0], ang2)[-1], p_swapped, atol=1e-12)
+    # and swapping a translation with a rotation moves the joint, not just the tip's orientation
+    swapped = list(terms)
+    swapped[4], swapped[5] = swapped[5], swapped[4]           # T(0,h0,0) R_z(θ1) -> R_z(θ1) T(0,h0,0)
+    assert np.linalg.norm(compose_terms(swapped)[:3, 3] - p) > 0.1
+
+
+def test_three_letter_dofs_are_the_intrinsic_euler_sequence():
+    rng = np.random.default_rng(3)
+    for seq in ("zxy", "xyz", "zyx", "zxz", "yxy"):
+        chain = KinematicChain([Joint("j", None, (0, 0, 0), seq)], root_translation=False)
+        ang = rng.uniform(-PI, PI, (20, 3))
+        R = chain.local_rotations(ang)[:, 0]
+        assert_rot_close(R, euler_to_matrix(ang, seq.upper()), atol=1e-12, msg=seq)
+        assert_rot_close(R, Rotation.from_euler(seq.upper(), ang).as_matrix(), atol=1e-12, msg=seq)
+
+
+def test_bone_lengths_are_preserved_and_rotations_stay_orthonormal():
+    hum = humanoid()
+    rng = np.random.default_rng(4)
+    ang = rng.uniform(-PI, PI, (50, hum.n_dofs))
+    W = hum.forward_kinematics(rng.normal(size=(50, 3)), ang)
+    R = W[..., :3, :3]
+    err = np.abs(np.swapaxes(R, -1, -2) @ R - np.eye(3)).max()
+    assert err < 1e-12
+    P = W[..., :3, 3]
+    for p, c in hum.bones:
+        np.testing.assert_allclose(np.linalg.norm(P[:, c] - P[:, p], axis=-1), np.linalg.norm(hum.joints[c].offset), atol=1e-12)
+    np.testing.assert_array_equal(W[..., 3, :], np.broadcast_to([0, 0, 0, 1.0], W.shape[:-2] + (4,)))
+
+
+# ----------------------------------------------------------------------------- batching
+
+def test_forward_kinematics_batches_and_broadcasts_root_and_angles():
+    hum = humanoid()
+    rng = np.random.default_rng(5)
+    ang = rng.uniform(-1, 1, (4, 3, hum.n_dofs))
+    root = rng.normal(size=(3, 3))                      # broadcasts against the (4, 3) batch
+    W = hum.forward_kinematics(root, ang)
+    assert W.shape == (4, 3, hum.n_joints, 4, 4)
+    assert hum.joint_positions(root, ang).shape == (4, 3, hum.n_joints, 3)
+    for i in range(4):
+        for k in range(3):
+            np.testing.assert_allclose(W[i, k], hum.forward_kinematics(root[k], ang[i, k]), atol=1e-14)
+    # one root for many poses, and many roots for one pose
+    assert hum.forward_kinematics([0, 1, 0], ang).shape == (4, 3, hum.n_joints, 4, 4)
+    W1 = hum.forward_kinematics(root, ang[0, 0])
+    assert W1.shape == (3, hum.n_joints, 4, 4)
+    np.testing.assert_allclose(W1[2, :, :3, 3] - W1[0, :, :3, 3], np.broadcast_to(root[2] - root[0], (hum.n_joints, 3)), atol=1e-14)
+
+
+def test_root_position_translates_every_joint():
+    arm = lecture_arm()
+    ang = np.random.default_rng(6).uniform(-PI, PI, 9)
+    P0 = arm.joint_positions([0, 0, 0], ang)
+    np.testing.assert_allclose(arm.joint_positions([1, -2, 3], ang) - P0, np.broadcast_to([1, -2, 3], P0.shape), atol=1e-14)
+    np.testing.assert_allclose(arm.joint_positions(None, ang), P0, atol=0)
+
+
+def test_rest_pose_of_the_humanoid_is_a_symmetric_t_pose():
+    hum = humanoid()
+    P = hum.joint_positions([0, 1.0, 0], hum.zero_angles())
+    for name in hum.joint_names:
+        if name.endswith("_l"):
+            l, r = P[hum.index(name)], P[hum.index(name[:-2] + "_r")]
+            np.testing.assert_allclose(l * [-1, 1, 1], r, atol=1e-14, err_msg=name)
+    assert P[hum.index("head_end"), 1] > P[hum.index("neck"), 1] > P[hum.index("pelvis"), 1] > P[hum.index("knee_l"), 1]
+    assert P[hum.index("hand_end_l"), 0] > P[hum.index("elbow_l"), 0] > P[hum.index("shoulder_l"), 0] > 0
+    assert P[hum.index("toe_end_l"), 2] > 0, "the figure faces +z"
+
+
+# ----------------------------------------------------------------------------- DOF counts
+
+def test_humanoid_has_3_translational_and_48_rotational_dofs():
+    hum = humanoid()
+    assert hum.n_translational_dofs == 3
+    assert hum.n_dofs == 48
+    assert hum.n_total_dofs == 51
+    assert len(hum.dof_names) == len(set(hum.dof_names)) == 48
+    assert hum.zero_angles().shape == (48,)
+    assert hum.zero_angles((2, 5)).shape == (2, 5, 48)
+    per_joint = {j.name: j.n_dofs for j in hum.joints}
+    assert per_joint["knee_l"] == per_joint["knee_r"] == per_joint["elbow_l"] == 1     # the lecture's 1-DOF knee
+    assert per_joint["wrist_l"] == per_joint["wrist_r"] == 2                          # 2-DOF wrist
+    assert per_joint["shoulder_l"] == per_joint["shoulder_r"] == 3                    # 3-DOF arm
+    assert max(per_joint.values()) == 3, "each joint has up to 3 DOFs"
+    assert sum(per_joint.values()) == 48
+    assert Counter(per_joint.values()) == {3: 10, 2: 6, 1: 6, 0: 5}
+
+
+def test_lecture_arm_has_the_formula_dofs():
+    arm = lecture_arm()
+    assert arm.n_translational_dofs == 3 and arm.n_dofs == 9
+    assert [j.n_dofs for j in arm.joints] == [3, 3, 1, 2, 0]
+    assert arm.dof_names == ("θ0", "φ0", "σ0", "θ1", "φ1", "σ1", "θ2", "θ3", "φ3")
+    assert arm.dof_slice("wrist") == slice(7, 9)
+    assert arm.parents == (-1, 0, 1, 2, 3)
+
+
+# ----------------------------------------------------------------------------- limits
+
+def test_euler_limits_clamp_each_angle():
+    arm = lecture_arm()
+    ang = np.zeros(9)
+    ang[6] = -0.5                                   # elbow below its [0, 150°] range
+    ang[7], ang[8] = 2.0, -1.0                      # wrist beyond ±70°, ±30°
+    out = arm.clamp_to_limits(ang)
+    assert out[6] == 0.0
+    assert out[7] == pytest.approx(np.radians(70)) and out[8] == pytest.approx(-np.radians(30))
+    np.testing.assert_array_equal(out[:6], ang[:6])
+    assert not arm.within_limits(ang)[2:4].any()
+    assert arm.within_limits(out).all()
+    np.testing.assert_allclose(arm.dof_ranges()[6], [0, np.radians(150)])
+    np.testing.assert_allclose(arm.dof_ranges()[0], [-PI, PI])
+
+
+def test_angles_inside_the_limits_are_unchanged():
+    hum = humanoid()
+    rng = np.random.default_rng(7)
+    lo, hi = hum.dof_ranges().T
+    ang = rng.uniform(lo, hi, (200, hum.n_dofs))
+    for sl in (hum.dof_slice("shoulder_l"), hum.dof_slice("shoulder_r")):
+        ang[:, sl] *= 0.2                           # keep the cone-limited shoulders well inside
+    assert hum.within_limits(ang).all()
+    np.testing.assert_array_equal(hum.clamp_to_limits(ang), ang)
+
+
+def test_cone_twist_limit_clamps_to_the_nearest_allowed_rotation():
+    arm = lecture_arm()
+    lim = arm.joints[1].limits
+    rng = np.random.default_rng(8)
+    ang = rng.uniform(-PI, PI, (300, 9))
+    out = arm.clamp_to_limits(ang)
+    assert out.shape == ang.shape
+    assert arm.within_limits(out).all()
+    sl = arm.dof_slice("shoulder")
+    q = matrix_to_quat(euler_to_matrix(ang[:, sl], "ZXY"))
+    expected = quat_to_matrix(clamp_swing_twist(q, lim.axis, lim.max_swing, lim.twist_min, lim.twist_max))
+    assert_rot_close(euler_to_matrix(out[:, sl], "ZXY"), expected, atol=1e-9)
+    inside = arm.within_limits(ang)[:, 1]
+    assert 0 < inside.sum() < len(ang)
+    np.testing.assert_array_equal(out[inside][:, sl], ang[inside][:, sl])
+
+
+def test_cone_clamp_at_gimbal_lock_is_finite_and_silent():
+    hum = humanoid()
+    ang = hum.zero_angles()
+    sl = hum.dof_slice("shoulder_l")                # "zyx": gimbal lock at y = ±90°
+    ang[sl] = [2.5, PI / 2, 0.3]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        out = hum.clamp_to_limits(ang)
+    assert np.isfinite(out).all()
+    assert hum.within_limits(out).all()
+
+
+# ----------------------------------------------------------------------------- bad input
+
+def test_wrong_number_of_angles_is_a_value_error_naming_the_shape():
+    hum = humanoid()
+    with pytest.raises(ValueError, match=r"angles with shape \(\.\.\., 48\).*got shape \(47,\)"):
+        hum.forward_kinematics([0, 0, 0], np.zeros(47))
+    with pytest.raises(ValueError, match=r"shape \(\.\.\., 9\)"):
+        lecture_arm().clamp_to_limits(np.zeros((2, 10)))
+    with pytest.raises(ValueError, match="finite"):
+        lecture_arm().forward_kinematics([0, 0, 0], [np.nan] + [0] * 8)
+    with pytest.raises(ValueError, match=r"root_pos with shape \(\.\.\., 3\)"):
+        lecture_arm().forward_kinematics([0, 0], np.zeros(9))
+    with pytest.raises(ValueError, match="root_translation=False"):
+        KinematicChain([Joint("a", None, (0, 0, 0), "x")], root_translation=False).forward_kinematics([1, 2, 3], [0.0])
+
+
+@pytest.mark.parametrize(
+    "make, match",
+    [
+        (lambda: Joint("j", None, (0, 0, 0), "xw"), r"Unknown rotation axis letter\(s\) \['w'\].*'xw'.*joint 'j'"),
+        (lambda: Joint("j", None, (0, 0, 0), "xyzx"), "at most 3 rotational DOFs"),
+        (lambda: Joint("j", None, (0, 0, 0), "xx"), "no axis twice in a row"),
+        (lambda: Joint("j", None, (0, 0, 0), 3), "axis string"),
+        (lambda: Joint("j", None, (0, 0), "x"), r"offset of joint 'j'.*shape \(\.\.\., 3\)"),
+        (lambda: Joint("j", None, (0, 0, 0), "zx", limits=[[0, 1]]), r"shape \(2, 2\)"),
+        (lambda: Joint("j", None, (0, 0, 0), "x", limits=[[1, 0]]), "min <= max"),
+        (lambda: Joint("j", None, (0, 0, 0), "zx", limits=ConeTwistLimit()), "only on a 3-DOF joint"),
+        (lambda: Joint("j", None, (0, 0, 0), "zx", dof_labels=("a",)), "2 dof_labels"),
+        (lambda: ConeTwistLimit((0, 0, 0)), "non-zero 3-vector"),
+        (lambda: ConeTwistLimit((0, 1, 0), 4.0), r"max_swing in \[0, pi\]"),
+        (lambda: ConeTwistLimit((0, 1, 0), 1.0, 0.5, -0.5), "twist_min <= twist_max"),
+        (lambda: KinematicChain([]), "at least one joint"),
+        (lambda: KinematicChain([Joint("a"), Joint("b", "c")]), "Unknown parent 'c' of joint 'b'"),
+        (lambda: KinematicChain([Joint("a"), Joint("b", 1)]), "to come before it"),
+        (lambda: KinematicChain([Joint("a"), Joint("a", 0)]), r"unique joint names.*\['a'\]"),
+        (lambda: KinematicChain([Joint("a"), Joint("b")]), "only joint 0 to be the root"),
+        (lambda: KinematicChain([Joint("a", 0)]), "joint 0 .* to be the root"),
+        (lambda: lecture_arm().index("knee"), "Unknown joint 'knee'"),
+        (lambda: lecture_arm(h=(1, 2, 3)), r"shape \(\.\.\., 4\)"),
+    ],
+)
+def test_bad_chain_definitions_raise_value_errors_naming_the_defect(make, match):
+    with pytest.raises(ValueError, match=match):
+        make()
+
+
+# ----------------------------------------------------------------------------- performance
+
+def test_humanoid_forward_kinematics_at_one_pose_is_well_under_a_millisecond():
+    """A slider callback evaluates one pose; the browser is ~2x slower than CPython here."""
+    hum = humanoid()
+    ang = np.random.default_rng(9).uniform(-1, 1, hum.n_dofs)
+    hum.forward_kinematics([0, 1, 0], ang)
+    times = []
+    for _ in range(200):
+        t0 = time.perf_counter()
+        hum.forward_kinematics([0, 1, 0], ang)
+        times.append(time.perf_counter() - t0)
+    assert np.median(times) < 1e-3, f"median {np.median(times) * 1e6:.0f} µs"
