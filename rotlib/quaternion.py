@@ -411,7 +411,13 @@ def _from_matrix_kernel(cols, o):
     tr = r00 + r11
     tr += r22
     # K[i, j] = 4 q_i q_j for an exact rotation; row k = argmax K[k, k] is 4 q_k q, the best conditioned.
-    k = np.argmax(np.stack((tr, r00, r11, r22)), axis=0)
+    # k = argmax of K[k, k] = argmax of (tr, r00, r11, r22), as running comparisons: the pivot is 3 where m3,
+    # else 2 where m2, else 1 where m1, else 0 (np.argmax across rows and np.choose are much slower).
+    m1 = r00 > tr
+    best = np.maximum(tr, r00)
+    m2 = r11 > best
+    np.maximum(best, r11, out=best)
+    m3 = r22 > best
     k00 = 1.0 + tr
     k11 = 2.0 * r00
     k11 += 1.0 - tr
@@ -421,10 +427,10 @@ def _from_matrix_kernel(cols, o):
     k33 += 1.0 - tr
     k01, k02, k03 = r21 - r12, r02 - r20, r10 - r01
     k12, k13, k23 = r10 + r01, r02 + r20, r21 + r12
-    q0 = np.choose(k, (k00, k01, k02, k03))
-    q1 = np.choose(k, (k01, k11, k12, k13))
-    q2 = np.choose(k, (k02, k12, k22, k23))
-    q3 = np.choose(k, (k03, k13, k23, k33))
+    q0, q1, q2, q3 = (
+        np.where(m3, K3, np.where(m2, K2, np.where(m1, K1, K0)))
+        for K0, K1, K2, K3 in ((k00, k01, k02, k03), (k01, k11, k12, k13), (k02, k12, k22, k23), (k03, k13, k23, k33))
+    )
     # Row k has the sign of q_k; fold the normalization and the w >= 0 sign into one scale.
     n = q0 * q0
     n += q1 * q1
