@@ -230,6 +230,9 @@ class KinematicChain:
         Whether the root has the 3 translational DOFs ``T(x0, y0, z0)``
         (``root_pos`` of :meth:`forward_kinematics`).
 
+    The joints are read once, at construction (offsets, DOFs and limits are
+    precomputed into arrays); build a new chain to change them.
+
     Attributes: ``joints``, ``joint_names``, ``parents`` (``-1`` for the root),
     ``dof_names``, ``n_joints``, ``n_dofs`` (rotational, the length of
     ``angles``), ``n_translational_dofs`` (3 or 0), ``n_total_dofs``,
@@ -498,7 +501,8 @@ class KinematicChain:
     def clamp_to_limits(self, angles) -> np.ndarray:
         """``angles`` moved into the joint limits, ``(..., n_dofs)``.
 
-        Euler ranges clip each angle. A :class:`ConeTwistLimit` joint whose
+        Euler ranges clip each angle as given (angles are not wrapped by 2π
+        first: keep slider values inside (-π, π]). A :class:`ConeTwistLimit` joint whose
         rotation is outside is replaced by the nearest allowed rotation
         (:func:`rotlib.constraints.clamp_swing_twist`) expressed in the joint's
         Euler angles (``dofs.upper()``); at gimbal lock any angle triple that

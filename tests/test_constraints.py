@@ -392,6 +392,8 @@ def test_clamps_treat_q_and_minus_q_as_the_same_rotation():
     q, a = random_quats(rng, 300), random_axes(rng, 300)
     assert_quat_close(clamp_swing_twist(q, a, 0.5, -0.3, 0.3), clamp_swing_twist(-q, a, 0.5, -0.3, 0.3), atol=1e-12)
     assert_quat_close(clamp_twist(q, a, -0.3, 0.3), clamp_twist(-q, a, -0.3, 0.3), atol=1e-12)
+    assert (np.sum(clamp_swing_twist(q, a, 0.5, -0.3, 0.3) * q, axis=-1) >= 0).all(), "result on q's hemisphere"
+    assert (np.sum(clamp_swing_twist(-q, a, 0.5, -0.3, 0.3) * -q, axis=-1) >= 0).all(), "result on q's hemisphere"
 
 
 def test_clamp_of_the_singular_180_degree_swing_is_finite_and_allowed():
