@@ -41,7 +41,8 @@ import warnings
 
 import numpy as np
 
-from ._validation import check_euler_seq, check_matrix, check_quat, check_shape
+from ._validation import check_euler_seq, check_matrix, check_quat, check_shape, matrix_floats, quat_floats
+from .quaternion import _canonical, _canonical_floats
 
 __all__ = [
     "GimbalLockWarning",
@@ -179,7 +180,9 @@ def euler_to_matrix(angles, seq: str) -> np.ndarray:
 
 def _wrap(x):
     """Map angles to (-pi, pi]."""
-    return np.pi - np.mod(np.pi - x, 2.0 * np.pi)
+    y = np.pi - np.mod(np.pi - x, 2.0 * np.pi)
+    # mod can round up to exactly 2 pi for an argument a hair below 0
+    return np.where(y <= -np.pi, np.pi, y)
 
 
 def _matrix_to_intrinsic(R: np.ndarray, iseq: str, zero_first: bool):
@@ -227,6 +230,48 @@ def _matrix_to_intrinsic(R: np.ndarray, iseq: str, zero_first: bool):
     return _wrap(a), b, _wrap(c), lock
 
 
+def _wrap_float(x: float) -> float:
+    y = math.pi - (math.pi - x) % (2.0 * math.pi)
+    return math.pi if y <= -math.pi else y
+
+
+def _matrix_to_intrinsic_floats(rows, iseq: str, zero_first: bool):
+    """:func:`_matrix_to_intrinsic` for one matrix given as rows of Python floats (the slider path)."""
+    idx, proper, e, sigma = _FRAMES[iseq]
+
+    def m(r, s):
+        v = rows[idx[r]][idx[s]]
+        return v if sigma[r] * sigma[s] > 0 else -v
+
+    if proper:
+        cb = min(1.0, max(-1.0, m(0, 0)))
+        sb = math.hypot(m(0, 1), m(0, 2))
+        lock = sb < GIMBAL_LOCK_TOL
+        upper = cb >= 0
+        comb = math.atan2(m(2, 1) - m(1, 2), m(1, 1) + m(2, 2)) if upper else math.atan2(m(2, 1) + m(1, 2), m(1, 1) - m(2, 2))
+        a_only = (m(1, 0), -m(2, 0))
+        c_only = (m(0, 1), m(0, 2))
+    else:
+        sb = min(1.0, max(-1.0, m(0, 2)))
+        cb = math.hypot(m(0, 0), m(0, 1))
+        lock = cb < GIMBAL_LOCK_TOL
+        upper = sb >= 0
+        comb = math.atan2(m(2, 1) + m(1, 0), m(1, 1) - m(2, 0)) if upper else math.atan2(m(2, 1) - m(1, 0), m(1, 1) + m(2, 0))
+        a_only = (-m(1, 2), m(2, 2))
+        c_only = (-m(0, 1), m(0, 0))
+    b = math.atan2(sb, cb)
+    sgn = 1.0 if upper else -1.0
+    if zero_first:
+        a = 0.0 if lock else math.atan2(*a_only)
+        c = sgn * (comb - a)
+    else:
+        c = 0.0 if lock else math.atan2(*c_only)
+        a = comb - sgn * c
+    if e < 0:
+        a, b, c = -a, -b, -c
+    return _wrap_float(a), b, _wrap_float(c), lock
+
+
 def _warn_lock(lock, seq, stacklevel):
     if np.any(lock):
         n = int(np.count_nonzero(lock))
@@ -238,9 +283,14 @@ def _warn_lock(lock, seq, stacklevel):
         )
 
 
-def _matrix_to_euler(R: np.ndarray, seq: str, stacklevel: int) -> np.ndarray:
+def _matrix_to_euler(R, seq: str, stacklevel: int) -> np.ndarray:
+    """``R`` is a checked (..., 3, 3) array or, for one matrix, a list of rows of floats."""
     low, intrinsic = check_euler_seq(seq)
     iseq = low if intrinsic else low[::-1]
+    if isinstance(R, list):
+        a, b, c, lock = _matrix_to_intrinsic_floats(R, iseq, zero_first=not intrinsic)
+        _warn_lock(lock, seq, stacklevel + 1)
+        return np.array([a, b, c] if intrinsic else [c, b, a])
     a, b, c, lock = _matrix_to_intrinsic(R, iseq, zero_first=not intrinsic)
     out = np.stack([a, b, c] if intrinsic else [c, b, a], axis=-1)
     _warn_lock(lock, seq, stacklevel + 1)
@@ -261,8 +311,8 @@ def matrix_to_euler(R, seq: str) -> np.ndarray:
     array([10., 20., 30.])
     """
     check_euler_seq(seq)
-    R = check_matrix(R, "R")
-    return _matrix_to_euler(R, seq, stacklevel=2)
+    rows = matrix_floats(R, "R")
+    return _matrix_to_euler(rows if rows is not None else check_matrix(R, "R"), seq, stacklevel=2)
 
 
 def euler_to_quat(angles, seq: str) -> np.ndarray:
@@ -280,9 +330,15 @@ def euler_to_quat(angles, seq: str) -> np.ndarray:
     iseq = low if intrinsic else low[::-1]
     idx, proper, e, sigma = _FRAMES[iseq]
     half = 0.5 * (ang if intrinsic else ang[..., ::-1])
-    cos, sin = np.cos(half), e * np.sin(half)
-    ca, cb, cc = cos[..., 0], cos[..., 1], cos[..., 2]
-    sa, sb, sc = sin[..., 0], sin[..., 1], sin[..., 2]
+    single = ang.ndim == 1
+    if single:  # plain floats for the slider path
+        ha, hb, hc = half.tolist()
+        ca, cb, cc = math.cos(ha), math.cos(hb), math.cos(hc)
+        sa, sb, sc = e * math.sin(ha), e * math.sin(hb), e * math.sin(hc)
+    else:
+        cos, sin = np.cos(half), e * np.sin(half)
+        ca, cb, cc = cos[..., 0], cos[..., 1], cos[..., 2]
+        sa, sb, sc = sin[..., 0], sin[..., 1], sin[..., 2]
     if proper:  # q_x(a) q_y(b) q_x(c)
         w, x, y, z = cb * (ca * cc - sa * sc), cb * (ca * sc + sa * cc), sb * (ca * cc + sa * sc), sb * (sa * cc - ca * sc)
         sv = sigma
@@ -292,11 +348,16 @@ def euler_to_quat(angles, seq: str) -> np.ndarray:
         y = ca * sb * cc - sa * cb * sc
         z = sa * sb * cc + ca * cb * sc
         sv = (e, e, e)  # P q_v with det P = e: P R_n(t) P^T = R_Pn(e t)
+    if single:
+        out = [w, 0.0, 0.0, 0.0]
+        for r, v in enumerate((x, y, z)):
+            out[1 + idx[r]] = v if sv[r] > 0 else -v
+        return np.array(_canonical_floats(*out))
     out = np.empty(ang.shape[:-1] + (4,))
     out[..., 0] = w
     for r, v in enumerate((x, y, z)):
         out[..., 1 + idx[r]] = v if sv[r] > 0 else -v
-    return np.where(out[..., :1] < 0, -out, out)
+    return _canonical(out)
 
 
 def quat_to_euler(q, seq: str) -> np.ndarray:
@@ -309,6 +370,15 @@ def quat_to_euler(q, seq: str) -> np.ndarray:
     array([0. , 0. , 0.5])
     """
     check_euler_seq(seq)
+    f = quat_floats(q, "q")
+    if f is not None:
+        w, x, y, z = f
+        rows = [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+        return _matrix_to_euler(rows, seq, stacklevel=2)
     q = check_quat(q, "q")
     w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
     # The standard unit-quaternion matrix (column vectors), written out here so

@@ -1,5 +1,6 @@
 """Euler / fixed angles: all 24 sequences against scipy, gimbal lock, Jacobian."""
 
+import doctest
 import warnings
 
 import numpy as np
@@ -160,18 +161,20 @@ def test_matrix_to_euler_reproduces_rotations_at_every_distance_from_lock():
 
 
 @given(
-    st.lists(st.floats(-np.pi, np.pi, allow_nan=False), min_size=3, max_size=3),
+    st.lists(st.floats(-4.0, 4.0, allow_nan=False), min_size=3, max_size=3),
     st.sampled_from(EULER_SEQUENCES),
 )
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=500, deadline=None)
 def test_euler_round_trip_property(angles, seq):
     R = euler_to_matrix(angles, seq)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", GimbalLockWarning)
+    with warnings.catch_warnings(record=True) as record:
+        warnings.simplefilter("always", GimbalLockWarning)
         e = matrix_to_euler(R, seq)
         e2 = quat_to_euler(euler_to_quat(angles, seq), seq)
-    assert_rot_close(euler_to_matrix(e, seq), R, atol=1e-13)
-    assert_rot_close(euler_to_matrix(e2, seq), R, atol=1e-13)
+    # within GIMBAL_LOCK_TOL of lock the third angle is zeroed, which costs up to ~that distance
+    atol = 1e-13 + (2 * rotlib.GIMBAL_LOCK_TOL if record else 0.0)
+    assert_rot_close(euler_to_matrix(e, seq), R, atol=atol)
+    assert_rot_close(euler_to_matrix(e2, seq), R, atol=atol)
     assert_quat_close(rotlib.matrix_to_quat(R), euler_to_quat(angles, seq), atol=1e-13)
     assert -np.pi < e[0] <= np.pi and -np.pi < e[2] <= np.pi
     assert _middle_in_range(seq, e[1])
@@ -248,3 +251,26 @@ def test_smallest_singular_value_vanishes_at_gimbal_lock(seq):
 def test_singular_values_away_from_lock_are_all_positive():
     sv = euler_singular_values([0.1, 0.2, 0.3], "xyz")
     assert sv.shape == (3,) and sv[2] > 0.5
+
+
+@pytest.mark.parametrize("seq", EULER_SEQUENCES)
+def test_single_matrix_fast_path_agrees_with_batched_path(seq):
+    angles = np.concatenate([
+        RNG.uniform(-np.pi, np.pi, (20, 3)),
+        [[0.4, m + d, -1.3] for m in _lock_angles(seq) for d in (0.0, 1e-7, -1e-7, 1e-12)],
+    ])
+    R = euler_to_matrix(angles, seq)
+    q = euler_to_quat(angles, seq)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", GimbalLockWarning)
+        batched = matrix_to_euler(R, seq)
+        batched_q = quat_to_euler(q, seq)
+        for i in range(len(angles)):
+            np.testing.assert_allclose(matrix_to_euler(R[i], seq), batched[i], atol=1e-15)
+            np.testing.assert_allclose(quat_to_euler(q[i], seq), batched_q[i], atol=1e-15)
+            np.testing.assert_allclose(euler_to_quat(angles[i], seq), q[i], atol=1e-15)
+
+
+def test_docstring_examples_run():
+    result = doctest.testmod(rotlib.euler)
+    assert result.attempted > 0 and result.failed == 0

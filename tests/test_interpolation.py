@@ -2,6 +2,8 @@
 
 import warnings
 
+import doctest
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -314,3 +316,10 @@ def test_interpolate_euler_warns_at_gimbal_lock():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         interpolate(R0, np.eye(3), 0.5, method="slerp")
+
+
+def test_docstring_examples_run():
+    import rotlib.interpolation
+
+    result = doctest.testmod(rotlib.interpolation)
+    assert result.attempted > 0 and result.failed == 0

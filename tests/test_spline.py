@@ -1,5 +1,7 @@
 """Squad splines: through the keys, C1 at interior keys, slerp for two keys."""
 
+import doctest
+
 import numpy as np
 import pytest
 
@@ -139,3 +141,10 @@ def test_spline_bad_input():
         quat_spline(np.zeros((3, 4)), 0.5)
     with pytest.raises(ValueError, match="finite"):
         quat_spline(keys, np.nan)
+
+
+def test_docstring_examples_run():
+    import rotlib.spline
+
+    result = doctest.testmod(rotlib.spline)
+    assert result.attempted > 0 and result.failed == 0

@@ -2,6 +2,8 @@
 
 import math
 
+import doctest
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -188,3 +190,10 @@ def test_angular_distance_property_left_invariant(seed, angle):
     assert abs(angular_distance(q, rotlib.quat_multiply(q, r)) - expected) < 1e-12
     # the distance is invariant under a common rotation on the left
     assert abs(angular_distance(rotlib.quat_multiply(p, q), rotlib.quat_multiply(p, rotlib.quat_multiply(q, r))) - expected) < 1e-12
+
+
+def test_docstring_examples_run():
+    import rotlib.statistics
+
+    result = doctest.testmod(rotlib.statistics)
+    assert result.attempted > 0 and result.failed == 0
