@@ -12,6 +12,8 @@ def test_placeholders_ask_to_be_replaced():
         fb = check(...)
         assert not fb and "placeholder" in fb.message
         assert not check(None)
+    fb = nb04.check_clamp(lambda angles: ...)  # the shipped cell: a function returning the placeholder
+    assert not fb and "placeholder" in fb.message
 
 
 def test_moving_equivalent_solution_passes_and_is_the_same_matrix():

@@ -155,7 +155,10 @@ def check_clamp(answer) -> Feedback:
     for case in _CLAMP_CASES:
         expected = np.clip(case, lo, hi)
         try:
-            got = np.asarray(answer(np.array(case)), dtype=float)
+            result = answer(np.array(case))
+            if not_answered(result):
+                return _placeholder_feedback("the clamped angles in your function's return statement")
+            got = np.asarray(result, dtype=float)
         except Exception as exc:  # the student's code: report, don't crash
             return Feedback(False, f"your function raised {type(exc).__name__}: {exc} for angles {case}.")
         if got.shape != (3,):
