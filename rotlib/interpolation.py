@@ -33,6 +33,8 @@ import math
 import numpy as np
 
 from ._validation import (
+    angle_float,
+    axis_floats,
     check_angle,
     check_axis,
     check_euler_seq,
@@ -302,6 +304,9 @@ def axis_angle_interp(axis1, angle1, axis2, angle2, t):
     >>> np.round(axis, 6) + 0.0, round(float(angle), 6)
     (array([0.707107, 0.707107, 0.      ]), 1.570796)
     """
+    fast = _axis_angle_interp_floats(axis1, angle1, axis2, angle2, t)
+    if fast is not None:
+        return fast
     A1 = check_axis(axis1, "axis1")
     A2 = check_axis(axis2, "axis2")
     th1 = check_angle(angle1, "angle1")
@@ -322,6 +327,32 @@ def axis_angle_interp(axis1, angle1, axis2, angle2, t):
     kphi = np.broadcast_to(t * phi, shape)[..., None]
     axis = np.cos(kphi) * A1 + np.sin(kphi) * np.cross(Bhat, A1)
     return axis / np.linalg.norm(axis, axis=-1, keepdims=True), np.broadcast_to(angle, shape)
+
+
+def _axis_angle_interp_floats(axis1, angle1, axis2, angle2, t):
+    """:func:`axis_angle_interp` on Python floats for single axes and a scalar t, else None."""
+    a = axis_floats(axis1, "axis1")
+    b = axis_floats(axis2, "axis2") if a is not None else None
+    th1 = angle_float(angle1, "angle1") if b is not None else None
+    th2 = angle_float(angle2, "angle2") if th1 is not None else None
+    k = angle_float(t, "t") if th2 is not None else None
+    if k is None:
+        return None
+    (x1, y1, z1), (x2, y2, z2) = a, b
+    B = (y1 * z2 - z1 * y2, z1 * x2 - x1 * z2, x1 * y2 - y1 * x2)
+    nB = math.sqrt(B[0] ** 2 + B[1] ** 2 + B[2] ** 2)
+    phi = math.atan2(nB, x1 * x2 + y1 * y2 + z1 * z2)
+    if nB < 1e-12:
+        bx, by, bz = _perpendicular(np.array(a)).tolist()
+    else:
+        bx, by, bz = B[0] / nB, B[1] / nB, B[2] / nB
+    c, s = math.cos(k * phi), math.sin(k * phi)
+    # Rodrigues: cos(k phi) A1 + sin(k phi) (B x A1)
+    ax = c * x1 + s * (by * z1 - bz * y1)
+    ay = c * y1 + s * (bz * x1 - bx * z1)
+    az = c * z1 + s * (bx * y1 - by * x1)
+    n = math.sqrt(ax * ax + ay * ay + az * az)
+    return np.array([ax / n, ay / n, az / n]), np.float64((1.0 - k) * th1 + k * th2)
 
 
 def expmap_lerp(v0, v1, t) -> np.ndarray:

@@ -323,3 +323,15 @@ def test_docstring_examples_run():
 
     result = doctest.testmod(rotlib.interpolation)
     assert result.attempted > 0 and result.failed == 0
+
+
+def test_axis_angle_interp_single_path_agrees_with_batched_path():
+    rng = np.random.default_rng(3)
+    A1, A2 = rng.normal(size=(20, 3)), rng.normal(size=(20, 3))
+    A2[0], A2[1] = A1[0], -2 * A1[1]  # parallel, antiparallel
+    th1, th2, t = rng.uniform(-3, 3, 20), rng.uniform(-3, 3, 20), rng.uniform(-0.5, 1.5, 20)
+    axes, angles = axis_angle_interp(A1, th1, A2, th2, t)
+    for i in range(20):
+        axis, angle = axis_angle_interp(A1[i], float(th1[i]), A2[i], float(th2[i]), float(t[i]))
+        np.testing.assert_allclose(axis, axes[i], atol=1e-15)
+        np.testing.assert_allclose(angle, angles[i], atol=1e-15)
