@@ -185,11 +185,13 @@ def norm2_valid(n2: np.ndarray) -> bool:
     return bool(n2.min() >= QUAT_ZERO_TOL * QUAT_ZERO_TOL) and _isfinite(n2.max())
 
 
-def quat_floats(q, name: str = "q", normalize: bool = True):
+def quat_floats(q, name: str = "q", normalize: bool = True, allow_zero: bool = False):
     """A single quaternion as four Python floats ``(w, x, y, z)``, or ``None`` for batched input.
 
     The fast path of the single-rotation functions: the same checks and messages
-    as :func:`check_quat`, without numpy overhead.
+    as :func:`check_quat`, without numpy overhead. ``allow_zero=True`` (with
+    ``normalize=False``) is for the algebra, where ``[0, 0, 0, 0]`` is a valid
+    quaternion (the pure quaternion of the origin, ``[0, p]`` with ``p = 0``).
     """
     a = _as_float_array(q, name)
     if a.shape != (4,):
@@ -199,7 +201,11 @@ def quat_floats(q, name: str = "q", normalize: bool = True):
     w, x, y, z = a.tolist()
     n2 = w * w + x * x + y * y + z * z
     if not _isfinite(n2):  # NaN/inf (raises) or overflow (rescaled) on the general path
+        if allow_zero:
+            return tuple(check_shape(a, (4,), name, "quaternion").tolist())
         return tuple(check_quat(a, name, normalize).tolist())
+    if allow_zero:
+        return w, x, y, z
     if n2 < QUAT_ZERO_TOL * QUAT_ZERO_TOL:
         raise _zero_quat_error(name)
     if normalize:

@@ -10,11 +10,14 @@ Conventions
 - ``q`` and ``-q`` are the same rotation (the double cover); conversions *to*
   quaternions return the canonical one with ``w >= 0``
   (:func:`quat_canonical`).
-- Where a rotation is meant (:func:`quat_rotate`, :func:`quat_to_matrix`)
-  non-unit, non-zero quaternions are normalized first. The algebra
-  (:func:`quat_multiply`, :func:`quat_conjugate`, :func:`quat_inverse`) works
-  on any non-zero quaternion as it is. Zero or non-finite quaternions raise
-  ``ValueError``.
+- Where a rotation is meant (:func:`quat_rotate`, :func:`quat_to_matrix`,
+  :func:`quat_normalize`, ...) non-unit, non-zero quaternions are normalized
+  first, and zero quaternions raise ``ValueError`` (they are no rotation).
+  The algebra works on quaternions as they are: :func:`quat_multiply` and
+  :func:`quat_conjugate` accept any finite quaternion, the zero one included
+  (the pure quaternion ``[0, p]`` of the origin ``p = 0`` is legitimate in
+  ``q [0, p] q^{-1}``); :func:`quat_inverse` needs ``q != 0``. Non-finite
+  entries and wrong shapes always raise ``ValueError``.
 - Composition: first rotating by ``q1`` and then by ``q2`` is
   ``q3 = q2 q1`` (``quat_multiply(q2, q1)``), as the slides say.
 
@@ -44,6 +47,7 @@ from ._validation import (
     check_quat,
     check_quat_norm2,
     check_quat_shape,
+    check_shape,
     check_vector,
     check_vector_shape,
     ROTATION_TOL,
@@ -95,14 +99,14 @@ def quat_multiply(q1, q2) -> np.ndarray:
         w_1 \mathbf v_2 + w_2 \mathbf v_1 + \mathbf v_1 \times \mathbf v_2 \end{bmatrix}
 
     Associative, not commutative; ``|q1 q2| = |q1| |q2|``. Inputs are not
-    normalized (this is the algebra); for unit quaternions ``quat_multiply(q2, q1)``
+    normalized and may be zero (this is the algebra); for unit quaternions ``quat_multiply(q2, q1)``
     is "first q1, then q2". Broadcasts over leading dimensions.
 
     >>> quat_multiply([0, 1, 0, 0], [0, 0, 1, 0])   # i j = k
     array([0., 0., 0., 1.])
     """
-    f1 = quat_floats(q1, "q1", normalize=False)
-    f2 = quat_floats(q2, "q2", normalize=False) if f1 is not None else None
+    f1 = quat_floats(q1, "q1", normalize=False, allow_zero=True)
+    f2 = quat_floats(q2, "q2", normalize=False, allow_zero=True) if f1 is not None else None
     if f2 is not None:
         w1, x1, y1, z1 = f1
         w2, x2, y2, z2 = f2
@@ -112,8 +116,8 @@ def quat_multiply(q1, q2) -> np.ndarray:
             w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
             w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
         ])
-    a = check_quat(q1, "q1", normalize=False)
-    b = check_quat(q2, "q2", normalize=False)
+    a = check_shape(q1, (4,), "q1", "quaternion")
+    b = check_shape(q2, (4,), "q2", "quaternion")
     w1, x1, y1, z1 = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
     w2, x2, y2, z2 = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
     out = np.empty(np.broadcast_shapes(a.shape, b.shape))
@@ -130,7 +134,7 @@ def quat_conjugate(q) -> np.ndarray:
     >>> quat_conjugate([1, 2, 3, 4])
     array([ 1., -2., -3., -4.])
     """
-    a = check_quat(q, "q", normalize=False)
+    a = check_shape(q, (4,), "q", "quaternion")
     out = -a
     out[..., 0] = a[..., 0]
     return out
@@ -471,6 +475,7 @@ def _matrix_to_quat_floats(rows):
 class Quaternion:
     r"""A quaternion ``[w, x, y, z]`` with the notation of the slides, a thin layer over the functions.
 
+    ``Quaternion(w, x, y, z)``; ``Quaternion.pure(p)`` is ``[0, p]``.
     ``q1 * q2`` is the Hamilton product, ``q.conjugate()`` is ``q*``,
     ``q.inverse()`` is ``q* / |q|^2``, ``q.rotate(p)`` is ``q [0, p] q^{-1}``.
     Every method calls the functional API (:func:`quat_multiply`, ...), so
@@ -489,15 +494,17 @@ class Quaternion:
     """
 
     __slots__ = ("_q",)
-    __array_priority__ = 100.0  # so ndarray * Quaternion defers to __rmul__
+    # numpy defers binary operators to us (so ndarray * Quaternion is not an element-wise product);
+    # np.asarray(q) still works through __array__.
+    __array_ufunc__ = None
 
     def __init__(self, w=1.0, x=0.0, y=0.0, z=0.0):
-        self._q = check_quat([w, x, y, z], "Quaternion", normalize=False)
+        self._q = check_shape([w, x, y, z], (4,), "Quaternion", "quaternion")
 
     @classmethod
     def from_array(cls, q) -> "Quaternion":
-        """Wrap a ``(4,)`` array ``[w, x, y, z]`` (not normalized)."""
-        a = check_quat(q, "q", normalize=False)
+        """Wrap a ``(4,)`` array ``[w, x, y, z]`` (not normalized; zero allowed, as in the algebra)."""
+        a = check_shape(q, (4,), "q", "quaternion")
         if a.shape != (4,):
             raise ValueError(f"Expected a single quaternion q with shape (4,), got {a.shape}")
         return cls._wrap(a)
@@ -507,6 +514,14 @@ class Quaternion:
         obj = cls.__new__(cls)
         obj._q = a
         return obj
+
+    @classmethod
+    def pure(cls, p) -> "Quaternion":
+        """The pure quaternion ``q_p = [0, p]`` of a point ``p`` (slide "Quaternion Rotation")."""
+        v = check_vector(p, "p")
+        if v.shape != (3,):
+            raise ValueError(f"Expected a single point p with shape (3,), got {v.shape}")
+        return cls._wrap(np.concatenate([[0.0], v]))
 
     @classmethod
     def identity(cls) -> "Quaternion":
@@ -639,7 +654,9 @@ class Quaternion:
         n = math.sqrt(w * w + x * x + y * y + z * z)
         vn = math.sqrt(x * x + y * y + z * z)
         angle = 2.0 * math.degrees(math.atan2(vn, abs(w)))
-        if vn < 1e-12 * n:
+        if n == 0:
+            comment = "zero quaternion, no rotation"
+        elif vn <= 1e-12 * n:
             comment = "identity rotation" if abs(n - 1) < 1e-9 else f"|q| = {n:.4g}, no rotation"
         else:
             sgn = 1.0 if w >= 0 else -1.0
