@@ -143,7 +143,7 @@ class Scene3D(_Displayable):
     scene and returns it.
     """
 
-    def __init__(self, width=420, height=320, axes=True, axis_length=1.5, camera_position=(2.6, 1.9, 3.2),
+    def __init__(self, width=420, height=320, axes=True, axis_length=1.5, camera_position=(2.3, 1.7, 2.8),
                  background="#ffffff", up=(0.0, 1.0, 0.0), fov=45.0):
         self.axes = Triad(length=axis_length, labels=True, radius=0.012, opacity=0.9) if axes else None
         # The light's target and shadow (with its camera) are passed explicitly
@@ -167,6 +167,7 @@ class Scene3D(_Displayable):
         self.renderer = three.Renderer(
             scene=self.scene, camera=self.camera, controls=[self.controls],
             width=int(width), height=int(height), antialias=True,
+            layout={"border": "1px solid #e0e0e0", "margin": "2px"},
         )
         self.widget = self.renderer
 

@@ -1,0 +1,316 @@
+"""A real JupyterLab server for the browser tests, and how to drive a notebook in it.
+
+``start_lab(root, port)`` runs ``python -m jupyterlab`` from this virtualenv
+(with the pinned ipywidgets and jupyter-threejs lab extensions it has
+installed) on 127.0.0.1 with a random token, isolated settings (no news
+pop-ups, no notebook windowing so every output is in the DOM) and
+``PYTHONPATH`` pointing at the repository so the CPython kernel imports this
+``rotlib``. ``LabNotebook`` opens a notebook in a Playwright page, runs all
+cells through the Run menu, and inspects outputs, 3D views and sliders.
+
+Shared by tests/browser/test_jupyterlab.py and tests/benchmarks/bench_slider_latency.py.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import secrets
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+import nbformat
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from browser_support import element_pixels, free_port, images_differ, image_is_nonblank, wait_for_http  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[2]
+
+# Text that must never appear in a notebook's outputs.
+OUTPUT_ERRORS = (
+    "Error displaying widget",
+    "can not be instantiated",
+    "Traceback",
+    "is not registered",
+    "Failed to load model class",
+    "model not found",
+)
+# Console errors that mean the widget / 3D stack is broken (pythreejs #389, #400, #402).
+CONSOLE_ERRORS = (
+    "can not be instantiated",
+    "Error setting state",
+    "Could not create a model",
+    "Could not create view",
+    "Error creating widget",
+    "is not registered",
+    "Failed to load model class",
+    "WebGL",
+)
+# Known noise in plain JupyterLab: the JupyterLite kernel's lab extension is
+# installed in this venv (for the site build) but cannot load outside JupyterLite.
+CONSOLE_NOISE = ("@jupyterlite/",)
+# The notebook panel in front (others may be open in hidden tabs).
+PANEL = ".jp-NotebookPanel:not(.lm-mod-hidden)"
+
+
+def _write(path: Path, obj) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(obj), encoding="utf-8")
+
+
+class LabServer:
+    def __init__(self, root: Path, port: int | None = None, log_path: Path | None = None):
+        self.root = Path(root)
+        self.port = port or free_port(8200, 8299)
+        self.token = secrets.token_hex(12)
+        self.base = f"http://127.0.0.1:{self.port}"
+        cfg = self.root.parent / (self.root.name + "-jupyter-config")
+        _write(cfg / "settings" / "@jupyterlab" / "notebook-extension" / "tracker.jupyterlab-settings",
+               {"windowingMode": "none"})
+        _write(cfg / "settings" / "@jupyterlab" / "apputils-extension" / "notification.jupyterlab-settings",
+               {"fetchNews": "false", "checkForUpdates": False})
+        _write(cfg / "config" / "labconfig" / "page_config.json",
+               {"disabledExtensions": {"@jupyterlite/pyodide-kernel-extension": True}})
+        env = dict(os.environ)
+        env.update(
+            PYTHONPATH=str(REPO) + os.pathsep + env.get("PYTHONPATH", ""),
+            JUPYTER_CONFIG_DIR=str(cfg / "config"),
+            JUPYTERLAB_SETTINGS_DIR=str(cfg / "settings"),
+            JUPYTERLAB_WORKSPACES_DIR=str(cfg / "workspaces"),
+            JUPYTER_RUNTIME_DIR=str(cfg / "runtime"),
+            PYDEVD_DISABLE_FILE_VALIDATION="1",
+        )
+        self.log_path = log_path or (cfg / "server.log")
+        self._log = open(self.log_path, "wb")
+        cmd = [
+            sys.executable, "-m", "jupyterlab", "--no-browser", "--allow-root",
+            f"--port={self.port}", "--port-retries=0", "--ServerApp.ip=127.0.0.1",
+            f"--IdentityProvider.token={self.token}", f"--ServerApp.root_dir={self.root}",
+            "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
+            "--ServerApp.shutdown_no_activity_timeout=1800",
+        ]
+        self.proc = subprocess.Popen(cmd, env=env, stdout=self._log, stderr=subprocess.STDOUT, cwd=str(self.root),
+                                     start_new_session=True)
+        try:
+            wait_for_http(f"{self.base}/api/status?token={self.token}", timeout=120, proc=self.proc)
+        except Exception:
+            self.stop()
+            raise
+
+    def api(self, path, method="GET"):
+        req = urllib.request.Request(f"{self.base}{path}", method=method,
+                                     headers={"Authorization": f"token {self.token}"})
+        with urllib.request.urlopen(req, timeout=10) as r:
+            body = r.read()
+        return json.loads(body) if body else None
+
+    def url(self, notebook: str) -> str:
+        # ?reset: start from an empty workspace (no tabs restored from an earlier notebook).
+        return f"{self.base}/lab/tree/{notebook}?reset&token={self.token}"
+
+    def shutdown_kernels(self):
+        for s in self.api("/api/sessions") or []:
+            self.api(f"/api/sessions/{s['id']}", method="DELETE")
+        for k in self.api("/api/kernels") or []:
+            self.api(f"/api/kernels/{k['id']}", method="DELETE")
+
+    def stop(self):
+        if self.proc.poll() is None:
+            try:
+                self.shutdown_kernels()
+            except Exception:
+                pass
+            self.proc.terminate()
+            try:
+                self.proc.wait(20)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(10)
+        self._log.close()
+
+    def log_tail(self, n=40):
+        try:
+            return "\n".join(self.log_path.read_text(errors="replace").splitlines()[-n:])
+        except OSError:
+            return ""
+
+
+class LabNotebook:
+    """One notebook open in JupyterLab in a Playwright page."""
+
+    def __init__(self, page, server: LabServer, name: str):
+        self.page, self.server, self.name = page, server, name
+
+    def open(self, timeout=90):
+        page = self.page
+        page.goto(self.server.url(self.name))
+        page.wait_for_selector(f"{PANEL} .jp-Notebook", timeout=timeout * 1000)
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            # A notebook without a kernelspec asks which kernel to start.
+            dialog = page.locator(".jp-Dialog .jp-mod-accept")
+            if dialog.count():
+                dialog.first.click()
+            ks = [k for k in self.server.api("/api/kernels") if k.get("execution_state") == "idle"]
+            if ks and page.locator(".jp-Notebook-ExecutionIndicator[data-status='idle']").count():
+                return
+            time.sleep(0.25)
+        raise TimeoutError(f"{self.name}: kernel did not reach idle within {timeout} s")
+
+    def run_all(self, timeout=180):
+        page = self.page
+        page.locator(f"{PANEL} .jp-Notebook").first.click(position={"x": 5, "y": 5})
+        page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
+        page.locator(".lm-Menu-item:not(.lm-mod-disabled) .lm-Menu-itemLabel", has_text="Run All Cells").first.click()
+        # Started: some prompt shows [*] or a number. Finished: none shows [*],
+        # the kernel is idle, and that holds for a second.
+        page.wait_for_function(
+            "PANEL => [...document.querySelectorAll(PANEL + ' .jp-CodeCell .jp-InputPrompt')].some(e => /\\[(\\*|\\d+)\\]/.test(e.textContent))",
+            arg=PANEL,
+            timeout=timeout * 1000,
+        )
+        deadline = time.monotonic() + timeout
+        calm_since = None
+        while time.monotonic() < deadline:
+            busy = page.evaluate(
+                "PANEL => [...document.querySelectorAll(PANEL + ' .jp-CodeCell .jp-InputPrompt')].some(e => e.textContent.includes('*'))",
+                PANEL,
+            )
+            idle = page.locator(".jp-Notebook-ExecutionIndicator[data-status='idle']").count() > 0
+            if not busy and idle:
+                calm_since = calm_since or time.monotonic()
+                if time.monotonic() - calm_since > 1.0:
+                    return
+            else:
+                calm_since = None
+            time.sleep(0.2)
+        raise TimeoutError(f"{self.name}: run all did not finish within {timeout} s")
+
+    def output_problems(self):
+        """Error texts in the outputs (widget failures, tracebacks, error outputs)."""
+        texts = self.page.evaluate(
+            "PANEL => [...document.querySelectorAll(PANEL + ' .jp-OutputArea-output')].map(e => e.innerText)", PANEL
+        )
+        found = []
+        for t in texts:
+            for needle in OUTPUT_ERRORS:
+                if needle in t:
+                    found.append(t.strip()[:600])
+                    break
+        return found
+
+    def stderr_outputs(self):
+        return self.page.evaluate(
+            "PANEL => [...document.querySelectorAll(PANEL + \" [data-mime-type='application/vnd.jupyter.stderr']\")]"
+            ".map(e => e.innerText.slice(0, 300))", PANEL
+        )
+
+    def views(self):
+        """Locators of every pythreejs view (the element holding its canvas)."""
+        loc = self.page.locator(f"{PANEL} .jp-OutputArea-output .jupyter-threejs")
+        return [loc.nth(i) for i in range(loc.count())]
+
+    def view_images(self):
+        out = []
+        for v in self.views():
+            v.scroll_into_view_if_needed()
+            out.append(element_pixels(v))
+        return out
+
+    def wait_views_rendered(self, timeout=30):
+        """Wait until every 3D view shows a picture; return the list of images."""
+        deadline = time.monotonic() + timeout
+        imgs = []
+        while time.monotonic() < deadline:
+            imgs = self.view_images()
+            if imgs and all(image_is_nonblank(i) for i in imgs):
+                return imgs
+            time.sleep(0.5)
+        return imgs
+
+    def sliders(self):
+        loc = self.page.locator(f"{PANEL} .jp-OutputArea-output .widget-slider .noUi-handle")
+        return [loc.nth(i) for i in range(loc.count())]
+
+    def nudge_slider(self, handle, presses=12):
+        """Move a slider by keyboard; returns True if its value changed."""
+        before = handle.get_attribute("aria-valuenow")
+        handle.scroll_into_view_if_needed()
+        handle.focus()
+        for key in ("ArrowRight", "ArrowLeft"):
+            for _ in range(presses):
+                handle.press(key)
+            if handle.get_attribute("aria-valuenow") != before:
+                return True
+        return False
+
+    def wait_view_change(self, before, timeout=10):
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            after = self.view_images()
+            if len(after) != len(before) or any(images_differ(a, b) for a, b in zip(before, after)):
+                return True
+            time.sleep(0.3)
+        return False
+
+    def full_screenshot(self, path: Path, max_height=12000):
+        page = self.page
+        height = page.evaluate(
+            "() => { const o = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-WindowedPanel-outer');"
+            " return o ? o.scrollHeight : document.body.scrollHeight; }"
+        )
+        vp = page.viewport_size
+        page.set_viewport_size({"width": vp["width"], "height": int(min(height + 160, max_height))})
+        page.evaluate("() => { const o = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-WindowedPanel-outer'); if (o) o.scrollTop = 0; }")
+        time.sleep(1.0)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(path))
+        page.set_viewport_size(vp)
+
+
+def sample_notebook() -> nbformat.NotebookNode:
+    """A notebook exercising every rotlib.viz building block (kept beside the lecture notebooks)."""
+    cells = [
+        "import numpy as np\nimport rotlib\nfrom rotlib import viz",
+        "view = viz.make_scene()\n"
+        "body = view.add(viz.body_with_triad())\n"
+        "theta, out = viz.angle_slider(\"θ\", 30), viz.readout()\n"
+        "def update(deg):\n"
+        "    q = rotlib.axis_angle_to_quat([0, 1, 0], np.radians(deg))\n"
+        "    body.set_quaternion(q)\n"
+        "    out.show(q=q, R=rotlib.quat_to_matrix(q))\n"
+        "viz.link([theta], update)\n"
+        "viz.layout(view, [theta], out)",
+        "view2 = viz.make_scene()\n"
+        "g = view2.add(viz.gimbal(\"ZYX\"))\n"
+        "sl = [viz.angle_slider(n, v) for n, v in zip(\"abc\", (30, 60, 20))]\n"
+        "viz.link(sl, lambda a, b, c: g.set_angles(*np.radians([a, b, c])))\n"
+        "viz.layout(view2, sl)",
+        "view3 = viz.make_scene()\n"
+        "qs = rotlib.axis_angle_to_quat([0, 0, 1], np.linspace(0, 2, 11))\n"
+        "trail = view3.add(viz.orientation_trail(qs))\n"
+        "cone = view3.add(viz.swing_cone([1, 0, 0], np.radians(40)))\n"
+        "ar = view3.add(viz.arrow([0, 0, 1.2], color=\"#9467bd\"))\n"
+        "p = viz.play_control(11)\n"
+        "p.observe(lambda k: trail.set_current(qs[k]))\n"
+        "viz.layout(view3, [p])",
+        "view4 = viz.make_scene()\n"
+        "ch = view4.add(viz.chain_view(3))\n"
+        "shear = viz.angle_slider(\"bend\", 20, -90, 90)\n"
+        "def bend(deg):\n"
+        "    R = rotlib.axis_angle_to_matrix([0, 0, 1], np.radians(deg))\n"
+        "    T = np.tile(np.eye(4), (3, 1, 1))\n"
+        "    T[1, :3, :3], T[1, :3, 3] = R, [0, 0.6, 0]\n"
+        "    T[2, :3, :3], T[2, :3, 3] = R, [0, 0.6, 0] + R @ [0, 0.6, 0]\n"
+        "    ch.set_transforms(T)\n"
+        "viz.link([shear], bend)\n"
+        "viz.layout(view4, [shear])",
+    ]
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
+    return nb

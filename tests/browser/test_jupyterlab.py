@@ -1,0 +1,92 @@
+"""Issue 4, browser test 1 (and 5): every notebook in a real JupyterLab, real kernel, real widget front ends.
+
+One JupyterLab server per session (this virtualenv's pinned ipywidgets /
+jupyterlab_widgets / jupyter-threejs extensions, CPython ipykernel) serves a
+temporary copy of notebooks/ plus a sample notebook that uses every
+rotlib.viz building block. For each notebook, headless Chromium opens it,
+runs all cells from the Run menu and checks:
+
+- no "Error displaying widget" / "can not be instantiated" / traceback in the outputs;
+- no uncaught page errors, no widget-manager / WebGL errors in the console;
+- at least one pythreejs view, and every view has rendered a picture (pixels, not a flat fill);
+- moving a slider (keyboard on its handle) changes a rendered image.
+
+A screenshot of each notebook after "run all" goes to
+tests/artifacts/screenshots/<notebook>.png (tools/make_screenshots.py copies
+them into docs/screenshots/ for the README).
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import nbformat
+import pytest
+
+from browser_support import PageErrors, image_is_nonblank
+from lab_support import CONSOLE_ERRORS, CONSOLE_NOISE, REPO, LabNotebook, LabServer, sample_notebook
+
+NOTEBOOK_DIR = REPO / "notebooks"
+ARTIFACTS = REPO / "tests" / "artifacts" / "screenshots"
+SAMPLE = "zz-viz-building-blocks.ipynb"
+RUN_TIMEOUT = 180  # seconds per notebook
+
+
+def notebook_names():
+    return [p.name for p in sorted(NOTEBOOK_DIR.glob("*.ipynb"))] + [SAMPLE]
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory):
+    root = tmp_path_factory.mktemp("lab") / "notebooks"
+    root.mkdir()
+    for p in NOTEBOOK_DIR.glob("*.ipynb"):
+        shutil.copy(p, root / p.name)
+    nbformat.write(sample_notebook(), str(root / SAMPLE))
+    server = LabServer(root)
+    yield server
+    server.stop()
+
+
+@pytest.mark.parametrize("name", notebook_names())
+def test_notebook_runs_renders_and_responds_in_jupyterlab(lab, browser, name):
+    context = browser.new_context(viewport={"width": 1280, "height": 1000})
+    page = context.new_page()
+    errors = PageErrors(page)
+    nb = LabNotebook(page, lab, name)
+    try:
+        nb.open()
+        nb.run_all(timeout=RUN_TIMEOUT)
+
+        problems = nb.output_problems()
+        assert not problems, f"{name}: error outputs after run all:\n" + "\n---\n".join(problems)
+
+        views = nb.views()
+        assert views, f"{name}: no pythreejs view in the outputs"
+        images = nb.wait_views_rendered(timeout=30)
+        blank = [i for i, img in enumerate(images) if not image_is_nonblank(img)]
+        assert not blank, f"{name}: 3D views {blank} (of {len(images)}) show no picture"
+
+        sliders = nb.sliders()
+        assert sliders, f"{name}: no ipywidgets slider to move"
+        moved_view = False
+        for handle in sliders[:4]:
+            before = nb.view_images()
+            if nb.nudge_slider(handle) and nb.wait_view_change(before, timeout=8):
+                moved_view = True
+                break
+        assert moved_view, f"{name}: moving the first sliders by keyboard changed no 3D view"
+
+        late = nb.output_problems()
+        assert not late, f"{name}: error outputs after moving a slider:\n" + "\n---\n".join(late)
+        assert not errors.page_errors, f"{name}: uncaught page errors:\n{errors.report()}"
+        bad_console = [e for e in errors.matching(*CONSOLE_ERRORS) if not any(n in e for n in CONSOLE_NOISE)]
+        assert not bad_console, f"{name}: widget/3D errors in the console:\n" + "\n".join(bad_console)
+    finally:
+        try:
+            nb.full_screenshot(ARTIFACTS / (Path(name).stem + ".png"))
+        except Exception as exc:  # the screenshot is an artifact, not the assertion
+            print(f"screenshot of {name} failed: {exc}")
+        context.close()
+        lab.shutdown_kernels()
