@@ -12,10 +12,18 @@ with Shoemake's intermediate control points
     s_i = q_i \exp\!\Big(-\frac{\log(q_i^{-1} q_{i+1}) + \log(q_i^{-1} q_{i-1})}{4}\Big),
     \qquad s_0 = q_0,\ s_{K-1} = q_{K-1}.
 
+For keyframes at unequal times ``t_i`` (intervals ``d_i = t_{i+1} - t_i``) the
+two logs are weighted, ``-(d_{i-1} L_+ + d_i L_-) / (2 (d_{i-1} + d_i))`` with
+``L_+ = log(q_i^{-1} q_{i+1})``, ``L_- = log(q_i^{-1} q_{i-1})``; this equals
+Shoemake's formula for equal intervals and keeps the angular velocity
+continuous in time. (Squad's velocity at the start of a segment is
+``q_i (L_+ + 2 log(q_i^{-1} s_i)) / d_i`` and at the end of the previous one
+``q_i (-L_- - 2 log(q_i^{-1} s_i)) / d_{i-1}``; setting them equal gives the weights.)
+
 ``log`` of a unit quaternion is the pure quaternion ``[0, (theta/2) r]`` (half
 the rotation vector) and ``exp`` its inverse. The curve passes through every
 keyframe, and its angular velocity is continuous at the interior keyframes
-for equally spaced keys (C1). With only two keyframes it is slerp.
+(C1). With only two keyframes it is slerp.
 
 Before anything else the keyframes are made sign-consistent
 (``q_i . q_{i+1} >= 0``, flipping ``q_{i+1}`` to ``-q_{i+1}`` where needed), so
@@ -60,11 +68,13 @@ def make_sign_consistent(keyframes) -> np.ndarray:
     return q * sign[:, None]
 
 
-def squad_control_points(keyframes) -> np.ndarray:
-    """Shoemake's intermediate quaternions ``s_i`` ``(K, 4)`` for sign-consistent keyframes.
+def squad_control_points(keyframes, times=None) -> np.ndarray:
+    """Shoemake's intermediate quaternions ``s_i`` ``(K, 4)`` of the sign-consistent keyframes.
 
     ``s_i = q_i exp(-(log(q_i^-1 q_{i+1}) + log(q_i^-1 q_{i-1})) / 4)`` for the
-    interior keys, ``s_0 = q_0`` and ``s_{K-1} = q_{K-1}`` at the ends.
+    interior keys, ``s_0 = q_0`` and ``s_{K-1} = q_{K-1}`` at the ends. With
+    ``times`` (strictly increasing, one per key) the two logs are weighted by
+    the neighbouring intervals, as in the module docstring.
 
     >>> import numpy as np
     >>> squad_control_points([[1, 0, 0, 0], [0, 0, 0, 1]]) + 0.0     # two keys: s_i = q_i
@@ -76,10 +86,26 @@ def squad_control_points(keyframes) -> np.ndarray:
     if q.shape[0] > 2:
         qi, prev, nxt = q[1:-1], q[:-2], q[2:]
         inv = qi * _CONJ
-        # log(q) = rotation vector / 2, exp(u) = expmap_to_quat(2 u): the 1/4 becomes 1/4 of the vectors
-        v = quat_to_expmap(quat_multiply(inv, nxt)) + quat_to_expmap(quat_multiply(inv, prev))
-        s[1:-1] = quat_multiply(qi, expmap_to_quat(-0.25 * v))
+        # log(q) = rotation vector / 2 and exp(u) = expmap_to_quat(2 u), so the factors carry over to the vectors
+        v_next = quat_to_expmap(quat_multiply(inv, nxt))
+        v_prev = quat_to_expmap(quat_multiply(inv, prev))
+        if times is None:
+            v = -0.25 * (v_next + v_prev)
+        else:
+            d = np.diff(_check_times(times, q.shape[0]))
+            d_before, d_after = d[:-1, None], d[1:, None]
+            v = -(d_before * v_next + d_after * v_prev) / (2.0 * (d_before + d_after))
+        s[1:-1] = quat_multiply(qi, expmap_to_quat(v))
     return s
+
+
+def _check_times(times, K: int) -> np.ndarray:
+    times = check_t(times, "times")
+    if times.shape != (K,):
+        raise ValueError(f"Expected times with shape ({K},), one per keyframe, got {times.shape}")
+    if np.any(np.diff(times) <= 0):
+        raise ValueError(f"Expected strictly increasing times, got {times.tolist()}")
+    return times
 
 
 def squad_segment(q0, q1, s0, s1, h) -> np.ndarray:
@@ -108,9 +134,9 @@ def quat_spline(keyframes, times, t=None) -> np.ndarray:
     - ``quat_spline(keyframes, times, t)``: keyframe ``i`` at ``times[i]`` (strictly increasing).
 
     ``t`` outside the range is clamped to the first / last keyframe. Each segment
-    maps its time interval linearly to ``h`` in [0, 1]; Shoemake's control points
-    assume equal spacing, so with unequal intervals the path is the same but the
-    angular velocity jumps at the keys by the ratio of neighbouring intervals.
+    maps its time interval linearly to ``h`` in [0, 1]; with unequal intervals
+    the control points are weighted by them (module docstring), so the angular
+    velocity stays continuous in ``t``.
 
     >>> import numpy as np
     >>> keys = [[1, 0, 0, 0], [np.cos(0.5), np.sin(0.5), 0, 0], [np.cos(0.5), 0, np.sin(0.5), 0]]
@@ -122,14 +148,11 @@ def quat_spline(keyframes, times, t=None) -> np.ndarray:
     if t is None:
         t = times
         times = np.arange(K, dtype=float)
+        s = squad_control_points(q)
     else:
-        times = check_t(times, "times")
-        if times.shape != (K,):
-            raise ValueError(f"Expected times with shape ({K},), one per keyframe, got {times.shape}")
-        if np.any(np.diff(times) <= 0):
-            raise ValueError(f"Expected strictly increasing times, got {times.tolist()}")
+        times = _check_times(times, K)
+        s = squad_control_points(q, times)
     t = check_t(t, "t")
-    s = squad_control_points(q)
     tc = np.clip(t, times[0], times[-1])
     i = np.clip(np.searchsorted(times, tc, side="right") - 1, 0, K - 2)
     h = (tc - times[i]) / (times[i + 1] - times[i])

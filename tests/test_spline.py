@@ -148,3 +148,26 @@ def test_docstring_examples_run():
 
     result = doctest.testmod(rotlib.spline)
     assert result.attempted > 0 and result.failed == 0
+
+
+def test_angular_velocity_is_continuous_at_keys_with_unequal_times():
+    keys = _keys()
+    times = np.array([0.0, 0.5, 2.0, 2.2, 4.0, 7.5])
+    for i in range(1, len(keys) - 1):
+        jumps = [np.linalg.norm(np.subtract(*_one_sided_velocities(keys, i, h, times))) for h in (1e-3, 1e-4)]
+        assert jumps[1] < 0.2 * jumps[0] + 1e-9, (i, jumps)
+        assert jumps[1] < 2e-2, (i, jumps)
+    # Shoemake's unweighted points with these times would leave a jump (the check can fail)
+    keys = make_sign_consistent(keys)
+    s = squad_control_points(keys)
+    h = 1e-5
+    i = 3
+    left = squad_segment(keys[i - 1], keys[i], s[i - 1], s[i], np.array([1 - h / 0.2, 1.0]))
+    right = squad_segment(keys[i], keys[i + 1], s[i], s[i + 1], np.array([0.0, h / 1.8]))
+    wl, wr = angular_velocity(left, h)[0], angular_velocity(right, h)[0]
+    assert np.linalg.norm(wl - wr) > 0.1
+
+
+def test_weighted_control_points_equal_shoemakes_for_equal_intervals():
+    keys = _keys()
+    assert_quat_close(squad_control_points(keys, 3.0 + 0.5 * np.arange(6)), squad_control_points(keys), atol=1e-15)
