@@ -304,7 +304,10 @@ def matrix_to_euler(R, seq: str) -> np.ndarray:
     [0, pi] (proper Euler). At gimbal lock (middle angle within
     ``GIMBAL_LOCK_TOL`` of +-pi/2, resp. 0 or pi) the third angle is set to 0,
     the first absorbs the rotation, and one :class:`GimbalLockWarning` is
-    emitted for the whole batch.
+    emitted for the whole batch. The returned angles reproduce ``R`` to
+    round-off everywhere else, however close to lock; inside the tolerance,
+    setting the third angle to 0 moves the matrix by at most about the
+    distance from lock (< 2e-9).
 
     >>> import numpy as np
     >>> np.round(np.rad2deg(matrix_to_euler(euler_to_matrix(np.deg2rad([10, 20, 30]), "ZYX"), "ZYX")), 9)

@@ -128,7 +128,9 @@ def slerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
     digits there); for ``theta < 1e-6`` the ratios use their series, so equal
     end points give ``q0`` instead of 0/0. Antipodal input (``q1 = -q0``, the
     same rotation) is the zero arc with ``shortest=True``; with
-    ``shortest=False`` it is a full 360 degree turn about an axis perpendicular to ``q0``'s.
+    ``shortest=False`` every great circle through ``q0`` reaches ``-q0``, and
+    the one taken is a full 360 degree turn about the fixed x axis,
+    ``[cos(pi t), sin(pi t), 0, 0] q0``.
 
     >>> import numpy as np
     >>> q = slerp([1, 0, 0, 0], [0, 0, 0, 1], 0.5)   # halfway to 180 deg about z
@@ -141,11 +143,9 @@ def slerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
         d = w0 * w1 + x0 * x1 + y0 * y1 + z0 * z1
         if shortest and d < 0:
             w1, x1, y1, z1 = -w1, -x1, -y1, -z1
-        if not shortest and d < 0 and math.sqrt((w0 + w1) ** 2 + (x0 + x1) ** 2 + (y0 + y1) ** 2 + (z0 + z1) ** 2) < 1e-12:
-            pass  # exactly antipodal and the long way: let the array path handle it
-        else:
+        p = math.sqrt((w0 + w1) ** 2 + (x0 + x1) ** 2 + (y0 + y1) ** 2 + (z0 + z1) ** 2)
+        if p >= 1e-12:  # (q1 = -q0 the long way round is left to the array path below)
             m = math.sqrt((w0 - w1) ** 2 + (x0 - x1) ** 2 + (y0 - y1) ** 2 + (z0 - z1) ** 2)
-            p = math.sqrt((w0 + w1) ** 2 + (x0 + x1) ** 2 + (y0 + y1) ** 2 + (z0 + z1) ** 2)
             theta = 2.0 * math.atan2(m, p)
             if theta < SLERP_SMALL_ANGLE:
                 th2 = theta * theta / 6.0
@@ -161,8 +161,8 @@ def slerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
     theta = 2.0 * np.arctan2(m, p)
     antipodal = p < 1e-12  # only reachable with shortest=False
     if np.any(antipodal):
-        # Any great circle through q0 reaches -q0: take the one through q0 (x) [0, e] for a fixed e.
-        perp = np.stack([-a[..., 1], a[..., 0], -a[..., 3], a[..., 2]], axis=-1)  # orthogonal to a
+        # Every great circle through q0 reaches -q0: take the one through [0, 1, 0, 0] q0 (orthogonal to q0).
+        perp = np.stack([-a[..., 1], a[..., 0], -a[..., 3], a[..., 2]], axis=-1)
         b = np.where(antipodal[..., None], perp, b)
         theta = np.where(antipodal, np.pi / 2, theta)  # b is now 90 deg away; scale t below
     k = t if not np.any(antipodal) else np.where(antipodal, 2.0 * t, t)

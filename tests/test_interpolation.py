@@ -111,6 +111,9 @@ def test_slerp_of_q_and_minus_q_is_identity_short_and_full_turn_long():
     np.testing.assert_allclose(np.linalg.norm(full, axis=-1), 1, atol=1e-15)
     np.testing.assert_allclose(full[-1], -q, atol=1e-15)
     np.testing.assert_allclose(np.sum(full[1:] * full[:-1], -1), np.cos(np.pi / 4), atol=1e-14)
+    turn = rotlib.axis_angle_to_quat([1, 0, 0], 2 * np.pi * np.linspace(0, 1, 5))  # about the fixed x axis
+    assert_quat_close(full, rotlib.quat_multiply(turn, q), atol=1e-14)
+    assert_quat_close(slerp(q, -q, 0.25, shortest=False), full[1], atol=1e-15)  # single path agrees
 
 
 @pytest.mark.parametrize("eps", [0.0, 1e-300, 1e-16, 1e-12, 1e-9, 1e-7, 1e-6, 1e-5])
