@@ -28,8 +28,13 @@ _isfinite = math.isfinite
 
 
 def _as_float_array(x, name: str) -> np.ndarray:
+    if type(x) is np.ndarray and x.dtype == np.float64:
+        return x
     try:
-        a = np.asarray(x, dtype=float)
+        a = np.asarray(x)
+        if a.dtype.kind in "USVM":  # numpy would parse "90" as 90.0: text is not a number here
+            raise TypeError(f"dtype {a.dtype}")
+        a = a.astype(float, copy=False)
     except (TypeError, ValueError) as exc:
         raise ValueError(f"Expected {name} to be numeric array-like, got {type(x).__name__}: {exc}") from None
     return a
