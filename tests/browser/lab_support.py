@@ -257,6 +257,14 @@ class LabNotebook:
             time.sleep(0.3)
         return False
 
+    def view_screenshot(self, path: Path):
+        """Screenshot of the first output holding a 3D view (view + its controls), for the README."""
+        out = self.page.locator(f"{PANEL} .jp-OutputArea-output:has(.jupyter-threejs)")
+        if out.count():
+            out.first.scroll_into_view_if_needed()
+            path.parent.mkdir(parents=True, exist_ok=True)
+            out.first.screenshot(path=str(path))
+
     def full_screenshot(self, path: Path, max_height=12000):
         page = self.page
         height = page.evaluate(

@@ -12,8 +12,9 @@ runs all cells from the Run menu and checks:
 - moving a slider (keyboard on its handle) changes a rendered image.
 
 A screenshot of each notebook after "run all" goes to
-tests/artifacts/screenshots/<notebook>.png (tools/make_screenshots.py copies
-them into docs/screenshots/ for the README).
+tests/artifacts/screenshots/<notebook>.png, and one of its first 3D view with
+its controls to <notebook>-view.png (tools/make_screenshots.py copies those
+into docs/screenshots/ for the README).
 """
 
 from __future__ import annotations
@@ -85,6 +86,7 @@ def test_notebook_runs_renders_and_responds_in_jupyterlab(lab, browser, name):
         assert not bad_console, f"{name}: widget/3D errors in the console:\n" + "\n".join(bad_console)
     finally:
         try:
+            nb.view_screenshot(ARTIFACTS / (Path(name).stem + "-view.png"))
             nb.full_screenshot(ARTIFACTS / (Path(name).stem + ".png"))
         except Exception as exc:  # the screenshot is an artifact, not the assertion
             print(f"screenshot of {name} failed: {exc}")
