@@ -274,3 +274,17 @@ def test_single_matrix_fast_path_agrees_with_batched_path(seq):
 def test_docstring_examples_run():
     result = doctest.testmod(rotlib.euler)
     assert result.attempted > 0 and result.failed == 0
+
+
+def test_gimbal_lock_warning_points_at_the_caller():
+    R = euler_to_matrix([0.3, np.pi / 2, 0.0], "xyz")
+    for f, arg in ((matrix_to_euler, R), (quat_to_euler, rotlib.matrix_to_quat(R))):
+        for x in (arg, np.stack([arg, arg])):
+            with pytest.warns(GimbalLockWarning) as record:
+                f(x, "xyz")
+            assert record[0].filename == __file__, (f.__name__, record[0].filename)
+
+
+def test_public_names_are_exported_at_top_level():
+    for name in rotlib.euler.__all__:
+        assert getattr(rotlib, name) is getattr(rotlib.euler, name)

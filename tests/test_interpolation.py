@@ -338,3 +338,8 @@ def test_axis_angle_interp_single_path_agrees_with_batched_path():
         axis, angle = axis_angle_interp(A1[i], float(th1[i]), A2[i], float(th2[i]), float(t[i]))
         np.testing.assert_allclose(axis, axes[i], atol=1e-15)
         np.testing.assert_allclose(angle, angles[i], atol=1e-15)
+
+
+def test_public_names_are_exported_at_top_level():
+    for name in rotlib.interpolation.__all__:
+        assert getattr(rotlib, name) is getattr(rotlib.interpolation, name)

@@ -171,3 +171,8 @@ def test_angular_velocity_is_continuous_at_keys_with_unequal_times():
 def test_weighted_control_points_equal_shoemakes_for_equal_intervals():
     keys = _keys()
     assert_quat_close(squad_control_points(keys, 3.0 + 0.5 * np.arange(6)), squad_control_points(keys), atol=1e-15)
+
+
+def test_public_names_are_exported_at_top_level():
+    for name in rotlib.spline.__all__:
+        assert getattr(rotlib, name) is getattr(rotlib.spline, name)

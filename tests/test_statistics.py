@@ -197,3 +197,8 @@ def test_docstring_examples_run():
 
     result = doctest.testmod(rotlib.statistics)
     assert result.attempted > 0 and result.failed == 0
+
+
+def test_public_names_are_exported_at_top_level():
+    for name in rotlib.statistics.__all__:
+        assert getattr(rotlib, name) is getattr(rotlib.statistics, name)
