@@ -32,7 +32,7 @@ def _as_float_array(x, name: str) -> np.ndarray:
         return x
     try:
         a = np.asarray(x)
-        if a.dtype.kind in "USVM":  # numpy would parse "90" as 90.0: text is not a number here
+        if a.dtype.kind in "USVMc":  # numpy would parse "90" as 90.0 and drop imaginary parts
             raise TypeError(f"dtype {a.dtype}")
         a = a.astype(float, copy=False)
     except (TypeError, ValueError) as exc:

@@ -1,0 +1,174 @@
+"""The check_* helpers: every defect gives a ValueError naming the argument, the defect and what was expected."""
+
+import numpy as np
+import pytest
+
+import rotlib
+from rotlib import _validation as V
+
+
+def test_check_shape_returns_float_arrays_and_names_the_expected_shape():
+    a = V.check_shape([1, 2, 3], (3,), "v", "vector")
+    assert a.dtype == float and a.shape == (3,)
+    x = np.ones((2, 3))
+    assert V.check_shape(x, (3,), "v", "vector") is x          # no copy for float arrays
+    assert V.check_shape(np.ones((2, 3), int), (3,), "v", "vector").dtype == float
+    with pytest.raises(ValueError, match=r"Expected vector v with shape \(\.\.\., 3\), got \(4,\)"):
+        V.check_shape([1, 2, 3, 4], (3,), "v", "vector")
+    with pytest.raises(ValueError, match=r"Expected matrix M with shape \(\.\.\., 3, 3\), got \(3,\)"):
+        V.check_shape([1, 2, 3], (3, 3), "M", "matrix")
+    with pytest.raises(ValueError, match=r"got \(\)"):
+        V.check_shape(5.0, (3,), "v", "vector")
+    with pytest.raises(ValueError, match="Expected finite vector for v, got NaN or inf"):
+        V.check_shape([1, np.nan, 3], (3,), "v", "vector")
+
+
+@pytest.mark.parametrize("bad", ["abc", "90", b"1", ["1", "2", "3"], [[1, 2], [3]], {1, 2, 3}, 1 + 2j])
+def test_non_numeric_input_is_rejected_by_name(bad):
+    with pytest.raises(ValueError, match="Expected v to be numeric array-like"):
+        V.check_vector(bad, "v")
+
+
+def test_check_vector_and_check_angle():
+    np.testing.assert_array_equal(V.check_vector((1, 2, 3)), [1.0, 2.0, 3.0])
+    assert V.check_angle(1).shape == () and V.check_angle([1, 2]).shape == (2,)
+    with pytest.raises(ValueError, match="finite angle for theta"):
+        V.check_angle([0.0, np.inf], "theta")
+    assert V.angle_float(2) == 2.0 and V.angle_float(np.float32(0.5)) == 0.5
+    assert V.angle_float(np.array(0.25)) == 0.25 and V.angle_float([0.1, 0.2]) is None
+    with pytest.raises(ValueError, match="finite angle for angle"):
+        V.angle_float(float("nan"))
+    with pytest.raises(ValueError, match="numeric"):
+        V.angle_float("1.0")
+
+
+def test_check_axis_normalizes_and_rejects_zero_axes():
+    np.testing.assert_allclose(V.check_axis([0, 3, 4]), [0, 0.6, 0.8])
+    np.testing.assert_allclose(V.check_axis([[2, 0, 0], [0, 0, -5]]), [[1, 0, 0], [0, 0, -1]])
+    np.testing.assert_allclose(V.check_axis([1e200, 1e200, 0]), [2**-0.5, 2**-0.5, 0])
+    np.testing.assert_allclose(V.axis_floats([1e200, 1e200, 0]), [2**-0.5, 2**-0.5, 0])
+    for f in (V.check_axis, V.axis_floats):
+        with pytest.raises(ValueError, match="Expected non-zero rotation axis, got a zero vector"):
+            f([0, 0, 0])
+        with pytest.raises(ValueError, match="non-zero rotation axis"):
+            f([1e-13, 0, 0])
+    assert V.axis_floats(np.ones((2, 3))) is None
+
+
+def test_check_quat_normalizes_unless_told_and_rejects_zero_and_non_finite():
+    np.testing.assert_allclose(V.check_quat([2, 0, 0, 0]), [1, 0, 0, 0])
+    np.testing.assert_array_equal(V.check_quat([2, 0, 0, 0], normalize=False), [2, 0, 0, 0])
+    np.testing.assert_allclose(V.check_quat([[0, 0, 0, 3], [1, 1, 1, 1]]), [[0, 0, 0, 1], [0.5] * 4])
+    np.testing.assert_allclose(V.check_quat([1e300, 0, 0, 1e300]), [2**-0.5, 0, 0, 2**-0.5])
+    a, n2 = V.check_quat_norm2([[3, 0, 0, 4]])
+    assert n2.shape == (1, 1) and n2[0, 0] == 25
+    for bad, msg in (([0, 0, 0, 0], "Expected non-zero quaternion q, got a zero quaternion"),
+                     ([1, 0, np.nan, 0], "Expected finite quaternion for q, got NaN or inf"),
+                     ([1, 0, 0], r"Expected quaternion q with shape \(\.\.\., 4\), got \(3,\)")):
+        with pytest.raises(ValueError, match=msg):
+            V.check_quat(bad)
+        with pytest.raises(ValueError, match=msg):
+            V.quat_floats(bad)
+    with pytest.raises(ValueError, match="quaternion q0"):
+        V.check_quat([[1, 0, 0, 0], [0, 0, 0, 0]], "q0")
+
+
+def test_float_fast_paths_agree_with_the_array_checks():
+    rng = np.random.default_rng(0)
+    for q in rng.normal(size=(20, 4)) * 3:
+        np.testing.assert_allclose(V.quat_floats(q), V.check_quat(q), rtol=1e-15)
+        assert V.quat_floats(q, normalize=False) == tuple(q.tolist())
+    assert V.quat_floats(np.ones((1, 4))) is None
+    assert V.quat_floats([0, 0, 0, 0], normalize=False, allow_zero=True) == (0, 0, 0, 0)
+    with pytest.raises(ValueError, match="finite"):
+        V.quat_floats([np.inf, 0, 0, 0], normalize=False, allow_zero=True)
+    np.testing.assert_allclose(V.quat_floats([1e200, 0, 1e200, 0]), [2**-0.5, 0, 2**-0.5, 0])
+    assert V.vector_floats([1, 2, 3]) == (1.0, 2.0, 3.0) and V.vector_floats(np.ones((2, 3))) is None
+    with pytest.raises(ValueError, match="finite vector for p"):
+        V.vector_floats([np.nan, 0, 0], "p")
+    R = rotlib.rot_x(0.4)
+    assert V.matrix_floats(R) == R.tolist() and V.matrix_floats(R[None]) is None
+
+
+def test_check_quat_shape_and_norm2_valid_for_the_chunked_kernels():
+    assert V.check_quat_shape([[np.nan, 0, 0, 0]]).shape == (1, 4)     # no finite check here ...
+    assert not V.norm2_valid(np.array([1.0, np.nan]))                 # ... it is done on |q|^2
+    assert not V.norm2_valid(np.array([1.0, np.inf]))
+    assert not V.norm2_valid(np.array([1.0, 0.0]))
+    assert V.norm2_valid(np.array([1.0, 1e-20])) and V.norm2_valid(np.array([]))
+    with pytest.raises(ValueError, match=r"got \(2, 3\)"):
+        V.check_quat_shape(np.ones((2, 3)))
+    with pytest.raises(ValueError, match=r"vector v with shape"):
+        V.check_vector_shape(np.ones(4))
+
+
+@pytest.mark.parametrize("batched", [False, True])
+def test_check_matrix_accepts_rotations_within_tolerance(batched):
+    R = rotlib.rot_z(0.3) @ rotlib.rot_x(-1.1)
+    wrap = (lambda M: np.stack([np.eye(3), M, R])) if batched else np.asarray
+    V.check_matrix(wrap(R))
+    V.check_matrix(wrap(R * (1 + 4e-7)))               # ||R^T R - I|| ~ 8e-7 <= 1e-6
+    with pytest.raises(ValueError, match=r"got max \|R\^T R - I\| = 2(\.\d+)?e-06 > 1e-06"):
+        V.check_matrix(wrap(R * (1 + 1e-6)))
+    V.check_matrix(wrap(R * (1 + 1e-6)), tol=1e-5)
+
+
+@pytest.mark.parametrize("batched", [False, True])
+def test_check_matrix_rejects_each_defect_with_its_own_message(batched):
+    wrap = (lambda M: np.stack([np.eye(3), M])) if batched else np.asarray
+    with pytest.raises(ValueError, match=r"Expected rotation matrix A \(orthonormal, R\^T R = I\), got max"):
+        V.check_matrix(wrap(np.diag([1.0, 2.0, 1.0])), "A")
+    with pytest.raises(ValueError, match="Expected rotation matrix A with det = \\+1, got det = -1 \\(a reflection"):
+        V.check_matrix(wrap(rotlib.rot_y(0.5) @ np.diag([1.0, -1.0, 1.0])), "A")
+    with pytest.raises(ValueError, match="Expected finite rotation matrix for A"):
+        V.check_matrix(wrap(np.full((3, 3), np.inf)), "A")
+    with pytest.raises(ValueError, match=r"Expected rotation matrix A with shape \(\.\.\., 3, 3\), got \(3, 4\)"):
+        V.check_matrix(np.ones((3, 4)), "A")
+
+
+def test_check_matrix_checks_every_chunk_of_a_large_stack():
+    n = V.MATRIX_CHUNK + 5
+    R = np.broadcast_to(rotlib.rot_x(0.2), (n, 3, 3)).copy()
+    assert V.check_matrix(R) is R
+    R[-1] = np.diag([-1.0, -1.0, -1.0])
+    with pytest.raises(ValueError, match="det = -1"):
+        V.check_matrix(R)
+    R[-1] = 1.1 * np.eye(3)
+    with pytest.raises(ValueError, match="orthonormal"):
+        V.check_matrix(R)
+
+
+def test_rotation_defects_measures_gram_error_and_reflections():
+    R = rotlib.rot_x(np.linspace(0, 3, 7))
+    C = R.reshape(-1, 9).T.reshape(3, 3, -1)
+    err, refl = V.rotation_defects(C)
+    assert err < 1e-15 and not refl
+    err, refl = V.rotation_defects(-C)
+    assert err < 1e-15 and refl
+    M = np.stack([np.eye(3), np.diag([1.0, 1.0, 1.5])])
+    err, _ = V.rotation_defects(M.reshape(-1, 9).T.reshape(3, 3, -1))
+    assert err == pytest.approx(1.25)
+    assert V.rotation_defects(np.zeros((3, 3, 0))) == (0.0, False)
+
+
+def test_check_transform_and_check_t():
+    assert V.check_transform(np.eye(4)).shape == (4, 4)
+    with pytest.raises(ValueError, match=r"homogeneous transform T with shape \(\.\.\., 4, 4\)"):
+        V.check_transform(np.eye(3))
+    np.testing.assert_array_equal(V.check_t([0, 0.5, 1]), [0, 0.5, 1])
+    with pytest.raises(ValueError, match="finite interpolation parameter for t"):
+        V.check_t([0.5, np.nan])
+
+
+@pytest.mark.parametrize("seq, expected", [("xyz", ("xyz", False)), ("ZYX", ("zyx", True)),
+                                           ("zxz", ("zxz", False)), ("YXY", ("yxy", True))])
+def test_check_euler_seq_accepts_scipy_sequences(seq, expected):
+    assert V.check_euler_seq(seq) == expected
+
+
+@pytest.mark.parametrize("seq, msg", [("xy", "3 letters"), ("xyzx", "3 letters"), (123, "3 letters"),
+                                      ("xYz", "mixed case"), ("abc", "letters from 'xyz'"),
+                                      ("xxy", "no axis twice in a row"), ("XYY", "no axis twice in a row")])
+def test_check_euler_seq_rejects_bad_sequences(seq, msg):
+    with pytest.raises(ValueError, match=msg):
+        V.check_euler_seq(seq)
