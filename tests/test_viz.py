@@ -407,3 +407,15 @@ def test_layout_accepts_viz_objects_and_widgets():
     box = viz.layout(view, [s], out)
     assert box.children[0] is view.renderer
     assert list(box.children[1].children) == [s, out.widget]
+
+
+@pytest.mark.parametrize("seq, lock_middle", [("ZYX", np.pi / 2), ("xyz", -np.pi / 2), ("ZXZ", 0.0), ("yxy", np.pi)])
+def test_gimbal_flags_and_highlights_gimbal_lock(seq, lock_middle):
+    g = viz.gimbal(seq)
+    g.set_angles(0.3, 0.7, -0.2)
+    assert not g.locked and g.rings[0].material.emissive == "#000000"
+    g.set_angles(0.3, lock_middle + np.radians(0.5), -0.2)
+    assert g.locked and g.rings[0].material.emissive != "#000000" and g.rings[2].material.emissive != "#000000"
+    assert g.rings[1].material.emissive == "#000000"
+    g.set_angles(0.3, lock_middle + np.radians(10), -0.2)
+    assert not g.locked

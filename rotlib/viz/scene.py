@@ -18,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 import pythreejs as three
 
+from ..axis_angle import axis_angle_to_matrix
 from .._validation import check_shape, check_transform, check_vector
 from .convert import matrix_to_threejs, to_threejs_quaternion
 from .geometry import (
@@ -309,11 +310,13 @@ class Gimbal:
     rings; the body's orientation is then ``euler_to_matrix([a, b, c], seq)``.
     When the middle angle reaches +-90 deg (Tait-Bryan) or 0/180 deg (proper
     Euler), two rings become coplanar and the outer and inner axles align:
-    gimbal lock.
+    gimbal lock. Then ``locked`` is True and the outer and inner rings glow.
     """
 
-    def __init__(self, seq="ZYX", radius=1.2, body=True, tube=0.035):
+    def __init__(self, seq="ZYX", radius=1.2, body=True, tube=0.035, lock_margin=np.radians(2.0)):
         self.seq = seq
+        self.lock_margin = float(lock_margin)
+        self.locked = False
         self.letters, self.index, self.axes, normals = gimbal_axes(seq)
         self.frames = []
         self.rings = []
@@ -328,8 +331,9 @@ class Gimbal:
         # Build from the inside out so each ring frame holds the next one.
         for i in (2, 1, 0):
             color = AXIS_COLORS[self.letters[i]]
+            # Own material per ring (not the shared cache): it glows at gimbal lock.
             ring = three.Mesh(
-                three.TorusBufferGeometry(radii[i], tube, 12, 72), _lambert(color),
+                three.TorusBufferGeometry(radii[i], tube, 12, 72), three.MeshLambertMaterial(color=color),
                 quaternion=to_threejs_quaternion(quat_between([0, 0, 1], normals[i])),
             )
             axle_len = 2 * radii[i] + 0.24 * radius
@@ -347,12 +351,24 @@ class Gimbal:
         self.root = child
 
     def set_angles(self, a, b, c):
-        """Euler angles in radians, in the order written in ``seq``."""
+        """Euler angles in radians, in the order written in ``seq``.
+
+        Sets ``self.locked`` (the outer and inner axes within ``lock_margin``
+        of parallel); the outer and inner rings then glow.
+        """
         angles = check_shape([a, b, c], (3,), "angles", "Euler angles")
         for i, frame in enumerate(self.frames):
             theta = angles[self.index[i]]
             axis = self.axes[i]
             frame.quaternion = tuple(float(v) for v in np.append(np.sin(theta / 2) * axis, np.cos(theta / 2)))
+        # Outer axis vs inner axis in the outer ring's frame: only the middle rotation separates them.
+        middle = axis_angle_to_matrix(self.axes[1], angles[self.index[1]])
+        alignment = abs(float(self.axes[0] @ (middle @ self.axes[2])))
+        locked = alignment > np.cos(self.lock_margin)
+        if locked != self.locked:
+            self.locked = locked
+            for ring in (self.rings[0], self.rings[2]):
+                ring.material.emissive = "#666666" if locked else "#000000"
 
 
 def gimbal(seq="ZYX", radius=1.2, **kw) -> Gimbal:
