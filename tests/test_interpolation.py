@@ -343,3 +343,19 @@ def test_axis_angle_interp_single_path_agrees_with_batched_path():
 def test_public_names_are_exported_at_top_level():
     for name in rotlib.interpolation.__all__:
         assert getattr(rotlib, name) is getattr(rotlib.interpolation, name)
+
+
+def test_slerp_batch_mixing_equal_tiny_antipodal_and_generic_pairs():
+    q = rotlib.random_quat(4, rng=1)
+    q1 = q.copy()
+    q1[1] = rotlib.quat_multiply(q[1], rotlib.axis_angle_to_quat([1, 0, 0], 1e-9))
+    q1[2] = -q[2]
+    q1[3] = rotlib.random_quat(rng=5)
+    t = np.array([0.3, 0.7, 0.5, 0.9])
+    out = slerp(q, q1, t)
+    np.testing.assert_allclose(np.linalg.norm(out, axis=-1), 1, atol=1e-15)
+    for i in range(4):
+        assert_quat_close(out[i], slerp(q[i], q1[i], float(t[i])), atol=1e-15)
+    assert_quat_close(out[0], q[0], atol=1e-15)
+    assert_quat_close(out[2], q[2], atol=1e-15)
+    assert abs(_angle_between(q[1], out[1]) - 0.7e-9) < 1e-15
