@@ -78,7 +78,7 @@ def test_composition_wrong_order_and_addition_are_named():
 def test_rotated_point_solution_cycles_the_coordinates():
     p = nb06.solution_rotated_point()
     assert nb06.check_rotated_point(p)
-    np.testing.assert_allclose(p, [3.0, 1.0, 2.0], atol=1e-12)  # 120 deg about (1,1,1): x -> y -> z -> x
+    np.testing.assert_allclose(p, [3.0, 2.0, -1.0], atol=1e-12)  # 90 deg about y: z -> x, x -> -z
 
 
 def test_rotated_point_transposed_matrix_and_format_slips_are_named():

@@ -8,7 +8,7 @@ and rotating with the slide's printed (transposed) matrix.
 
 - :func:`check_product`: ``Q1 Q2`` by the slide's formula.
 - :func:`check_inverse`: the inverse of the non-unit ``Q_NONUNIT``.
-- :func:`check_composition`: first ``Q_FIRST``, then ``Q_SECOND``, as one quaternion.
+- :func:`check_composition`: first ``Q_FIRST`` (90 deg about y), then ``Q_SECOND`` (180 deg about z), as one quaternion.
 - :func:`check_rotated_point`: ``q q_p q^-1`` for ``Q_ROT`` and ``P``.
 """
 
@@ -43,11 +43,11 @@ Q1 = (1.0, 2.0, 0.0, -1.0)
 Q2 = (0.5, 0.0, 1.0, 3.0)
 #: Exercise 2: a non-unit quaternion (|q| = 2).
 Q_NONUNIT = (1.0, 1.0, -1.0, 1.0)
-#: Exercise 3: 90 deg about z, then 90 deg about x.
-Q_FIRST = tuple(axis_angle_to_quat([0, 0, 1], np.pi / 2).tolist())
-Q_SECOND = tuple(axis_angle_to_quat([1, 0, 0], np.pi / 2).tolist())
-#: Exercise 4: 120 deg about (1, 1, 1)/sqrt(3) applied to the point P.
-Q_ROT = tuple(axis_angle_to_quat([1, 1, 1], 2 * np.pi / 3).tolist())
+#: Exercise 3: 90 deg about y, then 180 deg about z.
+Q_FIRST = tuple(axis_angle_to_quat([0, 1, 0], np.pi / 2).tolist())
+Q_SECOND = tuple(axis_angle_to_quat([0, 0, 1], np.pi).tolist())
+#: Exercise 4: 90 deg about y applied to the point P.
+Q_ROT = tuple(axis_angle_to_quat([0, 1, 0], np.pi / 2).tolist())
 P = (1.0, 2.0, 3.0)
 
 
@@ -121,7 +121,7 @@ def solution_composition():
 
 
 def check_composition(answer) -> Feedback:
-    """``answer`` = one quaternion for: first Q_FIRST (90 deg about z), then Q_SECOND (90 deg about x)."""
+    """``answer`` = one quaternion for: first Q_FIRST (90 deg about y), then Q_SECOND (180 deg about z)."""
     if not_answered(answer):
         return _placeholder_feedback("one quaternion for 'first Q_FIRST, then Q_SECOND'")
     a = _as_quat(answer, "the combined rotation")
@@ -160,5 +160,5 @@ def check_rotated_point(answer) -> Feedback:
         return Feedback(False, "that rotates by -theta: it is the slide's printed matrix (the transpose) applied to p, "
                                "or q^-1 q_p q. Use q q_p q^-1, or rl.quat_to_matrix(q) @ p.")
     if a.shape == (3,) and np.allclose(a, P, atol=1e-6):
-        return Feedback(False, "p did not move: q q_p q^-1 rotates p by 120 deg about (1, 1, 1).")
+        return Feedback(False, "p did not move: q q_p q^-1 rotates p by 90 deg about y.")
     return check_array(a, expected, "p'", hint="Compute rl.quat_multiply(rl.quat_multiply(q, q_p), rl.quat_inverse(q)).")
