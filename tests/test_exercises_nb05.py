@@ -65,14 +65,14 @@ def test_interp_point_slerp_answer_is_named():
 
 
 def test_interp_point_linearly_interpolated_axis_is_named():
-    fb = nb05.check_interp_point(([0.25, 0, 0.75], 52.5))
+    fb = nb05.check_interp_point(([0, 0.75, 0.25], 55.0))
     assert not fb and "linearly" in fb.message
 
 
 def test_interp_point_wrong_angle_is_named():
     Ak, _ = nb05.solution_interp_point()
-    fb = nb05.check_interp_point((Ak, 75.0))
-    assert not fb and "theta_k" in fb.message and "52.5" in fb.message
+    fb = nb05.check_interp_point((Ak, 70.0))
+    assert not fb and "theta_k" in fb.message and "55 deg" in fb.message
 
 
 def test_antiparallel_solution_and_its_wrap_pass():

@@ -49,14 +49,15 @@ def test_inverse_slide_formula_fails_and_says_so():
     q = np.asarray(nb06.Q_NONUNIT)
     fb = nb06.check_inverse(rl.quat_conjugate(q) / np.linalg.norm(q))
     assert not fb and "slide" in fb.message and "|q|^2" in fb.message
-    # The slide's inverse leaves |q| in the product: q q^-1 = [|q|, 0, 0, 0] = [2, 0, 0, 0].
-    assert "[2.0, 0.0, 0.0, 0.0]" in fb.message
+    # The slide's inverse leaves |q| in the product: q q^-1 = [|q|, 0, 0, 0] = [3, 0, 0, 0].
+    assert np.isclose(np.linalg.norm(q), 3.0) and "[3.0, 0.0, 0.0, 0.0]" in fb.message
 
 
 def test_inverse_conjugate_and_sign_slips_are_named():
     fb = nb06.check_inverse(rl.quat_conjugate(nb06.Q_NONUNIT))
     assert not fb and "unit quaternions" in fb.message
-    fb = nb06.check_inverse(np.asarray(nb06.Q_NONUNIT) / 4.0)
+    q = np.asarray(nb06.Q_NONUNIT)
+    fb = nb06.check_inverse(q / np.dot(q, q))  # forgot to conjugate
     assert not fb and "sign" in fb.message
 
 

@@ -6,7 +6,7 @@ checks compare *rotations* (``axis_angle_to_matrix``), so ``(-A, -theta)`` is
 as good as ``(A, theta)``, and recognise the typical wrong answers.
 
 - :func:`check_composition`: axis-angle of "first 90 deg about z, then 90 deg about x".
-- :func:`check_interp_point`: the lecture's scheme at k = 1/4, by its formulas.
+- :func:`check_interp_point`: the lecture's scheme from (y, 40 deg) to (z, 100 deg) at k = 1/4, by its formulas.
 - :func:`check_antiparallel`: rewrite (-z, 60 deg) with the axis +z, so that B = A1 x A2 causes no trouble.
 """
 
@@ -38,8 +38,8 @@ FIRST = ((0.0, 0.0, 1.0), 90.0)
 SECOND = ((1.0, 0.0, 0.0), 90.0)
 
 #: Exercise 2: the lecture's interpolation from INTERP_START to INTERP_END at k = INTERP_K.
-INTERP_START = ((0.0, 0.0, 1.0), 30.0)
-INTERP_END = ((1.0, 0.0, 0.0), 120.0)
+INTERP_START = ((0.0, 1.0, 0.0), 40.0)
+INTERP_END = ((0.0, 0.0, 1.0), 100.0)
 INTERP_K = 0.25
 
 
@@ -128,7 +128,7 @@ def solution_interp_point():
 
 
 def check_interp_point(answer) -> Feedback:
-    """``answer = (A_k, theta_k_deg)``: the lecture's interpolation from (z, 30) to (x, 120) at k = 1/4."""
+    """``answer = (A_k, theta_k_deg)``: the lecture's interpolation from (y, 40) to (z, 100) at k = 1/4."""
     if not_answered(answer):
         return _placeholder_feedback("a pair (A_k, theta_k in degrees) from the lecture's formulas at k = 1/4")
     parsed = _parse_axis_angle(answer)

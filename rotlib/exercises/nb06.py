@@ -41,8 +41,8 @@ __all__ = [
 #: Exercise 1: two (non-unit, so nothing hides) quaternions to multiply.
 Q1 = (1.0, 2.0, 0.0, -1.0)
 Q2 = (0.5, 0.0, 1.0, 3.0)
-#: Exercise 2: a non-unit quaternion (|q| = 2).
-Q_NONUNIT = (1.0, 1.0, -1.0, 1.0)
+#: Exercise 2: a non-unit quaternion (|q| = 3).
+Q_NONUNIT = (2.0, 0.0, 1.0, -2.0)
 #: Exercise 3: 90 deg about y, then 180 deg about z.
 Q_FIRST = tuple(axis_angle_to_quat([0, 1, 0], np.pi / 2).tolist())
 Q_SECOND = tuple(axis_angle_to_quat([0, 0, 1], np.pi).tolist())
@@ -93,7 +93,7 @@ def solution_inverse():
 
 
 def check_inverse(answer) -> Feedback:
-    """``answer`` = the inverse of Q_NONUNIT (|q| = 2), so that q q^-1 = [1, 0, 0, 0]."""
+    """``answer`` = the inverse of Q_NONUNIT (|q| = 3), so that q q^-1 = [1, 0, 0, 0]."""
     if not_answered(answer):
         return _placeholder_feedback("the inverse of Q_NONUNIT as [w, x, y, z]")
     a = _as_quat(answer, "the inverse")
