@@ -7,7 +7,9 @@ Rerunnable, not part of the pass/fail test suite (pytest collects
     .venv/bin/python tests/benchmarks/bench_rotlib.py --quick    # batches 1, 1e3, 1e5, fewer repeats
 
 Each timing is the best of several ``timeit`` repeats (the minimum is the
-least disturbed by other processes on the machine). Both sides produce the
+least disturbed by other processes on the machine), rotlib's and scipy's
+repeats interleaved, measured in process CPU time by default (``--wall`` for
+wall-clock time): on a shared machine wall time mostly measures the neighbours. Both sides produce the
 same array (e.g. scipy's ``from_quat(...).as_matrix()`` against
 ``rotlib.quat_to_matrix``), so the conversions in and out of scipy's
 ``Rotation`` object are part of its time, as they are for a user holding
@@ -24,6 +26,7 @@ import platform
 import statistics
 import subprocess
 import sys
+import time
 import timeit
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -37,9 +40,14 @@ from scipy.spatial.transform import Rotation, Slerp  # noqa: E402
 import rotlib  # noqa: E402
 
 
+#: Clock for the timings: CPU time of this process by default (robust on a shared, loaded machine, where
+#: wall time mostly measures the other processes); ``--wall`` switches to ``time.perf_counter``.
+CLOCK = time.process_time
+
+
 def calibrate(fn, min_total: float) -> int:
     """Calls per repeat so that one repeat lasts about ``min_total`` seconds."""
-    timer = timeit.Timer(fn)
+    timer = timeit.Timer(fn, timer=CLOCK)
     number = 1
     while True:
         t = timer.timeit(number)
@@ -54,7 +62,7 @@ def best_times(ours, theirs, min_total: float = 0.2, repeat: int = 7) -> tuple[f
     Interleaving exposes both to the same background load (this machine is
     shared), and the minimum over repeats is the least disturbed estimate.
     """
-    timers = [timeit.Timer(ours), timeit.Timer(theirs)]
+    timers = [timeit.Timer(ours, timer=CLOCK), timeit.Timer(theirs, timer=CLOCK)]
     numbers = [calibrate(ours, min_total), calibrate(theirs, min_total)]
     best = [float("inf"), float("inf")]
     for _ in range(repeat):
@@ -184,13 +192,19 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true", help="batches 1, 1e3, 1e5 and fewer repeats")
     ap.add_argument("--sizes", type=int, nargs="*", help="batch sizes (1 means a single, unbatched rotation)")
     ap.add_argument("--no-import", action="store_true", help="skip the import-time measurement")
+    ap.add_argument("--wall", action="store_true", help="time with the wall clock instead of process CPU time")
     args = ap.parse_args(argv)
+    global CLOCK
+    if args.wall:
+        CLOCK = time.perf_counter
     sizes = args.sizes or ([1, 1000, 100_000] if args.quick else [1, 1000, 1_000_000])
     repeat = 3 if args.quick else 7
     min_total = 0.05 if args.quick else 0.2
 
     print(f"rotlib {rotlib.__version__} vs scipy {scipy.__version__} (numpy {np.__version__}), "
-          f"Python {platform.python_version()} on {platform.machine()}, best of {repeat} interleaved repeats\n")
+          f"Python {platform.python_version()} on {platform.machine()}, best of {repeat} interleaved repeats, "
+          f"{'wall-clock' if args.wall else 'process CPU'} time, load average {os.getloadavg()[0]:.1f} "
+          f"on {os.cpu_count()} CPUs\n")
     rng = np.random.default_rng(20261214)
     rows = []
     notes = []
