@@ -464,3 +464,10 @@ def test_quaternion_has_no_exact_equality_and_validates():
         Quaternion.from_array(np.ones((2, 4)))
     with pytest.raises(ValueError, match="zero rotation axis"):
         Quaternion.from_axis_angle([0, 0, 0], 1.0)
+
+
+def test_lists_of_quaternion_objects_are_batches():
+    qs = [Quaternion.from_axis_angle([0, 0, 1], 0.5), Quaternion.from_axis_angle([1, 0, 0], 0.5)]
+    R = rotlib.quat_to_matrix(qs)
+    assert R.shape == (2, 3, 3)
+    assert_rot_close(R[1], rotlib.rot_x(0.5), atol=1e-15)

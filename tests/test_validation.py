@@ -172,3 +172,13 @@ def test_check_euler_seq_accepts_scipy_sequences(seq, expected):
 def test_check_euler_seq_rejects_bad_sequences(seq, msg):
     with pytest.raises(ValueError, match=msg):
         V.check_euler_seq(seq)
+
+
+@pytest.mark.parametrize("module", ["_validation", "matrix", "homogeneous", "quaternion", "axis_angle", "expmap"])
+def test_docstring_examples_run(module):
+    import doctest
+    import importlib
+
+    mod = importlib.import_module(f"rotlib.{module}")
+    result = doctest.testmod(mod, optionflags=doctest.NORMALIZE_WHITESPACE)
+    assert result.attempted > 0 and result.failed == 0, result
