@@ -102,7 +102,11 @@ def transform_points(T, p) -> np.ndarray:
     """
     M = check_transform(T, "T")
     x = check_vector(p, "p")
-    out = np.matmul(M[..., :3, :3], x[..., None])[..., 0]
+    if M.ndim == 2:
+        # one transform, many points: p A^T as one BLAS product instead of a stack of 3x3 products
+        out = x @ M[:3, :3].T
+    else:
+        out = np.matmul(M[..., :3, :3], x[..., None])[..., 0]
     out += M[..., :3, 3]
     last = M[..., 3, :]
     if not (np.all(last[..., :3] == 0) and np.all(last[..., 3] == 1)):
