@@ -322,3 +322,18 @@ def sample_notebook() -> nbformat.NotebookNode:
     nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
     return nb
+
+
+def bare_light_notebook() -> nbformat.NotebookNode:
+    """Plain pythreejs with lights whose children are left Uninitialized (what rotlib.viz avoids)."""
+    code = (
+        "import pythreejs as t, ipywidgets as w\n"
+        "cam = t.PerspectiveCamera(position=(0, 0, 3), children=[t.DirectionalLight(position=(1, 2, 3))])\n"
+        "box = t.Mesh(t.BoxBufferGeometry(1, 1, 1), t.MeshLambertMaterial(color='red'))\n"
+        "scene = t.Scene(children=[cam, box, t.AmbientLight(intensity=0.3)])\n"
+        "t.Renderer(scene=scene, camera=cam, controls=[t.OrbitControls(controlling=cam)], width=300, height=200)"
+    )
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(code)]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
+    return nb

@@ -26,11 +26,20 @@ import nbformat
 import pytest
 
 from browser_support import PageErrors, image_is_nonblank
-from lab_support import CONSOLE_ERRORS, CONSOLE_NOISE, REPO, LabNotebook, LabServer, sample_notebook
+from lab_support import (
+    CONSOLE_ERRORS,
+    CONSOLE_NOISE,
+    REPO,
+    LabNotebook,
+    LabServer,
+    bare_light_notebook,
+    sample_notebook,
+)
 
 NOTEBOOK_DIR = REPO / "notebooks"
 ARTIFACTS = REPO / "tests" / "artifacts" / "screenshots"
 SAMPLE = "zz-viz-building-blocks.ipynb"
+BARE = "zz-bare-pythreejs-light.ipynb"  # not run by the parametrized test: it is meant to fail
 RUN_TIMEOUT = 180  # seconds per notebook
 
 
@@ -45,6 +54,7 @@ def lab(tmp_path_factory):
     for p in NOTEBOOK_DIR.glob("*.ipynb"):
         shutil.copy(p, root / p.name)
     nbformat.write(sample_notebook(), str(root / SAMPLE))
+    nbformat.write(bare_light_notebook(), str(root / BARE))
     server = LabServer(root)
     yield server
     server.stop()
@@ -90,5 +100,26 @@ def test_notebook_runs_renders_and_responds_in_jupyterlab(lab, browser, name):
             nb.full_screenshot(ARTIFACTS / (Path(name).stem + ".png"))
         except Exception as exc:  # the screenshot is an artifact, not the assertion
             print(f"screenshot of {name} failed: {exc}")
+        context.close()
+        lab.shutdown_kernels()
+
+
+def test_console_check_catches_light_children_created_in_javascript(lab, browser):
+    # The guard above is real: plain pythreejs lights (target/shadow left Uninitialized, so
+    # jupyter-threejs creates them on the JS side) log "Error setting state: t.on is not a
+    # function" with these versions; rotlib.viz passes them explicitly and the sample is clean.
+    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    page = context.new_page()
+    errors = PageErrors(page)
+    nb = LabNotebook(page, lab, BARE)
+    try:
+        nb.open()
+        nb.run_all(timeout=RUN_TIMEOUT)
+        nb.wait_views_rendered(timeout=10)
+        assert errors.matching(*CONSOLE_ERRORS), (
+            "expected the widget-state error from Uninitialized light children; if it is gone, "
+            "the pythreejs/ipywidgets combination changed: review README's pythreejs notes\n" + errors.report()
+        )
+    finally:
         context.close()
         lab.shutdown_kernels()
