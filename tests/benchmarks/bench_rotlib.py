@@ -151,26 +151,20 @@ def check_agreement(name: str, a, b) -> None:
 
 
 def import_times(runs: int = 7) -> dict[str, float]:
-    """Median wall time of ``import numpy`` / ``import rotlib`` / scipy's Rotation in fresh interpreters."""
-    snippets = {
-        "numpy": "import numpy",
-        "rotlib (numpy already imported)": "import numpy",  # rotlib timed after numpy below
-        "rotlib (incl. numpy)": None,
-        "scipy.spatial.transform (incl. numpy)": None,
-    }
+    """Median CPU time of ``import numpy`` / ``import rotlib`` / scipy's Rotation in fresh interpreters."""
     code = {
-        "numpy": "import time; t=time.perf_counter(); import numpy; print(time.perf_counter()-t)",
+        "numpy": "import time; t=time.process_time(); import numpy; print(time.process_time()-t)",
         "rotlib (numpy already imported)": (
-            "import numpy, time; t=time.perf_counter(); import rotlib; print(time.perf_counter()-t)"
+            "import numpy, time; t=time.process_time(); import rotlib; print(time.process_time()-t)"
         ),
-        "rotlib (incl. numpy)": "import time; t=time.perf_counter(); import rotlib; print(time.perf_counter()-t)",
+        "rotlib (incl. numpy)": "import time; t=time.process_time(); import rotlib; print(time.process_time()-t)",
         "scipy.spatial.transform (incl. numpy)": (
-            "import time; t=time.perf_counter(); import scipy.spatial.transform; print(time.perf_counter()-t)"
+            "import time; t=time.process_time(); import scipy.spatial.transform; print(time.process_time()-t)"
         ),
     }
     env = dict(os.environ, PYTHONPATH=ROOT + os.pathsep + os.environ.get("PYTHONPATH", ""))
     out = {}
-    for label in snippets:
+    for label in code:
         vals = []
         for _ in range(runs):
             res = subprocess.run([sys.executable, "-c", code[label]], capture_output=True, text=True, env=env, cwd=ROOT)
@@ -230,7 +224,7 @@ def main(argv=None) -> int:
     if not args.no_import:
         it = import_times(3 if args.quick else 7)
         heavy = it.pop("_heavy_modules")
-        print("\n| import (fresh interpreter, median) | time |")
+        print("\n| import (fresh interpreter, median CPU time) | time |")
         print("|---|---:|")
         for label, t in it.items():
             print(f"| {label} | {t * 1e3:.1f} ms |")
