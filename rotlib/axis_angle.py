@@ -29,8 +29,16 @@ import math
 
 import numpy as np
 
-from ._validation import angle_float, axis_floats, check_angle, check_axis
-from .quaternion import _canonical, _canonical_floats, matrix_to_quat, quat_normalize
+from ._validation import (
+    QUAT_ZERO_TOL,
+    angle_float,
+    axis_floats,
+    check_angle,
+    check_axis,
+    check_vector_shape,
+    _as_float_array,
+)
+from .quaternion import _canonical, _canonical_floats, _chunked, _flat, _rodrigues_into, matrix_to_quat, quat_normalize
 
 __all__ = [
     "axis_angle_to_matrix",
@@ -68,22 +76,33 @@ def axis_angle_to_matrix(axis, angle) -> np.ndarray:
             [xyC + zs, y * yC + c, yzC - xs],
             [zxC - ys, yzC + xs, z * zC + c],
         ])
-    u = check_axis(axis, "axis")
-    t = check_angle(angle, "angle")
+    u = check_vector_shape(axis, "axis")
+    t = _as_float_array(angle, "angle")
     shape = np.broadcast_shapes(u.shape[:-1], t.shape)
-    c, s = np.cos(t), np.sin(t)
-    C = 1.0 - c
-    x, y, z = u[..., 0], u[..., 1], u[..., 2]
-    out = np.empty(shape + (3, 3))
-    xs, ys, zs = x * s, y * s, z * s
-    xC, yC, zC = x * C, y * C, z * C
-    out[..., 0, 0] = x * xC + c
-    out[..., 1, 1] = y * yC + c
-    out[..., 2, 2] = z * zC + c
-    for (i, j), p, q in (((0, 1), x * yC, zs), ((1, 2), y * zC, xs), ((2, 0), z * xC, ys)):
-        np.subtract(p, q, out=out[..., i, j])
-        np.add(p, q, out=out[..., j, i])
-    return out
+    inputs = [_flat(u, shape, 3), _flat(t[..., None], shape, 1)]
+    out = _chunked(_axis_angle_kernel, inputs, 9)
+    if out is None:
+        u = check_axis(u, "axis")  # raises the precise error, or rescales huge axes
+        check_angle(t, "angle")
+        out = _chunked(_axis_angle_kernel, [_flat(u, shape, 3), inputs[1]], 9)
+    return out.reshape(shape + (3, 3))
+
+
+def _axis_angle_kernel(cols, o):
+    (x, y, z), (t,) = cols
+    n2 = x * x
+    n2 += y * y
+    n2 += z * z
+    if not (n2.size == 0 or (n2.min() >= QUAT_ZERO_TOL * QUAT_ZERO_TOL and math.isfinite(n2.max() + t.sum()))):
+        return False
+    r = np.sqrt(n2, out=n2)
+    np.divide(1.0, r, out=r)
+    x, y, z = x * r, y * r, z * r
+    A = np.sin(t)
+    B = np.cos(t)
+    np.subtract(1.0, B, out=B)
+    _rodrigues_into(x, y, z, A, B, 1.0, o)
+    return True
 
 
 def axis_angle_to_quat(axis, angle) -> np.ndarray:

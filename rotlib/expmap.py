@@ -33,8 +33,8 @@ import math
 
 import numpy as np
 
-from ._validation import check_vector, quat_floats, vector_floats
-from .quaternion import _canonical, _canonical_floats, matrix_to_quat, quat_normalize
+from ._validation import check_vector, check_vector_shape, quat_floats, vector_floats
+from .quaternion import _canonical, _canonical_floats, _chunked, _rodrigues_into, matrix_to_quat, quat_normalize
 
 __all__ = [
     "expmap_to_quat",
@@ -144,27 +144,35 @@ def expmap_to_matrix(v) -> np.ndarray:
             [xy + zs, 1.0 - (xx + zz), yz - xs],
             [zx - ys, yz + xs, 1.0 - (xx + yy)],
         ])
-    a = check_vector(v, "v")
-    t2 = np.sum(a * a, axis=-1)
+    a = check_vector_shape(v, "v")
+    out = _chunked(_expmap_to_matrix_kernel, [a.reshape(-1, 3)], 9)
+    if out is None:
+        check_vector(a, "v")  # raises for NaN / inf
+        raise ValueError(f"Expected rotation vector v with |v| < 1e150 rad, got max |v| = {np.abs(a).max():.3g}")
+    return out.reshape(a.shape[:-1] + (3, 3))
+
+
+def _expmap_to_matrix_kernel(cols, o):
+    x, y, z = cols[0]
+    t2 = x * x
+    t2 += y * y
+    t2 += z * z
+    if t2.size and not math.isfinite(t2.max()):
+        return False
     t = np.sqrt(t2)
+    h = np.sin(0.5 * t)
+    A = np.sin(t)
+    A /= t
+    h /= t
+    B = np.multiply(h, h, out=h)
+    B *= 2.0
     small = t < SMALL_ANGLE
-    with np.errstate(invalid="ignore", divide="ignore"):
-        A = np.sin(t) / t
-        h = np.sin(0.5 * t) / t
-    B = 2.0 * h * h
     if small.any():
-        A = np.where(small, 1.0 - t2 / 6.0 + t2 * t2 / 120.0, A)
-        B = np.where(small, 0.5 - t2 / 24.0 + t2 * t2 / 720.0, B)
-    x, y, z = a[..., 0], a[..., 1], a[..., 2]
-    out = np.empty(a.shape[:-1] + (3, 3))
-    xx, yy, zz = B * x * x, B * y * y, B * z * z
-    np.subtract(1.0, yy + zz, out=out[..., 0, 0])
-    np.subtract(1.0, xx + zz, out=out[..., 1, 1])
-    np.subtract(1.0, xx + yy, out=out[..., 2, 2])
-    for (i, j), p, r in (((0, 1), B * x * y, A * z), ((1, 2), B * y * z, A * x), ((2, 0), B * z * x, A * y)):
-        np.subtract(p, r, out=out[..., i, j])
-        np.add(p, r, out=out[..., j, i])
-    return out
+        ts = t2[small]
+        A[small] = 1.0 - ts / 6.0 + ts * ts / 120.0
+        B[small] = 0.5 - ts / 24.0 + ts * ts / 720.0
+    _rodrigues_into(x, y, z, A, B, t2, o)
+    return True
 
 
 def matrix_to_expmap(R) -> np.ndarray:

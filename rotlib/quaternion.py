@@ -231,6 +231,28 @@ def _flat(a: np.ndarray, shape: tuple, k: int) -> np.ndarray:
     return a.reshape(-1, k)
 
 
+def _rodrigues_into(x, y, z, A, B, n2, o) -> None:
+    """Write ``R = I + A K + B K^2`` (``K = [u]_x``, ``u = (x, y, z)``, ``|u|^2 = n2``) into the rows of ``o`` (9, m).
+
+    ``K^2 = u u^T - |u|^2 I``, so ``R_ii = 1 + B (u_i^2 - |u|^2)`` and
+    ``R_ij = B u_i u_j -+ A u_k``. Shared by the batched axis-angle
+    (``A = sin t``, ``B = 1 - cos t``, unit ``u``) and exponential-map
+    (``A = sin t / t``, ``B = (1 - cos t) / t^2``) kernels.
+    """
+    Bx, By, Bz = B * x, B * y, B * z
+    Bn = np.multiply(B, n2)
+    np.subtract(1.0, Bn, out=Bn)
+    for k, (Bu, u) in ((0, (Bx, x)), (4, (By, y)), (8, (Bz, z))):
+        np.multiply(Bu, u, out=o[k])
+        o[k] += Bn
+    Ax, Ay, Az = A * x, A * y, A * z
+    for ij, ji, p, r in ((1, 3, np.multiply(Bx, y, out=Bn), Az),
+                         (5, 7, np.multiply(By, z, out=Bx), Ax),
+                         (6, 2, np.multiply(Bz, x, out=By), Ay)):
+        np.subtract(p, r, out=o[ij])
+        np.add(p, r, out=o[ji])
+
+
 def quat_rotate(q, v) -> np.ndarray:
     r"""Rotate vectors ``v`` (..., 3) by the rotation ``q``: the vector part of ``q [0, v] q^{-1}``.
 
