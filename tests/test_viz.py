@@ -393,7 +393,8 @@ def test_link_calls_now_and_on_every_change():
 def test_readout_formats_matrices_quaternions_and_angles():
     out = viz.readout(digits=2)
     out.show(R=np.eye(3), q=[1, 0, 0, 0])
-    assert out.value.count("<tr>") == 3 and "1.00" in out.value and "(w, x, y, z)" in out.value
+    assert out.value.count("<tr>") == 3 + 2 and "1.00" in out.value
+    assert [c in out.value for c in ">w<,>x<,>y<,>z<".split(",")] == [True] * 4  # quaternion columns labelled
     out.show_matrix(np.array([[-1e-9, 1], [2, 3]]))
     assert "-0.00" not in out.value
     out.show_angles([30, 60, 90], names=("ψ", "θ", "φ"))
@@ -419,3 +420,25 @@ def test_gimbal_flags_and_highlights_gimbal_lock(seq, lock_middle):
     assert g.rings[1].material.emissive == "#000000"
     g.set_angles(0.3, lock_middle + np.radians(10), -0.2)
     assert not g.locked
+
+
+@pytest.mark.parametrize("aspect", [0.6, 1.0, 4 / 3, 2.5])
+def test_camera_distance_to_fit_keeps_every_point_in_view_and_no_farther(aspect):
+    rng = np.random.default_rng(11)
+    pts = rng.normal(size=(30, 3))
+    target = np.array([0.2, -0.1, 0.3])
+    direction, up, fov, margin = np.array([2.3, 1.7, 2.8]), np.array([0.0, 1.0, 0.0]), 45.0, 1.05
+    d = geometry.camera_distance_to_fit(pts, direction, up, fov, aspect, margin, target)
+
+    def worst(dist):  # largest normalized screen coordinate (1 = edge of the view, before margin)
+        f = -direction / np.linalg.norm(direction)
+        r = np.cross(f, up)
+        r /= np.linalg.norm(r)
+        u = np.cross(r, f)
+        rel = pts - (target - dist * f)
+        depth = rel @ f
+        tv = np.tan(np.radians(fov) / 2)
+        return max(np.max(np.abs(rel @ r) / (depth * tv * aspect)), np.max(np.abs(rel @ u) / (depth * tv)))
+
+    assert worst(d) == pytest.approx(1 / margin)
+    assert worst(0.9 * d) > 1 / margin

@@ -36,6 +36,7 @@ __all__ = [
     "cone_rim_points",
     "cone_mesh",
     "twist_arc_points",
+    "camera_distance_to_fit",
 ]
 
 #: x red, y green, z blue (the same hues as rotlib.viz.plot.PALETTE).
@@ -208,3 +209,27 @@ def twist_arc_points(axis, twist_min, twist_max, radius=0.5, offset=0.0, n=32, r
     w = np.cross(a, u)
     t = np.linspace(lo, hi, n)[:, None]
     return offset * a + radius * (np.cos(t) * u + np.sin(t) * w)
+
+
+def camera_distance_to_fit(points, direction, up=(0.0, 1.0, 0.0), fov=45.0, aspect=4 / 3, margin=1.1,
+                           target=(0.0, 0.0, 0.0)) -> float:
+    """Distance along ``direction`` from ``target`` (looking at it) at which every point is in view.
+
+    ``fov`` is the vertical field of view in degrees (as three.js's
+    PerspectiveCamera), ``aspect`` width/height; ``margin`` > 1 leaves room at
+    the edges. Solved per point in closed form: a point at depth ``d - p·f``
+    with lateral offsets ``p·r``, ``p·u`` is inside when both offsets are within
+    ``tan(half fov) * depth / margin``.
+    """
+    pts = check_vector(points, "points").reshape(-1, 3) - check_vector(target, "target")
+    f = -_unit(direction, "direction")  # camera looks along f, towards the origin
+    r = np.cross(f, _unit(up, "up"))
+    if np.linalg.norm(r) < 1e-9:
+        raise ValueError("Expected a camera direction not parallel to up")
+    r /= np.linalg.norm(r)
+    u = np.cross(r, f)
+    tv = np.tan(np.radians(fov) / 2) / margin
+    th = tv * float(aspect)
+    # need |p·r| <= th (d + p·f) and |p·u| <= tv (d + p·f)   (depth = d + p·f since f points inwards)
+    need = np.maximum(np.abs(pts @ r) / th, np.abs(pts @ u) / tv) - pts @ f
+    return float(max(need.max(), 1e-3))

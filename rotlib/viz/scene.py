@@ -23,6 +23,7 @@ from .._validation import check_shape, check_transform, check_vector
 from .convert import matrix_to_threejs, to_threejs_quaternion
 from .geometry import (
     AXIS_COLORS,
+    camera_distance_to_fit,
     cone_mesh,
     gimbal_axes,
     quat_between,
@@ -144,8 +145,21 @@ class Scene3D(_Displayable):
     scene and returns it.
     """
 
-    def __init__(self, width=420, height=320, axes=True, axis_length=1.5, camera_position=(2.3, 1.7, 2.8),
-                 background="#ffffff", up=(0.0, 1.0, 0.0), fov=45.0):
+    def __init__(self, width=420, height=320, axes=True, axis_length=1.5, camera_position=None,
+                 background="#ffffff", up=(0.0, 1.0, 0.0), fov=45.0, camera_direction=(2.3, 1.7, 2.8), fit=1.0,
+                 target=None):
+        if camera_position is None:
+            # Look at the middle of what is shown (the labelled axes and a ball of
+            # radius ``fit`` around the origin, where bodies turn) from far enough
+            # that all of it is in view, whatever the aspect ratio.
+            points = np.vstack([(axis_length + 0.25) * np.eye(3) if axes else np.zeros((1, 3)),
+                                float(fit) * np.vstack([np.eye(3), -np.eye(3)])])
+            if target is None:
+                target = (points.max(axis=0) + points.min(axis=0)) / 2
+            d = camera_distance_to_fit(points, camera_direction, up, fov, width / height, 1.05, target)
+            camera_position = np.asarray(target, float) + d * np.asarray(camera_direction, float) / np.linalg.norm(
+                camera_direction)
+        target = (0.0, 0.0, 0.0) if target is None else target
         self.axes = Triad(length=axis_length, labels=True, radius=0.012, opacity=0.9) if axes else None
         # The light's target and shadow (with its camera) are passed explicitly
         # so jupyter-threejs creates no child model on the JavaScript side.
@@ -164,7 +178,7 @@ class Scene3D(_Displayable):
         if self.axes is not None:
             children.append(self.axes.root)
         self.scene = three.Scene(children=children, background=background)
-        self.controls = three.OrbitControls(controlling=self.camera)
+        self.controls = three.OrbitControls(controlling=self.camera, target=tuple(float(c) for c in target))
         self.renderer = three.Renderer(
             scene=self.scene, camera=self.camera, controls=[self.controls],
             width=int(width), height=int(height), antialias=True,

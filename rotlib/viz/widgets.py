@@ -50,7 +50,8 @@ def _matrix_html(M, digits):
 
 def _block(label, body):
     return (f"<div style='display:flex;align-items:center;gap:6px;margin:3px 0'>"
-            f"<span style='font-family:serif;font-style:italic'>{html.escape(label)} =</span>{body}</div>")
+            f"<span style='font-family:serif;font-style:italic;white-space:nowrap'>{html.escape(label)} =</span>"
+            f"{body}</div>")
 
 
 class Readout:
@@ -80,8 +81,11 @@ class Readout:
         if a.ndim == 2:
             return _block(label, _matrix_html(a, self.digits))
         if a.ndim == 1 and a.shape[0] == 4 and label.lower().startswith("q"):
-            w, x, y, z = (_num(c, self.digits) for c in a)
-            return _block(label, f"<code>[{w}, {x}, {y}, {z}]</code> <small>(w, x, y, z)</small>")
+            head = "".join(f"<td style='padding:0 6px;text-align:right;color:#888;font-size:11px'>{c}</td>"
+                           for c in "wxyz")
+            vals = "".join(f"<td style='padding:0 6px;text-align:right'>{_num(c, self.digits)}</td>" for c in a)
+            return _block(label, "<table style='border-collapse:collapse;font-family:monospace;font-size:13px'>"
+                                 f"<tr>{head}</tr><tr>{vals}</tr></table>")
         if a.ndim == 1:
             return _block(label, "<code>[" + ", ".join(_num(c, self.digits) for c in a) + "]</code>")
         return _block(label, f"<code>{_num(a, self.digits)}</code>")

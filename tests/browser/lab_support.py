@@ -267,12 +267,17 @@ class LabNotebook:
 
     def full_screenshot(self, path: Path, max_height=12000):
         page = self.page
+        # Page height needed to show down to the last cell (not the scroll-past-end padding).
         height = page.evaluate(
             "() => { const o = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-WindowedPanel-outer');"
-            " return o ? o.scrollHeight : document.body.scrollHeight; }"
+            " if (!o) return document.body.scrollHeight;"
+            " const cells = o.querySelectorAll('.jp-Cell'); const last = cells[cells.length - 1];"
+            " const box = o.getBoundingClientRect();"
+            " const bottom = last ? last.getBoundingClientRect().bottom - box.top + o.scrollTop : o.scrollHeight;"
+            " return box.top + bottom + 40; }"
         )
         vp = page.viewport_size
-        page.set_viewport_size({"width": vp["width"], "height": int(min(height + 160, max_height))})
+        page.set_viewport_size({"width": vp["width"], "height": int(min(max(height, vp["height"]), max_height))})
         page.evaluate("() => { const o = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-WindowedPanel-outer'); if (o) o.scrollTop = 0; }")
         time.sleep(1.0)
         path.parent.mkdir(parents=True, exist_ok=True)
