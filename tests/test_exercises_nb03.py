@@ -100,3 +100,14 @@ def test_orthonormalized_wrong_choice_explains_the_jump():
     fb = nb03.check_orthonormalized_before_half("halfway")
     assert not fb and "jumps" in fb.message
     assert nb03.check_orthonormalized_before_half(" r_0 ")
+
+
+@pytest.mark.parametrize("t", [0.1, 0.25, 0.5, 0.8])
+def test_notebook_claim_lerp_singular_values_are_1_s_s_with_det_s_squared(t):
+    # notebook 03 explains M(t) = R0[(1-t) I + t R0^T R1]: singular values (1, s, s), s = |(1-t) + t e^{i theta}|
+    Ra, Rb = rl.rot_x(0.3), rl.rot_z(np.radians(120)) @ rl.rot_x(np.radians(60))
+    _, theta = rl.matrix_to_axis_angle(Ra.T @ Rb)
+    s = abs((1 - t) + t * np.exp(1j * theta))
+    M = rl.matrix_lerp(Ra, Rb, t)
+    assert np.allclose(np.linalg.svd(M, compute_uv=False), [1, s, s])
+    assert np.isclose(np.linalg.det(M), s**2)
