@@ -9,14 +9,19 @@ column-major ``Matrix4``) in :mod:`rotlib.viz.convert` only.
 API summary
 -----------
 Scene (``rotlib.viz.scene``, pythreejs)
-    ``view = make_scene(width=420, height=320, axes=True)`` a :class:`Scene3D`:
-    renderer with orbit controls, lights, world axes x red / y green / z blue,
-    labelled. ``view.add(obj)`` adds and returns ``obj``; ``view`` displays itself.
+    ``view = make_scene(width=420, height=320, axes=True, axis_length=1.5)`` a
+    :class:`Scene3D`: renderer with orbit controls, lights, world axes x red /
+    y green / z blue, labelled; y is up. The camera is placed so the axes and
+    a ball of radius ``fit=1.0`` are in view (or pass ``camera_position=``,
+    ``target=``). ``view.add(obj, ...)`` adds and returns ``obj``; ``view``
+    displays itself. At most 8 views are live per page (pythreejs' renderer
+    pool); older ones freeze into images.
     ``body = body_with_triad(shape="airplane"|"box"|"none")`` a body with its local triad:
     ``body.set_quaternion(q)``, ``body.set_matrix(M)`` (any 3x3, e.g. a
     matrix-lerp result that shears; or a 4x4 transform).
     ``g = gimbal(seq="ZYX")`` three nested rings coloured by axis, a body inside:
-    ``g.set_angles(a, b, c)``; the body ends up at ``euler_to_matrix([a, b, c], seq)``.
+    ``g.set_angles(a, b, c)``; the body ends up at ``euler_to_matrix([a, b, c], seq)``;
+    ``g.locked`` is True at gimbal lock (the outer and inner rings then glow).
     ``tr = orientation_trail(qs, vector=(1, 0, 0), color=...)`` the path of a body
     axis' tip on the unit sphere, a marker per sample (equal times):
     ``tr.set_path(qs)``, ``tr.set_current(q)``.
@@ -42,7 +47,8 @@ Conversions and geometry (numpy only)
     ``matrix_to_threejs(M)`` 3x3/4x4 -> column-major 16-tuple; inverses
     ``from_threejs_quaternion``, ``threejs_to_matrix``. ``rotlib.viz.geometry``:
     ``trail_points``, ``gimbal_ring_rotations``, ``cone_rim_points``,
-    ``twist_arc_points``, ``segment_matrix``, ``quat_between``, ``AXIS_COLORS``.
+    ``twist_arc_points``, ``segment_matrix``, ``quat_between``,
+    ``camera_distance_to_fit``, ``AXIS_COLORS``.
 
 Plots (``rotlib.viz.plot``, numpy + ipywidgets): ``svg_line_plot``, ``line_plot``.
 
@@ -77,6 +83,7 @@ _LAZY = {
     "twist_arc_points": "geometry",
     "quat_between": "geometry",
     "segment_matrix": "geometry",
+    "camera_distance_to_fit": "geometry",
     # pythreejs
     "Scene3D": "scene",
     "make_scene": "scene",
