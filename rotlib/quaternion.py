@@ -208,19 +208,24 @@ def _chunked(kernel, inputs, width: int):
     """Run ``kernel(cols, o)`` over chunks of the (n, k_i) ``inputs``; return the (n, width) result or None.
 
     Each chunk is transposed to component-major order, so every component is
-    a contiguous row (fast, vectorized ufuncs), and the kernel writes the
-    component rows of the output through ``o = out_chunk.T``. Working in
-    chunks keeps the dozen temporaries in cache instead of streaming each of
-    them through main memory. ``kernel`` returns False for invalid input
-    (NaN, inf, zero norm), and the caller then produces the precise error.
+    a contiguous row (fast, vectorized ufuncs); the kernel writes the
+    ``width`` component rows of its result into the contiguous buffer ``o``,
+    which is transposed into the output in one copy (cheaper than writing
+    every row with a stride). Working in chunks keeps the dozen temporaries
+    in cache instead of streaming each of them through main memory.
+    ``kernel`` returns False for invalid input (NaN, inf, zero norm), and the
+    caller then produces the precise error.
     """
     n = inputs[0].shape[0]
     out = np.empty((n, width))
+    buf = np.empty((width, min(n, CHUNK)))
     with np.errstate(over="ignore", invalid="ignore"):  # overflow and NaN are detected, then reported
         for i in range(0, n, CHUNK):
             cols = [x[i:i + CHUNK].T.copy() for x in inputs]
-            if not kernel(cols, out[i:i + CHUNK].T):
+            o = buf[:, :cols[0].shape[1]]
+            if not kernel(cols, o):
                 return None
+            out[i:i + CHUNK] = o.T
     return out
 
 
