@@ -110,6 +110,12 @@ def make_cases(n: int, rng: np.random.Generator):
         ))
     else:
         cases.append(("Euler 'xyz' → matrix", "rotlib.euler_to_matrix not implemented yet", None))
+    rv = v * 0.5
+    cases.append((
+        "rotation vector → matrix",
+        lambda: rotlib.expmap_to_matrix(rv),
+        lambda: Rotation.from_rotvec(rv).as_matrix(),
+    ))
     cases.append((
         "rotate vectors (quat)",
         lambda: rotlib.quat_rotate(q, v),
