@@ -38,3 +38,8 @@ def test_plot_widget_updates_in_place():
     before = widget.value
     plot.update(marker_x=0.5)
     assert plot.widget is widget and widget.value != before and "stroke-dasharray" in widget.value
+
+
+def test_plot_uses_requested_curve_colours():
+    svg = svg_line_plot([0, 1], {"a": [0, 1], "b": [1, 0]}, colors={"b": "#123456"})
+    assert 'stroke="#123456"' in svg and 'stroke="#d62728"' in svg

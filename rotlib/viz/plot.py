@@ -41,10 +41,13 @@ def svg_line_plot(
     height: int = 260,
     ylim: tuple[float, float] | None = None,
     marker_x: float | None = None,
+    colors: dict | None = None,
 ) -> str:
     """Return an SVG string plotting each ``curves[label]`` against ``x``.
 
-    ``marker_x`` draws a vertical line (e.g. the current slider value).
+    ``marker_x`` draws a vertical line (e.g. the current slider value);
+    ``colors`` maps labels to CSS colours, so a curve can match its 3D trail
+    (the default palette starts with the axes' red, green, blue).
     Non-finite samples break the curve instead of corrupting the plot.
     """
     x = np.asarray(x, dtype=float).ravel()
@@ -88,7 +91,7 @@ def svg_line_plot(
             f'transform="rotate(-90 12 {top + ph / 2:.1f})">{html.escape(ylabel)}</text>'
         )
     for i, (label, y) in enumerate(ys.items()):
-        colour = PALETTE[i % len(PALETTE)]
+        colour = (colors or {}).get(label, PALETTE[i % len(PALETTE)])
         ok = np.isfinite(y)
         segments, current = [], []
         for xi, yi, good in zip(x, np.clip(y, y0, y1), ok):
