@@ -442,3 +442,21 @@ def test_camera_distance_to_fit_keeps_every_point_in_view_and_no_farther(aspect)
 
     assert worst(d) == pytest.approx(1 / margin)
     assert worst(0.9 * d) > 1 / margin
+
+
+def test_animate_quaternions_keeps_keys_on_one_side_of_the_double_cover():
+    body = viz.body_with_triad()
+    angles = np.linspace(0, 2 * np.pi, 13)  # canonical quaternions flip sign past pi
+    qs = rotlib.axis_angle_to_quat([0, 1, 0], angles)
+    anim = viz.animate_quaternions(body, np.linspace(0, 2, 13), qs)
+    track = anim.clip.tracks[0]
+    assert track.name == ".quaternion" and anim.localRoot is body.root and body.root.matrixAutoUpdate
+    xyzw = np.asarray(track.values, dtype=float).reshape(-1, 4)
+    assert np.all(np.sum(xyzw[1:] * xyzw[:-1], axis=1) > 0)  # no sign flip between neighbours
+    for k, a in enumerate(angles):  # still the same rotations, in three.js order
+        expected = convert.to_threejs_quaternion(rotlib.axis_angle_to_quat([0, 1, 0], a))
+        assert abs(np.dot(xyzw[k], expected)) == pytest.approx(1.0, abs=1e-6)
+    with pytest.raises(ValueError, match="increasing"):
+        viz.animate_quaternions(body, [0, 1, 1], qs[:3])
+    with pytest.raises(ValueError, match="one quaternion per key time"):
+        viz.animate_quaternions(body, [0, 1, 2], qs[:2])

@@ -31,6 +31,9 @@ Scene (``rotlib.viz.scene``, pythreejs)
     bones and joints with small triads: ``ch.set_transforms(T)``, T (n, 4, 4) world transforms.
     ``a = arrow(vector, origin=(0, 0, 0), color=...)`` e.g. an axis or a rotation
     vector (length = angle): ``a.set(vector, origin=None)``.
+    ``anim = animate_quaternions(body, times, qs)`` a keyframe animation that runs
+    in the browser alone (three.js slerps between keys); display ``anim`` for
+    play / pause / stop buttons.
     Every ``set_...`` updates the existing three.js objects; nothing is rebuilt.
 
 Widgets (``rotlib.viz.widgets``, ipywidgets)
@@ -100,6 +103,7 @@ _LAZY = {
     "swing_cone": "scene",
     "ChainView": "scene",
     "chain_view": "scene",
+    "animate_quaternions": "scene",
     # ipywidgets
     "angle_slider": "widgets",
     "Readout": "widgets",

@@ -19,7 +19,7 @@ import numpy as np
 import pythreejs as three
 
 from ..axis_angle import axis_angle_to_matrix
-from .._validation import check_shape, check_transform, check_vector
+from .._validation import check_quat, check_shape, check_transform, check_vector
 from .convert import matrix_to_threejs, to_threejs_quaternion
 from .geometry import (
     AXIS_COLORS,
@@ -48,6 +48,7 @@ __all__ = [
     "swing_cone",
     "ChainView",
     "chain_view",
+    "animate_quaternions",
 ]
 
 BODY_COLOR = "#f2a541"
@@ -552,3 +553,35 @@ class ChainView:
 def chain_view(n_joints=None, parents=None, **kw) -> ChainView:
     """A :class:`ChainView`; ``view.add(chain_view(4)).set_transforms(T)`` with T (4, 4, 4)."""
     return ChainView(n_joints=n_joints, parents=parents, **kw)
+
+
+def animate_quaternions(obj, times, qs, loop=True):
+    """A keyframe animation of ``obj``'s orientation that runs entirely in the browser.
+
+    ``obj`` is a rotlib.viz object (e.g. a :class:`Body`) or an Object3D;
+    ``times`` (n,) seconds, increasing; ``qs`` (n, 4) rotlib quaternions. three.js
+    slerps between the keyframes, so sample densely (e.g. a squad spline at 60
+    points) to show another interpolation scheme. Returns the pythreejs
+    ``AnimationAction``: display it for play / pause / stop buttons, or call
+    ``.play()``. Python does nothing per frame.
+    """
+    root = _as_object3d(obj)
+    t = check_shape(times, (), "times", "key times").reshape(-1)
+    if t.size < 2 or np.any(np.diff(t) <= 0):
+        raise ValueError(f"Expected at least 2 strictly increasing key times, got {t.tolist()}")
+    q = check_quat(qs, "qs").reshape(-1, 4)
+    if len(q) != len(t):
+        raise ValueError(f"Expected one quaternion per key time ({len(t)}), got {len(q)}")
+    # Keep consecutive keys on the same side of the double cover: three.js slerps the stored
+    # values, so a sign flip between keys would make it turn the long way round.
+    q = q.copy()
+    for i in range(1, len(q)):
+        if q[i] @ q[i - 1] < 0:
+            q[i] = -q[i]
+    xyzw = q[:, [1, 2, 3, 0]]
+    track = three.QuaternionKeyframeTrack(name=".quaternion", times=t.astype(np.float32),
+                                          values=xyzw.astype(np.float32).ravel())
+    clip = three.AnimationClip(tracks=[track], duration=float(t[-1]))
+    root.matrixAutoUpdate = True
+    return three.AnimationAction(three.AnimationMixer(root), clip, root,
+                                 loop="LoopRepeat" if loop else "LoopOnce", clampWhenFinished=not loop)

@@ -342,3 +342,19 @@ def bare_light_notebook() -> nbformat.NotebookNode:
     nb.cells = [nbformat.v4.new_code_cell(code)]
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
     return nb
+
+
+def animation_notebook() -> nbformat.NotebookNode:
+    """A body turning by a client-side keyframe animation (rotlib.viz.animate_quaternions)."""
+    cells = [
+        "import numpy as np\nimport rotlib\nfrom rotlib import viz",
+        "view = viz.make_scene()\n"
+        "body = view.add(viz.body_with_triad())\n"
+        "qs = rotlib.axis_angle_to_quat([0, 1, 0], np.linspace(0, 2 * np.pi, 25))\n"
+        "anim = viz.animate_quaternions(body, np.linspace(0, 2, 25), qs)\n"
+        "viz.layout(view, [anim])",
+    ]
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
+    return nb

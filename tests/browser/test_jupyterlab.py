@@ -25,13 +25,14 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from browser_support import PageErrors, image_is_nonblank
+from browser_support import PageErrors, image_is_nonblank, images_differ
 from lab_support import (
     CONSOLE_ERRORS,
     CONSOLE_NOISE,
     REPO,
     LabNotebook,
     LabServer,
+    animation_notebook,
     bare_light_notebook,
     sample_notebook,
 )
@@ -40,6 +41,7 @@ NOTEBOOK_DIR = REPO / "notebooks"
 ARTIFACTS = REPO / "tests" / "artifacts" / "screenshots"
 SAMPLE = "zz-viz-building-blocks.ipynb"
 BARE = "zz-bare-pythreejs-light.ipynb"  # not run by the parametrized test: it is meant to fail
+ANIMATION = "zz-viz-animation.ipynb"
 RUN_TIMEOUT = 180  # seconds per notebook
 
 
@@ -55,6 +57,7 @@ def lab(tmp_path_factory):
         shutil.copy(p, root / p.name)
     nbformat.write(sample_notebook(), str(root / SAMPLE))
     nbformat.write(bare_light_notebook(), str(root / BARE))
+    nbformat.write(animation_notebook(), str(root / ANIMATION))
     server = LabServer(root)
     yield server
     server.stop()
@@ -120,6 +123,33 @@ def test_console_check_catches_light_children_created_in_javascript(lab, browser
             "expected the widget-state error from Uninitialized light children; if it is gone, "
             "the pythreejs/ipywidgets combination changed: review README's pythreejs notes\n" + errors.report()
         )
+    finally:
+        context.close()
+        lab.shutdown_kernels()
+
+
+def test_keyframe_animation_plays_in_the_browser_with_the_kernel_gone(lab, browser):
+    # animate_quaternions: three.js runs the clock and slerps between keys; Python does nothing per
+    # frame, so the body keeps turning after the kernel is shut down.
+    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    page = context.new_page()
+    errors = PageErrors(page)
+    nb = LabNotebook(page, lab, ANIMATION)
+    try:
+        nb.open()
+        nb.run_all(timeout=RUN_TIMEOUT)
+        assert not nb.output_problems()
+        first = nb.wait_views_rendered(timeout=30)
+        assert first and image_is_nonblank(first[0])
+        lab.shutdown_kernels()
+        page.locator(".jp-OutputArea-output .widget-play button:has(.fa-play)").first.click()
+        frames = []
+        for _ in range(4):
+            page.wait_for_timeout(400)
+            frames.append(nb.view_images()[0])
+        changes = sum(images_differ(a, b) for a, b in zip(frames, frames[1:]))
+        assert changes >= 2, f"the animation did not keep changing the picture ({changes} of 3 intervals changed)"
+        assert not errors.page_errors, errors.report()
     finally:
         context.close()
         lab.shutdown_kernels()
