@@ -91,3 +91,8 @@ def test_reverse_order_rule_holds_for_all_12_orders(seq):
     """The fact exercise 1 teaches, for every order: fixed seq == moving reversed seq with reversed angles."""
     a = np.radians([10.0, 20.0, 30.0])
     np.testing.assert_allclose(rl.euler_to_matrix(a, seq), rl.euler_to_matrix(a[::-1], seq[::-1].upper()), atol=1e-12)
+
+
+def test_lost_dof_angles_in_radians_are_named():
+    fb = nb04.check_lost_dof(np.radians(nb04.solution_lost_dof()))
+    assert not fb and "radians" in fb.message

@@ -88,3 +88,12 @@ def test_antiparallel_typical_mistakes_are_named():
     fb = nb05.check_antiparallel(-np.pi / 3)
     assert not fb and "degrees" in fb.message
     assert "one angle" in nb05.check_antiparallel("minus sixty").message
+
+
+def test_angles_in_radians_are_named():
+    axis, angle = nb05.solution_composition()
+    fb = nb05.check_composition((axis, np.radians(angle)))
+    assert not fb and "radians" in fb.message
+    Ak, thk = nb05.solution_interp_point()
+    fb = nb05.check_interp_point((Ak, np.radians(thk)))
+    assert not fb and "radians" in fb.message

@@ -90,3 +90,13 @@ def test_rotated_point_transposed_matrix_and_format_slips_are_named():
     assert not fb and "vector part" in fb.message
     fb = nb06.check_rotated_point(nb06.P)
     assert not fb and "did not move" in fb.message
+
+
+def test_answers_may_be_quaternion_objects():
+    """Students using the slides' notation (rl.Quaternion) get the same checks."""
+    Q = rl.Quaternion
+    assert nb06.check_composition(Q(*nb06.Q_SECOND) * Q(*nb06.Q_FIRST))
+    assert nb06.check_inverse(Q(*nb06.Q_NONUNIT).inverse())
+    assert nb06.check_product(Q(*nb06.Q1) * Q(*nb06.Q2))
+    fb = nb06.check_composition(Q(*nb06.Q_FIRST) * Q(*nb06.Q_SECOND))
+    assert not fb and "q3 = q2 q1" in fb.message

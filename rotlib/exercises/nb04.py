@@ -114,6 +114,9 @@ def check_lost_dof(answer) -> Feedback:
     target = _matrix_deg(LOCKED_ANGLES, LOCKED_SEQ)
     got = _matrix_deg(a, LOCKED_SEQ)
     same_rotation = np.allclose(got, target, atol=1e-6)
+    if not same_rotation and np.all(np.abs(a) <= 2 * np.pi) and np.allclose(
+            _matrix_deg(np.degrees(a), LOCKED_SEQ), target, atol=1e-6):
+        return Feedback(False, f"{np.round(a, 4).tolist()} looks like radians; give the angles in degrees.")
     wrapped = np.mod(a - np.asarray(LOCKED_ANGLES) + 180.0, 360.0) - 180.0
     if same_rotation and np.allclose(wrapped, 0.0, atol=1e-6):
         return Feedback(False, "that is the original triple (up to multiples of 360 deg). Find a genuinely different "

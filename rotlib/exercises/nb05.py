@@ -96,6 +96,8 @@ def check_composition(answer) -> Feedback:
     axis, angle = parsed
     got = _R(axis, angle)
     target = _R(*SECOND) @ _R(*FIRST)
+    if abs(angle) <= 2 * np.pi and not _same(got, target) and _same(_R(axis, np.degrees(angle)), target):
+        return Feedback(False, f"the axis is right and the angle {angle:g} looks like radians; give it in degrees.")
     if _same(got, target):
         return Feedback(True, f"{_fmt(axis, angle)}: found by converting to quaternions (or matrices), multiplying "
                               "q3 = q2 q1 and converting back. Neither the axis nor the angle is a sum of the inputs.")
@@ -137,6 +139,8 @@ def check_interp_point(answer) -> Feedback:
     axis, angle = parsed
     Ak, thk = _lecture_point(INTERP_K)
     got = _R(axis, angle)
+    if abs(angle) <= 2 * np.pi and np.isclose(np.degrees(angle), thk, atol=1e-3):
+        return Feedback(False, f"theta_k = {angle:g} looks like radians; give it in degrees.")
     if _same(got, _R(Ak, thk)):
         return Feedback(True, f"A_k = R_B(k phi) A_1 and theta_k = (1-k) theta_1 + k theta_2 give {_fmt(Ak, thk)}.")
     (A1, th1), (A2, th2) = INTERP_START, INTERP_END
