@@ -14,7 +14,10 @@ pythreejs trait update -> three.js render.
     .venv/bin/python tests/benchmarks/bench_slider_latency.py --all      # + every notebook in notebooks/
     .venv/bin/python tests/benchmarks/bench_slider_latency.py 04-euler-angles-and-gimbal-lock.ipynb
 
-Prints one line per notebook: median / min / max over the samples, in ms.
+Prints one line per notebook: median / min / max over the samples, in ms,
+of keydown -> first draw; the median of keydown -> next frame; and of
+keydown -> the slider's message leaving for the kernel (the rest of the draw
+time is the kernel round trip plus three.js).
 """
 
 from __future__ import annotations
@@ -58,7 +61,15 @@ HOOK = """PANEL => {
     gl.__hooked = true; n++;
   }
   if (!window.__keyHooked) {
-    document.addEventListener('keydown', e => { window.__key = e.timeStamp; window.__draw = 0; window.__frame = 0; }, true);
+    document.addEventListener('keydown', e => {
+      window.__key = e.timeStamp; window.__draw = 0; window.__frame = 0; window.__sent = 0;
+    }, true);
+    // When the slider's new value leaves for the kernel (the widget comm message).
+    const send = WebSocket.prototype.send;
+    WebSocket.prototype.send = function (data) {
+      if (window.__key && !window.__sent) window.__sent = performance.now();
+      return send.call(this, data);
+    };
     window.__keyHooked = true;
   }
   return n;
@@ -75,7 +86,7 @@ def measure(nb: LabNotebook, samples: int):
     handle = nb.sliders()[0]
     handle.scroll_into_view_if_needed()
     handle.focus()
-    draws, frames = [], []
+    draws, frames, sends = [], [], []
     key = "ArrowRight"
     for i in range(samples):
         before = handle.get_attribute("aria-valuenow")
@@ -84,11 +95,12 @@ def measure(nb: LabNotebook, samples: int):
             key = "ArrowLeft" if key == "ArrowRight" else "ArrowRight"
             handle.press(key)
         page.wait_for_function(WAIT_DRAW, timeout=10000)
-        k, d, f = page.evaluate("() => [window.__key, window.__draw, window.__frame]")
+        k, d, f, snt = page.evaluate("() => [window.__key, window.__draw, window.__frame, window.__sent]")
         draws.append(d - k)
         frames.append(f - k)
+        sends.append(snt - k if snt else float("nan"))
         time.sleep(0.25)  # let the kernel go idle: measure single steps, not a backlog
-    return draws, frames
+    return draws, frames, sends
 
 
 def main(argv=None):
@@ -112,7 +124,8 @@ def main(argv=None):
     nbformat.write(sample_notebook(), str(root / SAMPLE))
     server = LabServer(root)
     print(f"JupyterLab on {server.base}; {args.samples} slider steps per notebook")
-    print(f"{'notebook':44s} {'draw median':>11s} {'min':>6s} {'max':>6s} {'frame median':>13s}  (ms)")
+    print(f"{'notebook':44s} {'draw median':>11s} {'min':>6s} {'max':>6s} {'frame median':>13s} "
+          f"{'sent median':>10s}  (ms after keydown)")
     try:
         with sync_playwright() as pw:
             browser = launch_chromium(pw)
@@ -124,9 +137,9 @@ def main(argv=None):
                     nb.open()
                     nb.run_all()
                     nb.wait_views_rendered()
-                    draws, frames = measure(nb, args.samples)
+                    draws, frames, sends = measure(nb, args.samples)
                     print(f"{name:44s} {statistics.median(draws):11.1f} {min(draws):6.1f} {max(draws):6.1f} "
-                          f"{statistics.median(frames):13.1f}")
+                          f"{statistics.median(frames):13.1f} {statistics.median(sends):10.1f}")
                 except Exception as exc:
                     print(f"{name:44s} failed: {exc}")
                 finally:
