@@ -1,0 +1,210 @@
+"""Driving the built JupyterLite site in a real Chromium, as a student would.
+
+- ``build_site(out, ...)``: run site/build.py into ``out`` (a real JupyterLite build).
+- ``SiteServer``: site/serve.py in a subprocess on a free port in 8100-8199.
+- ``NetLog``: every response and failed request of a browser context.
+- ``Lite``: a page of the site: open JupyterLab, create a notebook from the launcher, type and
+  run cells through the editor, read outputs, wait for the kernel.
+"""
+
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "tests"))
+
+from browser_support import free_port, wait_for_http  # noqa: E402
+
+BUILD_PY = REPO / "site" / "build.py"
+SERVE_PY = REPO / "site" / "serve.py"
+NOTEBOOKS = REPO / "notebooks"
+
+#: A full Pyodide distribution (folder with pyodide.mjs, pyodide-lock.json and the wheels,
+#: numpy's among them). Without it the test site gets the npm core + PyPI wheels only.
+PYODIDE_DIR_ENV = "ROTLIB_PYODIDE_DIR"
+NO_NUMPY_REASON = (
+    "numpy's Pyodide wheel is not obtainable here (only PyPI and npm are reachable); "
+    f"set {PYODIDE_DIR_ENV} to a full Pyodide distribution folder to run this step"
+)
+
+
+def full_pyodide_dir():
+    value = os.environ.get(PYODIDE_DIR_ENV)
+    return Path(value) if value else None
+
+
+def build_site(out, *extra):
+    """Build the site into ``out`` with site/build.py; returns its site-build.json summary."""
+    cmd = [sys.executable, str(BUILD_PY), "--output-dir", str(out), *extra]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+    if proc.returncode != 0:
+        raise RuntimeError(f"site build failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    return json.loads((Path(out) / "site-build.json").read_text())
+
+
+class SiteServer:
+    """site/serve.py serving ``root`` on 127.0.0.1, in its own process."""
+
+    def __init__(self, root, log_path):
+        self.port = free_port(8100, 8199)
+        self.base = f"http://127.0.0.1:{self.port}/"
+        self.log = open(log_path, "w")
+        self.proc = subprocess.Popen(
+            [sys.executable, str(SERVE_PY), "--dir", str(root), "--port", str(self.port)],
+            stdout=self.log, stderr=subprocess.STDOUT,
+        )
+        try:
+            wait_for_http(self.base + "index.html", timeout=30, proc=self.proc)
+        except Exception:
+            self.stop()
+            raise
+
+    def requests(self):
+        """(method, path, status) of every request the server answered so far."""
+        self.log.flush()
+        rx = re.compile(r'"(\w+) (\S+) HTTP/[\d.]+" (\d{3})')
+        text = Path(self.log.name).read_text(errors="replace")
+        return [(m.group(1), m.group(2), int(m.group(3))) for m in rx.finditer(text)]
+
+    def error_requests(self):
+        """Requests the server answered with 4xx/5xx: includes those a Playwright context does
+        not report (the browser's own favicon fetch, service-worker fetches)."""
+        return [r for r in self.requests() if r[2] >= 400]
+
+    def stop(self):
+        if self.proc.poll() is None:
+            self.proc.terminate()
+            try:
+                self.proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+        self.log.close()
+
+
+class NetLog:
+    """Responses and failed requests of a browser context (pages and workers)."""
+
+    def __init__(self, context, origin):
+        self.origin = origin
+        self.responses = []      # (status, url, bytes or None)
+        self.failed = []         # (url, failure)
+        context.on("response", self._on_response)
+        context.on("requestfailed", lambda r: self.failed.append((r.url, r.failure)))
+
+    def _on_response(self, response):
+        self.responses.append((response.status, response.url))
+
+    def own(self, url):
+        return url.startswith(self.origin)
+
+    def own_errors(self):
+        bad = [f"{s} {u}" for s, u in self.responses if self.own(u) and s >= 400]
+        bad += [f"failed {u}: {f}" for u, f in self.failed if self.own(u)]
+        return bad
+
+    def fetched_ok(self, pattern):
+        rx = re.compile(pattern)
+        return [u for s, u in self.responses if self.own(u) and s < 400 and rx.search(u)]
+
+
+NOTEBOOK = ".jp-NotebookPanel:not(.lm-mod-hidden)"
+
+
+class Lite:
+    """One page of the site."""
+
+    def __init__(self, page, base):
+        self.page = page
+        self.base = base
+        self.page_errors = []
+        self.console = []
+        page.on("pageerror", lambda e: self.page_errors.append(str(e)))
+        page.on("console", lambda m: self.console.append(f"{m.type}: {m.text}"))
+
+    # -- the application
+    def open(self, url="", timeout=60):
+        self.page.goto(self.base + url)
+        self.wait_app(timeout)
+
+    def wait_app(self, timeout=60):
+        self.page.wait_for_selector(".jp-DirListing-content", timeout=timeout * 1000)
+
+    def listed_files(self):
+        self.page.wait_for_selector(".jp-DirListing-item", timeout=30000)
+        return self.page.locator(".jp-DirListing-item .jp-DirListing-itemText").all_inner_texts()
+
+    def config_data(self):
+        """The merged #jupyter-config-data of the running app."""
+        return json.loads(self.page.locator("#jupyter-config-data").text_content())
+
+    # -- notebooks and the kernel
+    def new_notebook(self, timeout=60):
+        self.page.locator('.jp-LauncherCard[data-category="Notebook"]').first.click()
+        self.page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=timeout * 1000)
+
+    def kernel_status(self):
+        return self.page.evaluate(
+            """(sel) => { const el = document.querySelector(sel + ' .jp-Notebook-ExecutionIndicator');
+                          return el ? el.getAttribute('data-status') : null; }""",
+            NOTEBOOK,
+        )
+
+    def wait_kernel_idle(self, timeout=120):
+        """Seconds until the notebook's kernel reports idle (after having started)."""
+        t0 = time.monotonic()
+        self.page.wait_for_function(
+            """(sel) => { const el = document.querySelector(sel + ' .jp-Notebook-ExecutionIndicator');
+                          return el && el.getAttribute('data-status') === 'idle'; }""",
+            arg=NOTEBOOK, timeout=timeout * 1000,
+        )
+        return time.monotonic() - t0
+
+    def cells(self):
+        return self.page.locator(f"{NOTEBOOK} .jp-Notebook .jp-Cell")
+
+    def run_cell(self, code, timeout=120):
+        """Type ``code`` into the last (empty) cell, Shift+Enter, return the output text."""
+        cells = self.cells()
+        n = cells.count()
+        cell = cells.nth(n - 1)
+        editor = cell.locator(".cm-content")
+        editor.click()
+        if editor.inner_text().strip():
+            raise AssertionError(f"the last cell is not empty: {editor.inner_text()!r}")
+        self.page.keyboard.insert_text(code)
+        self.page.keyboard.press("Shift+Enter")
+        prompt = cell.locator(".jp-InputPrompt")
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            text = prompt.inner_text().strip()
+            if re.fullmatch(r"\[\d+\]:", text):
+                break
+            time.sleep(0.1)
+        else:
+            raise AssertionError(f"cell did not finish within {timeout} s: {code!r} (prompt {text!r})\n"
+                                 + "\n".join(self.console[-30:]))
+        # the new empty cell that Shift+Enter appended
+        self.page.wait_for_function(
+            "([sel, n]) => document.querySelectorAll(sel + ' .jp-Notebook .jp-Cell').length > n",
+            arg=[NOTEBOOK, n], timeout=10000,
+        )
+        return cell
+
+    def output_text(self, cell):
+        return "\n".join(cell.locator(".jp-OutputArea-output").all_inner_texts()).strip()
+
+    def wait_output(self, cell, predicate, timeout=20, what="output"):
+        deadline = time.monotonic() + timeout
+        text = ""
+        while time.monotonic() < deadline:
+            text = self.output_text(cell)
+            if predicate(text):
+                return text
+            time.sleep(0.1)
+        raise AssertionError(f"{what} not seen within {timeout} s; output is {text!r}")

@@ -1,0 +1,187 @@
+"""The built site's files: what `make site` produces and what the tests serve."""
+
+import hashlib
+import importlib.metadata
+import json
+import re
+import tarfile
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from lite_support import NOTEBOOKS, REPO, build_site
+
+KERNEL_PLUGIN = "@jupyterlite/pyodide-kernel-extension:kernel"
+CDN = "https://cdn.jsdelivr.net/pyodide/v{}/full/"
+NEEDS_NUMPY = {"rotlib", "pythreejs", "ipydatawidgets"}
+LECTURE_PACKAGES = {"rotlib", "ipywidgets", "pythreejs", "ipydatawidgets", "traittypes", "comm",
+                    "jupyterlab-widgets", "widgetsnbextension"}
+
+
+def sha256(path):
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def lite_config(root):
+    return json.loads((root / "jupyter-lite.json").read_text())["jupyter-config-data"]
+
+
+def kernel_settings(root):
+    return lite_config(root)["litePluginSettings"][KERNEL_PLUGIN]
+
+
+def lock_of(root):
+    url = kernel_settings(root)["loadPyodideOptions"]["lockFileURL"]
+    path = root / url.removeprefix("./")
+    return path, json.loads(path.read_text())
+
+
+def pyodide_version():
+    from jupyterlite_pyodide_kernel.constants import PYODIDE_VERSION
+
+    return PYODIDE_VERSION
+
+
+def test_deployable_build_ships_no_source_maps(site, cdn_site):
+    for root in (site.root, cdn_site.root):
+        maps = [str(p.relative_to(root)) for p in root.rglob("*.map")]
+        assert maps == [], f"source maps in {root}: {maps[:10]}"
+
+
+def test_piplite_index_holds_rotlib_and_the_widget_wheels_at_pinned_versions(site):
+    index = json.loads((site.root / "pypi" / "all.json").read_text())
+    assert LECTURE_PACKAGES <= set(index), sorted(index)
+    for name in LECTURE_PACKAGES - {"rotlib"}:
+        assert importlib.metadata.version(name) in index[name]["releases"], (name, index[name]["releases"].keys())
+    for name, entry in index.items():
+        for version, releases in entry["releases"].items():
+            for release in releases:
+                wheel = site.root / "pypi" / release["filename"]
+                assert wheel.is_file(), wheel
+                assert release["digests"]["sha256"] == sha256(wheel), f"{wheel.name}: index sha256 is stale"
+    # the site's index comes first, before the kernel extension's own
+    urls = kernel_settings(site.root)["pipliteUrls"]
+    assert urls[0].startswith("./pypi/all.json"), urls
+
+
+def test_rotlib_wheel_is_built_from_this_repository(site):
+    wheel = next((site.root / "pypi").glob("rotlib-*-py3-none-any.whl"))
+    with zipfile.ZipFile(wheel) as z:
+        names = set(z.namelist())
+        for source in (REPO / "rotlib").rglob("*.py"):
+            if "__pycache__" in source.parts:
+                continue
+            rel = source.relative_to(REPO).as_posix()
+            assert rel in names, f"{rel} missing from {wheel.name}"
+            assert z.read(rel) == source.read_bytes(), f"{rel} in {wheel.name} differs from the repository"
+
+
+def test_kernel_wheels_carry_no_front_end_assets(site):
+    """The kernel never reads JavaScript; the browser gets it from the federated extensions."""
+    for wheel in (site.root / "pypi").glob("*.whl"):
+        with zipfile.ZipFile(wheel) as z:
+            assert z.testzip() is None, f"{wheel.name} is corrupt"
+            names = z.namelist()
+            heavy = [n for n in names if n.endswith((".js", ".map")) or ".data/" in n]
+            assert heavy == [], f"{wheel.name}: {heavy[:5]}"
+            record = next(n for n in names if n.endswith(".dist-info/RECORD"))
+            listed = {row.split(",")[0] for row in z.read(record).decode().splitlines() if row}
+            assert listed == set(names), f"{wheel.name}: RECORD does not match the files"
+    with zipfile.ZipFile(next((site.root / "pypi").glob("pythreejs-*.whl"))) as z:
+        assert "pythreejs/__init__.py" in z.namelist()
+
+
+def test_lock_preinstalls_the_lecture_packages_when_pyodide_starts(site):
+    settings = kernel_settings(site.root)
+    assert settings["disablePyPIFallback"] is True
+    packages = set(settings["loadPyodideOptions"]["packages"])
+    path, lock = lock_of(site.root)
+    for name in LECTURE_PACKAGES | {"pyodide-kernel", "piplite", "ipykernel", "ipython", "micropip"}:
+        entry = lock["packages"][name]
+        if entry["file_name"].startswith("../"):
+            wheel = (path.parent / entry["file_name"]).resolve()
+            assert wheel.is_file(), f"{name}: {wheel} missing"
+            assert sha256(wheel) == entry["sha256"], f"{name}: lock sha256 does not match {wheel.name}"
+    assert lock["packages"]["rotlib"]["depends"] == ["numpy"]
+    assert set(lock["packages"]["pythreejs"]["depends"]) == {"ipywidgets", "ipydatawidgets", "numpy", "traitlets"}
+    if site.full:
+        assert LECTURE_PACKAGES <= packages
+        assert site.summary["not_preloaded"] == {}
+    else:
+        # numpy cannot be had here: exactly the packages that need it wait, and say why
+        assert LECTURE_PACKAGES - NEEDS_NUMPY <= packages
+        assert set(site.summary["not_preloaded"]) == NEEDS_NUMPY
+        assert all("numpy" in why for why in site.summary["not_preloaded"].values())
+        assert not packages & NEEDS_NUMPY
+
+
+def test_default_build_takes_pyodide_from_its_cdn_and_preloads_everything(cdn_site):
+    version = pyodide_version()
+    settings = kernel_settings(cdn_site.root)
+    # no pyodideUrl: the kernel's default, which is the CDN of the version it targets
+    assert settings.get("pyodideUrl", CDN.format(version) + "pyodide.mjs") == CDN.format(version) + "pyodide.mjs"
+    assert not (cdn_site.root / "static" / "pyodide").exists()
+    _, lock = lock_of(cdn_site.root)
+    assert lock["packages"]["numpy"]["file_name"].startswith(CDN.format(version))
+    assert lock["packages"]["numpy"]["version"] == importlib.metadata.version("numpy"), \
+        "the notebooks are tested with another numpy than the one Pyodide ships"
+    packages = set(settings["loadPyodideOptions"]["packages"])
+    assert LECTURE_PACKAGES <= packages
+    assert cdn_site.summary["not_preloaded"] == {}
+    assert settings["disablePyPIFallback"] is True
+
+
+def test_widget_and_threejs_extensions_are_in_the_build(site):
+    exts = {e["name"]: e for e in lite_config(site.root)["federated_extensions"]}
+    for name in ("@jupyter-widgets/jupyterlab-manager", "jupyter-threejs", "jupyterlab-datawidgets",
+                 "@jupyterlite/pyodide-kernel-extension"):
+        assert name in exts, sorted(exts)
+        load = exts[name]["load"]
+        assert "\\" not in load, f"{name}: {load}"
+        assert (site.root / "extensions" / name / load).is_file(), f"{name}: {load} missing"
+
+
+def test_every_notebook_is_in_the_site_contents(site):
+    listing = json.loads((site.root / "api" / "contents" / "all.json").read_text())
+    listed = {item["name"] for item in listing["content"]}
+    for nb in sorted(NOTEBOOKS.glob("*.ipynb")):
+        assert nb.name in listed, f"{nb.name} not in the site's contents"
+        assert (site.root / "files" / nb.name).read_bytes() == nb.read_bytes()
+
+
+def test_root_page_opens_the_index_notebook_in_jupyterlab(site):
+    notebooks = sorted(p.name for p in NOTEBOOKS.glob("*.ipynb"))
+    expected = next((n for n in notebooks if n.startswith("00")), notebooks[0] if notebooks else None)
+    assert site.summary["index_notebook"] == expected
+    html = (site.root / "index.html").read_text()
+    assert f"./lab/index.html?path={expected}" in html
+    # the apps read the root configuration from this element
+    assert re.search(r'<script id="jupyter-config-data"[^>]*data-jupyter-lite-root="\."', html)
+    for app in ("lab", "tree", "notebooks"):
+        assert (site.root / app / "index.html").is_file(), f"the {app} interface is missing"
+
+
+def test_self_hosted_pyodide_from_a_tarball(site, tmp_path):
+    """--pyodide-tarball puts the distribution under static/pyodide and points the kernel there."""
+    source = Path(site.root / "static" / "pyodide")
+    if not source.is_dir():
+        pytest.skip("the session site does not self-host Pyodide")
+    tarball = tmp_path / "pyodide-test.tar.gz"
+    with tarfile.open(tarball, "w:gz", compresslevel=1) as t:
+        t.add(source, arcname="pyodide")
+    out = tmp_path / "_output"
+    build_site(out, "--pyodide-tarball", str(tarball))
+    assert kernel_settings(out)["pyodideUrl"] == "./static/pyodide/pyodide.mjs"
+    assert (out / "static" / "pyodide" / "pyodide.asm.wasm").is_file()
+    _, lock = lock_of(out)
+    assert lock["packages"]["ipython"]["file_name"].startswith("../pyodide/")
+
+
+def test_build_refuses_a_pyodide_of_another_version(tmp_path):
+    fake = tmp_path / "pyodide"
+    fake.mkdir()
+    (fake / "pyodide.mjs").write_text('var Y="0.1.0";')
+    (fake / "pyodide-lock.json").write_text('{"info": {}, "packages": {}}')
+    with pytest.raises(RuntimeError, match=r"version 0\.1\.0.*targets"):
+        build_site(tmp_path / "_output", "--pyodide-dir", str(fake))
