@@ -19,6 +19,7 @@ import secrets
 import subprocess
 import sys
 import time
+import urllib.error
 import urllib.request
 from pathlib import Path
 
@@ -101,12 +102,22 @@ class LabServer:
             self.stop()
             raise
 
-    def api(self, path, method="GET"):
-        req = urllib.request.Request(f"{self.base}{path}", method=method,
-                                     headers={"Authorization": f"token {self.token}"})
-        with urllib.request.urlopen(req, timeout=10) as r:
-            body = r.read()
-        return json.loads(body) if body else None
+    def api(self, path, method="GET", retries=4):
+        """Call the server's REST API. Retries server errors (a kernel list read while a
+        kernel is being shut down can answer 500); a DELETE of something gone is fine."""
+        for attempt in range(retries + 1):
+            req = urllib.request.Request(f"{self.base}{path}", method=method,
+                                         headers={"Authorization": f"token {self.token}"})
+            try:
+                with urllib.request.urlopen(req, timeout=10) as r:
+                    body = r.read()
+                return json.loads(body) if body else None
+            except urllib.error.HTTPError as e:
+                if method == "DELETE" and e.code == 404:
+                    return None
+                if e.code < 500 or attempt == retries:
+                    raise
+            time.sleep(0.5)
 
     def url(self, notebook: str) -> str:
         # ?reset: start from an empty workspace (no tabs restored from an earlier notebook).
