@@ -52,8 +52,13 @@ twist (on the circle), and
 - ``clamp_cone`` (no twist limit): this is exactly "scale the swing angle down
   to the limit and keep the twist".
 - ``clamp_twist`` (no swing limit): the nearest rotation does *not* keep the
-  swing unchanged; it also tilts the bone a little toward the axis (keeping the
-  swing is farther whenever ``q`` has both swing and a twist out of range).
+  swing unchanged; it *increases* the swing angle (the bone tilts farther from
+  its rest direction, and the swing axis turns about the bone). Moving the twist to the
+  limit lowers ``A`` while ``|v_perp|`` stays, so ``c`` falls: for
+  ``q`` = swing 40° ⊗ twist 90° and twist limits ±30° the result is
+  swing ≈ 45.6° ⊗ twist 30°, 56° from ``q``, closer than the 60° of
+  swing 40° ⊗ twist 30° (keeping the swing is farther whenever ``q`` has both
+  a swing and a twist out of range).
 - ``clamp_swing_twist``: both limits at once, still the global nearest.
 
 An allowed rotation is returned unchanged (normalized); a clamped one is
@@ -288,10 +293,12 @@ def clamp_cone(q, axis, max_angle):
 def clamp_twist(q, axis, min_angle, max_angle):
     """The nearest rotation to ``q`` whose twist about ``axis`` lies in ``[min_angle, max_angle]``.
 
-    The twist is set to the nearest allowed angle ψ and, because that is
-    closer than keeping the swing exactly, the swing is reduced in proportion
-    (see the module docstring). A pure twist is simply clamped; an allowed
-    ``q`` is returned unchanged.
+    The twist is set to the nearest allowed angle ψ and the swing angle
+    *grows* (its axis also turns about the bone axis, by half the twist
+    correction): swing 40° ⊗ twist 90° clamped to ±30° becomes
+    swing ≈ 45.6° ⊗ twist 30°, 56° away from ``q``, closer than the 60° of
+    swing 40° ⊗ twist 30° (see the module docstring). A pure twist is simply
+    clamped; an allowed ``q`` is returned unchanged.
 
     >>> import numpy as np
     >>> q = [np.cos(1.0), np.sin(1.0), 0, 0]                    # 2 rad twist about x
@@ -306,8 +313,12 @@ def clamp_swing_twist(q, axis, max_swing, twist_min, twist_max):
     """The nearest rotation to ``q`` with swing <= ``max_swing`` and twist in ``[twist_min, twist_max]``.
 
     One closed form for both limits (module docstring): the twist goes to the
-    nearest allowed angle, the swing magnitude to ``max(c*, cos(max_swing/2))``
-    in ``w``-terms. An allowed ``q`` is returned unchanged.
+    nearest allowed angle ψ, and ``cos(swing/2)`` to ``max(c*, cos(max_swing/2))``
+    with ``c* = A / sqrt(A² + |v_perp|²)``. When the twist was clamped, ``c*``
+    is below ``q``'s own ``cos(swing/2)``: the nearest rotation has a *larger*
+    swing than ``q`` (up to ``max_swing``), e.g. swing 40° ⊗ twist 90° with
+    twist limits ±30° and no tighter cone gives swing ≈ 45.6°. An allowed
+    ``q`` is returned unchanged.
 
     >>> import numpy as np
     >>> r = clamp_swing_twist([0.5, 0.5, 0.5, 0.5], [1, 0, 0], 0.3, -0.2, 0.2)

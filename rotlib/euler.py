@@ -7,14 +7,22 @@ Conventions (as scipy.spatial.transform):
   ``zxy``, ``zyx``) and six proper Euler (``xyx``, ``xzx``, ``yxy``, ``yzy``,
   ``zxz``, ``zyz``).
 - lowercase = **fixed** (extrinsic) axes, the lecture's "fixed angles":
-  ``"xyz"`` with angles ``(a, b, c)`` means R = R_z(c) R_y(b) R_x(a)
-  (first a about the world x axis, then b about the world y axis, ...).
+  ``"xyz"`` with angles ``(a, b, c)`` means first a about the world x axis,
+  then b about the world y axis, then c about the world z axis:
+  R = R_z(c) R_y(b) R_x(a) (a matrix product acts right to left).
 - UPPERCASE = **moving** (intrinsic) axes, the lecture's "Euler angles":
-  ``"XYZ"`` with ``(a, b, c)`` means R = E_x(a) E_y(b) E_z(c) = R_x(a) R_y(b) R_z(c)
-  (a about x, then b about the *new* y, then c about the newest z).
-- Hence the lecture's identity R_z(90) R_y(60) R_x(30) = E_x(30) E_y(60) E_z(90):
+  ``"XYZ"`` with ``(a, b, c)`` means first a about x, then b about the *new*
+  y, then c about the newest z: R = R_x(a) R_y(b) R_z(c) (the moving-axis
+  matrices multiply in the order the turns are made, left to right).
+- The lecture writes a turn by t about the moving n axis as E_n(t) and, like
+  matrices, reads a product right to left: in E_x(30) E_y(60) E_z(90) the
+  first turn is E_z(90) about z, then E_y(60) about the new y, then E_x(30)
+  about the newest x. That is ``"ZYX"`` with ``(90, 60, 30)`` degrees, whose
+  matrix is R_z(90) R_y(60) R_x(30): the lecture's identity
+  R_z(90) R_y(60) R_x(30) = E_x(30) E_y(60) E_z(90), i.e.
   ``euler_to_matrix([30, 60, 90] deg, "xyz") == euler_to_matrix([90, 60, 30] deg, "ZYX")``.
   Moving-axis rotations written in reverse order equal the fixed-axis ones.
+  (In this notation ``"XYZ"`` with ``(a, b, c)`` is E_z(c) E_y(b) E_x(a).)
 - Angles are radians, ``(..., 3)`` in the order of the letters of ``seq``.
 - :func:`matrix_to_euler` returns the first and third angle in (-pi, pi] and
   the middle one in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler).
@@ -140,7 +148,7 @@ def euler_to_matrix(angles, seq: str) -> np.ndarray:
 
     >>> import numpy as np
     >>> R = euler_to_matrix(np.deg2rad([30, 60, 90]), "xyz")   # R_z(90) R_y(60) R_x(30)
-    >>> np.allclose(R, euler_to_matrix(np.deg2rad([90, 60, 30]), "ZYX"))  # E_z(90)E_y(60)E_x(30)
+    >>> np.allclose(R, euler_to_matrix(np.deg2rad([90, 60, 30]), "ZYX"))  # E_x(30) E_y(60) E_z(90)
     True
     """
     low, intrinsic = check_euler_seq(seq)
