@@ -326,12 +326,17 @@ def test_trail_set_path_updates_geometry_and_markers():
     qs = rotlib.axis_angle_to_quat([0, 0, 1], np.linspace(0, np.pi, 9))
     tr.set_path(qs)
     line = tr.line
-    pts = line.geometry.attributes["position"].array
-    np.testing.assert_allclose(pts, geometry.trail_points(qs, [1, 0, 0]), atol=1e-6)
-    assert len(tr.markers.children) == 5
+    expected = geometry.trail_points(qs, [1, 0, 0])
+    np.testing.assert_allclose(tr.points, expected)
+    rings = line.geometry.attributes["position"].array.reshape(9, 6, 3)
+    np.testing.assert_allclose(rings.mean(axis=1), expected, atol=1e-6)  # the tube is centred on the path
+    assert [m.position for m in tr.markers.children] == [tuple(p) for p in expected[::2]]
     tr.set_path(qs[::-1])
     assert tr.line is line  # same object, new positions
-    np.testing.assert_allclose(line.geometry.attributes["position"].array[0], [-1, 0, 0], atol=1e-6)
+    np.testing.assert_allclose(line.geometry.attributes["position"].array.reshape(9, 6, 3)[0].mean(axis=0),
+                               [-1, 0, 0], atol=1e-6)
+    flat = viz.orientation_trail(qs, width=0)
+    np.testing.assert_allclose(flat.line.geometry.attributes["position"].array, expected, atol=1e-6)
     tr.set_current(qs[4])
     np.testing.assert_allclose(tr.current.position, [0, 1, 0], atol=1e-12)
 
@@ -460,3 +465,19 @@ def test_animate_quaternions_keeps_keys_on_one_side_of_the_double_cover():
         viz.animate_quaternions(body, [0, 1, 1], qs[:3])
     with pytest.raises(ValueError, match="one quaternion per key time"):
         viz.animate_quaternions(body, [0, 1, 2], qs[:2])
+
+
+def test_tube_follows_the_path_at_constant_radius_without_twisting():
+    t = np.linspace(0, np.pi, 20)
+    pts = np.stack([np.cos(t), np.sin(t), 0.2 * t], axis=1)
+    pts = np.vstack([pts[:5], pts[4:5], pts[5:]])  # a repeated point must not break it
+    verts, faces = geometry.tube_mesh(pts, radius=0.05, sides=8)
+    rings = verts.reshape(len(pts), 8, 3)
+    np.testing.assert_allclose(np.linalg.norm(rings - pts[:, None], axis=2), 0.05, atol=1e-12)
+    np.testing.assert_allclose(rings.mean(axis=1), pts, atol=1e-12)
+    assert faces.shape == (2 * 8 * (len(pts) - 1), 3) and faces.max() == len(verts) - 1
+    # parallel transport: the first vertex of consecutive rings stays close (no sudden twist)
+    jumps = np.linalg.norm(np.diff(rings[:, 0], axis=0), axis=1)
+    assert jumps.max() < 0.25
+    with pytest.raises(ValueError, match="at least 2 points"):
+        geometry.tube_mesh([[0, 0, 0]])

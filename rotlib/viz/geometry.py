@@ -37,6 +37,7 @@ __all__ = [
     "cone_mesh",
     "twist_arc_points",
     "camera_distance_to_fit",
+    "tube_mesh",
 ]
 
 #: x red, y green, z blue (the same hues as rotlib.viz.plot.PALETTE).
@@ -233,3 +234,46 @@ def camera_distance_to_fit(points, direction, up=(0.0, 1.0, 0.0), fov=45.0, aspe
     # need |p·r| <= th (d + p·f) and |p·u| <= tv (d + p·f)   (depth = d + p·f since f points inwards)
     need = np.maximum(np.abs(pts @ r) / th, np.abs(pts @ u) / tv) - pts @ f
     return float(max(need.max(), 1e-3))
+
+
+def tube_mesh(points, radius=0.01, sides=6):
+    """Vertices (n*sides, 3) and triangles (2*sides*(n-1), 3) of a thin tube along a polyline (n, 3).
+
+    WebGL draws lines one pixel wide whatever ``linewidth`` says, so paths on
+    the sphere are drawn as tubes. The ring frames are parallel-transported
+    along the path (no twisting); repeated points reuse the previous direction.
+    """
+    pts = check_vector(points, "points").reshape(-1, 3)
+    n = len(pts)
+    if n < 2:
+        raise ValueError(f"Expected at least 2 points for a tube, got {n}")
+    d = np.gradient(pts, axis=0)
+    tangents = np.empty_like(pts)
+    last = None
+    for i in range(n):
+        norm = np.linalg.norm(d[i])
+        if norm > 1e-12:
+            last = d[i] / norm
+        tangents[i] = last if last is not None else np.nan
+    first = np.flatnonzero(~np.isnan(tangents[:, 0]))
+    if first.size == 0:
+        tangents[:] = [1.0, 0.0, 0.0]  # all points coincide: any direction
+    else:
+        tangents[: first[0]] = tangents[first[0]]
+    normals = np.empty_like(pts)
+    nrm = perpendicular(tangents[0])
+    for i in range(n):
+        nrm = nrm - (nrm @ tangents[i]) * tangents[i]
+        length = np.linalg.norm(nrm)
+        nrm = nrm / length if length > 1e-9 else perpendicular(tangents[i])
+        normals[i] = nrm
+    binormals = np.cross(tangents, normals)
+    ang = np.linspace(0.0, 2 * np.pi, sides, endpoint=False)
+    ring = np.cos(ang)[None, :, None] * normals[:, None, :] + np.sin(ang)[None, :, None] * binormals[:, None, :]
+    verts = (pts[:, None, :] + radius * ring).reshape(-1, 3)
+    i, k = np.meshgrid(np.arange(n - 1), np.arange(sides), indexing="ij")
+    a = i * sides + k
+    b = i * sides + (k + 1) % sides
+    c, e = a + sides, b + sides
+    faces = np.concatenate([np.stack([a, b, c], -1), np.stack([b, e, c], -1)], axis=-1).reshape(-1, 3)
+    return verts, faces

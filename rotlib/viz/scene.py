@@ -29,6 +29,7 @@ from .geometry import (
     quat_between,
     segment_matrix,
     trail_points,
+    tube_mesh,
     twist_arc_points,
 )
 
@@ -395,21 +396,23 @@ class Trail:
     """The path of a body-fixed vector's tip on a sphere, with equal-time markers.
 
     ``set_path(qs)``: ``qs`` (n, 4) rotations sampled at equal times; the
-    line follows all samples, a marker sits on every ``marker_every``-th.
+    path (a tube of radius ``width``, or a 1-pixel line with ``width=0``)
+    follows all samples, a marker sits on every ``marker_every``-th.
     ``set_current(q)`` moves the highlighted dot (e.g. from a Play control).
     """
 
     def __init__(self, qs=None, vector=(1.0, 0.0, 0.0), color="#9467bd", radius=1.0, marker_every=1,
-                 marker_radius=0.03, sphere=True):
+                 marker_radius=0.03, sphere=True, width=0.008):
         self.vector = check_vector(vector, "vector")
         self.radius = float(radius)
         self.marker_every = int(marker_every)
         self.marker_radius = float(marker_radius)
         self.color = color
-        self.line = three.Line(
-            three.BufferGeometry(attributes={"position": three.BufferAttribute(_float32(np.zeros((2, 3))))}),
-            _line_material(color),
-        )
+        self.width = float(width)
+        # The path: a thin tube (WebGL lines are 1 px whatever linewidth says), or a line if width=0.
+        self.line = (three.Mesh(self._path_geometry(np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 1e-6]])), _basic(color))
+                     if self.width > 0 else three.Line(self._path_geometry(np.zeros((2, 3))), _line_material(color)))
+        self.line.visible = False  # until set_path
         self.markers = three.Object3D()
         self.current = three.Mesh(_sphere(), _lambert(color), scale=(2.2 * marker_radius,) * 3, visible=False)
         children = [self.line, self.markers, self.current]
@@ -423,14 +426,36 @@ class Trail:
         if qs is not None:
             self.set_path(qs)
 
+    def _path_arrays(self, pts):
+        if self.width > 0:
+            verts, faces = tube_mesh(pts, self.width, 6)
+            return _float32(verts), np.ascontiguousarray(faces.ravel(), dtype=np.uint32)
+        return _float32(pts), None
+
+    def _path_geometry(self, pts):
+        verts, index = self._path_arrays(pts)
+        if index is None:
+            return three.BufferGeometry(attributes={"position": three.BufferAttribute(verts)})
+        return three.BufferGeometry(attributes={"position": three.BufferAttribute(verts)},
+                                    index=three.BufferAttribute(index))
+
     def set_path(self, qs):
+        """Redraw the path for the rotations ``qs`` (n, 4) (same objects; new vertex positions)."""
         pts = trail_points(qs, self.vector, self.radius).reshape(-1, 3)
         self.points = pts
         attr = self.line.geometry.attributes["position"]
-        if attr.array.shape == pts.shape:
+        if len(pts) < 2:
+            self.line.visible = False
+        elif self.width > 0 and attr.array.shape == (6 * len(pts), 3):
+            attr.array = self._path_arrays(pts)[0]
+            self.line.visible = True
+        elif self.width <= 0 and attr.array.shape == pts.shape:
             attr.array = _float32(pts)
+            self.line.visible = True
         else:
-            self.line.geometry = three.BufferGeometry(attributes={"position": three.BufferAttribute(_float32(pts))})
+            with self.line.hold_sync():
+                self.line.geometry = self._path_geometry(pts)
+                self.line.visible = True
         marks = pts[:: max(self.marker_every, 1)]
         if self.marker_every > 1 and len(pts) and (len(pts) - 1) % self.marker_every:
             marks = np.vstack([marks, pts[-1:]])
