@@ -16,8 +16,10 @@ pythreejs trait update -> three.js render.
 
 Prints one line per notebook: median / min / max over the samples, in ms,
 of keydown -> first draw; the median of keydown -> next frame; and of
-keydown -> the slider's message leaving for the kernel (the rest of the draw
-time is the kernel round trip plus three.js).
+keydown -> the slider's message leaving for the kernel, and of keydown -> the
+last kernel message before the draw (the reply that carries the new
+orientation); draw minus reply is the front end's own share (widget manager,
+pythreejs, three.js).
 """
 
 from __future__ import annotations
@@ -62,7 +64,7 @@ HOOK = """PANEL => {
   }
   if (!window.__keyHooked) {
     document.addEventListener('keydown', e => {
-      window.__key = e.timeStamp; window.__draw = 0; window.__frame = 0; window.__sent = 0;
+      window.__key = e.timeStamp; window.__draw = 0; window.__frame = 0; window.__sent = 0; window.__recv = [];
     }, true);
     // When the slider's new value leaves for the kernel (the widget comm message).
     const send = WebSocket.prototype.send;
@@ -72,8 +74,23 @@ HOOK = """PANEL => {
     };
     window.__keyHooked = true;
   }
+  window.__recv = window.__recv || [];
   return n;
 }"""
+
+# Before the page loads: timestamp every websocket message that arrives after a key press.
+RECV_HOOK = """(() => {
+  const desc = Object.getOwnPropertyDescriptor(WebSocket.prototype, 'onmessage');
+  Object.defineProperty(WebSocket.prototype, 'onmessage', {
+    set(fn) {
+      desc.set.call(this, function (ev) {
+        if (window.__key && window.__recv && !window.__draw) window.__recv.push(performance.now());
+        return fn.call(this, ev);
+      });
+    },
+    get() { return desc.get.call(this); },
+  });
+})();"""
 
 WAIT_DRAW = "() => window.__key > 0 && window.__draw > window.__key && window.__frame > 0"
 
@@ -86,7 +103,7 @@ def measure(nb: LabNotebook, samples: int):
     handle = nb.sliders()[0]
     handle.scroll_into_view_if_needed()
     handle.focus()
-    draws, frames, sends = [], [], []
+    draws, frames, sends, recvs = [], [], [], []
     key = "ArrowRight"
     for i in range(samples):
         before = handle.get_attribute("aria-valuenow")
@@ -95,12 +112,14 @@ def measure(nb: LabNotebook, samples: int):
             key = "ArrowLeft" if key == "ArrowRight" else "ArrowRight"
             handle.press(key)
         page.wait_for_function(WAIT_DRAW, timeout=10000)
-        k, d, f, snt = page.evaluate("() => [window.__key, window.__draw, window.__frame, window.__sent]")
+        k, d, f, snt, rcv = page.evaluate(
+            "() => [window.__key, window.__draw, window.__frame, window.__sent, window.__recv]")
         draws.append(d - k)
         frames.append(f - k)
         sends.append(snt - k if snt else float("nan"))
+        recvs.append(rcv[-1] - k if rcv else float("nan"))
         time.sleep(0.25)  # let the kernel go idle: measure single steps, not a backlog
-    return draws, frames, sends
+    return draws, frames, sends, recvs
 
 
 def main(argv=None):
@@ -125,21 +144,23 @@ def main(argv=None):
     server = LabServer(root)
     print(f"JupyterLab on {server.base}; {args.samples} slider steps per notebook")
     print(f"{'notebook':44s} {'draw median':>11s} {'min':>6s} {'max':>6s} {'frame median':>13s} "
-          f"{'sent median':>10s}  (ms after keydown)")
+          f"{'sent median':>10s} {'reply median':>10s}  (ms after keydown)")
     try:
         with sync_playwright() as pw:
             browser = launch_chromium(pw)
             for name in names:
                 context = browser.new_context(viewport={"width": 1280, "height": 1000})
+                context.add_init_script(RECV_HOOK)
                 page = context.new_page()
                 nb = LabNotebook(page, server, name)
                 try:
                     nb.open()
                     nb.run_all()
                     nb.wait_views_rendered()
-                    draws, frames, sends = measure(nb, args.samples)
+                    draws, frames, sends, recvs = measure(nb, args.samples)
                     print(f"{name:44s} {statistics.median(draws):11.1f} {min(draws):6.1f} {max(draws):6.1f} "
-                          f"{statistics.median(frames):13.1f} {statistics.median(sends):10.1f}")
+                          f"{statistics.median(frames):13.1f} {statistics.median(sends):10.1f} "
+                          f"{statistics.median(recvs):10.1f}")
                 except Exception as exc:
                     print(f"{name:44s} failed: {exc}")
                 finally:
