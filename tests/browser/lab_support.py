@@ -27,7 +27,7 @@ import nbformat
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from browser_support import element_pixels, free_port, images_differ, image_is_nonblank, wait_for_http  # noqa: E402
+from browser_support import free_port, image_is_nonblank, images_differ, png_to_array, wait_for_http  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -225,12 +225,16 @@ class LabNotebook:
         loc = self.page.locator(f"{PANEL} .jp-OutputArea-output .jupyter-threejs")
         return [loc.nth(i) for i in range(loc.count())]
 
-    def view_images(self):
+    def view_shots(self):
+        """PNG screenshots (bytes) of every 3D view."""
         out = []
         for v in self.views():
             v.scroll_into_view_if_needed()
-            out.append(element_pixels(v))
+            out.append(v.screenshot(type="png", animations="disabled"))
         return out
+
+    def view_images(self):
+        return [png_to_array(b) for b in self.view_shots()]
 
     def wait_views_rendered(self, timeout=30):
         """Wait until every 3D view shows a picture; return the list of images."""
@@ -260,11 +264,19 @@ class LabNotebook:
         return False
 
     def wait_view_change(self, before, timeout=10):
+        """Wait until some 3D view differs from ``before`` (PNG bytes from view_shots) by more than noise."""
+        decoded = {}
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
-            after = self.view_images()
-            if len(after) != len(before) or any(images_differ(a, b) for a, b in zip(before, after)):
+            after = self.view_shots()
+            if len(after) != len(before):
                 return True
+            for i, (a, b) in enumerate(zip(before, after)):
+                if a != b:  # identical bytes: identical pixels, no need to decode
+                    if i not in decoded:
+                        decoded[i] = png_to_array(a)
+                    if images_differ(decoded[i], png_to_array(b)):
+                        return True
             time.sleep(0.3)
         return False
 

@@ -86,7 +86,7 @@ def test_notebook_runs_renders_and_responds_in_jupyterlab(lab, browser, name):
         assert sliders, f"{name}: no ipywidgets slider to move"
         moved_view = False
         for handle in sliders[:4]:
-            before = nb.view_images()
+            before = nb.view_shots()
             if nb.nudge_slider(handle) and nb.wait_view_change(before, timeout=8):
                 moved_view = True
                 break
