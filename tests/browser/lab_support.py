@@ -381,3 +381,11 @@ def animation_notebook() -> nbformat.NotebookNode:
     nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
     return nb
+
+
+def failing_notebook() -> nbformat.NotebookNode:
+    """A notebook whose second cell raises: the output check must report it."""
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell("x = 1"), nbformat.v4.new_code_cell("import rotlib\nrotlib.quat_to_matrix([0, 0, 0, 0])")]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
+    return nb

@@ -34,6 +34,7 @@ from lab_support import (
     LabServer,
     animation_notebook,
     bare_light_notebook,
+    failing_notebook,
     sample_notebook,
 )
 
@@ -42,6 +43,7 @@ ARTIFACTS = REPO / "tests" / "artifacts" / "screenshots"
 SAMPLE = "zz-viz-building-blocks.ipynb"
 BARE = "zz-bare-pythreejs-light.ipynb"  # not run by the parametrized test: it is meant to fail
 ANIMATION = "zz-viz-animation.ipynb"
+FAILING = "zz-raises.ipynb"
 RUN_TIMEOUT = 180  # seconds per notebook
 
 
@@ -58,6 +60,7 @@ def lab(tmp_path_factory):
     nbformat.write(sample_notebook(), str(root / SAMPLE))
     nbformat.write(bare_light_notebook(), str(root / BARE))
     nbformat.write(animation_notebook(), str(root / ANIMATION))
+    nbformat.write(failing_notebook(), str(root / FAILING))
     server = LabServer(root)
     yield server
     server.stop()
@@ -150,6 +153,21 @@ def test_keyframe_animation_plays_in_the_browser_with_the_kernel_gone(lab, brows
         changes = sum(images_differ(a, b) for a, b in zip(frames, frames[1:]))
         assert changes >= 2, f"the animation did not keep changing the picture ({changes} of 3 intervals changed)"
         assert not errors.page_errors, errors.report()
+    finally:
+        context.close()
+        lab.shutdown_kernels()
+
+
+def test_output_check_reports_a_cell_that_raises(lab, browser):
+    # The output check above is real: a ValueError from rotlib shows up as a traceback in the DOM.
+    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    page = context.new_page()
+    nb = LabNotebook(page, lab, FAILING)
+    try:
+        nb.open()
+        nb.run_all(timeout=RUN_TIMEOUT)
+        problems = nb.output_problems()
+        assert len(problems) == 1 and "ValueError" in problems[0], problems
     finally:
         context.close()
         lab.shutdown_kernels()
