@@ -127,6 +127,10 @@ class Lite:
         page.on("pageerror", lambda e: self.page_errors.append(str(e)))
         page.on("console", lambda m: self.console.append(f"{m.type}: {m.text}"))
 
+    def matching_console(self, *needles):
+        """Console messages and page errors containing any of ``needles``."""
+        return [c for c in self.console + self.page_errors if any(n in c for n in needles)]
+
     # -- the application
     def open(self, url="", timeout=60):
         self.page.goto(self.base + url)

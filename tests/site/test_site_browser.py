@@ -1,0 +1,309 @@
+"""The built site in headless Chromium: the app, the Pyodide kernel, widgets, students' work.
+
+One browser profile boots the kernel once (module fixture ``kernel``) and the kernel tests
+share it: a cold Pyodide start is the slow part on this 2-core machine.
+"""
+
+import importlib.metadata
+import re
+import time
+
+import pytest
+
+from browser_support import canvas_is_nonblank, element_pixels, images_differ
+from lite_support import NO_NUMPY_REASON, NOTEBOOK, NOTEBOOKS, Lite
+from conftest import new_context
+
+WIDGET_EXTENSIONS = ("@jupyter-widgets/jupyterlab-manager", "jupyter-threejs", "jupyterlab-datawidgets")
+
+# jupyter-threejs driven from the kernel without the pythreejs package (which needs numpy):
+# raw widget models of its JavaScript classes, a box geometry shown by its PreviewView.
+THREE_WITHOUT_NUMPY = '''\
+import ipywidgets as W, traitlets as T
+class _Three(W.Widget):
+    _model_module = T.Unicode("jupyter-threejs").tag(sync=True)
+    _model_module_version = T.Unicode("^2.4.1").tag(sync=True)
+class Box(_Three):
+    _model_name = T.Unicode("BoxGeometryModel").tag(sync=True)
+    width = T.Float(1.0).tag(sync=True)
+    height = T.Float(1.0).tag(sync=True)
+    depth = T.Float(1.0).tag(sync=True)
+class ShadowMap(_Three):
+    _model_name = T.Unicode("WebGLShadowMapModel").tag(sync=True)
+    enabled = T.Bool(False).tag(sync=True)
+    type = T.Unicode("PCFShadowMap").tag(sync=True)
+class Preview(W.DOMWidget):
+    _model_module = T.Unicode("jupyter-threejs").tag(sync=True)
+    _view_module = T.Unicode("jupyter-threejs").tag(sync=True)
+    _model_module_version = T.Unicode("^2.4.1").tag(sync=True)
+    _view_module_version = T.Unicode("^2.4.1").tag(sync=True)
+    _model_name = T.Unicode("PreviewModel").tag(sync=True)
+    _view_name = T.Unicode("PreviewView").tag(sync=True)
+    _width = T.Int(240).tag(sync=True)
+    _height = T.Int(160).tag(sync=True)
+    shadowMap = T.Instance(W.Widget).tag(sync=True, **W.widget_serialization)
+    child = T.Instance(W.Widget).tag(sync=True, **W.widget_serialization)
+    _wire = T.Bool(False).tag(sync=True)
+box = Box(width=0.6, height=0.6, depth=0.6)
+preview = Preview(child=box, shadowMap=ShadowMap())
+preview'''
+
+KERNEL_BOOT_TIMEOUT = 300  # s: a cold Pyodide start under a loaded 2-core machine
+
+
+def notebook_names():
+    return sorted(p.name for p in NOTEBOOKS.glob("*.ipynb"))
+
+
+def index_notebook():
+    names = notebook_names()
+    return next((n for n in names if n.startswith("00")), names[0] if names else None)
+
+
+def navigation_noise(errors):
+    """Page errors JupyterLite raises when a page is left while a kernel is still booting."""
+    return [e for e in errors if not re.fullmatch(r"[0-9a-f-]{36} was disposed", e)]
+
+
+# --------------------------------------------------------------------------- the application
+
+def test_app_loads_with_the_index_notebook_and_no_failed_request(fresh, server):
+    lite, net = fresh
+    lite.page.goto(server.base)
+    lite.wait_app()
+    nb = index_notebook()
+    if nb:
+        tab = lite.page.locator(".lm-DockPanel-tabBar .lm-TabBar-tab.lm-mod-current")
+        tab.wait_for()
+        assert tab.inner_text().strip() == nb
+        lite.page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+    lite.page.wait_for_timeout(3000)  # let late requests (settings, translations, icons) land
+    assert net.own_errors() == []
+    assert server.error_requests() == []
+    assert navigation_noise(lite.page_errors) == []
+
+
+def test_file_browser_lists_every_notebook(fresh):
+    lite, _ = fresh
+    lite.open("lab/index.html")
+    listed = set(lite.listed_files())
+    missing = [n for n in notebook_names() if n not in listed]
+    assert notebook_names(), "notebooks/ is empty"
+    assert missing == [], f"not in the file browser: {missing} (listed: {sorted(listed)})"
+
+
+def test_notebook_interface_lists_every_notebook(fresh):
+    lite, _ = fresh
+    lite.page.goto(lite.base + "tree/index.html")
+    lite.page.wait_for_selector(".jp-DirListing-item", timeout=60000)
+    listed = set(lite.listed_files())
+    assert [n for n in notebook_names() if n not in listed] == []
+
+
+def test_widget_and_threejs_extensions_are_registered(fresh):
+    lite, net = fresh
+    lite.open("lab/index.html")
+    config = lite.config_data()
+    loaded = {e["name"]: e for e in config["federated_extensions"]}
+    for name in WIDGET_EXTENSIONS:
+        assert name in loaded, f"{name} not in the app's federated extensions: {sorted(loaded)}"
+        entry = loaded[name]["load"].split("/")[-1]
+        assert net.fetched_ok(re.escape(f"/extensions/{name}/static/{entry}")), f"{name}: {entry} not loaded"
+    assert not lite.matching_console("is not registered", "Failed to load")
+
+
+# --------------------------------------------------------------------------- the kernel
+
+@pytest.fixture(scope="module")
+def kernel(browser, server):
+    """A new notebook whose Pyodide kernel has executed its first cell."""
+    ctx, net = new_context(browser, server)
+    lite = Lite(ctx.new_page(), server.base)
+    lite.open("lab/index.html")
+    lite.new_notebook()
+    t0 = time.monotonic()
+    first = lite.run_cell("import sys; print(sys.platform, 6 * 7)", timeout=KERNEL_BOOT_TIMEOUT)
+    lite.boot_seconds = time.monotonic() - t0
+    lite.first_cell = first
+    lite.net = net
+    yield lite
+    ctx.close()
+
+
+def test_kernel_reaches_idle_and_executes_a_cell(kernel):
+    assert kernel.output_text(kernel.first_cell) == "emscripten 42"
+    kernel.page.wait_for_function(
+        "() => /\\|\\s*Idle/.test(document.querySelector('#jp-main-statusbar').innerText)",
+        timeout=30000)
+    cell = kernel.run_cell("sum(range(10))")
+    assert kernel.output_text(cell) == "45"
+
+
+def test_lecture_packages_are_preinstalled_without_pip(kernel):
+    cell = kernel.run_cell(
+        "import importlib.metadata as md\n"
+        "print(*(md.version(p) for p in ('ipywidgets', 'comm', 'traittypes', 'jupyterlab_widgets')))")
+    expected = " ".join(importlib.metadata.version(p) for p in ("ipywidgets", "comm", "traittypes", "jupyterlab_widgets"))
+    assert kernel.output_text(cell) == expected
+    # nothing came from PyPI or a CDN: this machine cannot reach them, and the site needs neither
+    foreign = [u for s, u in kernel.net.responses if not kernel.net.own(u) and not u.startswith("data:")]
+    assert foreign == []
+    assert [u for u, _ in kernel.net.failed if not kernel.net.own(u)] == []
+
+
+def test_slider_round_trips_a_value_between_browser_and_python(kernel):
+    page = kernel.page
+    cell = kernel.run_cell("import ipywidgets as w\nslider = w.IntSlider(value=5, min=0, max=100)\nslider")
+    readout = cell.locator(".widget-readout")
+    readout.wait_for(timeout=30000)
+    assert readout.inner_text().strip() == "5"
+    # browser -> Python: type a value into the slider's readout, as a student can
+    readout.click()
+    page.keyboard.press("Control+a")
+    page.keyboard.type("42")
+    page.keyboard.press("Enter")
+    out = kernel.run_cell("print(slider.value)")
+    assert kernel.output_text(out) == "42"
+    # ... and by keyboard on the handle
+    cell.locator(".noUi-handle").focus()
+    page.keyboard.press("ArrowRight")
+    out = kernel.run_cell("print(slider.value)")
+    assert kernel.output_text(out) == "43"
+    # Python -> browser
+    kernel.run_cell("slider.value = 17")
+    page.wait_for_function("(el) => el.innerText.trim() === '17'", arg=readout.element_handle(), timeout=10000)
+    # an observer in Python sees front-end changes
+    out = kernel.run_cell(
+        "seen = []\nslider.observe(lambda ch: seen.append(ch['new']), names='value')")
+    readout.click()
+    page.keyboard.press("Control+a")
+    page.keyboard.type("64")
+    page.keyboard.press("Enter")
+    out = kernel.run_cell("print(seen)")
+    assert kernel.output_text(out) == "[64]"
+
+
+def test_threejs_front_end_renders_and_follows_the_kernel(kernel):
+    """jupyter-threejs draws a WebGL canvas from kernel models and redraws when they change.
+
+    (A size change from Python must reach the view: the WebGL canvas grows, and draws again
+    when the student drags it.)"""
+    cell = kernel.run_cell(THREE_WITHOUT_NUMPY)
+    canvas = cell.locator(".jp-OutputArea-output canvas")
+    canvas.wait_for(timeout=30000)
+    kernel.page.wait_for_timeout(500)
+    assert canvas_is_nonblank(canvas), "the jupyter-threejs canvas is blank"
+    width = canvas.bounding_box()["width"]
+    kernel.run_cell("preview._width = 360")
+    kernel.page.wait_for_function("([el, w]) => el.getBoundingClientRect().width > w + 60",
+                                  arg=[canvas.element_handle(), width], timeout=15000)
+    # the preview renders on demand: a drag (its orbit controls) redraws it at the new size
+    box = canvas.bounding_box()
+    page = kernel.page
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    page.mouse.down()
+    page.mouse.move(box["x"] + box["width"] / 2 + 40, box["y"] + box["height"] / 2 + 10, steps=5)
+    page.mouse.up()
+    deadline = time.monotonic() + 10
+    while time.monotonic() < deadline and not canvas_is_nonblank(canvas):
+        time.sleep(0.2)
+    assert canvas_is_nonblank(canvas), "the resized canvas stays blank after a drag"
+    assert not kernel.matching_console("Could not create a view", "can not be instantiated",
+                                       "Error displaying widget", "is not registered")
+
+
+def test_rotlib_and_pythreejs_import_and_render(kernel, site):
+    if not site.full:
+        pytest.skip(NO_NUMPY_REASON)
+    cell = kernel.run_cell("import rotlib, numpy as np\nprint(np.round(rotlib.rot_z(np.pi / 2) @ [1, 0, 0], 6))")
+    assert kernel.output_text(cell) == "[0. 1. 0.]"
+    cell = kernel.run_cell(
+        "import pythreejs as p3\n"
+        "cam = p3.PerspectiveCamera(position=[2, 2, 2], aspect=1.5)\n"
+        "mesh = p3.Mesh(p3.BoxGeometry(1, 1, 1), p3.MeshBasicMaterial(color='orange'))\n"
+        "scene = p3.Scene(children=[mesh, cam])\n"
+        "p3.Renderer(camera=cam, scene=scene, controls=[p3.OrbitControls(controlling=cam)], width=240, height=160)")
+    canvas = cell.locator(".jp-OutputArea-output canvas")
+    canvas.wait_for(timeout=60000)
+    kernel.page.wait_for_timeout(500)
+    assert canvas_is_nonblank(canvas)
+
+
+# --------------------------------------------------------------------------- students' work
+
+def test_students_edit_survives_reload_download_and_reset(fresh):
+    lite, _ = fresh
+    page = lite.page
+    nb = index_notebook()
+    marker = "# my answer 4242"
+    lite.open(f"lab/index.html?path={nb}")
+    page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+    original_text = page.locator(NOTEBOOK).inner_text()
+    # edit: a new cell under the first one, then save (Ctrl+S) as the README says
+    page.locator(f"{NOTEBOOK} .jp-Cell").first.locator(".jp-InputArea-prompt").click()
+    page.keyboard.press("Escape")
+    page.keyboard.press("b")
+    page.keyboard.press("Enter")
+    page.keyboard.insert_text(marker)
+    page.keyboard.press("Escape")
+    page.keyboard.press("Control+s")
+    page.wait_for_function("() => !document.querySelector('.lm-TabBar-tab.jp-mod-dirty')", timeout=30000)
+
+    page.reload()
+    lite.wait_app()
+    page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+    page.wait_for_function("(m) => document.body.innerText.includes(m)",
+                           arg=marker, timeout=30000)
+
+    # download: File > Download gives the student's version
+    page.locator(f"{NOTEBOOK} .jp-Cell").first.click()
+    page.get_by_role("menuitem", name="File").click()
+    with page.expect_download() as download:
+        page.get_by_role("menuitem", name="Download", exact=True).click()
+    assert download.value.suggested_filename == nb
+    assert marker in open(download.value.path(), encoding="utf-8").read()
+
+    # reset one notebook: delete it in the file browser, the course's original comes back
+    page.locator(".jp-DirListing-item", has_text=nb).click(button="right")
+    page.get_by_role("menuitem", name="Delete").click()
+    page.locator(".jp-Dialog").get_by_role("button", name="Delete").click()
+    page.locator(".jp-Dialog").wait_for(state="detached")
+    # the deleted notebook's tab closes once the browser copy is gone
+    page.wait_for_function(
+        "(n) => ![...document.querySelectorAll('.lm-DockPanel-tabBar .lm-TabBar-tabLabel')].some(e => e.innerText === n)",
+        arg=nb, timeout=30000)
+    page.wait_for_timeout(1000)
+    page.goto(lite.base + f"lab/index.html?path={nb}")
+    lite.wait_app()
+    page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+    page.wait_for_timeout(1000)
+    assert marker not in page.locator(NOTEBOOK).inner_text()
+    assert page.locator(NOTEBOOK).inner_text().split("\n")[:5] == original_text.split("\n")[:5]
+
+
+def test_clear_browser_data_resets_everything(fresh):
+    lite, _ = fresh
+    page = lite.page
+    nb = index_notebook()
+    marker = "# scratch 777"
+    lite.open(f"lab/index.html?path={nb}")
+    page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+    page.locator(f"{NOTEBOOK} .jp-Cell").first.locator(".jp-InputArea-prompt").click()
+    page.keyboard.press("Escape")
+    page.keyboard.press("b")
+    page.keyboard.press("Enter")
+    page.keyboard.insert_text(marker)
+    page.keyboard.press("Escape")
+    page.keyboard.press("Control+s")
+    page.wait_for_function("() => !document.querySelector('.lm-TabBar-tab.jp-mod-dirty')", timeout=30000)
+    # Help > Clear Browser Data > Clear (the page reloads by itself)
+    page.get_by_role("menuitem", name="Help").click()
+    page.get_by_role("menuitem", name="Clear Browser Data").click()
+    with page.expect_navigation(timeout=60000):
+        page.locator(".jp-Dialog").get_by_role("button", name="Clear").click()
+    lite.wait_app()
+    page.goto(lite.base + f"lab/index.html?path={nb}")
+    lite.wait_app()
+    page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+    page.wait_for_timeout(1000)
+    assert marker not in page.locator(NOTEBOOK).inner_text()
