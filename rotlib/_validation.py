@@ -335,7 +335,7 @@ def check_transform(T, name: str = "T") -> np.ndarray:
     return check_shape(T, (4, 4), name, "homogeneous transform")
 
 
-def check_euler_seq(seq) -> tuple[str, bool]:
+def check_euler_seq(seq, name: str = "seq") -> tuple[str, bool]:
     """Validate a scipy-style Euler sequence; return ``(lowercase_seq, intrinsic)``.
 
     Three letters from ``xyz``, no letter twice in a row; all lowercase means
@@ -345,16 +345,17 @@ def check_euler_seq(seq) -> tuple[str, bool]:
     ('zyx', True)
     """
     if not isinstance(seq, str) or len(seq) != 3:
-        raise ValueError(f"Expected Euler sequence of 3 letters such as 'xyz' or 'ZYX', got {seq!r}")
+        raise ValueError(f"Expected Euler sequence {name} of 3 letters such as 'xyz' or 'ZYX', got {seq!r}")
     if not (seq.islower() or seq.isupper()):
         raise ValueError(
-            f"Expected Euler sequence all lowercase (fixed axes) or all uppercase (moving axes), got mixed case {seq!r}"
+            f"Expected Euler sequence {name} all lowercase (fixed axes) or all uppercase (moving axes), "
+            f"got mixed case {seq!r}"
         )
     low = seq.lower()
     if not set(low) <= _EULER_LETTERS:
-        raise ValueError(f"Expected Euler sequence letters from 'xyz', got {seq!r}")
+        raise ValueError(f"Expected Euler sequence {name} with letters from 'xyz', got {seq!r}")
     if low[0] == low[1] or low[1] == low[2]:
-        raise ValueError(f"Expected Euler sequence with no axis twice in a row, got {seq!r}")
+        raise ValueError(f"Expected Euler sequence {name} with no axis twice in a row, got {seq!r}")
     return low, seq.isupper()
 
 

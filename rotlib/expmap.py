@@ -106,8 +106,8 @@ def quat_to_expmap(q) -> np.ndarray:
     zero = s == 0
     with np.errstate(invalid="ignore", divide="ignore"):
         k = 2.0 * np.arctan2(s, w) / s
-    if zero.any():
-        k = np.where(zero, 2.0 / w, k)
+        if zero.any():  # (2 / w is evaluated everywhere; w = 0 only where s > 0, which np.where discards)
+            k = np.where(zero, 2.0 / w, k)
     return k[..., None] * u
 
 

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import check_matrix, check_shape, check_transform, check_vector
+from ._validation import _as_float_array, check_matrix, check_shape, check_transform, check_vector
 
 __all__ = ["translation", "scaling", "homogeneous", "transform_points"]
 
@@ -53,11 +53,10 @@ def scaling(s) -> np.ndarray:
     >>> np.diag(scaling(2))
     array([2., 2., 2., 1.])
     """
-    a = np.asarray(s, dtype=float) if np.ndim(s) == 0 else None
-    if a is not None:
-        a = check_shape(np.repeat(a[None], 3), (3,), "s", "scale factors")
-    else:
-        a = check_shape(s, (3,), "s", "scale factors")
+    a = _as_float_array(s, "s")
+    if a.ndim == 0:
+        a = np.repeat(a[None], 3)
+    a = check_shape(a, (3,), "s", "scale factors")
     out = np.zeros(a.shape[:-1] + (4, 4))
     out[..., 0, 0] = a[..., 0]
     out[..., 1, 1] = a[..., 1]

@@ -33,6 +33,7 @@ import math
 import numpy as np
 
 from ._validation import (
+    _as_float_array,
     angle_float,
     axis_floats,
     check_angle,
@@ -375,7 +376,7 @@ def expmap_lerp(v0, v1, t) -> np.ndarray:
 
 def _as_rotation(x, name):
     """('quat', q) or ('matrix', R) from a (..., 4) quaternion or (..., 3, 3) rotation matrix."""
-    a = np.asarray(x, dtype=float) if not isinstance(x, np.ndarray) else x
+    a = _as_float_array(x, name)
     if a.ndim >= 2 and a.shape[-2:] == (3, 3):
         return "matrix", check_matrix(a, name)
     if a.ndim >= 1 and a.shape[-1] == 4:
@@ -415,6 +416,7 @@ def interpolate(R0, R1, t, method: str = "slerp", seq: str = "xyz") -> np.ndarra
         method = "quat_lerp"
     if method not in INTERPOLATION_METHODS:
         raise ValueError(f"Expected method to be one of {INTERPOLATION_METHODS}, got {method!r}")
+    check_euler_seq(seq)  # a wrong seq fails for every method, not only for "euler"
     kind0, a = _as_rotation(R0, "R0")
     kind1, b = _as_rotation(R1, "R1")
     t = check_t(t)

@@ -1,0 +1,1311 @@
+"""The contract of issue 2 ("Public API", "Bad input", "Numerics"), promise by promise.
+
+Every call goes through the top-level ``rotlib`` namespace, exactly as the
+tests outside this repository call it. scipy.spatial.transform is the
+independent oracle (test-only). One test per promise, named by the property.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import sys
+import warnings
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.spatial.transform import Rotation
+
+from helpers import assert_is_rotation, assert_quat_close, assert_rot_close
+
+import rotlib
+
+PI = math.pi
+RNG = np.random.default_rng(2)
+SEQS_LOW = ("xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz")
+ALL_SEQS = tuple(s for low in SEQS_LOW for s in (low, low.upper()))
+TAIT_BRYAN = tuple(s for s in ALL_SEQS if s[0].lower() != s[2].lower())
+PROPER = tuple(s for s in ALL_SEQS if s[0].lower() == s[2].lower())
+E = np.eye(3)
+X, Y, Z = E
+
+
+def _rand_quats(n, rng=RNG):
+    q = rng.standard_normal((n, 4))
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def _scipy_matrix(q):
+    q = np.asarray(q, dtype=float)
+    return Rotation.from_quat(q[..., [1, 2, 3, 0]]).as_matrix()
+
+
+def _hat(v):
+    x, y, z = v
+    return np.array([[0, -z, y], [z, 0, -x], [-y, x, 0]])
+
+
+def _lecture_rx(t):
+    c, s = math.cos(t), math.sin(t)
+    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def _lecture_ry(t):
+    c, s = math.cos(t), math.sin(t)
+    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+
+def _lecture_rz(t):
+    c, s = math.cos(t), math.sin(t)
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+unit_quats = st.lists(st.floats(-1, 1), min_size=4, max_size=4).filter(lambda v: sum(x * x for x in v) > 1e-3).map(
+    lambda v: np.array(v) / np.linalg.norm(v)
+)
+
+
+# ============================================================================ names
+
+PUBLIC_NAMES = {
+    "matrix": ["rot_x", "rot_y", "rot_z", "orthonormality_error", "orthonormalize"],
+    "homogeneous": ["translation", "scaling", "homogeneous", "transform_points"],
+    "quaternion": ["quat_multiply", "quat_conjugate", "quat_inverse", "quat_normalize", "quat_rotate",
+                   "quat_to_matrix", "matrix_to_quat", "quat_identity", "quat_canonical", "Quaternion"],
+    "axis_angle": ["axis_angle_to_matrix", "matrix_to_axis_angle", "axis_angle_to_quat", "quat_to_axis_angle"],
+    "expmap": ["expmap_to_quat", "quat_to_expmap", "expmap_to_matrix", "matrix_to_expmap", "expmap_reparameterize"],
+    "euler": ["euler_to_matrix", "matrix_to_euler", "GimbalLockWarning", "euler_jacobian", "euler_singular_values",
+              "euler_to_quat", "quat_to_euler"],
+    "interpolation": ["slerp", "nlerp", "quat_lerp", "matrix_lerp", "euler_lerp", "axis_angle_interp", "expmap_lerp",
+                      "interpolate", "INTERPOLATION_METHODS"],
+    "spline": ["squad", "squad_control_points", "quat_spline"],
+    "statistics": ["angular_distance", "angular_velocity", "random_quat", "quat_mean"],
+    "constraints": ["swing_twist", "cone_angle", "twist_angle", "within_cone", "within_twist", "clamp_cone",
+                    "clamp_twist", "clamp_swing_twist"],
+    "chain": ["Joint", "KinematicChain", "humanoid"],
+}
+
+
+@pytest.mark.parametrize("module,name", [(m, n) for m, names in PUBLIC_NAMES.items() for n in names])
+def test_every_contract_name_is_exported_from_top_level_and_its_module_all(module, name):
+    assert hasattr(rotlib, name), f"rotlib.{name} is missing"
+    mod = sys.modules[f"rotlib.{module}"]
+    assert name in mod.__all__, f"{name} not in rotlib.{module}.__all__"
+    assert getattr(rotlib, name) is getattr(mod, name)
+
+
+def test_import_rotlib_loads_neither_scipy_nor_the_viz_stack():
+    import subprocess
+
+    code = "import sys, rotlib; print([m for m in ('scipy', 'pythreejs', 'ipywidgets') if m in sys.modules])"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
+
+
+# ============================================================================ matrix, homogeneous
+
+@pytest.mark.parametrize("fn,ref", [("rot_x", _lecture_rx), ("rot_y", _lecture_ry), ("rot_z", _lecture_rz)])
+def test_elementary_rotations_are_the_lectures_matrices_and_broadcast(fn, ref):
+    f = getattr(rotlib, fn)
+    th = np.array([[0.0, 0.3, -2.0], [PI, 1.0, 0.5]])
+    R = f(th)
+    assert R.shape == (2, 3, 3, 3)
+    for idx in np.ndindex(th.shape):
+        assert_rot_close(R[idx], ref(th[idx]), atol=1e-15)
+        assert_rot_close(f(float(th[idx])), ref(th[idx]), atol=1e-15)
+    assert f(0.25).shape == (3, 3)
+
+
+def test_rot_z_90_maps_x_to_y_active_column_vector_convention():
+    assert np.allclose(rotlib.rot_z(PI / 2) @ X, Y, atol=1e-15)
+    assert np.allclose(rotlib.rot_x(PI / 2) @ Y, Z, atol=1e-15)
+    assert np.allclose(rotlib.rot_y(PI / 2) @ Z, X, atol=1e-15)
+
+
+def test_orthonormalize_returns_the_nearest_rotation_and_orthonormality_error_measures_the_defect():
+    R = rotlib.quat_to_matrix(_rand_quats(5))
+    M = R + 1e-3 * RNG.standard_normal((5, 3, 3))
+    assert np.all(rotlib.orthonormality_error(M) > 1e-5)
+    P = rotlib.orthonormalize(M)
+    assert_is_rotation(P, atol=1e-12)
+    assert np.all(rotlib.orthonormality_error(P) < 1e-12)
+    assert np.abs(P - R).max() < 1e-2
+    # nearest: no other rotation among random perturbations of P is closer in Frobenius norm
+    for k in range(5):
+        d0 = np.linalg.norm(M[k] - P[k])
+        for q in _rand_quats(20) * [1, 1e-2, 1e-2, 1e-2] + [1, 0, 0, 0]:
+            assert np.linalg.norm(M[k] - P[k] @ rotlib.quat_to_matrix(q)) >= d0 - 1e-12
+
+
+def test_translation_scaling_homogeneous_are_4x4_and_broadcast():
+    t = RNG.standard_normal((2, 5, 3))
+    T = rotlib.translation(t)
+    assert T.shape == (2, 5, 4, 4)
+    assert_rot_close(T[..., :3, :3], np.broadcast_to(E, (2, 5, 3, 3)), atol=0)
+    assert np.array_equal(T[..., :3, 3], t)
+    assert np.array_equal(T[..., 3, :], np.broadcast_to([0, 0, 0, 1.0], (2, 5, 4)))
+    assert np.array_equal(rotlib.scaling([2, 3, 4]), np.diag([2.0, 3, 4, 1]))
+    assert np.array_equal(rotlib.scaling(2.0), np.diag([2.0, 2, 2, 1]))
+    assert rotlib.scaling(RNG.uniform(1, 2, (7, 3))).shape == (7, 4, 4)
+    R = rotlib.quat_to_matrix(_rand_quats(5))
+    H = rotlib.homogeneous(R, t)
+    assert H.shape == (2, 5, 4, 4)
+    assert np.array_equal(H[..., :3, :3], np.broadcast_to(R, (2, 5, 3, 3)))
+    assert np.array_equal(H[..., :3, 3], t)
+    H0 = rotlib.homogeneous(R)
+    assert H0.shape == (5, 4, 4) and np.all(H0[..., :3, 3] == 0) and np.all(H0[..., 3, 3] == 1)
+
+
+def test_transform_points_applies_rotation_then_translation_to_batches_of_points():
+    R = rotlib.quat_to_matrix(_rand_quats(1))[0]
+    t = np.array([1.0, -2.0, 0.5])
+    p = RNG.standard_normal((4, 6, 3))
+    out = rotlib.transform_points(rotlib.homogeneous(R, t), p)
+    assert out.shape == (4, 6, 3)
+    assert np.allclose(out, p @ R.T + t, atol=1e-14)
+    Ts = rotlib.translation(RNG.standard_normal((6, 3)))
+    out = rotlib.transform_points(Ts, p)
+    assert np.allclose(out, p + Ts[:, :3, 3], atol=1e-14)
+    S = rotlib.scaling([2, 3, 4])
+    assert np.allclose(rotlib.transform_points(S, [1, 1, 1]), [2, 3, 4])
+
+
+# ============================================================================ Euler angles
+
+def _random_matrices(n=200):
+    return rotlib.quat_to_matrix(_rand_quats(n))
+
+
+def _in_first_third_range(a):
+    return np.all((a > -PI) & (a <= PI))
+
+
+@pytest.mark.parametrize("seq", ALL_SEQS)
+def test_matrix_to_euler_ranges_and_roundtrip_for_all_24_sequences(seq):
+    R = _random_matrices()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", rotlib.GimbalLockWarning)
+        ang = rotlib.matrix_to_euler(R, seq)
+    assert ang.shape == (200, 3)
+    assert _in_first_third_range(ang[:, 0]) and _in_first_third_range(ang[:, 2])
+    if seq in TAIT_BRYAN:
+        assert np.all(np.abs(ang[:, 1]) <= PI / 2)
+    else:
+        assert np.all((ang[:, 1] >= 0) & (ang[:, 1] <= PI))
+    assert_rot_close(rotlib.euler_to_matrix(ang, seq), R, atol=1e-12)
+    # the same angles as scipy (which uses the same ranges), away from lock
+    assert np.allclose(ang, Rotation.from_matrix(R).as_euler(seq), atol=1e-9)
+    # single-matrix path agrees with the batch
+    assert np.allclose(rotlib.matrix_to_euler(R[3], seq), ang[3], atol=1e-13)
+
+
+@pytest.mark.parametrize("seq", ALL_SEQS)
+def test_euler_to_matrix_is_scipys_from_euler_for_all_24_sequences(seq):
+    ang = RNG.uniform(-PI, PI, (50, 3))
+    assert_rot_close(rotlib.euler_to_matrix(ang, seq), Rotation.from_euler(seq, ang).as_matrix(), atol=1e-13)
+    assert_rot_close(rotlib.euler_to_matrix(ang[0], seq), Rotation.from_euler(seq, ang[0]).as_matrix(), atol=1e-13)
+    assert_quat_close(rotlib.euler_to_quat(ang, seq), Rotation.from_euler(seq, ang).as_quat()[:, [3, 0, 1, 2]], atol=1e-13)
+
+
+@pytest.mark.parametrize("seq", ALL_SEQS)
+def test_matrix_to_euler_first_and_third_angle_pi_is_returned_as_pi_not_minus_pi(seq):
+    # an angle of exactly pi about the first axis (identity elsewhere) must come back in (-pi, pi], i.e. +pi
+    ang = np.array([PI, 1.0, 0.0]) if seq in PROPER else np.array([PI, 0.3, 0.0])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rotlib.GimbalLockWarning)
+        out = rotlib.matrix_to_euler(rotlib.euler_to_matrix(ang, seq), seq)
+        out3 = rotlib.matrix_to_euler(rotlib.euler_to_matrix(ang[::-1], seq), seq)
+    assert _in_first_third_range(out[[0, 2]]) and _in_first_third_range(out3[[0, 2]])
+    assert_rot_close(rotlib.euler_to_matrix(out, seq), rotlib.euler_to_matrix(ang, seq), atol=1e-12)
+
+
+def test_lecture_identity_fixed_xyz_equals_moving_zyx_in_reverse_order():
+    d = np.deg2rad
+    lhs = rotlib.rot_z(d(90)) @ rotlib.rot_y(d(60)) @ rotlib.rot_x(d(30))
+    assert_rot_close(rotlib.euler_to_matrix(d([30, 60, 90]), "xyz"), lhs, atol=1e-15)
+    assert_rot_close(rotlib.euler_to_matrix(d([90, 60, 30]), "ZYX"), lhs, atol=1e-15)
+
+
+def test_gimbal_lock_warning_is_a_user_warning_subclass():
+    assert issubclass(rotlib.GimbalLockWarning, UserWarning)
+
+
+def _lock_values(seq):
+    return (0.0, PI) if seq in PROPER else (PI / 2, -PI / 2)
+
+
+@pytest.mark.parametrize("seq", ALL_SEQS)
+def test_matrix_to_euler_at_gimbal_lock_warns_zeroes_third_angle_and_reproduces_r(seq):
+    for b in _lock_values(seq):
+        ang = np.array([0.7, b, -0.4])
+        R = rotlib.euler_to_matrix(ang, seq)
+        for inp in (R, R[None].repeat(3, 0)):
+            with pytest.warns(rotlib.GimbalLockWarning):
+                out = rotlib.matrix_to_euler(inp, seq)
+            out = np.reshape(out, (-1, 3))
+            assert np.all(out[:, 2] == 0.0), out
+            assert np.allclose(out[:, 1], b, atol=1e-7)
+            assert _in_first_third_range(out[:, 0])
+            assert_rot_close(rotlib.euler_to_matrix(out, seq), np.broadcast_to(R, (len(out), 3, 3)), atol=1e-12)
+        q = rotlib.matrix_to_quat(R)
+        with pytest.warns(rotlib.GimbalLockWarning):
+            outq = rotlib.quat_to_euler(q, seq)
+        assert outq[2] == 0.0
+        assert_rot_close(rotlib.euler_to_matrix(outq, seq), R, atol=1e-12)
+
+
+@pytest.mark.parametrize("seq", ALL_SEQS)
+def test_euler_quaternion_conversions_roundtrip_and_return_w_nonnegative(seq):
+    ang = RNG.uniform(-PI, PI, (100, 3))
+    q = rotlib.euler_to_quat(ang, seq)
+    assert np.all(q[:, 0] >= 0)
+    assert np.all(rotlib.euler_to_quat(ang[0], seq)[0] >= 0)
+    assert_rot_close(rotlib.quat_to_matrix(q), rotlib.euler_to_matrix(ang, seq), atol=1e-13)
+    back = rotlib.quat_to_euler(q, seq)
+    assert_rot_close(rotlib.euler_to_matrix(back, seq), rotlib.euler_to_matrix(ang, seq), atol=1e-12)
+
+
+def _angular_velocity_world(seq, ang, rates, h=1e-6):
+    R = lambda a: rotlib.euler_to_matrix(a, seq)  # noqa: E731
+    dR = (R(ang + h * rates) - R(ang - h * rates)) / (2 * h)
+    W = dR @ R(ang).T
+    return np.array([W[2, 1], W[0, 2], W[1, 0]])
+
+
+@pytest.mark.parametrize("seq", ALL_SEQS)
+def test_euler_jacobian_maps_angle_rates_to_world_angular_velocity(seq):
+    for _ in range(5):
+        ang = RNG.uniform(-1.2, 1.2, 3)
+        if seq in PROPER:
+            ang[1] = RNG.uniform(0.3, 2.8)
+        rates = RNG.standard_normal(3)
+        J = rotlib.euler_jacobian(ang, seq)
+        assert J.shape == (3, 3)
+        assert np.allclose(J @ rates, _angular_velocity_world(seq, ang, rates), atol=1e-7)
+    assert rotlib.euler_jacobian(RNG.uniform(-1, 1, (4, 2, 3)), seq).shape == (4, 2, 3, 3)
+
+
+@pytest.mark.parametrize("seq", ALL_SEQS)
+def test_euler_singular_values_lose_one_dof_as_middle_angle_nears_lock(seq):
+    lock = _lock_values(seq)[0]
+    dist = np.array([0.5, 1e-1, 1e-2, 1e-4, 0.0])
+    mids = lock - dist if seq in TAIT_BRYAN else lock + dist
+    ang = np.stack([np.full(5, 0.3), mids, np.full(5, -0.2)], -1)
+    sv = rotlib.euler_singular_values(ang, seq)
+    assert sv.shape == (5, 3)
+    assert np.all(np.diff(sv, axis=-1) <= 1e-15)  # sorted descending
+    smallest = sv[:, -1]
+    assert np.all(np.diff(smallest) < 0)  # falls monotonically toward lock
+    assert smallest[-1] < 1e-12
+    assert np.all(sv[:, 0] >= 1 - 1e-12)  # unit columns: the largest stays >= 1
+    far = PI / 2 if seq in PROPER else 0.0  # farthest from lock the columns are orthonormal
+    assert np.allclose(rotlib.euler_singular_values([0.3, far, -0.2], seq), 1.0, atol=1e-14)
+
+
+# ============================================================================ axis-angle, quaternions, expmap
+
+def test_matrix_to_axis_angle_angle_in_0_pi_unit_axis_and_reproduces_r():
+    q = np.concatenate([_rand_quats(300), [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, 1], [0, 0.6, 0.8, 0], [1e-9, 1, 0, 0]]])
+    q /= np.linalg.norm(q, axis=-1, keepdims=True)
+    R = rotlib.quat_to_matrix(q)
+    axis, angle = rotlib.matrix_to_axis_angle(R)
+    assert axis.shape == (len(q), 3) and angle.shape == (len(q),)
+    assert np.all((angle >= 0) & (angle <= PI))
+    assert np.allclose(np.linalg.norm(axis, axis=-1), 1.0, atol=1e-14)
+    assert_rot_close(rotlib.axis_angle_to_matrix(axis, angle), R, atol=1e-12)
+    assert np.allclose(angle, np.linalg.norm(Rotation.from_matrix(R).as_rotvec(), axis=-1), atol=1e-12)
+    a1, t1 = rotlib.matrix_to_axis_angle(R[0])
+    assert a1.shape == (3,) and 0 <= float(t1) <= PI
+
+
+def test_axis_angle_to_matrix_is_rodrigues_and_axis_is_normalized():
+    for _ in range(20):
+        r = RNG.standard_normal(3)
+        th = RNG.uniform(-7, 7)
+        u = r / np.linalg.norm(r)
+        K = _hat(u)
+        ref = np.eye(3) + math.sin(th) * K + (1 - math.cos(th)) * K @ K
+        assert_rot_close(rotlib.axis_angle_to_matrix(r, th), ref, atol=1e-14)
+        assert_rot_close(rotlib.axis_angle_to_matrix(5 * r, th), ref, atol=1e-14)
+        assert_quat_close(rotlib.axis_angle_to_quat(r, th), [math.cos(th / 2), *(math.sin(th / 2) * u)], atol=1e-15)
+    rs = RNG.standard_normal((4, 1, 3))
+    ths = RNG.uniform(-3, 3, (6,))
+    assert rotlib.axis_angle_to_matrix(rs, ths).shape == (4, 6, 3, 3)
+    assert rotlib.axis_angle_to_quat(rs, ths).shape == (4, 6, 4)
+
+
+def test_quat_to_axis_angle_angle_in_0_pi_for_both_signs():
+    q = _rand_quats(200)
+    for s in (q, -q):
+        axis, angle = rotlib.quat_to_axis_angle(s)
+        assert np.all((angle >= 0) & (angle <= PI))
+        assert_quat_close(rotlib.axis_angle_to_quat(axis, angle), s, atol=1e-12)
+
+
+CONVERSIONS_TO_QUAT = {
+    "matrix_to_quat": lambda q: rotlib.matrix_to_quat(rotlib.quat_to_matrix(q)),
+    "axis_angle_to_quat": lambda q: rotlib.axis_angle_to_quat(*rotlib.quat_to_axis_angle(q)),
+    "axis_angle_to_quat(-axis, -angle)": lambda q: rotlib.axis_angle_to_quat(
+        -rotlib.quat_to_axis_angle(q)[0], -rotlib.quat_to_axis_angle(q)[1]),
+    "expmap_to_quat": lambda q: rotlib.expmap_to_quat(rotlib.quat_to_expmap(q)),
+    "euler_to_quat": lambda q: rotlib.euler_to_quat(rotlib.quat_to_euler(q, "ZYX"), "ZYX"),
+    "quat_canonical": lambda q: rotlib.quat_canonical(q),
+    "Quaternion.from_matrix": lambda q: np.array([rotlib.Quaternion.from_matrix(rotlib.quat_to_matrix(x)).array
+                                                  for x in np.reshape(q, (-1, 4))]).reshape(np.shape(q)),
+}
+
+
+@pytest.mark.parametrize("name", CONVERSIONS_TO_QUAT)
+def test_conversions_to_quaternions_return_the_canonical_sign_w_nonnegative(name):
+    f = CONVERSIONS_TO_QUAT[name]
+    q = np.concatenate([_rand_quats(100), [[0, 1, 0, 0], [0, 0, -1, 0], [-1, 0, 0, 0], [-0.1, 0.9, 0.3, 0.3]]])
+    q /= np.linalg.norm(q, axis=-1, keepdims=True)
+    qs = np.concatenate([q, -q])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rotlib.GimbalLockWarning)
+        out = f(qs)
+        single = [f(x) for x in qs[::17]]
+    assert np.all(out[..., 0] >= 0)
+    assert all(s[0] >= 0 for s in single)
+    assert_quat_close(out, qs, atol=1e-12)
+
+
+def test_random_quat_and_quat_mean_and_from_axis_angle_return_w_nonnegative():
+    assert np.all(rotlib.random_quat(1000, rng=5)[:, 0] >= 0)
+    assert rotlib.quat_mean(-_rand_quats(5))[0] >= 0
+    assert rotlib.Quaternion.from_axis_angle([0, 0, 1], 3 * PI / 2).w >= 0
+
+
+def test_quat_inverse_is_conjugate_over_norm_squared_for_non_unit_quaternions():
+    q = RNG.standard_normal((50, 4)) * RNG.uniform(0.1, 10, (50, 1))
+    inv = rotlib.quat_inverse(q)
+    n2 = np.sum(q * q, axis=-1, keepdims=True)
+    assert np.allclose(inv, rotlib.quat_conjugate(q) / n2, rtol=1e-14, atol=0)
+    ident = np.broadcast_to([1.0, 0, 0, 0], (50, 4))
+    assert np.allclose(rotlib.quat_multiply(q, inv), ident, atol=1e-13)
+    assert np.allclose(rotlib.quat_multiply(inv, q), ident, atol=1e-13)
+    assert np.allclose(rotlib.quat_inverse([2.0, 0, 0, 0]), [0.5, 0, 0, 0])
+    assert np.allclose(rotlib.quat_multiply([0, 0, 0, 3.0], rotlib.quat_inverse([0, 0, 0, 3.0])), [1, 0, 0, 0])
+
+
+def test_quat_multiply_is_the_hamilton_product_and_composes_first_q1_then_q2():
+    assert np.array_equal(rotlib.quat_multiply([0, 1, 0, 0], [0, 0, 1, 0]), [0, 0, 0, 1.0])  # ij = k
+    assert np.array_equal(rotlib.quat_multiply([0, 0, 1, 0], [0, 1, 0, 0]), [0, 0, 0, -1.0])  # ji = -k
+    assert np.array_equal(rotlib.quat_multiply([0, 1, 0, 0], [0, 1, 0, 0]), [-1, 0, 0, 0.0])  # i^2 = -1
+    q1, q2 = _rand_quats(30), _rand_quats(30)
+    assert_rot_close(rotlib.quat_to_matrix(rotlib.quat_multiply(q2, q1)),
+                     rotlib.quat_to_matrix(q2) @ rotlib.quat_to_matrix(q1), atol=1e-13)
+    ref = (Rotation.from_quat(q2[:, [1, 2, 3, 0]]) * Rotation.from_quat(q1[:, [1, 2, 3, 0]])).as_quat()[:, [3, 0, 1, 2]]
+    assert_quat_close(rotlib.quat_multiply(q2, q1), ref, atol=1e-14)
+    assert rotlib.quat_multiply(q1[:, None], q2[None, :5]).shape == (30, 5, 4)
+
+
+def test_quat_conjugate_normalize_identity_canonical_do_what_they_say():
+    q = RNG.standard_normal((7, 4))
+    assert np.array_equal(rotlib.quat_conjugate(q), q * [1, -1, -1, -1])
+    n = rotlib.quat_normalize(q)
+    assert np.allclose(np.linalg.norm(n, axis=-1), 1, atol=1e-15) and np.allclose(n * np.linalg.norm(q, axis=-1)[:, None], q)
+    assert np.array_equal(rotlib.quat_identity(), [1.0, 0, 0, 0])
+    assert rotlib.quat_identity((2, 3)).shape == (2, 3, 4)
+    c = rotlib.quat_canonical(q)
+    assert np.all(c[:, 0] >= 0) and np.allclose(np.abs(c), np.abs(q))
+
+
+def test_quat_rotate_and_quat_to_matrix_agree_with_the_sandwich_product_and_scipy():
+    q = _rand_quats(40)
+    v = RNG.standard_normal((40, 3))
+    sandwich = rotlib.quat_multiply(rotlib.quat_multiply(q, np.concatenate([np.zeros((40, 1)), v], -1)),
+                                    rotlib.quat_inverse(q))
+    assert np.allclose(sandwich[:, 0], 0, atol=1e-14)
+    assert np.allclose(rotlib.quat_rotate(q, v), sandwich[:, 1:], atol=1e-14)
+    R = rotlib.quat_to_matrix(q)
+    assert_rot_close(R, _scipy_matrix(q), atol=1e-14)
+    assert np.allclose(np.einsum("nij,nj->ni", R, v), rotlib.quat_rotate(q, v), atol=1e-14)
+    assert np.allclose(rotlib.quat_rotate(q[0], v), v @ R[0].T, atol=1e-14)  # one q, many v
+    assert np.allclose(rotlib.quat_rotate(q[5], v[5]), R[5] @ v[5], atol=1e-15)  # single path
+
+
+def test_non_unit_quaternions_are_normalized_where_a_rotation_is_meant():
+    q = _rand_quats(20)
+    s = RNG.uniform(0.01, 100, (20, 1))
+    v = RNG.standard_normal((20, 3))
+    assert_rot_close(rotlib.quat_to_matrix(s * q), rotlib.quat_to_matrix(q), atol=1e-13)
+    assert np.allclose(rotlib.quat_rotate(s * q, v), rotlib.quat_rotate(q, v), atol=1e-13)
+    assert np.allclose(rotlib.quat_to_expmap(s * q), rotlib.quat_to_expmap(q), atol=1e-13)
+    assert np.allclose(rotlib.quat_to_axis_angle(s * q)[1], rotlib.quat_to_axis_angle(q)[1], atol=1e-13)
+    assert np.allclose(rotlib.angular_distance(s * q, q), 0, atol=1e-7)
+    assert_quat_close(rotlib.slerp(3 * q[0], 0.2 * q[1], 0.4), rotlib.slerp(q[0], q[1], 0.4), atol=1e-14)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rotlib.GimbalLockWarning)
+        assert np.allclose(rotlib.quat_to_euler(s * q, "xyz"), rotlib.quat_to_euler(q, "xyz"), atol=1e-12)
+    for k in range(3):  # the single-rotation path
+        assert_rot_close(rotlib.quat_to_matrix(s[k] * q[k]), rotlib.quat_to_matrix(q[k]), atol=1e-13)
+        assert np.allclose(rotlib.quat_rotate(s[k] * q[k], v[k]), rotlib.quat_rotate(q[k], v[k]), atol=1e-13)
+
+
+@given(unit_quats, unit_quats)
+@settings(max_examples=150, deadline=None)
+def test_property_quaternion_identities_hold_for_any_rotations(a, b):
+    assert_rot_close(rotlib.quat_to_matrix(rotlib.quat_multiply(a, b)),
+                     rotlib.quat_to_matrix(a) @ rotlib.quat_to_matrix(b), atol=1e-12)
+    assert_quat_close(rotlib.matrix_to_quat(rotlib.quat_to_matrix(a)), a, atol=1e-12)
+    assert_quat_close(rotlib.expmap_to_quat(rotlib.quat_to_expmap(a)), a, atol=1e-12)
+    assert_quat_close(rotlib.quat_conjugate(rotlib.quat_multiply(a, b)),
+                      rotlib.quat_multiply(rotlib.quat_conjugate(b), rotlib.quat_conjugate(a)), atol=1e-15)
+    assert abs(float(rotlib.angular_distance(a, b)) - float(rotlib.angular_distance(b, -a))) < 1e-9
+
+
+def test_quat_to_expmap_lies_in_the_ball_of_radius_pi_and_inverts_expmap_to_quat():
+    q = np.concatenate([_rand_quats(500), -_rand_quats(500), [[0, 1, 0, 0], [0, 0, 0, -1], [-1e-17, 0, 1, 0]]])
+    v = rotlib.quat_to_expmap(q)
+    assert np.all(np.linalg.norm(v, axis=-1) <= PI)
+    assert_quat_close(rotlib.expmap_to_quat(v), q / np.linalg.norm(q, axis=-1, keepdims=True), atol=1e-12)
+    assert np.allclose(np.linalg.norm(v, axis=-1),
+                       np.linalg.norm(Rotation.from_quat(q[:, [1, 2, 3, 0]]).as_rotvec(), axis=-1), atol=1e-12)
+    for single in q[-3:]:
+        assert np.linalg.norm(rotlib.quat_to_expmap(single)) <= PI
+
+
+def test_matrix_to_expmap_lies_in_the_ball_and_expmap_to_matrix_is_scipys_from_rotvec():
+    v = RNG.standard_normal((300, 3)) * 2
+    assert_rot_close(rotlib.expmap_to_matrix(v), Rotation.from_rotvec(v).as_matrix(), atol=1e-13)
+    w = rotlib.matrix_to_expmap(rotlib.expmap_to_matrix(v))
+    assert np.all(np.linalg.norm(w, axis=-1) <= PI)
+    assert_rot_close(rotlib.expmap_to_matrix(w), rotlib.expmap_to_matrix(v), atol=1e-12)
+
+
+def test_expmap_reparameterize_maps_long_vectors_into_the_ball_same_rotation():
+    v = RNG.standard_normal((200, 3))
+    v *= RNG.uniform(0, 12, (200, 1)) / np.linalg.norm(v, axis=-1, keepdims=True)
+    r = rotlib.expmap_reparameterize(v)
+    assert np.all(np.linalg.norm(r, axis=-1) <= PI + 1e-12)
+    assert_rot_close(rotlib.expmap_to_matrix(r), rotlib.expmap_to_matrix(v), atol=1e-12)
+    inside = np.linalg.norm(v, axis=-1) <= PI
+    assert np.array_equal(r[inside], v[inside])
+
+
+# ============================================================================ Quaternion class
+
+def test_quaternion_class_has_the_slides_notation_over_the_functions():
+    Q = rotlib.Quaternion
+    a, b = _rand_quats(2)
+    qa, qb = Q(*a), Q(*b)
+    assert np.array_equal((qa * qb).array, rotlib.quat_multiply(a, b))
+    assert np.array_equal(qa.conjugate().array, rotlib.quat_conjugate(a))
+    assert np.allclose(Q(*(3 * a)).inverse().array, rotlib.quat_inverse(3 * a))
+    assert np.allclose((Q(*(3 * a)) * Q(*(3 * a)).inverse()).array, [1, 0, 0, 0], atol=1e-14)
+    v = RNG.standard_normal(3)
+    assert np.allclose(qa.rotate(v), rotlib.quat_rotate(a, v))
+    assert np.allclose(qa.to_matrix(), rotlib.quat_to_matrix(a))
+    qz = Q.from_axis_angle([0, 0, 1], PI / 2)
+    assert isinstance(qz, Q)
+    assert np.allclose(qz.array, [math.cos(PI / 4), 0, 0, math.sin(PI / 4)])
+    assert (qz.w, qz.x, qz.y, qz.z) == tuple(qz.array.tolist())
+    assert np.allclose(qz.rotate([1, 0, 0]), [0, 1, 0], atol=1e-15)
+    assert np.allclose(Q.from_matrix(rotlib.rot_z(PI / 2)).array, qz.array, atol=1e-15)
+    # q3 = q2 * q1 is "first q1, then q2" (the slides)
+    q1, q2 = Q.from_axis_angle([0, 0, 1], PI / 2), Q.from_axis_angle([1, 0, 0], PI / 2)
+    assert np.allclose((q2 * q1).rotate([1, 0, 0]), [0, 0, 1], atol=1e-15)
+    # .array is a copy
+    arr = qz.array
+    arr[0] = 99
+    assert qz.w != 99
+    # usable wherever a (4,) array is expected
+    assert np.allclose(rotlib.quat_to_matrix(qz), qz.to_matrix())
+
+
+def test_quaternion_repr_is_readable_components_and_rotation():
+    r = repr(rotlib.Quaternion.from_axis_angle([0, 0, 1], PI / 2))
+    assert r.startswith("Quaternion(w=0.7071, x=0, y=0, z=0.7071)")
+    assert "90.0°" in r and "[0, 0, 1]" in r
+    assert "identity" in repr(rotlib.Quaternion())
+    assert "|q| = 2" in repr(rotlib.Quaternion(2, 0, 0, 0))
+
+
+# ============================================================================ interpolation
+
+def test_slerp_takes_the_short_arc_for_either_sign_of_q1():
+    q0, q1 = _rand_quats(2, np.random.default_rng(11))
+    q1 = q1 if q0 @ q1 < 0 else -q1  # force the long-way sign
+    t = np.linspace(0, 1, 21)
+    a = rotlib.slerp(q0, q1, t)
+    b = rotlib.slerp(q0, -q1, t)
+    assert_quat_close(a, b, atol=1e-14)
+    total = rotlib.angular_distance(q0, q1)
+    assert total <= PI
+    d = rotlib.angular_distance(q0, a)
+    assert np.all(d <= total + 1e-12)
+    assert np.allclose(d, t * total, atol=1e-12)
+
+
+def test_slerp_has_constant_angular_velocity():
+    q0, q1 = _rand_quats(2, np.random.default_rng(3))
+    t = np.linspace(0, 1, 41)
+    q = rotlib.slerp(q0, q1, t)
+    steps = rotlib.angular_distance(q[:-1], q[1:])
+    assert np.allclose(steps, steps.mean(), rtol=1e-9)
+    w = rotlib.angular_velocity(q, t[1] - t[0])
+    assert np.allclose(w, w[0], atol=1e-9)
+    ref = Rotation.from_quat(np.stack([q0, q1])[:, [1, 2, 3, 0]])
+    from scipy.spatial.transform import Slerp
+
+    assert_quat_close(q, Slerp([0, 1], ref)(t).as_quat()[:, [3, 0, 1, 2]], atol=1e-13)
+
+
+def test_slerp_stays_finite_and_exact_as_endpoints_coincide_and_at_antipodes():
+    q0 = _rand_quats(1)[0]
+    for eps in (0.0, 1e-17, 1e-12, 1e-8, 1e-6, 1e-5):
+        q1 = q0 + eps * np.array([0.3, -0.1, 0.2, 0.5])
+        q1 /= np.linalg.norm(q1)
+        t = np.linspace(0, 1, 11)
+        out = rotlib.slerp(q0, q1, t)
+        assert np.all(np.isfinite(out))
+        assert np.allclose(np.linalg.norm(out, axis=-1), 1, atol=1e-15)
+        assert_quat_close(out[0], q0, atol=1e-15)
+        assert_quat_close(out[-1], q1, atol=1e-15)
+        assert np.all(np.isfinite(rotlib.slerp(q0, q1, 0.3)))
+    out = rotlib.slerp(q0, -q0, np.linspace(0, 1, 5))  # antipodal: same rotation, short arc = no motion
+    assert_quat_close(out, np.broadcast_to(q0, (5, 4)), atol=1e-15)
+    assert_quat_close(rotlib.slerp(q0, -q0, 0.5), q0, atol=1e-15)
+
+
+def test_nlerp_follows_slerps_path_with_nonconstant_speed():
+    q0, q1 = np.array([1.0, 0, 0, 0]), rotlib.axis_angle_to_quat([0, 0, 1], 2.5)
+    t = np.linspace(0, 1, 11)
+    n = rotlib.nlerp(q0, q1, t)
+    assert np.allclose(np.linalg.norm(n, axis=-1), 1)
+    ax, ang = rotlib.quat_to_axis_angle(n[1:])
+    assert np.allclose(ax, [0, 0, 1])
+    steps = rotlib.angular_distance(n[:-1], n[1:])
+    assert steps[5] > steps[0] * 1.1  # faster in the middle
+    assert np.allclose(rotlib.quat_lerp(q0, q1, 0.5), (q0 + q1) / 2)  # plain lerp is not normalized
+
+
+def _methods():
+    return ("matrix", "euler", "axis_angle", "expmap", "slerp", "nlerp", "lerp") + tuple(rotlib.INTERPOLATION_METHODS)
+
+
+@pytest.mark.parametrize("method", sorted(set(_methods())))
+def test_interpolate_uniform_entry_point_returns_matrices_and_hits_both_end_points(method):
+    q0, q1 = np.array([1.0, 0, 0, 0]), rotlib.euler_to_quat([0.4, -0.3, 1.1], "xyz")
+    R0, R1 = rotlib.quat_to_matrix(q0), rotlib.quat_to_matrix(q1)
+    t = np.linspace(0, 1, 7)
+    for a, b in ((R0, R1), (q0, q1)):
+        out = rotlib.interpolate(a, b, t, method=method)
+        assert out.shape == (7, 3, 3)
+        assert_rot_close(out[0], R0, atol=1e-12)
+        assert_rot_close(out[-1], R1, atol=1e-12)
+    assert rotlib.interpolate(R0, R1, 0.5, method=method).shape == (3, 3)
+    assert rotlib.interpolate(rotlib.quat_to_matrix(_rand_quats(4)), R1, 0.5, method=method).shape == (4, 3, 3)
+
+
+def test_interpolate_covers_each_of_the_lectures_schemes():
+    q0, q1 = rotlib.euler_to_quat([0.2, 0.1, -0.3], "xyz"), rotlib.euler_to_quat([1.4, -0.6, 0.9], "xyz")
+    R0, R1 = rotlib.quat_to_matrix(q0), rotlib.quat_to_matrix(q1)
+    t = np.linspace(0, 1, 9)
+    tt = t[:, None, None]
+    # entry-wise matrix lerp: not rotations in between
+    M = rotlib.interpolate(R0, R1, t, method="matrix")
+    assert_rot_close(M, (1 - tt) * R0 + tt * R1, atol=1e-15)
+    assert rotlib.orthonormality_error(M[4]) > 1e-3
+    Ry = rotlib.rot_y
+    assert_rot_close(rotlib.interpolate(Ry(PI / 2), Ry(-PI / 2), 0.5, method="matrix"), np.diag([0.0, 1, 0]), atol=1e-15)
+    # Euler lerp in the given sequence
+    for seq in ("xyz", "ZXZ"):
+        e0, e1 = rotlib.matrix_to_euler(R0, seq), rotlib.matrix_to_euler(R1, seq)
+        assert_rot_close(rotlib.interpolate(R0, R1, t, method="euler", seq=seq),
+                         rotlib.euler_to_matrix((1 - t[:, None]) * e0 + t[:, None] * e1, seq), atol=1e-13)
+    # the lecture's axis-angle scheme: theta_k lerped, A_k = R_B(k phi) A1, B = A1 x A2
+    (A1, th1), (A2, th2) = rotlib.matrix_to_axis_angle(R0), rotlib.matrix_to_axis_angle(R1)
+    B = np.cross(A1, A2)
+    phi = math.acos(np.clip(A1 @ A2, -1, 1))
+    ref = np.array([rotlib.axis_angle_to_matrix(rotlib.axis_angle_to_matrix(B, k * phi) @ A1, (1 - k) * th1 + k * th2)
+                    for k in t])
+    assert_rot_close(rotlib.interpolate(R0, R1, t, method="axis_angle"), ref, atol=1e-12)
+    # expmap lerp
+    v0, v1 = rotlib.matrix_to_expmap(R0), rotlib.matrix_to_expmap(R1)
+    assert_rot_close(rotlib.interpolate(R0, R1, t, method="expmap"),
+                     rotlib.expmap_to_matrix((1 - t[:, None]) * v0 + t[:, None] * v1), atol=1e-13)
+    # slerp and nlerp
+    assert_rot_close(rotlib.interpolate(R0, R1, t, method="slerp"), rotlib.quat_to_matrix(rotlib.slerp(q0, q1, t)),
+                     atol=1e-13)
+    assert_rot_close(rotlib.interpolate(R0, R1, t, method="nlerp"), rotlib.quat_to_matrix(rotlib.nlerp(q0, q1, t)),
+                     atol=1e-13)
+    # the schemes really differ in between (so a notebook has something to compare)
+    mids = {m: rotlib.interpolate(R0, R1, 0.5, method=m) for m in ("matrix", "euler", "axis_angle", "expmap", "slerp")}
+    keys = list(mids)
+    for i in range(len(keys)):
+        for j in range(i + 1, len(keys)):
+            assert np.abs(mids[keys[i]] - mids[keys[j]]).max() > 1e-4, (keys[i], keys[j])
+
+
+def test_axis_angle_interp_is_the_lectures_formula():
+    A1, A2 = np.array([1.0, 0, 0]), np.array([0, 1.0, 0])
+    axis, angle = rotlib.axis_angle_interp(A1, 0.2, A2, 1.0, 0.25)
+    assert np.allclose(axis, [math.cos(PI / 8), math.sin(PI / 8), 0])
+    assert math.isclose(float(angle), 0.75 * 0.2 + 0.25 * 1.0)
+    axes, angles = rotlib.axis_angle_interp(A1, 0.2, A2, 1.0, np.linspace(0, 1, 5))
+    assert axes.shape == (5, 3) and angles.shape == (5,)
+
+
+def test_euler_lerp_and_expmap_lerp_and_matrix_lerp_are_componentwise():
+    assert np.allclose(rotlib.euler_lerp([0, 0, 0], [1, 2, -1], 0.25, "ZYX"), [0.25, 0.5, -0.25])
+    assert np.allclose(rotlib.expmap_lerp([0, 0, 0], [0, 0, 1], 0.5), [0, 0, 0.5])
+    assert np.allclose(rotlib.matrix_lerp(E, rotlib.rot_z(PI), 0.5), np.diag([0, 0, 1.0]))
+
+
+# ============================================================================ swing-twist, cone and twist
+
+def _random_axes(n):
+    a = RNG.standard_normal((n, 3))
+    return a / np.linalg.norm(a, axis=-1, keepdims=True)
+
+
+def test_swing_twist_multiplies_back_twist_about_axis_and_swing_axis_perpendicular():
+    q = _rand_quats(300)
+    axis = _random_axes(300)
+    swing, twist = rotlib.swing_twist(q, axis)
+    assert np.allclose(rotlib.quat_multiply(swing, twist), q, atol=1e-14)  # q = swing ⊗ twist
+    tv = twist[:, 1:]
+    assert np.allclose(np.cross(tv, axis), 0, atol=1e-14)  # twist about the axis
+    assert np.allclose(np.sum(swing[:, 1:] * axis, -1), 0, atol=1e-14)  # swing axis ⟂ axis
+    assert np.allclose(np.linalg.norm(swing, axis=-1), 1) and np.allclose(np.linalg.norm(twist, axis=-1), 1)
+    # the twist is applied first: the swing alone already carries the bone to its final direction
+    assert np.allclose(rotlib.quat_rotate(swing, axis), rotlib.quat_rotate(q, axis), atol=1e-13)
+    s1, t1 = rotlib.swing_twist(q[0], axis[0])
+    assert s1.shape == (4,) and t1.shape == (4,)
+
+
+def test_cone_constraint_one_minus_cos_over_two_equals_y2_plus_z2_for_bone_along_x():
+    q = _rand_quats(200)
+    theta = rotlib.cone_angle(q, [1, 0, 0])
+    assert np.all((theta >= 0) & (theta <= PI))
+    # for the swing-twist split with the twist applied first, y, z are those of the canonical swing
+    swing, _ = rotlib.swing_twist(q, [1, 0, 0])
+    assert np.allclose((1 - np.cos(theta)) / 2, swing[:, 2] ** 2 + swing[:, 3] ** 2, atol=1e-14)
+    # the lecture's y^2 + z^2 read off q itself (twist only touches w and x)
+    assert np.allclose((1 - np.cos(theta)) / 2, q[:, 2] ** 2 + q[:, 3] ** 2, atol=1e-14)
+    # theta is the angle between the bone and its image
+    img = rotlib.quat_rotate(q, [1, 0, 0])
+    assert np.allclose(np.cos(theta), img[:, 0], atol=1e-13)
+
+
+def test_twist_constraint_tan_half_angle_equals_q_axis_over_w():
+    q = rotlib.quat_canonical(_rand_quats(200))
+    axis = _random_axes(200)
+    psi = rotlib.twist_angle(q, axis)
+    assert np.all((psi > -PI) & (psi <= PI))
+    q_axis = np.sum(q[:, 1:] * axis, -1)
+    assert np.allclose(np.tan(psi / 2), q_axis / q[:, 0], rtol=1e-10, atol=1e-12)
+    _, twist = rotlib.swing_twist(q, axis)
+    ang = rotlib.quat_to_axis_angle(twist)[1]
+    assert np.allclose(np.abs(psi), ang, atol=1e-12)
+
+
+def test_within_cone_and_within_twist_check_the_limits():
+    d = np.deg2rad
+    q = rotlib.quat_multiply(rotlib.axis_angle_to_quat([0, 0, 1], d(40)), rotlib.axis_angle_to_quat([1, 0, 0], d(20)))
+    assert rotlib.within_cone(q, [1, 0, 0], d(45)) and not rotlib.within_cone(q, [1, 0, 0], d(35))
+    assert rotlib.within_twist(q, [1, 0, 0], d(-30), d(30)) and not rotlib.within_twist(q, [1, 0, 0], d(-10), d(10))
+    qs = _rand_quats(100)
+    assert np.array_equal(rotlib.within_cone(qs, [0, 1, 0], 1.0), rotlib.cone_angle(qs, [0, 1, 0]) <= 1.0 + 1e-9)
+
+
+def _allowed(q, axis, m, lo, hi):
+    return rotlib.within_cone(q, axis, m, 1e-9) & rotlib.within_twist(q, axis, lo, hi, 1e-9)
+
+
+@pytest.mark.parametrize("which", ["cone", "twist", "swing_twist"])
+def test_clamps_return_an_allowed_rotation_no_farther_than_any_other_allowed_one(which):
+    rng = np.random.default_rng(7)
+    axis = np.array([0.0, 1.0, 0.0])
+    m, lo, hi = {"cone": (0.6, -PI, PI), "twist": (PI, -0.4, 0.7), "swing_twist": (0.6, -0.4, 0.7)}[which]
+    clamp = {"cone": lambda q: rotlib.clamp_cone(q, axis, m),
+             "twist": lambda q: rotlib.clamp_twist(q, axis, lo, hi),
+             "swing_twist": lambda q: rotlib.clamp_swing_twist(q, axis, m, lo, hi)}[which]
+    q = _rand_quats(40, rng)
+    r = clamp(q)
+    assert np.all(_allowed(r, axis, m, lo, hi))
+    d = rotlib.angular_distance(q, r)
+    # brute force: random allowed rotations (built as swing ⊗ twist inside the limits) are never closer
+    n = 4000
+    sw_axis = np.cross(axis, _random_axes(n))
+    sw_axis /= np.linalg.norm(sw_axis, axis=-1, keepdims=True)
+    cand = rotlib.quat_multiply(rotlib.axis_angle_to_quat(sw_axis, rng.uniform(0, m, n)),
+                                rotlib.axis_angle_to_quat(axis, rng.uniform(lo, hi, n)))
+    dist = rotlib.angular_distance(q[:, None], cand[None])
+    assert np.all(d <= dist.min(axis=1) + 1e-9)
+    inside = _allowed(q, axis, m, lo, hi)
+    assert np.allclose(r[inside], q[inside])
+
+
+def test_clamp_twist_example_raises_the_swing_to_the_nearest_rotation():
+    d = np.deg2rad
+    q = rotlib.quat_multiply(rotlib.axis_angle_to_quat([0, 0, 1], d(40)), rotlib.axis_angle_to_quat([1, 0, 0], d(90)))
+    for r in (rotlib.clamp_twist(q, [1, 0, 0], d(-30), d(30)), rotlib.clamp_swing_twist(q, [1, 0, 0], PI, d(-30), d(30))):
+        assert math.isclose(np.rad2deg(float(rotlib.twist_angle(r, [1, 0, 0]))), 30.0, abs_tol=1e-9)
+        assert math.isclose(np.rad2deg(float(rotlib.cone_angle(r, [1, 0, 0]))), 45.59, abs_tol=0.01)
+        keep = rotlib.quat_multiply(rotlib.axis_angle_to_quat([0, 0, 1], d(40)), rotlib.axis_angle_to_quat([1, 0, 0], d(30)))
+        assert rotlib.angular_distance(q, r) < rotlib.angular_distance(q, keep)
+
+
+def test_clamp_cone_scales_the_swing_down_and_keeps_the_twist():
+    q = rotlib.quat_multiply(rotlib.axis_angle_to_quat([0, 0, 1], 1.2), rotlib.axis_angle_to_quat([1, 0, 0], 0.5))
+    r = rotlib.clamp_cone(q, [1, 0, 0], 0.4)
+    assert math.isclose(float(rotlib.cone_angle(r, [1, 0, 0])), 0.4, abs_tol=1e-12)
+    assert math.isclose(float(rotlib.twist_angle(r, [1, 0, 0])), 0.5, abs_tol=1e-12)
+
+
+# ============================================================================ splines, statistics
+
+def _keys():
+    return rotlib.euler_to_quat(np.array([[0, 0, 0], [0.6, 0.2, -0.3], [1.2, -0.5, 0.4], [0.3, 0.9, 1.5]]), "xyz")
+
+
+def test_squad_passes_through_every_keyframe_with_unit_quaternions():
+    k = _keys()
+    out = rotlib.squad(k, np.arange(4.0))
+    assert_quat_close(out, k, atol=1e-14)
+    t = np.linspace(0, 3, 301)
+    q = rotlib.squad(k, t)
+    assert q.shape == (301, 4)
+    assert np.allclose(np.linalg.norm(q, axis=-1), 1, atol=1e-14)
+    assert_quat_close(rotlib.squad(k[:2], np.linspace(0, 1, 9)), rotlib.slerp(k[0], k[1], np.linspace(0, 1, 9)),
+                      atol=1e-14)
+
+
+def test_squad_angular_velocity_is_continuous_at_interior_keyframes():
+    k = _keys()
+    h = 1e-5
+    for i in (1, 2):
+        before = rotlib.angular_velocity(rotlib.squad(k, [i - h, i]), h)[0]
+        after = rotlib.angular_velocity(rotlib.squad(k, [i, i + h]), h)[0]
+        assert np.allclose(before, after, atol=1e-3), (i, before, after)
+    # and a plain slerp chain is not C1 there (so the test can fail)
+    s_before = rotlib.angular_velocity(np.stack([rotlib.slerp(k[0], k[1], 1 - h), k[1]]), h)[0]
+    s_after = rotlib.angular_velocity(np.stack([k[1], rotlib.slerp(k[1], k[2], h)]), h)[0]
+    assert not np.allclose(s_before, s_after, atol=1e-2)
+
+
+def test_squad_control_points_and_quat_spline_with_times():
+    k = _keys()
+    s = rotlib.squad_control_points(k)
+    assert s.shape == (4, 4)
+    assert_quat_close(s[[0, -1]], k[[0, -1]], atol=1e-15)
+    times = np.array([0.0, 0.5, 2.0, 2.5])
+    assert_quat_close(rotlib.quat_spline(k, times, times), k, atol=1e-14)
+
+
+def test_angular_distance_is_the_rotation_angle_between_sign_invariant_in_0_pi():
+    a, b = _rand_quats(300), _rand_quats(300)
+    d = rotlib.angular_distance(a, b)
+    assert np.all((d >= 0) & (d <= PI))
+    ref = (Rotation.from_quat(a[:, [1, 2, 3, 0]]).inv() * Rotation.from_quat(b[:, [1, 2, 3, 0]])).magnitude()
+    assert np.allclose(d, ref, atol=1e-12)
+    assert np.allclose(rotlib.angular_distance(a, -b), d, atol=1e-14)
+    assert np.allclose(rotlib.angular_distance(b, a), d, atol=1e-14)
+    assert float(rotlib.angular_distance(a[0], a[0])) == 0.0
+    tiny = rotlib.axis_angle_to_quat([0, 1, 0], 1e-10)
+    assert math.isclose(float(rotlib.angular_distance([1, 0, 0, 0], tiny)), 1e-10, rel_tol=1e-6)
+
+
+def test_angular_velocity_recovers_a_constant_rate_in_world_and_body_frames():
+    omega = np.array([0.3, -1.2, 0.5])
+    dt = 0.01
+    q0 = _rand_quats(1)[0]
+    steps = rotlib.expmap_to_quat(omega[None] * dt * np.arange(50)[:, None])
+    world = rotlib.quat_multiply(steps, q0)
+    body = rotlib.quat_multiply(q0, steps)
+    w = rotlib.angular_velocity(world, dt)
+    assert w.shape == (49, 3) and np.allclose(w, omega, atol=1e-10)
+    assert np.allclose(rotlib.angular_velocity(body, dt, frame="body"), omega, atol=1e-10)
+    # sign flips of samples do not matter
+    flipped = world * np.where(np.arange(50) % 2, -1.0, 1.0)[:, None]
+    assert np.allclose(rotlib.angular_velocity(flipped, dt), omega, atol=1e-10)
+
+
+def test_random_quat_is_uniform_on_so3():
+    q = rotlib.random_quat(20000, rng=123)
+    assert q.shape == (20000, 4)
+    assert np.allclose(np.linalg.norm(q, axis=-1), 1, atol=1e-15)
+    angle = rotlib.quat_to_axis_angle(q)[1]
+    # Haar measure: CDF of the angle is (theta - sin theta) / pi; Kolmogorov-Smirnov distance
+    theta = np.sort(angle)
+    cdf = (theta - np.sin(theta)) / PI
+    emp = np.arange(1, len(theta) + 1) / len(theta)
+    assert np.abs(cdf - emp).max() < 1.63 / math.sqrt(len(theta))  # 1% level
+    # the mean rotation matrix of a uniform sample is ~0
+    assert np.abs(rotlib.quat_to_matrix(q).mean(axis=0)).max() < 0.03
+    assert np.array_equal(rotlib.random_quat(5, rng=9), rotlib.random_quat(5, rng=9))
+    assert rotlib.random_quat((2, 3), rng=np.random.default_rng(1)).shape == (2, 3, 4)
+    assert rotlib.random_quat().shape == (4,)
+
+
+def test_quat_mean_of_symmetric_spread_is_the_centre_and_sign_invariant():
+    centre = rotlib.euler_to_quat([0.4, -0.2, 1.0], "xyz")
+    offs = rotlib.expmap_to_quat(np.array([[0.2, 0, 0], [-0.2, 0, 0], [0, 0.3, 0], [0, -0.3, 0]]))
+    qs = rotlib.quat_multiply(centre, offs)
+    qs[1] *= -1
+    m = rotlib.quat_mean(qs)
+    assert_quat_close(m, centre, atol=1e-12)
+    assert m[0] >= 0
+    ref = Rotation.from_quat(qs[:, [1, 2, 3, 0]]).mean().as_quat()[[3, 0, 1, 2]]
+    assert_quat_close(m, ref, atol=1e-12)
+    w = np.array([1.0, 0, 0, 0])
+    assert_quat_close(rotlib.quat_mean(qs, weights=w), qs[0], atol=1e-12)
+    assert rotlib.quat_mean(np.stack([qs, qs])).shape == (2, 4)
+
+
+# ============================================================================ kinematic chain
+
+def test_joints_have_1_2_or_3_rotational_dofs_with_euler_limits_clamped():
+    knee = rotlib.Joint("knee", None, (0, 0, 0), "x", limits=[[0.0, 2.5]])
+    wrist = rotlib.Joint("wrist", "knee", (0, 1, 0), "zy", limits=[[-1.0, 1.0], [-0.5, 0.5]])
+    shoulder = rotlib.Joint("shoulder", "wrist", (0, 1, 0), "zxy")
+    assert (knee.n_dofs, wrist.n_dofs, shoulder.n_dofs) == (1, 2, 3)
+    with pytest.raises(ValueError):
+        rotlib.Joint("bad", None, (0, 0, 0), "zxyz")
+    ch = rotlib.KinematicChain([knee, wrist, shoulder])
+    assert ch.n_dofs == 6 and ch.n_translational_dofs == 3 and ch.n_total_dofs == 9
+    ang = np.array([3.0, -2.0, 0.2, 1.0, 2.0, 3.0])
+    assert np.array_equal(ch.within_limits(ang), [False, False, True])
+    c = ch.clamp_to_limits(ang)
+    assert np.array_equal(c, [2.5, -1.0, 0.2, 1.0, 2.0, 3.0])
+    assert np.all(ch.within_limits(c))
+
+
+def test_cone_twist_joint_limits_clamp_to_an_allowed_rotation():
+    lim = sys.modules["rotlib.chain"].ConeTwistLimit((0, 1, 0), 0.5, -0.3, 0.3)
+    ch = rotlib.KinematicChain([rotlib.Joint("s", None, (0, 0, 0), "zxy", limits=lim)])
+    ang = np.array([[1.0, 0.2, 1.0], [0.1, 0.1, 0.1]])
+    assert np.array_equal(ch.within_limits(ang)[:, 0], [False, True])
+    c = ch.clamp_to_limits(ang)
+    assert np.all(ch.within_limits(c))
+    assert np.array_equal(c[1], ang[1])
+    q = rotlib.euler_to_quat(c[0], "ZXY")
+    assert rotlib.cone_angle(q, [0, 1, 0]) <= 0.5 + 1e-9
+
+
+def _manual_world(chain, root, ang):
+    """W_j from the lecture's product, one joint at a time, with translation / homogeneous / rot_* only."""
+    rot = {"x": rotlib.rot_x, "y": rotlib.rot_y, "z": rotlib.rot_z}
+    W = []
+    k = 0
+    for i, j in enumerate(chain.joints):
+        R = np.eye(3)
+        for a in j.dofs:
+            R = R @ rot[a](ang[k])
+            k += 1
+        L = rotlib.translation(j.offset) @ rotlib.homogeneous(R)
+        parent = chain.parents[i]
+        W.append((rotlib.translation(root) if parent < 0 else W[parent]) @ L)
+    return np.array(W)
+
+
+@pytest.mark.parametrize("preset", ["lecture_arm", "humanoid"])
+def test_forward_kinematics_evaluates_the_composite_product_for_every_joint_at_once(preset):
+    chain = getattr(sys.modules["rotlib.chain"], preset)()
+    ang = RNG.uniform(-1, 1, (5, chain.n_dofs))
+    root = RNG.standard_normal((5, 3))
+    W = chain.forward_kinematics(root, ang)
+    assert W.shape == (5, chain.n_joints, 4, 4)
+    for b in range(5):
+        assert_rot_close(W[b], _manual_world(chain, root[b], ang[b]), atol=1e-12)
+    P = chain.joint_positions(root, ang)
+    assert np.allclose(P, W[..., :3, 3])
+
+
+def test_lecture_arm_product_matches_the_lecture_formula_term_by_term():
+    arm = sys.modules["rotlib.chain"].lecture_arm()
+    h0, h1, h2, h3 = 1.0, 0.8, 0.6, 0.25
+    x0 = np.array([0.3, -0.2, 0.5])
+    a = RNG.uniform(-1, 1, 9)
+    th0, ph0, si0, th1, ph1, si1, th2, th3, ph3 = a
+    T, Rx, Ry, Rz, H = rotlib.translation, rotlib.rot_x, rotlib.rot_y, rotlib.rot_z, rotlib.homogeneous
+    p = (T(x0) @ H(Rz(th0)) @ H(Rx(ph0)) @ H(Ry(si0)) @ T([0, h0, 0]) @ H(Rz(th1)) @ H(Rx(ph1)) @ H(Ry(si1))
+         @ T([0, h1, 0]) @ H(Rz(th2)) @ T([0, h2, 0]) @ H(Rz(th3)) @ H(Ry(ph3)))
+    tip = p @ [h3, 0, 0, 1]
+    assert np.allclose(arm.joint_positions(x0, a)[-1], tip[:3], atol=1e-13)
+
+
+def test_humanoid_has_3_translational_and_48_rotational_dofs():
+    h = rotlib.humanoid()
+    assert h.n_translational_dofs == 3
+    assert h.n_dofs == 48
+    assert h.n_total_dofs == 51
+    counts = sorted({j.n_dofs for j in h.joints} - {0})
+    assert counts == [1, 2, 3]
+    P = h.joint_positions(np.zeros(3), np.zeros((2, 48)))
+    assert P.shape == (2, h.n_joints, 3)
+    assert np.all(np.isfinite(P))
+
+
+# ============================================================================ bad input
+
+ID = np.array([1.0, 0, 0, 0])
+
+
+def _pair(q):
+    """Two keyframes / samples: a valid one of the same width, then ``q``."""
+    q = np.asarray(q, dtype=float)
+    return np.concatenate([np.eye(1, q.shape[-1]), q.reshape(-1, q.shape[-1])])
+
+
+_chain_mod = sys.modules["rotlib.chain"]
+
+#: Functions taking a quaternion where a *rotation* is meant: name -> (call with the bad quaternion, argument name)
+QUAT_ARGS = {
+    "quat_inverse": (lambda q: rotlib.quat_inverse(q), "q"),
+    "quat_normalize": (lambda q: rotlib.quat_normalize(q), "q"),
+    "quat_canonical": (lambda q: rotlib.quat_canonical(q), "q"),
+    "quat_rotate": (lambda q: rotlib.quat_rotate(q, [1.0, 2, 3]), "q"),
+    "quat_to_matrix": (lambda q: rotlib.quat_to_matrix(q), "q"),
+    "quat_to_axis_angle": (lambda q: rotlib.quat_to_axis_angle(q), "q"),
+    "quat_to_expmap": (lambda q: rotlib.quat_to_expmap(q), "q"),
+    "quat_to_euler": (lambda q: rotlib.quat_to_euler(q, "xyz"), "q"),
+    "slerp.q0": (lambda q: rotlib.slerp(q, ID, 0.5), "q0"),
+    "slerp.q1": (lambda q: rotlib.slerp(ID, q, 0.5), "q1"),
+    "nlerp.q0": (lambda q: rotlib.nlerp(q, ID, 0.5), "q0"),
+    "nlerp.q1": (lambda q: rotlib.nlerp(ID, q, 0.5), "q1"),
+    "quat_lerp.q0": (lambda q: rotlib.quat_lerp(q, ID, 0.5), "q0"),
+    "quat_lerp.q1": (lambda q: rotlib.quat_lerp(ID, q, 0.5), "q1"),
+    "swing_twist": (lambda q: rotlib.swing_twist(q, [1.0, 0, 0]), "q"),
+    "cone_angle": (lambda q: rotlib.cone_angle(q, [1.0, 0, 0]), "q"),
+    "twist_angle": (lambda q: rotlib.twist_angle(q, [1.0, 0, 0]), "q"),
+    "within_cone": (lambda q: rotlib.within_cone(q, [1.0, 0, 0], 1.0), "q"),
+    "within_twist": (lambda q: rotlib.within_twist(q, [1.0, 0, 0], -1.0, 1.0), "q"),
+    "clamp_cone": (lambda q: rotlib.clamp_cone(q, [1.0, 0, 0], 1.0), "q"),
+    "clamp_twist": (lambda q: rotlib.clamp_twist(q, [1.0, 0, 0], -1.0, 1.0), "q"),
+    "clamp_swing_twist": (lambda q: rotlib.clamp_swing_twist(q, [1.0, 0, 0], 1.0, -1.0, 1.0), "q"),
+    "angular_distance.q1": (lambda q: rotlib.angular_distance(q, ID), "q1"),
+    "angular_distance.q2": (lambda q: rotlib.angular_distance(ID, q), "q2"),
+    "angular_velocity": (lambda q: rotlib.angular_velocity(_pair(q), 0.1), "qs"),
+    "quat_mean": (lambda q: rotlib.quat_mean(_pair(q)), "qs"),
+    "squad": (lambda q: rotlib.squad(_pair(q), 0.5), "keyframes"),
+    "quat_spline": (lambda q: rotlib.quat_spline(_pair(q), [0.0, 1.0], 0.5), "keyframes"),
+    "squad_control_points": (lambda q: rotlib.squad_control_points(_pair(q)), "keyframes"),
+    "squad_segment": (lambda q: rotlib.squad_segment(q, ID, ID, ID, 0.5), "q0"),
+    "interpolate.R0": (lambda q: rotlib.interpolate(q, ID, 0.5), "R0"),
+    "interpolate.R1": (lambda q: rotlib.interpolate(ID, q, 0.5), "R1"),
+    "Quaternion.rotate": (lambda q: rotlib.Quaternion(*q).rotate([1.0, 0, 0]), "q"),
+    "Quaternion.to_matrix": (lambda q: rotlib.Quaternion(*q).to_matrix(), "q"),
+}
+#: The algebra accepts any finite quaternion, zero included (the pure quaternion of the origin).
+QUAT_ALGEBRA_ARGS = {
+    "quat_multiply.q1": (lambda q: rotlib.quat_multiply(q, ID), "q1"),
+    "quat_multiply.q2": (lambda q: rotlib.quat_multiply(ID, q), "q2"),
+    "quat_conjugate": (lambda q: rotlib.quat_conjugate(q), "q"),
+}
+#: Keyframe-style arguments are checked as a stack, so the shape in the message is the stack's.
+_STACKED = {"angular_velocity", "quat_mean", "squad", "quat_spline", "squad_control_points"}
+
+BAD_QUATS = {
+    "zero": ([0.0, 0, 0, 0], r"zero"),
+    "tiny": ([1e-300, 0, 0, 0], r"zero"),
+    "nan": ([np.nan, 0, 0, 0], r"finite|NaN"),
+    "inf": ([1.0, np.inf, 0, 0], r"finite|inf"),
+}
+
+
+def _raises_naming(fn, arg, name, pattern):
+    with pytest.raises(ValueError) as info:
+        fn(arg)
+    msg = str(info.value)
+    assert re.search(rf"\b{re.escape(name)}\b", msg), f"message does not name {name!r}: {msg}"
+    assert re.search(pattern, msg), f"message does not match {pattern!r}: {msg}"
+    return msg
+
+
+@pytest.mark.parametrize("defect", BAD_QUATS)
+@pytest.mark.parametrize("func", QUAT_ARGS)
+def test_bad_quaternion_raises_value_error_naming_argument_and_defect(func, defect):
+    fn, name = QUAT_ARGS[func]
+    bad, pattern = BAD_QUATS[defect]
+    if func.startswith("Quaternion") and defect != "zero" and defect != "tiny":
+        with pytest.raises(ValueError, match="finite"):  # the constructor already refuses NaN / inf
+            fn(bad)
+        return
+    _raises_naming(fn, bad, name, pattern)
+
+
+@pytest.mark.parametrize("defect", ["nan", "inf"])
+@pytest.mark.parametrize("func", QUAT_ALGEBRA_ARGS)
+def test_quaternion_algebra_rejects_non_finite_but_accepts_zero(func, defect):
+    fn, name = QUAT_ALGEBRA_ARGS[func]
+    bad, pattern = BAD_QUATS[defect]
+    _raises_naming(fn, bad, name, pattern)
+    assert np.array_equal(fn([0.0, 0, 0, 0]), np.zeros(4))
+
+
+@pytest.mark.parametrize("func", [f for f in QUAT_ARGS if f not in _STACKED and not f.startswith("Quaternion")])
+def test_zero_quaternion_inside_a_batch_is_caught(func):
+    fn, name = QUAT_ARGS[func]
+    _raises_naming(fn, np.array([[1.0, 0, 0, 0], [0.5, 0.5, 0.5, 0.5], [0, 0, 0, 0]]), name, "zero")
+    _raises_naming(fn, np.array([[1.0, 0, 0, 0], [np.nan, 0.5, 0.5, 0.5]]), name, "finite|NaN")
+
+
+@pytest.mark.parametrize("func", [f for f in {**QUAT_ARGS, **QUAT_ALGEBRA_ARGS} if not f.startswith("Quaternion")])
+def test_wrong_quaternion_shape_raises_expected_shape_message(func):
+    fn, name = {**QUAT_ARGS, **QUAT_ALGEBRA_ARGS}[func]
+    for bad in ([1.0, 0, 0], np.ones((2, 3)), np.ones((2, 5))):
+        got = str(_pair(bad).shape if func in _STACKED else np.shape(bad))
+        msg = _raises_naming(fn, bad, name, re.escape("(..., 4)"))
+        assert f"got {got}" in msg or f"got shape {got}" in msg, msg
+        if not func.startswith("interpolate"):  # interpolate takes matrices or quaternions, and says so
+            assert re.search(rf"Expected quaternions? {re.escape(name)} with shape \(\.\.\., 4\)", msg) or \
+                re.search(rf"Expected {re.escape(name)} with shape \(K, 4\)", msg), msg
+
+
+def test_string_and_object_input_is_a_value_error_not_a_crash():
+    for fn in (rotlib.quat_to_matrix, rotlib.matrix_to_quat, rotlib.expmap_to_quat, rotlib.rot_x, rotlib.translation,
+               lambda a: rotlib.interpolate(a, ID, 0.5), lambda a: rotlib.scaling(a),
+               lambda a: rotlib.euler_to_matrix(a, "xyz")):
+        for bad in ("abc", ["1", "0", "0", "0"], {"w": 1}, object()):
+            with pytest.raises(ValueError):
+                fn(bad)
+
+
+VEC_ARGS = {
+    "quat_rotate.v": (lambda v: rotlib.quat_rotate(ID, v), "v"),
+    "quat_rotate.v(batch q)": (lambda v: rotlib.quat_rotate(np.stack([ID, ID]), v), "v"),
+    "translation": (lambda v: rotlib.translation(v), "t"),
+    "homogeneous.t": (lambda v: rotlib.homogeneous(E, v), "t"),
+    "transform_points": (lambda v: rotlib.transform_points(np.eye(4), v), "p"),
+    "expmap_to_quat": (lambda v: rotlib.expmap_to_quat(v), "v"),
+    "expmap_to_matrix": (lambda v: rotlib.expmap_to_matrix(v), "v"),
+    "expmap_reparameterize": (lambda v: rotlib.expmap_reparameterize(v), "v"),
+    "expmap_lerp.v0": (lambda v: rotlib.expmap_lerp(v, [0.0, 0, 0], 0.5), "v0"),
+    "expmap_lerp.v1": (lambda v: rotlib.expmap_lerp([0.0, 0, 0], v, 0.5), "v1"),
+    "Quaternion.rotate.v": (lambda v: rotlib.Quaternion().rotate(v), "v"),
+}
+AXIS_ARGS = {
+    "axis_angle_to_matrix": (lambda a: rotlib.axis_angle_to_matrix(a, 0.5), "axis"),
+    "axis_angle_to_quat": (lambda a: rotlib.axis_angle_to_quat(a, 0.5), "axis"),
+    "Quaternion.from_axis_angle": (lambda a: rotlib.Quaternion.from_axis_angle(a, 0.5), "axis"),
+    "axis_angle_interp.axis1": (lambda a: rotlib.axis_angle_interp(a, 0.1, [0.0, 1, 0], 0.2, 0.5), "axis1"),
+    "axis_angle_interp.axis2": (lambda a: rotlib.axis_angle_interp([0.0, 1, 0], 0.1, a, 0.2, 0.5), "axis2"),
+    "swing_twist": (lambda a: rotlib.swing_twist(ID, a), "axis"),
+    "cone_angle": (lambda a: rotlib.cone_angle(ID, a), "axis"),
+    "twist_angle": (lambda a: rotlib.twist_angle(ID, a), "axis"),
+    "within_cone": (lambda a: rotlib.within_cone(ID, a, 1.0), "axis"),
+    "within_twist": (lambda a: rotlib.within_twist(ID, a, -1.0, 1.0), "axis"),
+    "clamp_cone": (lambda a: rotlib.clamp_cone(ID, a, 1.0), "axis"),
+    "clamp_twist": (lambda a: rotlib.clamp_twist(ID, a, -1.0, 1.0), "axis"),
+    "clamp_swing_twist": (lambda a: rotlib.clamp_swing_twist(ID, a, 1.0, -1.0, 1.0), "axis"),
+    "ConeTwistLimit": (lambda a: _chain_mod.ConeTwistLimit(a, 1.0, -1.0, 1.0), "axis"),
+}
+EULER_ANGLE_ARGS = {
+    "euler_to_matrix": (lambda e: rotlib.euler_to_matrix(e, "xyz"), "angles"),
+    "euler_to_quat": (lambda e: rotlib.euler_to_quat(e, "ZXZ"), "angles"),
+    "euler_jacobian": (lambda e: rotlib.euler_jacobian(e, "xyz"), "angles"),
+    "euler_singular_values": (lambda e: rotlib.euler_singular_values(e, "xyz"), "angles"),
+    "euler_lerp.e0": (lambda e: rotlib.euler_lerp(e, [0.0, 0, 0], 0.5), "e0"),
+    "euler_lerp.e1": (lambda e: rotlib.euler_lerp([0.0, 0, 0], e, 0.5), "e1"),
+}
+
+
+@pytest.mark.parametrize("func", {**VEC_ARGS, **AXIS_ARGS, **EULER_ANGLE_ARGS})
+def test_wrong_vector_shape_or_non_finite_vector_raises_naming_the_argument(func):
+    fn, name = {**VEC_ARGS, **AXIS_ARGS, **EULER_ANGLE_ARGS}[func]
+    for bad in ([1.0, 0, 0, 0], np.ones((2, 2)), 1.0):
+        msg = _raises_naming(fn, bad, name, re.escape("(..., 3)"))
+        assert f"got {np.shape(bad)}" in msg, msg
+    for bad in ([np.nan, 0, 1], [[1.0, 0, 0], [0, np.inf, 0]]):
+        _raises_naming(fn, bad, name, "finite|NaN|inf")
+
+
+@pytest.mark.parametrize("func", AXIS_ARGS)
+def test_zero_rotation_axis_raises_naming_the_axis(func):
+    fn, name = AXIS_ARGS[func]
+    _raises_naming(fn, [0.0, 0, 0], name, "zero")
+    if func != "ConeTwistLimit":
+        _raises_naming(fn, [[1.0, 0, 0], [0, 0, 0]], name, "zero")
+
+
+MATRIX_ARGS = {
+    "matrix_to_quat": (lambda R: rotlib.matrix_to_quat(R), "R"),
+    "matrix_to_axis_angle": (lambda R: rotlib.matrix_to_axis_angle(R), "R"),
+    "matrix_to_expmap": (lambda R: rotlib.matrix_to_expmap(R), "R"),
+    "matrix_to_euler": (lambda R: rotlib.matrix_to_euler(R, "XYZ"), "R"),
+    "homogeneous": (lambda R: rotlib.homogeneous(R, [0.0, 0, 0]), "R"),
+    "matrix_lerp.R0": (lambda R: rotlib.matrix_lerp(R, E, 0.5), "R0"),
+    "matrix_lerp.R1": (lambda R: rotlib.matrix_lerp(E, R, 0.5), "R1"),
+    "interpolate.R0": (lambda R: rotlib.interpolate(R, E, 0.5), "R0"),
+    "interpolate.R1": (lambda R: rotlib.interpolate(E, R, 0.5, method="matrix"), "R1"),
+    "Quaternion.from_matrix": (lambda R: rotlib.Quaternion.from_matrix(R), "R"),
+}
+BAD_MATRICES = {
+    "scaled (|R^T R - I| = 2e-5)": (E * (1 + 1e-5), r"orthonormal|R\^T R"),
+    "sheared": (E + [[0, 1e-3, 0], [0, 0, 0], [0, 0, 0]], r"orthonormal|R\^T R"),
+    "reflection (det = -1)": (np.diag([1.0, 1.0, -1.0]), r"det"),
+    "rotation times -1": (-rotlib.rot_z(0.3), r"det"),
+    "zero": (np.zeros((3, 3)), r"orthonormal|R\^T R"),
+    "nan": (np.where(E == 1, np.nan, 0.0), r"finite|NaN"),
+}
+
+
+@pytest.mark.parametrize("defect", BAD_MATRICES)
+@pytest.mark.parametrize("func", MATRIX_ARGS)
+def test_non_rotation_matrix_raises_naming_argument_and_defect(func, defect):
+    fn, name = MATRIX_ARGS[func]
+    bad, pattern = BAD_MATRICES[defect]
+    _raises_naming(fn, bad, name, pattern)
+    if func != "Quaternion.from_matrix":
+        batch = np.stack([E, rotlib.rot_x(0.4), bad])  # one bad matrix in a batch
+        _raises_naming(fn, batch, name, pattern)
+
+
+@pytest.mark.parametrize("func", MATRIX_ARGS)
+def test_matrices_within_the_1e_6_tolerance_are_accepted(func):
+    fn, _ = MATRIX_ARGS[func]
+    fn(E * (1 + 4e-7))
+    if func != "Quaternion.from_matrix":
+        fn(np.stack([E, rotlib.rot_x(0.4) * (1 - 4e-7)]))
+
+
+@pytest.mark.parametrize("func", MATRIX_ARGS)
+def test_wrong_matrix_shape_raises_expected_shape_message(func):
+    fn, name = MATRIX_ARGS[func]
+    # (interpolate also takes quaternions, so a (3, 4) array is three of them there)
+    for bad in (np.eye(2), np.ones(3)) if func.startswith("interpolate") else (np.eye(2), np.eye(4)[:3], np.ones(3)):
+        msg = _raises_naming(fn, bad, name, re.escape("(..., 3, 3)"))
+        assert f"got {bad.shape}" in msg or f"got shape {bad.shape}" in msg, msg
+
+
+SEQ_ARGS = {
+    "euler_to_matrix": lambda s: rotlib.euler_to_matrix([0.1, 0.2, 0.3], s),
+    "matrix_to_euler": lambda s: rotlib.matrix_to_euler(E, s),
+    "matrix_to_euler(batch)": lambda s: rotlib.matrix_to_euler(np.stack([E, E]), s),
+    "euler_to_quat": lambda s: rotlib.euler_to_quat([0.1, 0.2, 0.3], s),
+    "quat_to_euler": lambda s: rotlib.quat_to_euler(ID, s),
+    "euler_jacobian": lambda s: rotlib.euler_jacobian([0.1, 0.2, 0.3], s),
+    "euler_singular_values": lambda s: rotlib.euler_singular_values([0.1, 0.2, 0.3], s),
+    "euler_lerp": lambda s: rotlib.euler_lerp([0.0, 0, 0], [0.1, 0.2, 0.3], 0.5, s),
+    "interpolate(euler)": lambda s: rotlib.interpolate(E, E, 0.5, method="euler", seq=s),
+    "interpolate(slerp)": lambda s: rotlib.interpolate(E, E, 0.5, method="slerp", seq=s),
+}
+BAD_SEQS = {
+    "unknown letter": ("xyw", r"letters from 'xyz'"),
+    "letter twice in a row": ("xxy", r"twice in a row"),
+    "two letters": ("xy", r"3 letters"),
+    "four letters": ("xyzx", r"3 letters"),
+    "mixed case": ("xYz", r"mixed case"),
+    "mixed case proper": ("ZxZ", r"mixed case"),
+    "not a string": (123, r"3 letters"),
+    "None": (None, r"3 letters"),
+}
+
+
+@pytest.mark.parametrize("defect", BAD_SEQS)
+@pytest.mark.parametrize("func", SEQ_ARGS)
+def test_unknown_or_mixed_case_euler_sequence_raises_naming_seq_and_defect(func, defect):
+    bad, pattern = BAD_SEQS[defect]
+    msg = _raises_naming(SEQ_ARGS[func], bad, "seq", pattern)
+    assert repr(bad) in msg, msg
+
+
+@pytest.mark.parametrize("seq", ALL_SEQS)
+def test_all_24_valid_sequences_are_accepted_by_every_euler_function(seq):
+    for func, fn in SEQ_ARGS.items():
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", rotlib.GimbalLockWarning)
+            fn(seq)
+
+
+ANGLE_ARGS = {
+    "rot_x": (lambda a: rotlib.rot_x(a), "theta"),
+    "rot_y": (lambda a: rotlib.rot_y(a), "theta"),
+    "rot_z": (lambda a: rotlib.rot_z(a), "theta"),
+    "axis_angle_to_matrix": (lambda a: rotlib.axis_angle_to_matrix([0.0, 0, 1], a), "angle"),
+    "axis_angle_to_quat": (lambda a: rotlib.axis_angle_to_quat([0.0, 0, 1], a), "angle"),
+    "slerp.t": (lambda a: rotlib.slerp(ID, [0.0, 1, 0, 0], a), "t"),
+    "nlerp.t": (lambda a: rotlib.nlerp(ID, [0.0, 1, 0, 0], a), "t"),
+    "interpolate.t": (lambda a: rotlib.interpolate(E, E, a), "t"),
+    "axis_angle_interp.t": (lambda a: rotlib.axis_angle_interp([1.0, 0, 0], 0.1, [0.0, 1, 0], 0.2, a), "t"),
+    "squad.t": (lambda a: rotlib.squad(_pair(ID), a), "t"),
+}
+
+
+@pytest.mark.parametrize("func", ANGLE_ARGS)
+def test_non_finite_angle_or_parameter_raises_naming_it(func):
+    fn, name = ANGLE_ARGS[func]
+    for bad in (np.nan, np.inf, [0.1, np.nan]):
+        _raises_naming(fn, bad, name, "finite|NaN|inf")
+
+
+# ============================================================================ numerics
+
+def test_matrix_to_quat_is_stable_near_and_at_180_degrees_against_scipy():
+    axes = _random_axes(200)
+    for eps in (0.0, 1e-12, 1e-8, 1e-4):
+        R = rotlib.axis_angle_to_matrix(axes, PI - eps)
+        q = rotlib.matrix_to_quat(R)
+        assert np.all(q[:, 0] >= 0)
+        assert np.allclose(np.linalg.norm(q, axis=-1), 1, atol=1e-15)
+        assert_rot_close(rotlib.quat_to_matrix(q), R, atol=2e-15 * 8)
+        assert_quat_close(q, Rotation.from_matrix(R).as_quat()[:, [3, 0, 1, 2]], atol=1e-13)
+        assert_quat_close(q, rotlib.axis_angle_to_quat(axes, PI - eps), atol=1e-13)
+        for k in range(3):
+            assert_quat_close(rotlib.matrix_to_quat(R[k]), q[k], atol=1e-15)
+
+
+def test_log_map_is_right_at_exactly_pi():
+    for axis in (X, Y, Z, np.array([1.0, 1, 0]) / math.sqrt(2), _random_axes(1)[0]):
+        R = rotlib.axis_angle_to_matrix(axis, PI)
+        v = rotlib.matrix_to_expmap(R)
+        assert math.isclose(float(np.linalg.norm(v)), PI, rel_tol=1e-14)
+        assert np.allclose(np.abs(v), PI * np.abs(axis), atol=1e-13)
+        assert_rot_close(rotlib.expmap_to_matrix(v), R, atol=1e-14)
+        axis_out, angle = rotlib.matrix_to_axis_angle(R)
+        assert float(angle) == pytest.approx(PI, abs=1e-15) and np.allclose(np.abs(axis_out), np.abs(axis))
+    assert np.array_equal(rotlib.quat_to_expmap([0.0, 1, 0, 0]), [PI, 0, 0])
+    assert np.array_equal(rotlib.quat_to_expmap([0.0, 0, -1, 0]), [0, PI, 0])  # canonical sign at w = 0
+
+
+def test_exponential_map_uses_series_for_tiny_angles():
+    for th in (0.0, 1e-300, 1e-20, 1e-12, 1e-8, 1e-5, 9.9e-5, 1.01e-4, 1e-3):
+        v = th * np.array([0.6, 0.0, 0.8])
+        q = rotlib.expmap_to_quat(v)
+        ref = np.array([math.cos(th / 2), *(math.sin(th / 2) * np.array([0.6, 0.0, 0.8]))])
+        assert np.allclose(q, ref, rtol=1e-15, atol=0), (th, q, ref)
+        qb = rotlib.expmap_to_quat(np.stack([v, v]))
+        assert np.allclose(qb, ref, rtol=1e-15, atol=0)
+        R = rotlib.expmap_to_matrix(v)
+        assert_rot_close(R, Rotation.from_rotvec(v).as_matrix(), atol=3e-16)
+        assert_rot_close(rotlib.expmap_to_matrix(np.stack([v, v])), np.stack([R, R]), atol=3e-16)
+        back = rotlib.quat_to_expmap(q)
+        assert np.allclose(back, v, rtol=1e-12, atol=0)
+        assert np.allclose(rotlib.quat_to_expmap(np.stack([q, q])), v, rtol=1e-12, atol=0)
+
+
+def test_tiny_rotation_angle_keeps_full_relative_accuracy():
+    for th in (1e-15, 1e-10, 1e-6):
+        q = rotlib.axis_angle_to_quat([0, 0, 1], th)
+        assert math.isclose(float(rotlib.quat_to_axis_angle(q)[1]), th, rel_tol=1e-12)
+        assert math.isclose(float(rotlib.angular_distance(ID, q)), th, rel_tol=1e-12)
+        assert math.isclose(float(np.linalg.norm(rotlib.matrix_to_expmap(rotlib.rot_z(th)))), th, rel_tol=1e-9)
+
+
+def test_antipodal_quaternions_are_the_same_rotation_everywhere():
+    q = _rand_quats(50)
+    assert_rot_close(rotlib.quat_to_matrix(-q), rotlib.quat_to_matrix(q), atol=0)
+    assert np.allclose(rotlib.quat_to_expmap(-q), rotlib.quat_to_expmap(q), atol=1e-14)
+    assert np.allclose(rotlib.angular_distance(q, -q), 0, atol=1e-15)
+    assert_quat_close(rotlib.quat_mean(np.stack([q[0], -q[0]])), q[0], atol=1e-14)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rotlib.GimbalLockWarning)
+        assert np.allclose(rotlib.quat_to_euler(-q, "zyz"), rotlib.quat_to_euler(q, "zyz"), atol=1e-12)
+
+
+@given(st.floats(-PI / 2, PI / 2), st.floats(-PI, PI), st.floats(-PI, PI), st.sampled_from(TAIT_BRYAN))
+@settings(max_examples=200, deadline=None)
+def test_property_matrix_to_euler_reproduces_r_also_next_to_gimbal_lock(b, a, c, seq):
+    ang = np.array([a, b, c])
+    R = rotlib.euler_to_matrix(ang, seq)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rotlib.GimbalLockWarning)
+        out = rotlib.matrix_to_euler(R, seq)
+    assert_rot_close(rotlib.euler_to_matrix(out, seq), R, atol=1e-8)
+    assert -PI < out[0] <= PI and -PI < out[2] <= PI and -PI / 2 <= out[1] <= PI / 2
