@@ -349,6 +349,9 @@ def test_swing_cone_set_limits_reshapes_in_place():
     ang = np.degrees(np.arccos(rim[:, 0] / np.linalg.norm(rim, axis=1)))
     np.testing.assert_allclose(ang, 60, atol=1e-3)
     assert cone._cone_attr is attr
+    arc = cone._arc_attr.array.reshape(33, 6, 3).mean(axis=1)  # tube centre line
+    expected = geometry.twist_arc_points([1, 0, 0], -0.2, 0.9, radius=0.3, offset=0.35, n=33)
+    np.testing.assert_allclose(arc, expected, atol=1e-6)
 
 
 def test_chain_view_places_joints_and_bones_from_transforms():

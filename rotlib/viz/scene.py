@@ -484,7 +484,11 @@ class SwingCone:
 
     ``set_limits(half_angle=None, twist_min=None, twist_max=None)`` reshapes
     the existing meshes. The cone's apex is at the joint (the origin of the
-    object); every rim point makes ``half_angle`` with ``axis``.
+    object); every rim point makes ``half_angle`` with ``axis``. The twist arc
+    (a thin tube) lies in the plane perpendicular to ``axis`` at
+    ``0.35 * length`` along it, radius ``0.3 * length``; twist 0 points along
+    ``rotlib.viz.geometry.perpendicular(axis)``, positive twists turn
+    right-handedly about ``axis``.
     """
 
     def __init__(self, axis=(1.0, 0.0, 0.0), half_angle=np.pi / 4, twist_min=-np.pi / 4, twist_max=np.pi / 4,
@@ -503,11 +507,12 @@ class SwingCone:
         rim = np.vstack([verts[1:], verts[1:2]])
         self._rim_attr = three.BufferAttribute(_float32(rim))
         self.rim = three.Line(three.BufferGeometry(attributes={"position": self._rim_attr}), _line_material(color))
-        arc = twist_arc_points(self.axis, self.twist_min, self.twist_max, radius=0.3 * self.length,
-                               offset=0.35 * self.length)
-        self._arc_attr = three.BufferAttribute(_float32(arc))
-        self.arc = three.Line(three.BufferGeometry(attributes={"position": self._arc_attr}),
-                              _line_material(twist_color))
+        # The twist range as a tube (a 1-pixel line is hard to see).
+        verts, faces = self._arc_mesh()
+        self._arc_attr = three.BufferAttribute(verts)
+        self.arc = three.Mesh(three.BufferGeometry(attributes={"position": self._arc_attr},
+                                                   index=three.BufferAttribute(faces)),
+                              _basic(twist_color))
         self.axis_arrow = Arrow(self.length * 1.15 * self.axis, color=NEUTRAL, radius=0.01)
         self.root = three.Object3D(children=[self.cone, self.rim, self.arc, self.axis_arrow.root])
 
@@ -520,9 +525,15 @@ class SwingCone:
         if twist_min is not None or twist_max is not None:
             self.twist_min = self.twist_min if twist_min is None else float(twist_min)
             self.twist_max = self.twist_max if twist_max is None else float(twist_max)
-            arc = twist_arc_points(self.axis, self.twist_min, self.twist_max, radius=0.3 * self.length,
-                                   offset=0.35 * self.length)
-            self._arc_attr.array = _float32(arc)
+            self._arc_attr.array = self._arc_mesh()[0]
+
+    def _arc_mesh(self):
+        arc = twist_arc_points(self.axis, self.twist_min, self.twist_max, radius=0.3 * self.length,
+                               offset=0.35 * self.length, n=33)
+        if self.twist_max - self.twist_min < 1e-9:  # a zero range still shows as a short stub
+            arc = arc + np.linspace(0, 1e-3, len(arc))[:, None] * self.axis
+        verts, faces = tube_mesh(arc, 0.012 * self.length, 6)
+        return _float32(verts), np.ascontiguousarray(faces.ravel(), dtype=np.uint32)
 
 
 def swing_cone(axis=(1.0, 0.0, 0.0), half_angle=np.pi / 4, twist_min=-np.pi / 4, twist_max=np.pi / 4,
