@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 import pythreejs as three
 
-from ..axis_angle import axis_angle_to_matrix
+from ..axis_angle import axis_angle_to_matrix, axis_angle_to_quat
 from .._validation import check_quat, check_shape, check_transform, check_vector
 from .convert import matrix_to_threejs, to_threejs_quaternion
 from .geometry import (
@@ -287,7 +287,7 @@ class Body:
                 three.Mesh(three.BoxBufferGeometry(0.16 * s, 0.26 * s, 0.03 * s), mat,
                            position=(-0.42 * s, 0.16 * s, 0)),
                 three.Mesh(three.CylinderBufferGeometry(0, 0.07 * s, 0.2 * s, 12), mat,
-                           position=(0.6 * s, 0, 0), quaternion=(0.0, 0.0, -np.sqrt(0.5), np.sqrt(0.5))),
+                           position=(0.6 * s, 0, 0), quaternion=to_threejs_quaternion(quat_between([0, 1, 0], [1, 0, 0]))),
             ]
         elif shape == "box":
             parts = [three.Mesh(three.BoxBufferGeometry(0.9 * s, 0.5 * s, 0.3 * s), mat)]
@@ -376,7 +376,7 @@ class Gimbal:
         for i, frame in enumerate(self.frames):
             theta = angles[self.index[i]]
             axis = self.axes[i]
-            frame.quaternion = tuple(float(v) for v in np.append(np.sin(theta / 2) * axis, np.cos(theta / 2)))
+            frame.quaternion = to_threejs_quaternion(axis_angle_to_quat(axis, theta))
         # Outer axis vs inner axis in the outer ring's frame: only the middle rotation separates them.
         middle = axis_angle_to_matrix(self.axes[1], angles[self.index[1]])
         alignment = abs(float(self.axes[0] @ (middle @ self.axes[2])))
@@ -614,7 +614,7 @@ def animate_quaternions(obj, times, qs, loop=True):
     for i in range(1, len(q)):
         if q[i] @ q[i - 1] < 0:
             q[i] = -q[i]
-    xyzw = q[:, [1, 2, 3, 0]]
+    xyzw = to_threejs_quaternion(q)
     track = three.QuaternionKeyframeTrack(name=".quaternion", times=t.astype(np.float32),
                                           values=xyzw.astype(np.float32).ravel())
     clip = three.AnimationClip(tracks=[track], duration=float(t[-1]))
