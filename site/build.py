@@ -651,10 +651,15 @@ def build(args):
         packages, dropped = preload_list(lock, available)
         for name, absent in dropped.items():
             log(f"NOT preloaded: {name} (needs {', '.join(absent)}, absent from this Pyodide)")
-        settings["loadPyodideOptions"] = {
-            "lockFileURL": f"./{LOCK_DIR}/pyodide-lock.json",
-            "packages": packages,
-        }
+        if args.no_preload:
+            # JupyterLite's plain behaviour, for comparison: the kernel piplite-installs
+            # its own packages one by one and the lecture's need %pip install.
+            packages, dropped = [], {n: ["--no-preload"] for n in PRELOAD}
+        else:
+            settings["loadPyodideOptions"] = {
+                "lockFileURL": f"./{LOCK_DIR}/pyodide-lock.json",
+                "packages": packages,
+            }
         config = {
             "jupyter-lite-schema-version": 0,
             "jupyter-config-data": {
@@ -727,6 +732,9 @@ def parse_args(argv=None):
                        help="for tests on machines without the Pyodide CDN: the core files of the "
                             "npm package 'pyodide' and the pure-Python wheels the kernel needs, "
                             "from PyPI (no numpy: rotlib and pythreejs are then not preloaded)")
+    p.add_argument("--no-preload", action="store_true",
+                   help="do not preload anything at kernel start (plain JupyterLite; for the "
+                        "benchmark's comparison only: the lecture then needs %%pip install)")
     p.add_argument("--allow-pypi", action="store_true",
                    help="let piplite fall back to PyPI for packages the site does not ship")
     args = p.parse_args(argv)

@@ -113,6 +113,39 @@ class NetLog:
         return [u for s, u in self.responses if self.own(u) and s < 400 and rx.search(u)]
 
 
+# jupyter-threejs driven from the kernel without the pythreejs package (which needs numpy):
+# raw widget models of its JavaScript classes, a box geometry shown by its PreviewView.
+THREE_WITHOUT_NUMPY = '''\
+import ipywidgets as W, traitlets as T
+class _Three(W.Widget):
+    _model_module = T.Unicode("jupyter-threejs").tag(sync=True)
+    _model_module_version = T.Unicode("^2.4.1").tag(sync=True)
+class Box(_Three):
+    _model_name = T.Unicode("BoxGeometryModel").tag(sync=True)
+    width = T.Float(1.0).tag(sync=True)
+    height = T.Float(1.0).tag(sync=True)
+    depth = T.Float(1.0).tag(sync=True)
+class ShadowMap(_Three):
+    _model_name = T.Unicode("WebGLShadowMapModel").tag(sync=True)
+    enabled = T.Bool(False).tag(sync=True)
+    type = T.Unicode("PCFShadowMap").tag(sync=True)
+class Preview(W.DOMWidget):
+    _model_module = T.Unicode("jupyter-threejs").tag(sync=True)
+    _view_module = T.Unicode("jupyter-threejs").tag(sync=True)
+    _model_module_version = T.Unicode("^2.4.1").tag(sync=True)
+    _view_module_version = T.Unicode("^2.4.1").tag(sync=True)
+    _model_name = T.Unicode("PreviewModel").tag(sync=True)
+    _view_name = T.Unicode("PreviewView").tag(sync=True)
+    _width = T.Int(240).tag(sync=True)
+    _height = T.Int(160).tag(sync=True)
+    shadowMap = T.Instance(W.Widget).tag(sync=True, **W.widget_serialization)
+    child = T.Instance(W.Widget).tag(sync=True, **W.widget_serialization)
+    _wire = T.Bool(False).tag(sync=True)
+box = Box(width=0.6, height=0.6, depth=0.6)
+preview = Preview(child=box, shadowMap=ShadowMap())
+preview'''
+
+
 NOTEBOOK = ".jp-NotebookPanel:not(.lm-mod-hidden)"
 
 

@@ -11,42 +11,10 @@ import time
 import pytest
 
 from browser_support import canvas_is_nonblank, element_pixels, images_differ
-from lite_support import NO_NUMPY_REASON, NOTEBOOK, NOTEBOOKS, Lite
+from lite_support import NO_NUMPY_REASON, NOTEBOOK, NOTEBOOKS, THREE_WITHOUT_NUMPY, Lite
 from conftest import new_context
 
 WIDGET_EXTENSIONS = ("@jupyter-widgets/jupyterlab-manager", "jupyter-threejs", "jupyterlab-datawidgets")
-
-# jupyter-threejs driven from the kernel without the pythreejs package (which needs numpy):
-# raw widget models of its JavaScript classes, a box geometry shown by its PreviewView.
-THREE_WITHOUT_NUMPY = '''\
-import ipywidgets as W, traitlets as T
-class _Three(W.Widget):
-    _model_module = T.Unicode("jupyter-threejs").tag(sync=True)
-    _model_module_version = T.Unicode("^2.4.1").tag(sync=True)
-class Box(_Three):
-    _model_name = T.Unicode("BoxGeometryModel").tag(sync=True)
-    width = T.Float(1.0).tag(sync=True)
-    height = T.Float(1.0).tag(sync=True)
-    depth = T.Float(1.0).tag(sync=True)
-class ShadowMap(_Three):
-    _model_name = T.Unicode("WebGLShadowMapModel").tag(sync=True)
-    enabled = T.Bool(False).tag(sync=True)
-    type = T.Unicode("PCFShadowMap").tag(sync=True)
-class Preview(W.DOMWidget):
-    _model_module = T.Unicode("jupyter-threejs").tag(sync=True)
-    _view_module = T.Unicode("jupyter-threejs").tag(sync=True)
-    _model_module_version = T.Unicode("^2.4.1").tag(sync=True)
-    _view_module_version = T.Unicode("^2.4.1").tag(sync=True)
-    _model_name = T.Unicode("PreviewModel").tag(sync=True)
-    _view_name = T.Unicode("PreviewView").tag(sync=True)
-    _width = T.Int(240).tag(sync=True)
-    _height = T.Int(160).tag(sync=True)
-    shadowMap = T.Instance(W.Widget).tag(sync=True, **W.widget_serialization)
-    child = T.Instance(W.Widget).tag(sync=True, **W.widget_serialization)
-    _wire = T.Bool(False).tag(sync=True)
-box = Box(width=0.6, height=0.6, depth=0.6)
-preview = Preview(child=box, shadowMap=ShadowMap())
-preview'''
 
 KERNEL_BOOT_TIMEOUT = 300  # s: a cold Pyodide start under a loaded 2-core machine
 

@@ -1,0 +1,212 @@
+#!/usr/bin/env python
+"""Measure the JupyterLite site: size, first-load bytes, time to UI ready and to a live kernel.
+
+    .venv/bin/python tests/benchmarks/bench_site.py [--runs 3] [--no-compare]
+
+Not part of the test run (nothing here passes or fails). It builds, into a temporary folder:
+
+1. the deployable site (`make site`: Pyodide from its CDN): size, files, source maps;
+2. the site the tests serve (``--offline-test-pyodide``, or ``--pyodide-dir $ROTLIB_PYODIDE_DIR``)
+   and, for comparison, the same without preloading (plain JupyterLite: the kernel
+   piplite-installs its packages one by one, ipywidgets needs ``%pip install``).
+
+Then, per run, in a new browser profile (cold cache, empty storage), headless Chromium opens
+JupyterLab, creates a notebook, runs ``6 * 7`` (kernel ready = its result is back), shows an
+ipywidgets slider (working widget) and a jupyter-threejs view. Bytes and responses are counted
+by the server (every file it sent, also those fetched by the service worker, which Playwright
+does not report), and the gzip size of the same files is given as what a compressing host
+(GitHub Pages) would send. Medians over the runs; the machine's load average is printed
+because this 2-core machine is shared.
+"""
+
+import argparse
+import gzip
+import os
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "tests"))
+sys.path.insert(0, str(REPO / "tests" / "site"))
+
+from browser_support import launch_chromium  # noqa: E402
+from lite_support import THREE_WITHOUT_NUMPY, Lite, NetLog, SiteServer, build_site, full_pyodide_dir  # noqa: E402
+
+SLIDER = "import ipywidgets as w\nslider = w.IntSlider(value=5)\nslider"
+COMPRESSIBLE = {".js", ".mjs", ".css", ".json", ".html", ".svg", ".ipynb", ".txt", ".wasm", ".map"}
+
+
+def tree_size(root):
+    files = [p for p in root.rglob("*") if p.is_file()]
+    return sum(p.stat().st_size for p in files), len(files)
+
+
+def size_table(root):
+    total, count = tree_size(root)
+    maps = list(root.rglob("*.map"))
+    parts = sorted(((tree_size(p)[0], p.name) for p in root.iterdir() if p.is_dir()), reverse=True)
+    return total, count, maps, parts
+
+
+class Served:
+    """Bytes the static server sent for a slice of its request log."""
+
+    def __init__(self, root):
+        self.root = Path(root)
+        self._gz = {}
+
+    def path_of(self, url_path):
+        rel = url_path.split("?", 1)[0].split("#", 1)[0].lstrip("/")
+        p = self.root / rel
+        return p / "index.html" if p.is_dir() else p
+
+    def gz_size(self, p):
+        if p not in self._gz:
+            data = p.read_bytes()
+            self._gz[p] = len(gzip.compress(data, 6)) if p.suffix in COMPRESSIBLE else len(data)
+        return self._gz[p]
+
+    def totals(self, requests):
+        raw = gz = n = 0
+        for _, path, status in requests:
+            n += 1
+            p = self.path_of(path)
+            if status == 200 and p.is_file():
+                raw += p.stat().st_size
+                gz += self.gz_size(p)
+        return n, raw, gz
+
+
+def one_run(browser, server, served, plain=False):
+    ctx = browser.new_context(viewport={"width": 1400, "height": 900}, service_workers="allow")
+    ctx.set_default_timeout(120000)
+    net = NetLog(ctx, server.base.rstrip("/"))
+    lite = Lite(ctx.new_page(), server.base)
+    start = len(server.requests())
+    r = {}
+    t0 = time.monotonic()
+    try:
+        lite.page.goto(server.base + "lab/index.html")
+        lite.page.wait_for_selector('.jp-LauncherCard[data-category="Notebook"]', timeout=120000)
+        r["ui_ready"] = time.monotonic() - t0
+        lite.new_notebook()
+        t1 = time.monotonic()
+        cell = lite.run_cell("6 * 7", timeout=600)
+        assert lite.output_text(cell) == "42", lite.output_text(cell)
+        r["kernel_ready"] = time.monotonic() - t0
+        r["kernel_from_new_notebook"] = time.monotonic() - t1
+        code = ("%pip install -q ipywidgets\n" if plain else "") + SLIDER
+        cell = lite.run_cell(code, timeout=600)
+        cell.locator(".widget-slider").wait_for(timeout=120000)
+        r["widget"] = time.monotonic() - t0
+        lite.page.wait_for_timeout(500)
+        r["to_widget"] = served.totals(server.requests()[start:])
+        r["pw_responses"] = len(net.responses)
+        cell = lite.run_cell(THREE_WITHOUT_NUMPY, timeout=300)
+        cell.locator(".jp-OutputArea-output canvas").wait_for(timeout=120000)
+        lite.page.wait_for_timeout(500)
+        r["threejs"] = time.monotonic() - t0
+        r["to_threejs"] = served.totals(server.requests()[start:])
+    finally:
+        ctx.close()
+    return r
+
+
+def measure(browser, root, runs, log_dir, plain=False):
+    server = SiteServer(root, log_dir / f"serve-{root.parent.name}.log")
+    served = Served(root)
+    results = []
+    try:
+        for i in range(runs):
+            r = one_run(browser, server, served, plain=plain)
+            print(f"  run {i + 1}: UI {r['ui_ready']:.1f} s, kernel {r['kernel_ready']:.1f} s, "
+                  f"widget {r['widget']:.1f} s, {r['to_widget'][1] / 1e6:.1f} MB in {r['to_widget'][0]} "
+                  f"responses  (load {os.getloadavg()[0]:.1f})", flush=True)
+            results.append(r)
+    finally:
+        server.stop()
+    return results
+
+
+def med(results, key, idx=None):
+    vals = [r[key] if idx is None else r[key][idx] for r in results]
+    return statistics.median(vals)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--no-compare", action="store_true", help="skip the plain-JupyterLite comparison")
+    args = ap.parse_args(argv)
+
+    from playwright.sync_api import sync_playwright
+
+    load0 = os.getloadavg()
+    with tempfile.TemporaryDirectory(prefix="bench-site-") as tmp:
+        tmp = Path(tmp)
+        t = time.monotonic()
+        deploy = tmp / "deploy" / "_output"
+        build_site(deploy)
+        build_s = time.monotonic() - t
+        total, count, maps, parts = size_table(deploy)
+
+        full = full_pyodide_dir()
+        flavour = ["--pyodide-dir", str(full)] if full else ["--offline-test-pyodide"]
+        test_site = tmp / "test" / "_output"
+        build_site(test_site, *flavour)
+        plain_site = tmp / "plain" / "_output"
+        if not args.no_compare:
+            build_site(plain_site, *flavour, "--no-preload")
+
+        with sync_playwright() as pw:
+            browser = launch_chromium(pw)
+            try:
+                print(f"site with preloaded packages ({'full' if full else 'offline-test'} Pyodide):")
+                ours = measure(browser, test_site, args.runs, tmp)
+                plain = []
+                if not args.no_compare:
+                    print("plain JupyterLite (no preloading, %pip install ipywidgets):")
+                    plain = measure(browser, plain_site, args.runs, tmp, plain=True)
+            finally:
+                browser.close()
+        test_total, _, test_maps, _ = size_table(test_site)
+
+    load1 = os.getloadavg()
+    print()
+    print("| measure | value |")
+    print("|---|---|")
+    print(f"| deployable build (`make site`, CDN Pyodide): size | {total / 1e6:.1f} MB in {count} files |")
+    print(f"| deployable build: source maps | {len(maps)} |")
+    print(f"| deployable build: time | {build_s:.0f} s |")
+    print("| deployable build: largest parts | " + ", ".join(f"{n} {s / 1e6:.1f} MB" for s, n in parts[:5]) + " |")
+    print(f"| test build (with local Pyodide core): size, source maps | {test_total / 1e6:.1f} MB, {len(test_maps)} |")
+    print(f"| runs (cold cache, new profile each) | {len(ours)} |")
+
+    def rows(label, results):
+        n, raw, gz = (med(results, "to_widget", i) for i in range(3))
+        print(f"| {label}: first load to a working slider | {raw / 1e6:.1f} MB ({gz / 1e6:.1f} MB gzip) "
+              f"in {n:.0f} responses |")
+        if "to_threejs" in results[0]:
+            n3, raw3, gz3 = (med(results, "to_threejs", i) for i in range(3))
+            print(f"| {label}: ... plus a jupyter-threejs view | {raw3 / 1e6:.1f} MB ({gz3 / 1e6:.1f} MB gzip) "
+                  f"in {n3:.0f} responses |")
+        print(f"| {label}: UI ready (median) | {med(results, 'ui_ready'):.1f} s |")
+        print(f"| {label}: kernel ready, first result back (median, from page open) | "
+              f"{med(results, 'kernel_ready'):.1f} s |")
+        print(f"| {label}: kernel ready from 'new notebook' click (median) | "
+              f"{med(results, 'kernel_from_new_notebook'):.1f} s |")
+        print(f"| {label}: working slider (median, from page open) | {med(results, 'widget'):.1f} s |")
+
+    rows("preloaded", ours)
+    if plain:
+        rows("plain JupyterLite", plain)
+    print(f"| load average (1 min) before / after | {load0[0]:.1f} / {load1[0]:.1f} (2 cores) |")
+    print("\nNot measurable here: the numpy, rotlib-with-numpy and pythreejs kernel start (numpy's "
+          "Pyodide wheel cannot be fetched) unless ROTLIB_PYODIDE_DIR points at a full Pyodide.")
+
+
+if __name__ == "__main__":
+    main()
