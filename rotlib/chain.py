@@ -62,7 +62,7 @@ from functools import reduce
 
 import numpy as np
 
-from ._validation import check_shape, check_vector
+from ._validation import _as_float_array, check_angle, check_axis, check_shape, check_vector
 from .constraints import clamp_swing_twist, within_cone, within_twist
 from .euler import GimbalLockWarning, euler_to_quat, quat_to_euler
 from .homogeneous import homogeneous, translation
@@ -100,11 +100,11 @@ class ConeTwistLimit:
         a = check_vector(self.axis, "ConeTwistLimit.axis")
         if a.shape != (3,) or np.linalg.norm(a) < 1e-12:
             raise ValueError(f"Expected ConeTwistLimit.axis to be one non-zero 3-vector, got {a.tolist()}")
-        self.axis = tuple((a / np.linalg.norm(a)).tolist())
+        self.axis = tuple(check_axis(a, "ConeTwistLimit.axis").tolist())
         for name in ("max_swing", "twist_min", "twist_max"):
-            v = getattr(self, name)
-            if not np.isscalar(v) or not np.isfinite(v):
-                raise ValueError(f"Expected ConeTwistLimit.{name} to be a finite number (radians), got {v!r}")
+            v = check_angle(getattr(self, name), f"ConeTwistLimit.{name}")
+            if v.ndim != 0:
+                raise ValueError(f"Expected ConeTwistLimit.{name} to be one number (radians), got shape {v.shape}")
             setattr(self, name, float(v))
         if not 0.0 <= self.max_swing <= _PI:
             raise ValueError(f"Expected ConeTwistLimit.max_swing in [0, pi], got {self.max_swing}")
@@ -377,7 +377,7 @@ class KinematicChain:
     # ------------------------------------------------------------------ validation
 
     def _check_angles(self, angles) -> np.ndarray:
-        a = np.asarray(angles, dtype=float) if not isinstance(angles, np.ndarray) else angles
+        a = _as_float_array(angles, "angles")
         if a.ndim < 1 or a.shape[-1] != self.n_dofs:
             raise ValueError(
                 f"Expected angles with shape (..., {self.n_dofs}) (one angle per rotational DOF of this chain), "

@@ -1309,3 +1309,13 @@ def test_property_matrix_to_euler_reproduces_r_also_next_to_gimbal_lock(b, a, c,
         out = rotlib.matrix_to_euler(R, seq)
     assert_rot_close(rotlib.euler_to_matrix(out, seq), R, atol=1e-8)
     assert -PI < out[0] <= PI and -PI < out[2] <= PI and -PI / 2 <= out[1] <= PI / 2
+
+
+def test_kinematic_chain_bad_angles_and_limits_are_value_errors_naming_them():
+    h = rotlib.humanoid()
+    for bad in ("abc", object(), np.zeros(47), [np.nan] * 48):
+        with pytest.raises(ValueError, match="angles"):
+            h.forward_kinematics(None, bad)
+    for kw in ({"max_swing": "abc"}, {"twist_min": float("nan")}, {"twist_max": [0.1, 0.2]}):
+        with pytest.raises(ValueError, match=list(kw)[0]):
+            _chain_mod.ConeTwistLimit((0, 1, 0), **kw)
