@@ -84,7 +84,15 @@ def quat_identity(shape=()) -> np.ndarray:
     """
     if isinstance(shape, (int, np.integer)):
         shape = (int(shape),)
-    q = np.zeros(tuple(shape) + (4,))
+    try:
+        if isinstance(shape, str):
+            raise TypeError
+        shape = tuple(int(s) for s in shape)
+    except (TypeError, ValueError):
+        raise ValueError(f"Expected shape to be an int or a tuple of ints, got {shape!r}") from None
+    if any(s < 0 for s in shape):
+        raise ValueError(f"Expected non-negative sizes in shape, got {shape}")
+    q = np.zeros(shape + (4,))
     q[..., 0] = 1.0
     return q
 
@@ -559,7 +567,13 @@ class Quaternion:
         """``[cos(angle/2), sin(angle/2) r]`` for the unit axis ``r`` (canonical, ``w >= 0``)."""
         from .axis_angle import axis_angle_to_quat
 
-        return cls.from_array(axis_angle_to_quat(axis, angle))
+        q = axis_angle_to_quat(axis, angle)
+        if q.shape != (4,):
+            raise ValueError(
+                f"Expected one axis with shape (3,) and one angle for a Quaternion, got a batch of shape {q.shape[:-1]} "
+                "(rotlib.axis_angle_to_quat converts batches)"
+            )
+        return cls._wrap(q)
 
     @classmethod
     def from_matrix(cls, R) -> "Quaternion":

@@ -1319,3 +1319,11 @@ def test_kinematic_chain_bad_angles_and_limits_are_value_errors_naming_them():
     for kw in ({"max_swing": "abc"}, {"twist_min": float("nan")}, {"twist_max": [0.1, 0.2]}):
         with pytest.raises(ValueError, match=list(kw)[0]):
             _chain_mod.ConeTwistLimit((0, 1, 0), **kw)
+
+
+def test_quat_identity_and_from_axis_angle_reject_bad_shapes_with_value_errors():
+    for bad in ("a", "12", -1, (2, -1), 1.5j):
+        with pytest.raises(ValueError, match="shape"):
+            rotlib.quat_identity(bad)
+    with pytest.raises(ValueError, match="one axis"):
+        rotlib.Quaternion.from_axis_angle([[0, 0, 1], [1, 0, 0]], 0.3)
