@@ -204,7 +204,10 @@ def nlerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
     q = quat_lerp(q0, q1, t, shortest=shortest)
     n = np.sqrt(np.sum(q * q, axis=-1, keepdims=True))
     if np.any(n < 1e-12):
-        raise ValueError("nlerp passes through the zero quaternion (q1 = -q0 with shortest=False at t = 0.5)")
+        raise ValueError(
+            "Expected q0 and q1 not antipodal with shortest=False: for q1 = -q0 the chord passes through the zero "
+            "quaternion at t = 0.5 (no rotation); pass shortest=True (the default) for the short arc"
+        )
     return q / n
 
 
@@ -381,7 +384,7 @@ def _as_rotation(x, name):
         return "matrix", check_matrix(a, name)
     if a.ndim >= 1 and a.shape[-1] == 4:
         return "quat", check_quat(a, name)
-    raise ValueError(f"Expected {name} to be a rotation matrix (..., 3, 3) or a quaternion (..., 4), got shape {a.shape}")
+    raise ValueError(f"Expected rotation matrix {name} with shape (..., 3, 3) or a quaternion with shape (..., 4), got {a.shape}")
 
 
 def _sandwich_matrix(q: np.ndarray) -> np.ndarray:
