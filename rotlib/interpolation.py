@@ -47,7 +47,7 @@ from ._validation import (
     quat_floats,
 )
 from .axis_angle import axis_angle_to_matrix, matrix_to_axis_angle
-from .euler import euler_to_matrix, matrix_to_euler
+from .euler import _matrix_to_euler, euler_to_matrix
 from .expmap import expmap_to_matrix, matrix_to_expmap
 from .quaternion import matrix_to_quat, quat_to_matrix
 
@@ -434,7 +434,8 @@ def interpolate(R0, R1, t, method: str = "slerp", seq: str = "xyz") -> np.ndarra
     if method == "matrix":
         return matrix_lerp(Ma, Mb, t)
     if method == "euler":
-        e = euler_lerp(matrix_to_euler(Ma, seq), matrix_to_euler(Mb, seq), t, seq)
+        # (the internal call with the stack level of matrix_to_euler, so a GimbalLockWarning points at our caller)
+        e = euler_lerp(_matrix_to_euler(Ma, seq, stacklevel=2), _matrix_to_euler(Mb, seq, stacklevel=2), t, seq)
         return euler_to_matrix(e, seq)
     if method == "axis_angle":
         axis, angle = axis_angle_interp(*matrix_to_axis_angle(Ma), *matrix_to_axis_angle(Mb), t)

@@ -1327,3 +1327,20 @@ def test_quat_identity_and_from_axis_angle_reject_bad_shapes_with_value_errors()
             rotlib.quat_identity(bad)
     with pytest.raises(ValueError, match="one axis"):
         rotlib.Quaternion.from_axis_angle([[0, 0, 1], [1, 0, 0]], 0.3)
+
+
+def test_gimbal_lock_warning_points_at_the_callers_line():
+    R = rotlib.rot_y(PI / 2)
+    calls = {
+        "matrix_to_euler": lambda: rotlib.matrix_to_euler(R, "xyz"),
+        "matrix_to_euler(batch)": lambda: rotlib.matrix_to_euler(R[None], "xyz"),
+        "quat_to_euler": lambda: rotlib.quat_to_euler(rotlib.matrix_to_quat(R), "XYZ"),
+        "interpolate(euler)": lambda: rotlib.interpolate(E, R, 0.5, method="euler"),
+    }
+    for name, call in calls.items():
+        with warnings.catch_warnings(record=True) as w:
+            warnings.simplefilter("always")
+            call()
+        locks = [x for x in w if issubclass(x.category, rotlib.GimbalLockWarning)]
+        assert len(locks) == 1, name
+        assert locks[0].filename == __file__, (name, locks[0].filename)
