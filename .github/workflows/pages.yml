@@ -39,6 +39,8 @@ jobs:
           test -f site/_output/index.html
           test -f site/_output/pypi/all.json
           test -z "$(find site/_output -name '*.map' -print -quit)"
+      - name: Check the Pyodide lock against the CDN's
+        run: .venv/bin/python site/check_cdn_lock.py site/_output
       - uses: actions/upload-pages-artifact@v3
         with:
           path: site/_output
