@@ -359,6 +359,19 @@ def check_euler_seq(seq, name: str = "seq") -> tuple[str, bool]:
     return low, seq.isupper()
 
 
+def broadcast_batch(*named) -> tuple:
+    """The broadcast of the batch shapes ``named = ((name, shape), ...)``, or a ``ValueError`` naming them.
+
+    >>> broadcast_batch(("q", (2, 1)), ("v", (5,)))
+    (2, 5)
+    """
+    try:
+        return np.broadcast_shapes(*(shape for _, shape in named))
+    except ValueError:
+        got = ", ".join(f"{name} {tuple(shape)}" for name, shape in named)
+        raise ValueError(f"Expected batch shapes that broadcast against each other (numpy rules), got {got}") from None
+
+
 def check_t(t, name: str = "t") -> np.ndarray:
     """Interpolation parameter(s), finite floats (usually in [0, 1])."""
     a = _as_float_array(t, name)

@@ -30,6 +30,7 @@ import math
 import numpy as np
 
 from ._validation import (
+    broadcast_batch,
     QUAT_ZERO_TOL,
     angle_float,
     axis_floats,
@@ -78,7 +79,7 @@ def axis_angle_to_matrix(axis, angle) -> np.ndarray:
         ])
     u = check_vector_shape(axis, "axis")
     t = _as_float_array(angle, "angle")
-    shape = np.broadcast_shapes(u.shape[:-1], t.shape)
+    shape = broadcast_batch(("axis", u.shape[:-1]), ("angle", t.shape))
     inputs = [_flat(u, shape, 3), _flat(t[..., None], shape, 1)]
     out = _chunked(_axis_angle_kernel, inputs, 9)
     if out is None:
@@ -123,7 +124,7 @@ def axis_angle_to_quat(axis, angle) -> np.ndarray:
     u = check_axis(axis, "axis")
     t = check_angle(angle, "angle")
     half = 0.5 * t
-    shape = np.broadcast_shapes(u.shape[:-1], t.shape)
+    shape = broadcast_batch(("axis", u.shape[:-1]), ("angle", t.shape))
     out = np.empty(shape + (4,))
     out[..., 0] = np.cos(half)
     np.multiply(np.sin(half)[..., None], u, out=out[..., 1:])

@@ -62,7 +62,7 @@ from functools import reduce
 
 import numpy as np
 
-from ._validation import _as_float_array, check_angle, check_axis, check_shape, check_vector
+from ._validation import _as_float_array, broadcast_batch, check_angle, check_axis, check_shape, check_vector
 from .constraints import clamp_swing_twist, within_cone, within_twist
 from .euler import GimbalLockWarning, euler_to_quat, quat_to_euler
 from .homogeneous import homogeneous, translation
@@ -431,7 +431,7 @@ class KinematicChain:
         """
         ang = self._check_angles(angles)
         root = self._check_root(root_pos)
-        batch = ang.shape[:-1] if root is None else np.broadcast_shapes(ang.shape[:-1], root.shape[:-1])
+        batch = ang.shape[:-1] if root is None else broadcast_batch(("angles", ang.shape[:-1]), ("root_pos", root.shape[:-1]))
         # Joint-major local transforms L_j = T(offset_j) R_j, (n_joints, ..., 4, 4)
         L = np.empty((self.n_joints,) + batch + (4, 4))
         R = self._local_rotations_jm(ang)

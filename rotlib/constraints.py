@@ -78,7 +78,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import check_angle, check_axis, check_quat
+from ._validation import broadcast_batch, check_angle, check_axis, check_quat
 
 __all__ = [
     "swing_twist",
@@ -103,6 +103,7 @@ def _components(q, axis):
     """Split normalized q into (w, p, v_perp, a): w scalar, p = v·a, v_perp = v - p a."""
     q = check_quat(q, "q")
     a = check_axis(axis, "axis")
+    broadcast_batch(("q", q.shape[:-1]), ("axis", a.shape[:-1]))
     w = q[..., 0]
     v = q[..., 1:]
     p = np.sum(v * a, axis=-1)
@@ -209,7 +210,9 @@ def within_cone(q, axis, max_angle, tol=LIMIT_TOL):
     Equivalent to the lecture's cone test ``|v_perp|² <= (1 - cos max_angle)/2``.
     """
     m = _check_max_swing(max_angle, "max_angle")
-    return cone_angle(q, axis) <= m + tol
+    theta = cone_angle(q, axis)
+    broadcast_batch(("q and axis", theta.shape), ("max_angle", m.shape))
+    return theta <= m + tol
 
 
 def within_twist(q, axis, min_angle, max_angle, tol=LIMIT_TOL):
@@ -220,6 +223,7 @@ def within_twist(q, axis, min_angle, max_angle, tol=LIMIT_TOL):
     """
     lo, hi = _check_twist_range(min_angle, max_angle)
     psi = twist_angle(q, axis)
+    broadcast_batch(("q and axis", psi.shape), ("min_angle", lo.shape), ("max_angle", hi.shape))
     return (psi >= lo - tol) & (psi <= hi + tol)
 
 
@@ -236,9 +240,11 @@ def _nearest_twist(phi, lo, hi):
     return np.where(inside, phi, np.where(d_lo <= d_hi, lo, hi))
 
 
-def _clamp(q, axis, max_swing, lo, hi):
+def _clamp(q, axis, max_swing, lo, hi, names=("max_swing", "twist_min", "twist_max")):
     """Nearest rotation to q with swing <= max_swing and twist in [lo, hi] (see module docstring)."""
     q, w, p, perp, a = _components(q, axis)
+    broadcast_batch(("q and axis", p.shape),
+                    *((name, np.shape(v)) for name, v in zip(names, (max_swing, lo, hi)) if name is not None))
     n = np.hypot(w, p)
     b = np.linalg.norm(perp, axis=-1)
     phi = _twist_angle_from(w, p)
@@ -287,7 +293,7 @@ def clamp_cone(q, axis, max_angle):
     array([0.968912, 0.      , 0.247404, 0.      ])
     """
     m = _check_max_swing(max_angle, "max_angle")
-    return _clamp(q, axis, m, -_PI, _PI)
+    return _clamp(q, axis, m, -_PI, _PI, names=("max_angle", None, None))
 
 
 def clamp_twist(q, axis, min_angle, max_angle):
@@ -306,7 +312,7 @@ def clamp_twist(q, axis, min_angle, max_angle):
     0.5
     """
     lo, hi = _check_twist_range(min_angle, max_angle)
-    return _clamp(q, axis, _PI, lo, hi)
+    return _clamp(q, axis, _PI, lo, hi, names=(None, "min_angle", "max_angle"))
 
 
 def clamp_swing_twist(q, axis, max_swing, twist_min, twist_max):

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import _as_float_array, check_matrix, check_shape, check_transform, check_vector
+from ._validation import _as_float_array, broadcast_batch, check_matrix, check_shape, check_transform, check_vector
 
 __all__ = ["translation", "scaling", "homogeneous", "transform_points"]
 
@@ -78,7 +78,7 @@ def homogeneous(R, t=None) -> np.ndarray:
     shape = a.shape[:-2]
     if t is not None:
         tv = check_vector(t, "t")
-        shape = np.broadcast_shapes(shape, tv.shape[:-1])
+        shape = broadcast_batch(("R", shape), ("t", tv.shape[:-1]))
     out = np.zeros(shape + (4, 4))
     out[..., :3, :3] = a
     if t is not None:
@@ -105,6 +105,7 @@ def transform_points(T, p) -> np.ndarray:
         # one transform, many points: p A^T as one BLAS product instead of a stack of 3x3 products
         out = x @ M[:3, :3].T
     else:
+        broadcast_batch(("T", M.shape[:-2]), ("p", x.shape[:-1]))
         out = np.matmul(M[..., :3, :3], x[..., None])[..., 0]
     out += M[..., :3, 3]
     last = M[..., 3, :]

@@ -34,6 +34,7 @@ import numpy as np
 
 from ._validation import (
     _as_float_array,
+    broadcast_batch,
     angle_float,
     axis_floats,
     check_angle,
@@ -71,11 +72,13 @@ INTERPOLATION_METHODS = ("matrix", "euler", "axis_angle", "quat_lerp", "nlerp", 
 SLERP_SMALL_ANGLE = 1e-6
 
 
-def _batch_shape(t: np.ndarray, *batches) -> tuple:
+def _batch_shape(t: np.ndarray, **batches) -> tuple:
+    """Broadcast of ``t.shape`` and the end points' batch shapes (keyword = argument name)."""
     try:
-        return np.broadcast_shapes(t.shape, *batches)
+        return np.broadcast_shapes(t.shape, *batches.values())
     except ValueError:
-        shapes = ", ".join(str(b) for b in batches)
+        broadcast_batch(*batches.items())  # raises if the end points themselves do not broadcast
+        shapes = ", ".join(f"{name} {shape}" for name, shape in batches.items())
         raise ValueError(
             f"Expected t (shape {t.shape}) to broadcast against the end points' batch shapes {shapes}; "
             "for every t against every pair use t[:, None]"
@@ -86,7 +89,7 @@ def _prepare_quats(q0, q1, t, shortest):
     a = check_quat(q0, "q0")
     b = check_quat(q1, "q1")
     t = check_t(t)
-    shape = _batch_shape(t, a.shape[:-1], b.shape[:-1])
+    shape = _batch_shape(t, q0=a.shape[:-1], q1=b.shape[:-1])
     dot = np.sum(a * b, axis=-1)
     if shortest:
         flip = dot < 0
@@ -248,7 +251,7 @@ def matrix_lerp(R0, R1, t) -> np.ndarray:
     A = check_matrix(R0, "R0")
     B = check_matrix(R1, "R1")
     t = check_t(t)
-    shape = _batch_shape(t, A.shape[:-2], B.shape[:-2])
+    shape = _batch_shape(t, R0=A.shape[:-2], R1=B.shape[:-2])
     t = np.broadcast_to(t, shape)[..., None, None]
     out = (1.0 - t) * A
     out += t * B
@@ -272,7 +275,7 @@ def euler_lerp(e0, e1, t, seq: str = "xyz") -> np.ndarray:
     a = check_shape(e0, (3,), "e0", "Euler angles")
     b = check_shape(e1, (3,), "e1", "Euler angles")
     t = check_t(t)
-    shape = _batch_shape(t, a.shape[:-1], b.shape[:-1])
+    shape = _batch_shape(t, e0=a.shape[:-1], e1=b.shape[:-1])
     t = np.broadcast_to(t, shape)[..., None]
     return (1.0 - t) * a + t * b
 
@@ -316,7 +319,7 @@ def axis_angle_interp(axis1, angle1, axis2, angle2, t):
     th1 = check_angle(angle1, "angle1")
     th2 = check_angle(angle2, "angle2")
     t = check_t(t)
-    shape = _batch_shape(t, A1.shape[:-1], A2.shape[:-1], th1.shape, th2.shape)
+    shape = _batch_shape(t, axis1=A1.shape[:-1], axis2=A2.shape[:-1], angle1=th1.shape, angle2=th2.shape)
     angle = (1.0 - t) * th1 + t * th2
     B = np.cross(A1, A2)
     nB = np.linalg.norm(B, axis=-1)
@@ -372,7 +375,7 @@ def expmap_lerp(v0, v1, t) -> np.ndarray:
     a = check_vector(v0, "v0")
     b = check_vector(v1, "v1")
     t = check_t(t)
-    shape = _batch_shape(t, a.shape[:-1], b.shape[:-1])
+    shape = _batch_shape(t, v0=a.shape[:-1], v1=b.shape[:-1])
     t = np.broadcast_to(t, shape)[..., None]
     return (1.0 - t) * a + t * b
 
@@ -422,6 +425,8 @@ def interpolate(R0, R1, t, method: str = "slerp", seq: str = "xyz") -> np.ndarra
     check_euler_seq(seq)  # a wrong seq fails for every method, not only for "euler"
     kind0, a = _as_rotation(R0, "R0")
     kind1, b = _as_rotation(R1, "R1")
+    broadcast_batch(("R0", a.shape[:-2] if kind0 == "matrix" else a.shape[:-1]),
+                    ("R1", b.shape[:-2] if kind1 == "matrix" else b.shape[:-1]))
     t = check_t(t)
     if method in ("quat_lerp", "nlerp", "slerp"):
         qa = a if kind0 == "quat" else matrix_to_quat(a)

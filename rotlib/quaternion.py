@@ -43,6 +43,7 @@ import math
 import numpy as np
 
 from ._validation import (
+    broadcast_batch,
     check_matrix,
     check_quat,
     check_quat_norm2,
@@ -128,7 +129,7 @@ def quat_multiply(q1, q2) -> np.ndarray:
     b = check_shape(q2, (4,), "q2", "quaternion")
     w1, x1, y1, z1 = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
     w2, x2, y2, z2 = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
-    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out = np.empty(broadcast_batch(("q1", a.shape[:-1]), ("q2", b.shape[:-1])) + (4,))
     out[..., 0] = w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2
     out[..., 1] = w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2
     out[..., 2] = w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2
@@ -292,7 +293,7 @@ def quat_rotate(q, v) -> np.ndarray:
         ])
     a = check_quat_shape(q, "q")
     b = check_vector_shape(v, "v")
-    shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1])
+    shape = broadcast_batch(("q", a.shape[:-1]), ("v", b.shape[:-1]))
     if a.size == 4:
         # One rotation, many vectors: p' = p R^T as one BLAS matrix product.
         R = quat_to_matrix(a.reshape(4))

@@ -1344,3 +1344,41 @@ def test_gimbal_lock_warning_points_at_the_callers_line():
         locks = [x for x in w if issubclass(x.category, rotlib.GimbalLockWarning)]
         assert len(locks) == 1, name
         assert locks[0].filename == __file__, (name, locks[0].filename)
+
+
+_Q2, _Q3 = _rand_quats(2), _rand_quats(3)
+_V3, _A2 = RNG.standard_normal((3, 3)), RNG.standard_normal((2, 3))
+MISMATCHED = {
+    "quat_multiply": (lambda: rotlib.quat_multiply(_Q2, _Q3), ("q1", "q2")),
+    "quat_rotate": (lambda: rotlib.quat_rotate(_Q2, _V3), ("q", "v")),
+    "axis_angle_to_matrix": (lambda: rotlib.axis_angle_to_matrix(_A2, np.ones(3)), ("axis", "angle")),
+    "axis_angle_to_quat": (lambda: rotlib.axis_angle_to_quat(_A2, np.ones(3)), ("axis", "angle")),
+    "slerp": (lambda: rotlib.slerp(_Q2, _Q3, 0.5), ("q0", "q1")),
+    "nlerp": (lambda: rotlib.nlerp(_Q2, _Q3, 0.5), ("q0", "q1")),
+    "slerp.t": (lambda: rotlib.slerp(_Q2, _Q2, np.ones(3) / 2), ("t",)),
+    "matrix_lerp": (lambda: rotlib.matrix_lerp(rotlib.quat_to_matrix(_Q2), rotlib.quat_to_matrix(_Q3), 0.5), ("R0", "R1")),
+    "euler_lerp": (lambda: rotlib.euler_lerp(_A2, _V3, 0.5), ("e0", "e1")),
+    "expmap_lerp": (lambda: rotlib.expmap_lerp(_A2, _V3, 0.5), ("v0", "v1")),
+    "axis_angle_interp": (lambda: rotlib.axis_angle_interp(_A2, 0.1, _V3, 0.2, 0.5), ("axis1", "axis2")),
+    "interpolate": (lambda: rotlib.interpolate(_Q2, _Q3, 0.5), ("R0", "R1")),
+    "angular_distance": (lambda: rotlib.angular_distance(_Q2, _Q3), ("q1", "q2")),
+    "swing_twist": (lambda: rotlib.swing_twist(_Q2, _V3), ("q", "axis")),
+    "within_cone": (lambda: rotlib.within_cone(_Q2, X, np.ones(3)), ("max_angle",)),
+    "within_twist": (lambda: rotlib.within_twist(_Q2, X, -np.ones(3), 1.0), ("min_angle",)),
+    "clamp_cone": (lambda: rotlib.clamp_cone(_Q2, X, np.ones(3)), ("max_angle",)),
+    "clamp_twist": (lambda: rotlib.clamp_twist(_Q2, X, -np.ones(3), 1.0), ("min_angle",)),
+    "clamp_swing_twist": (lambda: rotlib.clamp_swing_twist(_Q2, X, 1.0, -np.ones(3), 1.0), ("twist_min",)),
+    "homogeneous": (lambda: rotlib.homogeneous(rotlib.quat_to_matrix(_Q2), _V3), ("R", "t")),
+    "transform_points": (lambda: rotlib.transform_points(rotlib.translation(_A2), _V3), ("T", "p")),
+    "forward_kinematics": (lambda: rotlib.humanoid().forward_kinematics(np.zeros((3, 3)), np.zeros((2, 48))),
+                           ("angles", "root_pos")),
+}
+
+
+@pytest.mark.parametrize("func", MISMATCHED)
+def test_batch_shapes_that_do_not_broadcast_raise_naming_the_arguments(func):
+    call, names = MISMATCHED[func]
+    with pytest.raises(ValueError, match="broadcast") as info:
+        call()
+    for name in names:
+        assert re.search(rf"\b{name}\b", str(info.value)), str(info.value)
