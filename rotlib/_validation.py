@@ -365,6 +365,9 @@ def broadcast_batch(*named) -> tuple:
     >>> broadcast_batch(("q", (2, 1)), ("v", (5,)))
     (2, 5)
     """
+    first = tuple(named[0][1])
+    if all(tuple(shape) == first for _, shape in named[1:]):  # the common case, without numpy's ~2 us
+        return first
     try:
         return np.broadcast_shapes(*(shape for _, shape in named))
     except ValueError:

@@ -21,10 +21,11 @@ Conventions
 - Composition: first rotating by ``q1`` and then by ``q2`` is
   ``q3 = q2 q1`` (``quat_multiply(q2, q1)``), as the slides say.
 
-Every function has a fast path for a single quaternion / matrix that works
-on Python floats (the slider callbacks of the notebooks call it 60 times a
-second); it uses the same formula as the batched path, and the tests check
-that the two agree.
+:func:`quat_multiply`, :func:`quat_rotate`, :func:`quat_to_matrix` and
+:func:`matrix_to_quat` have a fast path for a single quaternion / matrix that
+works on Python floats (the slider callbacks of the notebooks call them 60
+times a second); it uses the same formula as the batched path, and the tests
+check that the two agree.
 
 Example
 -------

@@ -1382,3 +1382,13 @@ def test_batch_shapes_that_do_not_broadcast_raise_naming_the_arguments(func):
         call()
     for name in names:
         assert re.search(rf"\b{name}\b", str(info.value)), str(info.value)
+
+
+def test_quat_spline_with_unequal_times_keeps_angular_velocity_continuous_in_time():
+    k = _keys()
+    times = np.array([0.0, 0.5, 2.0, 2.5])
+    h = 1e-6
+    for ti in times[1:3]:
+        before = rotlib.angular_velocity(rotlib.quat_spline(k, times, [ti - h, ti]), h)[0]
+        after = rotlib.angular_velocity(rotlib.quat_spline(k, times, [ti, ti + h]), h)[0]
+        assert np.allclose(before, after, atol=1e-4), (ti, before, after)
