@@ -375,8 +375,8 @@ def broadcast_batch(*named) -> tuple:
         raise ValueError(f"Expected batch shapes that broadcast against each other (numpy rules), got {got}") from None
 
 
-def check_t(t, name: str = "t") -> np.ndarray:
-    """Interpolation parameter(s), finite floats (usually in [0, 1])."""
+def check_t(t, name: str = "t", what: str = "interpolation parameter") -> np.ndarray:
+    """Interpolation parameter(s), finite floats (usually in [0, 1]); ``what`` names other scalars (times, weights)."""
     a = _as_float_array(t, name)
-    _check_finite(a, name, "interpolation parameter")
+    _check_finite(a, name, what)
     return a

@@ -100,7 +100,7 @@ def squad_control_points(keyframes, times=None) -> np.ndarray:
 
 
 def _check_times(times, K: int) -> np.ndarray:
-    times = check_t(times, "times")
+    times = check_t(times, "times", "keyframe times")
     if times.shape != (K,):
         raise ValueError(f"Expected times with shape ({K},), one per keyframe, got {times.shape}")
     if np.any(np.diff(times) <= 0):

@@ -80,7 +80,7 @@ def angular_velocity(qs, dt, frame: str = "world") -> np.ndarray:
     q = check_quat(qs, "qs")
     if q.ndim < 2 or q.shape[-2] < 2:
         raise ValueError(f"Expected qs with shape (..., N, 4) and N >= 2 samples, got {q.shape}")
-    d = check_t(dt, "dt")
+    d = check_t(dt, "dt", "time step")
     if np.any(d <= 0):
         raise ValueError(f"Expected dt > 0 (the time between samples), got {d.tolist() if d.size <= 8 else 'array'}")
     if frame not in ("world", "body"):
@@ -158,7 +158,7 @@ def quat_mean(qs, weights=None) -> np.ndarray:
     if weights is None:
         M = np.einsum("...ni,...nj->...ij", q, q)
     else:
-        w = check_t(weights, "weights")
+        w = check_t(weights, "weights", "weights")
         try:
             w = np.broadcast_to(w, q.shape[:-1])
         except ValueError:

@@ -1392,3 +1392,15 @@ def test_quat_spline_with_unequal_times_keeps_angular_velocity_continuous_in_tim
         before = rotlib.angular_velocity(rotlib.quat_spline(k, times, [ti - h, ti]), h)[0]
         after = rotlib.angular_velocity(rotlib.quat_spline(k, times, [ti, ti + h]), h)[0]
         assert np.allclose(before, after, atol=1e-4), (ti, before, after)
+
+
+@pytest.mark.parametrize("name,call", [
+    ("dt", lambda bad: rotlib.angular_velocity(_rand_quats(3), bad)),
+    ("weights", lambda bad: rotlib.quat_mean(_rand_quats(3), [1.0, bad, 1.0])),
+    ("times", lambda bad: rotlib.quat_spline(_rand_quats(3), [0.0, bad, 2.0], 1.0)),
+    ("h", lambda bad: rotlib.squad_segment(ID, ID, ID, ID, bad)),
+])
+def test_non_finite_times_steps_and_weights_raise_naming_them(name, call):
+    for bad in (np.nan, np.inf):
+        msg = _raises_naming(call, bad, name, "finite")
+        assert "interpolation parameter" not in msg or name == "h", msg
