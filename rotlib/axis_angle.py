@@ -144,7 +144,8 @@ def quat_to_axis_angle(q):
     """
     a = _canonical(quat_normalize(q))
     v = a[..., 1:]
-    vn = np.sqrt(np.sum(v * v, axis=-1))
+    # hypot, not sqrt(x^2 + y^2 + z^2): the squares of components below ~1e-154 are subnormal or 0
+    vn = np.hypot(np.hypot(v[..., 0], v[..., 1]), v[..., 2])
     angle = 2.0 * np.arctan2(vn, a[..., 0])
     zero = vn == 0
     axis = v / np.where(zero, 1.0, vn)[..., None]

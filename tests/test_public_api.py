@@ -1404,3 +1404,12 @@ def test_non_finite_times_steps_and_weights_raise_naming_them(name, call):
     for bad in (np.nan, np.inf):
         msg = _raises_naming(call, bad, name, "finite")
         assert "interpolation parameter" not in msg or name == "h", msg
+
+
+@pytest.mark.parametrize("angle", [1e-300, 2.5e-160, 1e-100, 1e-20])
+def test_matrix_to_axis_angle_is_exact_for_angles_whose_squares_underflow(angle):
+    R = rotlib.axis_angle_to_matrix([1.0, 1.0, 1.0], angle)
+    for inp in (R, R[None]):
+        axis, a = rotlib.matrix_to_axis_angle(inp)
+        assert np.allclose(np.reshape(axis, 3), np.full(3, 1 / math.sqrt(3)), rtol=1e-12, atol=0)
+        assert math.isclose(float(np.reshape(a, ())), angle, rel_tol=1e-12)
