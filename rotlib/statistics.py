@@ -48,12 +48,12 @@ def angular_distance(q1, q2) -> np.ndarray:
         x = w1 * x2 - x1 * w2 - y1 * z2 + z1 * y2
         y = w1 * y2 + x1 * z2 - y1 * w2 - z1 * x2
         z = w1 * z2 - x1 * y2 + y1 * x2 - z1 * w2
-        return np.float64(2.0 * math.atan2(math.sqrt(x * x + y * y + z * z), abs(w)))
+        return np.float64(2.0 * math.atan2(math.hypot(x, y, z), abs(w)))
     a = check_quat(q1, "q1")
     b = check_quat(q2, "q2")
     conj = a * np.array([1.0, -1.0, -1.0, -1.0])
     r = quat_multiply(conj, b)
-    v = np.sqrt(np.sum(r[..., 1:] ** 2, axis=-1))
+    v = np.hypot(np.hypot(r[..., 1], r[..., 2]), r[..., 3])  # (hypot: no underflow of tiny squares)
     return 2.0 * np.arctan2(v, np.abs(r[..., 0]))
 
 

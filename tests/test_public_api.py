@@ -1413,3 +1413,10 @@ def test_matrix_to_axis_angle_is_exact_for_angles_whose_squares_underflow(angle)
         axis, a = rotlib.matrix_to_axis_angle(inp)
         assert np.allclose(np.reshape(axis, 3), np.full(3, 1 / math.sqrt(3)), rtol=1e-12, atol=0)
         assert math.isclose(float(np.reshape(a, ())), angle, rel_tol=1e-12)
+
+
+@pytest.mark.parametrize("angle", [1e-300, 2.5e-160, 1e-20])
+def test_angular_distance_keeps_relative_accuracy_for_underflowing_angles(angle):
+    q = rotlib.axis_angle_to_quat([1.0, 1.0, 1.0], angle)
+    assert math.isclose(float(rotlib.angular_distance(ID, q)), angle, rel_tol=1e-12)
+    assert math.isclose(float(rotlib.angular_distance(ID[None], q[None])[0]), angle, rel_tol=1e-12)
