@@ -146,27 +146,43 @@ def check_quat(q, name: str = "q", normalize: bool = True) -> np.ndarray:
 
     With ``normalize=True`` (the default, used wherever a rotation is meant)
     the result is scaled to unit norm; non-unit input is accepted, as the
-    documentation of every rotation function says.
+    documentation of every rotation function says. With ``normalize=False``
+    the quaternion is returned as given (its magnitude matters, e.g. to the
+    algebra).
     """
-    a, n2 = check_quat_norm2(q, name)
-    return a / np.sqrt(n2) if normalize else a
+    if normalize:
+        a, n2 = check_quat_norm2(q, name)
+        return a / np.sqrt(n2)
+    return _quat_and_norm2(q, name)[0]
 
 
-def check_quat_norm2(q, name: str = "q") -> tuple[np.ndarray, np.ndarray]:
-    """Like ``check_quat(q, normalize=False)``, also returning ``|q|^2`` with shape ``(..., 1)``.
-
-    Lets the batched conversions fold the normalization into one scale factor
-    instead of dividing the whole array.
-    """
+def _quat_and_norm2(q, name: str):
+    """The checked ``(..., 4)`` array and ``|q|^2`` ``(..., 1)``, which is inf where the squares overflow."""
     a = check_shape(q, (4,), name, "quaternion")
     with np.errstate(over="ignore"):
         n2 = np.sum(a * a, axis=-1, keepdims=True)
     if (n2 < QUAT_ZERO_TOL * QUAT_ZERO_TOL).any():
         raise _zero_quat_error(name)
-    if not np.isfinite(n2).all():  # overflow of huge but finite entries: rescale first
-        a = a / np.abs(a).max(axis=-1, keepdims=True)
-        n2 = np.sum(a * a, axis=-1, keepdims=True)
     return a, n2
+
+
+def check_quat_norm2(q, name: str = "q", return_scale: bool = False):
+    """``(a, |a|^2)`` for a checked quaternion ``q = m a``, ``|a|^2`` with shape ``(..., 1)``.
+
+    Lets the batched conversions fold the normalization into one scale factor
+    instead of dividing the whole array. Usually ``m = 1`` (``a`` is ``q``);
+    where the squares of huge but finite entries overflow, each quaternion is
+    rescaled by its largest entry ``m`` first (the same rotation). With
+    ``return_scale=True`` the result is ``(a, |a|^2, m)`` (``m`` broadcastable
+    as ``(..., 1)``), for the callers that need the magnitude of ``q``.
+    """
+    a, n2 = _quat_and_norm2(q, name)
+    m = 1.0
+    if not np.isfinite(n2).all():  # overflow of huge but finite entries: rescale first
+        m = np.abs(a).max(axis=-1, keepdims=True)
+        a = a / m
+        n2 = np.sum(a * a, axis=-1, keepdims=True)
+    return (a, n2, m) if return_scale else (a, n2)
 
 
 def check_quat_shape(q, name: str = "q") -> np.ndarray:
@@ -205,10 +221,10 @@ def quat_floats(q, name: str = "q", normalize: bool = True, allow_zero: bool = F
         return None
     w, x, y, z = a.tolist()
     n2 = w * w + x * x + y * y + z * z
-    if not _isfinite(n2):  # NaN/inf (raises) or overflow (rescaled) on the general path
+    if not _isfinite(n2):  # NaN/inf (raises) or overflow (rescaled: the same rotation) on the general path
         if allow_zero:
             return tuple(check_shape(a, (4,), name, "quaternion").tolist())
-        return tuple(check_quat(a, name, normalize).tolist())
+        return tuple((check_quat(a, name) if normalize else check_quat_norm2(a, name)[0]).tolist())
     if allow_zero:
         return w, x, y, z
     if n2 < QUAT_ZERO_TOL * QUAT_ZERO_TOL:

@@ -160,8 +160,8 @@ def quat_inverse(q) -> np.ndarray:
     >>> quat_inverse([2, 0, 0, 0]) + 0.0
     array([0.5, 0. , 0. , 0. ])
     """
-    a, n2 = check_quat_norm2(q, "q")
-    out = a / -n2
+    a, n2, m = check_quat_norm2(q, "q", return_scale=True)  # q = m a
+    out = a / (-n2 * m)
     out[..., 0] *= -1.0
     return out
 

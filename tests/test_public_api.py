@@ -1420,3 +1420,15 @@ def test_angular_distance_keeps_relative_accuracy_for_underflowing_angles(angle)
     q = rotlib.axis_angle_to_quat([1.0, 1.0, 1.0], angle)
     assert math.isclose(float(rotlib.angular_distance(ID, q)), angle, rel_tol=1e-12)
     assert math.isclose(float(rotlib.angular_distance(ID[None], q[None])[0]), angle, rel_tol=1e-12)
+
+
+def test_huge_quaternions_keep_their_magnitude_where_it_matters():
+    q = np.array([[1e300, 0, 0, 1e300], [2.0, 0, 0, 0], [1e200, 1e200, 0, 0]])
+    inv = rotlib.quat_inverse(q)
+    assert np.allclose(inv[0], [0.5e-300, 0, 0, -0.5e-300], rtol=1e-14, atol=0)
+    assert np.allclose(inv[1], [0.5, 0, 0, 0])
+    assert np.allclose(inv[2], [0.5e-200, -0.5e-200, 0, 0], rtol=1e-14, atol=0)
+    assert np.allclose(rotlib.quat_inverse(q[0]), inv[0], rtol=1e-14, atol=0)
+    assert np.array_equal(rotlib.quat_canonical(-q), q)  # not normalized, not rescaled
+    assert_rot_close(rotlib.quat_to_matrix(q[0]), rotlib.rot_z(PI / 2), atol=1e-15)
+    assert_rot_close(rotlib.quat_to_matrix(q), rotlib.quat_to_matrix(q / np.abs(q).max(-1, keepdims=True)), atol=1e-15)
