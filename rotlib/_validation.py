@@ -338,6 +338,18 @@ def matrix_floats(R, name: str = "R", tol: float = ROTATION_TOL):
     return rows
 
 
+#: Rotation vectors longer than this (radians) are refused: their angle modulo 2 pi is lost in round-off
+#: long before, and beyond ~1e154 |v|^2 overflows.
+MAX_ROTVEC_NORM = 1e150
+
+
+def rotvec_too_long_error(v, name: str = "v") -> ValueError:
+    return ValueError(
+        f"Expected rotation vector {name} with |{name}| < 1e150 rad, got max |{name}| = "
+        f"{float(np.abs(np.asarray(v, dtype=float)).max()):.3g}"
+    )
+
+
 def check_vector_shape(v, name: str = "v") -> np.ndarray:
     """``v`` as a float array of shape ``(..., 3)`` without the finite check (see :func:`check_quat_shape`)."""
     a = _as_float_array(v, name)

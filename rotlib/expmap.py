@@ -33,7 +33,7 @@ import math
 
 import numpy as np
 
-from ._validation import check_vector, check_vector_shape, quat_floats, vector_floats
+from ._validation import MAX_ROTVEC_NORM, check_vector, check_vector_shape, quat_floats, rotvec_too_long_error, vector_floats
 from .quaternion import _canonical, _canonical_floats, _chunked, _rodrigues_into, matrix_to_quat, quat_normalize
 
 __all__ = [
@@ -48,6 +48,7 @@ __all__ = [
 SMALL_ANGLE = 1e-4
 
 _TWO_PI = 2.0 * math.pi
+_MAX_T2 = MAX_ROTVEC_NORM * MAX_ROTVEC_NORM
 
 
 def _half_sinc(t2):
@@ -67,11 +68,16 @@ def expmap_to_quat(v) -> np.ndarray:
     if f is not None:
         x, y, z = f
         t2 = x * x + y * y + z * z
+        if t2 > _MAX_T2:
+            raise rotvec_too_long_error(f, "v")
         t = math.sqrt(t2)
         k = _half_sinc(t2) if t < SMALL_ANGLE else math.sin(0.5 * t) / t
         return np.array(_canonical_floats(math.cos(0.5 * t), k * x, k * y, k * z))
     a = check_vector(v, "v")
-    t2 = np.sum(a * a, axis=-1)
+    with np.errstate(over="ignore"):
+        t2 = np.sum(a * a, axis=-1)
+    if t2.size and not t2.max() <= _MAX_T2:
+        raise rotvec_too_long_error(a, "v")
     t = np.sqrt(t2)
     small = t < SMALL_ANGLE
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -128,6 +134,8 @@ def expmap_to_matrix(v) -> np.ndarray:
     if f is not None:
         x, y, z = f
         t2 = x * x + y * y + z * z
+        if t2 > _MAX_T2:
+            raise rotvec_too_long_error(f, "v")
         t = math.sqrt(t2)
         if t < SMALL_ANGLE:
             A = 1.0 - t2 / 6.0 + t2 * t2 / 120.0
@@ -148,7 +156,7 @@ def expmap_to_matrix(v) -> np.ndarray:
     out = _chunked(_expmap_to_matrix_kernel, [a.reshape(-1, 3)], 9)
     if out is None:
         check_vector(a, "v")  # raises for NaN / inf
-        raise ValueError(f"Expected rotation vector v with |v| < 1e150 rad, got max |v| = {np.abs(a).max():.3g}")
+        raise rotvec_too_long_error(a, "v")
     return out.reshape(a.shape[:-1] + (3, 3))
 
 
@@ -157,7 +165,7 @@ def _expmap_to_matrix_kernel(cols, o):
     t2 = x * x
     t2 += y * y
     t2 += z * z
-    if t2.size and not math.isfinite(t2.max()):
+    if t2.size and not t2.max() <= _MAX_T2:  # NaN, inf or too long: the caller raises the precise error
         return False
     t = np.sqrt(t2)
     h = np.sin(0.5 * t)
@@ -200,7 +208,11 @@ def expmap_reparameterize(v) -> np.ndarray:
     array([-0.5,  0. ,  0. ])
     """
     a = check_vector(v, "v")
-    t = np.sqrt(np.sum(a * a, axis=-1))
+    with np.errstate(over="ignore"):
+        t2 = np.sum(a * a, axis=-1)
+    if t2.size and not t2.max() <= _MAX_T2:
+        raise rotvec_too_long_error(a, "v")
+    t = np.sqrt(t2)
     big = t > math.pi
     if not big.any():
         return a.copy()

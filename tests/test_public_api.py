@@ -1432,3 +1432,13 @@ def test_huge_quaternions_keep_their_magnitude_where_it_matters():
     assert np.array_equal(rotlib.quat_canonical(-q), q)  # not normalized, not rescaled
     assert_rot_close(rotlib.quat_to_matrix(q[0]), rotlib.rot_z(PI / 2), atol=1e-15)
     assert_rot_close(rotlib.quat_to_matrix(q), rotlib.quat_to_matrix(q / np.abs(q).max(-1, keepdims=True)), atol=1e-15)
+
+
+@pytest.mark.parametrize("func", ["expmap_to_quat", "expmap_to_matrix", "expmap_reparameterize"])
+def test_absurdly_long_rotation_vectors_raise_instead_of_nan_or_math_domain_error(func):
+    f = getattr(rotlib, func)
+    for bad in ([1e200, 0, 0], [[0, 0, 0], [0, 1e151, 0]], [0, 0, 1e160]):
+        with pytest.raises(ValueError, match=r"rotation vector v with \|v\| < 1e150"):
+            f(bad)
+    assert np.all(np.isfinite(f([[1e149, 0, 0], [0, 1.0, 0]])))
+    assert np.all(np.isfinite(f([0, 1e149, 0])))
