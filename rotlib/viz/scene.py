@@ -189,7 +189,7 @@ class Scene3D(_Displayable):
         self.widget = self.renderer
 
     def add(self, *objects):
-        """Add rotlib.viz objects or pythreejs Object3Ds; returns the (first) object."""
+        """Add rotlib.viz objects or pythreejs Object3Ds; returns the object (a tuple for several)."""
         self.scene.add([_as_object3d(o) for o in objects])
         return objects[0] if len(objects) == 1 else objects
 
