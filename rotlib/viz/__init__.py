@@ -23,7 +23,8 @@ Scene (``rotlib.viz.scene``, pythreejs)
     ``g.set_angles(a, b, c)``; the body ends up at ``euler_to_matrix([a, b, c], seq)``;
     ``g.locked`` is True at gimbal lock (the outer and inner rings then glow).
     ``tr = orientation_trail(qs, vector=(1, 0, 0), color=...)`` the path of a body
-    axis' tip on the unit sphere, a marker per sample (equal times):
+    axis' tip on the unit sphere (a thin tube, ``width=0.008``; ``sphere=False``
+    hides the sphere), a marker per sample (equal times; ``marker_every=k``):
     ``tr.set_path(qs)``, ``tr.set_current(q)``.
     ``cone = swing_cone(axis, half_angle, twist_min, twist_max)`` the cone
     constraint and the twist arc: ``cone.set_limits(half_angle=..., twist_min=..., twist_max=...)``.
@@ -51,7 +52,7 @@ Conversions and geometry (numpy only)
     ``from_threejs_quaternion``, ``threejs_to_matrix``. ``rotlib.viz.geometry``:
     ``trail_points``, ``gimbal_ring_rotations``, ``cone_rim_points``,
     ``twist_arc_points``, ``segment_matrix``, ``quat_between``,
-    ``camera_distance_to_fit``, ``AXIS_COLORS``.
+    ``camera_distance_to_fit``, ``tube_mesh``, ``AXIS_COLORS``.
 
 Plots (``rotlib.viz.plot``, numpy + ipywidgets): ``svg_line_plot``, ``line_plot``.
 
@@ -87,6 +88,7 @@ _LAZY = {
     "quat_between": "geometry",
     "segment_matrix": "geometry",
     "camera_distance_to_fit": "geometry",
+    "tube_mesh": "geometry",
     # pythreejs
     "Scene3D": "scene",
     "make_scene": "scene",
