@@ -512,7 +512,7 @@ def _matrix_to_quat_floats(rows):
 class Quaternion:
     r"""A quaternion ``[w, x, y, z]`` with the notation of the slides, a thin layer over the functions.
 
-    ``Quaternion(w, x, y, z)``; ``Quaternion.pure(p)`` is ``[0, p]``.
+    ``Quaternion(w, x, y, z)`` or ``Quaternion([w, x, y, z])``; ``Quaternion.pure(p)`` is ``[0, p]``.
     ``q1 * q2`` is the Hamilton product, ``q.conjugate()`` is ``q*``,
     ``q.inverse()`` is ``q* / |q|^2``, ``q.rotate(p)`` is ``q [0, p] q^{-1}``.
     Every method calls the functional API (:func:`quat_multiply`, ...), so
@@ -536,6 +536,10 @@ class Quaternion:
     __array_ufunc__ = None
 
     def __init__(self, w=1.0, x=0.0, y=0.0, z=0.0):
+        if np.ndim(w) > 0 and (x, y, z) == (0.0, 0.0, 0.0):
+            # Quaternion([w, x, y, z]) or Quaternion(q_array): what a student tries first
+            self._q = Quaternion.from_array(w)._q
+            return
         self._q = check_shape([w, x, y, z], (4,), "Quaternion", "quaternion")
 
     @classmethod

@@ -471,3 +471,14 @@ def test_lists_of_quaternion_objects_are_batches():
     R = rotlib.quat_to_matrix(qs)
     assert R.shape == (2, 3, 3)
     assert_rot_close(R[1], rotlib.rot_x(0.5), atol=1e-15)
+
+
+def test_quaternion_constructor_accepts_one_array_as_well_as_four_numbers():
+    from rotlib import Quaternion
+
+    a = Quaternion([0.5, 0.5, -0.5, 0.5])
+    b = Quaternion(0.5, 0.5, -0.5, 0.5)
+    assert np.array_equal(a.array, b.array)
+    assert np.array_equal(Quaternion(np.array([1.0, 0, 0, 0])).array, [1, 0, 0, 0])
+    with pytest.raises(ValueError, match=r"shape \(\.\.\., 4\), got \(3,\)"):
+        Quaternion([1.0, 0, 0])
