@@ -9,7 +9,7 @@ PY     := $(VENV)/bin/python
 PIP    := $(VENV)/bin/pip
 STAMP  := $(VENV)/.installed
 
-.PHONY: serve test site bench chromium
+.PHONY: serve test site bench chromium screenshots
 
 $(STAMP): pyproject.toml .ci/constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -36,4 +36,8 @@ test: $(STAMP) chromium
 bench: $(STAMP) chromium
 	$(PY) tests/benchmarks/bench_rotlib.py
 	$(PY) tests/benchmarks/bench_site.py
-	$(PY) tests/benchmarks/bench_slider_latency.py
+	$(PY) tests/benchmarks/bench_slider_latency.py --all
+
+# Regenerate docs/screenshots/ from a fresh browser-test run.
+screenshots: $(STAMP) chromium
+	$(PY) tools/make_screenshots.py --run
