@@ -394,17 +394,22 @@ def extract_pyodide_tarball(tarball, cache):
     tarball = Path(tarball).resolve()
     if not tarball.is_file():
         raise BuildError(f"--pyodide-tarball: {tarball} is not a file")
-    key = hashlib.sha256(f"{tarball}:{tarball.stat().st_size}:{tarball.stat().st_mtime_ns}".encode()).hexdigest()[:12]
-    dest = cache / "pyodide-dist" / f"{tarball.name}-{key}"
+    # one slot per tarball name, re-extracted when the file changes
+    key = f"{tarball}:{tarball.stat().st_size}:{tarball.stat().st_mtime_ns}"
+    dest = cache / "pyodide-dist" / tarball.name
     stamp = dest.parent / f"{dest.name}.complete"
-    if not stamp.exists():
+    if not stamp.exists() or stamp.read_text() != key:
         if dest.exists():
             shutil.rmtree(dest)
+        stamp.unlink(missing_ok=True)
         dest.mkdir(parents=True)
         log(f"extracting {tarball} ...")
         with tarfile.open(tarball) as t:
-            t.extractall(dest, filter="data")
-        stamp.write_text("ok\n")
+            try:
+                t.extractall(dest, filter="data")
+            except TypeError:  # Python < 3.11.4 has no extraction filters
+                t.extractall(dest)
+        stamp.write_text(key)
     return find_pyodide_root(dest, f"--pyodide-tarball {tarball}")
 
 

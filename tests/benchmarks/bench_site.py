@@ -115,19 +115,23 @@ def one_run(browser, server, served, plain=False):
     return r
 
 
-def measure(browser, root, runs, log_dir, plain=False):
-    server = SiteServer(root, log_dir / f"serve-{root.parent.name}.log")
-    served = Served(root)
-    results = []
+def measure(browser, variants, runs, log_dir):
+    """Runs of each (label, root, plain) variant, interleaved so that they share the machine's
+    load alike."""
+    servers = {label: (SiteServer(root, log_dir / f"serve-{label}.log"), Served(root), plain)
+               for label, root, plain in variants}
+    results = {label: [] for label in servers}
     try:
         for i in range(runs):
-            r = one_run(browser, server, served, plain=plain)
-            print(f"  run {i + 1}: UI {r['ui_ready']:.1f} s, kernel {r['kernel_ready']:.1f} s, "
-                  f"widget {r['widget']:.1f} s, {r['to_widget'][1] / 1e6:.1f} MB in {r['to_widget'][0]} "
-                  f"responses  (load {os.getloadavg()[0]:.1f})", flush=True)
-            results.append(r)
+            for label, (server, served, plain) in servers.items():
+                r = one_run(browser, server, served, plain=plain)
+                print(f"  {label} run {i + 1}: UI {r['ui_ready']:.1f} s, kernel {r['kernel_ready']:.1f} s, "
+                      f"widget {r['widget']:.1f} s, {r['to_widget'][1] / 1e6:.1f} MB in "
+                      f"{r['to_widget'][0]} responses  (load {os.getloadavg()[0]:.1f})", flush=True)
+                results[label].append(r)
     finally:
-        server.stop()
+        for server, _, _ in servers.values():
+            server.stop()
     return results
 
 
@@ -161,15 +165,15 @@ def main(argv=None):
         if not args.no_compare:
             build_site(plain_site, *flavour, "--no-preload")
 
+        variants = [("preloaded", test_site, False)]
+        if not args.no_compare:
+            variants.append(("plain JupyterLite", plain_site, True))
+        print(f"{'full' if full else 'offline-test'} Pyodide; 'plain JupyterLite' = no preloading, "
+              f"%pip install ipywidgets")
         with sync_playwright() as pw:
             browser = launch_chromium(pw)
             try:
-                print(f"site with preloaded packages ({'full' if full else 'offline-test'} Pyodide):")
-                ours = measure(browser, test_site, args.runs, tmp)
-                plain = []
-                if not args.no_compare:
-                    print("plain JupyterLite (no preloading, %pip install ipywidgets):")
-                    plain = measure(browser, plain_site, args.runs, tmp, plain=True)
+                results = measure(browser, variants, args.runs, tmp)
             finally:
                 browser.close()
         test_total, _, test_maps, _ = size_table(test_site)
@@ -183,7 +187,7 @@ def main(argv=None):
     print(f"| deployable build: time | {build_s:.0f} s |")
     print("| deployable build: largest parts | " + ", ".join(f"{n} {s / 1e6:.1f} MB" for s, n in parts[:5]) + " |")
     print(f"| test build (with local Pyodide core): size, source maps | {test_total / 1e6:.1f} MB, {len(test_maps)} |")
-    print(f"| runs (cold cache, new profile each) | {len(ours)} |")
+    print(f"| runs per variant (cold cache, new profile each, interleaved) | {args.runs} |")
 
     def rows(label, results):
         n, raw, gz = (med(results, "to_widget", i) for i in range(3))
@@ -200,9 +204,8 @@ def main(argv=None):
               f"{med(results, 'kernel_from_new_notebook'):.1f} s |")
         print(f"| {label}: working slider (median, from page open) | {med(results, 'widget'):.1f} s |")
 
-    rows("preloaded", ours)
-    if plain:
-        rows("plain JupyterLite", plain)
+    for label, res in results.items():
+        rows(label, res)
     print(f"| load average (1 min) before / after | {load0[0]:.1f} / {load1[0]:.1f} (2 cores) |")
     print("\nNot measurable here: the numpy, rotlib-with-numpy and pythreejs kernel start (numpy's "
           "Pyodide wheel cannot be fetched) unless ROTLIB_PYODIDE_DIR points at a full Pyodide.")
