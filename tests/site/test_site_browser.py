@@ -35,11 +35,11 @@ def navigation_noise(errors):
 
 # --------------------------------------------------------------------------- the application
 
-def test_app_loads_with_the_index_notebook_and_no_failed_request(fresh, server):
+def test_app_loads_with_the_index_notebook_and_no_failed_request(fresh, server, site):
     lite, net = fresh
     lite.page.goto(server.base)
     lite.wait_app()
-    nb = index_notebook()
+    nb = site.summary["index_notebook"]
     if nb:
         tab = lite.page.locator(".lm-DockPanel-tabBar .lm-TabBar-tab.lm-mod-current")
         tab.wait_for()
