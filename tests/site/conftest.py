@@ -19,14 +19,7 @@ sys.path.insert(0, os.path.dirname(HERE))
 
 pytest.importorskip("playwright.sync_api", reason="playwright (python) is needed for the site tests")
 
-from browser_support import launch_chromium  # noqa: E402
 from lite_support import Lite, NetLog, SiteServer, build_site, full_pyodide_dir  # noqa: E402
-
-
-def pytest_collection_modifyitems(items):
-    for item in items:
-        if str(item.fspath).startswith(HERE):
-            item.add_marker(pytest.mark.browser)
 
 
 @pytest.fixture(scope="session")
@@ -52,22 +45,6 @@ def server(site, tmp_path_factory):
     srv = SiteServer(site.root, tmp_path_factory.mktemp("serve") / "serve.log")
     yield srv
     srv.stop()
-
-
-@pytest.fixture(scope="session")
-def playwright_instance():
-    from playwright.sync_api import sync_playwright
-
-    pw = sync_playwright().start()
-    yield pw
-    pw.stop()
-
-
-@pytest.fixture(scope="session")
-def browser(playwright_instance):
-    b = launch_chromium(playwright_instance)
-    yield b
-    b.close()
 
 
 def new_context(browser, server):
