@@ -64,6 +64,14 @@ twist (on the circle), and
 An allowed rotation is returned unchanged (normalized); a clamped one is
 returned on the same hemisphere as ``q`` (``q·r >= 0``).
 
+Tolerance: a clamped result passes ``within_cone`` with the default
+``LIMIT_TOL`` for every cone, down to ``max_angle = 0`` (the clamps compare
+swing angles ``2 atan2(|v_perp|, n)``, as :func:`cone_angle` does, never
+cosines, which round to 1 below ~2e-8 rad). Its twist is exact up to rounding
+amplified by ``1 / cos(θ/2)``: about ``1e-16 / cos(max_swing/2)`` rad, so it
+passes ``within_twist`` with ``LIMIT_TOL`` unless the swing is within ~1e-6
+of π, where the twist is ill-conditioned (and undefined at π).
+
 >>> import numpy as np
 >>> q = np.array([np.cos(0.5), 0.0, np.sin(0.5), 0.0])    # 1 rad swing about y
 >>> float(cone_angle(q, [1, 0, 0]))
@@ -250,7 +258,10 @@ def _clamp(q, axis, max_swing, lo, hi, names=("max_swing", "twist_min", "twist_m
     phi = _twist_angle_from(w, p)
     cos_m = np.cos(max_swing / 2.0)
 
-    allowed = (n >= cos_m) & (phi >= lo) & (phi <= hi)
+    # Compare swing *angles* (2 atan2(b, n), as cone_angle does), never cosines: cos(θ/2) rounds
+    # to 1 for θ below ~2e-8, so "n >= cos(m/2)" would accept (and "c < cos(m/2)" would leave
+    # unclamped) a tiny swing against a tight cone, e.g. m = 0 and q = [0, 0, 1, 1e-9] about y.
+    allowed = (2.0 * np.arctan2(b, n) <= max_swing) & (phi >= lo) & (phi <= hi)
 
     psi = _nearest_twist(phi, lo, hi)
     # (w, p) = s n (cos φ/2, sin φ/2); its dot with (cos ψ/2, sin ψ/2) is s n cos((φ-ψ)/2).
@@ -264,7 +275,7 @@ def _clamp(q, axis, max_swing, lo, hi, names=("max_swing", "twist_min", "twist_m
     # which would lose a tiny swing entirely.
     c = np.where(ok, big_a / safe_d, 1.0)
     s = np.where(ok, b / safe_d, 0.0)
-    limited = c < cos_m
+    limited = 2.0 * np.arctan2(b, big_a) > max_swing
     c = np.where(limited, cos_m, c)
     s = np.where(limited, np.sin(max_swing / 2.0), s)
     safe_b = np.where(b > 0, b, 1.0)

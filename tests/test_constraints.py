@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.optimize import minimize
 from scipy.spatial.transform import Rotation
@@ -274,6 +274,10 @@ def test_within_cone_is_the_lecture_inequality():
 
 @settings(max_examples=200, deadline=None)
 @given(quat_st, axis_st, st.floats(0, PI), twist_range_st)
+# Found by hypothesis in CI: a 180° twist about y with a 1e-9 rad swing and a zero-width cone.
+@example(q=np.array([0.0, 0.0, 1.0, 1e-9]), a=np.array([0.0, 1.0, 0.0]), m=0.0, rng_=[-PI, PI])
+@example(q=np.array([0.0, 0.0, 1.0, 1e-9]), a=np.array([1.0, 0.0, 0.0]), m=0.0, rng_=[-0.2, 0.2])
+@example(q=np.array([0.0, 0.0, 1.0, 1e-9]), a=np.array([0.0, 0.0, 1.0]), m=1e-8, rng_=[0.0, 0.0])
 def test_clamped_rotation_is_within_the_limits(q, a, m, rng_):
     lo, hi = rng_
     r = clamp_swing_twist(q, a, m, lo, hi)
@@ -394,6 +398,34 @@ def test_clamps_treat_q_and_minus_q_as_the_same_rotation():
     assert_quat_close(clamp_twist(q, a, -0.3, 0.3), clamp_twist(-q, a, -0.3, 0.3), atol=1e-12)
     assert (np.sum(clamp_swing_twist(q, a, 0.5, -0.3, 0.3) * q, axis=-1) >= 0).all(), "result on q's hemisphere"
     assert (np.sum(clamp_swing_twist(-q, a, 0.5, -0.3, 0.3) * -q, axis=-1) >= 0).all(), "result on q's hemisphere"
+
+
+def test_clamps_hold_tiny_cones_on_the_near_singular_family():
+    """q = [ε, 0, 1, δ] (and permutations) about several axes: swings far below 1e-8 rad.
+
+    cos(θ/2) rounds to 1 for θ < ~2e-8, so the clamps must compare swing angles, not cosines,
+    or a tiny swing passes a zero-width cone unclamped.
+    """
+    tiny = [0.0, 1e-15, 1e-12, 1e-9, -1e-9, 1e-7]
+    base = []
+    for eps in tiny:
+        for delta in tiny:
+            base += [[eps, 0, 1, delta], [eps, 1, 0, delta], [delta, 0, 1, eps], [eps, delta, 1, 0], [1, eps, 0, delta]]
+    q = unit(np.array(base, dtype=float))
+    axes = unit(np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, -1], [1, 1, 0], [1, 1, 1], [0.3, -0.2, 0.9]], float))
+    q, a = q[:, None, None, :], axes[None, :, None, :]
+    for m in [0.0, 1e-12, 1e-9, 1e-8, 1e-6, 0.5, PI - 1e-9]:
+        for lo, hi in [(-PI, PI), (-0.2, 0.2), (0.0, 0.0), (1.0, 2.0), (3.0, PI), (-PI, -3.0)]:
+            r = clamp_swing_twist(q, a, m, lo, hi)
+            assert np.isfinite(r).all()
+            # the twist of a swing near 180° is ill-conditioned: rounding of ~1e-16 in q·a becomes
+            # ~1e-16 / cos(m/2) rad of twist (documented in rotlib.constraints)
+            twist_tol = max(1e-9, 1e-15 / np.cos(m / 2))
+            assert (within_cone(r, a, m) & within_twist(r, a, lo, hi, tol=twist_tol)).all(), (m, lo, hi)
+            assert within_cone(clamp_cone(q, a, m), a, m).all(), m
+            # nearest: clamping never moves q farther than the swing excess plus the twist correction allows
+            excess = np.maximum(cone_angle(q, a) - m, 0.0)
+            assert (rot_dist(q, clamp_cone(q, a, m)) <= excess + 1e-12).all(), m
 
 
 def test_clamp_of_the_singular_180_degree_swing_is_finite_and_allowed():
