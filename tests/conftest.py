@@ -1,4 +1,5 @@
-"""Session-wide fixtures shared by the browser suites (tests/browser and tests/site).
+"""Session-wide test configuration: the hypothesis profile for CI, and the
+fixtures shared by the browser suites (tests/browser and tests/site).
 
 Playwright's sync API allows one running instance per process: two suites that
 each started their own would collide ("using Playwright Sync API inside the
@@ -10,6 +11,13 @@ import os
 import sys
 
 import pytest
+from hypothesis import settings
+
+# CI runs on a loaded 2-core machine and must be reproducible: derandomized
+# examples and no per-example deadline. Locally hypothesis keeps exploring.
+settings.register_profile("ci", derandomize=True, deadline=None, print_blob=True)
+if os.environ.get("CI"):
+    settings.load_profile("ci")
 
 TESTS = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, TESTS)
