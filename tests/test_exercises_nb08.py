@@ -41,3 +41,8 @@ def test_inside_limits_explains_which_limit_fails():
     fb = nb08.check_inside_limits(True)
     assert not fb and "twist 40.0 degrees" in fb.message and "outside" in fb.message
     assert "True or False" in nb08.check_inside_limits("no").message
+
+
+def test_swing_angle_explains_a_non_numeric_answer():
+    fb = nb08.check_swing_angle("abc")
+    assert not fb and "one number" in fb.message

@@ -45,3 +45,8 @@ def test_shell_radius_pi_is_called_a_seam():
     d = rng.normal(size=(5, 3))
     d /= np.linalg.norm(d, axis=1, keepdims=True)
     np.testing.assert_allclose(rl.expmap_to_matrix(2 * np.pi * d), np.broadcast_to(np.eye(3), (5, 3, 3)), atol=1e-12)
+
+
+def test_rotation_vector_explains_a_wrong_shape():
+    fb = nb09.check_rotation_vector([1.0, 2.0])
+    assert not fb and "3 finite numbers" in fb.message and "(2,)" in fb.message

@@ -11,4 +11,4 @@ Notebooks import these lazily (``from rotlib.exercises import nb03``); ``import
 rotlib`` does not load them.
 """
 
-from ._core import Feedback, check_array, check_choice, check_rotation, not_answered  # noqa: F401
+from ._core import Feedback, check_array, check_choice, check_rotation, not_answered, parse_numbers  # noqa: F401

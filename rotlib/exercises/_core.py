@@ -37,6 +37,17 @@ def not_answered(answer) -> bool:
     return answer is None or answer is Ellipsis
 
 
+def parse_numbers(answer, n: int, what: str, hint: str = ""):
+    """``(array, None)`` for an answer of ``n`` finite numbers, else ``(None, Feedback)`` saying what is wrong."""
+    try:
+        a = np.asarray(answer, dtype=float)
+    except (TypeError, ValueError):
+        return None, Feedback(False, f"expected {what} as {n} numbers{hint}, got {type(answer).__name__}.")
+    if a.shape != (n,) or not np.isfinite(a).all():
+        return None, Feedback(False, f"expected {what}: {n} finite numbers{hint}, got shape {a.shape}.")
+    return a, None
+
+
 def _placeholder_feedback(what: str) -> Feedback:
     return Feedback(False, f"replace the placeholder (... or None) with {what}, then run the cell again.")
 

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..axis_angle import axis_angle_to_quat
 from ..quaternion import quat_conjugate, quat_inverse, quat_multiply, quat_rotate, quat_to_matrix
-from ._core import Feedback, _placeholder_feedback, check_array, check_rotation, not_answered
+from ._core import Feedback, _placeholder_feedback, check_array, check_rotation, not_answered, parse_numbers
 
 __all__ = [
     "Q1",
@@ -52,13 +52,8 @@ P = (1.0, 2.0, 3.0)
 
 
 def _as_quat(answer, what):
-    try:
-        a = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        return Feedback(False, f"expected {what} as 4 numbers [w, x, y, z], got {type(answer).__name__}.")
-    if a.shape != (4,):
-        return Feedback(False, f"expected {what} as 4 numbers [w, x, y, z], got shape {a.shape}.")
-    return a
+    a, bad = parse_numbers(answer, 4, what, " [w, x, y, z]")
+    return a if bad is None else bad
 
 
 def solution_product():

@@ -12,7 +12,7 @@ import numpy as np
 
 from ..axis_angle import axis_angle_to_quat
 from ..interpolation import nlerp, quat_lerp, slerp
-from ._core import Feedback, check_choice, not_answered, _placeholder_feedback
+from ._core import Feedback, _placeholder_feedback, check_choice, not_answered, parse_numbers
 
 __all__ = [
     "Q0", "Q1", "Q_NEG",
@@ -43,12 +43,9 @@ def check_slerp_quarter(answer) -> Feedback:
     what = "slerp(Q0, Q1, 0.25) as [w, x, y, z]"
     if not_answered(answer):
         return _placeholder_feedback(what)
-    try:
-        a = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        return Feedback(False, f"expected {what} as 4 numbers, got {type(answer).__name__}.")
-    if a.shape != (4,) or not np.isfinite(a).all():
-        return Feedback(False, f"expected {what}: 4 finite numbers, got shape {a.shape}.")
+    a, bad = parse_numbers(answer, 4, what)
+    if bad is not None:
+        return bad
     expected = slerp(Q0, Q1, 0.25)
     if min(np.abs(a - expected).max(), np.abs(a + expected).max()) <= 1e-6:
         return Feedback(True, "slerp turns 1/4 of the 120 degrees: 30 degrees about z, at constant angular velocity.")
@@ -75,12 +72,9 @@ def check_short_arc(answer) -> Feedback:
     what = "the end point to use in place of Q_NEG"
     if not_answered(answer):
         return _placeholder_feedback(what)
-    try:
-        a = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        return Feedback(False, f"expected {what} as 4 numbers, got {type(answer).__name__}.")
-    if a.shape != (4,):
-        return Feedback(False, f"expected {what} with shape (4,), got {a.shape}.")
+    a, bad = parse_numbers(answer, 4, what)
+    if bad is not None:
+        return bad
     d = float(np.dot(Q0, Q_NEG))
     if np.allclose(a, -Q_NEG, atol=1e-6):
         return Feedback(True, f"Q0·Q_NEG = {d:.3f} < 0, so -Q_NEG (the same rotation) is on Q0's side of the 4D "

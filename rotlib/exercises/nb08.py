@@ -53,7 +53,7 @@ def check_swing_angle(answer) -> Feedback:
     if not_answered(answer):
         return _placeholder_feedback(what)
     a, bad = _scalar(answer, what)
-    if bad:
+    if bad is not None:
         return bad
     expected = float(cone_angle(Q_EX, BONE))
     if abs(a - np.degrees(expected)) < 1e-3:
@@ -75,7 +75,7 @@ def check_twist_angle(answer) -> Feedback:
     if not_answered(answer):
         return _placeholder_feedback(what)
     a, bad = _scalar(answer, what)
-    if bad:
+    if bad is not None:
         return bad
     expected = float(twist_angle(Q_EX, BONE))
     w, x, y, z = Q_EX

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..expmap import expmap_reparameterize, expmap_to_matrix
-from ._core import Feedback, _placeholder_feedback, check_array, not_answered
+from ._core import Feedback, _placeholder_feedback, check_array, not_answered, parse_numbers
 
 __all__ = [
     "AXIS", "ANGLE", "V_LONG",
@@ -26,16 +26,6 @@ ANGLE = np.radians(120.0)
 V_LONG = np.array([0.0, 0.0, 1.5 * np.pi])
 
 
-def _vector(answer, what):
-    try:
-        a = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        return None, Feedback(False, f"expected {what} as 3 numbers, got {type(answer).__name__}.")
-    if a.shape != (3,) or not np.isfinite(a).all():
-        return None, Feedback(False, f"expected {what}: 3 finite numbers, got shape {a.shape}.")
-    return a, None
-
-
 def solution_rotation_vector():
     return ANGLE * AXIS
 
@@ -45,8 +35,8 @@ def check_rotation_vector(answer) -> Feedback:
     what = "the rotation vector v = θ r"
     if not_answered(answer):
         return _placeholder_feedback(what)
-    a, bad = _vector(answer, what)
-    if bad:
+    a, bad = parse_numbers(answer, 3, what)
+    if bad is not None:
         return bad
     expected = ANGLE * AXIS
     n = float(np.linalg.norm(a))
@@ -69,8 +59,8 @@ def check_reparameterized(answer) -> Feedback:
     what = "the short rotation vector equivalent to V_LONG"
     if not_answered(answer):
         return _placeholder_feedback(what)
-    a, bad = _vector(answer, what)
-    if bad:
+    a, bad = parse_numbers(answer, 3, what)
+    if bad is not None:
         return bad
     expected = expmap_reparameterize(V_LONG)
     if np.allclose(a, V_LONG, atol=1e-6):
