@@ -57,3 +57,38 @@ def assert_is_rotation(R, atol: float = 1e-9) -> None:
     assert err <= atol, f"not orthonormal: max |R^T R - I| = {err:.3g}"
     det = np.linalg.det(a)
     assert np.all(np.abs(det - 1) <= atol), f"det != 1: {det}"
+
+
+def _renderings(x):
+    """The ways a number could be written in a message: 0.7071, 0.707, 0.71, 45, 45.0, 45.00 ..."""
+    x = float(x)
+    out = {repr(x), f"{x:g}"}
+    for d in (2, 3, 4, 6):
+        out.add(f"{x:.{d}f}")
+    if x == int(x):
+        out |= {str(int(x)), f"{int(x)}.0"}
+    return out
+
+
+def assert_no_leak(feedback, expected, msg: str = "") -> None:
+    """Assert that a wrong answer's feedback does not give the expected answer away.
+
+    Numbers: no entry of ``expected`` with |x| not in {0, 1} (those show up in any
+    text) may appear as a number in the message, in any of the usual roundings.
+    Strings: the expected option may not appear as a word.
+    """
+    import re
+
+    assert not feedback, f"expected a wrong-answer feedback, got a pass: {feedback!r} {msg}"
+    text = feedback.message
+    if isinstance(expected, str):
+        assert not re.search(rf"(?<![\w-]){re.escape(expected)}(?![\w-])", text, re.IGNORECASE), (
+            f"the feedback names the right option {expected!r}: {text!r} {msg}")
+        return
+    values = np.ravel(np.asarray(expected, dtype=float))
+    numbers = set(re.findall(r"-?\d+(?:\.\d+)?", text))
+    for v in values:
+        if abs(abs(v) - 1) < 1e-12 or abs(v) < 1e-12:
+            continue
+        hit = _renderings(v) & numbers
+        assert not hit, f"the feedback shows the expected value {v} as {sorted(hit)}: {text!r} {msg}"

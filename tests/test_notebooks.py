@@ -103,3 +103,110 @@ def test_notebook_imports_in_one_cell_at_the_top(path):
     assert cells, f"{path.name}: no code"
     later = [i for i, c in enumerate(cells[1:], 1) if re.search(r"^\s*(import|from \S+ import)\s", source(c), re.M)]
     assert not later, f"{path.name}: code cells {later} import; keep every import (exercise modules too) in the first code cell"
+
+
+# --- issue 7: views that survive re-running, predict before you look -----------------
+
+import ast  # noqa: E402
+import builtins  # noqa: E402
+
+VIEW_CALL = re.compile(r"\bviz\.link\(|\.observe\(|animate_quaternions\(")
+
+
+def _tree(cell):
+    return ast.parse(source(cell).replace("%matplotlib", "#"))
+
+
+def _assigned(tree):
+    """Names bound at the top level of a cell (assignments, defs, imports, for targets)."""
+    names = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Name) and isinstance(node.ctx, ast.Store):
+            names.add(node.id)
+        elif isinstance(node, (ast.FunctionDef, ast.ClassDef)):
+            names.add(node.name)
+        elif isinstance(node, (ast.Import, ast.ImportFrom)):
+            names |= {(a.asname or a.name).split(".")[0] for a in node.names}
+    return names
+
+
+def _free_names(fn):
+    """Names a function reads that it neither takes as a parameter nor binds itself."""
+    bound = {a.arg for a in ast.walk(fn.args) if isinstance(a, ast.arg)}
+    for node in ast.walk(fn):
+        if isinstance(node, ast.Name) and isinstance(node.ctx, ast.Store):
+            bound.add(node.id)
+        elif isinstance(node, (ast.FunctionDef, ast.Lambda)) and node is not fn:
+            bound |= {a.arg for a in ast.walk(node.args) if isinstance(a, ast.arg)}
+            if isinstance(node, ast.FunctionDef):
+                bound.add(node.name)
+    loads = {n.id for n in ast.walk(fn) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Load)}
+    # default values are evaluated where the function is defined: reading a global there is the fix
+    defaults = {n.id for d in fn.args.defaults + fn.args.kw_defaults if d is not None
+                for n in ast.walk(d) if isinstance(n, ast.Name)}
+    in_body = {n.id for stmt in fn.body for n in ast.walk(stmt) if isinstance(n, ast.Name)}
+    return (loads & in_body) - bound - set(dir(builtins)) - (defaults - in_body)
+
+
+def _code_cells(path):
+    return [(i, c) for i, c in enumerate(load(path)["cells"]) if c["cell_type"] == "code"]
+
+
+@pytest.mark.parametrize("path", notebook_paths(), ids=lambda p: p.stem)
+def test_views_and_their_controls_are_built_and_linked_in_one_cell(path):
+    problems = []
+    for i, cell in _code_cells(path):
+        tree = _tree(cell)
+        here = _assigned(tree)
+        for node in ast.walk(tree):
+            if not (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)):
+                continue
+            if node.func.attr == "link" and isinstance(node.func.value, ast.Name) and node.func.value.id == "viz":
+                used = {n.id for a in node.args[:2] for n in ast.walk(a) if isinstance(n, ast.Name)}
+                problems += [f"cell {i}: viz.link uses {u!r}, built in another cell" for u in sorted(used - here)]
+            elif node.func.attr == "observe":
+                base = node.func.value
+                while isinstance(base, ast.Attribute):
+                    base = base.value
+                if isinstance(base, ast.Name) and base.id not in here:
+                    problems.append(f"cell {i}: observes {base.id!r}, built in another cell")
+    assert not problems, f"{path.name}: " + "; ".join(problems)
+
+
+@pytest.mark.parametrize("path", notebook_paths(), ids=lambda p: p.stem)
+def test_functions_read_no_global_of_another_cell(path):
+    cells = _code_cells(path)
+    imports = _assigned(_tree(cells[0][1])) if cells else set()
+    owners = {}
+    for i, cell in cells:
+        for name in _assigned(_tree(cell)):
+            owners.setdefault(name, set()).add(i)
+    problems = []
+    for i, cell in cells:
+        for fn in ast.walk(_tree(cell)):
+            if not isinstance(fn, ast.FunctionDef):
+                continue
+            for name in sorted(_free_names(fn) - imports):
+                elsewhere = owners.get(name, set()) - {i}
+                if elsewhere:
+                    problems.append(f"cell {i}: {fn.name}() reads {name!r}, bound in cell(s) {sorted(elsewhere)}"
+                                    " (pass it as an argument or a default)")
+    assert not problems, f"{path.name}: " + "; ".join(problems)
+
+
+@pytest.mark.parametrize("path", [p for p in notebook_paths() if not p.stem.startswith("00")], ids=lambda p: p.stem)
+def test_every_view_asks_for_a_prediction_first_and_explains_after(path):
+    cells = load(path)["cells"]
+    views = [i for i, c in enumerate(cells) if c["cell_type"] == "code" and VIEW_CALL.search(source(c))]
+    assert views, f"{path.name}: no interactive view"
+    problems = []
+    for k, i in enumerate(views):
+        start = views[k - 1] + 1 if k else 0
+        end = views[k + 1] if k + 1 < len(views) else len(cells)
+        before = "\n".join(source(c) for c in cells[start:i])
+        after = "\n".join(source(c) for c in cells[i + 1:end] if c["cell_type"] == "markdown")
+        if not re.search(r"\*\*Predict|predict\(", before):
+            problems.append(f"cell {i}: no prediction asked before the view")
+        if not re.search(r"<details>\s*<summary>[^<]*Why", after):
+            problems.append(f"cell {i}: no collapsible 'Why?' after the view")
+    assert not problems, f"{path.name}: " + "; ".join(problems)

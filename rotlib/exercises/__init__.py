@@ -3,12 +3,18 @@
 One module per notebook (``rotlib.exercises.nb03`` for notebook 03, ...). Each
 exercise has a ``check_<name>(answer)`` function that returns a
 :class:`Feedback`, which prints as a short helpful message in the notebook: what
-was expected, what came back and a hint, never just ``False``. Each module also
-carries its reference solutions (``solution_<name>()``) so the tests can prove
-that the right answer passes and typical wrong answers get a useful message.
+is wrong and a hint, never the expected answer and never just ``False``. Each
+module also carries its reference solutions (``solution_<name>()``), shown to
+a student only on request (``nb07.solution("slerp_quarter")``), so the tests
+can prove that the right answer passes and typical wrong answers get a
+useful message. Labs (``check_function``) test a student's function on many
+inputs against rotlib. See :mod:`rotlib.exercises._core` for the rules.
 
 Notebooks import these lazily (``from rotlib.exercises import nb03``); ``import
 rotlib`` does not load them.
 """
 
-from ._core import Feedback, check_array, check_choice, check_rotation, not_answered, parse_numbers  # noqa: F401
+from ._core import (  # noqa: F401
+    Feedback, Note, check_array, check_choice, check_function, check_rotation, diagnose, not_answered,
+    parse_numbers, parse_scalar, predict, random_axis_angles, random_quaternions, solution_of, to_array,
+)

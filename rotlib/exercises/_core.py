@@ -1,8 +1,25 @@
-"""The checking machinery shared by every exercise module."""
+"""The checking machinery shared by every exercise module.
+
+The rules every checker follows (issue 7):
+
+- A wrong answer gets a *diagnosis* (what is wrong: transposed, degrees for
+  radians, wrong order, |q| for |q|^2, nlerp for slerp, ...) and a *hint*,
+  never the expected answer. A repeated wrong answer gets a stronger hint.
+- The solution shows only when asked for: ``nb07.solution("slerp_quarter")``.
+- Answers are parsed forgivingly: ``"1"`` is 1, ``"[0, 1, 0]"`` and lists are
+  arrays, ``"pi/2"`` is a number, the lecture's own words ("orientation
+  matrix") count as the textbook ones.
+- A *lab* (:func:`check_function`) runs the student's function on many random
+  and edge-case inputs against rotlib and reports the first input that fails,
+  naming the mistake when it matches a typical wrong implementation.
+"""
 
 from __future__ import annotations
 
 import html
+import inspect
+import re
+from collections import Counter
 
 import numpy as np
 
@@ -32,67 +49,364 @@ class Feedback:
         )
 
 
+class Note:
+    """A neutral message (a recorded prediction, a solution shown on request)."""
+
+    def __init__(self, title: str, message: str, code: str = ""):
+        self.title, self.message, self.code = title, message, code
+
+    def __bool__(self) -> bool:
+        return True
+
+    def __repr__(self) -> str:
+        return f"{self.title}: {self.message}" + (f"\n{self.code}" if self.code else "")
+
+    def _repr_html_(self) -> str:
+        code = f"<pre style='margin:4px 0 0 0'>{html.escape(self.code)}</pre>" if self.code else ""
+        return (f'<div style="background:#e8f0fe;padding:6px 10px;border-radius:4px">'
+                f"<b>{html.escape(self.title)}:</b> {html.escape(self.message)}{code}</div>")
+
+
 def not_answered(answer) -> bool:
     """True for the placeholders an exercise cell ships with (``None`` or ``...``)."""
     return answer is None or answer is Ellipsis
-
-
-def parse_numbers(answer, n: int, what: str, hint: str = ""):
-    """``(array, None)`` for an answer of ``n`` finite numbers, else ``(None, Feedback)`` saying what is wrong."""
-    try:
-        a = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        return None, Feedback(False, f"expected {what} as {n} numbers{hint}, got {type(answer).__name__}.")
-    if a.shape != (n,) or not np.isfinite(a).all():
-        return None, Feedback(False, f"expected {what}: {n} finite numbers{hint}, got shape {a.shape}.")
-    return a, None
 
 
 def _placeholder_feedback(what: str) -> Feedback:
     return Feedback(False, f"replace the placeholder (... or None) with {what}, then run the cell again.")
 
 
-def check_array(answer, expected, what: str, hint: str = "", atol: float = 1e-6) -> Feedback:
-    """Compare a numeric answer with the expected array; explain a mismatch."""
+# --- attempts and hints -------------------------------------------------------
+
+_ATTEMPTS: Counter = Counter()
+
+
+def _hint_for(key, hints) -> str:
+    """The hint for this wrong attempt: later attempts get later (stronger) hints."""
+    if not hints:
+        return ""
+    if isinstance(hints, str):
+        return hints
+    hints = list(hints)
+    n = _ATTEMPTS[key]
+    _ATTEMPTS[key] += 1
+    return hints[min(n, len(hints) - 1)]
+
+
+def wrong(message: str, hints=(), key=None) -> Feedback:
+    """A wrong answer: the diagnosis, then the hint for this attempt (``key`` counts attempts)."""
+    hint = _hint_for(key if key is not None else message, hints)
+    return Feedback(False, f"{message} Hint: {hint}" if hint else message)
+
+
+def right(message: str, key=None) -> Feedback:
+    if key is not None:
+        _ATTEMPTS.pop(key, None)
+    return Feedback(True, message)
+
+
+def predict(answer, question: str = "your prediction") -> Note | Feedback:
+    """Record a prediction before the view below is run (the view shows whether it holds)."""
+    if not_answered(answer):
+        return _placeholder_feedback(f"{question} (any guess: the point is to commit before you look)")
+    return Note("Prediction noted", f"{question}: {answer!r}. Now run the view below and see whether it holds; "
+                                    "then open 'Why?' under it.")
+
+
+# --- forgiving parsing -----------------------------------------------------------
+
+_PI = re.compile(r"^\s*([-+]?\s*\d*\.?\d*)\s*\*?\s*(?:pi|π)\s*(?:/\s*(\d+(?:\.\d*)?))?\s*$", re.IGNORECASE)
+_UNITS = re.compile(r"\s*(°|deg(rees?)?|rad(ians?)?)\s*$", re.IGNORECASE)
+
+
+def parse_scalar(text: str) -> float:
+    """``"1"``, ``"-0.5"``, ``"90°"``, ``"pi/2"``, ``"2π"``, ``"1e-3"`` as a float (``ValueError`` otherwise)."""
+    s = _UNITS.sub("", str(text).strip()).replace("−", "-")
+    try:
+        return float(s)
+    except ValueError:
+        pass
+    m = _PI.match(s)
+    if m:
+        k = m.group(1).replace(" ", "")
+        k = 1.0 if k in ("", "+") else -1.0 if k == "-" else float(k)
+        return k * np.pi / (float(m.group(2)) if m.group(2) else 1.0)
+    raise ValueError(f"cannot read {text!r} as a number")
+
+
+def to_array(answer) -> np.ndarray:
+    """A numeric answer as a float array: numbers, numpy arrays, nested lists, or text like ``"[0, 1, 0]"``."""
+    if isinstance(answer, str):
+        s = answer.strip()
+        if s.startswith(("[", "(")):
+            rows = re.findall(r"\[([^\[\]]*)\]", s[1:-1]) if s.count("[") > 1 else [s.strip("[]() ")]
+            parsed = [[parse_scalar(x) for x in re.split(r"[,\s]+", r.strip()) if x] for r in rows]
+            return np.asarray(parsed[0] if len(parsed) == 1 and s.count("[") <= 1 else parsed, dtype=float)
+        parts = [x for x in re.split(r"[,;\s]+", s) if x]
+        vals = [parse_scalar(x) for x in parts]
+        return np.asarray(vals[0] if len(vals) == 1 else vals, dtype=float)
+    if isinstance(answer, (list, tuple)):
+        return np.asarray([to_array(a) for a in answer], dtype=float)
+    return np.asarray(answer, dtype=float)
+
+
+def parse_numbers(answer, n, what: str, hint: str = ""):
+    """``(array, None)`` for an answer of ``n`` finite numbers (``n`` may be a shape), else ``(None, Feedback)``."""
+    shape = (n,) if isinstance(n, int) else tuple(n)
+    count = " x ".join(map(str, shape)) if len(shape) > 1 else str(shape[0])
+    try:
+        a = to_array(answer)
+    except (TypeError, ValueError):
+        return None, Feedback(False, f"expected {what} as {count} numbers{hint}, got {type(answer).__name__} "
+                                     f"{str(answer)[:40]!r}.")
+    if a.shape != shape or not np.isfinite(a).all():
+        why = "shape" if a.shape != shape else "non-finite values in shape"
+        return None, Feedback(False, f"expected {what}: {count} finite numbers{hint}, got {why} {a.shape}.")
+    return a, None
+
+
+# --- diagnosing a numeric answer ----------------------------------------------------
+
+def _close(a, b, atol):
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return a.shape == b.shape and bool(np.all(np.abs(a - b) <= atol))
+
+
+def diagnose(a, e, atol=1e-6, angle=False, rotation=False) -> str:
+    """What is wrong with ``a`` when ``e`` is right, in words, without giving ``e`` away."""
+    a, e = np.asarray(a, dtype=float), np.asarray(e, dtype=float)
+    if a.shape != e.shape:
+        return f"the shape is {a.shape}, but the answer has shape {e.shape}."
+    if not np.isfinite(a).all():
+        return "it contains nan or inf: a division by zero (sin θ = 0? |v| = 0?) or an arccos outside [-1, 1]."
+    if a.ndim == 2 and a.shape[0] == a.shape[1] and _close(a.T, e, atol):
+        return ("it is the transpose of the right matrix: rows and columns are swapped (the inverse rotation, "
+                "or the row-vector convention instead of the lecture's column vectors).")
+    if e.any() and _close(-a, e, atol):
+        return "every sign is flipped" + (": for a rotation matrix that is not even a rotation (det -1)." if
+                                         a.ndim == 2 else ".")
+    if angle or a.ndim <= 1:
+        if e.any() and _close(np.radians(a), e, max(atol, 1e-4)):
+            return "the numbers look like degrees; this answer is in radians (np.radians converts)."
+        if e.any() and _close(np.degrees(a), e, max(atol, 1e-3)):
+            return "the numbers look like radians; this answer is in degrees (np.degrees converts)."
+    if a.ndim == 0:
+        return "that is too large." if a > e else "that is too small."
+    if e.any() and a.any():
+        k = float(np.vdot(a, e) / np.vdot(e, e))
+        if abs(k) > 1e-9 and abs(k - 1) > 1e-6 and _close(a, k * e, atol * max(1.0, abs(k))):
+            return ("it is a multiple of the right answer, with the wrong length: check the normalization "
+                    "(divide by |q|^2, not |q|? a unit axis?).")
+    if rotation and a.ndim == 2 and a.shape == (3, 3):
+        err_orth = float(np.abs(a.T @ a - np.eye(3)).max())
+        if err_orth > 1e-6:
+            return f"it is not a rotation matrix: R^T R differs from I by up to {err_orth:.3g}."
+    if a.ndim == 2:
+        bad = np.argwhere(np.abs(a - e) > atol)
+        rows = sorted({int(i) for i, _ in bad})
+        cols = sorted({int(j) for _, j in bad})
+        return f"the entries in rows {rows}, columns {cols} are off; the others are right."
+    if a.ndim == 1 and a.size > 1:
+        bad = [int(i) for i in np.flatnonzero(np.abs(a - e) > atol)]
+        return f"components {bad} are off; the others are right."
+    return "that is not it."
+
+
+def check_array(answer, expected, what: str, hint="", atol: float = 1e-6, key=None, angle=False) -> Feedback:
+    """Compare a numeric answer with the expected array; a mismatch gets a diagnosis, never ``expected``."""
     if not_answered(answer):
         return _placeholder_feedback(what)
-    try:
-        a = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        return Feedback(False, f"expected {what} as numbers, got {type(answer).__name__}. {hint}".strip())
     e = np.asarray(expected, dtype=float)
-    if a.shape != e.shape:
-        return Feedback(False, f"expected {what} with shape {e.shape}, got shape {a.shape}. {hint}".strip())
-    err = float(np.max(np.abs(a - e))) if e.size else 0.0
-    if not np.isfinite(a).all() or err > atol:
-        return Feedback(
-            False,
-            f"{what} is off by up to {err:.3g} (tolerance {atol:g}). "
-            f"Expected {np.round(e, 4).tolist()}, got {np.round(a, 4).tolist()}. {hint}".strip(),
-        )
-    return Feedback(True, f"{what} matches.")
+    a, bad = parse_numbers(answer, e.shape if e.ndim else (), what) if e.ndim else (None, None)
+    if e.ndim == 0:
+        try:
+            a = to_array(answer)
+        except (TypeError, ValueError):
+            return Feedback(False, f"expected {what} as one number, got {type(answer).__name__} {str(answer)[:40]!r}.")
+        if a.shape != ():
+            return Feedback(False, f"expected {what} as one number, got shape {a.shape}.")
+    elif bad is not None:
+        return bad
+    if _close(a, e, atol):
+        return right(f"{what} matches.", key=key or what)
+    return wrong(f"{what}: {diagnose(a, e, atol, angle=angle)}", hint, key=key or what)
 
 
-def check_rotation(answer, expected, what: str, hint: str = "", atol: float = 1e-6) -> Feedback:
+def check_rotation(answer, expected, what: str, hint="", atol: float = 1e-6, key=None) -> Feedback:
     """Like :func:`check_array`, but a quaternion answer may differ by sign (q and -q are one rotation)."""
     if not_answered(answer):
         return _placeholder_feedback(what)
     e = np.asarray(expected, dtype=float)
     try:
-        a = np.asarray(answer, dtype=float)
+        a = to_array(answer)
     except (TypeError, ValueError):
-        return check_array(answer, expected, what, hint, atol)
+        return check_array(answer, expected, what, hint, atol, key=key)
     if e.shape[-1:] == (4,) and a.shape == e.shape and np.max(np.abs(a + e)) <= atol:
-        return Feedback(True, f"{what} matches (as -q, which is the same rotation).")
-    return check_array(answer, expected, what, hint, atol)
+        return right(f"{what} matches (as -q, which is the same rotation).", key=key or what)
+    return check_array(a, expected, what, hint, atol, key=key)
 
 
-def check_choice(answer, expected, what: str, explanation: str) -> Feedback:
-    """A multiple-choice / short-answer check; ``explanation`` teaches why."""
+# --- choices -----------------------------------------------------------------------
+
+#: The lecture's words and common variants, read as the canonical ones.
+SYNONYMS = {
+    "orientation matrix": "rotation matrix",
+    "rotation matrices": "rotation matrix",
+    "matrix": "rotation matrix",
+    "quaternions": "quaternion",
+    "unit quaternion": "quaternion",
+    "euler angles": "euler angle",
+    "fixed angles": "fixed angle",
+    "exponential map": "expmap",
+    "exp map": "expmap",
+    "rotation vector": "expmap",
+    "axis angle": "axis-angle",
+    "axis/angle": "axis-angle",
+    "axis and angle": "axis-angle",
+}
+
+
+def normalize_choice(s) -> str:
+    s = re.sub(r"\s+", " ", str(s).strip().lower().strip(".!\"'"))
+    s = s.replace("_", " ")
+    return SYNONYMS.get(s, s)
+
+
+def check_choice(answer, expected, what: str, explanation: str, wrong_explanations=None, hint="",
+                 options=None, key=None) -> Feedback:
+    """A multiple-choice / short-answer check.
+
+    ``explanation`` is shown for the right answer. A wrong option gets its own
+    entry of ``wrong_explanations`` (which must not name the right option) or
+    the ``hint``; an answer outside ``options`` is told the options.
+    """
     if not_answered(answer):
         return _placeholder_feedback(what)
-    norm = lambda s: str(s).strip().lower()  # noqa: E731
-    options = expected if isinstance(expected, (set, frozenset, list, tuple)) else {expected}
-    if norm(answer) in {norm(o) for o in options}:
-        return Feedback(True, explanation)
-    return Feedback(False, f"{answer!r} is not it. {explanation}")
+    accepted = expected if isinstance(expected, (set, frozenset, list, tuple)) else {expected}
+    accepted = {normalize_choice(o) for o in accepted}
+    given = normalize_choice(answer)
+    if given in accepted:
+        return right(explanation, key=key or what)
+    wrong_explanations = {normalize_choice(k): v for k, v in (wrong_explanations or {}).items()}
+    if given in wrong_explanations:
+        return wrong(f"{answer!r} is not it: {wrong_explanations[given]}", hint, key=key or what)
+    if options is not None and given not in {normalize_choice(o) for o in options}:
+        return Feedback(False, f"{answer!r} is not one of the options {list(options)}.")
+    return wrong(f"{answer!r} is not it.", hint, key=key or what)
+
+
+# --- labs: the student's function against rotlib's, on many inputs ---------------------
+
+def _fmt(x):
+    a = np.asarray(x, dtype=float) if not isinstance(x, str) else x
+    if isinstance(a, str):
+        return repr(a)
+    return np.array2string(np.round(a, 4), separator=", ", suppress_small=True).replace("\n", "")
+
+
+def function_source(fn) -> str:
+    """The source of a function defined in a notebook cell ('' when Python cannot find it)."""
+    try:
+        return inspect.getsource(fn)
+    except (OSError, TypeError):
+        return ""
+
+
+def check_function(fn, reference, inputs, what: str, wrong_impls=(), forbidden=(), hint="",
+                   atol: float = 1e-6, up_to_sign: bool = False, key=None) -> Feedback:
+    """Test the student's ``fn`` against ``reference`` on ``inputs`` (a list of argument tuples).
+
+    The first input where they disagree is reported with the student's output
+    (never the reference's). If ``fn`` agrees there with one of ``wrong_impls``
+    (pairs ``(function, message)``: the typical mistakes), that message names the
+    mistake; ``forbidden`` pairs ``(token, message)`` reject shortcuts found in
+    ``fn``'s source.
+    """
+    key = key or what
+    if not_answered(fn):
+        return _placeholder_feedback(what)
+    if not callable(fn):
+        return Feedback(False, f"expected a function (pass it by name, without calling it), got "
+                               f"{type(fn).__name__}.")
+    src = function_source(fn)
+    for token, message in forbidden:
+        if re.search(token, src):
+            return Feedback(False, message)
+    inputs = list(inputs)
+    for n, args in enumerate(inputs):
+        args = args if isinstance(args, tuple) else (args,)
+        shown = ", ".join(_fmt(x) for x in args)
+        try:
+            got = fn(*(np.copy(x) if isinstance(x, np.ndarray) else x for x in args))
+        except Exception as exc:  # the student's code: report it, do not crash the notebook
+            return wrong(f"{what} raised {type(exc).__name__}: {exc} for the input ({shown}).", hint, key=key)
+        if not_answered(got):
+            return _placeholder_feedback(f"the body of {what} (it must return a value)")
+        expected = np.asarray(reference(*args), dtype=float)
+        try:
+            g = to_array(got)
+        except (TypeError, ValueError):
+            return Feedback(False, f"{what} returned {type(got).__name__}, expected numbers, for ({shown}).")
+        if g.shape != expected.shape:
+            return Feedback(False, f"{what} returned shape {g.shape} for ({shown}); it should return shape "
+                                   f"{expected.shape}.")
+        if _close(g, expected, atol) or (up_to_sign and _close(-g, expected, atol)):
+            continue
+        for bad_fn, message in wrong_impls:
+            try:
+                b = np.asarray(bad_fn(*args), dtype=float)
+            except Exception:  # a typical mistake that crashes on this input is simply not this one
+                continue
+            if b.shape == g.shape and (_close(g, b, atol) or (up_to_sign and _close(-g, b, atol))):
+                return wrong(f"{what} fails on input {n + 1} of {len(inputs)}, ({shown}): {message}", hint, key=key)
+        return wrong(f"{what} fails on input {n + 1} of {len(inputs)}, ({shown}): it returned {_fmt(g)}; "
+                     f"{diagnose(g, expected, atol)}", hint, key=key)
+    return right(f"{what} agrees with rotlib on all {len(inputs)} inputs, edge cases included.", key=key)
+
+
+# --- solutions on request -------------------------------------------------------------
+
+def solution_of(module_globals, name: str | None = None) -> Note:
+    """``nbNN.solution("name")``: the reference solution of one exercise, shown only when asked for."""
+    names = sorted(k[len("solution_"):] for k, v in module_globals.items()
+                   if k.startswith("solution_") and callable(v))
+    if name is None or f"solution_{name}" not in module_globals:
+        known = ", ".join(repr(n) for n in names)
+        return Note("Solutions", f"ask for one of {known}, e.g. solution({names[0]!r})." if names else "none here.")
+    fn = module_globals[f"solution_{name}"]
+    code = function_source(fn)
+    try:
+        params = inspect.signature(fn).parameters
+    except (TypeError, ValueError):
+        params = {"x": None}
+    if params:
+        return Note(f"Solution of {name!r}", "a reference implementation:", code)
+    value = fn()
+    shown = _fmt(value) if not isinstance(value, (str, dict)) else repr(value)
+    return Note(f"Solution of {name!r}", f"{shown}, computed by", code)
+
+
+# --- inputs for labs ----------------------------------------------------------------------
+
+def random_quaternions(n: int = 40, seed: int = 0) -> list:
+    """Unit quaternions for a lab: the edges first (identity, half turns, tiny angles, w < 0), then random ones."""
+    rng = np.random.default_rng(seed)
+    edges = [np.array([1.0, 0, 0, 0]), np.array([0.0, 1, 0, 0]), np.array([0.0, 0, 1, 0]), np.array([0.0, 0, 0, 1]),
+             np.array([np.cos(5e-7), np.sin(5e-7), 0, 0]), np.array([-0.5, 0.5, -0.5, 0.5])]
+    rand = rng.normal(size=(max(n - len(edges), 0), 4))
+    rand /= np.linalg.norm(rand, axis=1, keepdims=True)
+    return edges + list(rand)
+
+
+def random_axis_angles(n: int = 40, seed: int = 0, unit_axis: bool = True) -> list:
+    """``(axis, angle)`` pairs in radians: angle 0, tiny, pi and near pi first, then random axes and angles."""
+    rng = np.random.default_rng(seed)
+    out = [(np.array([0.0, 0, 1]), 0.0), (np.array([1.0, 0, 0]), 1e-8), (np.array([0.0, 1, 0]), np.pi),
+           (np.array([0.6, 0, 0.8]), np.pi - 1e-6), (np.array([0.0, 0, 1]), -np.pi / 2)]
+    for _ in range(max(n - len(out), 0)):
+        a = rng.normal(size=3)
+        a /= np.linalg.norm(a)
+        if not unit_axis:
+            a *= rng.uniform(0.2, 3.0)
+        out.append((a, float(rng.uniform(-np.pi, np.pi))))
+    return out

@@ -152,9 +152,12 @@ class PlayControl:
     def value(self):
         return self.slider.value
 
-    def observe(self, fn):
-        """Call ``fn(value)`` whenever the frame changes (from Play or the slider)."""
-        self.slider.observe(lambda change: fn(change["new"]), names="value")
+    def observe(self, fn, call_now=False):
+        """Call ``fn(value)`` whenever the frame changes (from Play or the slider).
+
+        Like :func:`link` (which it uses), a second call replaces the first.
+        """
+        return link([self], fn, call_now=call_now)
 
 
 def play_control(n_frames=101, interval=40, description="t", **kw) -> PlayControl:
@@ -162,21 +165,55 @@ def play_control(n_frames=101, interval=40, description="t", **kw) -> PlayContro
     return PlayControl(min=0, max=int(n_frames) - 1, interval=interval, description=description, **kw)
 
 
-def link(controls, fn, call_now=True):
+class Link:
+    """One callback observing the ``value`` of a few controls (see :func:`link`)."""
+
+    def __init__(self, sources, fn):
+        self.sources, self.fn = list(sources), fn
+
+    def __call__(self, _change=None):
+        return self.fn(*(s.value for s in self.sources))
+
+    def _connect(self):
+        for s in self.sources:
+            s.observe(self, names="value")
+            s._rotlib_link = self
+
+    def unlink(self):
+        """Stop observing every control of this link."""
+        for s in self.sources:
+            try:
+                s.unobserve(self, names="value")
+            except ValueError:  # already gone
+                pass
+            if getattr(s, "_rotlib_link", None) is self:
+                s._rotlib_link = None
+
+
+def link(controls, fn, call_now=True) -> Link:
     """Call ``fn(*values)`` with the controls' current values whenever any of them changes.
 
     ``link([a, b, c], lambda a, b, c: gimbal.set_angles(*np.radians([a, b, c])))``.
     ``call_now`` runs it once immediately so the picture matches the sliders.
+
+    A control has at most one such callback: linking it again (a re-run cell,
+    an edited callback) first removes the earlier link from *all* of that
+    link's controls, so the old callback can neither fire twice nor keep
+    drawing with stale values. To drive two things from one control, do both
+    in one callback.
     """
     if isinstance(controls, widgets.Widget) or hasattr(controls, "slider"):
         controls = [controls]
     sources = [c.slider if isinstance(c, PlayControl) else c for c in controls]
-
-    def update(_change=None):
-        fn(*(s.value for s in sources))
-
     for s in sources:
-        s.observe(update, names="value")
+        if not isinstance(s, widgets.ValueWidget) and not hasattr(s, "value"):
+            raise ValueError(f"Expected controls with a .value (sliders, dropdowns, play_control), got "
+                             f"{type(s).__name__}")
+        old = getattr(s, "_rotlib_link", None)
+        if old is not None:
+            old.unlink()
+    handle = Link(sources, fn)
+    handle._connect()
     if call_now:
-        update()
-    return update
+        handle()
+    return handle
