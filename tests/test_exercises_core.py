@@ -1,0 +1,190 @@
+"""The checking machinery every exercise shares (rotlib.exercises._core, issue 7 part 3).
+
+A wrong answer gets a diagnosis and a hint, never the expected answer; hints
+grow stronger on repeated attempts; solutions show only on request; answers
+are parsed forgivingly; labs report the first failing input and name typical
+mistakes.
+"""
+
+import importlib
+
+import numpy as np
+import pytest
+
+import rotlib as rl
+from helpers import assert_no_leak
+from rotlib.exercises import _core as core
+
+MODULES = [f"nb{n:02d}" for n in range(1, 11)]
+
+
+def _own(mod, prefix):
+    """The module's own functions starting with ``prefix`` (not the ones it imports from _core)."""
+    return sorted(k for k in dir(mod) if k.startswith(prefix) and callable(getattr(mod, k))
+                  and getattr(getattr(mod, k), "__module__", None) == mod.__name__)
+
+R = rl.axis_angle_to_matrix([0.3, -0.5, 0.8], 1.1)
+
+
+@pytest.mark.parametrize("text, value", [("1", 1.0), (" -0.5 ", -0.5), ("90°", 90.0), ("pi/2", np.pi / 2),
+                                         ("2π", 2 * np.pi), ("-pi", -np.pi), ("1e-3", 1e-3), ("45 deg", 45.0)])
+def test_parse_scalar_reads_numbers_as_students_type_them(text, value):
+    assert core.parse_scalar(text) == pytest.approx(value)
+
+
+def test_to_array_reads_lists_and_text_as_arrays():
+    np.testing.assert_array_equal(core.to_array("[1, 0, 0]"), [1, 0, 0])
+    np.testing.assert_array_equal(core.to_array("0 1 0"), [0, 1, 0])
+    np.testing.assert_array_equal(core.to_array("[[1, 0], [0, 1]]"), np.eye(2))
+    np.testing.assert_array_equal(core.to_array([1, "2", 3.0]), [1, 2, 3])
+    with pytest.raises(ValueError):
+        core.to_array("one")
+
+
+def test_parse_numbers_names_the_shape_it_expected_and_got():
+    a, bad = core.parse_numbers("[1, 2, 3]", 3, "v")
+    assert bad is None and a.tolist() == [1, 2, 3]
+    a, bad = core.parse_numbers([1, 2], 3, "v")
+    assert a is None and "3 finite numbers" in bad.message and "(2,)" in bad.message
+    a, bad = core.parse_numbers("abc", (3, 3), "R")
+    assert a is None and "3 x 3" in bad.message
+
+
+def test_check_array_accepts_a_string_one_for_one():
+    assert core.check_array("1", 1, "n")
+
+
+@pytest.mark.parametrize("answer, words", [
+    (R.T, "transpose"),
+    (-R, "sign"),
+    (2 * R, "multiple"),
+    (R + np.diag([0, 0.3, 0]), "rows [1]"),
+])
+def test_check_array_diagnoses_a_matrix_without_showing_it(answer, words):
+    fb = core.check_array(answer, R, "R")
+    assert words in fb.message
+    assert_no_leak(fb, R)
+
+
+def test_check_array_detects_degrees_given_for_radians_and_back():
+    assert "degrees" in core.check_array(90, np.pi / 2, "angle").message
+    assert "radians" in core.check_array(np.pi / 2, 90, "angle in degrees").message
+    assert_no_leak(core.check_array(90, np.pi / 2, "angle"), np.pi / 2)
+
+
+def test_check_array_says_too_large_or_small_for_a_number_without_the_number():
+    fb = core.check_array(47, 48, "the count")
+    assert "too small" in fb.message
+    assert_no_leak(fb, 48)
+
+
+def test_check_rotation_accepts_minus_q():
+    q = rl.matrix_to_quat(R)
+    assert core.check_rotation(-q, q, "q")
+    assert_no_leak(core.check_rotation(q[[0, 2, 1, 3]], q, "q"), q)
+
+
+def test_repeated_wrong_answers_get_stronger_hints():
+    key = "test-hints-grow"
+    msgs = [core.check_array(0.0, 1.5, "x", hint=["look again", "use the formula", "last hint"], key=key).message
+            for _ in range(4)]
+    assert "look again" in msgs[0] and "use the formula" in msgs[1] and "last hint" in msgs[2] and "last hint" in msgs[3]
+    assert core.check_array(1.5, 1.5, "x", key=key)
+    assert "look again" in core.check_array(0.0, 1.5, "x", hint=["look again", "b"], key=key).message
+
+
+def test_check_choice_reads_the_lectures_words_and_explains_a_wrong_option_without_naming_the_right_one():
+    assert core.check_choice("Orientation Matrix", "rotation matrix", "what", "yes")
+    fb = core.check_choice("euler angles", "quaternion", "what", "right",
+                           wrong_explanations={"euler angle": "they lock at 90 degrees"})
+    assert "lock" in fb.message
+    assert_no_leak(fb, "quaternion")
+    fb = core.check_choice("banana", "middle", "where", "right", options=["start", "middle", "end"])
+    assert "options" in fb.message
+
+
+def _double(x):
+    return 2 * x
+
+
+def test_lab_reports_first_failing_input_and_names_a_typical_mistake():
+    inputs = [(1.0,), (2.0,), (3.0,)]
+    ref = _double
+    assert core.check_function(_double, ref, inputs, "f")
+    fb = core.check_function(lambda x: x + x if x < 2 else 3 * x, ref, inputs, "f",
+                             wrong_impls=[(lambda x: 3 * x, "you tripled it")])
+    assert "input 2 of 3" in fb.message and "tripled" in fb.message
+    fb = core.check_function(lambda x: x, ref, inputs, "f")
+    assert "input 1 of 3" in fb.message and "returned 1." in fb.message
+    assert_no_leak(fb, 2.0)
+
+
+def test_lab_reports_an_exception_with_its_input_and_rejects_a_forbidden_shortcut():
+    def crashes(x):
+        raise ZeroDivisionError("division by zero")
+
+    fb = core.check_function(crashes, _double, [(0.0,)], "f")
+    assert "ZeroDivisionError" in fb.message and "(0.)" in fb.message
+
+    def shortcut(x):
+        return rl.quat_identity() * 0 + 2 * x  # uses the library
+
+    fb = core.check_function(shortcut, _double, [(1.0,)], "f", forbidden=[(r"rl\.quat_identity", "no rotlib")])
+    assert not fb and fb.message == "no rotlib"
+    assert "function" in core.check_function(3, _double, [(1.0,)], "f").message
+
+
+def test_lab_names_a_wrong_shape():
+    fb = core.check_function(lambda x: [x, x], _double, [(1.0,)], "f")
+    assert "shape (2,)" in fb.message
+
+
+def test_lab_inputs_start_with_the_edge_cases():
+    qs = core.random_quaternions(30)
+    assert len(qs) == 30 and np.allclose(qs[0], [1, 0, 0, 0]) and any(q[0] < 0 for q in qs)
+    assert np.allclose(np.linalg.norm(qs, axis=1), 1)
+    pairs = core.random_axis_angles(30)
+    angles = [a for _, a in pairs]
+    assert 0.0 in angles and np.pi in angles and min(abs(a) for a in angles if a) < 1e-6
+
+
+def test_predict_records_a_guess_and_asks_for_one():
+    assert "noted" in repr(core.predict(30, "the angle")).lower()
+    assert not core.predict(..., "the angle")
+
+
+def test_solution_is_shown_only_on_request_with_its_code():
+    def solution_x():
+        return 42
+
+    note = core.solution_of({"solution_x": solution_x}, "x")
+    assert "42" in repr(note) and "def solution_x" in repr(note)
+    assert "'x'" in repr(core.solution_of({"solution_x": solution_x}))
+
+
+@pytest.mark.parametrize("name", MODULES)
+def test_every_exercise_module_has_a_solution_on_request_for_each_checker(name):
+    mod = importlib.import_module(f"rotlib.exercises.{name}")
+    checks = [k[len("check_"):] for k in _own(mod, "check_")]
+    assert checks, f"{name}: no checkers"
+    missing = [c for c in checks if not hasattr(mod, f"solution_{c}")]
+    assert not missing, f"{name}: checkers without a solution_: {missing}"
+    assert callable(getattr(mod, "solution", None)), f"{name}: no solution(name) for students"
+    for c in checks:
+        assert "Solution" in repr(mod.solution(c)), f"{name}.solution({c!r})"
+
+
+@pytest.mark.parametrize("name", MODULES)
+def test_every_checker_asks_for_an_answer_when_given_the_placeholder(name):
+    mod = importlib.import_module(f"rotlib.exercises.{name}")
+    for c in _own(mod, "check_"):
+        fb = getattr(mod, c)(...)
+        assert not fb and "placeholder" in fb.message, f"{name}.{c}(...): {fb!r}"
+
+
+@pytest.mark.parametrize("name", MODULES)
+def test_every_section_has_a_lab(name):
+    mod = importlib.import_module(f"rotlib.exercises.{name}")
+    import inspect
+    labs = [k for k in _own(mod, "solution_") if inspect.signature(getattr(mod, k)).parameters]
+    assert labs, f"{name}: no implement-it lab (a solution_ that takes arguments)"
