@@ -307,19 +307,91 @@ def collect_kernel_wheels(cache, work):
 
 # --------------------------------------------------------------------------- pyodide
 
+#: Subresource Integrity of the npm package ``pyodide`` per version (``npm view pyodide@V dist.integrity``).
+#: Every tarball, fetched by npm or by this script, must match before anything is read from it.
+NPM_INTEGRITY = {
+    "314.0.6": "sha512-BKDTJyIqFxC4BExLqeRS3f5xvXZIjOt8C3zGLN/Cc7tFxSwvKVhVkchQQ2AGLOtR4YrVOIFxbV8poyDOOmWwxQ==",
+}
+
+
+def sri_of(path, algorithm="sha512"):
+    """The Subresource Integrity string (``sha512-<base64>``) of a file."""
+    h = hashlib.new(algorithm)
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return f"{algorithm}-{base64.b64encode(h.digest()).decode()}"
+
+
+def integrity_ok(path, version):
+    expected = NPM_INTEGRITY.get(version)
+    if expected is None:
+        raise BuildError(f"no pinned integrity for the npm package pyodide@{version}: add "
+                         f"`npm view pyodide@{version} dist.integrity` to NPM_INTEGRITY in site/build.py")
+    return sri_of(path, expected.split("-", 1)[0]) == expected
+
+
+def npm_registry():
+    """The npm registry to fetch from without npm: $NPM_CONFIG_REGISTRY, else a ``registry=`` line
+    of the project's or the user's .npmrc (the same settings npm reads)."""
+    for var in ("NPM_CONFIG_REGISTRY", "npm_config_registry"):
+        if os.environ.get(var):
+            return os.environ[var].rstrip("/") + "/"
+    for rc in (REPO / ".npmrc", Path.home() / ".npmrc"):
+        if rc.is_file():
+            m = re.search(r"^\s*registry\s*=\s*(\S+)", rc.read_text(), re.M)
+            if m:
+                return m.group(1).rstrip("/") + "/"
+    return None
+
+
+def fetch_npm_tarball(name, version, dest, registry):
+    """Download ``name@version`` from an npm registry the way npm does (``<registry><name>/-/<name>-<v>.tgz``)."""
+    import urllib.request
+
+    url = urllib.parse.urljoin(registry, f"{name}/-/{name}-{version}.tgz")
+    log(f"fetching {url} (no npm needed) ...")
+    tmp = dest.with_suffix(".part")
+    try:
+        with urllib.request.urlopen(url, timeout=120) as r, open(tmp, "wb") as f:
+            shutil.copyfileobj(r, f)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise BuildError(f"could not fetch {url}: {exc}. Check the network, set NPM_CONFIG_REGISTRY, "
+                         "or pass --pyodide-dir/--pyodide-tarball") from exc
+    tmp.replace(dest)
+
+
 def npm_pyodide_tarball(version, cache):
-    """The npm package ``pyodide@version`` (core files and pyodide-lock.json), cached."""
+    """The npm package ``pyodide@version`` (core files and pyodide-lock.json), cached and integrity-checked.
+
+    With npm on the PATH, ``npm pack`` fetches it; without, this script downloads it from the npm
+    registry itself (:func:`npm_registry`). Either way it must match :data:`NPM_INTEGRITY`.
+    """
     dest = cache / "npm"
     dest.mkdir(parents=True, exist_ok=True)
     tgz = dest / f"pyodide-{version}.tgz"
+    if tgz.exists() and not integrity_ok(tgz, version):
+        log(f"{tgz} does not match its pinned integrity; fetching it again")
+        tgz.unlink()
     if not tgz.exists():
         npm = shutil.which("npm")
-        if not npm:
-            raise BuildError("npm is needed to fetch the npm package 'pyodide' (its lock file and "
-                             "core files); install Node.js/npm or pass --pyodide-dir/--pyodide-tarball")
-        run([npm, "pack", f"pyodide@{version}", "--pack-destination", dest, "--silent"])
+        registry = None if npm else npm_registry()
+        if npm:
+            run([npm, "pack", f"pyodide@{version}", "--pack-destination", dest, "--silent"])
+        elif registry:
+            fetch_npm_tarball("pyodide", version, tgz, registry)
+        else:
+            raise BuildError("fetching the npm package 'pyodide' needs npm or an npm registry: set "
+                             "NPM_CONFIG_REGISTRY (or a registry= line in .npmrc), install Node.js/npm, "
+                             "or pass --pyodide-dir/--pyodide-tarball")
     if not tgz.exists():
         raise BuildError(f"npm pack pyodide@{version} did not produce {tgz}")
+    if not integrity_ok(tgz, version):
+        got = sri_of(tgz)
+        tgz.unlink()
+        raise BuildError(f"the npm package pyodide@{version} failed its integrity check: expected "
+                         f"{NPM_INTEGRITY[version]}, got {got}; the file was removed")
     return tgz
 
 

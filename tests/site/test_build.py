@@ -185,3 +185,64 @@ def test_build_refuses_a_pyodide_of_another_version(tmp_path):
     (fake / "pyodide-lock.json").write_text('{"info": {}, "packages": {}}')
     with pytest.raises(RuntimeError, match=r"version 0\.1\.0.*targets"):
         build_site(tmp_path / "_output", "--pyodide-dir", str(fake))
+
+
+# --- issue 12 part 5: no Node.js needed to build the site --------------------------
+
+def _load_build_module():
+    """site/build.py by path (a folder named `site` cannot be imported as a package)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("rotlib_site_build", REPO / "site" / "build.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _registry_from_npm():
+    import shutil
+    import subprocess
+
+    npm = shutil.which("npm")
+    assert npm, "this test needs npm once, to learn the registry URL it then fetches from without npm"
+    return subprocess.run([npm, "config", "get", "registry"], capture_output=True, text=True, check=True).stdout.strip()
+
+
+def test_pyodide_npm_package_is_fetched_without_npm_and_checked_against_its_integrity(tmp_path, monkeypatch):
+    build = _load_build_module()
+    monkeypatch.setenv("NPM_CONFIG_REGISTRY", _registry_from_npm())
+    real_which = build.shutil.which
+    monkeypatch.setattr(build.shutil, "which", lambda name: None if name == "npm" else real_which(name))
+    version = pyodide_version()
+    tgz = build.npm_pyodide_tarball(version, tmp_path)
+    assert build.sri_of(tgz) == build.NPM_INTEGRITY[version]
+    with tarfile.open(tgz) as t:
+        assert json.load(t.extractfile("package/package.json"))["version"] == version
+
+
+def test_a_tampered_pyodide_tarball_is_refetched_and_a_wrong_pin_is_refused(tmp_path, monkeypatch):
+    build = _load_build_module()
+    monkeypatch.setenv("NPM_CONFIG_REGISTRY", _registry_from_npm())
+    real_which = build.shutil.which
+    monkeypatch.setattr(build.shutil, "which", lambda name: None if name == "npm" else real_which(name))
+    version = pyodide_version()
+    (tmp_path / "npm").mkdir()
+    (tmp_path / "npm" / f"pyodide-{version}.tgz").write_bytes(b"not the package")
+    tgz = build.npm_pyodide_tarball(version, tmp_path)      # the bad cache entry is replaced
+    assert build.integrity_ok(tgz, version)
+    tgz.unlink()
+    monkeypatch.setitem(build.NPM_INTEGRITY, version, "sha512-" + "A" * 86 + "==")
+    with pytest.raises(build.BuildError, match="failed its integrity check"):
+        build.npm_pyodide_tarball(version, tmp_path)
+    assert not tgz.exists()
+
+
+def test_without_npm_or_a_registry_the_build_says_what_to_do(tmp_path, monkeypatch):
+    build = _load_build_module()
+    for var in ("NPM_CONFIG_REGISTRY", "npm_config_registry"):
+        monkeypatch.delenv(var, raising=False)
+    monkeypatch.setenv("HOME", str(tmp_path))
+    monkeypatch.setattr(build, "REPO", tmp_path)
+    monkeypatch.setattr(build.shutil, "which", lambda name: None)
+    with pytest.raises(build.BuildError, match="NPM_CONFIG_REGISTRY"):
+        build.npm_pyodide_tarball(pyodide_version(), tmp_path)
