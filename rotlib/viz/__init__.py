@@ -42,9 +42,14 @@ Widgets (``rotlib.viz.widgets``, ipywidgets)
     ``out = readout()``: ``out.show_matrix(M)``, ``out.show_quat(q)``,
     ``out.show_angles(deg, names)``, ``out.show_vector(v)``, ``out.show(R=R, q=q)``.
     ``layout(view, [sliders...], out)`` view left, controls and numbers right.
-    ``p = play_control(n_frames=101, interval=40)`` Play + slider jslinked in the
-    browser; ``p.observe(fn)`` calls ``fn(frame)``.
-    ``link([s1, s2], fn)`` calls ``fn(s1.value, s2.value)`` now and on every change.
+    ``p = play_control(n_frames=101, interval=40)`` a play/pause button and a frame
+    slider; ``p.observe(fn)`` calls ``fn(frame)``. Play records the linked callback
+    over every frame once and three.js plays it (no kernel message per frame); the
+    slider scrubs through Python.
+    ``link([s1, s2], fn)`` calls ``fn(s1.value, s2.value)`` now and on every change;
+    linking a control again replaces its earlier link (re-run cells stack nothing).
+    ``bake(fn, frames, interval_ms)`` (``rotlib.viz.animation``): ``fn(frame)``'s
+    changes to three.js objects as keyframe tracks, one AnimationAction per scene.
 
 Conversions and geometry (numpy only)
     ``to_threejs_quaternion(q)`` ``[w, x, y, z] -> (x, y, z, w)``;
@@ -114,6 +119,10 @@ _LAZY = {
     "PlayControl": "widgets",
     "play_control": "widgets",
     "link": "widgets",
+    "Link": "widgets",
+    # browser-side playback of a callback's frames
+    "bake": "animation",
+    "Baked": "animation",
     # SVG plots
     "svg_line_plot": "plot",
     "LinePlot": "plot",

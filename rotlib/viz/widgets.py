@@ -4,9 +4,10 @@ Sliders show degrees (what students read on the slides); pass
 ``np.radians(value)`` to rotlib. The readout formats matrices, quaternions,
 vectors and angles as small HTML tables, updated in place.
 
-Animations run in the browser: :func:`play_control` links an
-``ipywidgets.Play`` to a slider with ``jslink`` (client side), so the front
-end drives the frames; Python only answers each slider change.
+Animations run in the browser: a :func:`play_control` linked to a callback
+records the callback over every frame when Play is pressed and three.js plays
+the recording (:mod:`rotlib.viz.animation`); Python only answers slider
+moves (scrubbing), one update each.
 """
 
 from __future__ import annotations
@@ -131,19 +132,36 @@ def layout(view, controls=(), readout=None):
 
 
 class PlayControl:
-    """An ``ipywidgets.Play`` jslinked to an IntSlider: the browser runs the clock.
+    """Play runs in the browser; the slider scrubs through Python.
 
-    ``.play``, ``.slider`` (observe it, or call ``.observe(fn)`` with
-    ``fn(value)``), ``.value``, ``.widget`` (an HBox of the two).
+    ``.button`` (play/pause): pressing it records the linked callback over
+    every frame once (:func:`rotlib.viz.animation.bake`) and three.js plays the
+    clip, so Python sends no update while it runs. ``.slider`` scrubs frame by
+    frame through Python (pythreejs cannot draw an action's ``time`` set while
+    paused, see :mod:`rotlib.viz.animation`). On pause the slider jumps to the
+    frame on screen and the callback runs once, so readouts catch up.
+
+    A callback that changes what tracks cannot replay (geometry) plays through
+    Python instead: ``.play``, an ``ipywidgets.Play`` jslinked to the slider
+    (``.status`` says so). ``.value`` is the frame; ``.widget`` the controls.
     """
 
     def __init__(self, min=0, max=100, step=1, interval=40, value=0, description="t", loop=True):
-        self.play = widgets.Play(value=value, min=min, max=max, step=step, interval=interval, repeat=loop,
-                                 description=description)
+        self.interval, self.loop = int(interval), bool(loop)
         self.slider = widgets.IntSlider(value=value, min=min, max=max, step=step, description=description,
                                         continuous_update=True)
+        self.play = widgets.Play(value=value, min=min, max=max, step=step, interval=interval, repeat=loop,
+                                 description=description, layout=widgets.Layout(display="none"))
         self.link = widgets.jslink((self.play, "value"), (self.slider, "value"))
-        self.widget = widgets.HBox([self.play, self.slider])
+        self.button = widgets.ToggleButton(value=False, icon="play", tooltip="play (in the browser)",
+                                           layout=widgets.Layout(width="44px"))
+        self.status = widgets.HTML("", layout=widgets.Layout(margin="0 0 0 6px"))
+        self.widget = widgets.HBox([self.button, self.play, self.slider, self.status])
+        self.button.observe(self._on_button, names="value")
+        self._link = None
+        self._baked = None
+        self._dirty = True
+        self.bakes = 0  # how often the frames were recorded (a test and a benchmark read it)
 
     def _repr_mimebundle_(self, **kwargs):
         return self.widget._repr_mimebundle_(**kwargs)
@@ -152,12 +170,79 @@ class PlayControl:
     def value(self):
         return self.slider.value
 
+    @property
+    def playing(self) -> bool:
+        return bool(self.button.value)
+
     def observe(self, fn, call_now=False):
-        """Call ``fn(value)`` whenever the frame changes (from Play or the slider).
+        """Call ``fn(value)`` whenever the frame changes (from the slider, or on pause).
 
         Like :func:`link` (which it uses), a second call replaces the first.
         """
         return link([self], fn, call_now=call_now)
+
+    # -- the browser clock --------------------------------------------------------
+
+    def _frames(self):
+        return range(self.slider.min, self.slider.max + 1, self.slider.step)
+
+    def _bake(self):
+        from .animation import bake
+
+        handle, slider = self._link, self.slider
+        if self._baked is not None:
+            for a in self._baked.actions:
+                a.unobserve(self._on_time, names="time")
+                a.stop()
+        self._baked = bake(lambda f: handle.fn(*(f if s is slider else s.value for s in handle.sources)),
+                           self._frames(), self.interval, self.loop, restore=slider.value)
+        self.bakes += 1
+        self._dirty = False
+        if self._baked.actions:
+            self._baked.actions[0].observe(self._on_time, names="time")
+
+    def _start(self):
+        if self._link is None:
+            return
+        if self._dirty or self._baked is None:
+            self._bake()
+        if self._baked.unbakeable or not self._baked.actions:
+            why = "; ".join(self._baked.unbakeable) or "nothing in a 3D view changes"
+            self.status.value = f"<small>plays through Python ({html.escape(why)})</small>"
+            self.play.playing = True
+            return
+        self.status.value = ""
+        self._baked.play(start=(slider_index := (self.slider.value - self.slider.min) // self.slider.step)
+                         * self.interval / 1000.0)
+        self._started_at = slider_index
+
+    def _on_button(self, change):
+        self.button.icon = "pause" if change["new"] else "play"
+        if change["new"]:
+            self._start()
+            return
+        if self.play.playing:
+            self.play.playing = False
+        elif self._baked is not None:
+            self._baked.pause()  # the browser sends the action's time back: see _on_time
+
+    def _on_time(self, change):
+        if self.playing or self._baked is None:
+            return
+        frames = self._frames()
+        k = int(round(float(change["new"]) * 1000.0 / self.interval))
+        k = k % len(frames) if self.loop else min(max(k, 0), len(frames) - 1)
+        if self.slider.value != frames[k]:
+            self.slider.value = frames[k]  # runs the callback through the link
+        elif self._link is not None:
+            self._link()
+        self._baked.resync()
+
+    def _invalidate(self):
+        """Another control of the link changed: the recorded frames are stale."""
+        self._dirty = True
+        if self.playing and not self.play.playing:
+            self._start()
 
 
 def play_control(n_frames=101, interval=40, description="t", **kw) -> PlayControl:
@@ -168,16 +253,23 @@ def play_control(n_frames=101, interval=40, description="t", **kw) -> PlayContro
 class Link:
     """One callback observing the ``value`` of a few controls (see :func:`link`)."""
 
-    def __init__(self, sources, fn):
-        self.sources, self.fn = list(sources), fn
+    def __init__(self, sources, fn, players=()):
+        self.sources, self.fn, self.players = list(sources), fn, list(players)
 
-    def __call__(self, _change=None):
+    def __call__(self, change=None):
+        if change is not None:
+            owner = change.get("owner") if isinstance(change, dict) else getattr(change, "owner", None)
+            for p in self.players:
+                if owner is not p.slider:
+                    p._invalidate()
         return self.fn(*(s.value for s in self.sources))
 
     def _connect(self):
         for s in self.sources:
             s.observe(self, names="value")
             s._rotlib_link = self
+        for p in self.players:
+            p._link, p._dirty = self, True
 
     def unlink(self):
         """Stop observing every control of this link."""
@@ -188,6 +280,9 @@ class Link:
                 pass
             if getattr(s, "_rotlib_link", None) is self:
                 s._rotlib_link = None
+        for p in self.players:
+            if p._link is self:
+                p._link = None
 
 
 def link(controls, fn, call_now=True) -> Link:
@@ -212,7 +307,7 @@ def link(controls, fn, call_now=True) -> Link:
         old = getattr(s, "_rotlib_link", None)
         if old is not None:
             old.unlink()
-    handle = Link(sources, fn)
+    handle = Link(sources, fn, players=[c for c in controls if isinstance(c, PlayControl)])
     handle._connect()
     if call_now:
         handle()

@@ -1,0 +1,213 @@
+"""Play in the browser: a view's frames computed once in Python, played by three.js.
+
+A notebook animates a view by a callback ``fn(frame)`` that poses rotlib.viz
+objects (``body.set_quaternion``, ``trail.set_current``, ``chain.set_transforms``,
+``gimbal.set_angles``, ...). Called per frame from a Play control, that is one
+kernel round trip per frame and per message, which stutters in the browser's
+Pyodide kernel. :func:`bake` instead calls ``fn`` for every frame *once*, with
+every widget's sync held (nothing is sent while it records), reads back what
+changed on each three.js object (quaternion, position, scale, visibility, the
+matrix of objects placed by matrix, material colours and opacity) and turns
+each changing property into a keyframe track: one ``AnimationClip`` per
+scene, played by an ``AnimationMixer`` in the browser. While it plays, Python
+sends nothing.
+
+What cannot be baked: a callback that rewrites geometry (``trail.set_path``,
+``cone.set_limits``, an ``Arrow`` whose length changes is fine: that is a
+scale). :func:`bake` reports such changes (``Baked.unbakeable``) so the caller
+can fall back to Python-driven frames.
+
+Why not scrub with the action's ``time``: pythreejs's ``AnimationActionModel``
+advances its mixer only in ``animateFrame``, which runs on ``play()`` and on the
+scene's ``afterRender`` while playing (js/src/animation/AnimationAction.js); a
+``time`` set while paused is stored but not drawn. So a slider scrubs through
+Python (one update per slider move), and Play runs in the browser.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+
+import numpy as np
+import pythreejs as three
+from ipywidgets.widgets.widget import _instances
+
+__all__ = ["Baked", "bake"]
+
+_VECTOR_PROPS = ("position", "scale")
+_MATERIAL_COLOURS = ("color", "emissive")
+
+
+def _walk(obj, seen):
+    if id(obj) in seen or not isinstance(obj, three.Object3D):
+        return
+    seen.add(id(obj))
+    yield obj
+    for child in obj.children:
+        yield from _walk(child, seen)
+
+
+def _scenes():
+    return [w for w in list(_instances.values()) if isinstance(w, three.Scene)]
+
+
+def _colour(value):
+    """A three.js colour trait ('#rrggbb', 'red' is not supported here) as rgb floats."""
+    s = str(value)
+    if s.startswith("#") and len(s) == 7:
+        return tuple(int(s[i:i + 2], 16) / 255.0 for i in (1, 3, 5))
+    return None
+
+
+def _geometry_print(obj):
+    geometry = getattr(obj, "geometry", None)
+    attrs = getattr(geometry, "attributes", None)
+    if not attrs:
+        return None
+    h = hashlib.blake2b(digest_size=8)
+    for name in sorted(attrs):
+        arr = getattr(attrs[name], "array", None)
+        if arr is not None:
+            h.update(np.ascontiguousarray(arr).tobytes())
+    return h.hexdigest()
+
+
+def _snapshot(scenes):
+    """Per scene, per object: the animatable properties as tuples of floats (and a geometry fingerprint)."""
+    out = {}
+    seen = set()
+    for scene in scenes:
+        for obj in _walk(scene, seen):
+            if obj is scene:
+                continue
+            props = {"quaternion": tuple(obj.quaternion), "visible": bool(obj.visible)}
+            for p in _VECTOR_PROPS:
+                props[p] = tuple(getattr(obj, p))
+            if not obj.matrixAutoUpdate:
+                props["matrix"] = tuple(obj.matrix)
+            material = getattr(obj, "material", None)
+            if isinstance(material, three.Material):
+                for c in _MATERIAL_COLOURS:
+                    if c in material.trait_names():
+                        rgb = _colour(getattr(material, c))
+                        if rgb is not None:
+                            props[f"material.{c}"] = rgb
+                props["material.opacity"] = (float(material.opacity),)
+            props["_geometry"] = _geometry_print(obj)
+            out[(scene.model_id, obj.model_id)] = (scene, obj, props)
+    return out
+
+
+class Baked:
+    """The result of :func:`bake`: per scene an ``AnimationAction``, and what changed.
+
+    ``actions`` (list of pythreejs AnimationAction), ``animated`` (list of
+    ``(object, [property names])``), ``unbakeable`` (descriptions of changes
+    that tracks cannot replay; empty when the clip is faithful), ``duration``
+    in seconds, ``n_tracks``.
+    """
+
+    def __init__(self, actions, animated, unbakeable, duration, n_tracks):
+        self.actions, self.animated, self.unbakeable = actions, animated, unbakeable
+        self.duration, self.n_tracks = duration, n_tracks
+
+    def __repr__(self):
+        return (f"Baked({len(self.actions)} action(s), {self.n_tracks} track(s), {self.duration:.2f} s"
+                + (f", unbakeable: {self.unbakeable}" if self.unbakeable else "") + ")")
+
+    def play(self, start=0.0):
+        for a in self.actions:
+            a.time = float(start)
+            a.play()
+
+    def pause(self):
+        for a in self.actions:
+            a.pause()
+
+    def resync(self):
+        """Send the animated properties' Python values again (the browser's copy moved while playing)."""
+        for obj, props in self.animated:
+            keys = [p for p in props if "." not in p]
+            if keys:
+                obj.send_state(keys)
+            material = getattr(obj, "material", None)
+            mkeys = [p.split(".", 1)[1] for p in props if p.startswith("material.")]
+            if mkeys and isinstance(material, three.Material):
+                material.send_state(mkeys)
+
+
+def _track(name, prop, times, values):
+    v = np.asarray(values, dtype=np.float32)
+    if prop == "quaternion":
+        q = v.copy()
+        for i in range(1, len(q)):  # keep neighbours on one side of the double cover: three.js slerps them
+            if np.dot(q[i], q[i - 1]) < 0:
+                q[i] = -q[i]
+        return three.QuaternionKeyframeTrack(name=f"{name}.quaternion", times=times, values=q.ravel())
+    if prop in _VECTOR_PROPS:
+        return three.VectorKeyframeTrack(name=f"{name}.{prop}", times=times, values=v.ravel())
+    if prop == "visible":
+        return three.BooleanKeyframeTrack(name=f"{name}.visible", times=times, values=[bool(x) for x in v.ravel()])
+    if prop.startswith("material.") and prop != "material.opacity":
+        return three.ColorKeyframeTrack(name=f"{name}.{prop}", times=times, values=v.ravel(),
+                                        interpolation="InterpolateDiscrete")
+    # matrix (16 per key) and opacity: no meaningful in-between, step from frame to frame
+    return three.NumberKeyframeTrack(name=f"{name}.{prop}", times=times, values=v.ravel(),
+                                     interpolation="InterpolateDiscrete")
+
+
+def bake(fn, frames, interval_ms=40, loop=True, restore=None) -> Baked:
+    """Record ``fn(frame)`` for every frame into three.js keyframe tracks, sending nothing meanwhile.
+
+    ``frames``: the frame values in order (played ``interval_ms`` apart);
+    ``restore``: the frame to leave the view at (default: the first). Every
+    widget's sync is held while recording, so each widget that changed sends
+    its final state once at the end.
+
+    >>> baked = bake(lambda k: body.set_quaternion(qs[k]), range(len(qs)))   # doctest: +SKIP
+    >>> baked.play()                                                         # doctest: +SKIP
+    """
+    frames = list(frames)
+    if len(frames) < 2:
+        raise ValueError(f"Expected at least 2 frames to bake, got {len(frames)}")
+    if interval_ms <= 0:
+        raise ValueError(f"Expected a positive frame interval in ms, got {interval_ms}")
+    scenes = _scenes()
+    records = []
+    with contextlib.ExitStack() as stack:
+        for w in list(_instances.values()):
+            stack.enter_context(w.hold_sync())
+        for f in frames:
+            fn(f)
+            records.append(_snapshot(scenes))
+        fn(frames[0] if restore is None else restore)
+    times = (np.arange(len(frames)) * (interval_ms / 1000.0)).astype(np.float32)
+    per_scene, animated, unbakeable = {}, [], []
+    for key, (scene, obj, props0) in records[0].items():
+        changed = []
+        for prop, v0 in props0.items():
+            series = [r[key][2].get(prop) if key in r else v0 for r in records]
+            if all(s == v0 for s in series):
+                continue
+            if prop == "_geometry":
+                unbakeable.append(f"{type(obj).__name__} geometry changes from frame to frame")
+                continue
+            changed.append((prop, series))
+        if not changed:
+            continue
+        if not obj.name:
+            obj.name = f"rl{obj.model_id[:16]}"
+        tracks = per_scene.setdefault(scene.model_id, (scene, []))[1]
+        for prop, series in changed:
+            tracks.append(_track(obj.name, prop, times, series))
+        animated.append((obj, [p for p, _ in changed]))
+    duration = float(times[-1])
+    actions = []
+    for scene, tracks in per_scene.values():
+        clip = three.AnimationClip(tracks=tracks, duration=duration)
+        actions.append(three.AnimationAction(three.AnimationMixer(scene), clip, scene,
+                                             loop="LoopRepeat" if loop else "LoopOnce",
+                                             clampWhenFinished=not loop))
+    return Baked(actions, animated, sorted(set(unbakeable)),
+                 duration, sum(len(t) for _, t in per_scene.values()))
