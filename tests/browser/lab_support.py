@@ -389,3 +389,42 @@ def failing_notebook() -> nbformat.NotebookNode:
     nb.cells = [nbformat.v4.new_code_cell("x = 1"), nbformat.v4.new_code_cell("import rotlib\nrotlib.quat_to_matrix([0, 0, 0, 0])")]
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
     return nb
+
+
+def play_notebook() -> nbformat.NotebookNode:
+    """A PlayControl-driven body (browser-played) and a geometry-changing one (Python-driven, the
+    control case), plus a kernel-side count of messages sent to jupyter-threejs models."""
+    cells = [
+        "import numpy as np\nimport ipywidgets as widgets\nimport rotlib\nfrom rotlib import viz\n"
+        "SENT = {'threejs': 0}\n"
+        "_real_send = widgets.Widget._send\n"
+        "def _counting(self, msg, buffers=None):\n"
+        "    if self._model_module == 'jupyter-threejs':\n"
+        "        SENT['threejs'] += 1\n"
+        "    return _real_send(self, msg, buffers)\n"
+        "widgets.Widget._send = _counting",
+        "view = viz.make_scene()\n"
+        "body = view.add(viz.body_with_triad())\n"
+        "play = viz.play_control(61, interval=40)\n"
+        "out = viz.readout()\n"
+        "QS = rotlib.axis_angle_to_quat([0, 1, 0], np.linspace(0, 2 * np.pi, 61))\n"
+        "def show(k, qs=QS):\n"
+        "    body.set_quaternion(qs[k])\n"
+        "    out.show(frame=float(k))\n"
+        "viz.link([play], show)\n"
+        "viz.layout(view, [play], out)",
+        "count = widgets.HTML('sent: -')\ncount.add_class('rl-count')\n"
+        "mark, read = widgets.Button(description='mark'), widgets.Button(description='read')\n"
+        "def on_mark(_):\n    SENT['threejs'] = 0\n    count.value = 'marked'\n"
+        "def on_read(_):\n    count.value = f\"sent: {SENT['threejs']}\"\n"
+        "mark.on_click(on_mark)\nread.on_click(on_read)\nwidgets.HBox([mark, read, count])",
+        "view2 = viz.make_scene()\n"
+        "trail = view2.add(viz.orientation_trail(QS[:2]))\n"
+        "play2 = viz.play_control(30, interval=40)\n"
+        "viz.link([play2], lambda k, qs=QS: trail.set_path(qs[: k + 2]))\n"
+        "viz.layout(view2, [play2])",
+    ]
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
+    return nb

@@ -35,6 +35,7 @@ from lab_support import (
     animation_notebook,
     bare_light_notebook,
     failing_notebook,
+    play_notebook,
     sample_notebook,
 )
 
@@ -44,6 +45,7 @@ SAMPLE = "zz-viz-building-blocks.ipynb"
 BARE = "zz-bare-pythreejs-light.ipynb"  # not run by the parametrized test: it is meant to fail
 ANIMATION = "zz-viz-animation.ipynb"
 FAILING = "zz-raises.ipynb"
+PLAY = "zz-viz-play.ipynb"
 RUN_TIMEOUT = 180  # seconds per notebook
 
 
@@ -61,6 +63,7 @@ def lab(tmp_path_factory):
     nbformat.write(bare_light_notebook(), str(root / BARE))
     nbformat.write(animation_notebook(), str(root / ANIMATION))
     nbformat.write(failing_notebook(), str(root / FAILING))
+    nbformat.write(play_notebook(), str(root / PLAY))
     server = LabServer(root)
     yield server
     server.stop()
@@ -168,6 +171,61 @@ def test_output_check_reports_a_cell_that_raises(lab, browser):
         nb.run_all(timeout=RUN_TIMEOUT)
         problems = nb.output_problems()
         assert len(problems) == 1 and "ValueError" in problems[0], problems
+    finally:
+        context.close()
+        lab.shutdown_kernels()
+
+
+def _count(page, button):
+    page.locator(".jp-OutputArea-output button", has_text=button).first.click()
+    label = page.locator(".rl-count").first
+    expected = "marked" if button == "mark" else "sent:"
+    page.wait_for_function("([el, want]) => el.innerText.includes(want) && !el.innerText.includes('-')",
+                           arg=[label.element_handle(), expected], timeout=15000)
+    return label.inner_text()
+
+
+def test_play_runs_in_the_browser_while_the_kernel_sends_no_threejs_message(lab, browser):
+    # Issue 12: while Play runs, Python sends no pythreejs update; the picture still moves. The
+    # second view (a callback that rewrites geometry, so it cannot be baked) plays through Python
+    # and must show up in the same count: that proves the count is real.
+    context = browser.new_context(viewport={"width": 1280, "height": 1100})
+    page = context.new_page()
+    errors = PageErrors(page)
+    nb = LabNotebook(page, lab, PLAY)
+    try:
+        nb.open()
+        nb.run_all(timeout=RUN_TIMEOUT)
+        assert not nb.output_problems(), nb.output_problems()
+        assert len(nb.wait_views_rendered(timeout=30)) == 2
+        buttons = page.locator(".jp-OutputArea-output .widget-toggle-button")
+        buttons.nth(0).click()
+        page.wait_for_timeout(1500)                      # record, create the clip, start it
+        assert _count(page, "mark") == "marked"
+        frames = []
+        for _ in range(4):
+            page.wait_for_timeout(350)
+            frames.append(nb.view_images()[0])
+        changes = sum(images_differ(a, b) for a, b in zip(frames, frames[1:]))
+        sent = _count(page, "read")
+        assert sent == "sent: 0", f"the kernel sent jupyter-threejs messages while Play ran: {sent}"
+        assert changes >= 2, f"the browser did not animate the body ({changes} of 3 intervals changed)"
+
+        buttons.nth(0).click()                           # pause: the slider and readout catch up
+        slider = nb.sliders()[0]
+        page.wait_for_function("el => el.getAttribute('aria-valuenow') !== '0'", arg=slider.element_handle(),
+                               timeout=15000)
+        frame = int(float(slider.get_attribute("aria-valuenow")))
+        page.wait_for_function("f => [...document.querySelectorAll('.jp-OutputArea-output')]"
+                               ".some(e => e.innerText.includes(f.toFixed(3)))", arg=frame, timeout=15000)
+
+        assert _count(page, "mark") == "marked"
+        buttons.nth(1).click()                           # the control case: Python-driven frames
+        page.wait_for_timeout(1500)
+        n = int(_count(page, "read").split(":")[1])
+        assert n > 5, f"the Python-driven control sent only {n} messages: is the count broken?"
+        buttons.nth(1).click()
+        assert not errors.page_errors, errors.report()
     finally:
         context.close()
         lab.shutdown_kernels()
