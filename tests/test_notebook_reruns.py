@@ -36,12 +36,27 @@ print("ROTLIB-PROBE" + _json.dumps(_counts))
 """
 
 
+# Runs in the notebook's kernel: press every linked Play once; what could not be baked into a
+# browser-side clip (issue 12: Play must not run Python per frame).
+PLAY_PROBE = r"""
+import gc as _gc, json as _json
+from rotlib.viz.widgets import PlayControl as _PC
+_report = []
+for _p in [o for o in _gc.get_objects() if isinstance(o, _PC) and o._link is not None]:
+    _p.button.value = True
+    _p.button.value = False
+    _report.append({"name": _p.slider.description, "unbakeable": _p._baked.unbakeable if _p._baked else ["no bake"],
+                    "actions": len(_p._baked.actions) if _p._baked else 0})
+print("ROTLIB-PROBE" + _json.dumps(_report))
+"""
+
+
 def _paths():
     return sorted(NOTEBOOKS.glob("*.ipynb"))
 
 
-def _probe(client, nb):
-    cell = nbformat.v4.new_code_cell(PROBE)
+def _probe(client, nb, code=PROBE):
+    cell = nbformat.v4.new_code_cell(code)
     nb.cells.append(cell)
     client.execute_cell(cell, len(nb.cells) - 1)
     nb.cells.pop()
@@ -65,6 +80,7 @@ def test_rerunning_cells_leaves_one_callback_per_control_and_no_error(path):
             client.execute_cell(cell, i)
             assert not _errors(cell), f"{path.name} cell {i} fails on a clean run: {_errors(cell)}"
         clean = _probe(client, nb)
+        plays = _probe(client, nb, PLAY_PROBE)
         for i, cell in code:
             for _ in range(2):
                 client.execute_cell(cell, i)
@@ -76,3 +92,5 @@ def test_rerunning_cells_leaves_one_callback_per_control_and_no_error(path):
     stacked = {k: (n, clean.get(k, 0)) for k, n in after.items() if n > max(clean.get(k, 0), 1)}
     assert not stacked, (f"{path.name}: controls with more observers after re-running than after a clean run "
                          f"(after, clean): {stacked}")
+    python_driven = [p for p in plays if p["unbakeable"] or not p["actions"]]
+    assert not python_driven, f"{path.name}: Play controls that would run Python per frame: {python_driven}"
