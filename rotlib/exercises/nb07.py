@@ -1,99 +1,327 @@
 """Exercises for notebook 07, quaternion interpolation.
 
-- :func:`check_slerp_quarter`: slerp a quarter of the way from the identity to
-  120 degrees about z, by the slide's formula.
-- :func:`check_short_arc`: the end point slerp really uses when ``q0 . q1 < 0``.
-- :func:`check_fastest_part`: where nlerp turns fastest.
+- :func:`check_fastest_part`: a prediction, before the chord-vs-arc picture: which
+  equal pieces of the chord cover the most arc once projected onto the circle?
+- :func:`check_nlerp_time`: the ``t`` at which nlerp lands where slerp lands at
+  ``u = 1/4`` (a number to reason out: nlerp and slerp weight the same two end
+  points differently).
+- :func:`check_slerp_quarter`: a quarter of the way from ``Q0`` to ``Q_NEG`` the
+  *short* way (``Q0 . Q_NEG < 0``), without ``rl.slerp``.
+- :func:`check_slerp`: the lab, slerp from the formula, tested on many pairs
+  including the edge cases (nearly equal end points, antipodal ones, a dot
+  product that rounds above 1, ``q0 . q1 < 0``).
+
+No checker prints the expected answer; ``solution("name")`` shows it on request.
 """
 
 from __future__ import annotations
+
+import re
 
 import numpy as np
 
 from ..axis_angle import axis_angle_to_quat
 from ..interpolation import nlerp, quat_lerp, slerp
-from ._core import Feedback, _placeholder_feedback, check_choice, not_answered, parse_numbers
+from ..quaternion import quat_multiply
+from ._core import (Feedback, _placeholder_feedback, check_array, check_choice, check_function, check_rotation,
+                    not_answered, parse_numbers, predict, random_quaternions, right, solution_of, to_array, wrong)
 
 __all__ = [
-    "Q0", "Q1", "Q_NEG",
-    "check_slerp_quarter", "solution_slerp_quarter",
-    "check_short_arc", "solution_short_arc",
+    "Q0", "Q1", "Q_NEG", "U",
     "check_fastest_part", "solution_fastest_part",
+    "check_nlerp_time", "solution_nlerp_time",
+    "check_slerp_quarter", "solution_slerp_quarter",
+    "check_slerp", "solution_slerp", "slerp_inputs",
+    "solution", "predict",
 ]
 
-#: The end points of the first exercise: the identity and 120 degrees about z.
+#: The end points of exercise 1: the identity and 120 degrees about z.
 Q0 = np.array([1.0, 0.0, 0.0, 0.0])
 Q1 = axis_angle_to_quat([0.0, 0.0, 1.0], np.radians(120.0))
+#: The slerp parameter of exercise 1.
+U = 0.25
 #: An end point on the far side of Q0 (Q0 . Q_NEG < 0): 150 degrees about x, written with w < 0.
 Q_NEG = -axis_angle_to_quat([1.0, 0.0, 0.0], np.radians(150.0))
 
 
-def _angle_deg(q):
+def solution(name=None):
+    """The reference solution of one exercise, shown only when you ask: solution("slerp_quarter")."""
+    return solution_of(globals(), name)
+
+
+def _turn(q):
+    """Rotation angle (degrees) and unit axis of q, read as a rotation (q ~ -q)."""
     q = np.asarray(q, dtype=float)
-    return float(np.degrees(2.0 * np.arctan2(np.linalg.norm(q[1:]), abs(q[0]))))
+    q = q / np.linalg.norm(q)
+    q = -q if q[0] < 0 else q
+    s = float(np.linalg.norm(q[1:]))
+    return float(np.degrees(2.0 * np.arctan2(s, q[0]))), (q[1:] / s if s > 1e-12 else np.array([1.0, 0, 0]))
 
 
-def solution_slerp_quarter():
-    theta = np.arccos(np.dot(Q0, Q1))
-    return Q0 * np.sin(0.75 * theta) / np.sin(theta) + Q1 * np.sin(0.25 * theta) / np.sin(theta)
-
-
-def check_slerp_quarter(answer) -> Feedback:
-    """``slerp(Q0, Q1, 1/4)`` as ``[w, x, y, z]``: 30 degrees about z (a quarter of 120)."""
-    what = "slerp(Q0, Q1, 0.25) as [w, x, y, z]"
-    if not_answered(answer):
-        return _placeholder_feedback(what)
-    a, bad = parse_numbers(answer, 4, what)
-    if bad is not None:
-        return bad
-    expected = slerp(Q0, Q1, 0.25)
-    if min(np.abs(a - expected).max(), np.abs(a + expected).max()) <= 1e-6:
-        return Feedback(True, "slerp turns 1/4 of the 120 degrees: 30 degrees about z, at constant angular velocity.")
-    norm = float(np.linalg.norm(a))
-    if np.allclose(a, quat_lerp(Q0, Q1, 0.25), atol=1e-6):
-        return Feedback(False, f"that is the plain lerp (1-t) q0 + t q1: its norm is {norm:.4f}, not 1, so it is "
-                               "inside the 4D sphere. Use the sines of the slerp formula.")
-    if np.allclose(a, nlerp(Q0, Q1, 0.25), atol=1e-6):
-        return Feedback(False, f"that is nlerp: the right path, but it has turned {_angle_deg(a):.2f} degrees, not "
-                               "30. Normalizing the chord does not space the angles evenly; use the sines.")
-    if abs(norm - 1.0) > 1e-6:
-        return Feedback(False, f"a rotation is a unit quaternion, yours has norm {norm:.4f}. "
-                               "Check the weights sin((1-u)θ)/sinθ and sin(uθ)/sinθ with cos θ = q0·q1.")
-    return Feedback(False, f"your quaternion turns {_angle_deg(a):.2f} degrees; slerp at u = 0.25 turns a quarter "
-                           "of 120 degrees about z. Is θ the 4D angle arccos(q0·q1) = 60 degrees (half the rotation angle)?")
-
-
-def solution_short_arc():
-    return -Q_NEG if np.dot(Q0, Q_NEG) < 0 else Q_NEG
-
-
-def check_short_arc(answer) -> Feedback:
-    """The end point slerp should head for instead of ``Q_NEG`` (``Q0 . Q_NEG < 0``); the sign matters here."""
-    what = "the end point to use in place of Q_NEG"
-    if not_answered(answer):
-        return _placeholder_feedback(what)
-    a, bad = parse_numbers(answer, 4, what)
-    if bad is not None:
-        return bad
-    d = float(np.dot(Q0, Q_NEG))
-    if np.allclose(a, -Q_NEG, atol=1e-6):
-        return Feedback(True, f"Q0·Q_NEG = {d:.3f} < 0, so -Q_NEG (the same rotation) is on Q0's side of the 4D "
-                              "sphere: slerp to it takes the short way (150 degrees, not 210).")
-    if np.allclose(a, Q_NEG, atol=1e-6):
-        return Feedback(False, f"Q0·Q_NEG = {d:.3f} < 0: slerp to Q_NEG itself goes the long way round, a 210 "
-                               "degree turn. Flip the sign: q and -q are the same rotation.")
-    return Feedback(False, "it must be the same rotation as Q_NEG (so Q_NEG or -Q_NEG) and have a positive dot "
-                           f"product with Q0; yours has dot {float(np.dot(Q0, a)):.3f}.")
-
+# --- a prediction: where does the chord cover the most arc? ---------------------------------
 
 def solution_fastest_part():
     return "middle"
 
 
 def check_fastest_part(answer) -> Feedback:
-    """Where along t does nlerp turn fastest: 'start', 'middle' or 'end'?"""
+    """Equal pieces of the chord, projected onto the circle: longest arcs at the 'start', 'middle' or 'end'?"""
+    why_ends = ("near the end points the chord runs almost along the circle, so a piece of chord there projects "
+                "onto an arc barely longer than itself. Look for the place where the chord is farthest from the "
+                "circle: there the rays from the centre fan out the most across one piece.")
     return check_choice(
-        answer, "middle", "where nlerp turns fastest ('start', 'middle' or 'end')",
-        "nlerp cuts the chord into equal pieces; projected onto the sphere, the pieces near the middle of the "
-        "chord cover the most arc, so the angular velocity peaks at t = 0.5 (the plot above shows it).",
+        answer, {"middle", "center", "centre", "the middle"},
+        "where equal chord pieces cover the most arc ('start', 'middle' or 'end')",
+        "the middle of the chord is closest to the centre, so the rays from the centre through one chord piece "
+        "spread widest there: nlerp, which is this projection, turns fastest half way and slowest at the ends.",
+        wrong_explanations={"start": why_ends, "end": why_ends, "ends": why_ends, "the ends": why_ends,
+                            "everywhere the same": "that is what slerp does by construction; nlerp cuts the "
+                            "*chord* evenly, and the projection does not keep lengths.",
+                            "same": "that is what slerp does by construction; nlerp cuts the *chord* evenly, and "
+                            "the projection does not keep lengths."},
+        hint="draw two rays from the centre through the two ends of one chord piece, once near an end and once "
+             "elsewhere: where are they farther apart when they reach the circle?",
+        options=["start", "middle", "end"],
     )
+
+
+# --- exercise 1: the nlerp time that matches slerp -------------------------------------------
+
+def _nlerp_time(u, theta):
+    return np.sin(u * theta) / (np.sin(u * theta) + np.sin((1.0 - u) * theta))
+
+
+def solution_nlerp_time():
+    theta = np.arccos(np.clip(Q0 @ Q1, -1.0, 1.0))          # the 4D angle, half the rotation angle
+    return float(_nlerp_time(U, theta))                     # (1-t) : t = sin((1-U)θ) : sin(Uθ)
+
+
+def check_nlerp_time(answer) -> Feedback:
+    """The t with nlerp(Q0, Q1, t) the same rotation as slerp(Q0, Q1, U) (U = 1/4)."""
+    what = "the t at which nlerp(Q0, Q1, t) = slerp(Q0, Q1, 1/4)"
+    key = "nb07-nlerp-time"
+    if not_answered(answer):
+        return _placeholder_feedback(what)
+    try:
+        frac = re.fullmatch(r"\s*([-+]?\d*\.?\d+)\s*/\s*(\d*\.?\d+)\s*", answer) if isinstance(answer, str) else None
+        a = np.array(float(frac.group(1)) / float(frac.group(2))) if frac else to_array(answer)
+    except (TypeError, ValueError, ZeroDivisionError):
+        a = np.array([np.nan, np.nan])
+    if a.shape != () or not np.isfinite(a):
+        return Feedback(False, f"expected {what} as one number (e.g. 0.3 or \"0.3\"), got {str(answer)[:40]!r}.")
+    a = float(a)
+    expected = solution_nlerp_time()
+    theta = float(np.arccos(Q0 @ Q1))
+    if abs(a - expected) <= 1e-4:
+        return right(f"{what}: yes. nlerp's weights (1-t) and t must be in the ratio of slerp's weights "
+                     "sin((1-u)θ) : sin(uθ); the normalization then puts both on the same point of the sphere.",
+                     key=key)
+    if abs(a - U) <= 1e-9:
+        return wrong("t = u would be right only if nlerp moved at constant speed. It does not: it is slow near "
+                     "the end points, so after a quarter of the time it has not yet turned a quarter of the way.",
+                     "nlerp(t) and slerp(u) are the same point when their weights are proportional: "
+                     "(1-t) : t = sin((1-u)θ) : sin(uθ).", key=key)
+    if abs(a - _nlerp_time(U, 2 * theta)) <= 1e-4:
+        return wrong("you used the rotation angle between Q0 and Q1 as θ. In slerp's weights θ is the 4D angle "
+                     "between the quaternions, cos θ = Q0·Q1: half the rotation angle.", key=key)
+    if abs(a - _nlerp_time(1 - U, theta)) <= 1e-4:
+        return wrong("that t lands three quarters of the way: the weights are swapped (Q0's weight is "
+                     "sin((1-u)θ), Q1's is sin(uθ)).", key=key)
+    if abs(a - np.degrees(expected)) < 1e-2 or a < 0 or a > 1:
+        return wrong("t is a fraction of the way, between 0 and 1.", key=key)
+    return check_array(a, expected, what, [
+        "nlerp(t) and slerp(u) are the same point when their weights are proportional: "
+        "(1-t) : t = sin((1-u)θ) : sin(uθ).",
+        "Solve t / (1 - t) = sin(uθ) / sin((1-u)θ) for t, with u = 1/4 and cos θ = Q0·Q1.",
+    ], atol=1e-4, key=key)
+
+
+# --- exercise 2: a quarter of the short way ---------------------------------------------------
+
+def solution_slerp_quarter():
+    q1 = -Q_NEG if Q0 @ Q_NEG < 0 else Q_NEG                 # the short way: the end point on Q0's side
+    theta = np.arccos(np.clip(Q0 @ q1, -1.0, 1.0))
+    return (np.sin((1 - 0.25) * theta) * Q0 + np.sin(0.25 * theta) * q1) / np.sin(theta)
+
+
+def check_slerp_quarter(answer) -> Feedback:
+    """slerp(Q0, Q_NEG, 1/4) the short way round, as [w, x, y, z] (q or -q)."""
+    what = "slerp(Q0, Q_NEG, 1/4), the short way, as [w, x, y, z]"
+    key = "nb07-slerp-quarter"
+    if not_answered(answer):
+        return _placeholder_feedback(what)
+    a, bad = parse_numbers(answer, 4, what)
+    if bad is not None:
+        return bad
+    expected = slerp(Q0, Q_NEG, 0.25)
+
+    def same(b):
+        b = np.asarray(b, dtype=float)
+        return min(np.abs(a - b).max(), np.abs(a + b).max()) <= 1e-6
+
+    if same(expected):
+        return right("a quarter of the short way: flip Q_NEG to -Q_NEG (same rotation, on Q0's side), and slerp "
+                     "turns a quarter of that arc's angle, at constant speed.", key=key)
+    norm = float(np.linalg.norm(a))
+    deg, axis = _turn(a)
+    d = float(Q0 @ Q_NEG)
+    flipped = -Q_NEG
+    th_long = float(np.arccos(np.clip(d, -1, 1)))
+    th_rot = float(2 * np.arccos(np.clip(Q0 @ flipped, -1, 1)))
+    long_q = (np.sin(0.75 * th_long) * Q0 + np.sin(0.25 * th_long) * Q_NEG) / np.sin(th_long)
+    if same(long_q):
+        return wrong(f"that is a quarter of the *long* way round (it turns {deg:.2f} degrees, the other way about "
+                     f"x). Q0·Q_NEG = {d:.3f} < 0: the formula as printed heads for Q_NEG itself, across the far "
+                     "side of the 4D sphere.", ["q and -q are the same rotation; which of the two is on Q0's side?",
+                                                "Use -Q_NEG as the end point, then the formula."], key=key)
+    if same(nlerp(Q0, Q_NEG, 0.25)) or same(nlerp(Q0, Q_NEG, 0.25, shortest=False)):
+        return wrong(f"that is nlerp (it turns {deg:.2f} degrees): on the right great circle, but normalizing the "
+                     "chord does not space the angles evenly. Use slerp's sines.", key=key)
+    if same(quat_lerp(Q0, flipped, 0.25)) or same(quat_lerp(Q0, Q_NEG, 0.25)):
+        return wrong(f"that is the plain lerp (1-t) q0 + t q1: its norm is {norm:.4f}, not 1, so it lies inside "
+                     "the 4D sphere. Use the sines of the slerp formula.", key=key)
+    if np.isfinite(th_rot) and np.sin(th_rot) > 1e-9:
+        alt = (np.sin(0.75 * th_rot) * Q0 + np.sin(0.25 * th_rot) * flipped) / np.sin(th_rot)
+        if same(alt):
+            return wrong("θ in the formula is the 4D angle between the quaternions, cos θ = q0·q1, not the rotation "
+                         "angle (twice as large).", key=key)
+    if abs(norm - 1.0) > 1e-6:
+        return wrong(f"a rotation is a unit quaternion; yours has norm {norm:.4f}.",
+                     "Check the weights sin((1-u)θ)/sin θ and sin(uθ)/sin θ, with cos θ = q0·q1.", key=key)
+    return check_rotation(a, expected, what, [
+        f"yours turns {deg:.2f} degrees about {np.round(axis, 3).tolist()}. Slerp from the identity turns about "
+        "the end point's axis, by a fraction u of the angle of the short arc.",
+        "Flip Q_NEG if Q0·Q_NEG < 0, then q0 sin((1-u)θ)/sin θ + q1 sin(uθ)/sin θ with cos θ = q0·q1.",
+    ], key=key)
+
+
+# --- the lab: slerp from the formula ------------------------------------------------------------
+
+def solution_slerp(q0, q1, t):
+    """slerp from the formula: the short arc, the 4D angle θ, and no 0/0 when θ is tiny."""
+    q0, q1 = np.asarray(q0, dtype=float), np.asarray(q1, dtype=float)
+    d = q0 @ q1
+    if d < 0:                                   # -q1 is the same rotation, on q0's side: the short way
+        q1, d = -q1, -d
+    theta = np.arccos(min(d, 1.0))              # round-off can push d a hair above 1
+    if np.sin(theta) < 1e-6:                    # (nearly) equal end points: sin θ -> 0, use lerp
+        q = (1 - t) * q0 + t * q1
+        return q / np.linalg.norm(q)
+    return (np.sin((1 - t) * theta) * q0 + np.sin(t * theta) * q1) / np.sin(theta)
+
+
+def _formula(q0, q1, t, flip=True, angle="4d", clip=True):
+    q0, q1 = np.asarray(q0, dtype=float), np.asarray(q1, dtype=float)
+    d = float(q0 @ q1)
+    if flip and d < 0:
+        q1, d = -q1, -d
+    c = min(max(d, -1.0), 1.0) if clip else d
+    theta = float(np.arccos(c))
+    if angle == "rotation":
+        theta = 2.0 * float(np.arccos(min(abs(c), 1.0)))
+    return (np.sin((1 - t) * theta) * q0 + np.sin(t * theta) * q1) / np.sin(theta)
+
+
+def _rounds_above_one():
+    """A unit quaternion whose dot product with itself rounds to a hair above 1 (arccos of it is nan)."""
+    rng = np.random.default_rng(1)
+    while True:
+        q = rng.normal(size=4)
+        q /= np.linalg.norm(q)
+        if q @ q > 1.0:
+            return q
+
+
+def slerp_inputs(n=36, seed=7, split=False):
+    """The lab's (q0, q1, t) triples: random pairs (about half with q0 . q1 < 0), then the edge cases.
+
+    ``split=True`` returns ``(edges, regular)`` separately.
+    """
+    rng = np.random.default_rng(seed)
+    qs = random_quaternions(2 * n, seed=seed)
+    rounds_up = _rounds_above_one()
+    a = qs[10]
+    near = quat_multiply(axis_angle_to_quat([0.3, -0.2, 0.9], 2e-9), a)
+    first = [
+        (Q0, Q1, 0.5),                                       # the notebook's pair
+        (Q0, Q_NEG, 0.25),                                   # q0 . q1 < 0: the short way
+        (Q0, Q1, 0.0), (Q0, Q1, 1.0),
+        (qs[11], -qs[12], 0.5),
+    ]
+    edges = [
+        (a, a.copy(), 0.3),                                  # equal end points: sin θ = 0
+        (a, near, 0.6),                                      # 2e-9 rad apart: sin θ -> 0
+        (a, -a, 0.4),                                        # antipodal: the same rotation
+        (rounds_up, rounds_up.copy(), 0.7),                  # q0 . q0 rounds to 1.0000000000000002
+    ]
+    regular = list(first)
+    for k in range(max(n - len(first) - len(edges), 0)):
+        q0, q1 = qs[13 + 2 * k], qs[14 + 2 * k]
+        regular.append((q0, q1, float(np.round(rng.uniform(0.05, 0.95), 3))))
+    return (edges, regular) if split else regular + edges
+
+
+def _nan_message(q0, q1):
+    d = float(np.dot(q0, q1))
+    if d > 1.0:
+        return ("nan where q0·q1 rounds to a hair above 1 (here q0 = q1 and q0·q1 - 1 = "
+                f"{d - 1:.1e}): arccos is nan outside [-1, 1]. Clip the dot product first.")
+    if abs(abs(d) - 1.0) < 1e-9 and d < 0:
+        return ("nan for antipodal end points (q1 = -q0, the same rotation): after the short-arc flip the end "
+                "points coincide, θ = 0 and you divide by sin θ = 0. When sin θ is tiny, fall back to lerp "
+                "(then normalize).")
+    return ("nan for (nearly) equal end points: θ -> 0 and sin((1-t)θ)/sin θ becomes 0/0. When sin θ is tiny, "
+            "fall back to (1-t) q0 + t q1 (then normalize): the arc is straight at that scale.")
+
+
+_SLERP_MISTAKES = [
+    (lambda q0, q1, t: _formula(q0, q1, t, flip=False),
+     "no short-arc flip. q0·q1 < 0 here, so the formula heads for q1 across the far side of the 4D sphere and "
+     "the body turns the long way round. Use -q1 (the same rotation) when q0·q1 < 0."),
+    (lambda q0, q1, t: nlerp(q0, q1, t),
+     "that is nlerp, the normalized chord: on the right great circle, but it does not turn at constant speed. "
+     "Use the sines."),
+    (lambda q0, q1, t: _formula(q0, q1, t, angle="rotation"),
+     "θ must be the 4D angle between the quaternions, cos θ = q0·q1, not the rotation angle between them "
+     "(which is twice as large)."),
+    (lambda q0, q1, t: quat_lerp(q0, q1, t) if q0 @ q1 >= 0 else quat_lerp(q0, -q1, t),
+     "that is the plain lerp (1-t) q0 + t q1: inside the 4D sphere, not unit length."),
+    (lambda q0, q1, t: quat_lerp(q0, q1, t),
+     "that is the plain lerp (1-t) q0 + t q1: inside the 4D sphere, not unit length."),
+]
+
+
+def check_slerp(fn) -> Feedback:
+    """The lab: ``fn(q0, q1, t)`` returns slerp(q0, q1, t) (short way, unit length), without rl.slerp.
+
+    The ordinary pairs come first (so a missing flip or a wrong θ is named before
+    anything else), then the edge cases, where a nan gets its own diagnosis.
+    (The student's function is called again on the failing input; it ran there already.)
+    """
+    what = "your slerp(q0, q1, t)"
+    key = "nb07-slerp-lab"
+    if not_answered(fn):
+        return _placeholder_feedback(what)
+    edges, regular = slerp_inputs(split=True)
+    options = dict(
+        wrong_impls=_SLERP_MISTAKES,
+        forbidden=[(r"\b(rl|rotlib|interpolation)\s*\.\s*(slerp|nlerp|interpolate|squad|quat_spline|expmap_lerp)\b",
+                    "write slerp from the formula with numpy (np.arccos, np.sin, the dot product), without "
+                    "rotlib's interpolation functions.")],
+        hint=["slerp(q0, q1, t) = q0 sin((1-t)θ)/sin θ + q1 sin(tθ)/sin θ with cos θ = q0·q1.",
+              "Three details: flip q1 when q0·q1 < 0; clip the dot into [-1, 1]; when sin θ is tiny, use the "
+              "normalized lerp."],
+        atol=1e-7, up_to_sign=True, key=key,
+    )
+    inputs = regular + edges
+    with np.errstate(all="ignore"):
+        fb = check_function(fn, lambda q0, q1, t: slerp(q0, q1, t), inputs, what, **options)
+        failed = re.search(r"fails on input (\d+) of", fb.message)
+        if failed:                                  # a nan gets the diagnosis of its edge case
+            q0, q1, t = inputs[int(failed.group(1)) - 1]
+            got = np.asarray(fn(np.copy(q0), np.copy(q1), t), dtype=float)
+            if not np.isfinite(got).all():
+                return wrong(f"{what} returns nan on input {failed.group(1)} of {len(inputs)}, q0 = "
+                             f"{np.round(q0, 4).tolist()}, q1 = {np.round(q1, 4).tolist()}, t = {t}: "
+                             + _nan_message(q0, q1), key=key)
+    return fb
