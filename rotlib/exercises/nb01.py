@@ -4,61 +4,80 @@ The lecture's character has 3 translational DOFs (where the root is) and 48
 rotational DOFs (its joint angles); each joint has 1 (knee), 2 (wrist) or 3
 (shoulder) of them. :func:`rotlib.humanoid` is that character.
 
->>> bool(check_total_dofs(solution_total_dofs()))
-True
+Every check explains a wrong answer without giving the expected one away;
+``solution("name")`` shows a reference solution on request.
+
 >>> bool(check_joint_dofs(solution_joint_dofs()))
+True
+>>> bool(check_arm_forward(solution_arm_forward()))
+True
+>>> bool(check_formula_dofs(solution_formula_dofs()))
+True
+>>> bool(check_count_rotational_dofs(solution_count_rotational_dofs))
 True
 """
 
 from __future__ import annotations
 
+import inspect
+import io
+import re
+import tokenize
+
+import numpy as np
+
 from ..chain import Joint, KinematicChain, humanoid, lecture_arm
-from ._core import Feedback, _placeholder_feedback, check_array, not_answered
+from ._core import (Feedback, _placeholder_feedback, check_function, function_source, not_answered, parse_numbers,
+                    parse_scalar, predict, right, wrong)
+from ._core import solution_of as _solution_of
 
 __all__ = [
-    "check_total_dofs",
-    "solution_total_dofs",
+    "predict",
+    "solution",
     "check_joint_dofs",
     "solution_joint_dofs",
+    "check_arm_forward",
+    "solution_arm_forward",
+    "check_formula_dofs",
+    "solution_formula_dofs",
     "check_count_rotational_dofs",
     "solution_count_rotational_dofs",
 ]
 
 
-# --- 1. the total ----------------------------------------------------------
-
-def solution_total_dofs():
-    """3 translational + 48 rotational."""
-    return humanoid().n_total_dofs
+def solution(name=None):
+    """The reference solution of one exercise, shown only when you ask: solution("formula_dofs")."""
+    return _solution_of(globals(), name)
 
 
-def check_total_dofs(answer) -> Feedback:
-    """The total number of DOFs of the lecture's character (rl.humanoid())."""
-    what = "the total number of DOFs"
-    if not_answered(answer):
-        return _placeholder_feedback(what)
+def _count(answer):
+    """A DOF count given as 1, 1.0 or "1": the int, or None when it is not a whole number."""
     try:
-        a = float(answer)
+        x = parse_scalar(answer) if isinstance(answer, str) else float(answer)
     except (TypeError, ValueError):
-        return Feedback(False, f"expected {what} as one number, got {type(answer).__name__}.")
-    if a == 48:
-        return Feedback(False, "48 are the rotational DOFs (joint angles). The root can also move: add its "
-                               "3 translational DOFs, T(x0, y0, z0).")
-    if a == 3:
-        return Feedback(False, "3 are only the translational DOFs of the root; the joint angles are DOFs too.")
-    if a == 54:
-        return Feedback(False, "the root's orientation is already among the 48 rotational DOFs (the pelvis joint "
-                               "has 3); only its 3 translations come on top.")
-    return check_array(a, float(solution_total_dofs()), what,
-                       hint="translational + rotational: see body.n_translational_dofs and body.n_dofs.")
+        return None
+    return int(round(x)) if np.isfinite(x) and abs(x - round(x)) < 1e-9 else None
 
 
-# --- 2. DOFs per joint -------------------------------------------------------
+# --- 1. DOFs per joint (a prediction from your own body) --------------------------
 
-_WHY = {
-    "knee": "a hinge: it only bends and straightens (flexion/extension about one axis)",
-    "wrist": "it bends up/down and side to side (two axes); turning the hand comes from the forearm, not the wrist",
-    "shoulder": "a ball joint: it swings the arm forward/back and up/down and twists it about its length",
+_TOO_MANY = {
+    "knee": ["keep your thigh still and the leg straight: can the shin swing sideways, or twist, on its own? "
+             "Count only rotations about different axes that you can change independently.",
+             "the knee is the lecture's example of a hinge, like a door: it bends and straightens, nothing else."],
+    "wrist": ["turning the hand over (palm up, palm down) is not done by the wrist joint: it happens in the forearm. "
+              "Count only what the wrist itself does.",
+              "the wrist bends the hand towards the palm and back, and towards the thumb and the little finger."],
+    "shoulder": ["no joint needs more than 3 rotational DOFs: every orientation of the upper arm is reached with 3 "
+                 "(section 3 shows why a 4th adds no new direction)."],
+}
+_TOO_FEW = {
+    "knee": ["a joint with no DOF cannot move at all; your knee bends."],
+    "wrist": ["besides bending the hand towards the palm and back, can you also move it sideways, towards the thumb "
+              "and towards the little finger?"],
+    "shoulder": ["with the elbow bent, the upper arm can swing forward and back, and up and down, and it can also "
+                 "turn about its own length (the forearm swings like a windscreen wiper while the upper arm stays).",
+                 "forward/back, up/down and a twist about its own length: are these independent?"],
 }
 
 
@@ -74,59 +93,234 @@ def check_joint_dofs(answer) -> Feedback:
     if not isinstance(answer, dict):
         return Feedback(False, f"expected {what}, got {type(answer).__name__}.")
     expected = solution_joint_dofs()
-    missing = [k for k in expected if k not in {str(key).lower() for key in answer}]
+    given = {str(k).strip().lower(): v for k, v in answer.items()}
+    missing = [k for k in expected if k not in given]
     if missing:
         return Feedback(False, f"the dict needs the keys {list(expected)}; missing {missing}.")
-    given = {str(k).lower(): v for k, v in answer.items()}
     if any(not_answered(given[k]) for k in expected):
         return _placeholder_feedback("each ... in the dict with a number")
-    wrong = [k for k in expected if given[k] != expected[k]]
-    if wrong:
-        k = wrong[0]
-        return Feedback(False, f"the {k} does not have {given[k]} DOF(s) in the lecture: {_WHY[k]}. "
-                               f"Try its slider(s) in the figure above.")
-    return Feedback(True, "knee 1, wrist 2, shoulder 3: no joint needs more than 3 rotational DOFs, because 3 angles "
-                          "already reach every orientation.")
+    counts = {k: _count(given[k]) for k in expected}
+    bad = [k for k in expected if counts[k] is None or counts[k] < 0]
+    if bad:
+        return Feedback(False, f"the {bad[0]}'s entry {given[bad[0]]!r} is not a count: give a whole number (0, 1, 2, ...).")
+    off = [k for k in expected if counts[k] != expected[k]]
+    if off:
+        k = off[0]
+        hints = _TOO_MANY[k] if counts[k] > expected[k] else _TOO_FEW[k]
+        side = "fewer" if counts[k] > expected[k] else "more"
+        return wrong(f"the {k} does not have {counts[k]} rotational DOF(s); it has {side}.", hints,
+                     key=f"joint_dofs:{k}")
+    return right("knee 1 (a hinge), wrist 2, shoulder 3. No joint needs more than 3 rotational DOFs: the "
+                 "orientations of a rigid body form a 3-dimensional space, so 3 angles are the fewest that can reach "
+                 "every orientation, and 3 about suitable axes (such as the shoulder's z, y, x) do. A 4th angle reaches "
+                 "no new orientation; it only adds redundancy, which is what keeps a direction of motion where 3 "
+                 "angles lock (section 3).", key="joint_dofs")
 
 
-# --- 3. counting the rotational DOFs of a chain -------------------------------
+# --- 2. point the arm forward (with the sliders) ------------------------------------
+
+def _upper_arm_direction(degrees):
+    body = humanoid()
+    a = body.zero_angles()
+    a[body.dof_slice("shoulder_l")] = np.radians(degrees)
+    W = body.forward_kinematics([0.0, 0.0, 0.0], a)
+    d = W[body.index("elbow_l"), :3, 3] - W[body.index("shoulder_l"), :3, 3]
+    return d / np.linalg.norm(d)
+
+
+_FORWARD = np.array([0.0, 0.0, 1.0])
+_NAMES = {(1, 0, 0): "+x (out to the left side: the T-pose)", (-1, 0, 0): "-x (across the body)",
+          (0, 1, 0): "+y (straight up)", (0, -1, 0): "-y (straight down)", (0, 0, -1): "-z (backward)"}
+
+
+def _describe(d):
+    for axis, name in _NAMES.items():
+        if np.dot(d, axis) > np.cos(np.radians(2)):
+            return name
+    return "(" + ", ".join(f"{c:.2f}" for c in d) + ")"
+
+
+def solution_arm_forward():
+    """shoulder_l (z, y, x) in degrees: R_y(-90°) turns the bone axis +x to +z; z and x may be anything."""
+    return [0.0, -90.0, 0.0]
+
+
+def check_arm_forward(answer) -> Feedback:
+    """The left shoulder's three slider values [z, y, x] in degrees that point the upper arm forward (+z)."""
+    what = "the shoulder_l angles [z, y, x] in degrees"
+    if not_answered(answer):
+        return _placeholder_feedback(what)
+    a, bad = parse_numbers(answer, 3, what)
+    if bad is not None:
+        return bad
+    ok = lambda deg: float(np.dot(_upper_arm_direction(deg), _FORWARD)) > np.cos(np.radians(2))  # noqa: E731
+    if ok(a):
+        return right("the upper arm points forward. Now, in this pose, drag the z slider and then the x slider: "
+                     "both only spin the arm about itself. R_y(-90°) has turned the x axis onto the z axis, so two "
+                     "of the shoulder's three axes line up and one direction of motion is gone: that is gimbal lock "
+                     "(section 3).", key="arm_forward")
+    if np.all(np.abs(a) <= 2 * np.pi + 1e-9) and np.any(a != 0) and ok(np.degrees(a)):
+        return wrong("these look like radians; the sliders (and this answer) are in degrees (np.degrees converts).",
+                     key="arm_forward")
+    d = _upper_arm_direction(a)
+    hints = ["the upper arm lies along the shoulder's local x axis. R_x spins it about itself, so only the z and y "
+             "sliders change where it points: which of the two can swing +x towards +z?",
+             "R_z(α) R_y(β) R_x(γ) applied to (1, 0, 0): R_x leaves it alone, R_y(β) makes it (cos β, 0, -sin β), "
+             "and R_z(α) then turns that about z. Which β makes the z component +1?"]
+    return wrong(f"with these angles the upper arm points along {_describe(d)}, not forward (+z, the way the "
+                 f"figure faces).", hints, key="arm_forward")
+
+
+# --- 3. DOFs of the lecture's arm formula ------------------------------------------
+
+_FORMULA_WRONG = {
+    9: "9 are the rotations R(θ), R(φ), R(σ). The root's T(x0, y0, z0) holds free numbers too: where the arm stands.",
+    3: "3 are the translational DOFs of T(x0, y0, z0); every R(...) carries a free angle as well.",
+    13: "that counts factors. T(x0, y0, z0) is one factor but three free numbers, and the bones T(0, h_i, 0) are "
+        "factors without any free number.",
+    14: "that counts the factors and x. Count free numbers instead: T(x0, y0, z0) holds three, a bone T(0, h_i, 0) none.",
+    10: "T(x0, y0, z0) is one factor but three free numbers: x0, y0 and z0 each move the arm on their own.",
+}
+
+
+def solution_formula_dofs():
+    """T(x0, y0, z0): 3 translational; R(θ0..σ0), R(θ1..σ1), R(θ2), R(θ3)R(φ3): 3 + 3 + 1 + 2 rotational."""
+    return lecture_arm().n_total_dofs
+
+
+def check_formula_dofs(answer) -> Feedback:
+    """The total number of DOFs (translational + rotational) in the lecture's arm formula p = T(x0, y0, z0) R ... x."""
+    what = "the number of DOFs of the arm formula"
+    if not_answered(answer):
+        return _placeholder_feedback(what)
+    n = _count(answer)
+    if n is None:
+        return Feedback(False, f"expected {what} as one whole number, got {type(answer).__name__} {str(answer)[:40]!r}.")
+    expected = solution_formula_dofs()
+    if n == expected:
+        return right("3 translational (x0, y0, z0) + 9 rotational (θ0 φ0 σ0, θ1 φ1 σ1, θ2, θ3 φ3). The h_i are "
+                     "bone lengths: fixed numbers, not DOFs, because bones do not stretch; x = (h3, 0, 0) is a fixed "
+                     "point of the hand.", key="formula_dofs")
+    hints = ["a DOF is a number an animator can change: go through the product factor by factor and count the free "
+             "numbers in each.", "the h_i are lengths of rigid bones, and x is a fixed point in the hand's frame."]
+    if n in _FORMULA_WRONG:
+        return wrong(f"{n} is not it: {_FORMULA_WRONG[n]}", hints, key="formula_dofs")
+    if n > expected:
+        return wrong(f"{n} is too many: did you count the bone lengths h_i, or the coordinates of x? They are "
+                     f"fixed: bones do not stretch, and x is a fixed point of the hand.", hints, key="formula_dofs")
+    return wrong(f"{n} is too few: every R(...) carries one free angle, and T(x0, y0, z0) carries three numbers.",
+                 hints, key="formula_dofs")
+
+
+# --- 4. lab: count the rotational DOFs of any chain ------------------------------------
+
+_DOF_STRINGS = ["", "x", "y", "z", "zx", "zy", "xy", "yz", "xz", "yx", "zyx", "xzy", "yxz", "zxy", "xyz", "xyx"]
+
+
+def _random_chain(rng, n_joints, root_translation):
+    joints = []
+    for i in range(n_joints):
+        parent = None if i == 0 else int(rng.integers(0, i))
+        dofs = _DOF_STRINGS[int(rng.integers(0, len(_DOF_STRINGS)))]
+        joints.append(Joint(f"j{i}", parent, (0.0, 0.1 * i, 0.0), dofs))
+    return KinematicChain(joints, root_translation=root_translation)
+
+
+def _describe_chain(k, chain):
+    dofs = " ".join(repr(j.dofs) for j in chain.joints)
+    if len(dofs) > 120:
+        dofs = dofs[:117] + "..."
+    root = "root translates" if chain.root_translation else "root fixed in place"
+    return f"chain {k}: {chain.n_joints} joint(s), dofs {dofs}; {root}"
+
+
+def lab_chains(n: int = 40, seed: int = 1):
+    """The chains the lab tries, edge cases first: ``[(description, KinematicChain), ...]``."""
+    rng = np.random.default_rng(seed)
+    leg = KinematicChain([Joint("hip", None, (0, 0, 0), "xzy"), Joint("knee", "hip", (0, -0.4, 0), "x")],
+                         root_translation=False)
+    chains = [
+        KinematicChain([Joint("tip", None, (0, 0, 0), "")], root_translation=False),   # 0 DOFs
+        lecture_arm(),
+        humanoid(),
+        leg,
+        KinematicChain([Joint("ball", None, (0, 0, 0), "zyx")], root_translation=False),
+        KinematicChain([Joint("root", None, (0, 0, 0), "zy"), Joint("end", "root", (0, 1, 0), "")]),
+    ]
+    while len(chains) < n:
+        chains.append(_random_chain(rng, int(rng.integers(1, 25)), bool(rng.integers(0, 2))))
+    names = ["a single end site, root fixed", "rl.lecture_arm()", "rl.humanoid()",
+             "a hip (xzy) and a knee (x), root fixed", "a single 3-DOF ball joint, root fixed",
+             "a 2-DOF root (translating) and an end site"]
+    return [(names[k] if k < len(names) else _describe_chain(k + 1, c), c) for k, c in enumerate(chains)]
+
 
 def solution_count_rotational_dofs(chain):
-    """The sum of each joint's number of rotational DOFs."""
-    return sum(j.n_dofs for j in chain.joints)
+    """The sum of each joint's number of rotational DOFs (an end site has 0)."""
+    return sum(joint.n_dofs for joint in chain.joints)
 
 
-def _test_chains():
-    leg = KinematicChain(
-        [Joint("hip", None, (0, 0, 0), "xzy"), Joint("knee", "hip", (0, -0.4, 0), "x"),
-         Joint("ankle", "knee", (0, -0.4, 0), "xz"), Joint("toe_end", "ankle", (0, 0, 0.1), "")],
-    )
-    return [("rl.humanoid()", humanoid(), 48), ("rl.lecture_arm()", lecture_arm(), 9),
-            ("a leg hip (3) + knee (1) + ankle (2) + end site (0)", leg, 6)]
+_CHAIN_SHORTCUTS = r"n_dofs|n_total_dofs|dof_names|dof_slice|dof_ranges|zero_angles|_starts|_dof_axis|_slots|_lo|_hi"
+
+
+def _code_only(src):
+    """The source without comments and strings (so a comment that names a shortcut is not one)."""
+    try:
+        toks = [t for t in tokenize.generate_tokens(io.StringIO(src).readline)
+                if t.type not in (tokenize.COMMENT, tokenize.STRING)]
+        return tokenize.untokenize((t.type, t.string) for t in toks)
+    except (tokenize.TokenError, IndentationError, SyntaxError):
+        return src
+
+
+def _shortcut_in(fn):
+    src = _code_only(function_source(fn))
+    try:
+        params = list(inspect.signature(fn).parameters)
+    except (TypeError, ValueError):
+        params = []
+    chain = re.escape(params[0]) if params else "chain"
+    m = re.search(rf"\b{chain}\s*\.\s*({_CHAIN_SHORTCUTS})\b", src) or re.search(r"\.\s*(n_total_dofs)\b", src)
+    if m is None:
+        m = re.search(rf"getattr\(\s*{chain}\s*,", function_source(fn))
+        return "getattr(chain, ...)" if m else None
+    return f"chain.{m.group(1)}"
 
 
 def check_count_rotational_dofs(fn) -> Feedback:
-    """``fn(chain)`` must return the number of rotational DOFs (without using chain.n_dofs)."""
-    what = "your count_rotational_dofs function"
+    """Lab: ``fn(chain)`` returns the number of rotational DOFs, from ``chain.joints`` only."""
+    what = "count_rotational_dofs"
     if not_answered(fn):
-        return _placeholder_feedback(what)
+        return _placeholder_feedback(f"your function {what}")
     if not callable(fn):
-        return Feedback(False, f"expected a function (pass count_rotational_dofs itself, without calling it), "
-                               f"got {type(fn).__name__}.")
-    for name, chain, expected in _test_chains():
-        try:
-            got = fn(chain)
-        except Exception as exc:  # the student's code: report, do not crash the notebook
-            return Feedback(False, f"your function raised {type(exc).__name__}: {exc} for {name}.")
-        if not_answered(got):
-            return _placeholder_feedback("the body of count_rotational_dofs (return a number)")
-        if got == len(chain.joints):
-            return Feedback(False, f"for {name} you returned {got}, the number of joints; a joint can have 0 to 3 "
-                                   f"DOFs: add up joint.n_dofs instead.")
-        if got == expected + chain.n_translational_dofs:
-            return Feedback(False, f"for {name} you returned {got}: that includes the root's 3 translational DOFs; "
-                                   f"count only the rotational ones.")
-        if got != expected:
-            return Feedback(False, f"for {name} you returned {got!r}, expected {expected}. Hint: "
-                                   f"sum(joint.n_dofs for joint in chain.joints).")
-    return Feedback(True, "48 for the humanoid, 9 for the lecture's arm, 6 for the leg.")
+        return Feedback(False, f"expected a function (pass {what} itself, without calling it), got "
+                               f"{type(fn).__name__}.")
+    shortcut = _shortcut_in(fn)
+    if shortcut:
+        return Feedback(False, f"{shortcut} is rotlib's own count (or holds it): the point is to compute it. Use only "
+                               f"chain.joints, and for each joint its n_dofs (or its dofs string).")
+    chains = dict(lab_chains())
+
+    def on(f):
+        return lambda name: f(chains[name])
+
+    wrong_impls = [
+        (on(lambda c: len(c.joints)), "it returned the number of joints. A joint has 0 to 3 DOFs (an end site 0, a "
+                                      "hinge 1, a ball joint 3): add up each joint's count instead."),
+        (on(lambda c: sum(1 for j in c.joints if j.n_dofs)), "it counts the joints that move, one each: a 2- or "
+                                                             "3-DOF joint counts 2 or 3."),
+        (on(lambda c: 3 * len(c.joints)), "it counts 3 for every joint, as if all were ball joints; a knee has 1 and "
+                                          "an end site 0."),
+        (on(lambda c: solution_count_rotational_dofs(c) + c.n_translational_dofs),
+         "that includes the root's 3 translational DOFs (this chain's root translates): count only the rotations."),
+        (on(lambda c: sum(j.n_dofs for j in c.joints[1:])), "it leaves out the root joint: its rotations (the whole "
+                                                            "figure turning) are rotational DOFs too."),
+        (on(lambda c: sum(j.n_dofs for j in c.joints[:-1])), "it leaves out the last joint (an off-by-one in a range?)."),
+        (on(lambda c: len(set("".join(j.dofs for j in c.joints)))),
+         "it counts the distinct axis letters. Every joint turns about its own axes: two joints rotating about their "
+         "own x are two DOFs."),
+    ]
+    return check_function(on(fn), on(solution_count_rotational_dofs), [(name,) for name in chains],
+                          f"your {what}", wrong_impls=wrong_impls, key=what,
+                          hint=["each joint has .n_dofs (or .dofs, a string of axis letters); the chain has .joints.",
+                                "a for loop over chain.joints, adding up one number per joint."])
