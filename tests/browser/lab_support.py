@@ -63,8 +63,28 @@ def _write(path: Path, obj) -> None:
     path.write_text(json.dumps(obj), encoding="utf-8")
 
 
+#: A jupyter_server config that turns Nagle's algorithm off on the kernel websockets. Stock
+#: jupyter_server leaves it on, and with the browser's delayed ACKs each small message that follows
+#: another (a widget update after a status message) can wait ~40 ms on loopback: measured by
+#: tests/benchmarks/bench_slider_latency.py --stock-server (see README, "Slider latency").
+NODELAY_CONFIG = """\
+from jupyter_server.services.kernels import websocket as _ws
+
+_open = _ws.KernelWebsocketHandler.open
+
+
+async def _open_nodelay(self, kernel_id):
+    self.set_nodelay(True)  # TCP_NODELAY: small kernel messages leave at once
+    return await _open(self, kernel_id)
+
+
+_ws.KernelWebsocketHandler.open = _open_nodelay
+"""
+
+
 class LabServer:
-    def __init__(self, root: Path, port: int | None = None, log_path: Path | None = None):
+    def __init__(self, root: Path, port: int | None = None, log_path: Path | None = None, extra_env=None,
+                 nodelay: bool = True):
         self.root = Path(root)
         self.port = port or free_port(8200, 8299)
         self.token = secrets.token_hex(12)
@@ -76,6 +96,11 @@ class LabServer:
                {"fetchNews": "false", "checkForUpdates": False})
         _write(cfg / "config" / "labconfig" / "page_config.json",
                {"disabledExtensions": {"@jupyterlite/pyodide-kernel-extension": True}})
+        server_config = cfg / "config" / "jupyter_server_config.py"
+        if nodelay:
+            server_config.write_text(NODELAY_CONFIG)
+        elif server_config.exists():
+            server_config.unlink()
         env = dict(os.environ)
         env.update(
             PYTHONPATH=str(REPO) + os.pathsep + env.get("PYTHONPATH", ""),
@@ -85,6 +110,7 @@ class LabServer:
             JUPYTER_RUNTIME_DIR=str(cfg / "runtime"),
             PYDEVD_DISABLE_FILE_VALIDATION="1",
         )
+        env.update(extra_env or {})
         self.log_path = log_path or (cfg / "server.log")
         self._log = open(self.log_path, "wb")
         cmd = [
