@@ -29,6 +29,7 @@ import numpy as np
 from ..chain import Joint, KinematicChain, humanoid, lecture_arm
 from ._core import (Feedback, _placeholder_feedback, check_function, function_source, not_answered, parse_numbers,
                     parse_scalar, predict, right, wrong)
+from ._core import _ATTEMPTS
 from ._core import solution_of as _solution_of
 
 __all__ = [
@@ -110,6 +111,8 @@ def check_joint_dofs(answer) -> Feedback:
         side = "fewer" if counts[k] > expected[k] else "more"
         return wrong(f"the {k} does not have {counts[k]} rotational DOF(s); it has {side}.", hints,
                      key=f"joint_dofs:{k}")
+    for k in expected:
+        _ATTEMPTS.pop(f"joint_dofs:{k}", None)
     return right("knee 1 (a hinge), wrist 2, shoulder 3. No joint needs more than 3 rotational DOFs: the "
                  "orientations of a rigid body form a 3-dimensional space, so 3 angles are the fewest that can reach "
                  "every orientation, and 3 about suitable axes (such as the shoulder's z, y, x) do. A 4th angle reaches "
@@ -129,7 +132,7 @@ def _upper_arm_direction(degrees):
 
 
 _FORWARD = np.array([0.0, 0.0, 1.0])
-_NAMES = {(1, 0, 0): "+x (out to the left side: the T-pose)", (-1, 0, 0): "-x (across the body)",
+_NAMES = {(-1, 0, 0): "-x (across the body)",
           (0, 1, 0): "+y (straight up)", (0, -1, 0): "-y (straight down)", (0, 0, -1): "-z (backward)"}
 
 
@@ -167,6 +170,9 @@ def check_arm_forward(answer) -> Feedback:
              "sliders change where it points: which of the two can swing +x towards +z?",
              "R_z(α) R_y(β) R_x(γ) applied to (1, 0, 0): R_x leaves it alone, R_y(β) makes it (cos β, 0, -sin β), "
              "and R_z(α) then turns that about z. Which β makes the z component +1?"]
+    if np.dot(d, [1.0, 0.0, 0.0]) > np.cos(np.radians(2)):
+        return wrong("the upper arm still points along +x, as in the T-pose: the bone lies on the shoulder's x axis, "
+                     "so R_x only spins it about itself.", hints, key="arm_forward")
     return wrong(f"with these angles the upper arm points along {_describe(d)}, not forward (+z, the way the "
                  f"figure faces).", hints, key="arm_forward")
 

@@ -3,9 +3,14 @@ r"""Exercises for notebook 02: homogeneous coordinates and composite transformat
 Column vectors: a point is ``[x, y, z, 1]`` and a transform acts as ``T @ p``,
 so in ``T R x`` the rotation is applied first (read right to left).
 
->>> bool(check_translation_matrix(solution_translation_matrix()))
+Every check explains a wrong answer without giving the expected one away;
+``solution("name")`` shows a reference solution on request.
+
+>>> bool(check_pivot_rotation(solution_pivot_rotation()))
 True
->>> bool(check_arm_tip(solution_arm_tip()))
+>>> bool(check_invert_rigid(solution_invert_rigid))
+True
+>>> bool(check_level_elbow(solution_level_elbow()))
 True
 """
 
@@ -16,125 +21,198 @@ import math
 import numpy as np
 
 from ..chain import lecture_arm
-from ..homogeneous import homogeneous, transform_points, translation
-from ..matrix import rot_z
-from ._core import Feedback, _placeholder_feedback, check_array, not_answered
+from ..homogeneous import homogeneous, translation
+from ..matrix import rot_x, rot_y, rot_z
+from ..quaternion import quat_to_matrix
+from ._core import (Feedback, _placeholder_feedback, check_array, check_function, not_answered, parse_numbers,
+                    parse_scalar, predict, random_quaternions, right, to_array, wrong)
+from ._core import solution_of as _solution_of
 
 __all__ = [
-    "check_translation_matrix",
-    "solution_translation_matrix",
-    "check_rotate_then_translate",
-    "solution_rotate_then_translate",
-    "check_arm_tip",
-    "solution_arm_tip",
+    "predict",
+    "solution",
+    "check_pivot_rotation",
+    "solution_pivot_rotation",
+    "check_invert_rigid",
+    "solution_invert_rigid",
+    "rigid_transforms",
+    "check_level_elbow",
+    "solution_level_elbow",
 ]
 
-_T = (2.0, -1.0, 0.5)
+
+def solution(name=None):
+    """The reference solution of one exercise, shown only when you ask: solution("pivot_rotation")."""
+    return _solution_of(globals(), name)
 
 
-def _array_or_none(x):
+# --- 1. rotate about a point that is not the origin -----------------------------------
+
+_C = np.array([1.0, 0.0, 0.0])
+
+
+def _Rz(deg):
+    return homogeneous(rot_z(math.radians(deg)))
+
+
+def solution_pivot_rotation():
+    """R_z(90°) about the point c = (1, 0, 0): move c to the origin, rotate, move back: T(c) R_z(90°) T(-c)."""
+    return translation(_C) @ _Rz(90) @ translation(-_C)
+
+
+def check_pivot_rotation(answer) -> Feedback:
+    """The 4x4 matrix that turns by 90° about the z axis through c = (1, 0, 0) (c itself stays put)."""
+    what = "the 4x4 matrix of R_z(90°) about c = (1, 0, 0)"
+    if not_answered(answer):
+        return _placeholder_feedback(what)
+    a, bad = parse_numbers(answer, (4, 4), what)
+    if bad is not None:
+        return bad
+    e = solution_pivot_rotation()
+    if np.allclose(a, e, atol=1e-6):
+        return right("c stays put and everything turns about it: T(c) R_z(90°) T(-c). Read right to left: move c "
+                     "to the origin, rotate, move it back. Every joint of the lecture's arm is such a pivot.",
+                     key="pivot_rotation")
+    T, Tm = translation(_C), translation(-_C)
+    typical = [
+        (_Rz(90), "this rotates about the origin, so c itself moves. Bring c to the origin first, rotate there, "
+                  "then put it back."),
+        (Tm @ _Rz(90) @ T, "the two translations are swapped: with column vectors the right-most factor acts first, "
+                           "and the first step must bring c to the origin."),
+        (T @ _Rz(90), "rotating about the origin and then translating by c does not keep c in place (try M @ "
+                      "[1, 0, 0, 1]): the step that brings c to the origin is missing."),
+        (_Rz(90) @ Tm, "this brings c to the origin and rotates there, but never moves it back."),
+        (T @ _Rz(-90) @ Tm, "right pivot, wrong direction: a positive angle about z turns x towards y "
+                            "(counter-clockwise seen from +z)."),
+        (e.T, "the translation sits in the bottom ROW: that is the row-vector convention (p M). With the lecture's "
+              "column vectors, p' = M p, it goes in the last COLUMN."),
+    ]
+    hints = ["check your matrix on two points: M @ [1, 0, 0, 1] must give c back, and M @ [0, 0, 0, 1] is where "
+             "the origin goes after turning 90° about c.",
+             "a product of three 4x4 matrices: a translation, the rotation R_z(90°), and another translation."]
+    for M, message in typical:
+        if np.allclose(a, M, atol=1e-6):
+            return wrong(message, hints, key="pivot_rotation")
+    if not np.allclose(a[3], [0, 0, 0, 1], atol=1e-9):
+        return wrong("the last row of a rigid transform is [0, 0, 0, 1], so that the 1 of [x, y, z, 1] stays 1.",
+                     hints, key="pivot_rotation")
+    return check_array(a, e, what, hint=hints, key="pivot_rotation")
+
+
+# --- 2. lab: the inverse of a rigid transform ----------------------------------------------
+
+def solution_invert_rigid(M):
+    """[R t; 0 1]^-1 = [R^T  -R^T t; 0 1]: undo the translation, then the rotation (R^-1 = R^T)."""
+    R, t = M[:3, :3], M[:3, 3]
+    out = np.eye(4)
+    out[:3, :3] = R.T
+    out[:3, 3] = -R.T @ t
+    return out
+
+
+def rigid_transforms(n: int = 36, seed: int = 2) -> list:
+    """Rigid transforms [R t; 0 1] for the lab: generic ones early (they tell mistakes apart), then the edges."""
+    rng = np.random.default_rng(seed)
+    qs = random_quaternions(max(n, 12), seed)
+    generic = [homogeneous(quat_to_matrix(q), rng.uniform(-2, 2, 3)) for q in qs[6:]]
+    edges = [
+        np.eye(4),                                        # identity
+        generic[0], generic[1],                           # generic first: every typical mistake shows
+        translation([1.0, 2.0, 3.0]),                     # a pure translation
+        homogeneous(rot_x(math.pi)),                      # a half turn, no translation (R^T = R)
+        homogeneous(rot_z(math.pi / 2), [1.0, 0.0, 0.0]),
+        homogeneous(rot_y(1e-7), [0.0, 0.0, -2.0]),       # a tiny rotation
+        homogeneous(rot_y(-math.pi / 3), [0.0, 5.0, 0.0]),
+    ]
+    return (edges + generic[2:])[:n]
+
+
+def _rt(R, t):
+    out = np.eye(4)
+    out[:3, :3], out[:3, 3] = R, t
+    return out
+
+
+_INVERSE_MISTAKES = [
+    (lambda M: M.T, "that is M.T, the transpose of the whole 4x4: its translation lands in the bottom row. "
+                    "Only the 3x3 rotation block is inverted by transposing it."),
+    (lambda M: _rt(M[:3, :3].T, -M[:3, 3]), "the translation part is -t: that undoes the translation only when R = I. "
+                                            "M moves a point by R first and by t after, so undoing it must turn -t "
+                                            "back by the inverse rotation too."),
+    (lambda M: _rt(M[:3, :3].T, M[:3, :3].T @ M[:3, 3]), "the rotation part is right and the translation has the "
+                                                         "right direction, but the wrong sign."),
+    (lambda M: _rt(M[:3, :3].T, -M[:3, :3] @ M[:3, 3]), "the translation is turned by R instead of by the inverse "
+                                                        "rotation."),
+    (lambda M: _rt(M[:3, :3], -M[:3, 3]), "it negates t but keeps R: the rotation has to be undone as well (for a "
+                                          "rotation matrix the inverse is the transpose)."),
+    (lambda M: _rt(M[:3, :3].T, M[:3, 3]), "it inverts R but keeps t as it was: the translation has to be undone too."),
+    (lambda M: np.vstack([solution_invert_rigid(M)[:3], np.zeros(4)]),
+     "the last row must be [0, 0, 0, 1] (otherwise a point's 1 does not stay 1)."),
+]
+
+
+def check_invert_rigid(fn) -> Feedback:
+    """Lab: ``fn(M)`` returns the inverse of the rigid transform ``M = [R t; 0 1]``, without a general inverse."""
+    return check_function(
+        fn, solution_invert_rigid, [(M,) for M in rigid_transforms()], "your invert_rigid",
+        wrong_impls=_INVERSE_MISTAKES,
+        forbidden=[(r"linalg|\binv\s*\(|\bpinv\b|\bsolve\s*\(|scipy",
+                    "np.linalg inverts any matrix, by elimination; build this one from R = M[:3, :3] and "
+                    "t = M[:3, 3] instead: the formula is the exercise (and it costs one transpose).")],
+        hint=["undo the two steps of M = T(t) R in reverse order: first the translation, then the rotation. What is "
+              "the inverse of a rotation matrix?",
+              "for a point, p = R x + t. Solve for x: that gives the inverse's rotation block and its last column."],
+        key="invert_rigid")
+
+
+# --- 3. the lecture's arm: level the fingertip ---------------------------------------------
+
+_H = (1.0, 0.8, 0.6, 0.25)
+_ELBOW = (0.0, 150.0)
+
+
+def _tip(theta2_deg):
+    a = np.zeros(9)
+    a[6] = math.radians(theta2_deg)
+    return lecture_arm(_H).joint_positions([0.0, 0.0, 0.0], a)[-1]
+
+
+def solution_level_elbow():
+    """tip = (0, h0 + h1, 0) + R_z(θ2) (h3, h2, 0): height h3 sin θ2 + h2 cos θ2 = 0, i.e. tan θ2 = -h2 / h3."""
+    h0, h1, h2, h3 = _H
+    return 180.0 - math.degrees(math.atan2(h2, h3))
+
+
+def check_level_elbow(answer) -> Feedback:
+    """The elbow angle θ2 in degrees, in [0°, 150°], that puts the fingertip at the elbow's height (others 0)."""
+    what = "the elbow angle θ2 in degrees"
+    if not_answered(answer):
+        return _placeholder_feedback(what)
     try:
-        return np.asarray(x, dtype=float)
+        deg = parse_scalar(answer) if isinstance(answer, str) else float(to_array(answer))
     except (TypeError, ValueError):
-        return None
-
-
-def _point3(answer, what):
-    """Accept a 3D point or its homogeneous form [x, y, z, 1]; return (array or None, Feedback or None)."""
-    a = _array_or_none(answer)
-    if a is None:
-        return None, Feedback(False, f"expected {what} as 3 numbers, got {type(answer).__name__}.")
-    if a.shape == (4,):
-        if abs(a[3] - 1.0) > 1e-9:
-            return None, Feedback(False, f"a homogeneous point has last coordinate 1, got {a[3]:g}; give [x, y, z] or [x, y, z, 1].")
-        a = a[:3]
-    return a, None
-
-
-# --- 1. the translation matrix ---------------------------------------------
-
-def solution_translation_matrix():
-    """T(2, -1, 0.5)."""
-    return translation(_T)
-
-
-def check_translation_matrix(answer) -> Feedback:
-    """The 4x4 matrix that translates by (2, -1, 0.5)."""
-    what = "the 4x4 translation matrix T(2, -1, 0.5)"
-    if not_answered(answer):
-        return _placeholder_feedback(what)
-    expected = solution_translation_matrix()
-    a = _array_or_none(answer)
-    if a is not None and a.shape == expected.shape:
-        if np.allclose(a, expected.T):
-            return Feedback(False, "the translation is in the bottom ROW: that is the row-vector convention (p T). "
-                                   "With column vectors, p' = T p, it goes in the last COLUMN.")
-        if np.allclose(a[:3, 3], -np.asarray(_T)):
-            return Feedback(False, "the last column has the wrong sign: T(t) adds t to the point, x + t_x.")
-        if np.allclose(a[:3, 3], _T) and not np.allclose(a[3], [0, 0, 0, 1]):
-            return Feedback(False, "the last row of a homogeneous transform is [0, 0, 0, 1], so that the 1 of "
-                                   "[x, y, z, 1] stays 1.")
-    return check_array(answer, expected, what, hint="Start from np.eye(4) and put (t_x, t_y, t_z) in the last column.")
-
-
-# --- 2. order matters -------------------------------------------------------
-
-def solution_rotate_then_translate():
-    """p = T(1, 0, 0) R_z(90°) x for x = (0, 1, 0)."""
-    return transform_points(translation([1.0, 0.0, 0.0]) @ homogeneous(rot_z(math.pi / 2)), [0.0, 1.0, 0.0])
-
-
-def check_rotate_then_translate(answer) -> Feedback:
-    """The point p = T(1, 0, 0) R_z(90°) x, x = (0, 1, 0), as [x, y, z] (or [x, y, z, 1])."""
-    what = "p = T(1, 0, 0) R_z(90°) x"
-    if not_answered(answer):
-        return _placeholder_feedback(what)
-    a, fb = _point3(answer, what)
-    if fb is not None:
-        return fb
-    wrong_order = transform_points(homogeneous(rot_z(math.pi / 2)) @ translation([1.0, 0.0, 0.0]), [0.0, 1.0, 0.0])
-    if a.shape == (3,) and np.allclose(a, wrong_order, atol=1e-6):
-        return Feedback(False, "that is R_z(90°) T(1, 0, 0) x: you translated first and then rotated the moved point "
-                               "about the origin. With column vectors the factor next to x acts first: rotate x, "
-                               "then translate.")
-    if a.shape == (3,) and np.allclose(a, [1.0, 1.0, 0.0], atol=1e-6):
-        return Feedback(False, "you translated x but did not rotate it: R_z(90°) takes (0, 1, 0) to (-1, 0, 0) first.")
-    return check_array(a, solution_rotate_then_translate(), what,
-                       hint="R_z(90°) maps (0, 1, 0) to (-1, 0, 0); then add (1, 0, 0).")
-
-
-# --- 3. the lecture's arm ----------------------------------------------------
-
-def _arm_angles():
-    angles = np.zeros(9)
-    angles[6] = math.pi / 2  # θ2, the elbow, about z
-    return angles
-
-
-def solution_arm_tip():
-    """lecture_arm() fingertip with root at the origin, all angles 0 except θ2 = 90°."""
-    arm = lecture_arm()
-    return arm.joint_positions([0.0, 0.0, 0.0], _arm_angles())[-1]
-
-
-def check_arm_tip(answer) -> Feedback:
-    """Fingertip p of rl.lecture_arm() (h = 1, 0.8, 0.6, 0.25), root at 0, all angles 0 but θ2 = 90° about z."""
-    what = "the fingertip p"
-    if not_answered(answer):
-        return _placeholder_feedback(what)
-    a, fb = _point3(answer, what)
-    if fb is not None:
-        return fb
-    h0, h1, h2, h3 = 1.0, 0.8, 0.6, 0.25
-    if a.shape == (3,):
-        if np.allclose(a, [h3, h0 + h1 + h2, 0.0], atol=1e-6):
-            return Feedback(False, "that is the rest pose (all angles 0): R_z(θ2) with θ2 = 90° turns everything to its "
-                                   "right, T(0, h2, 0) and the point x = (h3, 0, 0).")
-        if np.allclose(a, [0.0, h0 + h1 + h2 + h3, 0.0], atol=1e-6) or np.allclose(a, [-h2, h0 + h1, 0.0], atol=1e-6):
-            return Feedback(False, "R_z(θ2) acts on BOTH factors to its right: the forearm T(0, h2, 0) and the point "
-                                   "x = (h3, 0, 0). Rotate (h3, h2, 0) by 90° about z and add (0, h0 + h1, 0).")
-        if np.allclose(a, [-(h1 + h2), h0 + h3, 0.0], atol=1e-6):
-            return Feedback(False, "you rotated at the shoulder: θ2 sits after T(0, h1, 0), so the elbow (at height "
-                                   "h0 + h1) is where the arm bends.")
-    return check_array(a, solution_arm_tip(), what,
-                       hint="p = T(0, h0, 0) T(0, h1, 0) R_z(90°) T(0, h2, 0) [h3, 0, 0, 1]; the zero rotations are I.")
+        return Feedback(False, f"expected {what} as one number, got {type(answer).__name__} {str(answer)[:40]!r}.")
+    e = solution_level_elbow()
+    elbow_height = _H[0] + _H[1]
+    if abs(deg - e) <= 1.0:
+        return right(f"θ2 ≈ {e:.1f}°: the fingertip is at the elbow's height. The point x = (h3, 0, 0) sticks out of "
+                     "the hand sideways, so the forearm is not horizontal there (that is θ2 = 90°): it is tipped "
+                     "past horizontal until h3 sin θ2 + h2 cos θ2 = 0.", key="level_elbow")
+    hints = ["everything before R_z(θ2) is a translation up to the elbow, (0, h0 + h1, 0). After it comes "
+             "R_z(θ2) applied to T(0, h2, 0) x = (h3, h2, 0). Write down the y component.",
+             "the y component of R_z(θ) (a, b, 0) is a sin θ + b cos θ; set it to 0 with a = h3, b = h2 and pick the "
+             "solution in the elbow's range."]
+    if abs(math.degrees(deg) - e) <= 1.0:
+        return wrong("that looks like radians; this answer is in degrees (math.degrees converts).", key="level_elbow")
+    if abs(((deg - e + 180.0) % 360.0) - 180.0) <= 1.0 or abs(((deg - (e - 180.0) + 180.0) % 360.0) - 180.0) <= 1.0:
+        if not _ELBOW[0] <= deg <= _ELBOW[1]:
+            return wrong(f"at {deg:g}° the tip is indeed level with the elbow, but the elbow only bends from 0° to "
+                         f"150°: find the solution inside that range.", hints, key="level_elbow")
+    dy = float(_tip(deg)[1] - elbow_height)
+    if abs(deg - 90.0) <= 1.0:
+        return wrong("at θ2 = 90° the forearm is horizontal, but the fingertip is not at the elbow's height: "
+                     "x = (h3, 0, 0) sticks out of the hand at a right angle, and at 90° it points up.", hints,
+                     key="level_elbow")
+    where = "above" if dy > 0 else "below"
+    return wrong(f"at θ2 = {deg:g}° the fingertip is {abs(dy):.3f} {where} the elbow's height.", hints,
+                 key="level_elbow")
