@@ -1,37 +1,63 @@
 """Exercises for notebook 04: fixed angles, Euler angles and gimbal lock.
 
-Angles in these exercises are in **degrees** (what the sliders show); the
-checks convert with ``np.radians`` before calling rotlib.
+Angles the student types are in **degrees** (what the sliders show); the
+checks convert with ``np.radians`` before calling rotlib. The lab works in
+radians, like rotlib.
 
 - :func:`check_moving_equivalent`: the moving-axis sequence and angles that
-  equal a given fixed-axis rotation (the lecture's "reverse order" rule).
+  equal a given fixed-axis rotation (the lecture's "reverse order" rule, for an
+  order the notebook did not show).
 - :func:`check_lost_dof`: a second, different angle triple that gives the same
   matrix at gimbal lock (the lost degree of freedom, found by hand).
-- :func:`check_clamp`: a joint-limit function that clamps each Euler angle to
-  its range (the lecture's "joint limit? easy").
+- :func:`check_euler_zyx` (lab): Euler angles from a matrix for the moving
+  order "ZYX", gimbal lock included, against ``rl.matrix_to_euler``.
+- :func:`check_lock_angles`: the middle angles at which each of the 12 orders
+  locks (Tait–Bryan and proper Euler differ).
+
+A wrong answer gets a diagnosis and a hint, never the expected answer;
+``solution("name")`` shows a reference solution on request.
 """
 
 from __future__ import annotations
 
+import math
+import re
+import warnings
+
 import numpy as np
 
-from ..euler import euler_to_matrix
-from ._core import Feedback, _placeholder_feedback, not_answered
+from ..euler import EULER_SEQUENCES, GimbalLockWarning, euler_singular_values, euler_to_matrix, matrix_to_euler
+from ..matrix import rot_x, rot_y, rot_z
+from ._core import (
+    Feedback, _placeholder_feedback, check_function, function_source, not_answered, parse_scalar, predict, right,
+    solution_of, to_array, wrong,
+)
 
 __all__ = [
+    "solution",
+    "predict",
     "FIXED_SEQ",
     "FIXED_ANGLES",
     "LOCKED_SEQ",
     "LOCKED_ANGLES",
     "LIMITS_LO",
     "LIMITS_HI",
+    "ORDERS",
     "check_moving_equivalent",
     "solution_moving_equivalent",
     "check_lost_dof",
     "solution_lost_dof",
-    "check_clamp",
-    "solution_clamp",
+    "check_euler_zyx",
+    "solution_euler_zyx",
+    "check_lock_angles",
+    "solution_lock_angles",
 ]
+
+
+def solution(name=None):
+    """The reference solution of one exercise, shown only when you ask: solution("lost_dof")."""
+    return solution_of(globals(), name)
+
 
 #: Exercise 1: fixed axes, first 10 deg about world z, then 20 about world x, then 30 about world y.
 FIXED_SEQ = "zxy"
@@ -41,9 +67,14 @@ FIXED_ANGLES = (10.0, 20.0, 30.0)
 LOCKED_SEQ = "ZYX"
 LOCKED_ANGLES = (30.0, 90.0, 10.0)
 
-#: Exercise 3: limits of a shoulder-like joint, per angle of "ZYX" (degrees).
+#: Section 6: limits of a shoulder-like joint, per angle of "ZYX" (degrees).
 LIMITS_LO = (-90.0, -45.0, -30.0)
 LIMITS_HI = (90.0, 45.0, 60.0)
+
+#: The 12 orders (lowercase; the UPPERCASE twins lock at the same middle angles).
+ORDERS = tuple(s for s in EULER_SEQUENCES if s.islower())
+_TAIT_BRYAN = tuple(s for s in ORDERS if len(set(s)) == 3)
+_PROPER = tuple(s for s in ORDERS if len(set(s)) == 2)
 
 _VALID_LETTERS = set("xyz")
 
@@ -52,28 +83,38 @@ def _matrix_deg(angles_deg, seq):
     return euler_to_matrix(np.radians(np.asarray(angles_deg, dtype=float)), seq)
 
 
+def _angles_deg(angles):
+    """Three finite angles from numbers, a list or text ("[30, 20, 10]", "30°, 20°, 10°"), or None."""
+    try:
+        a = to_array(angles)
+    except (TypeError, ValueError):
+        return None
+    return a if a.shape == (3,) and np.isfinite(a).all() else None
+
+
 def _parse_seq_angles(answer):
     """(seq, angles) from the student's ``("ABC", [a, b, c])``, or a Feedback saying what is wrong."""
     if not isinstance(answer, (tuple, list)) or len(answer) != 2:
         return Feedback(False, "expected a pair (sequence, angles), e.g. (\"XYZ\", [1.0, 2.0, 3.0]).")
     seq, angles = answer
-    if not isinstance(seq, str) or len(seq) != 3 or not set(seq.lower()) <= _VALID_LETTERS:
+    if not isinstance(seq, str) or len(seq.strip()) != 3 or not set(seq.strip().lower()) <= _VALID_LETTERS:
         return Feedback(False, f"the sequence must be three letters from x, y, z, got {seq!r}.")
+    seq = seq.strip()
     if seq[0].lower() == seq[1].lower() or seq[1].lower() == seq[2].lower():
         return Feedback(False, f"{seq!r} repeats a letter twice in a row, which is not a valid Euler sequence.")
     if not (seq.isupper() or seq.islower()):
         return Feedback(False, f"{seq!r} mixes cases: use UPPERCASE for moving axes, lowercase for fixed axes.")
-    try:
-        a = np.asarray(angles, dtype=float)
-    except (TypeError, ValueError):
-        return Feedback(False, f"expected three angles in degrees, got {angles!r}.")
-    if a.shape != (3,) or not np.isfinite(a).all():
-        return Feedback(False, f"expected three finite angles in degrees, got shape {a.shape}.")
+    a = _angles_deg(angles)
+    if a is None:
+        return Feedback(False, f"expected three finite angles in degrees, got {str(angles)[:40]!r}.")
     return seq, a
 
 
+# --- 1. the reverse-order rule for another order --------------------------------------
+
 def check_moving_equivalent(answer) -> Feedback:
     """``answer = (seq, angles_deg)``: moving axes (UPPERCASE) giving the same matrix as fixed 'zxy' (10, 20, 30)."""
+    key = "moving_equivalent"
     if not_answered(answer):
         return _placeholder_feedback('a pair ("ABC", [a, b, c]): a moving-axis sequence and its angles in degrees')
     parsed = _parse_seq_angles(answer)
@@ -82,100 +123,307 @@ def check_moving_equivalent(answer) -> Feedback:
     seq, a = parsed
     target = _matrix_deg(FIXED_ANGLES, FIXED_SEQ)
     if seq.islower():
-        return Feedback(False, f"{seq!r} is lowercase, i.e. fixed axes again. The exercise asks for moving axes (UPPERCASE).")
+        return wrong(f"{seq!r} is lowercase, i.e. fixed axes again. The exercise asks for moving axes (UPPERCASE).",
+                     key=key)
     got = _matrix_deg(a, seq)
     if np.allclose(got, target, atol=1e-6):
-        return Feedback(True, f"{seq} with {np.round(a, 3).tolist()} deg about moving axes is the same rotation as "
-                              f"fixed {FIXED_SEQ} {list(FIXED_ANGLES)}: the same rotations in reverse order.")
+        return right(f"{seq} with {np.round(a, 3).tolist()} deg about moving axes is the same rotation as fixed "
+                     f"{FIXED_SEQ} {list(FIXED_ANGLES)}: the same turns, read in reverse order.", key=key)
+    if np.allclose(euler_to_matrix(a, seq), target, atol=1e-6):
+        return wrong("the angles look like radians; give them in degrees.", key=key)
     if seq == FIXED_SEQ.upper():
-        return Feedback(False, f"{seq} keeps the order of the fixed-axis sequence. Moving-axis rotations must be "
-                               "written in REVERSE order (letters and angles) to equal the fixed-axis ones.")
+        return wrong(f"{seq} keeps the order of the fixed-axis sequence. Moving-axis rotations equal the fixed-axis "
+                     "ones only when written in REVERSE order (letters and angles).", key=key)
     if seq == FIXED_SEQ[::-1].upper() and np.allclose(a, FIXED_ANGLES):
-        return Feedback(False, f"the letters {seq} are reversed, but the angles are not: each angle belongs to its "
-                               f"axis, so reverse the angles too.")
-    return Feedback(False, f"{seq} with {np.round(a, 3).tolist()} deg is a different rotation. Hint: fixed "
-                           f"{FIXED_SEQ!r} means R = R_y(30) R_x(20) R_z(10); read that product as moving axes.")
+        return wrong("the letters are reversed, but the angles are not: each angle belongs to its axis, so it moves "
+                     "with its letter.", key=key)
+    return wrong(f"{seq} with {np.round(a, 3).tolist()} deg is a different rotation.", key=key,
+                 hints=["fixed 'zxy' means R = R_y(30) R_x(20) R_z(10) (z first, applied on the right); read that "
+                        "product as turns about moving axes, left to right.",
+                        "in a moving-axis sequence the matrices multiply in the order of the letters: 'ABC' with "
+                        "(a, b, c) is R_A(a) R_B(b) R_C(c). Match that with R_y(30) R_x(20) R_z(10)."])
 
 
 def solution_moving_equivalent():
+    """Reverse the letters (UPPERCASE) and the angles."""
     return (FIXED_SEQ[::-1].upper(), list(FIXED_ANGLES[::-1]))
 
 
+# --- 2. the lost degree of freedom -----------------------------------------------------------
+
 def check_lost_dof(answer) -> Feedback:
     """``answer`` = angles (deg) for "ZYX", different from (30, 90, 10) but giving the same matrix."""
+    key = "lost_dof"
     if not_answered(answer):
         return _placeholder_feedback("three angles [alpha, beta, gamma] in degrees for the sequence 'ZYX'")
-    try:
-        a = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        return Feedback(False, f"expected three angles in degrees, got {type(answer).__name__}.")
-    if a.shape != (3,) or not np.isfinite(a).all():
-        return Feedback(False, f"expected three finite angles [alpha, beta, gamma] in degrees, got shape {a.shape}.")
+    a = _angles_deg(answer)
+    if a is None:
+        return Feedback(False, f"expected three finite angles [alpha, beta, gamma] in degrees, got "
+                               f"{str(answer)[:40]!r}.")
     target = _matrix_deg(LOCKED_ANGLES, LOCKED_SEQ)
-    got = _matrix_deg(a, LOCKED_SEQ)
-    same_rotation = np.allclose(got, target, atol=1e-6)
+    same_rotation = np.allclose(_matrix_deg(a, LOCKED_SEQ), target, atol=1e-6)
     if not same_rotation and np.all(np.abs(a) <= 2 * np.pi) and np.allclose(
             _matrix_deg(np.degrees(a), LOCKED_SEQ), target, atol=1e-6):
-        return Feedback(False, f"{np.round(a, 4).tolist()} looks like radians; give the angles in degrees.")
+        return wrong("these look like radians; give the angles in degrees.", key=key)
     wrapped = np.mod(a - np.asarray(LOCKED_ANGLES) + 180.0, 360.0) - 180.0
     if same_rotation and np.allclose(wrapped, 0.0, atol=1e-6):
-        return Feedback(False, "that is the original triple (up to multiples of 360 deg). Find a genuinely different "
-                               "alpha and gamma with the same matrix.")
+        return wrong("that is the original triple (up to multiples of 360 deg). Find a genuinely different alpha "
+                     "and gamma with the same matrix.", key=key)
     if same_rotation:
-        return Feedback(True, f"{np.round(a, 3).tolist()} and {list(LOCKED_ANGLES)} give the same rotation: at "
-                              "beta = 90 deg only alpha - gamma matters, one degree of freedom is gone.")
+        return right(f"{np.round(a, 3).tolist()} and {list(LOCKED_ANGLES)} give the same rotation: at beta = 90 deg "
+                     "only one combination of alpha and gamma matters, one degree of freedom is gone.", key=key)
     if abs(((a[1] - 90.0) + 180.0) % 360.0 - 180.0) > 1e-6:
-        return Feedback(False, f"beta = {a[1]:g} deg changes the rotation. Keep beta = 90 deg (the lock) and trade "
-                               "alpha against gamma.")
-    s, d = a[0] + a[2], a[0] - a[2]
-    if np.isclose((s - 40.0 + 180.0) % 360.0 - 180.0, 0.0, atol=1e-6):
-        return Feedback(False, "you kept alpha + gamma = 40 deg. For 'ZYX' at beta = +90 deg it is the difference "
-                               "alpha - gamma that stays fixed (compute R for both and compare).")
-    return Feedback(False, f"with beta = 90 deg the rotation depends on alpha - gamma; yours is {d:g} deg, the "
-                           f"target's is {LOCKED_ANGLES[0] - LOCKED_ANGLES[2]:g} deg.")
+        return wrong(f"beta = {a[1]:g} deg changes the rotation (and unlocks the gimbal). Keep the lock and trade "
+                     "alpha against gamma.", key=key)
+    s = a[0] + a[2]
+    if np.isclose((s - (LOCKED_ANGLES[0] + LOCKED_ANGLES[2]) + 180.0) % 360.0 - 180.0, 0.0, atol=1e-6):
+        return wrong("you kept alpha + gamma. For 'ZYX' at beta = +90 deg it is the difference alpha - gamma that "
+                     "stays fixed (compute R for both triples and compare).", key=key)
+    return wrong("with beta = 90 deg the matrix depends on one combination of alpha and gamma only, and yours is not "
+                 "the target's.", key=key,
+                 hints=["the Why? under the gimbal writes R_z(α) R_y(90°) R_x(γ) as a single turn about z followed by "
+                        "R_y(90°): which combination of α and γ is that turn?",
+                        "change α and γ by the same amount."])
 
 
 def solution_lost_dof():
+    """Shift alpha and gamma by the same amount: alpha - gamma stays."""
     return [LOCKED_ANGLES[0] + 25.0, 90.0, LOCKED_ANGLES[2] + 25.0]
 
 
-_CLAMP_CASES = (
-    [0.0, 0.0, 0.0],
-    [120.0, 10.0, 10.0],
-    [-100.0, -60.0, 70.0],
-    [45.0, 50.0, -31.0],
-    [-90.0, 45.0, 60.0],
-)
+# --- 3. lab: Euler angles from a matrix, moving "ZYX" ----------------------------------------
+
+def solution_euler_zyx(R):
+    """R = R_z(a) R_y(b) R_x(c): -R[2,0] = sin b; column 0 gives a, row 2 gives c; at lock c = 0."""
+    R = np.asarray(R, dtype=float)
+    b = np.arcsin(np.clip(-R[2, 0], -1.0, 1.0))
+    if math.hypot(R[0, 0], R[1, 0]) < 1e-12:          # cos b = 0: gimbal lock, only a -+ c is determined
+        return np.array([np.arctan2(-R[0, 1], R[1, 1]), b, 0.0])
+    return np.array([np.arctan2(R[1, 0], R[0, 0]), b, np.arctan2(R[2, 1], R[2, 2])])
 
 
-def check_clamp(answer) -> Feedback:
-    """``answer`` = a function ``angles_deg (3,) -> clamped angles``, each angle limited to [LIMITS_LO, LIMITS_HI]."""
-    if not_answered(answer):
-        return _placeholder_feedback("a function clamp(angles) that limits each angle to [LIMITS_LO, LIMITS_HI]")
-    if not callable(answer):
-        return Feedback(False, f"expected a function (def clamp(angles): ...), got {type(answer).__name__}.")
-    lo, hi = np.asarray(LIMITS_LO), np.asarray(LIMITS_HI)
-    for case in _CLAMP_CASES:
-        expected = np.clip(case, lo, hi)
+def _wrap(x):
+    y = math.pi - (math.pi - float(x)) % (2 * math.pi)
+    return math.pi if abs(y + math.pi) < 1e-9 else y
+
+
+def _canonical(angles):
+    """The one triple the lab compares: first and third angle wrapped to (-pi, pi]; at lock (cos b ~ 0) a -+ c, b, 0.
+
+    At lock every triple with the same a -+ c is right; comparing that combination accepts them all.
+    """
+    a = np.asarray(angles, dtype=float)
+    if a.shape != (3,) or not np.isfinite(a).all():
+        return a
+    al, be, ga = (float(v) for v in a)
+    if abs(math.cos(be)) < 1e-7:
+        al, ga = al - ga if math.sin(be) > 0 else al + ga, 0.0
+    return np.array([_wrap(al), be, _wrap(ga)])
+
+
+def _ref_euler_zyx(R):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", GimbalLockWarning)
+        return _canonical(matrix_to_euler(R, "ZYX"))
+
+
+def _canonical_call(fn):
+    def wrapped(R):
+        got = fn(R)
+        if not_answered(got):
+            return got
         try:
-            result = answer(np.array(case))
-            if not_answered(result):
-                return _placeholder_feedback("the clamped angles in your function's return statement")
-            got = np.asarray(result, dtype=float)
-        except Exception as exc:  # the student's code: report, don't crash
-            return Feedback(False, f"your function raised {type(exc).__name__}: {exc} for angles {case}.")
-        if got.shape != (3,):
-            return Feedback(False, f"for {case} your function returned shape {got.shape}; expected 3 angles.")
-        if not np.allclose(got, expected, atol=1e-9):
-            bad = int(np.argmax(np.abs(got - expected)))
-            why = "inside its range, it should be left unchanged" if lo[bad] <= case[bad] <= hi[bad] else (
-                f"outside [{lo[bad]:g}, {hi[bad]:g}], it should become {expected[bad]:g}")
-            return Feedback(False, f"for angles {case} you returned {np.round(got, 3).tolist()}, expected "
-                                   f"{expected.tolist()}: angle {bad} ({case[bad]:g}) is {why}.")
-    return Feedback(True, "each angle is clamped on its own: Euler-angle joint limits really are this easy.")
+            return _canonical(to_array(got))
+        except (TypeError, ValueError):
+            return got
+    return wrapped
 
 
-def solution_clamp():
-    lo, hi = np.asarray(LIMITS_LO), np.asarray(LIMITS_HI)
-    return lambda angles: np.clip(angles, lo, hi)
+_YP = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])    # R_y(+90°), exactly
+_YM = _YP.T                                                              # R_y(-90°), exactly
 
+
+def _euler_zyx_inputs():
+    """Matrices: the identity, half turns, exact and rounded gimbal locks, near-lock, then random rotations."""
+    rng = np.random.default_rng(4)
+    out = [np.eye(3), euler_to_matrix([0.3, -0.5, 1.1], "ZYX"), euler_to_matrix([-2.2, 0.9, -0.6], "ZYX"),
+           rot_x(math.pi), rot_y(math.pi), rot_z(math.pi),
+           rot_z(0.4) @ _YP, rot_z(-2.0) @ _YP @ rot_x(0.0), rot_z(1.0) @ _YM, rot_z(3.0) @ _YM,
+           euler_to_matrix([0.7, math.pi / 2, 0.3], "ZYX"), euler_to_matrix([-1.2, -math.pi / 2, 2.0], "ZYX"),
+           euler_to_matrix([0.5, math.pi / 2 - 1e-5, -0.4], "ZYX"), euler_to_matrix([2.9, -1.4, -3.0], "ZYX")]
+    for _ in range(22):
+        ang = [rng.uniform(-math.pi, math.pi), rng.uniform(-math.pi / 2, math.pi / 2), rng.uniform(-math.pi, math.pi)]
+        out.append(euler_to_matrix(ang, "ZYX"))
+    return [(R,) for R in out]
+
+
+def _naive_zyx(R):
+    b = np.arcsin(np.clip(-R[2, 0], -1.0, 1.0))
+    return np.array([np.arctan2(R[1, 0], R[0, 0]), b, np.arctan2(R[2, 1], R[2, 2])])
+
+
+def _arctan_zyx(R):
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.array([np.arctan(R[1, 0] / R[0, 0]), np.arcsin(np.clip(-R[2, 0], -1, 1)),
+                         np.arctan(R[2, 1] / R[2, 2])])
+
+
+def _beta_sign_zyx(R):
+    a = solution_euler_zyx(R)
+    return np.array([a[0], -a[1], a[2]])
+
+
+def _other_triple(R):
+    a = solution_euler_zyx(R)
+    return np.array([a[0] + math.pi, math.pi - a[1], a[2] + math.pi])
+
+
+def _silent(seq):
+    def angles(R):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", GimbalLockWarning)
+            return matrix_to_euler(R, seq)
+    return angles
+
+
+def check_euler_zyx(fn) -> Feedback:
+    """LAB: ``fn(R)`` returns (alpha, beta, gamma) in radians with R = R_z(alpha) R_y(beta) R_x(gamma) ("ZYX")."""
+    what = "euler_zyx(R)"
+    if not_answered(fn):
+        return _placeholder_feedback(what)
+    if not callable(fn):
+        return Feedback(False, f"expected a function (pass euler_zyx itself, without calling it), got "
+                               f"{type(fn).__name__}.")
+    src = function_source(fn)
+    for pattern, message in [
+        (r"matrix_to_euler|quat_to_euler|as_euler|scipy", "write the formulas yourself: rl.matrix_to_euler (or "
+                                                          "scipy) is what this lab rebuilds."),
+        (r"matrix_to_quat|matrix_to_axis_angle", "work on the entries of R directly (no detour through another "
+                                                 "representation)."),
+    ]:
+        if re.search(pattern, src):
+            return Feedback(False, message)
+    wrong_impls = [
+        (_naive_zyx, "at gimbal lock (cos β = 0) the entries your formulas for α and γ use are all 0, and "
+                     "arctan2(0, 0) = 0 gives a triple that does not reproduce R. At the lock only α ∓ γ is "
+                     "determined: read it from the entries that are left (look at column 1 of R) and set γ = 0, "
+                     "as rotlib does."),
+        (lambda R: solution_euler_zyx(R)[::-1], "the angles are in reverse order: return (α, β, γ), α about z "
+                                                "first."),
+        (_silent("XYZ"), "these are the angles of R_x(α) R_y(β) R_z(γ) (moving 'XYZ'). For moving 'ZYX' the "
+                         "matrix is R_z(α) R_y(β) R_x(γ): α is about z."),
+        (_silent("zyx"), "you read 'ZYX' as fixed axes (lowercase 'zyx', R = R_x(γ) R_y(β) R_z(α)). UPPERCASE "
+                         "means moving axes: R = R_z(α) R_y(β) R_x(γ)."),
+        (lambda R: solution_euler_zyx(np.asarray(R).T), "you read R^T (rows for columns): those are the angles of "
+                                                        "the inverse rotation's matrix."),
+        (lambda R: np.degrees(solution_euler_zyx(R)), "the angles are in degrees; rotlib works in radians."),
+        (_arctan_zyx, "np.arctan(y / x) loses the quadrant (and divides by zero at x = 0): use np.arctan2(y, x)."),
+        (_beta_sign_zyx, "β has the wrong sign: in R_z(α) R_y(β) R_x(γ) the entry R[2, 0] is −sin β."),
+        (_other_triple, "your angles reproduce R, but they are the other triple (β outside [−90°, 90°]). Use "
+                        "rotlib's convention: β in [−π/2, π/2], α and γ in (−π, π]."),
+    ]
+    wrong_impls = [(_canonical_call(f), m) for f, m in wrong_impls]
+    return check_function(
+        _canonical_call(fn), _ref_euler_zyx, _euler_zyx_inputs(), what, wrong_impls=wrong_impls,
+        hint=["multiply out R_z(α) R_y(β) R_x(γ) and find the entry that is ±sin β alone; then two entries of the "
+              "first column give α, two of the last row give γ.",
+              "the first column of R is R_z(α) R_y(β) e_x = (cos α cos β, sin α cos β, −sin β): which two entries "
+              "give α through np.arctan2? The last row does the same for γ. Clip before np.arcsin, and treat "
+              "cos β = 0 on its own."],
+        key="euler_zyx",
+    )
+
+
+# --- 4. the gimbal-lock angle of each of the 12 orders -------------------------------------------
+
+def solution_lock_angles():
+    """Tait–Bryan orders lock where cos(middle) = 0, proper Euler ones where sin(middle) = 0 (degrees)."""
+    return {s: [-90.0, 90.0] if len(set(s)) == 3 else [0.0, 180.0] for s in ORDERS}
+
+
+def _norm_deg(v):
+    """An angle in degrees mapped to (-180, 180]."""
+    y = 180.0 - (180.0 - v) % 360.0
+    return 180.0 if abs(y + 180.0) < 1e-9 else y
+
+
+def _values(v):
+    """The list of angles (degrees) in one entry of the answer, or None."""
+    if isinstance(v, (set, frozenset)):
+        v = sorted(v, key=str)
+    if isinstance(v, str):
+        parts = [p for p in re.split(r"[,;\s]+", v.strip("[](){} ")) if p]
+        try:
+            return [parse_scalar(p) for p in parts]
+        except ValueError:
+            return None
+    try:
+        a = np.atleast_1d(to_array(v)).astype(float).ravel()
+    except (TypeError, ValueError):
+        return None
+    return [float(x) for x in a] if np.isfinite(a).all() else None
+
+
+def _sigma_min_deg(seq, beta_deg):
+    return float(euler_singular_values(np.radians([20.0, beta_deg, 30.0]), seq)[-1])
+
+
+def check_lock_angles(answer) -> Feedback:
+    """``answer`` = {order: [middle angles in degrees where that order is gimbal-locked]} for the 12 orders."""
+    key = "lock_angles"
+    what = "a dict {order: [middle angles in degrees]} for the 12 orders"
+    if not_answered(answer):
+        return _placeholder_feedback(what)
+    if not isinstance(answer, dict):
+        return Feedback(False, f"expected {what}, got {type(answer).__name__}.")
+    given, raw = {}, {}
+    for k, v in answer.items():
+        seq = str(k).strip()
+        if seq not in EULER_SEQUENCES:
+            return Feedback(False, f"{k!r} is not one of the 12 orders (three letters from x, y, z, no letter twice "
+                                   "in a row).")
+        vals = _values(v)
+        if vals is None or not vals:
+            return Feedback(False, f"for {k!r} expected a list of angles in degrees, got {str(v)[:40]!r}.")
+        given.setdefault(seq.lower(), set()).update(round(_norm_deg(x), 3) + 0.0 for x in vals)
+        raw.setdefault(seq.lower(), []).extend(vals)
+    missing = [s for s in ORDERS if s not in given]
+    if missing:
+        return Feedback(False, f"{len(missing)} of the 12 orders are missing, e.g. {missing[0]!r} (an UPPERCASE key "
+                               "counts for its lowercase order: both lock at the same middle angles).")
+    expected = {s: set(v) for s, v in solution_lock_angles().items()}
+    if given == expected:
+        return right("all 12 right: a Tait–Bryan order (three different axes) locks when the middle turn brings "
+                     "the third axle onto the first, a quarter turn; a proper Euler order (first axis = third axis) "
+                     "locks when the middle turn leaves them aligned, at no turn or a half turn.", key=key)
+    all_small = all(abs(x) <= math.pi + 1e-3 for vals in raw.values() for x in vals)
+    as_deg = {s: {round(_norm_deg(math.degrees(x)), 1) + 0.0 for x in vals} for s, vals in raw.items()}
+    if all_small and sum(as_deg[s] == expected[s] for s in ORDERS) >= 6:
+        return wrong("the numbers look like radians; give the middle angles in degrees.", key=key)
+    tb_values, proper_values = expected[_TAIT_BRYAN[0]], expected[_PROPER[0]]
+    for s in ORDERS:
+        if given[s] == expected[s]:
+            continue
+        proper = s in _PROPER
+        family = ("a proper Euler order (first axis = third axis)" if proper else
+                  "a Tait–Bryan order (three different axes)")
+        if proper and given[s] <= tb_values:
+            return wrong(f"{s!r} is {family}: at the middle angles you gave, its first and third axles are "
+                         "perpendicular, not aligned. When does the middle "
+                         "turn leave the third axle on the first one?", key=key)
+        if not proper and given[s] <= proper_values:
+            return wrong(f"{s!r} is {family}: at the middle angles you gave, its first and third axles are two "
+                         "different axes, perpendicular. Which middle turn "
+                         "carries the third axle onto the first?", key=key)
+        extra = sorted(given[s] - expected[s])
+        if extra:
+            sig = _sigma_min_deg(s, extra[0])
+            return wrong(f"for {s!r} ({family}), β = {extra[0]:g}° is not a lock: the smallest singular value of "
+                         f"its Jacobian is {sig:.3f} there, not 0.", key=key,
+                         hints=["compute rl.euler_singular_values(np.radians([20, b, 30]), order) for a range of b "
+                                "and look for the zeros.",
+                                "the first and third axles line up exactly when the Jacobian loses rank; look at "
+                                "where the middle turn sends the third axis."])
+        return wrong(f"for {s!r} you found {len(given[s])} lock angle(s); within one full turn of the middle angle "
+                     "there are more. Angles that differ by 360° count once.", key=key)
+    return wrong("not all 12 are right yet.", key=key)
