@@ -86,7 +86,7 @@ _LAB_WRONG = [
 ]
 
 _LAB_FORBIDDEN = [
-    (r"expmap_to_quat|axis_angle_to_quat|expmap_to_matrix|matrix_to_quat|from_axis_angle|\bQuaternion\b|nb09\.",
+    (r"expmap_to_quat|axis_angle_to_quat|expmap_to_matrix|matrix_to_quat|from_axis_angle|\bQuaternion\b|(?<!def )\bsolution_\w*\(",
      "write exp from the formula: your function may not call rotlib's conversions (they are the reference it is "
      "checked against)."),
 ]
