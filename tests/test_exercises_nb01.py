@@ -248,3 +248,9 @@ def test_lab_with_unfinished_body_asks_to_finish_it():
         return ...   # your code, using chain.joints
     fb = nb01.check_count_rotational_dofs(count_rotational_dofs)
     assert not fb and "replace the placeholder" in fb.message
+
+
+def test_joint_dofs_too_many_at_the_shoulder_does_not_name_the_count():
+    fb = nb01.check_joint_dofs({"knee": 1, "wrist": 2, "shoulder": 4})
+    assert "fewer" in fb.message
+    assert_no_leak(fb, 3)

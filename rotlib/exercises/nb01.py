@@ -69,8 +69,8 @@ _TOO_MANY = {
     "wrist": ["turning the hand over (palm up, palm down) is not done by the wrist joint: it happens in the forearm. "
               "Count only what the wrist itself does.",
               "the wrist bends the hand towards the palm and back, and towards the thumb and the little finger."],
-    "shoulder": ["no joint needs more than 3 rotational DOFs: every orientation of the upper arm is reached with 3 "
-                 "(section 3 shows why a 4th adds no new direction)."],
+    "shoulder": ["a rigid body can turn in only so many independent directions, and the shoulder already uses them "
+                 "all; the counting section below shows why extra angles add no new direction of motion."],
 }
 _TOO_FEW = {
     "knee": ["a joint with no DOF cannot move at all; your knee bends."],
