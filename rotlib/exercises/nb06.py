@@ -274,8 +274,8 @@ MATRIX_MISTAKES = [
 ]
 
 _MATRIX_FORBIDDEN = [
-    (r"\b(quat_to_matrix|to_matrix|quat_rotate|rotate|axis_angle_to_matrix|expmap_to_matrix|euler_to_matrix|"
-     r"quat_to_axis_angle|from_quat|as_matrix)\b",
+    (r"\b(quat_to_matrix|quat_rotate|axis_angle_to_matrix|expmap_to_matrix|euler_to_matrix|quat_to_axis_angle|"
+     r"from_quat|as_matrix)\b|\.to_matrix\(|\.rotate\(",
      "build the matrix from the sandwich product q [0, p] q^-1 (rl.quat_multiply, rl.quat_inverse and numpy are "
      "fine): rotlib's conversions are what your function is checked against."),
 ]
