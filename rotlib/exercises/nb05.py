@@ -225,7 +225,7 @@ def solution_lecture_interp(A1, theta1, A2, theta2, k):
     if np.linalg.norm(B) < 1e-12:                      # parallel axes: nothing to rotate about, phi = 0
         return A1, theta_k
     phi = np.arccos(np.clip(A1 @ A2, -1.0, 1.0))
-    A_k = solution_rodrigues(B, k * phi) @ A1
+    A_k = axis_angle_to_matrix(B, k * phi) @ A1          # rl.axis_angle_to_matrix: R_B(k phi)
     return A_k / np.linalg.norm(A_k), theta_k
 
 
