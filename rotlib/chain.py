@@ -419,7 +419,7 @@ class KinematicChain:
             R = R @ elem[s]
         return R
 
-    def forward_kinematics(self, root_pos, angles) -> np.ndarray:
+    def forward_kinematics(self, root_pos, angles, *, offsets=None, rotations=None) -> np.ndarray:
         """World transforms of every joint, ``(..., n_joints, 4, 4)``.
 
         ``W_j = W_parent @ T(offset_j) @ R_j``, with the root's
@@ -428,16 +428,50 @@ class KinematicChain:
         ``(..., n_dofs)`` broadcast; the batch is vectorized (one 4x4 matmul per
         tree level). The world position of joint ``j`` is ``W[..., j, :3, 3]``.
         (For a batch the result is a strided view of a joint-major array.)
+
+        Two optional keyword arguments feed the same product (for motion data,
+        :mod:`rotlib.bvh`):
+
+        - ``offsets`` ``(..., n_joints, 3)``: per-pose bones that *replace* the
+          joints' fixed offsets (a BVH joint with position channels);
+        - ``rotations`` ``(..., n_joints, 3, 3)``: the joints' local rotations
+          ``R_j`` given directly (e.g. from quaternions), with ``angles=None``;
+          they are used as given (not checked to be orthonormal).
         """
-        ang = self._check_angles(angles)
         root = self._check_root(root_pos)
-        batch = ang.shape[:-1] if root is None else broadcast_batch(("angles", ang.shape[:-1]), ("root_pos", root.shape[:-1]))
+        if rotations is None:
+            ang = self._check_angles(angles)
+            R = self._local_rotations_jm(ang)
+            rbatch = ang.shape[:-1]
+        else:
+            if angles is not None:
+                raise ValueError("Expected angles=None when rotations are given (one source of joint rotations)")
+            Rm = check_shape(rotations, (3, 3), "rotations", "local rotation matrices")
+            if Rm.ndim < 3 or Rm.shape[-3] != self.n_joints:
+                raise ValueError(f"Expected rotations with shape (..., {self.n_joints}, 3, 3) (one per joint), "
+                                 f"got {Rm.shape}")
+            rbatch = Rm.shape[:-3]
+            R = np.moveaxis(Rm, -3, 0)
+        named = [("angles" if rotations is None else "rotations", rbatch)]
+        if root is not None:
+            named.append(("root_pos", root.shape[:-1]))
+        off = None
+        if offsets is not None:
+            off = check_vector(offsets, "offsets")
+            if off.ndim < 2 or off.shape[-2] != self.n_joints:
+                raise ValueError(f"Expected offsets with shape (..., {self.n_joints}, 3) (one bone per joint), "
+                                 f"got {off.shape}")
+            named.append(("offsets", off.shape[:-2]))
+        batch = broadcast_batch(*named) if len(named) > 1 else rbatch
         # Joint-major local transforms L_j = T(offset_j) R_j, (n_joints, ..., 4, 4)
         L = np.empty((self.n_joints,) + batch + (4, 4))
-        R = self._local_rotations_jm(ang)
-        # joint-major arrays broadcast behind the joint axis: pad the angles' batch on the left
-        L[..., :3, :3] = R.reshape((self.n_joints,) + (1,) * (len(batch) - ang.ndim + 1) + R.shape[1:])
-        L[..., :3, 3] = self._offsets.reshape((self.n_joints,) + (1,) * len(batch) + (3,))
+        # joint-major arrays broadcast behind the joint axis: pad the batch on the left
+        L[..., :3, :3] = R.reshape((self.n_joints,) + (1,) * (len(batch) - len(rbatch)) + R.shape[1:])
+        if off is None:
+            L[..., :3, 3] = self._offsets.reshape((self.n_joints,) + (1,) * len(batch) + (3,))
+        else:
+            off_jm = np.moveaxis(off, -2, 0)
+            L[..., :3, 3] = off_jm.reshape((self.n_joints,) + (1,) * (len(batch) - off.ndim + 2) + off_jm.shape[1:])
         L[..., 3, :3] = 0.0
         L[..., 3, 3] = 1.0
         if root is not None:
@@ -448,9 +482,9 @@ class KinematicChain:
             W[idx] = W[par] @ L[idx]
         return np.moveaxis(W, 0, -3)
 
-    def joint_positions(self, root_pos, angles) -> np.ndarray:
+    def joint_positions(self, root_pos, angles, *, offsets=None, rotations=None) -> np.ndarray:
         """World positions of every joint, ``(..., n_joints, 3)`` (see :meth:`forward_kinematics`)."""
-        return self.forward_kinematics(root_pos, angles)[..., :3, 3]
+        return self.forward_kinematics(root_pos, angles, offsets=offsets, rotations=rotations)[..., :3, 3]
 
     def product_terms(self, root_pos, angles, joint=-1) -> list:
         """The lecture's product up to ``joint``, term by term: a list of ``(label, 4x4 matrix)``.
