@@ -115,7 +115,7 @@ def test_lab_reports_first_failing_input_and_names_a_typical_mistake():
                              wrong_impls=[(lambda x: 3 * x, "you tripled it")])
     assert "input 2 of 3" in fb.message and "tripled" in fb.message
     fb = core.check_function(lambda x: x, ref, inputs, "f")
-    assert "input 1 of 3" in fb.message and "returned 1." in fb.message
+    assert "input 1 of 3" in fb.message and "returned 1;" in fb.message
     assert_no_leak(fb, 2.0)
 
 
@@ -124,7 +124,7 @@ def test_lab_reports_an_exception_with_its_input_and_rejects_a_forbidden_shortcu
         raise ZeroDivisionError("division by zero")
 
     fb = core.check_function(crashes, _double, [(0.0,)], "f")
-    assert "ZeroDivisionError" in fb.message and "(0.)" in fb.message
+    assert "ZeroDivisionError" in fb.message and "input (0)" in fb.message
 
     def shortcut(x):
         return rl.quat_identity() * 0 + 2 * x  # uses the library

@@ -207,6 +207,6 @@ def test_every_view_asks_for_a_prediction_first_and_explains_after(path):
         after = "\n".join(source(c) for c in cells[i + 1:end] if c["cell_type"] == "markdown")
         if not re.search(r"\*\*Predict|predict\(", before):
             problems.append(f"cell {i}: no prediction asked before the view")
-        if not re.search(r"<details>\s*<summary>[^<]*Why", after):
+        if not re.search(r"<details>\s*<summary>(?:<[^>]+>|[^<])*Why", after):
             problems.append(f"cell {i}: no collapsible 'Why?' after the view")
     assert not problems, f"{path.name}: " + "; ".join(problems)

@@ -355,7 +355,7 @@ def test_swing_cone_set_limits_reshapes_in_place():
 
 
 def test_chain_view_places_joints_and_bones_from_transforms():
-    ch = viz.chain_view(parents=[-1, 0, 1, 1])
+    ch = viz.chain_view(parents=[-1, 0, 1, 1], batched=False)
     T = np.tile(np.eye(4), (4, 1, 1))
     T[1, :3, 3] = [0, 1, 0]
     T[2, :3, 3] = [0, 2, 0]
@@ -369,6 +369,48 @@ def test_chain_view_places_joints_and_bones_from_transforms():
         ch.set_transforms(np.tile(np.eye(4), (3, 1, 1)))
     with pytest.raises(ValueError, match="parent"):
         viz.chain_view(parents=[-1, 2, 0])
+
+
+def _chain_pose():
+    T = np.tile(np.eye(4), (4, 1, 1))
+    T[1, :3, 3], T[2, :3, 3], T[3, :3, 3] = [0, 1, 0], [0, 2, 0], [1, 1, 0]
+    T[3, :3, :3] = rotlib.axis_angle_to_matrix([0, 0, 1], 0.7)
+    return T
+
+
+def test_batched_chain_view_is_one_mesh_whose_parts_sit_where_the_objects_would():
+    T = _chain_pose()
+    ch = viz.chain_view(parents=[-1, 0, 1, 1])
+    ch.set_transforms(T)
+    g = ch._geometry
+    verts = np.asarray(ch.mesh.geometry.attributes["position"].array).reshape(-1, 3)
+    assert verts.shape == (g.n_vertices, 3) and ch.mesh.visible and not ch.objects.visible
+    ns = len(g._sphere)
+    spheres = verts[: 4 * ns].reshape(4, ns, 3)
+    centres = (spheres.min(axis=1) + spheres.max(axis=1)) / 2
+    np.testing.assert_allclose(centres, T[:, :3, 3], atol=2e-3)                  # each sphere around its joint
+    nc = len(g._cyl)
+    bones = verts[4 * ns: 4 * ns + 3 * nc].reshape(3, nc, 3)
+    ref = viz.chain_view(parents=[-1, 0, 1, 1], batched=False)
+    ref.set_transforms(T)
+    for k, i in enumerate(sorted(ref.bones)):            # each bone vertex = the per-object bone's transform of it
+        M = convert.threejs_to_matrix(ref.bones[i].matrix)
+        np.testing.assert_allclose(bones[k], (g._cyl @ M[:3, :3].T) + M[:3, 3], atol=1e-5)
+    tips = verts[4 * ns + 3 * nc:].reshape(4, 3, 8, 3).max(axis=2)               # triad boxes reach along x, y, z
+    np.testing.assert_allclose(tips[3, 0, :2], T[3, :2, 3] + 0.25 * T[3, :2, 0], atol=0.02)
+
+
+def test_batched_chain_view_sends_one_message_per_pose(monkeypatch):
+    ch = viz.chain_view(parents=rotlib.humanoid().parents)
+    body = rotlib.humanoid()
+    sent = []
+    real = widgets.Widget._send
+    monkeypatch.setattr(widgets.Widget, "_send", lambda self, msg, buffers=None: (sent.append(self._model_name),
+                                                                                 real(self, msg, buffers)))
+    ch.set_transforms(body.forward_kinematics(None, np.zeros(body.n_dofs)))
+    del sent[:]
+    ch.set_transforms(body.forward_kinematics(None, np.full(body.n_dofs, 0.1)))
+    assert sent == ["BufferAttributeModel"], sent
 
 
 def test_arrow_length_is_the_vector_length():

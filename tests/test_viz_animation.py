@@ -90,8 +90,12 @@ def test_bake_records_matrices_of_chain_bones_and_reports_geometry_it_cannot_rep
         chain.set_transforms(T)
 
     baked = bake(bend, range(11))
-    kinds = {t.name.split(".", 1)[1] for t in baked.actions[0].clip.tracks}
-    assert kinds == {"matrix"} and not baked.unbakeable
+    tracks = {t.name: t for t in baked.actions[0].clip.tracks}
+    assert {n.split(".", 1)[1] for n in tracks} == {"matrix", "visible"} and not baked.unbakeable
+    # the one-mesh chain hides while the clip plays the per-object joints and bones it recorded
+    assert list(tracks[f"{chain.mesh.name}.visible"].values) == [False] * 11
+    assert list(tracks[f"{chain.objects.name}.visible"].values) == [True] * 11
+    assert chain.mesh.visible and not chain.objects.visible    # and the live view is the mesh again
     trail = view.add(viz.orientation_trail(QS))
     baked = bake(lambda k: trail.set_path(QS[: k + 2]), range(5))
     assert baked.unbakeable and "geometry" in baked.unbakeable[0]

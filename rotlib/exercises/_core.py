@@ -108,7 +108,8 @@ def right(message: str, key=None) -> Feedback:
 def predict(answer, question: str = "your prediction") -> Note | Feedback:
     """Record a prediction before the view below is run (the view shows whether it holds)."""
     if not_answered(answer):
-        return _placeholder_feedback(f"{question} (any guess: the point is to commit before you look)")
+        return Feedback(False, f"replace the placeholder (... or None) with your prediction ({question}), then run "
+                               "the cell again: any guess will do, the point is to commit before you look.")
     return Note("Prediction noted", f"{question}: {answer!r}. Now run the view below and see whether it holds; "
                                     "then open 'Why?' under it.")
 
@@ -298,9 +299,15 @@ def check_choice(answer, expected, what: str, explanation: str, wrong_explanatio
 # --- labs: the student's function against rotlib's, on many inputs ---------------------
 
 def _fmt(x):
-    a = np.asarray(x, dtype=float) if not isinstance(x, str) else x
-    if isinstance(a, str):
-        return repr(a)
+    """A value for a message: numbers and arrays rounded, anything else (a chain, a set, text) by repr."""
+    if isinstance(x, (str, set, frozenset, dict)):
+        return repr(x)
+    try:
+        a = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        return repr(x)
+    if a.ndim == 0:
+        return f"{float(a):.6g}"
     return np.array2string(np.round(a, 4), separator=", ", suppress_small=True).replace("\n", "")
 
 
@@ -361,7 +368,7 @@ def check_function(fn, reference, inputs, what: str, wrong_impls=(), forbidden=(
                 return wrong(f"{what} fails on input {n + 1} of {len(inputs)}, ({shown}): {message}", hint, key=key)
         return wrong(f"{what} fails on input {n + 1} of {len(inputs)}, ({shown}): it returned {_fmt(g)}; "
                      f"{diagnose(g, expected, atol)}", hint, key=key)
-    return right(f"{what} agrees with rotlib on all {len(inputs)} inputs, edge cases included.", key=key)
+    return right(f"{what} agrees with the reference on all {len(inputs)} inputs, edge cases included.", key=key)
 
 
 # --- solutions on request -------------------------------------------------------------
@@ -369,8 +376,8 @@ def check_function(fn, reference, inputs, what: str, wrong_impls=(), forbidden=(
 def solution_of(module_globals, name: str | None = None) -> Note:
     """``nbNN.solution("name")``: the reference solution of one exercise, shown only when asked for."""
     names = sorted(k[len("solution_"):] for k, v in module_globals.items()
-                   if k.startswith("solution_") and callable(v))
-    if name is None or f"solution_{name}" not in module_globals:
+                   if k.startswith("solution_") and callable(v) and getattr(v, "__module__", None) != __name__)
+    if name is None or name not in names:
         known = ", ".join(repr(n) for n in names)
         return Note("Solutions", f"ask for one of {known}, e.g. solution({names[0]!r})." if names else "none here.")
     fn = module_globals[f"solution_{name}"]

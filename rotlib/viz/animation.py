@@ -33,7 +33,14 @@ import numpy as np
 import pythreejs as three
 from ipywidgets.widgets.widget import _instances
 
-__all__ = ["Baked", "bake"]
+__all__ = ["Baked", "bake", "recording"]
+
+_RECORDING = [False]
+
+
+def recording() -> bool:
+    """True while :func:`bake` records frames (views that batch geometry switch to per-object matrices)."""
+    return _RECORDING[0]
 
 _VECTOR_PROPS = ("position", "scale")
 _MATERIAL_COLOURS = ("color", "emissive")
@@ -178,20 +185,29 @@ def bake(fn, frames, interval_ms=40, loop=True, restore=None) -> Baked:
     with contextlib.ExitStack() as stack:
         for w in list(_instances.values()):
             stack.enter_context(w.hold_sync())
-        for f in frames:
-            fn(f)
-            records.append(_snapshot(scenes))
+        _RECORDING[0] = True
+        try:
+            for f in frames:
+                fn(f)
+                records.append(_snapshot(scenes))
+        finally:
+            _RECORDING[0] = False
         fn(frames[0] if restore is None else restore)
+        live = _snapshot(scenes)
     times = (np.arange(len(frames)) * (interval_ms / 1000.0)).astype(np.float32)
     per_scene, animated, unbakeable = {}, [], []
     for key, (scene, obj, props0) in records[0].items():
         changed = []
+        now = live.get(key, (None, None, props0))[2]
         for prop, v0 in props0.items():
             series = [r[key][2].get(prop) if key in r else v0 for r in records]
-            if all(s == v0 for s in series):
-                continue
             if prop == "_geometry":
-                unbakeable.append(f"{type(obj).__name__} geometry changes from frame to frame")
+                if any(s != v0 for s in series):
+                    unbakeable.append(f"{type(obj).__name__} geometry changes from frame to frame")
+                continue
+            # a track where the frames differ from each other, or from what the view shows now
+            # (a batched view records into objects it hides outside the clip)
+            if all(s == v0 for s in series) and now.get(prop) == v0:
                 continue
             changed.append((prop, series))
         if not changed:

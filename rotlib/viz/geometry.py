@@ -38,6 +38,7 @@ __all__ = [
     "twist_arc_points",
     "camera_distance_to_fit",
     "tube_mesh",
+    "segment_matrices",
 ]
 
 #: x red, y green, z blue (the same hues as rotlib.viz.plot.PALETTE).
@@ -89,15 +90,37 @@ def segment_matrix(p0, p1, radius=1.0) -> np.ndarray:
     The cylinder's radius is scaled by ``radius``. A zero-length segment gives
     a zero-height (invisible) cylinder at ``p0`` instead of failing.
     """
+    return segment_matrices(check_vector(p0, "p0"), check_vector(p1, "p1"), radius)
+
+
+def segment_matrices(p0, p1, radius=1.0) -> np.ndarray:
+    """:func:`segment_matrix` for a batch of segments, ``(..., 3)`` ends -> ``(..., 4, 4)``.
+
+    The rotation is the shortest arc from +y to the segment, ``q ∝ [1 + y·u, y × u]``
+    (a half turn about -z for a segment pointing down, where that vanishes), as
+    :func:`quat_between` computes it one at a time.
+    """
     from ..quaternion import quat_to_matrix
 
-    a, b = check_vector(p0, "p0"), check_vector(p1, "p1")
+    a, b = np.broadcast_arrays(np.asarray(p0, dtype=float), np.asarray(p1, dtype=float))
+    if a.shape[-1:] != (3,):
+        raise ValueError(f"Expected segment ends with shape (..., 3), got {a.shape}")
     d = b - a
-    length = float(np.linalg.norm(d))
-    R = quat_to_matrix(quat_between([0, 1, 0], d)) if length > 1e-12 else np.eye(3)
-    T = np.eye(4)
-    T[:3, :3] = R @ np.diag([radius, length, radius])
-    T[:3, 3] = (a + b) / 2
+    length = np.linalg.norm(d, axis=-1)
+    u = np.divide(d, length[..., None], out=np.zeros_like(d), where=length[..., None] > 1e-12)
+    q = np.empty(a.shape[:-1] + (4,))
+    q[..., 0] = 1.0 + u[..., 1]                       # 1 + y·u
+    q[..., 1], q[..., 2], q[..., 3] = u[..., 2], 0.0, -u[..., 0]   # y × u
+    down = q[..., 0] < 1e-12
+    q[down] = (0.0, 0.0, 0.0, -1.0)
+    short = length <= 1e-12
+    q[short] = (1.0, 0.0, 0.0, 0.0)
+    q /= np.linalg.norm(q, axis=-1, keepdims=True)
+    T = np.zeros(a.shape[:-1] + (4, 4))
+    T[..., :3, :3] = quat_to_matrix(q) * np.stack([np.full_like(length, radius), length,
+                                                    np.full_like(length, radius)], axis=-1)[..., None, :]
+    T[..., :3, 3] = (a + b) / 2
+    T[..., 3, 3] = 1.0
     return T
 
 
@@ -277,3 +300,91 @@ def tube_mesh(points, radius=0.01, sides=6):
     c, e = a + sides, b + sides
     faces = np.concatenate([np.stack([a, b, c], -1), np.stack([b, e, c], -1)], axis=-1).reshape(-1, 3)
     return verts, faces
+
+
+# --- one buffer for a whole chain ------------------------------------------------------
+
+def _uv_sphere(rings=6, segments=8):
+    th = np.linspace(0, np.pi, rings + 1)
+    ph = np.linspace(0, 2 * np.pi, segments + 1)
+    v = np.stack([np.outer(np.sin(th), np.cos(ph)), np.outer(np.cos(th), np.ones_like(ph)),
+                  np.outer(np.sin(th), np.sin(ph))], axis=-1).reshape(-1, 3)
+    faces = []
+    for i in range(rings):
+        for j in range(segments):
+            a, b = i * (segments + 1) + j, (i + 1) * (segments + 1) + j
+            faces += [(a, b, a + 1), (a + 1, b, b + 1)]
+    return v, np.array(faces)
+
+
+def _open_cylinder(segments=8):
+    ph = np.linspace(0, 2 * np.pi, segments + 1)
+    ring = np.stack([np.cos(ph), np.zeros_like(ph), np.sin(ph)], axis=-1)
+    v = np.vstack([ring + [0, 0.5, 0], ring - [0, 0.5, 0]])
+    n = segments + 1
+    faces = [f for j in range(segments) for f in ((j, n + j, j + 1), (j + 1, n + j, n + j + 1))]
+    return v, np.array(faces)
+
+
+def _unit_box():
+    v = np.array([[x, y, z] for x in (-0.5, 0.5) for y in (-0.5, 0.5) for z in (-0.5, 0.5)])
+    faces = np.array([(0, 1, 3), (0, 3, 2), (4, 6, 7), (4, 7, 5), (0, 4, 5), (0, 5, 1),
+                      (2, 3, 7), (2, 7, 6), (0, 2, 6), (0, 6, 4), (1, 5, 7), (1, 7, 3)])
+    return v, faces
+
+
+class ChainMesh:
+    """All of a chain's parts (joint spheres, bones, joint triads) as ONE triangle mesh.
+
+    The parts are fixed templates (a sphere, an open cylinder, three thin
+    boxes per triad); :meth:`positions` places every vertex from the joints'
+    world transforms in one batched product, so a whole pose is one vertex
+    buffer: one message to the browser instead of one per joint and bone.
+    ``faces`` (F, 3) and ``colors`` (V, 3) do not change.
+    """
+
+    def __init__(self, parents, bone_radius, joint_radius, frames, frame_length, joint_rgb, bone_rgb):
+        self.parents = np.asarray(parents, dtype=int)
+        self.bone_idx = np.flatnonzero(self.parents >= 0)
+        self.bone_radius, self.joint_radius = float(bone_radius), float(joint_radius)
+        self.frames, self.frame_length = bool(frames), float(frame_length)
+        n, nb = len(self.parents), len(self.bone_idx)
+        self._sphere, fs = _uv_sphere()
+        self._cyl, fc = _open_cylinder()
+        self._box, fb = _unit_box()
+        parts = [(self._sphere, fs, n, [joint_rgb] * n), (self._cyl, fc, nb, [bone_rgb] * nb)]
+        if self.frames:
+            rgb = [tuple(int(AXIS_COLORS[a][i:i + 2], 16) / 255 for i in (1, 3, 5)) for a in "xyz"]
+            parts.append((self._box, fb, 3 * n, rgb * n))
+        faces, colors, start = [], [], 0
+        for verts, f, count, cols in parts:
+            for k in range(count):
+                faces.append(f + start + k * len(verts))
+            colors.append(np.repeat(np.asarray(cols, dtype=float).reshape(count, 3), len(verts), axis=0))
+            start += count * len(verts)
+        self.n_vertices = start
+        self.faces = np.concatenate(faces).astype(np.uint32) if faces else np.zeros((0, 3), np.uint32)
+        self.colors = np.concatenate(colors).astype(np.float32)
+        # triad boxes in the joint frame: along axis k from 0 to frame_length, thin across
+        w = 0.024 * max(self.frame_length, 1e-9) / 0.25 * 0.5
+        self._triad = np.zeros((3, 4, 4))
+        for k in range(3):
+            scale = np.full(3, w)
+            scale[k] = self.frame_length
+            self._triad[k, :3, :3] = np.diag(scale)
+            self._triad[k, k, 3] = self.frame_length / 2
+            self._triad[k, 3, 3] = 1.0
+
+    def positions(self, T) -> np.ndarray:
+        """Vertex positions (V, 3) float32 for the joints' world transforms ``T`` (n, 4, 4)."""
+        T = np.asarray(T, dtype=float)
+        S = T.copy()
+        S[:, :3, :3] *= self.joint_radius
+        out = [np.einsum("nij,vj->nvi", S[:, :3, :3], self._sphere) + S[:, None, :3, 3]]
+        if len(self.bone_idx):
+            B = segment_matrices(T[self.parents[self.bone_idx], :3, 3], T[self.bone_idx, :3, 3], self.bone_radius)
+            out.append(np.einsum("nij,vj->nvi", B[:, :3, :3], self._cyl) + B[:, None, :3, 3])
+        if self.frames:
+            F = np.einsum("nij,kjl->nkil", T, self._triad).reshape(-1, 4, 4)
+            out.append(np.einsum("nij,vj->nvi", F[:, :3, :3], self._box) + F[:, None, :3, 3])
+        return np.concatenate([o.reshape(-1, 3) for o in out]).astype(np.float32)

@@ -23,10 +23,12 @@ from .._validation import check_quat, check_shape, check_transform, check_vector
 from .convert import matrix_to_threejs, to_threejs_quaternion
 from .geometry import (
     AXIS_COLORS,
+    ChainMesh,
     camera_distance_to_fit,
     cone_mesh,
     gimbal_axes,
     quat_between,
+    segment_matrices,
     segment_matrix,
     trail_points,
     tube_mesh,
@@ -549,10 +551,17 @@ class ChainView:
     a serial chain. ``set_transforms(T)`` takes the joints' world transforms
     (n, 4, 4), e.g. from forward kinematics; bones run from each parent's
     origin to its child's.
+
+    With ``batched=True`` (the default) the whole chain is one mesh
+    (:class:`rotlib.viz.geometry.ChainMesh`): a pose is one vertex buffer, one
+    message however many joints. Play's recording (:func:`rotlib.viz.animation.bake`)
+    needs per-object matrices instead, so while it records, ``set_transforms``
+    places the separate ``joints`` / ``bones`` objects and shows them in place
+    of the mesh; the clip swaps them back and forth as it plays.
     """
 
     def __init__(self, n_joints=None, parents=None, bone_radius=0.035, joint_radius=0.06, frames=True,
-                 frame_length=0.25, color="#7f7f7f", joint_color=BODY_COLOR):
+                 frame_length=0.25, color="#7f7f7f", joint_color=BODY_COLOR, batched=True):
         if parents is None:
             if n_joints is None:
                 raise ValueError("Expected n_joints or parents for chain_view")
@@ -564,6 +573,8 @@ class ChainView:
         if any(not (-1 <= p < i) for i, p in enumerate(self.parents)):
             raise ValueError(f"Expected parents[i] in [-1, i) (a parent before its child), got {self.parents}")
         self.bone_radius = float(bone_radius)
+        self.batched = bool(batched)
+        self.transforms = None
         self.joints = []
         jmat = _lambert(joint_color)
         for _ in range(n):
@@ -574,16 +585,57 @@ class ChainView:
         bmat = _lambert(color)
         self.bones = {i: three.Mesh(_cylinder(), bmat, matrixAutoUpdate=False)
                       for i, p in enumerate(self.parents) if p >= 0}
-        self.root = three.Object3D(children=self.joints + list(self.bones.values()))
+        self.objects = three.Object3D(children=self.joints + list(self.bones.values()), visible=not self.batched)
+        children = [self.objects]
+        self.mesh = None
+        if self.batched:
+            rgb = lambda c: tuple(int(c[i:i + 2], 16) / 255 for i in (1, 3, 5))  # noqa: E731
+            self._geometry = ChainMesh(self.parents, bone_radius, joint_radius, frames, frame_length,
+                                       rgb(joint_color), rgb(color))
+            g = self._geometry
+            self._positions = three.BufferAttribute(np.zeros((g.n_vertices, 3), np.float32))
+            geometry = three.BufferGeometry(attributes={
+                "position": self._positions,
+                "color": three.BufferAttribute(g.colors),
+                "index": three.BufferAttribute(g.faces.ravel()),
+            })
+            self.mesh = three.Mesh(geometry, three.MeshPhongMaterial(vertexColors="VertexColors", flatShading=True,
+                                                                     shininess=10))
+            children.append(self.mesh)
+        self.root = three.Object3D(children=children)
 
     def set_transforms(self, T):
+        """Place every joint and bone from the joints' world transforms ``T`` (n, 4, 4).
+
+        Batched: one vertex buffer for the whole chain. Otherwise (and while
+        Play records) one matrix per joint and bone, computed for all bones at
+        once; a matrix that did not change is not assigned, so nothing is sent
+        for it.
+        """
+        from .animation import recording
+
         T = check_transform(T, "T")
         if T.shape != (len(self.parents), 4, 4):
             raise ValueError(f"Expected T of shape ({len(self.parents)}, 4, 4), one transform per joint, got {T.shape}")
-        for joint, Ti in zip(self.joints, T):
-            joint.matrix = matrix_to_threejs(Ti)
-        for i, bone in self.bones.items():
-            bone.matrix = matrix_to_threejs(segment_matrix(T[self.parents[i], :3, 3], T[i, :3, 3], self.bone_radius))
+        self.transforms = T.copy()
+        if self.batched and not recording():
+            self._positions.array = self._geometry.positions(T)
+            self.mesh.visible, self.objects.visible = True, False
+            return
+        if self.batched:
+            self.mesh.visible, self.objects.visible = False, True
+        idx = np.array(sorted(self.bones), dtype=int)
+        par = np.array([self.parents[i] for i in idx], dtype=int)
+        mats = [T]
+        if len(idx):
+            mats.append(segment_matrices(T[par, :3, 3], T[idx, :3, 3], self.bone_radius))
+        nodes = self.joints + [self.bones[i] for i in idx]
+        # three.js Matrix4 is column-major: the transpose, row by row
+        flat = np.swapaxes(np.concatenate(mats), -1, -2).reshape(len(nodes), 16).tolist()
+        for node, m in zip(nodes, flat):
+            m = tuple(m)
+            if node.matrix != m:
+                node.matrix = m
 
 
 def chain_view(n_joints=None, parents=None, **kw) -> ChainView:
