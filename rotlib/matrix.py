@@ -95,10 +95,13 @@ def orthonormality_error(M) -> np.ndarray:
 
 
 def orthonormalize(M) -> np.ndarray:
-    r"""The rotation matrix nearest to ``M`` (Frobenius norm): the orthogonal polar factor, via the SVD.
+    r"""The rotation matrix nearest to ``M`` (Frobenius norm), via the SVD.
 
-    ``M = U S V^T`` gives ``R = U diag(1, 1, det(U V^T)) V^T``; the sign fix
-    makes ``det R = +1`` even when ``M`` is closer to a reflection. For a
+    ``M = U S V^T`` gives ``R = U diag(1, 1, det(U V^T)) V^T``. For ``det M > 0``
+    that is the orthogonal factor of the polar decomposition ``M = R P``; for
+    ``det M < 0`` the polar factor is a reflection, and the sign fix picks the
+    nearest *rotation* instead (``det R = +1``). Any rotation would do to repair
+    drift (Gram-Schmidt on the columns gives one); this one is the nearest. For a
     rank-deficient ``M`` (such as the lecture's halfway matrix
     ``diag(0, 1, 0)``) the nearest rotation is not unique and one of them is
     returned: re-orthonormalizing cannot recover the lost information.

@@ -308,7 +308,9 @@ def _fmt(x):
         return repr(x)
     if a.ndim == 0:
         return f"{float(a):.6g}"
-    return np.array2string(np.round(a, 4), separator=", ", suppress_small=True).replace("\n", "")
+    # 4 significant digits per entry, so a tiny angle (5e-07) does not print as 0
+    fmt = lambda v: "0" if v == 0 else f"{v:.4g}"  # noqa: E731
+    return np.array2string(a, separator=", ", formatter={"float_kind": fmt}).replace("\n", "")
 
 
 def function_source(fn) -> str:
