@@ -378,8 +378,13 @@ class Motion:
     def frames(self, index) -> "Motion":
         """A new motion with a subset of the frames (a slice or indices), e.g. ``motion.frames(slice(0, None, 2))``."""
         idx = np.arange(self.n_frames)[index]
+        if idx.ndim != 1:
+            raise ValueError(f"Expected a slice or a 1-d index of frames, got shape {idx.shape}")
         step = np.diff(idx)
-        ft = self.frame_time * (float(step[0]) if step.size and np.all(step == step[0]) else 1.0)
+        ft = self.frame_time * (float(step[0]) if step.size and np.all(step == step[0]) and step[0] > 0 else 1.0)
+        if self._values is not None:   # keep the file's numbers (its Euler angles, jumps and all)
+            return Motion._from_channel_values(self.joint_names, self.parents, self.offsets, self.channels, ft,
+                                               self._values[idx])
         return Motion(self.joint_names, self.parents, self.offsets, self.channels, ft,
                       self.local_quaternions[idx], self.local_translations[idx])
 
@@ -522,7 +527,8 @@ def _read_hierarchy(src: _Lines):
             continue
         elif key == "}":
             if not stack:
-                raise _error(line, "unbalanced braces: '}' without an open block")
+                raise _error(line, "unbalanced braces: '}' without an open block (expected 'MOTION' after the ROOT's "
+                                   "closing '}')")
             kind, idx, opened = stack.pop()
             if kind == "joint" and joints[idx][2] is None:
                 raise _error(line, f"expected an OFFSET in joint {joints[idx][0]!r} (opened on line {opened})")
@@ -636,7 +642,7 @@ def _read_motion_values(src: _Lines, n_frames, n_channels, frames_line):
     if len(data) < n_frames:
         last = lines_of[-1] if lines_of else frames_line + 1
         raise _error(last, f"the motion data is truncated: 'Frames: {n_frames}' (line {frames_line}) but the data has "
-                           f"{len(data)} frame line(s)")
+                           f"{len(data)} frame line(s), expected {n_frames}")
     raise _error(lines_of[n_frames], f"'Frames: {n_frames}' (line {frames_line}) disagrees with the data: "
                                      f"{len(data)} frame lines, expected {n_frames}")
 
@@ -676,11 +682,13 @@ def text_to_motion(text: str) -> Motion:
 def read_bvh(source) -> Motion:
     """Read a BVH file: ``source`` is a path (str or os.PathLike) or the file's text.
 
-    A string that contains a newline or starts with ``HIERARCHY`` is the text.
+    A string that contains a newline or starts with ``HIERARCHY`` is the text
+    (and so is an empty one: an empty file).
     Returns a :class:`Motion`; a malformed file raises ``ValueError`` naming
     the line and what was expected.
     """
-    if isinstance(source, str) and ("\n" in source or "\r" in source or source.lstrip().startswith("HIERARCHY")):
+    if isinstance(source, str) and ("\n" in source or "\r" in source or not source.strip()
+                                    or source.lstrip().startswith("HIERARCHY")):
         return text_to_motion(source)
     if not isinstance(source, (str, os.PathLike)):
         raise ValueError(f"Expected a path (str or os.PathLike) or the text of a BVH file, got {type(source).__name__}")
@@ -975,11 +983,11 @@ def resample(motion: Motion, frame_time=None, fps=None, method: str = "slerp") -
 def gimbal_lock_distance(motion: Motion, degrees: bool = False) -> np.ndarray:
     """``(F, J)``: how far each joint's middle Euler angle is from gimbal lock, per frame (radians).
 
-    For a Tait-Bryan channel order (three different axes, e.g. ZXY) lock is at a
-    middle angle of ±90°, and the distance is ``arcsin|cos b|`` (= 90° - |b| for
-    |b| <= 90°; it also reads raw angles outside that range right). For a proper
-    Euler order (ZXZ) lock is at 0° and 180°: ``arcsin|sin b|``. NaN for joints
-    with fewer than three rotation channels (they cannot lock).
+    A BVH joint lists each axis once, so its three rotation channels are a
+    Tait-Bryan order (ZXY, ZYX, ...): lock is at a middle angle of ±90°, and the
+    distance is ``arcsin|cos b|`` (= 90° - |b| for |b| <= 90°; this also reads
+    raw angles outside that range right). NaN for joints with fewer than three
+    rotation channels (two axes cannot lock) and for End Sites.
     """
     out = np.full((motion.n_frames, motion.n_joints), np.nan)
     for j in range(motion.n_joints):
@@ -987,7 +995,7 @@ def gimbal_lock_distance(motion: Motion, degrees: bool = False) -> np.ndarray:
         if len(order) != 3:
             continue
         b = motion.euler_angles(j)[:, 1]
-        out[:, j] = np.arcsin(np.clip(np.abs(np.sin(b) if order[0] == order[2] else np.cos(b)), 0.0, 1.0))
+        out[:, j] = np.arcsin(np.clip(np.abs(np.cos(b)), 0.0, 1.0))
     return np.degrees(out) if degrees else out
 
 
