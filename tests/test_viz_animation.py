@@ -172,3 +172,12 @@ def test_relinking_a_play_control_detaches_the_old_callback():
     second = viz.link([play], lambda k: body.set_quaternion(QS[2 * k]))
     assert play._link is second and first.players[0]._link is second
     assert len(play.slider._trait_notifiers["value"]["change"]) == 1
+
+
+def test_play_in_python_mode_drives_frames_through_the_kernel_as_before(monkeypatch):
+    monkeypatch.setattr(viz.PlayControl, "in_browser", False)
+    view, body = _scene_with_body()
+    play = viz.play_control(5)
+    viz.link([play], lambda k: body.set_quaternion(QS[k]))
+    play.button.value = True
+    assert play.play.playing and play.bakes == 0

@@ -146,6 +146,10 @@ class PlayControl:
     (``.status`` says so). ``.value`` is the frame; ``.widget`` the controls.
     """
 
+    #: Play records and plays in the browser; False makes every Play drive frames through Python
+    #: (the old way: one kernel round trip per frame), which tests/benchmarks/bench_play.py compares.
+    in_browser = True
+
     def __init__(self, min=0, max=100, step=1, interval=40, value=0, description="t", loop=True):
         self.interval, self.loop = int(interval), bool(loop)
         self.slider = widgets.IntSlider(value=value, min=min, max=max, step=step, description=description,
@@ -203,6 +207,9 @@ class PlayControl:
 
     def _start(self):
         if self._link is None:
+            return
+        if not self.in_browser:
+            self.play.playing = True
             return
         if self._dirty or self._baked is None:
             self._bake()
