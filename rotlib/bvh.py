@@ -903,7 +903,7 @@ def hemisphere_align(q, axis: int = 0) -> np.ndarray:
 
     >>> hemisphere_align([[1, 0, 0, 0], [-0.6, 0.8, 0, 0], [0.6, -0.8, 0, 0]]) + 0.0
     array([[ 1. ,  0. ,  0. ,  0. ],
-           [ 0.6, -0.8,  0. , -0. ],
+           [ 0.6, -0.8,  0. ,  0. ],
            [ 0.6, -0.8,  0. ,  0. ]])
     """
     a = check_shape(q, (4,), "q", "quaternion")
