@@ -31,6 +31,7 @@ TOPICS = {
     "08-quaternion-constraints": [r"swing", r"twist", r"cone", r"\\tan\(\\theta ?/ ?2\)|tan\(θ/2\)", r"clamp"],
     "09-exponential-map": [r"rotation vector", r"2\\pi|2π", r"reparameteri[sz]", r"log", r"slerp"],
     "10-choosing-a-representation": [r"input", r"joint limits", r"interpolation", r"composit", r"rendering", r"gimbal lock", r"exercise"],
+    "11-motion-capture": [r"BVH", r"gimbal lock", r"sign flip", r"hemisphere", r"resampl", r"slerp", r"squad", r"cone", r"twist", r"Play"],
 }
 
 FORBIDDEN = {
