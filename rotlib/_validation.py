@@ -20,6 +20,9 @@ import numpy as np
 
 #: Tolerance for "is this a rotation matrix": ||R^T R - I|| (max-abs) and |det R - 1|.
 ROTATION_TOL = 1e-6
+#: A matrix accepted as a rotation but with ||R^T R - I|| above this is replaced by the nearest
+#: rotation before any conversion (round-off of a few products stays below it, drift does not).
+PROJECT_TOL = 1e-13
 #: Quaternions with a norm below this are treated as zero (no rotation is meant).
 QUAT_ZERO_TOL = 1e-12
 
@@ -31,13 +34,34 @@ def _as_float_array(x, name: str) -> np.ndarray:
     if type(x) is np.ndarray and x.dtype == np.float64:
         return x
     try:
+        return _to_float_array(x, name)
+    except _Raised as wrapped:
+        raise wrapped.args[0] from None
+
+
+def _to_float_array(x, name: str) -> np.ndarray:
+    try:
         a = np.asarray(x)
         if a.dtype.kind in "USVMc":  # numpy would parse "90" as 90.0 and drop imaginary parts
             raise TypeError(f"dtype {a.dtype}")
+        if a.dtype == object and any(v is None for v in (a.ravel().tolist() if a.ndim else [a.item()])):
+            where = "" if a.ndim == 0 else f" inside an array of shape {a.shape}"
+            return _raise(ValueError(f"Expected {name} to be numeric, got None{where}"))
         a = a.astype(float, copy=False)
+    except OverflowError:  # a Python int beyond the float range (10**400): numpy cannot convert it
+        raise ValueError(f"Expected {name} within the float range (|x| < 1.8e308), got an integer too large "
+                         "to convert to float") from None
     except (TypeError, ValueError) as exc:
         raise ValueError(f"Expected {name} to be numeric array-like, got {type(x).__name__}: {exc}") from None
     return a
+
+
+class _Raised(Exception):
+    """Carries an error out of _as_float_array's try block without its generic rewording."""
+
+
+def _raise(exc):
+    raise _Raised(exc)
 
 
 def _check_finite(a: np.ndarray, name: str, what: str) -> None:
@@ -82,7 +106,11 @@ def angle_float(theta, name: str = "angle"):
     The fast path of the single-rotation functions; same checks as :func:`check_angle`.
     """
     if type(theta) is float or type(theta) is int:
-        f = float(theta)
+        try:
+            f = float(theta)
+        except OverflowError:
+            raise ValueError(f"Expected {name} within the float range (|x| < 1.8e308), got an integer too "
+                             "large to convert to float") from None
     else:
         a = _as_float_array(theta, name)
         if a.ndim != 0:
@@ -278,7 +306,10 @@ def rotation_defects(C: np.ndarray) -> tuple[float, bool]:
 def check_matrix(R, name: str = "R", tol: float = ROTATION_TOL) -> np.ndarray:
     """A ``(..., 3, 3)`` rotation matrix: orthonormal (||R^T R - I|| <= tol) with det = +1.
 
-    Stacks are checked in chunks with :func:`rotation_defects`.
+    Stacks are checked in chunks with :func:`rotation_defects`. A matrix within
+    ``tol`` but off by more than :data:`PROJECT_TOL` comes back as the nearest
+    rotation (:func:`nearest_rotation`), so conversions see an exact rotation
+    (as scipy's ``from_matrix`` does); exact input comes back unchanged.
     """
     a = _as_float_array(R, name)
     if a.ndim < 2 or a.shape[-2:] != (3, 3):
@@ -287,25 +318,42 @@ def check_matrix(R, name: str = "R", tol: float = ROTATION_TOL) -> np.ndarray:
         rows = a.tolist()
         if not all(_isfinite(v) for row in rows for v in row):
             _check_finite(a, name, "rotation matrix")
-        _check_rotation_floats(rows, name, tol)
+        if _check_rotation_floats(rows, name, tol) > PROJECT_TOL:
+            return nearest_rotation(a)
         return a
     flat = a.reshape(-1, 9)
-    worst, reflection = 0.0, False
+    worst, reflection, drifted = 0.0, False, []
     with np.errstate(over="ignore", invalid="ignore"):
         for i in range(0, flat.shape[0], MATRIX_CHUNK):
             err, refl = rotation_defects(flat[i:i + MATRIX_CHUNK].T.reshape(3, 3, -1))
             if not err <= worst:
                 worst = err
+            if err > PROJECT_TOL:
+                drifted.append(i)
             reflection = reflection or refl
     if not worst <= tol:
         _check_finite(a, name, "rotation matrix")
         raise _not_orthonormal_error(name, worst, tol)
     if reflection:
         raise _reflection_error(name)
+    if drifted:  # project the chunks that drifted (accepted, but not rotations to the last digit)
+        out = flat.copy()
+        for i in drifted:
+            out[i:i + MATRIX_CHUNK] = nearest_rotation(out[i:i + MATRIX_CHUNK].reshape(-1, 3, 3)).reshape(-1, 9)
+        return out.reshape(a.shape)
     return a
 
 
-def _check_rotation_floats(rows, name: str, tol: float) -> None:
+def nearest_rotation(M) -> np.ndarray:
+    """The rotation nearest to ``M`` (..., 3, 3) in the Frobenius norm: ``U diag(1, 1, det(U V^T)) V^T``."""
+    U, _, Vt = np.linalg.svd(np.asarray(M, dtype=float))
+    d = np.linalg.det(U @ Vt)
+    U = U.copy()
+    U[..., :, 2] *= np.sign(d + (d == 0))[..., None]
+    return U @ Vt
+
+
+def _check_rotation_floats(rows, name: str, tol: float) -> float:
     (a, b, c), (d, e, f), (g, h, i) = rows
     err = max(
         abs(a * a + d * d + g * g - 1.0),
@@ -319,6 +367,7 @@ def _check_rotation_floats(rows, name: str, tol: float) -> None:
         raise _not_orthonormal_error(name, err, tol)
     if a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g) < 0:
         raise _reflection_error(name)
+    return err
 
 
 def matrix_floats(R, name: str = "R", tol: float = ROTATION_TOL):
@@ -334,7 +383,8 @@ def matrix_floats(R, name: str = "R", tol: float = ROTATION_TOL):
     rows = a.tolist()
     if not all(_isfinite(v) for row in rows for v in row):
         raise ValueError(f"Expected finite rotation matrix for {name}, got NaN or inf in {rows}")
-    _check_rotation_floats(rows, name, tol)
+    if _check_rotation_floats(rows, name, tol) > PROJECT_TOL:
+        return nearest_rotation(a).tolist()
     return rows
 
 

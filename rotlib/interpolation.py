@@ -112,7 +112,7 @@ def _float_path(q0, q1, t):
             t = float(t)
         else:
             return None
-    t = float(t)
+    t = float(check_t(t)) if type(t) is int else float(t)  # check_t: a 10**400 int is a ValueError
     if not math.isfinite(t):
         check_t(t)
     return f0, f1, t
@@ -151,6 +151,9 @@ def slerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
         if p >= 1e-12:  # (q1 = -q0 the long way round is left to the array path below)
             m = math.sqrt((w0 - w1) ** 2 + (x0 - x1) ** 2 + (y0 - y1) ** 2 + (z0 - z1) ** 2)
             theta = 2.0 * math.atan2(m, p)
+            if theta > 0.5 * math.pi:  # only with shortest=False: the sines cancel, use an orthonormal basis
+                return _slerp_wide(np.array([w0, x0, y0, z0]), np.array([w1, x1, y1, z1]), np.array(theta),
+                                   np.array(t))
             if theta < SLERP_SMALL_ANGLE:
                 th2 = theta * theta / 6.0
                 s0 = (1.0 - t) * (1.0 + (1.0 - (1.0 - t) ** 2) * th2)
@@ -189,7 +192,26 @@ def slerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
     s1 = np.broadcast_to(s1, shape)[..., None]
     out = s0 * a
     out += s1 * b
+    wide = (theta > 0.5 * np.pi) & ~antipodal  # only with shortest=False
+    if np.any(wide):
+        alt = _slerp_wide(np.broadcast_to(a, shape + (4,)), np.broadcast_to(b, shape + (4,)),
+                          np.broadcast_to(theta, shape), np.broadcast_to(k, shape))
+        out = np.where(np.broadcast_to(wide, shape)[..., None], alt, out)
     return out
+
+
+def _slerp_wide(a, b, theta, t):
+    """Slerp over more than a quarter of the 4D circle: ``cos(t theta) a + sin(t theta) v``.
+
+    ``v`` is the unit vector orthogonal to ``a`` in the plane of ``a`` and ``b``
+    (Gram-Schmidt, twice for orthogonality to the last digit). Near the
+    antipode ``b ~ -a`` the sine ratios of the slide's formula cancel (``|q|``
+    drifted by 2e-4 at a 4D angle of pi - 1e-12); this form stays unit.
+    """
+    v = b - np.sum(a * b, axis=-1, keepdims=True) * a
+    v = v - np.sum(a * v, axis=-1, keepdims=True) * a
+    v = v / np.sqrt(np.sum(v * v, axis=-1, keepdims=True))
+    return np.cos(t * theta)[..., None] * a + np.sin(t * theta)[..., None] * v
 
 
 def nlerp(q0, q1, t, shortest: bool = True) -> np.ndarray:

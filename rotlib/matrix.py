@@ -24,7 +24,7 @@ import math
 
 import numpy as np
 
-from ._validation import angle_float, check_angle, check_shape
+from ._validation import angle_float, check_angle, check_shape, nearest_rotation
 
 __all__ = ["rot_x", "rot_y", "rot_z", "orthonormality_error", "orthonormalize"]
 
@@ -110,9 +110,4 @@ def orthonormalize(M) -> np.ndarray:
     >>> np.allclose(R, np.eye(3))
     True
     """
-    a = check_shape(M, (3, 3), "M", "matrix")
-    U, _, Vt = np.linalg.svd(a)
-    d = np.linalg.det(U @ Vt)
-    U = U.copy()
-    U[..., :, 2] *= np.sign(d + (d == 0))[..., None]
-    return U @ Vt
+    return nearest_rotation(check_shape(M, (3, 3), "M", "matrix"))

@@ -52,9 +52,11 @@ from ._validation import (
     check_shape,
     check_vector,
     check_vector_shape,
+    PROJECT_TOL,
     ROTATION_TOL,
     matrix_floats,
     norm2_valid,
+    nearest_rotation,
     rotation_defects,
     quat_floats,
     vector_floats,
@@ -448,6 +450,8 @@ def _from_matrix_kernel(cols, o):
     err, reflection = rotation_defects(C)
     if not err <= ROTATION_TOL or reflection:
         return False
+    if err > PROJECT_TOL:  # accepted but drifted: convert the nearest rotation, as check_matrix does
+        C = nearest_rotation(C.transpose(2, 0, 1)).transpose(1, 2, 0)
     (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = C
     tr = r00 + r11
     tr += r22
