@@ -1,6 +1,7 @@
 # The two commands of the README:
 #   make serve   build the JupyterLite site and serve it on http://127.0.0.1:8000
 #   make test    run every test (unit, notebooks, browser)
+#   make unit    the unit and property tests alone (a few minutes; no notebooks, no browser)
 # Both create their own virtual environment (.venv) with pinned packages.
 
 PYTHON ?= python3
@@ -9,7 +10,7 @@ PY     := $(VENV)/bin/python
 PIP    := $(VENV)/bin/pip
 STAMP  := $(VENV)/.installed
 
-.PHONY: serve test site bench chromium screenshots
+.PHONY: serve test unit site bench chromium screenshots
 
 $(STAMP): pyproject.toml .ci/constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -33,10 +34,16 @@ serve: site
 test: $(STAMP) chromium
 	$(PY) -m pytest tests notebooks --nbmake --nbmake-timeout=300
 
+# The fast loop while editing rotlib: unit and property tests only (no notebooks, no browser).
+unit: $(STAMP)
+	$(PY) -m pytest tests -q -m "not notebooks and not browser" --ignore=tests/browser --ignore=tests/site
+
 bench: $(STAMP) chromium
 	$(PY) tests/benchmarks/bench_rotlib.py
 	$(PY) tests/benchmarks/bench_site.py
 	$(PY) tests/benchmarks/bench_slider_latency.py --all
+	$(PY) tests/benchmarks/bench_play.py
+	$(PY) tests/benchmarks/bench_lite_latency.py
 
 # Regenerate docs/screenshots/ from a fresh browser-test run.
 screenshots: $(STAMP) chromium
