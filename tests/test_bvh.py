@@ -467,3 +467,10 @@ def test_reference_reader_is_independent_of_rotlib():
     src = (Path(__file__).parent / "bvh_reference.py").read_text()
     assert "rotlib" not in src.replace("rotlib.bvh", "").replace("rotlib numbers", "")
     assert Rotation is not None and world_positions_reference is not None
+
+
+def test_module_docstring_examples_run():
+    import doctest
+
+    result = doctest.testmod(bvh)
+    assert result.failed == 0 and result.attempted >= 4
