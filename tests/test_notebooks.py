@@ -32,6 +32,8 @@ TOPICS = {
     "09-exponential-map": [r"rotation vector", r"2\\pi|2π", r"reparameteri[sz]", r"log", r"slerp"],
     "10-choosing-a-representation": [r"input", r"joint limits", r"interpolation", r"composit", r"rendering", r"gimbal lock", r"exercise"],
     "11-motion-capture": [r"BVH", r"gimbal lock", r"sign flip", r"hemisphere", r"resampl", r"slerp", r"squad", r"cone", r"twist", r"Play"],
+    "12-conventions-map": [r"Hamilton", r"JPL", r"scalar-first", r"scalar-last", r"active", r"passive", r"row vector", r"column vector", r"intrinsic", r"extrinsic", r"scipy", r"three\.js", r"Unity", r"Eigen", r"ROS", r"Blender", r"glTF"],
+    "13-rotations-in-motion": [r"angular velocity", r"Euler step", r"renormali[sz]", r"exponential[- ]map update", r"exact for constant", r"Euler's equations", r"intermediate[- ]axis", r"T-handle", r"Play|▶"],
 }
 
 FORBIDDEN = {
