@@ -46,6 +46,7 @@ from .homogeneous import *  # noqa: F401,F403
 from .quaternion import *  # noqa: F401,F403
 from .axis_angle import *  # noqa: F401,F403
 from .expmap import *  # noqa: F401,F403
+from .quaternion_class import Quaternion  # noqa: F401  (one floor above the functions)
 from .euler import *  # noqa: F401,F403
 from .interpolation import *  # noqa: F401,F403
 from .spline import *  # noqa: F401,F403

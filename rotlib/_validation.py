@@ -413,15 +413,55 @@ def check_transform(T, name: str = "T") -> np.ndarray:
     return check_shape(T, (4, 4), name, "homogeneous transform")
 
 
-def check_euler_seq(seq, name: str = "seq") -> tuple[str, bool]:
-    """Validate a scipy-style Euler sequence; return ``(lowercase_seq, intrinsic)``.
+class EulerSeq(tuple):
+    """A parsed Euler sequence: the tuple ``(lowercase_seq, intrinsic)`` with three more attributes.
+
+    ``seq`` is the sequence as given (``"ZYX"``), ``low`` and ``intrinsic`` the
+    tuple's items, ``moving`` the same rotation as a moving-axis (intrinsic)
+    sequence in lowercase: ``low`` itself for moving axes, ``low`` reversed for
+    fixed ones (R_l3(c) R_l2(b) R_l1(a) is the moving-axis sequence l3 l2 l1),
+    the one place the rule "extrinsic = intrinsic reversed" is applied.
+    :func:`check_euler_seq` returns it, and every Euler function accepts it
+    in place of the string, so a sequence is parsed once per call path.
+    """
+
+    __slots__ = ()
+
+    def __new__(cls, low: str, intrinsic: bool):
+        return super().__new__(cls, (low, intrinsic))
+
+    seq = property(lambda self: self.low.upper() if self.intrinsic else self.low, doc="The sequence as a string.")
+    low = property(lambda self: tuple.__getitem__(self, 0), doc="The letters in lowercase.")
+    intrinsic = property(lambda self: tuple.__getitem__(self, 1), doc="True for moving (uppercase) axes.")
+    moving = property(lambda self: self.low if self.intrinsic else self.low[::-1],
+                      doc="The equivalent moving-axis sequence, lowercase.")
+
+    def __str__(self) -> str:
+        return self.seq
+
+
+def unknown_axis_letters(low: str) -> list:
+    """The letters of ``low`` that are not rotation axes ``x``, ``y``, ``z`` (sorted, without repeats)."""
+    return sorted(set(low) - _EULER_LETTERS)
+
+
+def repeats_an_axis(low: str) -> bool:
+    """True if an axis comes twice in a row (two rotations about one axis are one DOF)."""
+    return any(a == b for a, b in zip(low, low[1:]))
+
+
+def check_euler_seq(seq, name: str = "seq") -> EulerSeq:
+    """Validate a scipy-style Euler sequence; return it parsed, an :class:`EulerSeq` ``(lowercase_seq, intrinsic)``.
 
     Three letters from ``xyz``, no letter twice in a row; all lowercase means
-    fixed (extrinsic) axes, all uppercase moving (intrinsic) axes.
+    fixed (extrinsic) axes, all uppercase moving (intrinsic) axes. An
+    :class:`EulerSeq` is returned as it is (already parsed).
 
     >>> check_euler_seq("ZYX")
     ('zyx', True)
     """
+    if type(seq) is EulerSeq:
+        return seq
     if not isinstance(seq, str) or len(seq) != 3:
         raise ValueError(f"Expected Euler sequence {name} of 3 letters such as 'xyz' or 'ZYX', got {seq!r}")
     if not (seq.islower() or seq.isupper()):
@@ -430,11 +470,11 @@ def check_euler_seq(seq, name: str = "seq") -> tuple[str, bool]:
             f"got mixed case {seq!r}"
         )
     low = seq.lower()
-    if not set(low) <= _EULER_LETTERS:
+    if unknown_axis_letters(low):
         raise ValueError(f"Expected Euler sequence {name} with letters from 'xyz', got {seq!r}")
-    if low[0] == low[1] or low[1] == low[2]:
+    if repeats_an_axis(low):
         raise ValueError(f"Expected Euler sequence {name} with no axis twice in a row, got {seq!r}")
-    return low, seq.isupper()
+    return EulerSeq(low, seq.isupper())
 
 
 def broadcast_batch(*named) -> tuple:

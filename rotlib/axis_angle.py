@@ -39,7 +39,8 @@ from ._validation import (
     check_vector_shape,
     _as_float_array,
 )
-from .quaternion import _canonical, _canonical_floats, _chunked, _flat, _rodrigues_into, matrix_to_quat, quat_normalize
+from ._kernels import canonical, canonical_floats, chunked, flat, rodrigues_entries, rodrigues_into
+from .quaternion import matrix_to_quat, quat_normalize
 
 __all__ = [
     "axis_angle_to_matrix",
@@ -66,26 +67,16 @@ def axis_angle_to_matrix(axis, angle) -> np.ndarray:
     r = axis_floats(axis, "axis")
     t = angle_float(angle, "angle") if r is not None else None
     if t is not None:
-        x, y, z = r
-        c, s = math.cos(t), math.sin(t)
-        C = 1.0 - c
-        xs, ys, zs = x * s, y * s, z * s
-        xC, yC, zC = x * C, y * C, z * C
-        xyC, yzC, zxC = x * yC, y * zC, z * xC
-        return np.array([
-            [x * xC + c, xyC - zs, zxC + ys],
-            [xyC + zs, y * yC + c, yzC - xs],
-            [zxC - ys, yzC + xs, z * zC + c],
-        ])
+        return np.array(rodrigues_entries(*r, math.sin(t), 1.0 - math.cos(t))).reshape(3, 3)
     u = check_vector_shape(axis, "axis")
     t = _as_float_array(angle, "angle")
     shape = broadcast_batch(("axis", u.shape[:-1]), ("angle", t.shape))
-    inputs = [_flat(u, shape, 3), _flat(t[..., None], shape, 1)]
-    out = _chunked(_axis_angle_kernel, inputs, 9)
+    inputs = [flat(u, shape, 3), flat(t[..., None], shape, 1)]
+    out = chunked(_axis_angle_kernel, inputs, 9)
     if out is None:
         u = check_axis(u, "axis")  # raises the precise error, or rescales huge axes
         check_angle(t, "angle")
-        out = _chunked(_axis_angle_kernel, [_flat(u, shape, 3), inputs[1]], 9)
+        out = chunked(_axis_angle_kernel, [flat(u, shape, 3), inputs[1]], 9)
     return out.reshape(shape + (3, 3))
 
 
@@ -102,7 +93,7 @@ def _axis_angle_kernel(cols, o):
     A = np.sin(t)
     B = np.cos(t)
     np.subtract(1.0, B, out=B)
-    _rodrigues_into(x, y, z, A, B, 1.0, o)
+    rodrigues_into(x, y, z, A, B, o)
     return True
 
 
@@ -120,7 +111,7 @@ def axis_angle_to_quat(axis, angle) -> np.ndarray:
     t = angle_float(angle, "angle") if r is not None else None
     if t is not None:
         c, s = math.cos(0.5 * t), math.sin(0.5 * t)
-        return np.array(_canonical_floats(c, s * r[0], s * r[1], s * r[2]))
+        return np.array(canonical_floats(c, s * r[0], s * r[1], s * r[2]))
     u = check_axis(axis, "axis")
     t = check_angle(angle, "angle")
     half = 0.5 * t
@@ -128,7 +119,7 @@ def axis_angle_to_quat(axis, angle) -> np.ndarray:
     out = np.empty(shape + (4,))
     out[..., 0] = np.cos(half)
     np.multiply(np.sin(half)[..., None], u, out=out[..., 1:])
-    return _canonical(out)
+    return canonical(out)
 
 
 def quat_to_axis_angle(q):
@@ -142,7 +133,7 @@ def quat_to_axis_angle(q):
     >>> axis, float(angle) == np.pi
     (array([0., 0., 1.]), True)
     """
-    a = _canonical(quat_normalize(q))
+    a = canonical(quat_normalize(q))
     v = a[..., 1:]
     # hypot, not sqrt(x^2 + y^2 + z^2): the squares of components below ~1e-154 are subnormal or 0
     vn = np.hypot(np.hypot(v[..., 0], v[..., 1]), v[..., 2])

@@ -40,6 +40,14 @@ R_seq(angles) = P R_canonical(+-angles) P^T; extrinsic sequences are the
 intrinsic ones read backwards. The inverse uses well-conditioned entry
 combinations, (1 +- sin b) cos(a +- c) and (1 +- sin b) sin(a +- c), so it stays
 exact at and next to gimbal lock.
+
+One formula per step, for one rotation and a batch alike: the sequence is
+parsed once (:func:`rotlib._validation.check_euler_seq` returns an
+``EulerSeq``, which every function here accepts in place of the string, and
+whose ``.moving`` is the one place "fixed = moving reversed" is applied);
+the canonical entries, the quaternion product and the angle extraction are
+each written once and evaluated on Python floats (a single rotation) or on
+numpy arrays (a batch).
 """
 
 from __future__ import annotations
@@ -49,8 +57,9 @@ import warnings
 
 import numpy as np
 
+from ._kernels import canonical, canonical_floats, quat_matrix_entries
 from ._validation import check_euler_seq, check_matrix, check_quat, check_shape, matrix_floats, quat_floats
-from .quaternion import _canonical, _canonical_floats
+from .matrix import rot_x, rot_y, rot_z
 
 __all__ = [
     "GimbalLockWarning",
@@ -108,12 +117,12 @@ def _frame(intrinsic_seq: str):
 _FRAMES = {low: _frame(low) for low in ("xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz")}
 
 
-def _intrinsic_angles(angles: np.ndarray, low: str, intrinsic: bool):
-    """(intrinsic sequence, a, b, c) with R = R_seq0(a) R_seq1(b) R_seq2(c)."""
-    if intrinsic:
-        return low, angles[..., 0], angles[..., 1], angles[..., 2]
+def _intrinsic_angles(angles, es):
+    """(a, b, c) with R = R_m0(a) R_m1(b) R_m2(c) for the moving-axis sequence ``m = es.moving``."""
+    if es.intrinsic:
+        return angles[..., 0], angles[..., 1], angles[..., 2]
     # Fixed axes: R_l3(c) R_l2(b) R_l1(a) is the moving-axis sequence l3 l2 l1.
-    return low[::-1], angles[..., 2], angles[..., 1], angles[..., 0]
+    return angles[..., 2], angles[..., 1], angles[..., 0]
 
 
 def _canonical_entries(ca, sa, cb, sb, cc, sc, proper):
@@ -151,15 +160,14 @@ def euler_to_matrix(angles, seq: str) -> np.ndarray:
     >>> np.allclose(R, euler_to_matrix(np.deg2rad([90, 60, 30]), "ZYX"))  # E_x(30) E_y(60) E_z(90)
     True
     """
-    low, intrinsic = check_euler_seq(seq)
+    es = check_euler_seq(seq)
     ang = check_shape(angles, (3,), "angles", "Euler angles")
-    iseq, a, b, c = _intrinsic_angles(ang, low, intrinsic)
-    frame = _FRAMES[iseq]
+    frame = _FRAMES[es.moving]
     e, proper = frame[2], frame[1]
-    order = _ORDERS[iseq]
+    order = _ORDERS[es.moving]
     if ang.ndim == 1:
         # Slider path: plain floats are ~10x cheaper than numpy scalars.
-        a, b, c = float(a), float(b), float(c)
+        a, b, c = _intrinsic_angles_floats(ang, es)
         vals = _canonical_entries(
             math.cos(a), e * math.sin(a), math.cos(b), e * math.sin(b), math.cos(c), e * math.sin(c), proper
         )
@@ -170,12 +178,8 @@ def euler_to_matrix(angles, seq: str) -> np.ndarray:
     cos, sin = np.cos(ang), np.sin(ang)
     if e < 0:
         sin = -sin
-    if intrinsic:
-        ca, cb, cc = cos[..., 0], cos[..., 1], cos[..., 2]
-        sa, sb, sc = sin[..., 0], sin[..., 1], sin[..., 2]
-    else:
-        ca, cb, cc = cos[..., 2], cos[..., 1], cos[..., 0]
-        sa, sb, sc = sin[..., 2], sin[..., 1], sin[..., 0]
+    ca, cb, cc = _intrinsic_angles(cos, es)
+    sa, sb, sc = _intrinsic_angles(sin, es)
     vals = _canonical_entries(ca, sa, cb, sb, cc, sc, proper)
     out = np.empty(ang.shape[:-1] + (9,))
     for (pos, sign), v in zip(order, vals):
@@ -186,28 +190,73 @@ def euler_to_matrix(angles, seq: str) -> np.ndarray:
     return out.reshape(ang.shape[:-1] + (3, 3))
 
 
-def _wrap(x):
-    """Map angles to (-pi, pi]."""
-    y = np.pi - np.mod(np.pi - x, 2.0 * np.pi)
-    # mod can round up to exactly 2 pi for an argument a hair below 0
-    return np.where(y <= -np.pi, np.pi, y)
+def _intrinsic_angles_floats(ang: np.ndarray, es):
+    """:func:`_intrinsic_angles` of one ``(3,)`` array, as Python floats."""
+    a, b, c = ang.tolist()
+    return (a, b, c) if es.intrinsic else (c, b, a)
 
 
-def _matrix_to_intrinsic(R: np.ndarray, iseq: str, zero_first: bool):
-    """Angles (a, b, c) of R = R_seq0(a) R_seq1(b) R_seq2(c) and the gimbal-lock mask.
+class _FloatOps:
+    """The few functions :func:`_matrix_to_intrinsic` needs, on Python floats (one matrix, the slider path)."""
 
+    atan2 = staticmethod(math.atan2)
+    hypot = staticmethod(math.hypot)
+
+    @staticmethod
+    def clip1(v):
+        return min(1.0, max(-1.0, v))
+
+    @staticmethod
+    def where(cond, a, b):
+        return a if cond else b
+
+    @staticmethod
+    def wrap(x):
+        y = math.pi - (math.pi - x) % (2.0 * math.pi)
+        return math.pi if y <= -math.pi else y
+
+
+class _ArrayOps:
+    """The same functions on numpy arrays (a batch)."""
+
+    atan2 = staticmethod(np.arctan2)
+    hypot = staticmethod(np.hypot)
+    where = staticmethod(np.where)
+
+    @staticmethod
+    def clip1(v):
+        return np.clip(v, -1.0, 1.0)
+
+    @staticmethod
+    def wrap(x):
+        """Map angles to (-pi, pi]."""
+        y = np.pi - np.mod(np.pi - x, 2.0 * np.pi)
+        # mod can round up to exactly 2 pi for an argument a hair below 0
+        return np.where(y <= -np.pi, np.pi, y)
+
+
+_wrap = _ArrayOps.wrap
+_wrap_float = _FloatOps.wrap
+
+
+def _matrix_to_intrinsic(rows, moving: str, zero_first: bool, ops=_ArrayOps):
+    """Angles (a, b, c) of R = R_m0(a) R_m1(b) R_m2(c) and the gimbal-lock flag(s).
+
+    ``rows[i][j]`` is the entry R_ij: a Python float for one matrix
+    (``ops=_FloatOps``) or the array of that entry over a batch (``_ArrayOps``).
     At lock c = 0, or a = 0 when ``zero_first`` (the caller's third angle is
     the first one here, for fixed-axis sequences).
     """
-    idx, proper, e, sigma = _FRAMES[iseq]
+    idx, proper, e, sigma = _FRAMES[moving]
+
     # Canonical-frame entries P^T R P, read off without building P.
     def m(r, s):
-        v = R[..., idx[r], idx[s]]
+        v = rows[idx[r]][idx[s]]
         return v if sigma[r] * sigma[s] > 0 else -v
 
     if proper:
-        cb = np.clip(m(0, 0), -1.0, 1.0)
-        sb = np.hypot(m(0, 1), m(0, 2))
+        cb = ops.clip1(m(0, 0))
+        sb = ops.hypot(m(0, 1), m(0, 2))
         lock = sb < GIMBAL_LOCK_TOL
         upper = cb >= 0  # near b = 0 the sum a + c is well conditioned, near pi the difference
         num_s, den_s = m(2, 1) - m(1, 2), m(1, 1) + m(2, 2)  # (1 + cos b) (sin, cos)(a + c)
@@ -215,69 +264,27 @@ def _matrix_to_intrinsic(R: np.ndarray, iseq: str, zero_first: bool):
         a_only = (m(1, 0), -m(2, 0))  # sin b (sin a, cos a)
         c_only = (m(0, 1), m(0, 2))  # sin b (sin c, cos c)
     else:
-        sb = np.clip(m(0, 2), -1.0, 1.0)
-        cb = np.hypot(m(0, 0), m(0, 1))
+        sb = ops.clip1(m(0, 2))
+        cb = ops.hypot(m(0, 0), m(0, 1))
         lock = cb < GIMBAL_LOCK_TOL
         upper = sb >= 0
         num_s, den_s = m(2, 1) + m(1, 0), m(1, 1) - m(2, 0)  # (1 + sin b) (sin, cos)(a + c)
         num_d, den_d = m(2, 1) - m(1, 0), m(1, 1) + m(2, 0)  # (1 - sin b) (sin, cos)(a - c)
         a_only = (-m(1, 2), m(2, 2))  # cos b (sin a, cos a)
         c_only = (-m(0, 1), m(0, 0))  # cos b (sin c, cos c)
-    b = np.arctan2(sb, cb)
-    comb = np.where(upper, np.arctan2(num_s, den_s), np.arctan2(num_d, den_d))
+    b = ops.atan2(sb, cb)
+    comb = ops.where(upper, ops.atan2(num_s, den_s), ops.atan2(num_d, den_d))
     # comb = a + c (upper) or a - c (lower), i.e. a = comb -+ c and c = +-(comb - a)
-    sgn = np.where(upper, 1.0, -1.0)
+    sgn = ops.where(upper, 1.0, -1.0)
     if zero_first:
-        a = np.where(lock, 0.0, np.arctan2(*a_only))
+        a = ops.where(lock, 0.0, ops.atan2(*a_only))
         c = sgn * (comb - a)
     else:
-        c = np.where(lock, 0.0, np.arctan2(*c_only))
+        c = ops.where(lock, 0.0, ops.atan2(*c_only))
         a = comb - sgn * c
     if e < 0:
         a, b, c = -a, -b, -c
-    return _wrap(a), b, _wrap(c), lock
-
-
-def _wrap_float(x: float) -> float:
-    y = math.pi - (math.pi - x) % (2.0 * math.pi)
-    return math.pi if y <= -math.pi else y
-
-
-def _matrix_to_intrinsic_floats(rows, iseq: str, zero_first: bool):
-    """:func:`_matrix_to_intrinsic` for one matrix given as rows of Python floats (the slider path)."""
-    idx, proper, e, sigma = _FRAMES[iseq]
-
-    def m(r, s):
-        v = rows[idx[r]][idx[s]]
-        return v if sigma[r] * sigma[s] > 0 else -v
-
-    if proper:
-        cb = min(1.0, max(-1.0, m(0, 0)))
-        sb = math.hypot(m(0, 1), m(0, 2))
-        lock = sb < GIMBAL_LOCK_TOL
-        upper = cb >= 0
-        comb = math.atan2(m(2, 1) - m(1, 2), m(1, 1) + m(2, 2)) if upper else math.atan2(m(2, 1) + m(1, 2), m(1, 1) - m(2, 2))
-        a_only = (m(1, 0), -m(2, 0))
-        c_only = (m(0, 1), m(0, 2))
-    else:
-        sb = min(1.0, max(-1.0, m(0, 2)))
-        cb = math.hypot(m(0, 0), m(0, 1))
-        lock = cb < GIMBAL_LOCK_TOL
-        upper = sb >= 0
-        comb = math.atan2(m(2, 1) + m(1, 0), m(1, 1) - m(2, 0)) if upper else math.atan2(m(2, 1) - m(1, 0), m(1, 1) + m(2, 0))
-        a_only = (-m(1, 2), m(2, 2))
-        c_only = (-m(0, 1), m(0, 0))
-    b = math.atan2(sb, cb)
-    sgn = 1.0 if upper else -1.0
-    if zero_first:
-        a = 0.0 if lock else math.atan2(*a_only)
-        c = sgn * (comb - a)
-    else:
-        c = 0.0 if lock else math.atan2(*c_only)
-        a = comb - sgn * c
-    if e < 0:
-        a, b, c = -a, -b, -c
-    return _wrap_float(a), b, _wrap_float(c), lock
+    return ops.wrap(a), b, ops.wrap(c), lock
 
 
 def _warn_lock(lock, seq, stacklevel):
@@ -291,18 +298,20 @@ def _warn_lock(lock, seq, stacklevel):
         )
 
 
-def _matrix_to_euler(R, seq: str, stacklevel: int) -> np.ndarray:
-    """``R`` is a checked (..., 3, 3) array or, for one matrix, a list of rows of floats."""
-    low, intrinsic = check_euler_seq(seq)
-    iseq = low if intrinsic else low[::-1]
+def _matrix_to_euler(R, seq, stacklevel: int) -> np.ndarray:
+    """``R`` is a checked (..., 3, 3) array or, for one matrix, a list of rows of floats (or of entry arrays)."""
+    es = check_euler_seq(seq)
     if isinstance(R, list):
-        a, b, c, lock = _matrix_to_intrinsic_floats(R, iseq, zero_first=not intrinsic)
-        _warn_lock(lock, seq, stacklevel + 1)
-        return np.array([a, b, c] if intrinsic else [c, b, a])
-    a, b, c, lock = _matrix_to_intrinsic(R, iseq, zero_first=not intrinsic)
-    out = np.stack([a, b, c] if intrinsic else [c, b, a], axis=-1)
-    _warn_lock(lock, seq, stacklevel + 1)
-    return out
+        single = not isinstance(R[0][0], np.ndarray)
+        rows = R
+    else:
+        single = False
+        rows = np.moveaxis(R, (-2, -1), (0, 1))  # rows[i][j]: the batch of entries R_ij (a view)
+    a, b, c, lock = _matrix_to_intrinsic(rows, es.moving, not es.intrinsic, _FloatOps if single else _ArrayOps)
+    _warn_lock(lock, es.seq, stacklevel + 1)
+    if single:
+        return np.array([a, b, c] if es.intrinsic else [c, b, a])
+    return np.stack([a, b, c] if es.intrinsic else [c, b, a], axis=-1)
 
 
 def matrix_to_euler(R, seq: str) -> np.ndarray:
@@ -321,9 +330,9 @@ def matrix_to_euler(R, seq: str) -> np.ndarray:
     >>> np.round(np.rad2deg(matrix_to_euler(euler_to_matrix(np.deg2rad([10, 20, 30]), "ZYX"), "ZYX")), 9)
     array([10., 20., 30.])
     """
-    check_euler_seq(seq)
+    es = check_euler_seq(seq)
     rows = matrix_floats(R, "R")
-    return _matrix_to_euler(rows if rows is not None else check_matrix(R, "R"), seq, stacklevel=2)
+    return _matrix_to_euler(rows if rows is not None else check_matrix(R, "R"), es, stacklevel=2)
 
 
 def euler_to_quat(angles, seq: str) -> np.ndarray:
@@ -336,11 +345,10 @@ def euler_to_quat(angles, seq: str) -> np.ndarray:
     >>> np.round(euler_to_quat([0, 0, np.pi / 2], "xyz"), 6) + 0.0   # 90 deg about z
     array([0.707107, 0.      , 0.      , 0.707107])
     """
-    low, intrinsic = check_euler_seq(seq)
+    es = check_euler_seq(seq)
     ang = check_shape(angles, (3,), "angles", "Euler angles")
-    iseq = low if intrinsic else low[::-1]
-    idx, proper, e, sigma = _FRAMES[iseq]
-    half = 0.5 * (ang if intrinsic else ang[..., ::-1])
+    idx, proper, e, sigma = _FRAMES[es.moving]
+    half = 0.5 * (ang if es.intrinsic else ang[..., ::-1])
     single = ang.ndim == 1
     if single:  # plain floats for the slider path
         ha, hb, hc = half.tolist()
@@ -363,12 +371,12 @@ def euler_to_quat(angles, seq: str) -> np.ndarray:
         out = [w, 0.0, 0.0, 0.0]
         for r, v in enumerate((x, y, z)):
             out[1 + idx[r]] = v if sv[r] > 0 else -v
-        return np.array(_canonical_floats(*out))
+        return np.array(canonical_floats(*out))
     out = np.empty(ang.shape[:-1] + (4,))
     out[..., 0] = w
     for r, v in enumerate((x, y, z)):
         out[..., 1 + idx[r]] = v if sv[r] > 0 else -v
-    return _canonical(out)
+    return canonical(out)
 
 
 def quat_to_euler(q, seq: str) -> np.ndarray:
@@ -380,44 +388,17 @@ def quat_to_euler(q, seq: str) -> np.ndarray:
     >>> np.round(quat_to_euler([np.cos(0.25), 0, 0, np.sin(0.25)], "xyz"), 12) + 0.0
     array([0. , 0. , 0.5])
     """
-    check_euler_seq(seq)
+    es = check_euler_seq(seq)
     f = quat_floats(q, "q")
-    if f is not None:
-        w, x, y, z = f
-        rows = [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-        return _matrix_to_euler(rows, seq, stacklevel=2)
-    q = check_quat(q, "q")
-    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
-    # The standard unit-quaternion matrix (column vectors), written out here so
-    # that this module needs numpy alone.
-    R = np.empty(q.shape[:-1] + (3, 3))
-    R[..., 0, 0] = 1 - 2 * (y * y + z * z)
-    R[..., 0, 1] = 2 * (x * y - w * z)
-    R[..., 0, 2] = 2 * (x * z + w * y)
-    R[..., 1, 0] = 2 * (x * y + w * z)
-    R[..., 1, 1] = 1 - 2 * (x * x + z * z)
-    R[..., 1, 2] = 2 * (y * z - w * x)
-    R[..., 2, 0] = 2 * (x * z - w * y)
-    R[..., 2, 1] = 2 * (y * z + w * x)
-    R[..., 2, 2] = 1 - 2 * (x * x + y * y)
-    return _matrix_to_euler(R, seq, stacklevel=2)
+    if f is None:
+        f = np.moveaxis(check_quat(q, "q"), -1, 0)  # w, x, y, z: each the batch of that component
+    # the matrix of the unit quaternion (s = 2 / |q|^2 = 2), as rows of entries: floats or arrays
+    r = quat_matrix_entries(*f, 2.0)
+    return _matrix_to_euler([list(r[0:3]), list(r[3:6]), list(r[6:9])], es, stacklevel=2)
 
 
-def _elementary(axis: int, theta: np.ndarray) -> np.ndarray:
-    """R_x, R_y or R_z of an angle array: (...) -> (..., 3, 3)."""
-    c, s = np.cos(theta), np.sin(theta)
-    out = np.zeros(np.shape(theta) + (3, 3))
-    i, j = (axis + 1) % 3, (axis + 2) % 3
-    out[..., axis, axis] = 1.0
-    out[..., i, i] = c
-    out[..., j, j] = c
-    out[..., j, i] = s
-    out[..., i, j] = -s
-    return out
+#: R_x, R_y, R_z by axis index (the elementary rotations are written once, in :mod:`rotlib.matrix`).
+_ELEMENTARY = (rot_x, rot_y, rot_z)
 
 
 def euler_jacobian(angles, seq: str) -> np.ndarray:
@@ -434,18 +415,18 @@ def euler_jacobian(angles, seq: str) -> np.ndarray:
     >>> abs(round(float(np.linalg.det(euler_jacobian([0.3, np.pi / 2, 0.2], "XYZ"))), 12))
     0.0
     """
-    low, intrinsic = check_euler_seq(seq)
+    es = check_euler_seq(seq)
     ang = check_shape(angles, (3,), "angles", "Euler angles")
-    iseq, a, b, _ = _intrinsic_angles(ang, low, intrinsic)
-    u1, u2, u3 = (_AXIS[ch] for ch in iseq)
-    R1 = _elementary(u1, a)
-    R12 = R1 @ _elementary(u2, b)
+    a, b, _ = _intrinsic_angles(ang, es)
+    u1, u2, u3 = (_AXIS[ch] for ch in es.moving)
+    R1 = _ELEMENTARY[u1](a)
+    R12 = R1 @ _ELEMENTARY[u2](b)
     J = np.empty(ang.shape[:-1] + (3, 3))
     J[..., :, 0] = 0.0
     J[..., u1, 0] = 1.0
     J[..., :, 1] = R1[..., :, u2]
     J[..., :, 2] = R12[..., :, u3]
-    if not intrinsic:
+    if not es.intrinsic:
         J = J[..., ::-1].copy()  # columns belong to (c, b, a); reorder to (a, b, c)
     return J
 
@@ -460,4 +441,4 @@ def euler_singular_values(angles, seq: str) -> np.ndarray:
     >>> np.round(euler_singular_values([0.0, 0.0, 0.0], "xyz"), 12)
     array([1., 1., 1.])
     """
-    return np.linalg.svd(euler_jacobian(angles, seq), compute_uv=False)
+    return np.linalg.svd(euler_jacobian(angles, check_euler_seq(seq)), compute_uv=False)

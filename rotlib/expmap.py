@@ -34,7 +34,18 @@ import math
 import numpy as np
 
 from ._validation import MAX_ROTVEC_NORM, check_vector, check_vector_shape, quat_floats, rotvec_too_long_error, vector_floats
-from .quaternion import _canonical, _canonical_floats, _chunked, _rodrigues_into, matrix_to_quat, quat_normalize
+from ._kernels import (
+    SMALL_ANGLE,
+    canonical,
+    canonical_floats,
+    chunked,
+    cosc_series,
+    half_sinc_series,
+    rodrigues_entries,
+    rodrigues_into,
+    sinc_series,
+)
+from .quaternion import matrix_to_quat, quat_normalize
 
 __all__ = [
     "expmap_to_quat",
@@ -44,16 +55,8 @@ __all__ = [
     "expmap_reparameterize",
 ]
 
-#: Below this angle the Taylor series are used (their first omitted term is ~theta^6/5040 < 1e-27).
-SMALL_ANGLE = 1e-4
-
 _TWO_PI = 2.0 * math.pi
 _MAX_T2 = MAX_ROTVEC_NORM * MAX_ROTVEC_NORM
-
-
-def _half_sinc(t2):
-    """``sin(theta/2) / theta`` from ``theta^2``, for small ``theta``: 1/2 - theta^2/48 + theta^4/3840."""
-    return 0.5 - t2 / 48.0 + t2 * t2 / 3840.0
 
 
 def expmap_to_quat(v) -> np.ndarray:
@@ -71,8 +74,8 @@ def expmap_to_quat(v) -> np.ndarray:
         if t2 > _MAX_T2:
             raise rotvec_too_long_error(f, "v")
         t = math.sqrt(t2)
-        k = _half_sinc(t2) if t < SMALL_ANGLE else math.sin(0.5 * t) / t
-        return np.array(_canonical_floats(math.cos(0.5 * t), k * x, k * y, k * z))
+        k = half_sinc_series(t2) if t < SMALL_ANGLE else math.sin(0.5 * t) / t
+        return np.array(canonical_floats(math.cos(0.5 * t), k * x, k * y, k * z))
     a = check_vector(v, "v")
     with np.errstate(over="ignore"):
         t2 = np.sum(a * a, axis=-1)
@@ -83,11 +86,11 @@ def expmap_to_quat(v) -> np.ndarray:
     with np.errstate(invalid="ignore", divide="ignore"):
         k = np.sin(0.5 * t) / t
     if small.any():
-        k = np.where(small, _half_sinc(t2), k)
+        k = np.where(small, half_sinc_series(t2), k)
     out = np.empty(a.shape[:-1] + (4,))
     out[..., 0] = np.cos(0.5 * t)
     np.multiply(k[..., None], a, out=out[..., 1:])
-    return _canonical(out)
+    return canonical(out)
 
 
 def quat_to_expmap(q) -> np.ndarray:
@@ -102,11 +105,11 @@ def quat_to_expmap(q) -> np.ndarray:
     """
     f = quat_floats(q, "q")
     if f is not None:
-        w, x, y, z = _canonical_floats(*f)
+        w, x, y, z = canonical_floats(*f)
         s = math.sqrt(x * x + y * y + z * z)
         k = 2.0 * math.atan2(s, w) / s if s > 0 else 2.0 / w
         return np.array([k * x, k * y, k * z])
-    a = _canonical(quat_normalize(q))
+    a = canonical(quat_normalize(q))
     w, u = a[..., 0], a[..., 1:]
     s = np.sqrt(np.sum(u * u, axis=-1))
     zero = s == 0
@@ -138,22 +141,13 @@ def expmap_to_matrix(v) -> np.ndarray:
             raise rotvec_too_long_error(f, "v")
         t = math.sqrt(t2)
         if t < SMALL_ANGLE:
-            A = 1.0 - t2 / 6.0 + t2 * t2 / 120.0
-            B = 0.5 - t2 / 24.0 + t2 * t2 / 720.0
+            A, B = sinc_series(t2), cosc_series(t2)
         else:
-            A = math.sin(t) / t
             h = math.sin(0.5 * t) / t
-            B = 2.0 * h * h
-        xx, yy, zz = B * x * x, B * y * y, B * z * z
-        xy, yz, zx = B * x * y, B * y * z, B * z * x
-        xs, ys, zs = A * x, A * y, A * z
-        return np.array([
-            [1.0 - (yy + zz), xy - zs, zx + ys],
-            [xy + zs, 1.0 - (xx + zz), yz - xs],
-            [zx - ys, yz + xs, 1.0 - (xx + yy)],
-        ])
+            A, B = math.sin(t) / t, 2.0 * h * h
+        return np.array(rodrigues_entries(x, y, z, A, B)).reshape(3, 3)
     a = check_vector_shape(v, "v")
-    out = _chunked(_expmap_to_matrix_kernel, [a.reshape(-1, 3)], 9)
+    out = chunked(_expmap_to_matrix_kernel, [a.reshape(-1, 3)], 9)
     if out is None:
         check_vector(a, "v")  # raises for NaN / inf
         raise rotvec_too_long_error(a, "v")
@@ -176,10 +170,9 @@ def _expmap_to_matrix_kernel(cols, o):
     B *= 2.0
     small = t < SMALL_ANGLE
     if small.any():
-        ts = t2[small]
-        A[small] = 1.0 - ts / 6.0 + ts * ts / 120.0
-        B[small] = 0.5 - ts / 24.0 + ts * ts / 720.0
-    _rodrigues_into(x, y, z, A, B, t2, o)
+        A[small] = sinc_series(t2[small])
+        B[small] = cosc_series(t2[small])
+    rodrigues_into(x, y, z, A, B, o)
     return True
 
 

@@ -47,6 +47,7 @@ from ._validation import (
     check_vector,
     quat_floats,
 )
+from ._kernels import SLERP_SMALL_ANGLE, slerp_weight_series
 from .axis_angle import axis_angle_to_matrix, matrix_to_axis_angle
 from .euler import _matrix_to_euler, euler_to_matrix
 from .expmap import expmap_to_matrix, matrix_to_expmap
@@ -66,10 +67,6 @@ __all__ = [
 
 #: The schemes :func:`interpolate` knows, in the lecture's order.
 INTERPOLATION_METHODS = ("matrix", "euler", "axis_angle", "quat_lerp", "nlerp", "slerp", "expmap")
-
-#: Below this angle between the end points slerp's sin(k theta)/sin(theta)
-#: uses its series k (1 + (1 - k^2) theta^2 / 6) (next term ~theta^4 < 1e-24).
-SLERP_SMALL_ANGLE = 1e-6
 
 
 def _batch_shape(t: np.ndarray, **batches) -> tuple:
@@ -155,9 +152,7 @@ def slerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
                 return _slerp_wide(np.array([w0, x0, y0, z0]), np.array([w1, x1, y1, z1]), np.array(theta),
                                    np.array(t))
             if theta < SLERP_SMALL_ANGLE:
-                th2 = theta * theta / 6.0
-                s0 = (1.0 - t) * (1.0 + (1.0 - (1.0 - t) ** 2) * th2)
-                s1 = t * (1.0 + (1.0 - t * t) * th2)
+                s0, s1 = slerp_weight_series(1.0 - t, theta), slerp_weight_series(t, theta)
             else:
                 s = math.sin(theta)
                 s0, s1 = math.sin((1.0 - t) * theta) / s, math.sin(t * theta) / s
@@ -175,27 +170,25 @@ def slerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
     k = t if not np.any(antipodal) else np.where(antipodal, 2.0 * t, t)
     small = theta < SLERP_SMALL_ANGLE
     if np.all(small):
-        th2 = theta * theta / 6.0
-        s0 = (1.0 - k) * (1.0 + (1.0 - (1.0 - k) ** 2) * th2)
-        s1 = k * (1.0 + (1.0 - k * k) * th2)
+        s0, s1 = slerp_weight_series(1.0 - k, theta), slerp_weight_series(k, theta)
     else:
         sin_theta = np.sin(theta)
         if np.any(small):
-            th2 = theta * theta / 6.0
-            safe = np.where(small, 1.0, sin_theta)
-            s0 = np.where(small, (1.0 - k) * (1.0 + (1.0 - (1.0 - k) ** 2) * th2), np.sin((1.0 - k) * theta) / safe)
-            s1 = np.where(small, k * (1.0 + (1.0 - k * k) * th2), np.sin(k * theta) / safe)
-        else:
-            s0 = np.sin((1.0 - k) * theta) / sin_theta
-            s1 = np.sin(k * theta) / sin_theta
+            sin_theta = np.where(small, 1.0, sin_theta)  # (no 0/0 where the series takes over)
+        s0 = np.sin((1.0 - k) * theta) / sin_theta
+        s1 = np.sin(k * theta) / sin_theta
+        if np.any(small):
+            s0 = np.where(small, slerp_weight_series(1.0 - k, theta), s0)
+            s1 = np.where(small, slerp_weight_series(k, theta), s1)
     s0 = np.broadcast_to(s0, shape)[..., None]
     s1 = np.broadcast_to(s1, shape)[..., None]
     out = s0 * a
     out += s1 * b
     wide = (theta > 0.5 * np.pi) & ~antipodal  # only with shortest=False
     if np.any(wide):
-        alt = _slerp_wide(np.broadcast_to(a, shape + (4,)), np.broadcast_to(b, shape + (4,)),
-                          np.broadcast_to(theta, shape), np.broadcast_to(k, shape))
+        with np.errstate(invalid="ignore", divide="ignore"):  # (evaluated for every pair; only the wide ones are kept)
+            alt = _slerp_wide(np.broadcast_to(a, shape + (4,)), np.broadcast_to(b, shape + (4,)),
+                              np.broadcast_to(theta, shape), np.broadcast_to(k, shape))
         out = np.where(np.broadcast_to(wide, shape)[..., None], alt, out)
     return out
 
@@ -444,7 +437,7 @@ def interpolate(R0, R1, t, method: str = "slerp", seq: str = "xyz") -> np.ndarra
         method = "quat_lerp"
     if method not in INTERPOLATION_METHODS:
         raise ValueError(f"Expected method to be one of {INTERPOLATION_METHODS}, got {method!r}")
-    check_euler_seq(seq)  # a wrong seq fails for every method, not only for "euler"
+    es = check_euler_seq(seq)  # a wrong seq fails for every method, not only for "euler"; parsed once
     kind0, a = _as_rotation(R0, "R0")
     kind1, b = _as_rotation(R1, "R1")
     broadcast_batch(("R0", a.shape[:-2] if kind0 == "matrix" else a.shape[:-1]),
@@ -462,8 +455,8 @@ def interpolate(R0, R1, t, method: str = "slerp", seq: str = "xyz") -> np.ndarra
         return matrix_lerp(Ma, Mb, t)
     if method == "euler":
         # (the internal call with the stack level of matrix_to_euler, so a GimbalLockWarning points at our caller)
-        e = euler_lerp(_matrix_to_euler(Ma, seq, stacklevel=2), _matrix_to_euler(Mb, seq, stacklevel=2), t, seq)
-        return euler_to_matrix(e, seq)
+        e = euler_lerp(_matrix_to_euler(Ma, es, stacklevel=2), _matrix_to_euler(Mb, es, stacklevel=2), t, es)
+        return euler_to_matrix(e, es)
     if method == "axis_angle":
         axis, angle = axis_angle_interp(*matrix_to_axis_angle(Ma), *matrix_to_axis_angle(Mb), t)
         return axis_angle_to_matrix(axis, angle)

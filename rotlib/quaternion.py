@@ -24,8 +24,10 @@ Conventions
 :func:`quat_multiply`, :func:`quat_rotate`, :func:`quat_to_matrix` and
 :func:`matrix_to_quat` have a fast path for a single quaternion / matrix that
 works on Python floats (the slider callbacks of the notebooks call them 60
-times a second); it uses the same formula as the batched path, and the tests
-check that the two agree.
+times a second); both paths evaluate the one formula of :mod:`rotlib._kernels`
+(``tests/test_float_array_pairs.py`` pins them equal). The :class:`Quaternion`
+class lives one floor up, in :mod:`rotlib.quaternion_class`, and is
+re-exported here.
 
 Example
 -------
@@ -33,8 +35,6 @@ Example
 >>> q = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]     # 90 deg about z
 >>> np.round(quat_rotate(q, [1, 0, 0]), 12) + 0.0
 array([0., 1., 0.])
->>> Quaternion.from_axis_angle([0, 0, 1], np.pi / 2)
-Quaternion(w=0.7071, x=0, y=0, z=0.7071)  # 90.0° about [0, 0, 1]
 """
 
 from __future__ import annotations
@@ -60,6 +60,17 @@ from ._validation import (
     rotation_defects,
     quat_floats,
     vector_floats,
+)
+from ._kernels import (  # noqa: F401  (CHUNK, _chunked, _flat, _rodrigues_into: the old names, kept for importers)
+    CHUNK,
+    canonical as _canonical,
+    canonical_floats as _canonical_floats,
+    chunked as _chunked,
+    flat as _flat,
+    quat_matrix_entries,
+    quat_product,
+    rodrigues_into as _rodrigues_into,
+    rotate_entries,
 )
 
 __all__ = [
@@ -120,23 +131,12 @@ def quat_multiply(q1, q2) -> np.ndarray:
     f1 = quat_floats(q1, "q1", normalize=False, allow_zero=True)
     f2 = quat_floats(q2, "q2", normalize=False, allow_zero=True) if f1 is not None else None
     if f2 is not None:
-        w1, x1, y1, z1 = f1
-        w2, x2, y2, z2 = f2
-        return np.array([
-            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
-            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
-            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
-        ])
+        return np.array(quat_product(*f1, *f2))
     a = check_shape(q1, (4,), "q1", "quaternion")
     b = check_shape(q2, (4,), "q2", "quaternion")
-    w1, x1, y1, z1 = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
-    w2, x2, y2, z2 = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
     out = np.empty(broadcast_batch(("q1", a.shape[:-1]), ("q2", b.shape[:-1])) + (4,))
-    out[..., 0] = w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2
-    out[..., 1] = w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2
-    out[..., 2] = w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2
-    out[..., 3] = w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2
+    for k, v in enumerate(quat_product(*np.moveaxis(a, -1, 0), *np.moveaxis(b, -1, 0))):
+        out[..., k] = v
     return out
 
 
@@ -189,87 +189,6 @@ def quat_canonical(q) -> np.ndarray:
     return _canonical(a.copy())
 
 
-def _canonical(a: np.ndarray) -> np.ndarray:
-    """Flip (in place) the quaternions of ``a`` that are not canonical."""
-    w = a[..., 0]
-    flip = w < 0
-    tie = w == 0
-    if tie.any():
-        # Only rotations by exactly pi get here: make the first non-zero of x, y, z positive.
-        x, y, z = a[..., 1], a[..., 2], a[..., 3]
-        flip |= tie & ((x < 0) | ((x == 0) & ((y < 0) | ((y == 0) & (z < 0)))))
-    if flip.ndim == 0:
-        if flip:
-            np.negative(a, out=a)
-    else:
-        a[flip] *= -1.0
-    return a
-
-
-def _canonical_floats(w, x, y, z):
-    if w < 0 or (w == 0 and (x < 0 or (x == 0 and (y < 0 or (y == 0 and z < 0))))):
-        return -w, -x, -y, -z
-    return w, x, y, z
-
-
-#: Rotations per chunk in the batched kernels: the temporaries of one chunk stay in the CPU cache.
-CHUNK = 8192
-
-
-def _chunked(kernel, inputs, width: int):
-    """Run ``kernel(cols, o)`` over chunks of the (n, k_i) ``inputs``; return the (n, width) result or None.
-
-    Each chunk is transposed to component-major order, so every component is
-    a contiguous row (fast, vectorized ufuncs); the kernel writes the
-    ``width`` component rows of its result into the contiguous buffer ``o``,
-    which is transposed into the output in one copy (cheaper than writing
-    every row with a stride). Working in chunks keeps the dozen temporaries
-    in cache instead of streaming each of them through main memory.
-    ``kernel`` returns False for invalid input (NaN, inf, zero norm), and the
-    caller then produces the precise error.
-    """
-    n = inputs[0].shape[0]
-    out = np.empty((n, width))
-    buf = np.empty((width, min(n, CHUNK)))
-    with np.errstate(over="ignore", invalid="ignore"):  # overflow and NaN are detected, then reported
-        for i in range(0, n, CHUNK):
-            cols = [x[i:i + CHUNK].T.copy() for x in inputs]
-            o = buf[:, :cols[0].shape[1]]
-            if not kernel(cols, o):
-                return None
-            out[i:i + CHUNK] = o.T
-    return out
-
-
-def _flat(a: np.ndarray, shape: tuple, k: int) -> np.ndarray:
-    """``a`` broadcast to the batch ``shape`` and flattened to (n, k) (a copy only when broadcasting)."""
-    if a.shape[:-1] != shape:
-        a = np.broadcast_to(a, shape + (k,))
-    return a.reshape(-1, k)
-
-
-def _rodrigues_into(x, y, z, A, B, n2, o) -> None:
-    """Write ``R = I + A K + B K^2`` (``K = [u]_x``, ``u = (x, y, z)``, ``|u|^2 = n2``) into the rows of ``o`` (9, m).
-
-    ``K^2 = u u^T - |u|^2 I``, so ``R_ii = 1 + B (u_i^2 - |u|^2)`` and
-    ``R_ij = B u_i u_j -+ A u_k``. Shared by the batched axis-angle
-    (``A = sin t``, ``B = 1 - cos t``, unit ``u``) and exponential-map
-    (``A = sin t / t``, ``B = (1 - cos t) / t^2``) kernels.
-    """
-    Bx, By, Bz = B * x, B * y, B * z
-    Bn = np.multiply(B, n2)
-    np.subtract(1.0, Bn, out=Bn)
-    for k, (Bu, u) in ((0, (Bx, x)), (4, (By, y)), (8, (Bz, z))):
-        np.multiply(Bu, u, out=o[k])
-        o[k] += Bn
-    Ax, Ay, Az = A * x, A * y, A * z
-    for ij, ji, p, r in ((1, 3, np.multiply(Bx, y, out=Bn), Az),
-                         (5, 7, np.multiply(By, z, out=Bx), Ax),
-                         (6, 2, np.multiply(Bz, x, out=By), Ay)):
-        np.subtract(p, r, out=o[ij])
-        np.add(p, r, out=o[ji])
-
-
 def quat_rotate(q, v) -> np.ndarray:
     r"""Rotate vectors ``v`` (..., 3) by the rotation ``q``: the vector part of ``q [0, v] q^{-1}``.
 
@@ -284,16 +203,7 @@ def quat_rotate(q, v) -> np.ndarray:
     f = quat_floats(q, "q")
     p = vector_floats(v, "v") if f is not None else None
     if p is not None:
-        w, x, y, z = f
-        px, py, pz = p
-        tx = 2.0 * (y * pz - z * py)
-        ty = 2.0 * (z * px - x * pz)
-        tz = 2.0 * (x * py - y * px)
-        return np.array([
-            px + w * tx + (y * tz - z * ty),
-            py + w * ty + (z * tx - x * tz),
-            pz + w * tz + (x * ty - y * tx),
-        ])
+        return np.array(rotate_entries(*f, *p))
     a = check_quat_shape(q, "q")
     b = check_vector_shape(v, "v")
     shape = broadcast_batch(("q", a.shape[:-1]), ("v", b.shape[:-1]))
@@ -311,6 +221,7 @@ def quat_rotate(q, v) -> np.ndarray:
 
 
 def _rotate_kernel(cols, o, checked=False):
+    # rotate_entries in place on the normalized components (the same expression, without its temporaries)
     (w, x, y, z), (px, py, pz) = cols
     n2 = w * w
     n2 += x * x
@@ -373,16 +284,7 @@ def quat_to_matrix(q) -> np.ndarray:
     f = quat_floats(q, "q", normalize=False)
     if f is not None:
         w, x, y, z = f
-        s = 2.0 / (w * w + x * x + y * y + z * z)
-        xs, ys, zs = x * s, y * s, z * s
-        wx, wy, wz = w * xs, w * ys, w * zs
-        xx, xy, xz = x * xs, x * ys, x * zs
-        yy, yz, zz = y * ys, y * zs, z * zs
-        return np.array([
-            [1.0 - (yy + zz), xy - wz, xz + wy],
-            [xy + wz, 1.0 - (xx + zz), yz - wx],
-            [xz - wy, yz + wx, 1.0 - (xx + yy)],
-        ])
+        return np.array(quat_matrix_entries(w, x, y, z, 2.0 / (w * w + x * x + y * y + z * z))).reshape(3, 3)
     a = check_quat_shape(q, "q")
     out = _chunked(_to_matrix_kernel, [a.reshape(-1, 4)], 9)
     if out is None:
@@ -392,6 +294,7 @@ def quat_to_matrix(q) -> np.ndarray:
 
 
 def _to_matrix_kernel(cols, o):
+    # quat_matrix_entries in place (the tuple form's temporaries cost ~20% at N = 10^3; same expression)
     w, x, y, z = cols[0]
     n2 = w * w
     n2 += x * x
@@ -513,206 +416,11 @@ def _matrix_to_quat_floats(rows):
     return _canonical_floats(w / n, x / n, y / n, z / n)
 
 
-class Quaternion:
-    r"""A quaternion ``[w, x, y, z]`` with the notation of the slides, a thin layer over the functions.
+def __getattr__(name):
+    # The Quaternion class sits one floor above these functions (rotlib.quaternion_class, which also uses
+    # axis_angle and expmap); ``from rotlib.quaternion import Quaternion`` keeps working through this lazy re-export.
+    if name == "Quaternion":
+        from .quaternion_class import Quaternion
 
-    ``Quaternion(w, x, y, z)`` or ``Quaternion([w, x, y, z])``; ``Quaternion.pure(p)`` is ``[0, p]``.
-    ``q1 * q2`` is the Hamilton product, ``q.conjugate()`` is ``q*``,
-    ``q.inverse()`` is ``q* / |q|^2``, ``q.rotate(p)`` is ``q [0, p] q^{-1}``.
-    Every method calls the functional API (:func:`quat_multiply`, ...), so
-    there is one implementation. ``Quaternion`` objects can be passed to any
-    function expecting a ``(4,)`` array (they implement ``__array__``).
-
-    There is deliberately no ``==``: ``q`` and ``-q`` are the same rotation
-    but different quaternions, and floats rarely compare equal. Use
-    :meth:`isclose` (same rotation, up to sign) or compare ``.array``.
-
-    >>> q1 = Quaternion.from_axis_angle([0, 0, 1], np.pi / 2)
-    >>> q2 = Quaternion.from_axis_angle([1, 0, 0], np.pi / 2)
-    >>> q3 = q2 * q1                     # first q1, then q2
-    >>> np.round(q3.rotate([1, 0, 0]), 12) + 0.0
-    array([0., 0., 1.])
-    """
-
-    __slots__ = ("_q",)
-    # numpy defers binary operators to us (so ndarray * Quaternion is not an element-wise product);
-    # np.asarray(q) still works through __array__.
-    __array_ufunc__ = None
-
-    def __init__(self, w=1.0, x=0.0, y=0.0, z=0.0):
-        if np.ndim(w) > 0 and (x, y, z) == (0.0, 0.0, 0.0):
-            # Quaternion([w, x, y, z]) or Quaternion(q_array): what a student tries first
-            self._q = Quaternion.from_array(w)._q
-            return
-        self._q = check_shape([w, x, y, z], (4,), "Quaternion", "quaternion")
-
-    @classmethod
-    def from_array(cls, q) -> "Quaternion":
-        """Wrap a ``(4,)`` array ``[w, x, y, z]`` (not normalized; zero allowed, as in the algebra)."""
-        a = check_shape(q, (4,), "q", "quaternion")
-        if a.shape != (4,):
-            raise ValueError(f"Expected a single quaternion q with shape (4,), got {a.shape}")
-        return cls._wrap(a)
-
-    @classmethod
-    def _wrap(cls, a) -> "Quaternion":
-        obj = cls.__new__(cls)
-        obj._q = a
-        return obj
-
-    @classmethod
-    def pure(cls, p) -> "Quaternion":
-        """The pure quaternion ``q_p = [0, p]`` of a point ``p`` (slide "Quaternion Rotation")."""
-        v = check_vector(p, "p")
-        if v.shape != (3,):
-            raise ValueError(f"Expected a single point p with shape (3,), got {v.shape}")
-        return cls._wrap(np.concatenate([[0.0], v]))
-
-    @classmethod
-    def identity(cls) -> "Quaternion":
-        return cls._wrap(quat_identity())
-
-    @classmethod
-    def from_axis_angle(cls, axis, angle) -> "Quaternion":
-        """``[cos(angle/2), sin(angle/2) r]`` for the unit axis ``r`` (canonical, ``w >= 0``)."""
-        from .axis_angle import axis_angle_to_quat
-
-        q = axis_angle_to_quat(axis, angle)
-        if q.shape != (4,):
-            raise ValueError(
-                f"Expected one axis with shape (3,) and one angle for a Quaternion, got a batch of shape {q.shape[:-1]} "
-                "(rotlib.axis_angle_to_quat converts batches)"
-            )
-        return cls._wrap(q)
-
-    @classmethod
-    def from_matrix(cls, R) -> "Quaternion":
-        """The canonical quaternion of a rotation matrix (:func:`matrix_to_quat`)."""
-        return cls.from_array(matrix_to_quat(R))
-
-    @classmethod
-    def from_expmap(cls, v) -> "Quaternion":
-        """The quaternion of a rotation vector (:func:`rotlib.expmap_to_quat`)."""
-        from .expmap import expmap_to_quat
-
-        return cls.from_array(expmap_to_quat(v))
-
-    @property
-    def array(self) -> np.ndarray:
-        """A copy of ``[w, x, y, z]`` as a numpy array of shape (4,)."""
-        return self._q.copy()
-
-    def __array__(self, dtype=None, copy=None):
-        if copy is False:
-            raise ValueError("Quaternion cannot be viewed as an array without copying")
-        return self._q.astype(dtype) if dtype is not None else self._q.copy()
-
-    def __len__(self) -> int:
-        return 4
-
-    def __iter__(self):
-        return iter(self._q.tolist())
-
-    w = property(lambda self: float(self._q[0]), doc="Scalar part.")
-    x = property(lambda self: float(self._q[1]), doc="First vector component.")
-    y = property(lambda self: float(self._q[2]), doc="Second vector component.")
-    z = property(lambda self: float(self._q[3]), doc="Third vector component.")
-
-    @property
-    def vector(self) -> np.ndarray:
-        """The vector part ``v = [x, y, z]``."""
-        return self._q[1:].copy()
-
-    def __mul__(self, other):
-        if isinstance(other, Quaternion):
-            return Quaternion._wrap(quat_multiply(self._q, other._q))
-        if isinstance(other, (int, float, np.integer, np.floating)):
-            return Quaternion.from_array(self._q * float(other))
-        return NotImplemented
-
-    def __rmul__(self, other):
-        if isinstance(other, (int, float, np.integer, np.floating)):
-            return Quaternion.from_array(self._q * float(other))
-        return NotImplemented
-
-    def __neg__(self) -> "Quaternion":
-        return Quaternion._wrap(-self._q)
-
-    def __abs__(self) -> float:
-        return self.norm()
-
-    def norm(self) -> float:
-        """``|q| = sqrt(w^2 + x^2 + y^2 + z^2)``."""
-        return float(np.sqrt(np.dot(self._q, self._q)))
-
-    def conjugate(self) -> "Quaternion":
-        """``q* = [w, -v]``."""
-        return Quaternion._wrap(quat_conjugate(self._q))
-
-    def inverse(self) -> "Quaternion":
-        """``q^{-1} = q* / |q|^2`` (not the slide's ``q* / |q|``, which fails for non-unit ``q``)."""
-        return Quaternion._wrap(quat_inverse(self._q))
-
-    def normalized(self) -> "Quaternion":
-        """``q / |q|``."""
-        return Quaternion._wrap(quat_normalize(self._q))
-
-    def canonical(self) -> "Quaternion":
-        """The same rotation with ``w >= 0``."""
-        return Quaternion._wrap(quat_canonical(self._q))
-
-    def rotate(self, v) -> np.ndarray:
-        """Rotate vector(s) ``v`` (..., 3): ``q [0, v] q^{-1}`` (normalizing ``q``)."""
-        return quat_rotate(self._q, v)
-
-    def to_matrix(self) -> np.ndarray:
-        """The 3x3 rotation matrix for column vectors, ``p' = R p``."""
-        return quat_to_matrix(self._q)
-
-    def to_axis_angle(self):
-        """``(axis, angle)`` with angle in [0, pi] (:func:`rotlib.quat_to_axis_angle`)."""
-        from .axis_angle import quat_to_axis_angle
-
-        return quat_to_axis_angle(self._q)
-
-    def to_expmap(self) -> np.ndarray:
-        """The rotation vector (:func:`rotlib.quat_to_expmap`)."""
-        from .expmap import quat_to_expmap
-
-        return quat_to_expmap(self._q)
-
-    def isclose(self, other, atol: float = 1e-9) -> bool:
-        """True if ``self`` and ``other`` are the same *rotation*: equal up to sign and normalization."""
-        a = quat_normalize(self._q)
-        b = quat_normalize(other)
-        return bool(min(np.abs(a - b).max(), np.abs(a + b).max()) <= atol)
-
-    def __eq__(self, other):
-        raise TypeError(
-            "Quaternion does not define ==: q and -q are the same rotation. "
-            "Use q1.isclose(q2) (same rotation) or np.allclose(q1.array, q2.array)."
-        )
-
-    __hash__ = None
-
-    def __repr__(self) -> str:
-        def fmt(v: float) -> str:
-            s = f"{v:.4f}".rstrip("0").rstrip(".")
-            return "0" if s in ("-0", "") else s
-
-        w, x, y, z = self._q.tolist()
-        text = f"Quaternion(w={fmt(w)}, x={fmt(x)}, y={fmt(y)}, z={fmt(z)})"
-        n = math.sqrt(w * w + x * x + y * y + z * z)
-        vn = math.sqrt(x * x + y * y + z * z)
-        angle = 2.0 * math.degrees(math.atan2(vn, abs(w)))
-        if n == 0:
-            comment = "zero quaternion, no rotation"
-        elif vn <= 1e-12 * n:
-            comment = "identity rotation" if abs(n - 1) < 1e-9 else f"|q| = {n:.4g}, no rotation"
-        else:
-            sgn = 1.0 if w >= 0 else -1.0
-            axis = ", ".join(fmt(sgn * c / vn) for c in (x, y, z))
-            comment = f"{angle:.1f}° about [{axis}]"
-            if abs(n - 1) > 1e-9:
-                comment += f", |q| = {n:.4g}"
-        return f"{text}  # {comment}"
+        return Quaternion
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -21,7 +21,8 @@ import numpy as np
 
 from ._validation import check_quat, check_t, quat_floats
 from .expmap import quat_to_expmap
-from .quaternion import _canonical, quat_multiply
+from ._kernels import canonical as _canonical, quat_product
+from .quaternion import quat_multiply
 
 __all__ = ["angular_distance", "angular_velocity", "random_quat", "quat_mean"]
 
@@ -42,12 +43,7 @@ def angular_distance(q1, q2) -> np.ndarray:
     f2 = quat_floats(q2, "q2") if f1 is not None else None
     if f2 is not None:
         w1, x1, y1, z1 = f1
-        w2, x2, y2, z2 = f2
-        # conj(q1) q2
-        w = w1 * w2 + x1 * x2 + y1 * y2 + z1 * z2
-        x = w1 * x2 - x1 * w2 - y1 * z2 + z1 * y2
-        y = w1 * y2 + x1 * z2 - y1 * w2 - z1 * x2
-        z = w1 * z2 - x1 * y2 + y1 * x2 - z1 * w2
+        w, x, y, z = quat_product(w1, -x1, -y1, -z1, *f2)  # conj(q1) q2, the product of quat_multiply
         return np.float64(2.0 * math.atan2(math.hypot(x, y, z), abs(w)))
     a = check_quat(q1, "q1")
     b = check_quat(q2, "q2")

@@ -1,0 +1,202 @@
+r"""Numeric kernels shared by the representations: the floor below quaternion.py, axis_angle.py, expmap.py, ...
+
+Two kinds of helpers live here, so that each formula is written once:
+
+- **Component formulas** (``quat_product``, ``quat_matrix_entries``,
+  ``rotate_entries``, ``rodrigues_entries``) take the components of a
+  rotation as Python floats *or* numpy arrays and return components; the same
+  expression serves the single-rotation fast path (plain floats, what a slider
+  callback calls 60 times a second) and a batch (arrays broadcast).
+- **Small-angle series** (``sinc_series``, ``cosc_series``, ``half_sinc_series``,
+  ``slerp_weight_series``), each in one place, with the threshold below which
+  it replaces the exact ratio.
+
+and, for big batches, the chunked component-major machinery (``chunked``,
+``flat``) with the in-place kernels whose allocations the benchmark shows
+matter (``rodrigues_into``), plus the canonical sign ``w >= 0``
+(``canonical``, ``canonical_floats``).
+
+Conventions: quaternions ``[w, x, y, z]`` (scalar first, Hamilton product),
+matrices for column vectors (``p' = R p``), entries row-major. Nothing here
+validates input: callers pass checked values (:mod:`rotlib._validation`).
+This module imports numpy alone.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+# ---------------------------------------------------------------------- component formulas
+
+
+def quat_product(w1, x1, y1, z1, w2, x2, y2, z2):
+    r"""The Hamilton product ``q1 q2`` component-wise: ``[w1 w2 - v1.v2, w1 v2 + w2 v1 + v1 x v2]``."""
+    return (
+        w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+        w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+        w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+        w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+    )
+
+
+def quat_matrix_entries(w, x, y, z, s):
+    r"""The nine entries (row-major) of the rotation matrix of ``q``, with ``s = 2 / |q|^2``.
+
+    ``R = I + 2w [v]_x + 2 [v]_x^2`` for unit q: ``R_00 = 1 - s (y^2 + z^2)``,
+    ``R_01 = s (xy - wz)``, ...; scaling the products by ``s`` instead of
+    dividing ``q`` first normalizes non-unit input for free.
+    """
+    xs, ys, zs = x * s, y * s, z * s
+    wx, wy, wz = w * xs, w * ys, w * zs
+    xx, xy, xz = x * xs, x * ys, x * zs
+    yy, yz, zz = y * ys, y * zs, z * zs
+    return (
+        1.0 - (yy + zz), xy - wz, xz + wy,
+        xy + wz, 1.0 - (xx + zz), yz - wx,
+        xz - wy, yz + wx, 1.0 - (xx + yy),
+    )
+
+
+def rotate_entries(w, x, y, z, px, py, pz):
+    r"""``q [0, p] q^{-1}`` for a *unit* q as ``p + w t + u x t``, ``t = 2 u x p`` (``u = (x, y, z)``)."""
+    tx = 2.0 * (y * pz - z * py)
+    ty = 2.0 * (z * px - x * pz)
+    tz = 2.0 * (x * py - y * px)
+    return (
+        px + w * tx + (y * tz - z * ty),
+        py + w * ty + (z * tx - x * tz),
+        pz + w * tz + (x * ty - y * tx),
+    )
+
+
+def rodrigues_entries(x, y, z, A, B):
+    r"""The nine entries (row-major) of ``R = I + A K + B K^2``, ``K = [u]_x``.
+
+    ``K^2 = u u^T - |u|^2 I``, so ``R_00 = 1 - B (u_y^2 + u_z^2)`` (the sum of
+    the other two squares, not ``|u|^2 - u_x^2``: no cancellation near the
+    identity) and ``R_ij = B u_i u_j -+ A u_k``. Axis-angle: unit ``u``,
+    ``A = sin t``, ``B = 1 - cos t``; exponential map: ``u = v``,
+    ``A = sin t / t``, ``B = (1 - cos t) / t^2``. The batched kernels evaluate
+    the same expression in place (:func:`rodrigues_into`).
+    """
+    Bx, By, Bz = B * x, B * y, B * z
+    xx, yy, zz = Bx * x, By * y, Bz * z
+    Bxy, Byz, Bzx = Bx * y, By * z, Bz * x
+    Ax, Ay, Az = A * x, A * y, A * z
+    return (
+        1.0 - (yy + zz), Bxy - Az, Bzx + Ay,
+        Bxy + Az, 1.0 - (xx + zz), Byz - Ax,
+        Bzx - Ay, Byz + Ax, 1.0 - (xx + yy),
+    )
+
+
+# ---------------------------------------------------------------------- small-angle series
+
+#: Below this angle (radians) the exponential map's ratios use their series (first omitted term ~t^6/5040 < 1e-27).
+SMALL_ANGLE = 1e-4
+#: Below this angle between slerp's end points sin(k theta)/sin(theta) uses its series (next term ~theta^4 < 1e-24).
+SLERP_SMALL_ANGLE = 1e-6
+
+
+def sinc_series(t2):
+    """``sin t / t`` from ``t^2`` for small t: ``1 - t^2/6 + t^4/120``."""
+    return 1.0 - t2 / 6.0 + t2 * t2 / 120.0
+
+
+def cosc_series(t2):
+    """``(1 - cos t) / t^2`` from ``t^2`` for small t: ``1/2 - t^2/24 + t^4/720``."""
+    return 0.5 - t2 / 24.0 + t2 * t2 / 720.0
+
+
+def half_sinc_series(t2):
+    """``sin(t/2) / t`` from ``t^2`` for small t: ``1/2 - t^2/48 + t^4/3840``."""
+    return 0.5 - t2 / 48.0 + t2 * t2 / 3840.0
+
+
+def slerp_weight_series(k, theta):
+    """``sin(k theta) / sin(theta)`` for small theta: ``k (1 + (1 - k^2) theta^2 / 6)``."""
+    return k * (1.0 + (1.0 - k * k) * (theta * theta / 6.0))
+
+
+# ---------------------------------------------------------------------- canonical sign
+
+
+def canonical(a: np.ndarray) -> np.ndarray:
+    """Flip (in place) the quaternions of ``a`` that are not canonical (``w >= 0``; at ``w = 0`` the first non-zero of x, y, z > 0)."""
+    w = a[..., 0]
+    flip = w < 0
+    tie = w == 0
+    if tie.any():
+        # Only rotations by exactly pi get here: make the first non-zero of x, y, z positive.
+        x, y, z = a[..., 1], a[..., 2], a[..., 3]
+        flip |= tie & ((x < 0) | ((x == 0) & ((y < 0) | ((y == 0) & (z < 0)))))
+    if flip.ndim == 0:
+        if flip:
+            np.negative(a, out=a)
+    else:
+        a[flip] *= -1.0
+    return a
+
+
+def canonical_floats(w, x, y, z):
+    """:func:`canonical` for one quaternion given as four Python floats."""
+    if w < 0 or (w == 0 and (x < 0 or (x == 0 and (y < 0 or (y == 0 and z < 0))))):
+        return -w, -x, -y, -z
+    return w, x, y, z
+
+
+# ---------------------------------------------------------------------- chunked batches
+
+#: Rotations per chunk in the batched kernels: the temporaries of one chunk stay in the CPU cache.
+CHUNK = 8192
+
+
+def chunked(kernel, inputs, width: int):
+    """Run ``kernel(cols, o)`` over chunks of the (n, k_i) ``inputs``; return the (n, width) result or None.
+
+    Each chunk is transposed to component-major order, so every component is
+    a contiguous row (fast, vectorized ufuncs); the kernel writes the
+    ``width`` component rows of its result into the contiguous buffer ``o``,
+    which is transposed into the output in one copy (cheaper than writing
+    every row with a stride). Working in chunks keeps the dozen temporaries
+    in cache instead of streaming each of them through main memory.
+    ``kernel`` returns False for invalid input (NaN, inf, zero norm), and the
+    caller then produces the precise error.
+    """
+    n = inputs[0].shape[0]
+    out = np.empty((n, width))
+    buf = np.empty((width, min(n, CHUNK)))
+    with np.errstate(over="ignore", invalid="ignore"):  # overflow and NaN are detected, then reported
+        for i in range(0, n, CHUNK):
+            cols = [x[i:i + CHUNK].T.copy() for x in inputs]
+            o = buf[:, :cols[0].shape[1]]
+            if not kernel(cols, o):
+                return None
+            out[i:i + CHUNK] = o.T
+    return out
+
+
+def flat(a: np.ndarray, shape: tuple, k: int) -> np.ndarray:
+    """``a`` broadcast to the batch ``shape`` and flattened to (n, k) (a copy only when broadcasting)."""
+    if a.shape[:-1] != shape:
+        a = np.broadcast_to(a, shape + (k,))
+    return a.reshape(-1, k)
+
+
+def rodrigues_into(x, y, z, A, B, o) -> None:
+    """:func:`rodrigues_entries` evaluated in place into the rows of ``o`` (9, m).
+
+    The same expression, with the temporaries reused: at N = 10^3 the
+    allocations of the tuple form cost more than the arithmetic.
+    """
+    Bx, By, Bz = B * x, B * y, B * z
+    xx, yy, zz = Bx * x, By * y, Bz * z
+    for k, (p, r) in ((0, (yy, zz)), (4, (xx, zz)), (8, (xx, yy))):
+        np.add(p, r, out=o[k])
+        np.subtract(1.0, o[k], out=o[k])
+    Ax, Ay, Az = A * x, A * y, A * z
+    for ij, ji, p, r in ((1, 3, np.multiply(Bx, y, out=xx), Az),
+                         (5, 7, np.multiply(By, z, out=yy), Ax),
+                         (6, 2, np.multiply(Bz, x, out=zz), Ay)):
+        np.subtract(p, r, out=o[ij])
+        np.add(p, r, out=o[ji])

@@ -1,0 +1,234 @@
+r"""The ``Quaternion`` class: the slides' notation, a thin layer over the functions.
+
+It sits one floor above the functions it calls (:mod:`rotlib.quaternion`,
+:mod:`rotlib.axis_angle`, :mod:`rotlib.expmap`), so none of them imports
+upward; :mod:`rotlib.quaternion` re-exports it (``from rotlib.quaternion
+import Quaternion`` keeps working).
+
+Conventions are those of :mod:`rotlib.quaternion`: scalar-first
+``[w, x, y, z]``, the Hamilton product, ``q`` and ``-q`` the same rotation.
+
+>>> import numpy as np
+>>> Quaternion.from_axis_angle([0, 0, 1], np.pi / 2)
+Quaternion(w=0.7071, x=0, y=0, z=0.7071)  # 90.0° about [0, 0, 1]
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._validation import check_shape, check_vector
+from .axis_angle import axis_angle_to_quat, quat_to_axis_angle
+from .expmap import expmap_to_quat, quat_to_expmap
+from .quaternion import (
+    matrix_to_quat,
+    quat_canonical,
+    quat_conjugate,
+    quat_identity,
+    quat_inverse,
+    quat_multiply,
+    quat_normalize,
+    quat_rotate,
+    quat_to_matrix,
+)
+
+__all__ = ["Quaternion"]
+
+
+class Quaternion:
+    r"""A quaternion ``[w, x, y, z]`` with the notation of the slides, a thin layer over the functions.
+
+    ``Quaternion(w, x, y, z)`` or ``Quaternion([w, x, y, z])``; ``Quaternion.pure(p)`` is ``[0, p]``.
+    ``q1 * q2`` is the Hamilton product, ``q.conjugate()`` is ``q*``,
+    ``q.inverse()`` is ``q* / |q|^2``, ``q.rotate(p)`` is ``q [0, p] q^{-1}``.
+    Every method calls the functional API (:func:`quat_multiply`, ...), so
+    there is one implementation. ``Quaternion`` objects can be passed to any
+    function expecting a ``(4,)`` array (they implement ``__array__``).
+
+    There is deliberately no ``==``: ``q`` and ``-q`` are the same rotation
+    but different quaternions, and floats rarely compare equal. Use
+    :meth:`isclose` (same rotation, up to sign) or compare ``.array``.
+
+    >>> q1 = Quaternion.from_axis_angle([0, 0, 1], np.pi / 2)
+    >>> q2 = Quaternion.from_axis_angle([1, 0, 0], np.pi / 2)
+    >>> q3 = q2 * q1                     # first q1, then q2
+    >>> np.round(q3.rotate([1, 0, 0]), 12) + 0.0
+    array([0., 0., 1.])
+    """
+
+    __slots__ = ("_q",)
+    # numpy defers binary operators to us (so ndarray * Quaternion is not an element-wise product);
+    # np.asarray(q) still works through __array__.
+    __array_ufunc__ = None
+
+    def __init__(self, w=1.0, x=0.0, y=0.0, z=0.0):
+        if np.ndim(w) > 0 and (x, y, z) == (0.0, 0.0, 0.0):
+            # Quaternion([w, x, y, z]) or Quaternion(q_array): what a student tries first
+            self._q = Quaternion.from_array(w)._q
+            return
+        self._q = check_shape([w, x, y, z], (4,), "Quaternion", "quaternion")
+
+    @classmethod
+    def from_array(cls, q) -> "Quaternion":
+        """Wrap a ``(4,)`` array ``[w, x, y, z]`` (not normalized; zero allowed, as in the algebra)."""
+        a = check_shape(q, (4,), "q", "quaternion")
+        if a.shape != (4,):
+            raise ValueError(f"Expected a single quaternion q with shape (4,), got {a.shape}")
+        return cls._wrap(a)
+
+    @classmethod
+    def _wrap(cls, a) -> "Quaternion":
+        obj = cls.__new__(cls)
+        obj._q = a
+        return obj
+
+    @classmethod
+    def pure(cls, p) -> "Quaternion":
+        """The pure quaternion ``q_p = [0, p]`` of a point ``p`` (slide "Quaternion Rotation")."""
+        v = check_vector(p, "p")
+        if v.shape != (3,):
+            raise ValueError(f"Expected a single point p with shape (3,), got {v.shape}")
+        return cls._wrap(np.concatenate([[0.0], v]))
+
+    @classmethod
+    def identity(cls) -> "Quaternion":
+        return cls._wrap(quat_identity())
+
+    @classmethod
+    def from_axis_angle(cls, axis, angle) -> "Quaternion":
+        """``[cos(angle/2), sin(angle/2) r]`` for the unit axis ``r`` (canonical, ``w >= 0``)."""
+        q = axis_angle_to_quat(axis, angle)
+        if q.shape != (4,):
+            raise ValueError(
+                f"Expected one axis with shape (3,) and one angle for a Quaternion, got a batch of shape {q.shape[:-1]} "
+                "(rotlib.axis_angle_to_quat converts batches)"
+            )
+        return cls._wrap(q)
+
+    @classmethod
+    def from_matrix(cls, R) -> "Quaternion":
+        """The canonical quaternion of a rotation matrix (:func:`matrix_to_quat`)."""
+        return cls.from_array(matrix_to_quat(R))
+
+    @classmethod
+    def from_expmap(cls, v) -> "Quaternion":
+        """The quaternion of a rotation vector (:func:`rotlib.expmap_to_quat`)."""
+        return cls.from_array(expmap_to_quat(v))
+
+    @property
+    def array(self) -> np.ndarray:
+        """A copy of ``[w, x, y, z]`` as a numpy array of shape (4,)."""
+        return self._q.copy()
+
+    def __array__(self, dtype=None, copy=None):
+        if copy is False:
+            raise ValueError("Quaternion cannot be viewed as an array without copying")
+        return self._q.astype(dtype) if dtype is not None else self._q.copy()
+
+    def __len__(self) -> int:
+        return 4
+
+    def __iter__(self):
+        return iter(self._q.tolist())
+
+    w = property(lambda self: float(self._q[0]), doc="Scalar part.")
+    x = property(lambda self: float(self._q[1]), doc="First vector component.")
+    y = property(lambda self: float(self._q[2]), doc="Second vector component.")
+    z = property(lambda self: float(self._q[3]), doc="Third vector component.")
+
+    @property
+    def vector(self) -> np.ndarray:
+        """The vector part ``v = [x, y, z]``."""
+        return self._q[1:].copy()
+
+    def __mul__(self, other):
+        if isinstance(other, Quaternion):
+            return Quaternion._wrap(quat_multiply(self._q, other._q))
+        if isinstance(other, (int, float, np.integer, np.floating)):
+            return Quaternion.from_array(self._q * float(other))
+        return NotImplemented
+
+    def __rmul__(self, other):
+        if isinstance(other, (int, float, np.integer, np.floating)):
+            return Quaternion.from_array(self._q * float(other))
+        return NotImplemented
+
+    def __neg__(self) -> "Quaternion":
+        return Quaternion._wrap(-self._q)
+
+    def __abs__(self) -> float:
+        return self.norm()
+
+    def norm(self) -> float:
+        """``|q| = sqrt(w^2 + x^2 + y^2 + z^2)``."""
+        return float(np.sqrt(np.dot(self._q, self._q)))
+
+    def conjugate(self) -> "Quaternion":
+        """``q* = [w, -v]``."""
+        return Quaternion._wrap(quat_conjugate(self._q))
+
+    def inverse(self) -> "Quaternion":
+        """``q^{-1} = q* / |q|^2`` (not the slide's ``q* / |q|``, which fails for non-unit ``q``)."""
+        return Quaternion._wrap(quat_inverse(self._q))
+
+    def normalized(self) -> "Quaternion":
+        """``q / |q|``."""
+        return Quaternion._wrap(quat_normalize(self._q))
+
+    def canonical(self) -> "Quaternion":
+        """The same rotation with ``w >= 0``."""
+        return Quaternion._wrap(quat_canonical(self._q))
+
+    def rotate(self, v) -> np.ndarray:
+        """Rotate vector(s) ``v`` (..., 3): ``q [0, v] q^{-1}`` (normalizing ``q``)."""
+        return quat_rotate(self._q, v)
+
+    def to_matrix(self) -> np.ndarray:
+        """The 3x3 rotation matrix for column vectors, ``p' = R p``."""
+        return quat_to_matrix(self._q)
+
+    def to_axis_angle(self):
+        """``(axis, angle)`` with angle in [0, pi] (:func:`rotlib.quat_to_axis_angle`)."""
+        return quat_to_axis_angle(self._q)
+
+    def to_expmap(self) -> np.ndarray:
+        """The rotation vector (:func:`rotlib.quat_to_expmap`)."""
+        return quat_to_expmap(self._q)
+
+    def isclose(self, other, atol: float = 1e-9) -> bool:
+        """True if ``self`` and ``other`` are the same *rotation*: equal up to sign and normalization."""
+        a = quat_normalize(self._q)
+        b = quat_normalize(other)
+        return bool(min(np.abs(a - b).max(), np.abs(a + b).max()) <= atol)
+
+    def __eq__(self, other):
+        raise TypeError(
+            "Quaternion does not define ==: q and -q are the same rotation. "
+            "Use q1.isclose(q2) (same rotation) or np.allclose(q1.array, q2.array)."
+        )
+
+    __hash__ = None
+
+    def __repr__(self) -> str:
+        def fmt(v: float) -> str:
+            s = f"{v:.4f}".rstrip("0").rstrip(".")
+            return "0" if s in ("-0", "") else s
+
+        w, x, y, z = self._q.tolist()
+        text = f"Quaternion(w={fmt(w)}, x={fmt(x)}, y={fmt(y)}, z={fmt(z)})"
+        n = math.sqrt(w * w + x * x + y * y + z * z)
+        vn = math.sqrt(x * x + y * y + z * z)
+        angle = 2.0 * math.degrees(math.atan2(vn, abs(w)))
+        if n == 0:
+            comment = "zero quaternion, no rotation"
+        elif vn <= 1e-12 * n:
+            comment = "identity rotation" if abs(n - 1) < 1e-9 else f"|q| = {n:.4g}, no rotation"
+        else:
+            sgn = 1.0 if w >= 0 else -1.0
+            axis = ", ".join(fmt(sgn * c / vn) for c in (x, y, z))
+            comment = f"{angle:.1f}° about [{axis}]"
+            if abs(n - 1) > 1e-9:
+                comment += f", |q| = {n:.4g}"
+        return f"{text}  # {comment}"
