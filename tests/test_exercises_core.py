@@ -188,3 +188,10 @@ def test_every_section_has_a_lab(name):
     import inspect
     labs = [k for k in _own(mod, "solution_") if inspect.signature(getattr(mod, k)).parameters]
     assert labs, f"{name}: no implement-it lab (a solution_ that takes arguments)"
+
+
+def test_parse_number_reads_fractions_and_names_what_it_expected():
+    assert core.parse_number("1/4", "t") == (0.25, None)
+    assert core.parse_number(" pi/4 ", "θ")[0] == pytest.approx(np.pi / 4)
+    value, bad = core.parse_number([1, 2], "θ", "radians")
+    assert value is None and "one number (radians)" in bad.message

@@ -120,13 +120,19 @@ _PI = re.compile(r"^\s*([-+]?\s*\d*\.?\d*)\s*\*?\s*(?:pi|π)\s*(?:/\s*(\d+(?:\.\
 _UNITS = re.compile(r"\s*(°|deg(rees?)?|rad(ians?)?)\s*$", re.IGNORECASE)
 
 
+_FRACTION = re.compile(r"^\s*([-+]?\d+(?:\.\d*)?)\s*/\s*(\d+(?:\.\d*)?)\s*$")
+
+
 def parse_scalar(text: str) -> float:
-    """``"1"``, ``"-0.5"``, ``"90°"``, ``"pi/2"``, ``"2π"``, ``"1e-3"`` as a float (``ValueError`` otherwise)."""
+    """``"1"``, ``"-0.5"``, ``"1/4"``, ``"90°"``, ``"pi/2"``, ``"2π"``, ``"1e-3"`` as a float (``ValueError`` otherwise)."""
     s = _UNITS.sub("", str(text).strip()).replace("−", "-")
     try:
         return float(s)
     except ValueError:
         pass
+    m = _FRACTION.match(s)
+    if m and float(m.group(2)) != 0:
+        return float(m.group(1)) / float(m.group(2))
     m = _PI.match(s)
     if m:
         k = m.group(1).replace(" ", "")
@@ -149,6 +155,18 @@ def to_array(answer) -> np.ndarray:
     if isinstance(answer, (list, tuple)):
         return np.asarray([to_array(a) for a in answer], dtype=float)
     return np.asarray(answer, dtype=float)
+
+
+def parse_number(answer, what: str, unit: str = ""):
+    """``(float, None)`` for one finite number (also text: ``"0.87"``, ``"1/4"``, ``"pi/4"``), else ``(None, Feedback)``."""
+    try:
+        a = to_array(answer)
+    except (TypeError, ValueError):
+        a = None
+    if a is None or a.shape != () or not np.isfinite(a):
+        unit = f" ({unit})" if unit else ""
+        return None, Feedback(False, f"expected {what} as one number{unit}, got {str(answer)[:40]!r}.")
+    return float(a), None
 
 
 def parse_numbers(answer, n, what: str, hint: str = ""):

@@ -28,7 +28,6 @@ False
 from __future__ import annotations
 
 import math
-import re
 
 import numpy as np
 
@@ -264,15 +263,9 @@ def solution_det_half_general():
     return float(np.cos(theta / 2) ** 2)
 
 
-_FRACTION = re.compile(r"^\s*([-+]?\d+(?:\.\d*)?)\s*/\s*(\d+(?:\.\d*)?)\s*$")
-
-
 def _scalar(answer):
     """A number from 0.25, "0.25", "1/4", "pi/2" ...; ValueError otherwise."""
     if isinstance(answer, str):
-        m = _FRACTION.match(answer)
-        if m:
-            return float(m.group(1)) / float(m.group(2))
         return parse_scalar(answer)
     a = np.asarray(answer, dtype=float)
     if a.shape != ():

@@ -22,7 +22,7 @@ import numpy as np
 from ..axis_angle import axis_angle_to_quat
 from ..constraints import cone_angle, swing_twist, twist_angle, within_cone, within_twist
 from ..quaternion import quat_conjugate, quat_multiply
-from ._core import (Feedback, _placeholder_feedback, check_array, check_choice, check_function, function_source,
+from ._core import (parse_number, Feedback, _placeholder_feedback, check_array, check_choice, check_function, function_source,
                     not_answered, predict, random_quaternions, right, solution_of, to_array, wrong)
 
 __all__ = [
@@ -56,14 +56,7 @@ def _total_angle(q):
 
 
 def _scalar(answer, what):
-    """``(float, None)`` for one finite number (also a string like "0.87" or "pi/4"), else ``(None, Feedback)``."""
-    try:
-        a = to_array(answer)
-    except (TypeError, ValueError):
-        a = None
-    if a is None or a.shape != () or not np.isfinite(a):
-        return None, Feedback(False, f"expected {what} as one number (radians), got {str(answer)[:40]!r}.")
-    return float(a), None
+    return parse_number(answer, what, "radians")
 
 
 def _close(a, b, tol=1e-4):

@@ -25,7 +25,7 @@ from ..axis_angle import axis_angle_to_quat
 from ..bvh import fit_cone_twist, read_bvh
 from ..euler import GimbalLockWarning, euler_to_quat, quat_to_euler
 from ..quaternion import quat_multiply
-from ._core import (Feedback, _placeholder_feedback, check_choice, check_function, not_answered, predict, right,
+from ._core import (parse_number, Feedback, _placeholder_feedback, check_choice, check_function, not_answered, predict, right,
                     solution_of, to_array, wrong)
 
 __all__ = [
@@ -65,13 +65,7 @@ def solution(name=None):
 
 
 def _scalar(answer, what):
-    try:
-        a = to_array(answer)
-    except (TypeError, ValueError):
-        a = None
-    if a is None or a.shape != () or not np.isfinite(a):
-        return None, Feedback(False, f"expected {what} as one number, got {str(answer)[:40]!r}.")
-    return float(a), None
+    return parse_number(answer, what)
 
 
 # --- the lab: channels to a quaternion -----------------------------------------------------------
