@@ -334,6 +334,14 @@ class LabNotebook:
         page.set_viewport_size(vp)
 
 
+def code_notebook(cells) -> nbformat.NotebookNode:
+    """A notebook of code cells for the CPython kernel."""
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
+    return nb
+
+
 def sample_notebook() -> nbformat.NotebookNode:
     """A notebook exercising every rotlib.viz building block (kept beside the lecture notebooks)."""
     cells = [
@@ -372,10 +380,7 @@ def sample_notebook() -> nbformat.NotebookNode:
         "viz.link([shear], bend)\n"
         "viz.layout(view4, [shear])",
     ]
-    nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
-    return nb
+    return code_notebook(cells)
 
 
 def bare_light_notebook() -> nbformat.NotebookNode:
@@ -387,10 +392,7 @@ def bare_light_notebook() -> nbformat.NotebookNode:
         "scene = t.Scene(children=[cam, box, t.AmbientLight(intensity=0.3)])\n"
         "t.Renderer(scene=scene, camera=cam, controls=[t.OrbitControls(controlling=cam)], width=300, height=200)"
     )
-    nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(code)]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
-    return nb
+    return code_notebook([code])
 
 
 def animation_notebook() -> nbformat.NotebookNode:
@@ -403,18 +405,12 @@ def animation_notebook() -> nbformat.NotebookNode:
         "anim = viz.animate_quaternions(body, np.linspace(0, 2, 25), qs)\n"
         "viz.layout(view, [anim])",
     ]
-    nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
-    return nb
+    return code_notebook(cells)
 
 
 def failing_notebook() -> nbformat.NotebookNode:
     """A notebook whose second cell raises: the output check must report it."""
-    nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell("x = 1"), nbformat.v4.new_code_cell("import rotlib\nrotlib.quat_to_matrix([0, 0, 0, 0])")]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
-    return nb
+    return code_notebook(["x = 1", "import rotlib\nrotlib.quat_to_matrix([0, 0, 0, 0])"])
 
 
 def play_notebook() -> nbformat.NotebookNode:
@@ -450,7 +446,4 @@ def play_notebook() -> nbformat.NotebookNode:
         "viz.link([play2], lambda k, qs=QS: trail.set_path(qs[: k + 2]))\n"
         "viz.layout(view2, [play2])",
     ]
-    nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
-    return nb
+    return code_notebook(cells)
