@@ -257,3 +257,38 @@ def test_sum_norm_typical_wrong_answers_are_named_without_the_answer():
         assert not fb and words in fb.message, (answer, fb.message)
         assert_no_leak(fb, expected)
     assert "one number" in nb06.check_sum_norm("abc").message
+
+
+# --- exercise 6: why theta/2, the w components of the two halves of the sandwich ------------------------
+
+def test_half_w_solution_is_minus_and_plus_sin_half_theta_r_dot_p_and_the_sandwich_is_pure():
+    q, p = np.array(nb06.Q_HALF), np.array(nb06.P_HALF)
+    r = np.array(nb06.HALF_AXIS)
+    w = np.sin(np.radians(nb06.HALF_ANGLE_DEG / 2)) * (r @ p)
+    assert np.allclose(nb06.solution_half_w(), [-w, w])
+    q_p = np.concatenate([[0.0], p])
+    assert abs(rl.quat_multiply(rl.quat_multiply(q, q_p), rl.quat_inverse(q))[0]) < 1e-12
+    fb = nb06.check_half_w(nb06.solution_half_w())
+    assert fb and "cancel" in fb.message
+    assert nb06.check_half_w(str(nb06.solution_half_w().round(5).tolist()))        # a string with a list
+    assert not nb06.check_half_w(...) and "placeholder" in nb06.check_half_w(...).message
+    assert "2 finite numbers" in nb06.check_half_w([1.0]).message
+
+
+def test_half_w_names_typical_mistakes_without_the_answer():
+    e = nb06.solution_half_w()
+    half, full = np.radians(nb06.HALF_ANGLE_DEG / 2), np.radians(nb06.HALF_ANGLE_DEG)
+    cases = [(e[::-1], "swapped"),
+             (e * np.sin(full) / np.sin(half), "sin(θ/2)"),
+             (e / np.linalg.norm(nb06.P_HALF), "not a unit vector"),
+             (e * np.cos(half) / np.sin(half), "cos and sin"),
+             ([0.0, 0.0], "whole sandwich"),
+             ([0.5, -0.5], "size is off")]
+    for wrong, words in cases:
+        fb = nb06.check_half_w(list(wrong))
+        assert not fb and words in fb.message, (wrong, fb.message)
+        assert_no_leak(fb, e)
+
+
+def test_half_w_solution_shows_on_request():
+    assert "def solution_half_w" in repr(nb06.solution("half_w"))

@@ -12,6 +12,8 @@ the inverse of a product in the same order, composing as ``q1 q2`` instead of
 - :func:`check_composition`: first ``Q_FIRST`` (90 deg about y), then ``Q_SECOND`` (180 deg about z), as one quaternion.
 - :func:`check_matrix_of` (lab): the 3x3 matrix of ``q`` built from the sandwich product ``q q_p q^-1``.
 - :func:`check_sum_norm`: ``|q1 + q2|`` for the identity and 90 deg about z.
+- :func:`check_half_w`: why theta/2: the w components of ``Q_HALF q_p`` and ``q_p Q_HALF^-1`` (each half of the
+  sandwich alone leaves the 3D subspace; together they cancel).
 """
 
 from __future__ import annotations
@@ -39,6 +41,10 @@ __all__ = [
     "solution_matrix_of",
     "check_sum_norm",
     "solution_sum_norm",
+    "Q_HALF",
+    "P_HALF",
+    "check_half_w",
+    "solution_half_w",
     "solution",
     "predict",
 ]
@@ -51,6 +57,11 @@ Q_FIRST = tuple(axis_angle_to_quat([0, 1, 0], np.pi / 2).tolist())
 Q_SECOND = tuple(axis_angle_to_quat([0, 0, 1], np.pi).tolist())
 #: Exercise 5: the identity and 90 deg about z.
 SUM_PAIR = ((1.0, 0.0, 0.0, 0.0), tuple(axis_angle_to_quat([0, 0, 1], np.pi / 2).tolist()))
+#: Exercise 6 (why theta/2): 100 deg about the unit axis [2, -1, 2] / 3, and a point p that is not a unit vector.
+HALF_AXIS = (2 / 3, -1 / 3, 2 / 3)
+HALF_ANGLE_DEG = 100.0
+Q_HALF = tuple(axis_angle_to_quat(HALF_AXIS, np.radians(HALF_ANGLE_DEG)).tolist())
+P_HALF = (1.0, 2.0, -2.0)
 
 
 def solution(name=None):
@@ -331,3 +342,51 @@ def check_sum_norm(answer) -> Feedback:
                      "rotation puts them only half as far apart (the half angle in [cos(theta/2), sin(theta/2) r]).",
                      hints[1:], key=key)
     return wrong(f"|q1 + q2|: {fb.message.split(': ', 1)[-1]}", hints, key=key)
+
+
+# --- exercise 6: why theta/2, the w components of the two halves ------------------------------------------
+
+def solution_half_w():
+    """[w of q q_p, w of q_p q^-1]: -sin(theta/2) r.p and +sin(theta/2) r.p (they cancel in the sandwich)."""
+    q_p = np.concatenate([[0.0], P_HALF])
+    return np.array([quat_multiply(Q_HALF, q_p)[0], quat_multiply(q_p, quat_inverse(Q_HALF))[0]])
+
+
+def check_half_w(answer) -> Feedback:
+    """``answer`` = [w of Q_HALF q_p, w of q_p Q_HALF^-1] for q_p = [0, P_HALF]: two numbers."""
+    key = "nb06.half_w"
+    what = "[w of q q_p, w of q_p q^-1]"
+    if not_answered(answer):
+        return _placeholder_feedback(what + " (two numbers)")
+    a, bad = parse_numbers(answer, 2, what, " [w_left, w_right]")
+    if bad is not None:
+        return bad
+    e = solution_half_w()
+    r, p = np.asarray(HALF_AXIS), np.asarray(P_HALF)
+    half, full = np.radians(HALF_ANGLE_DEG / 2), np.radians(HALF_ANGLE_DEG)
+    hints = ["write q = [cos(θ/2), sin(θ/2) r] and q_p = [0, p]: the scalar part of a product is w1 w2 - v1 . v2.",
+             "q q_p has w = -sin(θ/2) (r . p); q_p q^-1 = q_p [cos(θ/2), -sin(θ/2) r] has the opposite sign."]
+    if np.allclose(a, e, atol=1e-4):
+        return right("both halves leave the 3D subspace of pure quaternions (w is not 0), by equal and opposite "
+                     "amounts: in the sandwich q q_p q^-1 they cancel, and the result is pure again.", key=key)
+    if np.allclose(a, e[::-1], atol=1e-4):
+        return wrong("the two numbers are swapped: in q q_p the scalar part is w_q 0 - (sin(θ/2) r) . p, a minus "
+                     "sign; in q_p q^-1 the vector part of q^-1 is -sin(θ/2) r.", hints[1:], key=key)
+    if np.allclose(a, -e, atol=1e-4):
+        return wrong("both signs are flipped: the scalar part of a product is w1 w2 MINUS v1 . v2, and q^-1 = q* "
+                     "negates the vector part.", hints[1:], key=key)
+    if np.allclose(a, e * np.sin(full) / np.sin(half), atol=1e-4):
+        return wrong("you used sin θ; the vector part of q is sin(θ/2) r: each half of the sandwich carries the "
+                     "half angle.", hints[1:], key=key)
+    if np.allclose(a, e / np.linalg.norm(p), atol=1e-4):
+        return wrong("that is right for a unit p; this p is not a unit vector, and the product is linear in p: "
+                     "do not normalize it.", hints[1:], key=key)
+    if np.allclose(a, e * np.cos(half) / np.sin(half), atol=1e-4):
+        return wrong("cos and sin are swapped: q = [cos(θ/2), sin(θ/2) r], and w_q multiplies the scalar of q_p, "
+                     "which is 0.", hints[1:], key=key)
+    if np.allclose(a, 0.0, atol=1e-4):
+        return wrong("0 is the w of the whole sandwich q q_p q^-1. Each half alone has a non-zero w here (p is "
+                     "not perpendicular to r).", hints, key=key)
+    if np.isclose(a[0], -a[1], atol=1e-4):
+        return wrong(f"{what}: the signs are right (equal and opposite), the size is off.", hints, key=key)
+    return check_array(a, e, what, hint=hints, atol=1e-4, key=key)
