@@ -1,14 +1,27 @@
 #!/usr/bin/env python
 """Measure the JupyterLite site: size, first-load bytes, time to UI ready and to a live kernel.
 
-    .venv/bin/python tests/benchmarks/bench_site.py [--runs 3] [--no-compare]
+    .venv/bin/python tests/benchmarks/bench_site.py [--runs 3] [--no-compare] [--importtime]
 
 Not part of the test run (nothing here passes or fails). It builds, into a temporary folder:
 
 1. the deployable site (`make site`: Pyodide from its CDN): size, files, source maps;
 2. the site the tests serve (``--offline-test-pyodide``, or ``--pyodide-dir $ROTLIB_PYODIDE_DIR``)
-   and, for comparison, the same without preloading (plain JupyterLite: the kernel
-   piplite-installs its packages one by one, ipywidgets needs ``%pip install``).
+   and, for comparison, the same without the kernel start-up step (``--plain-kernel-start``:
+   Pyodide's own stdlib, whose imports search the browser's drive while the kernel starts) and
+   without preloading (plain JupyterLite: the kernel piplite-installs its packages one by one,
+   ipywidgets needs ``%pip install``).
+
+The kernel start is split into its steps: the JupyterLite kernel worker's own steps
+(initRuntime = Pyodide boot + the preloaded packages, initPackageManager = ``import piplite``,
+initKernel = ``import pyodide_kernel``, which imports and sets up IPython, initGlobals), timed by
+console markers the benchmark inserts into the worker script as the browser fetches it (the
+site's files are not changed), and Pyodide's "Loading ..."/"Loaded ..." messages; the kernel's
+/api/drive requests (one synchronous round trip through the page per file-system call in /drive)
+are counted. ``--importtime`` adds a run per variant with PYTHONPROFILEIMPORTTIME set (through
+the same interception of jupyter-lite.json) and prints the cumulative import time of IPython,
+pyodide_kernel, piplite, ... (each with what it imports first; slower than a plain run: its own
+overhead).
 
 Then, per run, in a new browser profile (cold cache, empty storage), headless Chromium opens
 JupyterLab, creates a notebook, runs ``6 * 7`` (kernel ready = its result is back), shows an
@@ -21,7 +34,9 @@ because this 2-core machine is shared.
 
 import argparse
 import gzip
+import json
 import os
+import re
 import statistics
 import sys
 import tempfile
@@ -33,7 +48,8 @@ sys.path.insert(0, str(REPO / "tests"))
 sys.path.insert(0, str(REPO / "tests" / "site"))
 
 from browser_support import launch_chromium  # noqa: E402
-from lite_support import THREE_WITHOUT_NUMPY, Lite, NetLog, SiteServer, build_site, full_pyodide_dir  # noqa: E402
+from lite_support import (THREE_WITHOUT_NUMPY, DriveLog, Lite, NetLog, SiteServer, build_site,  # noqa: E402
+                          full_pyodide_dir)
 
 SLIDER = "import ipywidgets as w\nslider = w.IntSlider(value=5)\nslider"
 COMPRESSIBLE = {".js", ".mjs", ".css", ".json", ".html", ".svg", ".ipynb", ".txt", ".wasm", ".map"}
@@ -80,11 +96,95 @@ class Served:
         return n, raw, gz
 
 
-def one_run(browser, server, served, plain=False):
+#: The kernel worker's start-up steps (JupyterLite's PyodideRemoteKernel.initialize), in order.
+WORKER_STEPS = ("initRuntime", "initFilesystem", "initPackageManager", "initKernel", "initGlobals")
+STEP_LABELS = {
+    "spawn": "new notebook -> kernel worker starts",
+    "boot": "Pyodide boot (wasm, stdlib)",
+    "packages": "preloaded packages (fetch, install)",
+    "initFilesystem": "mount the drive",
+    "initPackageManager": "import piplite",
+    "initKernel": "import pyodide_kernel (IPython: import, shell)",
+    "initGlobals": "kernel globals",
+    "first_execute": "first execute (6 * 7) -> result",
+}
+
+
+def instrument_worker(js):
+    """The kernel worker script with a console marker at the start of each step (the page's copy
+    only: the site's files are untouched)."""
+    for step in ("initialize", *WORKER_STEPS):
+        js = js.replace(f"async {step}(e){{", f"async {step}(e){{console.log('BENCHSTEP {step} '+Date.now());", 1)
+    return js.replace("null==(t=this._initializer)||t.resolve()",
+                      "console.log('BENCHSTEP ready '+Date.now()),null==(t=this._initializer)||t.resolve()", 1)
+
+
+def with_env(config_text, env):
+    """jupyter-lite.json with extra loadPyodideOptions.env entries."""
+    data = json.loads(config_text)
+    for settings in data.get("jupyter-config-data", {}).get("litePluginSettings", {}).values():
+        options = settings.setdefault("loadPyodideOptions", {})
+        options["env"] = {**options.get("env", {}), **env}
+    return json.dumps(data)
+
+
+def step_times(marks, t_click, t_result):
+    """Seconds per start-up step from the worker's markers and Pyodide's messages."""
+    at = {name: t for t, name in marks}
+    if "initialize" not in at or "ready" not in at:
+        return {}
+    out = {"spawn": at["initialize"] - t_click}
+    loading = at.get("loading")
+    loaded = at.get("loaded")
+    if loading and loaded and at["initRuntime"] <= loading <= loaded <= at["initFilesystem"]:
+        out["boot"] = loading - at["initRuntime"]
+        out["packages"] = at["initFilesystem"] - loading
+    else:
+        out["boot"] = at["initFilesystem"] - at["initRuntime"]
+    names = [*WORKER_STEPS, "ready"]
+    for a, b in zip(names[1:], names[2:]):
+        out[a] = at[b] - at[a]
+    out["first_execute"] = t_result - at["ready"]
+    return {k: v / 1000 for k, v in out.items()}
+
+
+IMPORTTIME = re.compile(r"import time:\s+(\d+) \|\s+(\d+) \| (\s*)(\S+)")
+
+
+def one_run(browser, server, served, plain=False, importtime=False):
     ctx = browser.new_context(viewport={"width": 1400, "height": 900}, service_workers="allow")
     ctx.set_default_timeout(120000)
     net = NetLog(ctx, server.base.rstrip("/"))
+    drive = DriveLog(ctx)
+    marks = []      # (ms since the epoch, step) from the worker
+    imports = {}    # top-level module -> cumulative import seconds (with --importtime)
+
+    def worker_script(route):
+        response = route.fetch()
+        route.fulfill(response=response, body=instrument_worker(response.text()))
+
+    def lite_config(route):
+        response = route.fetch()
+        route.fulfill(response=response, body=with_env(response.text(), {"PYTHONPROFILEIMPORTTIME": "1"}))
+
+    def on_worker_console(message):
+        text = message.text
+        m = re.match(r"BENCHSTEP (\w+) (\d+)", text)
+        if m:
+            marks.append((int(m.group(2)), m.group(1)))
+        elif text.startswith("Loading ") and not any(n == "loading" for _, n in marks):
+            marks.append((time.time() * 1000, "loading"))
+        elif text.startswith("Loaded "):
+            marks.append((time.time() * 1000, "loaded"))
+        elif importtime:
+            for m in IMPORTTIME.finditer(text):  # each module once, nested under its importer
+                imports.setdefault(m.group(4), int(m.group(2)) / 1e6)
+
+    ctx.route(re.compile(r"/comlink\.worker\.[0-9a-f]+\.js(\?.*)?$"), worker_script)
+    if importtime:
+        ctx.route(re.compile(r"/jupyter-lite\.json(\?.*)?$"), lite_config)
     lite = Lite(ctx.new_page(), server.base)
+    lite.page.on("worker", lambda w: w.on("console", on_worker_console))
     start = len(server.requests())
     r = {}
     t0 = time.monotonic()
@@ -92,12 +192,19 @@ def one_run(browser, server, served, plain=False):
         lite.page.goto(server.base + "lab/index.html")
         lite.page.wait_for_selector('.jp-LauncherCard[data-category="Notebook"]', timeout=120000)
         r["ui_ready"] = time.monotonic() - t0
+        drive_mark = len(drive.requests)
+        t_click = time.time() * 1000
         lite.new_notebook()
         t1 = time.monotonic()
         cell = lite.run_cell("6 * 7", timeout=600)
         assert lite.output_text(cell) == "42", lite.output_text(cell)
         r["kernel_ready"] = time.monotonic() - t0
         r["kernel_from_new_notebook"] = time.monotonic() - t1
+        r["steps"] = step_times(marks, t_click, time.time() * 1000)
+        r["drive_at_start"] = len(drive.since(drive_mark))
+        r["imports"] = imports
+        if importtime:
+            return r
         code = ("%pip install -q ipywidgets\n" if plain else "") + SLIDER
         cell = lite.run_cell(code, timeout=600)
         cell.locator(".widget-slider").wait_for(timeout=120000)
@@ -115,24 +222,36 @@ def one_run(browser, server, served, plain=False):
     return r
 
 
-def measure(browser, variants, runs, log_dir):
+def measure(browser, variants, runs, log_dir, importtime=False):
     """Runs of each (label, root, plain) variant, interleaved so that they share the machine's
-    load alike."""
+    load alike; with ``importtime`` one more run each, with PYTHONPROFILEIMPORTTIME."""
     servers = {label: (SiteServer(root, log_dir / f"serve-{label}.log"), Served(root), plain)
                for label, root, plain in variants}
     results = {label: [] for label in servers}
+    imports = {}
     try:
         for i in range(runs):
             for label, (server, served, plain) in servers.items():
                 r = one_run(browser, server, served, plain=plain)
-                print(f"  {label} run {i + 1}: UI {r['ui_ready']:.1f} s, kernel {r['kernel_ready']:.1f} s, "
+                steps = ", ".join(f"{k} {v:.1f}" for k, v in r["steps"].items())
+                print(f"  {label} run {i + 1}: UI {r['ui_ready']:.1f} s, kernel {r['kernel_ready']:.1f} s "
+                      f"({r['kernel_from_new_notebook']:.1f} s after new notebook: {steps}), "
+                      f"{r['drive_at_start']} /api/drive requests at start, "
                       f"widget {r['widget']:.1f} s, {r['to_widget'][1] / 1e6:.1f} MB in "
                       f"{r['to_widget'][0]} responses  (load {os.getloadavg()[0]:.1f})", flush=True)
                 results[label].append(r)
+        if importtime:
+            for label, (server, served, plain) in servers.items():
+                r = one_run(browser, server, served, plain=plain, importtime=True)
+                imports[label] = r
+                print(f"  {label} importtime run: kernel {r['kernel_from_new_notebook']:.1f} s after new "
+                      f"notebook, slowest imports " + ", ".join(f"{k} {v:.2f} s" for k, v in sorted(
+                          r["imports"].items(), key=lambda kv: -kv[1])[:8])
+                      + f"  (load {os.getloadavg()[0]:.1f})", flush=True)
     finally:
         for server, _, _ in servers.values():
             server.stop()
-    return results
+    return results, imports
 
 
 def med(results, key, idx=None):
@@ -143,7 +262,11 @@ def med(results, key, idx=None):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--runs", type=int, default=3)
-    ap.add_argument("--no-compare", action="store_true", help="skip the plain-JupyterLite comparison")
+    ap.add_argument("--no-compare", action="store_true",
+                    help="skip the comparisons (no start-up step; plain JupyterLite)")
+    ap.add_argument("--no-deploy", action="store_true", help="skip the deployable (CDN) build's size")
+    ap.add_argument("--importtime", action="store_true",
+                    help="one more run per variant with PYTHONPROFILEIMPORTTIME: import IPython etc.")
     args = ap.parse_args(argv)
 
     from playwright.sync_api import sync_playwright
@@ -153,27 +276,31 @@ def main(argv=None):
         tmp = Path(tmp)
         t = time.monotonic()
         deploy = tmp / "deploy" / "_output"
-        build_site(deploy)
-        build_s = time.monotonic() - t
-        total, count, maps, parts = size_table(deploy)
+        if not args.no_deploy:
+            build_site(deploy)
+            build_s = time.monotonic() - t
+            total, count, maps, parts = size_table(deploy)
 
         full = full_pyodide_dir()
         flavour = ["--pyodide-dir", str(full)] if full else ["--offline-test-pyodide"]
         test_site = tmp / "test" / "_output"
         build_site(test_site, *flavour)
         plain_site = tmp / "plain" / "_output"
+        before_site = tmp / "before" / "_output"
         if not args.no_compare:
+            build_site(before_site, *flavour, "--plain-kernel-start")
             build_site(plain_site, *flavour, "--no-preload")
 
         variants = [("preloaded", test_site, False)]
         if not args.no_compare:
+            variants.append(("preloaded, no start-up step", before_site, False))
             variants.append(("plain JupyterLite", plain_site, True))
         print(f"{'full' if full else 'offline-test'} Pyodide; 'plain JupyterLite' = no preloading, "
               f"%pip install ipywidgets")
         with sync_playwright() as pw:
             browser = launch_chromium(pw)
             try:
-                results = measure(browser, variants, args.runs, tmp)
+                results, imports = measure(browser, variants, args.runs, tmp, args.importtime)
             finally:
                 browser.close()
         test_total, _, test_maps, _ = size_table(test_site)
@@ -182,10 +309,11 @@ def main(argv=None):
     print()
     print("| measure | value |")
     print("|---|---|")
-    print(f"| deployable build (`make site`, CDN Pyodide): size | {total / 1e6:.1f} MB in {count} files |")
-    print(f"| deployable build: source maps | {len(maps)} |")
-    print(f"| deployable build: time | {build_s:.0f} s |")
-    print("| deployable build: largest parts | " + ", ".join(f"{n} {s / 1e6:.1f} MB" for s, n in parts[:5]) + " |")
+    if not args.no_deploy:
+        print(f"| deployable build (`make site`, CDN Pyodide): size | {total / 1e6:.1f} MB in {count} files |")
+        print(f"| deployable build: source maps | {len(maps)} |")
+        print(f"| deployable build: time | {build_s:.0f} s |")
+        print("| deployable build: largest parts | " + ", ".join(f"{n} {s / 1e6:.1f} MB" for s, n in parts[:5]) + " |")
     print(f"| test build (with local Pyodide core): size, source maps | {test_total / 1e6:.1f} MB, {len(test_maps)} |")
     print(f"| runs per variant (cold cache, new profile each, interleaved) | {args.runs} |")
 
@@ -203,6 +331,23 @@ def main(argv=None):
         print(f"| {label}: kernel ready from 'new notebook' click (median) | "
               f"{med(results, 'kernel_from_new_notebook'):.1f} s |")
         print(f"| {label}: working slider (median, from page open) | {med(results, 'widget'):.1f} s |")
+        print(f"| {label}: /api/drive requests from 'new notebook' to the first result (median) | "
+              f"{med(results, 'drive_at_start'):.0f} |")
+        steps = [r["steps"] for r in results if r["steps"]]
+        if steps:
+            total = statistics.median(sum(st.values()) for st in steps)
+            for key, what in STEP_LABELS.items():
+                vals = [st[key] for st in steps if key in st]
+                if vals:
+                    v = statistics.median(vals)
+                    print(f"| {label}: kernel start step: {what} (median) | {v:.2f} s ({100 * v / total:.0f} %) |")
+        if label in imports:
+            top = sorted(imports[label]["imports"].items(), key=lambda kv: -kv[1])
+            wanted = [kv for kv in top if kv[0] in ("IPython", "pyodide_kernel", "piplite", "micropip",
+                                                    "ipykernel", "comm", "jedi")]
+            print(f"| {label}: cumulative import time (one PYTHONPROFILEIMPORTTIME run, kernel "
+                  f"{imports[label]['kernel_from_new_notebook']:.1f} s) | "
+                  + ", ".join(f"{k} {v:.2f} s" for k, v in wanted) + " |")
 
     for label, res in results.items():
         rows(label, res)
