@@ -17,7 +17,7 @@ import numpy as np
 
 from ..quaternion import quat_to_matrix
 
-__all__ = ["t_handle", "pose_matrix"]
+__all__ = ["t_handle", "pose_matrix", "update_plot"]
 
 
 def t_handle(size=1.0, color="#f2a541"):
@@ -48,3 +48,17 @@ def pose_matrix(q, position=(0.0, 0.0, 0.0)):
     T[:3, :3] = float(q @ q) * quat_to_matrix(q)
     T[:3, 3] = position
     return T
+
+
+def update_plot(plot, **options):
+    """``plot.update(**options)``, skipped while Play records the frames of a 3D view.
+
+    A :class:`rotlib.viz.plot.LinePlot` is an HTML widget, not part of the clip
+    that three.js plays, so redrawing it for every recorded frame only costs
+    time (most of a Play press here); on pause the callback runs once more and
+    the plot catches up.
+    """
+    from .animation import recording
+
+    if not recording():
+        plot.update(**options)
