@@ -5,7 +5,8 @@ headless Chromium. For each notebook: run all cells, press the first Play button
 recording, then for ``--seconds`` count
 
 - on the kernel side, comm messages sent to jupyter-threejs models (an IPython startup script
-  wraps ``ipywidgets.Widget._send``; goal 0 while playing), and
+  wraps ``ipywidgets.Widget._send``; goal 0 while playing), from the moment the kernel has been
+  quiet for 1.5 s after the click (the recording sends each changed widget once), and
 - in the page, animation frames in which at least one WebGL draw call happened (the draw calls
   of every pythreejs canvas are hooked).
 
@@ -95,7 +96,14 @@ def measure(server, browser, name, counter: Path, seconds: float):
         buttons.first.scroll_into_view_if_needed()
         page.evaluate(FRAME_HOOK, PANEL)
         buttons.first.click()
-        time.sleep(2.0)                                   # the recording and the clip's set-up
+        # the recording and the clip's set-up send messages once (the final poses, track names, the
+        # clip): wait until the kernel has been quiet for 1.5 s, then count
+        quiet_since, last, deadline = time.monotonic(), _count(counter), time.monotonic() + 90
+        while time.monotonic() < deadline and time.monotonic() - quiet_since < 1.5:
+            time.sleep(0.25)
+            now = _count(counter)
+            if now != last:
+                last, quiet_since = now, time.monotonic()
         sent0, frames0 = _count(counter), page.evaluate("() => window.__frames")
         time.sleep(seconds)
         sent1, frames1 = _count(counter), page.evaluate("() => window.__frames")
