@@ -113,6 +113,42 @@ class NetLog:
         return [u for s, u in self.responses if self.own(u) and s < 400 and rx.search(u)]
 
 
+class DriveLog:
+    """The kernel's /api/drive requests (its file system calls on the browser's files), as
+    ``(method, path)``: the Pyodide kernel's DriveFS sends one synchronous POST per stat,
+    look-up, listing, read or write under /drive; JupyterLite's service worker answers them."""
+
+    def __init__(self, context):
+        self.requests = []
+        context.on("request", self._on_request)
+
+    def _on_request(self, request):
+        if "/api/drive" not in request.url:
+            return
+        try:
+            data = json.loads(request.post_data or "{}").get("data", {})
+        except ValueError:
+            data = {}
+        self.requests.append((data.get("method"), data.get("path")))
+
+    def since(self, mark):
+        return self.requests[mark:]
+
+
+def upload(page, name, text):
+    """Upload a file into the file browser's current folder, as a student does (the upload
+    button), and bring the launcher back to the front (JupyterLab opens the uploaded file)."""
+    button = page.locator('.jp-FileBrowser [data-command="filebrowser:upload"], '
+                          '.jp-FileBrowser [title^="Upload"]').first
+    with page.expect_file_chooser() as chooser:
+        button.click()
+    chooser.value.set_files(files=[{"name": name, "mimeType": "text/plain", "buffer": text.encode()}])
+    page.wait_for_selector(f'.jp-DirListing-item:has-text("{name}")', timeout=30000)
+    launcher = page.locator(".lm-DockPanel-tabBar .lm-TabBar-tab", has_text="Launcher")
+    if launcher.count():
+        launcher.first.click()
+
+
 # jupyter-threejs driven from the kernel without the pythreejs package (which needs numpy):
 # raw widget models of its JavaScript classes, a box geometry shown by its PreviewView.
 THREE_WITHOUT_NUMPY = '''\

@@ -1,6 +1,7 @@
 """The built site's files: what `make site` produces and what the tests serve."""
 
 import hashlib
+import io
 import importlib.metadata
 import json
 import re
@@ -114,6 +115,28 @@ def test_lock_preinstalls_the_lecture_packages_when_pyodide_starts(site):
         assert set(site.summary["not_preloaded"]) == NEEDS_NUMPY
         assert all("numpy" in why for why in site.summary["not_preloaded"].values())
         assert not packages & NEEDS_NUMPY
+
+
+def test_kernel_start_step_is_pyodides_stdlib_plus_our_sitecustomize(site, cdn_site):
+    """site/build.py's start-up step (no /api/drive request while the kernel starts): the
+    kernel loads the standard library of its own Pyodide version from the site, with one file
+    added, sitecustomize.py; nothing else of Pyodide's zip changes."""
+    build = _load_build_module()
+
+    for root in (site.root, cdn_site.root):
+        options = kernel_settings(root)["loadPyodideOptions"]
+        assert options["stdLibURL"] == "./static/pyodide-stdlib/python_stdlib.zip"
+        assert options["env"] == {"PYTHONSAFEPATH": "1"}
+        ours = root / "static" / "pyodide-stdlib" / "python_stdlib.zip"
+        with tarfile.open(build.npm_pyodide_tarball(pyodide_version(), REPO / "site" / ".cache")) as t:
+            original = zipfile.ZipFile(io.BytesIO(t.extractfile("package/python_stdlib.zip").read()))
+        with zipfile.ZipFile(ours) as z:
+            assert sorted(z.namelist()) == sorted(original.namelist() + ["sitecustomize.py"])
+            for name in original.namelist():
+                assert z.read(name) == original.read(name), name
+            text = z.read("sitecustomize.py").decode()
+        assert text == build.STARTUP_SITECUSTOMIZE
+        compile(text, "sitecustomize.py", "exec")
 
 
 def test_default_build_takes_pyodide_from_its_cdn_and_preloads_everything(cdn_site):

@@ -11,7 +11,7 @@ import time
 import pytest
 
 from browser_support import canvas_is_nonblank, element_pixels, images_differ
-from lite_support import NO_NUMPY_REASON, NOTEBOOK, NOTEBOOKS, THREE_WITHOUT_NUMPY, Lite
+from lite_support import NO_NUMPY_REASON, NOTEBOOK, NOTEBOOKS, THREE_WITHOUT_NUMPY, DriveLog, Lite, upload
 from conftest import new_context
 
 WIDGET_EXTENSIONS = ("@jupyter-widgets/jupyterlab-manager", "jupyter-threejs", "jupyterlab-datawidgets")
@@ -195,6 +195,35 @@ def test_rotlib_and_pythreejs_import_and_render(kernel, site):
     canvas.wait_for(timeout=60000)
     kernel.page.wait_for_timeout(500)
     assert canvas_is_nonblank(canvas)
+
+
+def test_kernel_start_makes_no_drive_request_and_a_students_module_still_imports(browser, server):
+    """The kernel runs in /drive, the browser's files, where each file-system call is a
+    synchronous /api/drive request. Its start (piplite, IPython, pyodide_kernel) makes none
+    (site/build.py's sitecustomize); afterwards the working directory is on sys.path again:
+    a student's .py next to the notebook imports, and later calls reach the drive as before."""
+    ctx, _ = new_context(browser, server)
+    drive = DriveLog(ctx)
+    lite = Lite(ctx.new_page(), server.base)
+    try:
+        lite.open("lab/index.html")
+        upload(lite.page, "my_answers.py", "ANSWER = 6 * 7\n")
+        mark = len(drive.requests)
+        lite.new_notebook()
+        first = lite.run_cell("6 * 7", timeout=KERNEL_BOOT_TIMEOUT)
+        assert lite.output_text(first) == "42"
+        at_start = drive.since(mark)
+        assert at_start == [], f"{len(at_start)} /api/drive requests while the kernel started: {at_start[:20]}"
+        cell = lite.run_cell("import sys, my_answers\nprint(my_answers.ANSWER, my_answers.__file__, sys.path[0] == '')")
+        assert lite.output_text(cell) == "42 /drive/my_answers.py True"
+        assert ("get", "/my_answers.py") in drive.since(mark)
+        # a module the student writes from Python, after the start, imports too
+        cell = lite.run_cell("from pathlib import Path\nimport importlib\n"
+                             "Path('later.py').write_text('X = 5')\nimportlib.invalidate_caches()\n"
+                             "import later\nprint(later.X)")
+        assert lite.output_text(cell) == "5"
+    finally:
+        ctx.close()
 
 
 # --------------------------------------------------------------------------- students' work
