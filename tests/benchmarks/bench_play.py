@@ -82,7 +82,7 @@ def notebooks_with_play():
     return out
 
 
-def measure(server, browser, name, counter: Path, seconds: float):
+def measure(server, browser, name, counter: Path, seconds: float, settle: bool = True):
     context = browser.new_context(viewport={"width": 1280, "height": 1000})
     page = context.new_page()
     nb = LabNotebook(page, server, name)
@@ -99,6 +99,8 @@ def measure(server, browser, name, counter: Path, seconds: float):
         # the recording and the clip's set-up send messages once (the final poses, track names, the
         # clip): wait until the kernel has been quiet for 1.5 s, then count
         quiet_since, last, deadline = time.monotonic(), _count(counter), time.monotonic() + 90
+        if not settle:  # Python-driven frames never go quiet: give the Play 2 s to start
+            deadline = time.monotonic() + 2.0
         while time.monotonic() < deadline and time.monotonic() - quiet_since < 1.5:
             time.sleep(0.25)
             now = _count(counter)
@@ -137,7 +139,8 @@ def main(argv=None):
                 try:
                     for name in names:
                         try:
-                            results[(name, mode)] = measure(server, browser, name, counter, args.seconds)
+                            results[(name, mode)] = measure(server, browser, name, counter, args.seconds,
+                                                            settle=mode == "browser")
                         except Exception as exc:
                             print(f"{name} ({mode}) failed: {exc}")
                 finally:
