@@ -152,7 +152,7 @@ LIBRARIES = {
                            sure="checked against scipy in the tests"),
     "three.js Quaternion": dict(order="xyzw", product="Hamilton", frame="right-handed, +y up",
                                 sure="three.js docs; rotlib.viz converts for it"),
-    "Unity Quaternion": dict(order="xyzw", product="Hamilton formula (a * b turns by b first)",
+    "Unity Quaternion": dict(order="xyzw", product="Hamilton formula: (a * b) * v == a * (b * v)",
                              frame="left-handed, +y up, +z forward", sure="Unity manual"),
     "Eigen Quaternion": dict(order="wxyz in the constructor, xyzw in coeffs()", product="Hamilton",
                              frame="no world frame (a math library)", sure="Eigen docs"),
