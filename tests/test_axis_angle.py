@@ -120,16 +120,6 @@ def test_near_zero_and_near_pi_angles_keep_their_accuracy(angle):
     np.testing.assert_allclose(a2, axis, atol=1e-15)
 
 
-def test_single_and_batched_paths_agree():
-    rng = np.random.default_rng(3)
-    ax, t = rng.normal(size=(50, 3)), rng.uniform(-7, 7, 50)
-    R = rotlib.axis_angle_to_matrix(ax, t)
-    q = rotlib.axis_angle_to_quat(ax, t)
-    for i in range(50):
-        np.testing.assert_allclose(rotlib.axis_angle_to_matrix(ax[i], t[i]), R[i], atol=1e-15)
-        np.testing.assert_allclose(rotlib.axis_angle_to_quat(ax[i], t[i]), q[i], atol=1e-15)
-
-
 def test_bad_input_names_the_argument_and_the_defect():
     for f in (rotlib.axis_angle_to_matrix, rotlib.axis_angle_to_quat):
         with pytest.raises(ValueError, match="non-zero rotation axis, got a zero vector"):

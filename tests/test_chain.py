@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import time
 import warnings
-from collections import Counter
 
 import numpy as np
 import pytest
@@ -192,23 +191,6 @@ def test_rest_pose_of_the_humanoid_is_a_symmetric_t_pose():
 
 
 # ----------------------------------------------------------------------------- DOF counts
-
-def test_humanoid_has_3_translational_and_48_rotational_dofs():
-    hum = humanoid()
-    assert hum.n_translational_dofs == 3
-    assert hum.n_dofs == 48
-    assert hum.n_total_dofs == 51
-    assert len(hum.dof_names) == len(set(hum.dof_names)) == 48
-    assert hum.zero_angles().shape == (48,)
-    assert hum.zero_angles((2, 5)).shape == (2, 5, 48)
-    per_joint = {j.name: j.n_dofs for j in hum.joints}
-    assert per_joint["knee_l"] == per_joint["knee_r"] == per_joint["elbow_l"] == 1     # the lecture's 1-DOF knee
-    assert per_joint["wrist_l"] == per_joint["wrist_r"] == 2                          # 2-DOF wrist
-    assert per_joint["shoulder_l"] == per_joint["shoulder_r"] == 3                    # 3-DOF arm
-    assert max(per_joint.values()) == 3, "each joint has up to 3 DOFs"
-    assert sum(per_joint.values()) == 48
-    assert Counter(per_joint.values()) == {3: 10, 2: 6, 1: 6, 0: 5}
-
 
 def test_lecture_arm_has_the_formula_dofs():
     arm = lecture_arm()

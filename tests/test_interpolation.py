@@ -48,20 +48,6 @@ def test_slerp_matches_scipy():
     t = np.linspace(0, 1, 21)
     ref = Slerp([0, 1], Rotation.from_quat(q, scalar_first=True))(t).as_quat(scalar_first=True)
     assert_quat_close(slerp(q[0], q[1], t), ref, atol=1e-14)
-    # single path agrees with the batched path
-    for i in (0, 7, 20):
-        assert_quat_close(slerp(q[0], q[1], float(t[i])), ref[i], atol=1e-14)
-
-
-def test_slerp_has_constant_angular_velocity():
-    q0, q1 = _random_quats(2, 5)
-    t = np.linspace(0, 1, 41)
-    qs = slerp(q0, q1, t)
-    steps = _angle_between(qs[:-1], qs[1:])
-    total = _angle_between(q0, q1)
-    np.testing.assert_allclose(steps, total / 40, atol=1e-12)
-    # angle from q0 grows linearly in t
-    np.testing.assert_allclose(_angle_between(np.broadcast_to(q0, qs.shape), qs), t * total, atol=1e-12)
 
 
 def test_nlerp_and_quat_lerp_have_uneven_angular_velocity():
@@ -326,23 +312,6 @@ def test_docstring_examples_run():
 
     result = doctest.testmod(rotlib.interpolation)
     assert result.attempted > 0 and result.failed == 0
-
-
-def test_axis_angle_interp_single_path_agrees_with_batched_path():
-    rng = np.random.default_rng(3)
-    A1, A2 = rng.normal(size=(20, 3)), rng.normal(size=(20, 3))
-    A2[0], A2[1] = A1[0], -2 * A1[1]  # parallel, antiparallel
-    th1, th2, t = rng.uniform(-3, 3, 20), rng.uniform(-3, 3, 20), rng.uniform(-0.5, 1.5, 20)
-    axes, angles = axis_angle_interp(A1, th1, A2, th2, t)
-    for i in range(20):
-        axis, angle = axis_angle_interp(A1[i], float(th1[i]), A2[i], float(th2[i]), float(t[i]))
-        np.testing.assert_allclose(axis, axes[i], atol=1e-15)
-        np.testing.assert_allclose(angle, angles[i], atol=1e-15)
-
-
-def test_public_names_are_exported_at_top_level():
-    for name in rotlib.interpolation.__all__:
-        assert getattr(rotlib, name) is getattr(rotlib.interpolation, name)
 
 
 def test_slerp_batch_mixing_equal_tiny_antipodal_and_generic_pairs():

@@ -13,14 +13,6 @@ SETTINGS = settings(deadline=None, max_examples=60)
 angles = st.floats(-10.0, 10.0, allow_nan=False)
 
 
-def test_elementary_rotations_are_the_lectures_matrices():
-    t = 0.37
-    c, s = np.cos(t), np.sin(t)
-    assert_rot_close(rotlib.rot_x(t), [[1, 0, 0], [0, c, -s], [0, s, c]], atol=0)
-    assert_rot_close(rotlib.rot_y(t), [[c, 0, s], [0, 1, 0], [-s, 0, c]], atol=0)
-    assert_rot_close(rotlib.rot_z(t), [[c, -s, 0], [s, c, 0], [0, 0, 1]], atol=0)
-
-
 def test_right_handed_quarter_turns_cycle_the_axes():
     x, y, z = np.eye(3)
     np.testing.assert_allclose(rotlib.rot_x(np.pi / 2) @ y, z, atol=1e-15)

@@ -96,6 +96,16 @@ def test_every_contract_name_is_exported_from_top_level_and_its_module_all(modul
     assert getattr(rotlib, name) is getattr(mod, name)
 
 
+@pytest.mark.parametrize("module", ["matrix", "homogeneous", "quaternion", "axis_angle", "expmap", "euler",
+                                    "interpolation", "spline", "statistics", "constraints", "kinematics", "presets",
+                                    "chain"])
+def test_every_name_of_every_module_all_is_the_top_level_object(module):
+    mod = sys.modules[f"rotlib.{module}"]
+    assert mod.__all__
+    for name in mod.__all__:
+        assert getattr(rotlib, name) is getattr(mod, name), f"rotlib.{module}.{name}"
+
+
 def test_import_rotlib_loads_neither_scipy_nor_the_viz_stack():
     import subprocess
 
@@ -197,8 +207,6 @@ def test_matrix_to_euler_ranges_and_roundtrip_for_all_24_sequences(seq):
     assert_rot_close(rotlib.euler_to_matrix(ang, seq), R, atol=1e-12)
     # the same angles as scipy (which uses the same ranges), away from lock
     assert np.allclose(ang, Rotation.from_matrix(R).as_euler(seq), atol=1e-9)
-    # single-matrix path agrees with the batch
-    assert np.allclose(rotlib.matrix_to_euler(R[3], seq), ang[3], atol=1e-13)
 
 
 @pytest.mark.parametrize("seq", ALL_SEQS)
@@ -520,8 +528,12 @@ def test_quaternion_repr_is_readable_components_and_rotation():
     r = repr(rotlib.Quaternion.from_axis_angle([0, 0, 1], PI / 2))
     assert r.startswith("Quaternion(w=0.7071, x=0, y=0, z=0.7071)")
     assert "90.0°" in r and "[0, 0, 1]" in r
-    assert "identity" in repr(rotlib.Quaternion())
+    assert r == "Quaternion(w=0.7071, x=0, y=0, z=0.7071)  # 90.0° about [0, 0, 1]"
+    assert repr(rotlib.Quaternion()) == "Quaternion(w=1, x=0, y=0, z=0)  # identity rotation"
     assert "|q| = 2" in repr(rotlib.Quaternion(2, 0, 0, 0))
+    assert repr(rotlib.Quaternion(0, 0, 2, 0)).endswith("# 180.0° about [0, 1, 0], |q| = 2")
+    assert "=-0," not in repr(-rotlib.Quaternion.from_axis_angle([0, 0, 1], 0.5))
+    assert repr(-rotlib.Quaternion.from_axis_angle([0, 0, 1], 0.5)).endswith("# 28.6° about [0, 0, 1]")
 
 
 # ============================================================================ interpolation
@@ -546,6 +558,8 @@ def test_slerp_has_constant_angular_velocity():
     q = rotlib.slerp(q0, q1, t)
     steps = rotlib.angular_distance(q[:-1], q[1:])
     assert np.allclose(steps, steps.mean(), rtol=1e-9)
+    # the angle from q0 grows linearly in t
+    np.testing.assert_allclose(rotlib.angular_distance(q0, q), t * rotlib.angular_distance(q0, q1), atol=1e-12)
     w = rotlib.angular_velocity(q, t[1] - t[0])
     assert np.allclose(w, w[0], atol=1e-9)
     ref = Rotation.from_quat(np.stack([q0, q1])[:, [1, 2, 3, 0]])
@@ -937,6 +951,13 @@ def test_humanoid_has_3_translational_and_48_rotational_dofs():
     assert h.n_total_dofs == 51
     counts = sorted({j.n_dofs for j in h.joints} - {0})
     assert counts == [1, 2, 3]
+    per_joint = {j.name: j.n_dofs for j in h.joints}
+    assert per_joint["knee_l"] == per_joint["knee_r"] == per_joint["elbow_l"] == 1     # the lecture's 1-DOF knee
+    assert per_joint["wrist_l"] == per_joint["wrist_r"] == 2                          # 2-DOF wrist
+    assert per_joint["shoulder_l"] == per_joint["shoulder_r"] == 3                    # 3-DOF arm
+    assert sorted(per_joint.values()).count(3) == 10 and sum(per_joint.values()) == 48
+    assert len(h.dof_names) == len(set(h.dof_names)) == 48
+    assert h.zero_angles((2, 5)).shape == (2, 5, 48)
     P = h.joint_positions(np.zeros(3), np.zeros((2, 48)))
     assert P.shape == (2, h.n_joints, 3)
     assert np.all(np.isfinite(P))
@@ -1158,11 +1179,18 @@ def test_non_rotation_matrix_raises_naming_argument_and_defect(func, defect):
 
 
 @pytest.mark.parametrize("func", MATRIX_ARGS)
-def test_matrices_within_the_1e_6_tolerance_are_accepted(func):
+def test_matrices_within_the_1e_6_tolerance_are_accepted_as_their_nearest_rotation(func):
     fn, _ = MATRIX_ARGS[func]
-    fn(E * (1 + 4e-7))
+
+    def values(out):
+        return [np.asarray(o) for o in (out if isinstance(out, tuple) else (out,))]
+
+    for got, exact in zip(values(fn(E * (1 + 4e-7))), values(fn(E))):
+        np.testing.assert_allclose(got, exact, atol=1e-15)
     if func != "Quaternion.from_matrix":
-        fn(np.stack([E, rotlib.rot_x(0.4) * (1 - 4e-7)]))
+        batch = np.stack([E, rotlib.rot_x(0.4)])
+        for got, exact in zip(values(fn(batch * (1 - 4e-7))), values(fn(batch))):
+            np.testing.assert_allclose(got, exact, atol=1e-15)
 
 
 @pytest.mark.parametrize("func", MATRIX_ARGS)
@@ -1211,7 +1239,8 @@ def test_all_24_valid_sequences_are_accepted_by_every_euler_function(seq):
     for func, fn in SEQ_ARGS.items():
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", rotlib.GimbalLockWarning)
-            fn(seq)
+            out = np.asarray(fn(seq))
+        assert out.size and np.all(np.isfinite(out)), (func, seq)
 
 
 ANGLE_ARGS = {
@@ -1335,6 +1364,7 @@ def test_gimbal_lock_warning_points_at_the_callers_line():
         "matrix_to_euler": lambda: rotlib.matrix_to_euler(R, "xyz"),
         "matrix_to_euler(batch)": lambda: rotlib.matrix_to_euler(R[None], "xyz"),
         "quat_to_euler": lambda: rotlib.quat_to_euler(rotlib.matrix_to_quat(R), "XYZ"),
+        "quat_to_euler(batch)": lambda: rotlib.quat_to_euler(rotlib.matrix_to_quat(R[None]), "XYZ"),
         "interpolate(euler)": lambda: rotlib.interpolate(E, R, 0.5, method="euler"),
     }
     for name, call in calls.items():

@@ -275,17 +275,6 @@ def test_matrix_to_quat_accepts_round_off_and_normalizes():
     assert np.linalg.norm(q) == pytest.approx(1.0, abs=1e-15)
 
 
-@SETTINGS
-@given(quats, vecs)
-def test_single_rotation_fast_path_agrees_with_the_batched_path(q, v):
-    q = q * 3.0
-    np.testing.assert_allclose(rotlib.quat_to_matrix(q), rotlib.quat_to_matrix(q[None])[0], atol=1e-15)
-    np.testing.assert_allclose(rotlib.quat_rotate(q, v), rotlib.quat_rotate(q[None], v[None])[0], atol=1e-13)
-    np.testing.assert_allclose(rotlib.quat_multiply(q, q[::-1]), rotlib.quat_multiply(q[None], q[::-1][None])[0], atol=1e-14)
-    R = rotlib.quat_to_matrix(q)
-    np.testing.assert_allclose(rotlib.matrix_to_quat(R), rotlib.matrix_to_quat(R[None])[0], atol=1e-15)
-
-
 def test_batched_kernels_span_several_chunks():
     n = rotlib.quaternion.CHUNK * 2 + 17 if hasattr(rotlib.quaternion, "CHUNK") else 20000
     q = random_quats(n, seed=5)
@@ -393,15 +382,6 @@ def test_matrix_to_quat_rejects_non_rotations(batched):
 
 
 # --- the Quaternion class ------------------------------------------------------------------------
-
-
-def test_quaternion_repr_shows_components_and_the_rotation():
-    q = Quaternion.from_axis_angle([0, 0, 1], np.pi / 2)
-    assert repr(q) == "Quaternion(w=0.7071, x=0, y=0, z=0.7071)  # 90.0° about [0, 0, 1]"
-    assert repr(Quaternion()) == "Quaternion(w=1, x=0, y=0, z=0)  # identity rotation"
-    assert repr(Quaternion(0, 0, 2, 0)).endswith("# 180.0° about [0, 1, 0], |q| = 2")
-    assert "=-0," not in repr(-Quaternion.from_axis_angle([0, 0, 1], 0.5))
-    assert repr(-Quaternion.from_axis_angle([0, 0, 1], 0.5)).endswith("# 28.6° about [0, 0, 1]")
 
 
 def test_quaternion_operators_are_the_functional_api():

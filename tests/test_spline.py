@@ -173,6 +173,3 @@ def test_weighted_control_points_equal_shoemakes_for_equal_intervals():
     assert_quat_close(squad_control_points(keys, 3.0 + 0.5 * np.arange(6)), squad_control_points(keys), atol=1e-15)
 
 
-def test_public_names_are_exported_at_top_level():
-    for name in rotlib.spline.__all__:
-        assert getattr(rotlib, name) is getattr(rotlib.spline, name)

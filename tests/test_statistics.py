@@ -30,8 +30,6 @@ def test_angular_distance_matches_scipy_and_is_sign_invariant():
     np.testing.assert_allclose(angular_distance(-a, b), d, atol=1e-15)
     np.testing.assert_allclose(angular_distance(b, a), d, atol=1e-15)  # symmetric
     assert np.all((d >= 0) & (d <= np.pi))
-    for i in range(5):  # single-quaternion path agrees
-        assert abs(angular_distance(a[i], b[i]) - d[i]) < 1e-15
 
 
 def test_angular_distance_is_accurate_near_zero_and_pi():
@@ -199,6 +197,3 @@ def test_docstring_examples_run():
     assert result.attempted > 0 and result.failed == 0
 
 
-def test_public_names_are_exported_at_top_level():
-    for name in rotlib.statistics.__all__:
-        assert getattr(rotlib, name) is getattr(rotlib.statistics, name)

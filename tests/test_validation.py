@@ -174,7 +174,8 @@ def test_check_euler_seq_rejects_bad_sequences(seq, msg):
         V.check_euler_seq(seq)
 
 
-@pytest.mark.parametrize("module", ["_validation", "matrix", "homogeneous", "quaternion", "axis_angle", "expmap"])
+@pytest.mark.parametrize("module", ["_validation", "matrix", "homogeneous", "quaternion", "quaternion_class", "axis_angle",
+                                    "expmap", "kinematics", "presets"])
 def test_docstring_examples_run(module):
     import doctest
     import importlib
