@@ -199,3 +199,71 @@ def test_slerp_lab_reports_the_students_output_not_rotlibs():
     expected = rl.slerp(nb07.Q0, nb07.Q1, 0.5)
     shown = set(re.findall(r"-?\d+\.\d+", fb.message))
     assert f"{expected[3]:.4f}" not in shown           # the student's z (off by 0.01) is shown, not rotlib's
+
+
+# --- the belt trick: the body end's quaternion, lifted along the ribbon -------------------------------
+
+def test_ribbon_end_is_the_continuous_lift_past_minus_one():
+    alpha = np.radians(nb07.RIBBON_TURN_DEG)
+    s = np.linspace(0, 1, 401)
+    path = np.stack([np.cos(alpha * s / 2), np.sin(alpha * s / 2), 0 * s, 0 * s], axis=1)
+    assert np.sum(path[1:] * path[:-1], axis=1).min() > 0.99          # no sign jump along the ribbon
+    assert np.allclose(path[-1], nb07.solution_ribbon_end())
+    assert_quat_close(nb07.solution_ribbon_end(), rl.axis_angle_to_quat([1, 0, 0], np.radians(90)))
+    assert nb07.check_ribbon_end(nb07.solution_ribbon_end())
+    assert nb07.check_ribbon_end(str(np.round(nb07.solution_ribbon_end(), 6).tolist()))   # a string with a list
+    fb = nb07.check_ribbon_end(...)
+    assert not fb and "placeholder" in fb.message
+
+
+@pytest.mark.parametrize("wrong, words", [
+    ("minus", "other quaternion of it"),
+    ("full", "full angle"),
+    ("sign", "one sign is off"),
+    ([2.0, 0.0, 0.0, 0.0], "length 1"),
+])
+def test_ribbon_end_names_the_mistake_without_the_answer(wrong, words):
+    e = nb07.solution_ribbon_end()
+    a = {"minus": -e, "full": [np.cos(2 * np.arccos(e[0]) * 1.0 + 0), 0, 0, 0]}.get(wrong) if isinstance(wrong, str) else wrong
+    if wrong == "full":
+        alpha = np.radians(nb07.RIBBON_TURN_DEG)
+        a = [np.cos(alpha), np.sin(alpha), 0.0, 0.0]
+    if wrong == "sign":
+        a = [e[0], -e[1], 0.0, 0.0]
+    fb = nb07.check_ribbon_end(list(a))
+    assert not fb and words in fb.message, fb.message
+    assert_no_leak(fb, e)
+
+
+# --- the picture of S^3: the inverse of the stereographic projection -----------------------------------
+
+def test_unproject_solution_projects_back_to_the_point():
+    q = nb07.solution_unproject()
+    assert np.isclose(np.linalg.norm(q), 1)
+    assert np.allclose(q[1:] / (1 + q[0]), nb07.S3_POINT)
+    assert nb07.check_unproject(q) and nb07.check_unproject("[-0.6, 0, 0, 0.8]")
+    fb = nb07.check_unproject(...)
+    assert not fb and "placeholder" in fb.message
+    assert "4 numbers" in nb07.check_unproject("abc").message
+
+
+@pytest.mark.parametrize("wrong, words", [
+    ("neg", "that is -q"),
+    ("w", "sign of w"),
+    ("central", "central projection"),
+    ([-3.0, 0.0, 0.0, 4.0], "length 1"),
+    ([-0.6, 0.0, 0.8, 0.0], "does not point along x"),
+])
+def test_unproject_names_the_mistake_without_the_answer(wrong, words):
+    e = nb07.solution_unproject()
+    x = np.asarray(nb07.S3_POINT)
+    a = {"neg": -e, "w": np.r_[-e[0], e[1:]], "central": np.r_[1.0, x] / np.sqrt(1 + x @ x)}.get(wrong, wrong) \
+        if isinstance(wrong, str) else wrong
+    fb = nb07.check_unproject(list(a))
+    assert not fb and words in fb.message, fb.message
+    assert_no_leak(fb, e)
+
+
+def test_new_solutions_show_on_request():
+    assert "def solution_ribbon_end" in repr(nb07.solution("ribbon_end"))
+    assert "def solution_unproject" in repr(nb07.solution("unproject"))

@@ -7,6 +7,10 @@
   points differently).
 - :func:`check_slerp_quarter`: a quarter of the way from ``Q0`` to ``Q_NEG`` the
   *short* way (``Q0 . Q_NEG < 0``), without ``rl.slerp``.
+- :func:`check_ribbon_end`: the belt trick: the body's quaternion after 450 degrees about x, *lifted* along the
+  ribbon from the wall's [1, 0, 0, 0] (the sign matters: q and -q are two ends of the ribbon's path).
+- :func:`check_unproject`: the picture of S^3: the unit quaternion that the stereographic projection from -1
+  puts at a given point (the inverse of the projection; q and -q land at different points).
 - :func:`check_slerp`: the lab, slerp from the formula, tested on many pairs
   including the edge cases (nearly equal end points, antipodal ones, a dot
   product that rounds above 1, ``q0 . q1 < 0``).
@@ -32,6 +36,8 @@ __all__ = [
     "check_nlerp_time", "solution_nlerp_time",
     "check_slerp_quarter", "solution_slerp_quarter",
     "check_slerp", "solution_slerp", "slerp_inputs",
+    "RIBBON_TURN_DEG", "check_ribbon_end", "solution_ribbon_end",
+    "S3_POINT", "check_unproject", "solution_unproject",
     "solution", "predict",
 ]
 
@@ -42,6 +48,10 @@ Q1 = axis_angle_to_quat([0.0, 0.0, 1.0], np.radians(120.0))
 U = 0.25
 #: An end point on the far side of Q0 (Q0 . Q_NEG < 0): 150 degrees about x, written with w < 0.
 Q_NEG = -axis_angle_to_quat([1.0, 0.0, 0.0], np.radians(150.0))
+#: The belt trick's exercise: the body turned by this many degrees about x.
+RIBBON_TURN_DEG = 450.0
+#: The picture of S^3: the point of 3D space whose unit quaternion the student finds.
+S3_POINT = (0.0, 0.0, 2.0)
 
 
 def solution(name=None):
@@ -325,3 +335,90 @@ def check_slerp(fn) -> Feedback:
                              f"{np.round(q0, 4).tolist()}, q1 = {np.round(q1, 4).tolist()}, t = {t}: "
                              + _nan_message(q0, q1), key=key)
     return fb
+
+
+# --- the belt trick: the body's end of the ribbon, lifted ------------------------------------------------
+
+def solution_ribbon_end():
+    """[cos(alpha/2), sin(alpha/2) x] with alpha = 450 deg: the lift runs past -1 at 360 deg; no canonical sign."""
+    half = np.radians(RIBBON_TURN_DEG) / 2
+    return np.array([np.cos(half), np.sin(half), 0.0, 0.0])
+
+
+def check_ribbon_end(answer) -> Feedback:
+    """``answer`` = the body end's quaternion after RIBBON_TURN_DEG about x, lifted along the ribbon (sign matters)."""
+    what = "the body end's lifted quaternion [w, x, y, z]"
+    key = "nb07-ribbon-end"
+    if not_answered(answer):
+        return _placeholder_feedback(what)
+    a, bad = parse_numbers(answer, 4, what)
+    if bad is not None:
+        return bad
+    e = solution_ribbon_end()
+    half = np.radians(RIBBON_TURN_DEG) / 2
+    hints = ["the segments' quaternions are q_x(alpha s) = [cos(alpha s / 2), sin(alpha s / 2), 0, 0] for s from 0 "
+             "to 1, with no sign chosen on the way: follow them to s = 1.",
+             "at 360 degrees the lift is at -1; a further 90 degrees moves it on by 45 degrees on S^3."]
+    if np.allclose(a, e, atol=1e-4):
+        return right("the ribbon's path on S^3 has gone past -1 (360 degrees) and a further 45 degrees: the same "
+                     "orientation as 90 degrees about x, but the other of its two quaternions.", key=key)
+    if np.allclose(a, -e, atol=1e-4):
+        return wrong("that is the same orientation (90 degrees about x), but the other quaternion of it, the one "
+                     "with w > 0 that rl.axis_angle_to_quat would choose. The ribbon does not choose: its "
+                     "quaternions change continuously from [1, 0, 0, 0] at the wall.", hints, key=key)
+    if np.allclose(a, [np.cos(2 * half), np.sin(2 * half), 0, 0], atol=1e-4):
+        return wrong("you used the full angle: a quaternion carries the half angle, [cos(alpha/2), sin(alpha/2) r].",
+                     hints[:1], key=key)
+    if np.allclose(np.abs(a), np.abs(e), atol=1e-4):
+        return wrong("the sizes are right, one sign is off: w and x come from cos and sin of the same half angle; "
+                     "which quadrant is that half angle in?", hints[1:], key=key)
+    if abs(float(np.linalg.norm(a)) - 1) > 1e-3:
+        return wrong(f"a rotation's quaternion has length 1; yours has {np.linalg.norm(a):.4f}.", hints, key=key)
+    return check_array(a, e, what, hint=hints, atol=1e-4, key=key)
+
+
+# --- the picture of S^3: undo the stereographic projection ------------------------------------------------
+
+def solution_unproject():
+    """x = v / (1 + w) undone: |x|^2 = (1 - w) / (1 + w), so w = (1 - |x|^2) / (1 + |x|^2), v = 2 x / (1 + |x|^2)."""
+    x = np.asarray(S3_POINT, dtype=float)
+    n2 = x @ x
+    return np.concatenate([[(1 - n2) / (1 + n2)], 2 * x / (1 + n2)])
+
+
+def check_unproject(answer) -> Feedback:
+    """``answer`` = the unit quaternion [w, x, y, z] that the projection from -1, v / (1 + w), sends to S3_POINT."""
+    what = "the unit quaternion projected to S3_POINT"
+    key = "nb07-unproject"
+    if not_answered(answer):
+        return _placeholder_feedback(what + " as [w, x, y, z]")
+    a, bad = parse_numbers(answer, 4, what)
+    if bad is not None:
+        return bad
+    e = solution_unproject()
+    x = np.asarray(S3_POINT, dtype=float)
+    n2 = x @ x
+    hints = ["write q = [w, v] with v = k x (the projection keeps the direction); then v / (1 + w) = x and "
+             "w^2 + |v|^2 = 1 are two equations for w and k.",
+             "|x|^2 = |v|^2 / (1 + w)^2 = (1 - w^2) / (1 + w)^2 = (1 - w) / (1 + w): solve for w first."]
+    if np.allclose(a, e, atol=1e-4):
+        return right("w = (1 - |x|^2) / (1 + |x|^2) and v = 2x / (1 + |x|^2): a point outside the unit sphere is "
+                     "a quaternion with w < 0, a rotation by more than 180 degrees written the long way.", key=key)
+    if np.allclose(a, -e, atol=1e-4):
+        return wrong("that is -q: the same rotation, but the projection sends it elsewhere, to -x / |x|^2 (inside "
+                     "the unit sphere, on the other side). Here q and -q are two different points.", hints[1:],
+                     key=key)
+    if np.allclose(a, [-e[0], *e[1:]], atol=1e-4):
+        return wrong("the sign of w is off: that quaternion projects from -1 to x / |x|^2 (it is what the projection "
+                     "from +1, v / (1 - w), would send to this point).", hints[1:], key=key)
+    central = np.concatenate([[1.0], x]) / np.sqrt(1 + n2)
+    if np.allclose(a, central, atol=1e-4) or np.allclose(a, -central, atol=1e-4):
+        return wrong("that is [1, x] normalized: the central projection v / w (from the centre of S^3), not the "
+                     "stereographic one v / (1 + w).", hints, key=key)
+    if abs(float(np.linalg.norm(a)) - 1) > 1e-3:
+        return wrong(f"a point of S^3 has length 1; yours has {np.linalg.norm(a):.4f}. Both w and v are divided by "
+                     "the same 1 + |x|^2.", hints, key=key)
+    if not np.allclose(np.cross(a[1:], x), 0, atol=1e-4) or a[1:] @ x < 0:
+        return wrong("its vector part does not point along x: the projection keeps the direction of v.", hints,
+                     key=key)
+    return check_array(a, e, what, hint=hints, atol=1e-4, key=key)
