@@ -190,13 +190,14 @@ def rodrigues_into(x, y, z, A, B, o) -> None:
     allocations of the tuple form cost more than the arithmetic.
     """
     Bx, By, Bz = B * x, B * y, B * z
-    xx, yy, zz = Bx * x, By * y, Bz * z
+    # B u_i^2 go into rows 1, 2, 3 for now (overwritten by the off-diagonal entries below): no allocation
+    xx, yy, zz = np.multiply(Bx, x, out=o[1]), np.multiply(By, y, out=o[2]), np.multiply(Bz, z, out=o[3])
     for k, (p, r) in ((0, (yy, zz)), (4, (xx, zz)), (8, (xx, yy))):
         np.add(p, r, out=o[k])
         np.subtract(1.0, o[k], out=o[k])
     Ax, Ay, Az = A * x, A * y, A * z
-    for ij, ji, p, r in ((1, 3, np.multiply(Bx, y, out=xx), Az),
-                         (5, 7, np.multiply(By, z, out=yy), Ax),
-                         (6, 2, np.multiply(Bz, x, out=zz), Ay)):
+    for ij, ji, p, r in ((1, 3, np.multiply(Bx, y, out=Bx), Az),
+                         (5, 7, np.multiply(By, z, out=By), Ax),
+                         (6, 2, np.multiply(Bz, x, out=Bz), Ay)):
         np.subtract(p, r, out=o[ij])
         np.add(p, r, out=o[ji])

@@ -425,19 +425,20 @@ class EulerSeq(tuple):
     in place of the string, so a sequence is parsed once per call path.
     """
 
-    __slots__ = ()
-
     def __new__(cls, low: str, intrinsic: bool):
-        return super().__new__(cls, (low, intrinsic))
-
-    seq = property(lambda self: self.low.upper() if self.intrinsic else self.low, doc="The sequence as a string.")
-    low = property(lambda self: tuple.__getitem__(self, 0), doc="The letters in lowercase.")
-    intrinsic = property(lambda self: tuple.__getitem__(self, 1), doc="True for moving (uppercase) axes.")
-    moving = property(lambda self: self.low if self.intrinsic else self.low[::-1],
-                      doc="The equivalent moving-axis sequence, lowercase.")
+        self = super().__new__(cls, (low, intrinsic))
+        # plain attributes, not properties: read on every call of the slider path
+        self.low, self.intrinsic = low, intrinsic
+        self.seq = low.upper() if intrinsic else low
+        self.moving = low if intrinsic else low[::-1]
+        return self
 
     def __str__(self) -> str:
         return self.seq
+
+
+#: The parsed valid sequences, by string (at most 24 entries).
+_PARSED: dict = {}
 
 
 def unknown_axis_letters(low: str) -> list:
@@ -462,6 +463,9 @@ def check_euler_seq(seq, name: str = "seq") -> EulerSeq:
     """
     if type(seq) is EulerSeq:
         return seq
+    parsed = _PARSED.get(seq) if type(seq) is str else None
+    if parsed is not None:  # the 24 valid sequences are parsed once per process
+        return parsed
     if not isinstance(seq, str) or len(seq) != 3:
         raise ValueError(f"Expected Euler sequence {name} of 3 letters such as 'xyz' or 'ZYX', got {seq!r}")
     if not (seq.islower() or seq.isupper()):
@@ -474,7 +478,8 @@ def check_euler_seq(seq, name: str = "seq") -> EulerSeq:
         raise ValueError(f"Expected Euler sequence {name} with letters from 'xyz', got {seq!r}")
     if repeats_an_axis(low):
         raise ValueError(f"Expected Euler sequence {name} with no axis twice in a row, got {seq!r}")
-    return EulerSeq(low, seq.isupper())
+    parsed = _PARSED[seq] = EulerSeq(low, seq.isupper())
+    return parsed
 
 
 def broadcast_batch(*named) -> tuple:
