@@ -27,20 +27,32 @@ Python (one update per slider move), and Play runs in the browser.
 from __future__ import annotations
 
 import contextlib
+import functools
 import hashlib
 
 import numpy as np
 import pythreejs as three
 from ipywidgets.widgets.widget import _instances
 
-__all__ = ["Baked", "bake", "recording"]
+__all__ = ["Baked", "bake", "recording", "set_recorded"]
 
-_RECORDING = [False]
+from ._recording import _RECORDING, recording  # noqa: F401  (views that batch geometry read it)
 
 
-def recording() -> bool:
-    """True while :func:`bake` records frames (views that batch geometry switch to per-object matrices)."""
-    return _RECORDING[0]
+def set_recorded(widget, name, value):
+    """``setattr(widget, name, value)``, but while recording without traitlets' validation.
+
+    Recording a chain assigns thousands of 16-float matrices, and validating each
+    element is most of the time. The value is stored as the trait's value and
+    marked for sending (the widget's sync is held), exactly what the assignment
+    would leave behind for a valid value; outside a recording it is a plain
+    assignment. For values rotlib.viz computed itself (tuples of floats).
+    """
+    if not _RECORDING[0] or not getattr(widget, "_holding_sync", False):
+        setattr(widget, name, value)
+        return
+    widget._trait_values[name] = value
+    widget._states_to_send.add(name)
 
 _VECTOR_PROPS = ("position", "scale")
 _MATERIAL_COLOURS = ("color", "emissive")
@@ -59,6 +71,7 @@ def _scenes():
     return [w for w in list(_instances.values()) if isinstance(w, three.Scene)]
 
 
+@functools.lru_cache(maxsize=512)
 def _colour(value):
     """A three.js colour trait ('#rrggbb', 'red' is not supported here) as rgb floats."""
     s = str(value)
@@ -80,30 +93,53 @@ def _geometry_print(obj):
     return h.hexdigest()
 
 
-def _snapshot(scenes):
-    """Per scene, per object: the animatable properties as tuples of floats (and a geometry fingerprint)."""
-    out = {}
+def _props(obj):
+    """One object's animatable properties as tuples of floats (and a fingerprint of its geometry)."""
+    # read the stored values directly (no descriptor): this runs for every moving object and frame
+    tv = obj._trait_values
+
+    def get(name):
+        return tv[name] if name in tv else getattr(obj, name)
+
+    props = {"quaternion": tuple(get("quaternion")), "visible": bool(get("visible"))}
+    for p in _VECTOR_PROPS:
+        props[p] = tuple(get(p))
+    if not get("matrixAutoUpdate"):
+        props["matrix"] = tuple(get("matrix"))
+    material = tv.get("material")
+    if isinstance(material, three.Material):
+        mtv = material._trait_values
+        for c in _MATERIAL_COLOURS:
+            value = mtv.get(c)
+            rgb = _colour(value) if isinstance(value, str) else None
+            if rgb is not None:
+                props[f"material.{c}"] = rgb
+        props["material.opacity"] = (float(mtv.get("opacity", 1.0)),)
+    props["_geometry"] = _geometry_print(obj)
+    return props
+
+
+def _index(scenes):
+    """Every object under the scenes, ``{key: (scene, obj)}``, and which keys each widget affects.
+
+    A widget affects the object it is, and the objects whose material, geometry or
+    geometry attribute it is: when it changes, those objects are read again.
+    """
+    objects, owners = {}, {}
     seen = set()
     for scene in scenes:
         for obj in _walk(scene, seen):
             if obj is scene:
                 continue
-            props = {"quaternion": tuple(obj.quaternion), "visible": bool(obj.visible)}
-            for p in _VECTOR_PROPS:
-                props[p] = tuple(getattr(obj, p))
-            if not obj.matrixAutoUpdate:
-                props["matrix"] = tuple(obj.matrix)
-            material = getattr(obj, "material", None)
-            if isinstance(material, three.Material):
-                for c in _MATERIAL_COLOURS:
-                    if c in material.trait_names():
-                        rgb = _colour(getattr(material, c))
-                        if rgb is not None:
-                            props[f"material.{c}"] = rgb
-                props["material.opacity"] = (float(material.opacity),)
-            props["_geometry"] = _geometry_print(obj)
-            out[(scene.model_id, obj.model_id)] = (scene, obj, props)
-    return out
+            key = (scene.model_id, obj.model_id)
+            objects[key] = (scene, obj)
+            parts = [obj, getattr(obj, "material", None), getattr(obj, "geometry", None)]
+            attrs = getattr(parts[2], "attributes", None) or {}
+            parts += list(attrs.values())
+            for part in parts:
+                if part is not None and hasattr(part, "model_id"):
+                    owners.setdefault(part.model_id, []).append(key)
+    return objects, owners
 
 
 class Baked:
@@ -180,27 +216,37 @@ def bake(fn, frames, interval_ms=40, loop=True, restore=None) -> Baked:
         raise ValueError(f"Expected at least 2 frames to bake, got {len(frames)}")
     if interval_ms <= 0:
         raise ValueError(f"Expected a positive frame interval in ms, got {interval_ms}")
-    scenes = _scenes()
-    records = []
+    objects, owners = _index(_scenes())
+    base = {key: _props(obj) for key, (_, obj) in objects.items()}
+    records, touched = [], set()
     with contextlib.ExitStack() as stack:
-        for w in list(_instances.values()):
+        held = list(_instances.values())
+        for w in held:
             stack.enter_context(w.hold_sync())
         _RECORDING[0] = True
         try:
             for f in frames:
                 fn(f)
-                records.append(_snapshot(scenes))
+                # held widgets collect the names of their changed traits: read again only the
+                # objects those widgets affect (a notebook has hundreds of objects, a frame moves few)
+                for w in held:
+                    if w._states_to_send:
+                        touched.update(owners.get(w.model_id, ()))
+                records.append({key: _props(objects[key][1]) for key in touched})
         finally:
             _RECORDING[0] = False
         fn(frames[0] if restore is None else restore)
-        live = _snapshot(scenes)
+        live = {key: _props(objects[key][1]) for key in touched}
     times = (np.arange(len(frames)) * (interval_ms / 1000.0)).astype(np.float32)
     per_scene, animated, unbakeable = {}, [], []
-    for key, (scene, obj, props0) in records[0].items():
+    for key in sorted(touched):
+        scene, obj = objects[key]
+        props0 = base[key]
+        now = live[key]
         changed = []
-        now = live.get(key, (None, None, props0))[2]
-        for prop, v0 in props0.items():
-            series = [r[key][2].get(prop) if key in r else v0 for r in records]
+        for prop in props0:
+            series = [r.get(key, props0).get(prop) for r in records]
+            v0 = series[0]
             if prop == "_geometry":
                 if any(s != v0 for s in series):
                     unbakeable.append(f"{type(obj).__name__} geometry changes from frame to frame")

@@ -17,6 +17,8 @@ import html
 
 import numpy as np
 
+from ._recording import recording
+
 #: Colours for successive curves; the first three follow the axes' x, y, z convention.
 PALETTE = ("#d62728", "#2ca02c", "#1f77b4", "#9467bd", "#ff7f0e", "#8c564b", "#17becf")
 
@@ -133,6 +135,8 @@ class LinePlot:
         if curves is not None:
             self._curves = dict(curves)
         self._options.update(options)
+        if recording():  # not part of the clip three.js plays: drawn again when the recording ends
+            return
         self.widget.value = svg_line_plot(self._x, self._curves, **self._options)
 
     def _ipython_display_(self):

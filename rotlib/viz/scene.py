@@ -612,7 +612,7 @@ class ChainView:
         once; a matrix that did not change is not assigned, so nothing is sent
         for it.
         """
-        from .animation import recording
+        from .animation import recording, set_recorded
 
         T = check_transform(T, "T")
         if T.shape != (len(self.parents), 4, 4):
@@ -635,7 +635,7 @@ class ChainView:
         for node, m in zip(nodes, flat):
             m = tuple(m)
             if node.matrix != m:
-                node.matrix = m
+                set_recorded(node, "matrix", m)
 
 
 def chain_view(n_joints=None, parents=None, **kw) -> ChainView:

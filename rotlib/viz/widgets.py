@@ -17,6 +17,8 @@ import html
 import ipywidgets as widgets
 import numpy as np
 
+from ._recording import recording
+
 __all__ = ["angle_slider", "Readout", "readout", "layout", "PlayControl", "play_control", "link"]
 
 
@@ -92,6 +94,8 @@ class Readout:
         return _block(label, f"<code>{_num(a, self.digits)}</code>")
 
     def show(self, **named):
+        if recording():  # numbers are not part of the clip three.js plays; they catch up on pause
+            return
         self.widget.value = "".join(self._format(k, v) for k, v in named.items())
 
     def show_matrix(self, M, label="R"):
