@@ -23,6 +23,10 @@ What the site holds (see site/README.md for why each piece is there):
   while Pyodide boots (``packages``): that is what preinstalls rotlib, ipywidgets and pythreejs,
   so no notebook needs ``%pip install``. ``disablePyPIFallback`` is on: nothing comes from PyPI at
   run time.
+- A kernel start-up step (``static/pyodide-stdlib/python_stdlib.zip``, ``loadPyodideOptions.stdLibURL``):
+  Pyodide's standard library plus a ``sitecustomize`` that keeps the browser's drive, the
+  kernel's working directory, off ``sys.path`` until the kernel exists, so that its start makes
+  no synchronous /api/drive request (see STARTUP_SITECUSTOMIZE and site/README.md).
 - No source maps anywhere in the output.
 
 Downloads (PyPI wheels, the npm ``pyodide`` package) are cached in site/.cache.

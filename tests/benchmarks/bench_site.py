@@ -113,10 +113,10 @@ STEP_LABELS = {
 def instrument_worker(js):
     """The kernel worker script with a console marker at the start of each step (the page's copy
     only: the site's files are untouched)."""
-    for step in ("initialize", *WORKER_STEPS):
-        js = js.replace(f"async {step}(e){{", f"async {step}(e){{console.log('BENCHSTEP {step} '+Date.now());", 1)
+    for step in ("initialize", *WORKER_STEPS):  # every definition: subclasses override some
+        js = js.replace(f"async {step}(e){{", f"async {step}(e){{console.log('BENCHSTEP {step} '+Date.now());")
     return js.replace("null==(t=this._initializer)||t.resolve()",
-                      "console.log('BENCHSTEP ready '+Date.now()),null==(t=this._initializer)||t.resolve()", 1)
+                      "console.log('BENCHSTEP ready '+Date.now()),null==(t=this._initializer)||t.resolve()")
 
 
 def with_env(config_text, env):
@@ -130,8 +130,10 @@ def with_env(config_text, env):
 
 def step_times(marks, t_click, t_result):
     """Seconds per start-up step from the worker's markers and Pyodide's messages."""
-    at = {name: t for t, name in marks}
-    if "initialize" not in at or "ready" not in at:
+    at = {}
+    for t, name in marks:
+        at.setdefault(name, t)
+    if any(name not in at for name in ("initialize", *WORKER_STEPS, "ready")):
         return {}
     out = {"spawn": at["initialize"] - t_click}
     loading = at.get("loading")
