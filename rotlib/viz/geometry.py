@@ -136,9 +136,9 @@ def gimbal_axes(seq):
     with normal ``normals[i]``, which contains its own axis and the axis of
     the ring inside it (the inner ring: the plane of its axis and the third axis).
     """
-    low, intrinsic = check_euler_seq(seq)
-    letters = low if intrinsic else low[::-1]
-    index = (0, 1, 2) if intrinsic else (2, 1, 0)
+    parsed = check_euler_seq(seq)
+    letters = parsed.moving  # fixed axes are the moving-axis sequence reversed (the one place that says so)
+    index = (0, 1, 2) if parsed.intrinsic else (2, 1, 0)
     axes = np.array([AXIS_VECTORS[c] for c in letters])
     normals = np.empty((3, 3))
     for i in range(2):
