@@ -269,3 +269,11 @@ def test_without_npm_or_a_registry_the_build_says_what_to_do(tmp_path, monkeypat
     monkeypatch.setattr(build.shutil, "which", lambda name: None)
     with pytest.raises(build.BuildError, match="NPM_CONFIG_REGISTRY"):
         build.npm_pyodide_tarball(pyodide_version(), tmp_path)
+
+
+def test_the_site_ships_the_motion_capture_clip_beside_the_notebooks(site):
+    # notebook 11 reads notebooks/data/test_mocapbank.bvh by its relative path: the site must hold it
+    clip = site.root / "files" / "data" / "test_mocapbank.bvh"
+    assert clip.is_file() and clip.read_bytes() == (NOTEBOOKS / "data" / "test_mocapbank.bvh").read_bytes()
+    listing = json.loads((site.root / "api" / "contents" / "data" / "all.json").read_text())
+    assert "test_mocapbank.bvh" in {c["name"] for c in listing["content"]}
