@@ -46,8 +46,9 @@ def _rotlib_play_hook():
     W, path, send = ipywidgets.Widget, _os.environ["ROTLIB_PLAY_FILE"], ipywidgets.Widget._send
     def _send(self, msg, buffers=None):
         if self._model_module == "jupyter-threejs":
+            keys = ",".join(sorted(msg.get("state", {}))) or msg.get("content", {}).get("type", "")
             with open(path, "a") as f:
-                f.write("1\n")
+                f.write(f"{self._model_name} {msg.get('method')} {keys}\n")
         return send(self, msg, buffers)
     W._send = _send
 _rotlib_play_hook()
@@ -90,7 +91,8 @@ def measure(server, browser, name, counter: Path, seconds: float, settle: bool =
         nb.open()
         nb.run_all()
         nb.wait_views_rendered()
-        buttons = page.locator(f"{PANEL} .jp-OutputArea-output .widget-toggle-button")
+        # PlayControl's button (a ToggleButtons' options have the same class, but not this title)
+        buttons = page.locator(f"{PANEL} .jp-OutputArea-output button[title='play (in the browser)']")
         if not buttons.count():
             return None
         buttons.first.scroll_into_view_if_needed()
@@ -110,6 +112,13 @@ def measure(server, browser, name, counter: Path, seconds: float, settle: bool =
         time.sleep(seconds)
         sent1, frames1 = _count(counter), page.evaluate("() => window.__frames")
         buttons.first.click()
+        lines = counter.read_text().splitlines()[sent0:sent1] if counter.exists() else []
+        top = {}
+        for line in lines:
+            top[line] = top.get(line, 0) + 1
+        if top:
+            print(f"  {name}: sent while playing: " + "; ".join(f"{k} x{v}" for k, v in
+                                                             sorted(top.items(), key=lambda kv: -kv[1])[:4]))
         return (sent1 - sent0) / seconds, (frames1 - frames0) / seconds
     finally:
         context.close()
