@@ -5,8 +5,8 @@ headless Chromium. For each notebook: run all cells, press the first Play button
 recording, then for ``--seconds`` count
 
 - on the kernel side, comm messages sent to jupyter-threejs models (an IPython startup script
-  wraps ``ipywidgets.Widget._send``; goal 0 while playing), from the moment the kernel has been
-  quiet for 1.5 s after the click (the recording sends each changed widget once), and
+  wraps ``ipywidgets.Widget._send``; goal 0 while playing), from 1 s after the clip's "play"
+  message (the recording before it is silent, then sends each changed widget once), and
 - in the page, animation frames in which at least one WebGL draw call happened (the draw calls
   of every pythreejs canvas are hooked).
 
@@ -47,6 +47,8 @@ def _rotlib_play_hook():
     def _send(self, msg, buffers=None):
         if self._model_module == "jupyter-threejs":
             keys = ",".join(sorted(msg.get("state", {}))) or msg.get("content", {}).get("type", "")
+            if msg.get("method") == "custom":
+                keys = msg.get("content", {}).get("type", "")
             with open(path, "a") as f:
                 f.write(f"{self._model_name} {msg.get('method')} {keys}\n")
         return send(self, msg, buffers)
@@ -98,16 +100,15 @@ def measure(server, browser, name, counter: Path, seconds: float, settle: bool =
         buttons.first.scroll_into_view_if_needed()
         page.evaluate(FRAME_HOOK, PANEL)
         buttons.first.click()
-        # the recording and the clip's set-up send messages once (the final poses, track names, the
-        # clip): wait until the kernel has been quiet for 1.5 s, then count
-        quiet_since, last, deadline = time.monotonic(), _count(counter), time.monotonic() + 90
-        if not settle:  # Python-driven frames never go quiet: give the Play 2 s to start
-            deadline = time.monotonic() + 2.0
-        while time.monotonic() < deadline and time.monotonic() - quiet_since < 1.5:
+        # The recording is silent (every widget's sync is held), then flushes each changed widget
+        # once and starts the clip with a custom "play" message: count from 1 s after that message.
+        # (Python-driven frames start at once: give them 2 s.)
+        deadline = time.monotonic() + (120 if settle else 2)
+        while time.monotonic() < deadline:
+            if settle and counter.exists() and "AnimationActionModel custom play" in counter.read_text():
+                time.sleep(1.0)
+                break
             time.sleep(0.25)
-            now = _count(counter)
-            if now != last:
-                last, quiet_since = now, time.monotonic()
         sent0, frames0 = _count(counter), page.evaluate("() => window.__frames")
         time.sleep(seconds)
         sent1, frames1 = _count(counter), page.evaluate("() => window.__frames")
