@@ -262,9 +262,7 @@ def main(argv=None):
 
     tmp = Path(tempfile.mkdtemp(prefix="bench-slider-"))
     root = tmp / "notebooks"
-    root.mkdir()
-    for p in (REPO / "notebooks").glob("*.ipynb"):
-        shutil.copy(p, root / p.name)
+    shutil.copytree(REPO / "notebooks", root)  # with notebooks/data/
     nbformat.write(sample_notebook(), str(root / SAMPLE))
     ipython = tmp / "ipython"
     (ipython / "profile_default" / "startup").mkdir(parents=True)

@@ -56,9 +56,7 @@ def notebook_names():
 @pytest.fixture(scope="module")
 def lab(tmp_path_factory):
     root = tmp_path_factory.mktemp("lab") / "notebooks"
-    root.mkdir()
-    for p in NOTEBOOK_DIR.glob("*.ipynb"):
-        shutil.copy(p, root / p.name)
+    shutil.copytree(NOTEBOOK_DIR, root)  # with notebooks/data/ (11 reads its clip by relative path)
     nbformat.write(sample_notebook(), str(root / SAMPLE))
     nbformat.write(bare_light_notebook(), str(root / BARE))
     nbformat.write(animation_notebook(), str(root / ANIMATION))
