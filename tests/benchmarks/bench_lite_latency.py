@@ -72,14 +72,12 @@ s3 = ipywidgets.IntSlider(value=30, min=0, max=100, description="width")
 s3.observe(lambda ch: setattr(box, "width", 0.3 + ch["new"] / 100), names="value")
 ipywidgets.VBox([s3, preview])'''
 
-PAGE_HOOK = """([kind, sel]) => {
+PAGE_HOOK = """([kind, el]) => {
   window.__key = 0; window.__seen = 0;
   if (!window.__keyHooked) {
     document.addEventListener('keydown', e => { window.__key = performance.timeOrigin + e.timeStamp; window.__seen = 0; }, true);
     window.__keyHooked = true;
   }
-  const root = document.querySelectorAll(sel);
-  const el = root[root.length - 1];
   if (kind === 'echo') {
     const target = el.querySelector('.rl-echo');
     new MutationObserver(() => { if (window.__key && !window.__seen) window.__seen = performance.timeOrigin + performance.now(); })
@@ -101,7 +99,7 @@ PAGE_HOOK = """([kind, sel]) => {
 
 def measure(lite, cell, kind, samples):
     page = lite.page
-    page.evaluate(PAGE_HOOK, [kind, ".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Cell"])
+    page.evaluate(PAGE_HOOK, [kind, cell.element_handle()])  # the cell that shows the widgets
     handle = cell.locator(".noUi-handle").first
     handle.scroll_into_view_if_needed()
     handle.focus()
