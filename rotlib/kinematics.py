@@ -61,7 +61,7 @@ array([0.25, 2.4 , 0.  ])
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import reduce
 
 import numpy as np

@@ -16,5 +16,5 @@ rotlib`` does not load them.
 
 from ._core import (  # noqa: F401
     Feedback, Note, check_array, check_choice, check_function, check_rotation, diagnose, not_answered,
-    parse_number, parse_numbers, parse_scalar, predict, random_axis_angles, random_quaternions, solution_of, to_array,
+    parse_number, parse_numbers, parse_scalar, refuse_lab_answer, predict, random_axis_angles, random_quaternions, solution_of, to_array,
 )

@@ -339,6 +339,24 @@ def function_source(fn) -> str:
         return ""
 
 
+def refuse_lab_answer(fn, what: str, forbidden=(), passing: str = "it by name", placeholder=None):
+    """The checks every lab makes before running the student's function: ``Feedback`` to return, or ``None``.
+
+    The placeholder asks for an answer (``placeholder`` names it, default ``what``); a non-function is told
+    to pass the function itself (``passing``: "it by name", "euler_zyx itself"); a shortcut found in the
+    function's source by a ``forbidden`` ``(regex, message)`` pair gets that message.
+    """
+    if not_answered(fn):
+        return _placeholder_feedback(placeholder or what)
+    if not callable(fn):
+        return Feedback(False, f"expected a function (pass {passing}, without calling it), got {type(fn).__name__}.")
+    src = function_source(fn)
+    for token, message in forbidden:
+        if re.search(token, src):
+            return Feedback(False, message)
+    return None
+
+
 def check_function(fn, reference, inputs, what: str, wrong_impls=(), forbidden=(), hint="",
                    atol: float = 1e-6, up_to_sign: bool = False, key=None) -> Feedback:
     """Test the student's ``fn`` against ``reference`` on ``inputs`` (a list of argument tuples).
@@ -350,15 +368,9 @@ def check_function(fn, reference, inputs, what: str, wrong_impls=(), forbidden=(
     ``fn``'s source.
     """
     key = key or what
-    if not_answered(fn):
-        return _placeholder_feedback(what)
-    if not callable(fn):
-        return Feedback(False, f"expected a function (pass it by name, without calling it), got "
-                               f"{type(fn).__name__}.")
-    src = function_source(fn)
-    for token, message in forbidden:
-        if re.search(token, src):
-            return Feedback(False, message)
+    refused = refuse_lab_answer(fn, what, forbidden)
+    if refused is not None:
+        return refused
     inputs = list(inputs)
     for n, args in enumerate(inputs):
         args = args if isinstance(args, tuple) else (args,)

@@ -28,10 +28,8 @@ import numpy as np
 
 from ..euler import EULER_SEQUENCES, GimbalLockWarning, euler_singular_values, euler_to_matrix, matrix_to_euler
 from ..matrix import rot_x, rot_y, rot_z
-from ._core import (
-    Feedback, _placeholder_feedback, check_function, function_source, not_answered, parse_scalar, predict, right,
-    solution_of, to_array, wrong,
-)
+from ._core import (check_function, Feedback, not_answered, parse_scalar, _placeholder_feedback,
+    predict, refuse_lab_answer, right, solution_of, to_array, wrong)
 
 __all__ = [
     "solution",
@@ -289,20 +287,14 @@ def _silent(seq):
 def check_euler_zyx(fn) -> Feedback:
     """LAB: ``fn(R)`` returns (alpha, beta, gamma) in radians with R = R_z(alpha) R_y(beta) R_x(gamma) ("ZYX")."""
     what = "euler_zyx(R)"
-    if not_answered(fn):
-        return _placeholder_feedback(what)
-    if not callable(fn):
-        return Feedback(False, f"expected a function (pass euler_zyx itself, without calling it), got "
-                               f"{type(fn).__name__}.")
-    src = function_source(fn)
-    for pattern, message in [
+    refused = refuse_lab_answer(fn, what, [
         (r"matrix_to_euler|quat_to_euler|as_euler|scipy", "write the formulas yourself: rl.matrix_to_euler (or "
                                                           "scipy) is what this lab rebuilds."),
         (r"matrix_to_quat|matrix_to_axis_angle", "work on the entries of R directly (no detour through another "
                                                  "representation)."),
-    ]:
-        if re.search(pattern, src):
-            return Feedback(False, message)
+    ], passing="euler_zyx itself")
+    if refused is not None:
+        return refused
     wrong_impls = [
         (_naive_zyx, "at gimbal lock (cos β = 0) the entries your formulas for α and γ use are all 0, and "
                      "arctan2(0, 0) = 0 gives a triple that does not reproduce R. At the lock only α ∓ γ is "

@@ -20,8 +20,9 @@ import numpy as np
 from ..axis_angle import axis_angle_to_matrix, axis_angle_to_quat, quat_to_axis_angle
 from ..interpolation import axis_angle_interp, slerp
 from ..quaternion import quat_multiply
-from ._core import (Feedback, _placeholder_feedback, check_choice, check_function, function_source, not_answered,
-                    parse_scalar, predict, random_axis_angles, right, solution_of, to_array, wrong)
+from ._core import (check_choice, check_function, Feedback, not_answered, parse_scalar,
+    _placeholder_feedback, predict, random_axis_angles, refuse_lab_answer, right, solution_of,
+    to_array, wrong)
 
 __all__ = [
     "FIRST",
@@ -319,16 +320,10 @@ def lecture_interp_inputs():
 
 def check_lecture_interp(fn) -> Feedback:
     """Lab: ``fn(A1, theta1, A2, theta2, k)`` returns ``(A_k, theta_k)``: a unit axis and an angle (radians)."""
-    if not_answered(fn):
-        return _placeholder_feedback("your function lecture_interp (pass it by name)")
-    if not callable(fn):
-        return Feedback(False, f"expected a function (pass it by name, without calling it), got {type(fn).__name__}.")
-    import re
-
-    src = function_source(fn)
-    for token, message in _INTERP_FORBIDDEN:
-        if re.search(token, src):
-            return Feedback(False, message)
+    refused = refuse_lab_answer(fn, "lecture_interp", _INTERP_FORBIDDEN,
+                                placeholder="your function lecture_interp (pass it by name)")
+    if refused is not None:
+        return refused
 
     def as_pair(*args):
         return _pair(fn(*args))

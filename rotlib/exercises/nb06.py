@@ -362,7 +362,7 @@ def check_half_w(answer) -> Feedback:
     if bad is not None:
         return bad
     e = solution_half_w()
-    r, p = np.asarray(HALF_AXIS), np.asarray(P_HALF)
+    p = np.asarray(P_HALF)
     half, full = np.radians(HALF_ANGLE_DEG / 2), np.radians(HALF_ANGLE_DEG)
     hints = ["write q = [cos(θ/2), sin(θ/2) r] and q_p = [0, p]: the scalar part of a product is w1 w2 - v1 . v2.",
              "q q_p has w = -sin(θ/2) (r . p); q_p q^-1 = q_p [cos(θ/2), -sin(θ/2) r] has the opposite sign."]

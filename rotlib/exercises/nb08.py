@@ -15,15 +15,15 @@ No checker prints the expected answer; ``solution("name")`` shows it on request.
 
 from __future__ import annotations
 
-import re
 
 import numpy as np
 
 from ..axis_angle import axis_angle_to_quat
 from ..constraints import cone_angle, swing_twist, twist_angle, within_cone, within_twist
 from ..quaternion import quat_conjugate, quat_multiply
-from ._core import (parse_number, Feedback, _placeholder_feedback, check_array, check_choice, check_function, function_source,
-                    not_answered, predict, random_quaternions, right, solution_of, to_array, wrong)
+from ._core import (check_array, check_choice, check_function, Feedback, not_answered, parse_number,
+    _placeholder_feedback, predict, random_quaternions, refuse_lab_answer, right, solution_of,
+    to_array, wrong)
 
 __all__ = [
     "BONE", "BONE_EX", "Q_EX", "MAX_SWING", "TWIST_MIN", "TWIST_MAX",
@@ -66,7 +66,7 @@ def _close(a, b, tol=1e-4):
 # --- the cone formula for another bone ------------------------------------------------------
 
 def solution_swing_angle():
-    w, v = Q_EX[0], Q_EX[1:]
+    v = Q_EX[1:]
     p = v @ BONE_EX                                  # the component along the bone
     perp2 = v @ v - p * p                            # |v_perp|², the bone-x formula's y² + z²
     return float(np.arccos(1.0 - 2.0 * perp2))       # (1 - cos θ)/2 = |v_perp|²
@@ -124,7 +124,6 @@ def check_twist_angle(answer) -> Feedback:
         return bad
     expected = float(twist_angle(Q_EX, BONE_EX))
     w, x, y, z = Q_EX
-    p = float(Q_EX[1:] @ BONE_EX)
     if _close(a, expected):
         return right("ψ = 2 atan(q_axis / w) with q_axis = v·a: the ratio is the same for q and -q, so the sign of "
                      "Q_EX does not matter here.", key=key)
@@ -295,14 +294,12 @@ def check_swing_twist(fn) -> Feedback:
     """
     what = "your swing_twist(q, axis)"
     key = "nb08-swing-twist-lab"
-    if not_answered(fn):
-        return _placeholder_feedback(what)
-    if not callable(fn):
-        return Feedback(False, f"expected a function (pass it by name, without calling it), got {type(fn).__name__}.")
-    if re.search(r"\b(rl|rotlib|constraints)\s*\.\s*(swing_twist|twist_angle|cone_angle|clamp_\w+)\b",
-                 function_source(fn)):
-        return Feedback(False, "write the split with numpy and rl.quat_multiply / rl.quat_conjugate, without "
-                               "rotlib's swing_twist, twist_angle or cone_angle.")
+    refused = refuse_lab_answer(fn, what, [(
+        r"\b(rl|rotlib|constraints)\s*\.\s*(swing_twist|twist_angle|cone_angle|clamp_\w+)\b",
+        "write the split with numpy and rl.quat_multiply / rl.quat_conjugate, without rotlib's swing_twist, "
+        "twist_angle or cone_angle.")])
+    if refused is not None:
+        return refused
 
     inputs = swing_twist_inputs()
     broke = []                                      # the input where the student's function gave nan (or raised)

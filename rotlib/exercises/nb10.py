@@ -21,8 +21,8 @@ import re
 import numpy as np
 
 from ..matrix import rot_x, rot_y, rot_z
-from ._core import (Feedback, _placeholder_feedback, check_choice, function_source, normalize_choice,
-                    not_answered, predict, right, solution_of, to_array, wrong)
+from ._core import (check_choice, Feedback, normalize_choice, not_answered, _placeholder_feedback,
+    predict, refuse_lab_answer, right, solution_of, to_array, wrong)
 
 __all__ = [
     "REPRESENTATIONS", "GIMBAL_LOCK_OPTIONS", "SCHEMES", "JOBS",
@@ -180,15 +180,9 @@ def check_gram_schmidt_lab(fn) -> Feedback:
     hints = ["c1 = m1/|m1|; c2 = (m2 - (c1·m2) c1) normalized; c3 = c1 × c2.",
              "np.cross(c1, c2) gives a right-handed third column; np.column_stack([c1, c2, c3]) builds R.",
              "Compare with solution('gram_schmidt_lab') if you are stuck."]
-    if not_answered(fn):
-        return _placeholder_feedback(what)
-    if not callable(fn):
-        return Feedback(False, f"expected a function (pass gram_schmidt itself, without calling it), got "
-                               f"{type(fn).__name__}.")
-    src = function_source(fn)
-    for token, message in _GS_FORBIDDEN:
-        if re.search(token, src):
-            return Feedback(False, message)
+    refused = refuse_lab_answer(fn, what, _GS_FORBIDDEN, passing="gram_schmidt itself")
+    if refused is not None:
+        return refused
     inputs = gram_schmidt_lab_inputs()
     for i, (M,) in enumerate(inputs):
         where = f"input {i + 1} of {len(inputs)}, M = {np.round(M, 3).tolist()}"

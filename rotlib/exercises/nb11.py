@@ -25,8 +25,8 @@ from ..axis_angle import axis_angle_to_quat
 from ..bvh import fit_cone_twist, read_bvh
 from ..euler import GimbalLockWarning, euler_to_quat, quat_to_euler
 from ..quaternion import quat_multiply
-from ._core import (parse_number, Feedback, _placeholder_feedback, check_choice, check_function, not_answered, predict, right,
-                    solution_of, to_array, wrong)
+from ._core import (check_choice, check_function, Feedback, not_answered, parse_number,
+    _placeholder_feedback, predict, right, solution_of, wrong)
 
 __all__ = [
     "CLIP_PATH", "use_clip", "clip",

@@ -16,7 +16,6 @@ import re
 import numpy as np
 
 from ..axis_angle import axis_angle_to_quat
-from ..expmap import expmap_to_quat
 from ..quaternion import quat_multiply, quat_rotate
 from ._core import (Feedback, _placeholder_feedback, check_array, check_function, not_answered,
                     parse_numbers, predict, random_quaternions, right, solution_of, to_array, wrong)
