@@ -223,9 +223,8 @@ class PlayControl:
             self.play.playing = True
             return
         self.status.value = ""
-        self._baked.play(start=(slider_index := (self.slider.value - self.slider.min) // self.slider.step)
-                         * self.interval / 1000.0)
-        self._started_at = slider_index
+        frame_index = (self.slider.value - self.slider.min) // self.slider.step
+        self._baked.play(start=frame_index * self.interval / 1000.0)  # from the frame the slider shows
 
     def _on_button(self, change):
         self.button.icon = "pause" if change["new"] else "play"
