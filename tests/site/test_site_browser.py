@@ -46,7 +46,11 @@ def test_app_loads_with_the_index_notebook_and_no_failed_request(fresh, server, 
         assert tab.inner_text().strip() == nb
         lite.page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
     lite.page.wait_for_timeout(3000)  # let late requests (settings, translations, icons) land
-    assert net.own_errors() == []
+    # The root page replaces itself with the lab (window.location.replace): when that navigation
+    # starts before the root document's request has settled, Chromium reports the root request as
+    # aborted. That is the redirect working, not a failed resource; anything else still counts.
+    root_redirect = f"failed {server.base}: net::ERR_ABORTED"
+    assert [e for e in net.own_errors() if e != root_redirect] == []
     assert server.error_requests() == []
     assert navigation_noise(lite.page_errors) == []
 
