@@ -1,6 +1,7 @@
 """Fixtures for the tests of the built JupyterLite site.
 
-The site is built once per session (site/build.py into a temporary folder), served by
+The site is built once per session (site/build.py into a temporary folder; the deployable
+CDN configuration is unit-tested from the build's steps in tests/test_site_build.py), served by
 site/serve.py on a free port in 8100-8199, and driven in headless Debian Chromium.
 Without a full Pyodide distribution (env ROTLIB_PYODIDE_DIR) the site is built with
 ``--offline-test-pyodide``: the Pyodide core from npm plus the kernel's pure-Python wheels
@@ -30,14 +31,6 @@ def site(tmp_path_factory):
     extra = ["--pyodide-dir", str(full)] if full else ["--offline-test-pyodide"]
     summary = build_site(out, *extra)
     return SimpleNamespace(root=out, summary=summary, full=bool(full))
-
-
-@pytest.fixture(scope="session")
-def cdn_site(tmp_path_factory):
-    """The deployable site, exactly as `make site` builds it (Pyodide from the CDN)."""
-    out = tmp_path_factory.mktemp("cdn-site") / "_output"
-    summary = build_site(out)
-    return SimpleNamespace(root=out, summary=summary)
 
 
 @pytest.fixture(scope="session")

@@ -5,13 +5,18 @@ import io
 import importlib.metadata
 import json
 import re
+import sys
 import tarfile
 import zipfile
 from pathlib import Path
 
 import pytest
 
-from lite_support import NOTEBOOKS, REPO, build_site
+from lite_support import NOTEBOOKS, REPO
+
+sys.path.append(str(REPO / "site"))   # appended: site/build.py must not shadow PyPA's `build`
+import coursesite.pyodide  # noqa: E402
+import coursesite.startup  # noqa: E402
 
 KERNEL_PLUGIN = "@jupyterlite/pyodide-kernel-extension:kernel"
 CDN = "https://cdn.jsdelivr.net/pyodide/v{}/full/"
@@ -44,10 +49,9 @@ def pyodide_version():
     return PYODIDE_VERSION
 
 
-def test_deployable_build_ships_no_source_maps(site, cdn_site):
-    for root in (site.root, cdn_site.root):
-        maps = [str(p.relative_to(root)) for p in root.rglob("*.map")]
-        assert maps == [], f"source maps in {root}: {maps[:10]}"
+def test_the_build_ships_no_source_maps(site):
+    maps = [str(p.relative_to(site.root)) for p in site.root.rglob("*.map")]
+    assert maps == [], f"source maps in {site.root}: {maps[:10]}"
 
 
 def test_piplite_index_holds_rotlib_and_the_widget_wheels_at_pinned_versions(site):
@@ -117,42 +121,29 @@ def test_lock_preinstalls_the_lecture_packages_when_pyodide_starts(site):
         assert not packages & NEEDS_NUMPY
 
 
-def test_kernel_start_step_is_pyodides_stdlib_plus_our_sitecustomize(site, cdn_site):
-    """site/build.py's start-up step (no /api/drive request while the kernel starts): the
-    kernel loads the standard library of its own Pyodide version from the site, with one file
-    added, sitecustomize.py; nothing else of Pyodide's zip changes."""
-    build = _load_build_module()
-
-    for root in (site.root, cdn_site.root):
-        options = kernel_settings(root)["loadPyodideOptions"]
-        assert options["stdLibURL"] == "./static/pyodide-stdlib/python_stdlib.zip"
-        assert options["env"] == {"PYTHONSAFEPATH": "1"}
-        ours = root / "static" / "pyodide-stdlib" / "python_stdlib.zip"
-        with tarfile.open(build.npm_pyodide_tarball(pyodide_version(), REPO / "site" / ".cache")) as t:
-            original = zipfile.ZipFile(io.BytesIO(t.extractfile("package/python_stdlib.zip").read()))
-        with zipfile.ZipFile(ours) as z:
-            assert sorted(z.namelist()) == sorted(original.namelist() + ["sitecustomize.py"])
-            for name in original.namelist():
-                assert z.read(name) == original.read(name), name
-            text = z.read("sitecustomize.py").decode()
-        assert text == build.STARTUP_SITECUSTOMIZE
-        compile(text, "sitecustomize.py", "exec")
+def test_kernel_start_step_is_pyodides_stdlib_plus_our_sitecustomize(site):
+    """The start-up step (no /api/drive request while the kernel starts) as built: the kernel
+    loads the standard library of its own Pyodide version from the site, with one file added,
+    sitecustomize.py. (The deployable build's settings: tests/test_site_build.py.)"""
+    options = kernel_settings(site.root)["loadPyodideOptions"]
+    assert options["stdLibURL"] == "./static/pyodide-stdlib/python_stdlib.zip"
+    assert options["env"] == {"PYTHONSAFEPATH": "1"}
+    ours = site.root / "static" / "pyodide-stdlib" / "python_stdlib.zip"
+    original = zipfile.ZipFile(io.BytesIO(coursesite.pyodide.pyodide_stdlib_zip(
+        site.root / "static" / "pyodide", pyodide_version(), REPO / "site" / ".cache")))
+    with zipfile.ZipFile(ours) as z:
+        assert sorted(z.namelist()) == sorted(original.namelist() + ["sitecustomize.py"])
+        for name in original.namelist():
+            assert z.read(name) == original.read(name), name
+        assert z.read("sitecustomize.py").decode() == coursesite.startup.STARTUP_SITECUSTOMIZE
 
 
-def test_default_build_takes_pyodide_from_its_cdn_and_preloads_everything(cdn_site):
-    version = pyodide_version()
-    settings = kernel_settings(cdn_site.root)
-    # no pyodideUrl: the kernel's default, which is the CDN of the version it targets
-    assert settings.get("pyodideUrl", CDN.format(version) + "pyodide.mjs") == CDN.format(version) + "pyodide.mjs"
-    assert not (cdn_site.root / "static" / "pyodide").exists()
-    _, lock = lock_of(cdn_site.root)
-    assert lock["packages"]["numpy"]["file_name"].startswith(CDN.format(version))
-    assert lock["packages"]["numpy"]["version"] == importlib.metadata.version("numpy"), \
-        "the notebooks are tested with another numpy than the one Pyodide ships"
-    packages = set(settings["loadPyodideOptions"]["packages"])
-    assert LECTURE_PACKAGES <= packages
-    assert cdn_site.summary["not_preloaded"] == {}
-    assert settings["disablePyPIFallback"] is True
+def test_a_self_hosted_pyodide_is_served_from_the_site(site):
+    """The session site self-hosts Pyodide (static/pyodide): JupyterLite points the kernel there."""
+    assert kernel_settings(site.root)["pyodideUrl"] == "./static/pyodide/pyodide.mjs"
+    assert (site.root / "static" / "pyodide" / "pyodide.asm.wasm").is_file()
+    _, lock = lock_of(site.root)
+    assert lock["packages"]["ipython"]["file_name"].startswith("../pyodide/")
 
 
 def test_widget_and_threejs_extensions_are_in_the_build(site):
@@ -185,42 +176,7 @@ def test_root_page_opens_the_index_notebook_in_jupyterlab(site):
         assert (site.root / app / "index.html").is_file(), f"the {app} interface is missing"
 
 
-def test_self_hosted_pyodide_from_a_tarball(site, tmp_path):
-    """--pyodide-tarball puts the distribution under static/pyodide and points the kernel there."""
-    source = Path(site.root / "static" / "pyodide")
-    if not source.is_dir():
-        pytest.skip("the session site does not self-host Pyodide")
-    tarball = tmp_path / "pyodide-test.tar.gz"
-    with tarfile.open(tarball, "w:gz", compresslevel=1) as t:
-        t.add(source, arcname="pyodide")
-    out = tmp_path / "_output"
-    build_site(out, "--pyodide-tarball", str(tarball))
-    assert kernel_settings(out)["pyodideUrl"] == "./static/pyodide/pyodide.mjs"
-    assert (out / "static" / "pyodide" / "pyodide.asm.wasm").is_file()
-    _, lock = lock_of(out)
-    assert lock["packages"]["ipython"]["file_name"].startswith("../pyodide/")
-
-
-def test_build_refuses_a_pyodide_of_another_version(tmp_path):
-    fake = tmp_path / "pyodide"
-    fake.mkdir()
-    (fake / "pyodide.mjs").write_text('var Y="0.1.0";')
-    (fake / "pyodide-lock.json").write_text('{"info": {}, "packages": {}}')
-    with pytest.raises(RuntimeError, match=r"version 0\.1\.0.*targets"):
-        build_site(tmp_path / "_output", "--pyodide-dir", str(fake))
-
-
 # --- issue 12 part 5: no Node.js needed to build the site --------------------------
-
-def _load_build_module():
-    """site/build.py by path (a folder named `site` cannot be imported as a package)."""
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("rotlib_site_build", REPO / "site" / "build.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
 
 def _registry_from_npm():
     import shutil
@@ -232,7 +188,7 @@ def _registry_from_npm():
 
 
 def test_pyodide_npm_package_is_fetched_without_npm_and_checked_against_its_integrity(tmp_path, monkeypatch):
-    build = _load_build_module()
+    build = coursesite.pyodide
     monkeypatch.setenv("NPM_CONFIG_REGISTRY", _registry_from_npm())
     real_which = build.shutil.which
     monkeypatch.setattr(build.shutil, "which", lambda name: None if name == "npm" else real_which(name))
@@ -244,7 +200,7 @@ def test_pyodide_npm_package_is_fetched_without_npm_and_checked_against_its_inte
 
 
 def test_a_tampered_pyodide_tarball_is_refetched_and_a_wrong_pin_is_refused(tmp_path, monkeypatch):
-    build = _load_build_module()
+    build = coursesite.pyodide
     monkeypatch.setenv("NPM_CONFIG_REGISTRY", _registry_from_npm())
     real_which = build.shutil.which
     monkeypatch.setattr(build.shutil, "which", lambda name: None if name == "npm" else real_which(name))
@@ -261,7 +217,7 @@ def test_a_tampered_pyodide_tarball_is_refetched_and_a_wrong_pin_is_refused(tmp_
 
 
 def test_without_npm_or_a_registry_the_build_says_what_to_do(tmp_path, monkeypatch):
-    build = _load_build_module()
+    build = coursesite.pyodide
     for var in ("NPM_CONFIG_REGISTRY", "npm_config_registry"):
         monkeypatch.delenv(var, raising=False)
     monkeypatch.setenv("HOME", str(tmp_path))
