@@ -83,9 +83,15 @@ def test_a_drifted_matrix_is_converted_as_its_nearest_rotation_like_scipy(batche
     q = rl.matrix_to_quat(np.stack([Rd, Rd])) [0] if batched else rl.matrix_to_quat(Rd)
     assert rl.angular_distance(q, nearest) < 1e-12
     assert rl.angular_distance(q, scipy_q) < 1e-12
-    for conv in (rl.matrix_to_axis_angle, rl.matrix_to_expmap):
-        out = conv(np.stack([Rd, Rd]))[0] if batched and conv is rl.matrix_to_expmap else conv(Rd)
-        assert out is not None
+    # the conversions through matrix_to_quat give the nearest rotation's axis-angle and rotation vector too
+    Rn = rl.orthonormalize(Rd)
+    axis, angle = rl.matrix_to_axis_angle(np.stack([Rd, Rd]) if batched else Rd)
+    axis_n, angle_n = rl.matrix_to_axis_angle(Rn)
+    np.testing.assert_allclose(np.reshape(axis, (-1, 3)), np.broadcast_to(axis_n, (2 if batched else 1, 3)), atol=1e-12)
+    np.testing.assert_allclose(angle, angle_n, atol=1e-12)
+    v = rl.matrix_to_expmap(np.stack([Rd, Rd]) if batched else Rd)
+    np.testing.assert_allclose(np.reshape(v, (-1, 3)), np.broadcast_to(rl.matrix_to_expmap(Rn), (2 if batched else 1, 3)),
+                               atol=1e-12)
 
 
 def test_a_drifted_matrix_gives_euler_angles_of_its_nearest_rotation():
