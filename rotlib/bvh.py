@@ -73,7 +73,7 @@ import warnings
 import numpy as np
 
 from ._validation import check_euler_seq, check_quat, check_shape, check_vector
-from .chain import ConeTwistLimit, Joint, KinematicChain
+from .kinematics import ConeTwistLimit, Joint, KinematicChain
 from .constraints import clamp_swing_twist, cone_angle, twist_angle
 from .euler import GimbalLockWarning, euler_to_quat, quat_to_euler
 from .interpolation import nlerp, slerp
