@@ -204,15 +204,18 @@ def test_matrix_to_euler_ranges_and_roundtrip_for_all_24_sequences(seq):
         assert np.all(np.abs(ang[:, 1]) <= PI / 2)
     else:
         assert np.all((ang[:, 1] >= 0) & (ang[:, 1] <= PI))
-    assert_rot_close(rotlib.euler_to_matrix(ang, seq), R, atol=1e-12)
-    # the same angles as scipy (which uses the same ranges), away from lock
-    assert np.allclose(ang, Rotation.from_matrix(R).as_euler(seq), atol=1e-9)
+    assert_rot_close(rotlib.euler_to_matrix(ang, seq), R, atol=1e-14)
+    # the same angles as scipy (which uses the same ranges), away from lock; from quaternions too
+    np.testing.assert_allclose(ang, Rotation.from_matrix(R).as_euler(seq), atol=1e-12)
+    np.testing.assert_allclose(rotlib.quat_to_euler(rotlib.matrix_to_quat(R), seq), ang, atol=1e-12)
 
 
 @pytest.mark.parametrize("seq", ALL_SEQS)
 def test_euler_to_matrix_is_scipys_from_euler_for_all_24_sequences(seq):
     ang = RNG.uniform(-PI, PI, (50, 3))
-    assert_rot_close(rotlib.euler_to_matrix(ang, seq), Rotation.from_euler(seq, ang).as_matrix(), atol=1e-13)
+    ref = Rotation.from_euler(seq, ang).as_matrix()
+    assert_rot_close(rotlib.euler_to_matrix(ang, seq), ref, atol=1e-14)
+    assert_rot_close(rotlib.euler_to_matrix(ang.reshape(5, 10, 3), seq), ref.reshape(5, 10, 3, 3), atol=1e-14)
     assert_rot_close(rotlib.euler_to_matrix(ang[0], seq), Rotation.from_euler(seq, ang[0]).as_matrix(), atol=1e-13)
     assert_quat_close(rotlib.euler_to_quat(ang, seq), Rotation.from_euler(seq, ang).as_quat()[:, [3, 0, 1, 2]], atol=1e-13)
 
@@ -234,6 +237,12 @@ def test_lecture_identity_fixed_xyz_equals_moving_zyx_in_reverse_order():
     lhs = rotlib.rot_z(d(90)) @ rotlib.rot_y(d(60)) @ rotlib.rot_x(d(30))
     assert_rot_close(rotlib.euler_to_matrix(d([30, 60, 90]), "xyz"), lhs, atol=1e-15)
     assert_rot_close(rotlib.euler_to_matrix(d([90, 60, 30]), "ZYX"), lhs, atol=1e-15)
+    assert_rot_close(lhs, Rotation.from_euler("xyz", [30, 60, 90], degrees=True).as_matrix(), atol=1e-15)
+    # and in general: any sequence reversed with reversed angles, lower <-> upper case
+    ang = RNG.uniform(-PI, PI, (20, 3))
+    for seq in ALL_SEQS:
+        assert_rot_close(rotlib.euler_to_matrix(ang, seq), rotlib.euler_to_matrix(ang[:, ::-1], seq[::-1].swapcase()),
+                         atol=1e-14)
 
 
 def test_gimbal_lock_warning_is_a_user_warning_subclass():
@@ -245,18 +254,25 @@ def _lock_values(seq):
 
 
 @pytest.mark.parametrize("seq", ALL_SEQS)
-def test_matrix_to_euler_at_gimbal_lock_warns_zeroes_third_angle_and_reproduces_r(seq):
+def test_matrix_to_euler_at_gimbal_lock_warns_once_zeroes_third_angle_and_reproduces_r(seq):
     for b in _lock_values(seq):
         ang = np.array([0.7, b, -0.4])
         R = rotlib.euler_to_matrix(ang, seq)
-        for inp in (R, R[None].repeat(3, 0)):
-            with pytest.warns(rotlib.GimbalLockWarning):
+        batch = rotlib.euler_to_matrix([[0.7, b, -0.4], [-2.0, b, 0.5], [3.0, b, 3.0]], seq)
+        for inp in (R, batch):
+            with pytest.warns(rotlib.GimbalLockWarning) as record:
                 out = rotlib.matrix_to_euler(inp, seq)
+            assert len([w for w in record if issubclass(w.category, rotlib.GimbalLockWarning)]) == 1  # once per call
             out = np.reshape(out, (-1, 3))
             assert np.all(out[:, 2] == 0.0), out
-            assert np.allclose(out[:, 1], b, atol=1e-7)
+            np.testing.assert_allclose(out[:, 1], b, atol=1e-12)
             assert _in_first_third_range(out[:, 0])
-            assert_rot_close(rotlib.euler_to_matrix(out, seq), np.broadcast_to(R, (len(out), 3, 3)), atol=1e-12)
+            assert_rot_close(rotlib.euler_to_matrix(out, seq), np.reshape(inp, (-1, 3, 3)), atol=1e-14)
+            # scipy makes the same choice (third angle 0) and so gets the same angles
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                ref = Rotation.from_matrix(np.reshape(inp, (-1, 3, 3))).as_euler(seq)
+            np.testing.assert_allclose(np.cos(out - ref), 1.0, atol=1e-12)
         q = rotlib.matrix_to_quat(R)
         with pytest.warns(rotlib.GimbalLockWarning):
             outq = rotlib.quat_to_euler(q, seq)
@@ -278,21 +294,23 @@ def test_euler_quaternion_conversions_roundtrip_and_return_w_nonnegative(seq):
 def _angular_velocity_world(seq, ang, rates, h=1e-6):
     R = lambda a: rotlib.euler_to_matrix(a, seq)  # noqa: E731
     dR = (R(ang + h * rates) - R(ang - h * rates)) / (2 * h)
-    W = dR @ R(ang).T
+    W = dR @ R(ang).T  # dR/dt R^T = [omega]_x
+    assert np.abs(W + W.T).max() < 1e-8  # skew-symmetric
     return np.array([W[2, 1], W[0, 2], W[1, 0]])
 
 
 @pytest.mark.parametrize("seq", ALL_SEQS)
 def test_euler_jacobian_maps_angle_rates_to_world_angular_velocity(seq):
     for _ in range(5):
-        ang = RNG.uniform(-1.2, 1.2, 3)
-        if seq in PROPER:
-            ang[1] = RNG.uniform(0.3, 2.8)
-        rates = RNG.standard_normal(3)
+        ang = RNG.uniform(-PI, PI, 3)
         J = rotlib.euler_jacobian(ang, seq)
         assert J.shape == (3, 3)
-        assert np.allclose(J @ rates, _angular_velocity_world(seq, ang, rates), atol=1e-7)
-    assert rotlib.euler_jacobian(RNG.uniform(-1, 1, (4, 2, 3)), seq).shape == (4, 2, 3, 3)
+        for rates in [*np.eye(3), RNG.standard_normal(3)]:
+            np.testing.assert_allclose(J @ rates, _angular_velocity_world(seq, ang, rates), atol=1e-8)
+    batch = RNG.uniform(-PI, PI, (4, 2, 3))
+    Jb = rotlib.euler_jacobian(batch, seq)
+    assert Jb.shape == (4, 2, 3, 3)
+    np.testing.assert_allclose(Jb[1, 1], rotlib.euler_jacobian(batch[1, 1], seq), atol=1e-15)
 
 
 @pytest.mark.parametrize("seq", ALL_SEQS)
@@ -308,8 +326,13 @@ def test_euler_singular_values_lose_one_dof_as_middle_angle_nears_lock(seq):
     assert np.all(np.diff(smallest) < 0)  # falls monotonically toward lock
     assert smallest[-1] < 1e-12
     assert np.all(sv[:, 0] >= 1 - 1e-12)  # unit columns: the largest stays >= 1
+    # |det J| = |cos b| (Tait-Bryan) or |sin b| (proper), the product of the singular values
+    expected = np.abs(np.sin(mids)) if seq in PROPER else np.abs(np.cos(mids))
+    np.testing.assert_allclose(np.prod(sv, axis=-1), expected, atol=1e-14)
     far = PI / 2 if seq in PROPER else 0.0  # farthest from lock the columns are orthonormal
-    assert np.allclose(rotlib.euler_singular_values([0.3, far, -0.2], seq), 1.0, atol=1e-14)
+    single = rotlib.euler_singular_values([0.3, far, -0.2], seq)
+    assert single.shape == (3,)
+    assert np.allclose(single, 1.0, atol=1e-14)
 
 
 # ============================================================================ axis-angle, quaternions, expmap
@@ -1221,6 +1244,10 @@ BAD_SEQS = {
     "four letters": ("xyzx", r"3 letters"),
     "mixed case": ("xYz", r"mixed case"),
     "mixed case proper": ("ZxZ", r"mixed case"),
+    "empty": ("", r"3 letters"),
+    "unknown letters": ("abc", r"letters from 'xyz'"),
+    "letter twice at the end": ("xyy", r"twice in a row"),
+    "mixed case, first upper": ("Xyz", r"mixed case"),
     "not a string": (123, r"3 letters"),
     "None": (None, r"3 letters"),
 }
