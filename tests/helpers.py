@@ -92,3 +92,33 @@ def assert_no_leak(feedback, expected, msg: str = "") -> None:
             continue
         hit = _renderings(v) & numbers
         assert not hit, f"the feedback shows the expected value {v} as {sorted(hit)}: {text!r} {msg}"
+
+
+# ---------------------------------------------------------------------- inputs and independent references
+
+
+def random_quats(n: int, rng=None) -> np.ndarray:
+    """``n`` random unit quaternions (n, 4), normalized Gaussians (uniform on S^3); ``rng`` a Generator or a seed."""
+    q = np.random.default_rng(rng).standard_normal((n, 4))
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def scipy_quats(n: int, seed) -> np.ndarray:
+    """``n`` uniformly random unit quaternions from scipy (an independent sampler), scalar first."""
+    from scipy.spatial.transform import Rotation
+
+    return Rotation.random(n, random_state=seed).as_quat(scalar_first=True)
+
+
+def scipy_matrix(q) -> np.ndarray:
+    """scipy's rotation matrix of the scalar-first quaternions ``q`` (..., 4): the independent oracle."""
+    from scipy.spatial.transform import Rotation
+
+    q = np.asarray(q, dtype=float)
+    return Rotation.from_quat(q.reshape(-1, 4), scalar_first=True).as_matrix().reshape(q.shape[:-1] + (3, 3))
+
+
+def hat(v) -> np.ndarray:
+    """The cross-product matrix ``[v]_x`` of one 3-vector: ``hat(v) @ p == np.cross(v, p)``."""
+    x, y, z = v
+    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])

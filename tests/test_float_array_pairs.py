@@ -19,17 +19,13 @@ import numpy as np
 import pytest
 
 import rotlib as rl
+from helpers import random_quats
 
 PI = math.pi
 RNG = np.random.default_rng(88)
 N_RANDOM = 25
 SMALL = 1e-4  # the exponential map's series threshold (rotlib._kernels.SMALL_ANGLE)
 SEQS = rl.EULER_SEQUENCES
-
-
-def _quats(n):
-    q = RNG.standard_normal((n, 4))
-    return q / np.linalg.norm(q, axis=-1, keepdims=True)
 
 
 EDGE_QUATS = [
@@ -39,7 +35,7 @@ EDGE_QUATS = [
 
 
 def quats():
-    return np.concatenate([np.array(EDGE_QUATS, dtype=float), _quats(N_RANDOM)])
+    return np.concatenate([np.array(EDGE_QUATS, dtype=float), random_quats(N_RANDOM, RNG)])
 
 
 def angles():
@@ -59,7 +55,7 @@ def rotvecs():
 
 def matrices():
     edge = [np.eye(3), np.diag([1.0, -1, -1]), np.diag([-1.0, 1, -1]), np.diag([-1.0, -1, 1]), rl.rot_x(PI / 2)]
-    return np.concatenate([np.array(edge), rl.quat_to_matrix(_quats(N_RANDOM))])
+    return np.concatenate([np.array(edge), rl.quat_to_matrix(random_quats(N_RANDOM, RNG))])
 
 
 def euler_angles(seq):
@@ -72,7 +68,7 @@ def euler_angles(seq):
 def slerp_inputs(shortest):
     q0 = quats()
     n = len(q0)
-    q1 = _quats(n)
+    q1 = random_quats(n, RNG)
     q1[0] = q0[0]                                                       # equal
     q1[1] = rl.quat_multiply(q0[1], rl.axis_angle_to_quat([1, 0, 0], 1e-9))   # nearly equal (series)
     q1[2] = -q0[2]                                                      # antipodal

@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation, Slerp
 
-from helpers import assert_is_rotation, assert_quat_close, assert_rot_close
+from helpers import assert_is_rotation, assert_quat_close, assert_rot_close, scipy_quats
 
 import rotlib
 from rotlib import (
@@ -28,10 +28,6 @@ from rotlib import (
 RNG = np.random.default_rng(7)
 
 
-def _random_quats(n, seed):
-    return Rotation.random(n, random_state=seed).as_quat(scalar_first=True)
-
-
 def _angle_between(qa, qb):
     """Rotation angle between quaternions, computed independently with scipy."""
     ra = Rotation.from_quat(np.asarray(qa), scalar_first=True)
@@ -44,7 +40,7 @@ def test_interpolation_methods_tuple():
 
 
 def test_slerp_matches_scipy():
-    q = _random_quats(2, 11)
+    q = scipy_quats(2, 11)
     t = np.linspace(0, 1, 21)
     ref = Slerp([0, 1], Rotation.from_quat(q, scalar_first=True))(t).as_quat(scalar_first=True)
     assert_quat_close(slerp(q[0], q[1], t), ref, atol=1e-14)
@@ -67,7 +63,7 @@ def test_nlerp_and_quat_lerp_have_uneven_angular_velocity():
 
 
 def test_slerp_endpoints_are_exact():
-    q0, q1 = _random_quats(2, 3)
+    q0, q1 = scipy_quats(2, 3)
     q1 = q1 if np.dot(q0, q1) >= 0 else -q1
     np.testing.assert_allclose(slerp(q0, q1, 0.0), q0, atol=1e-15)
     np.testing.assert_allclose(slerp(q0, q1, 1.0), q1, atol=1e-15)
@@ -89,7 +85,7 @@ def test_slerp_takes_the_short_arc_for_antipodal_input():
 
 
 def test_slerp_of_q_and_minus_q_is_identity_short_and_full_turn_long():
-    q = _random_quats(1, 9)[0]
+    q = scipy_quats(1, 9)[0]
     qs = slerp(q, -q, np.linspace(0, 1, 5))
     assert_quat_close(qs, np.broadcast_to(q, qs.shape), atol=1e-15)
     full = slerp(q, -q, np.linspace(0, 1, 5), shortest=False)
@@ -122,14 +118,14 @@ def test_slerp_extrapolates_outside_unit_interval():
 
 
 def test_slerp_normalizes_non_unit_input_and_is_unit():
-    q0, q1 = _random_quats(2, 4)
+    q0, q1 = scipy_quats(2, 4)
     np.testing.assert_allclose(slerp(3 * q0, 0.5 * q1, 0.37), slerp(q0, q1, 0.37), atol=1e-15)
-    qs = slerp(_random_quats(100, 1), _random_quats(100, 2), RNG.uniform(-1, 2, 100))
+    qs = slerp(scipy_quats(100, 1), scipy_quats(100, 2), RNG.uniform(-1, 2, 100))
     np.testing.assert_allclose(np.linalg.norm(qs, axis=-1), 1, atol=1e-15)
 
 
 def test_t_broadcasting_rule():
-    qa, qb = _random_quats(3, 1), _random_quats(3, 2)
+    qa, qb = scipy_quats(3, 1), scipy_quats(3, 2)
     t = np.linspace(0, 1, 5)
     assert slerp(qa[0], qb[0], t).shape == (5, 4)  # one pair, many t
     assert slerp(qa, qb, 0.5).shape == (3, 4)  # many pairs, one t
@@ -290,7 +286,7 @@ def test_interpolate_bad_input():
 )
 @settings(max_examples=150, deadline=None)
 def test_slerp_property_angle_is_linear_in_t(seed, t1, t2):
-    q0, q1 = _random_quats(2, seed)
+    q0, q1 = scipy_quats(2, seed)
     total = _angle_between(q0, q1)
     d = _angle_between(slerp(q0, q1, t1), slerp(q0, q1, t2))
     assert abs(d - abs(t1 - t2) * total) < 1e-10

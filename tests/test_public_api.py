@@ -18,7 +18,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from helpers import assert_is_rotation, assert_quat_close, assert_rot_close
+from helpers import assert_is_rotation, assert_quat_close, assert_rot_close, hat, random_quats, scipy_matrix
 
 import rotlib
 
@@ -30,21 +30,6 @@ TAIT_BRYAN = tuple(s for s in ALL_SEQS if s[0].lower() != s[2].lower())
 PROPER = tuple(s for s in ALL_SEQS if s[0].lower() == s[2].lower())
 E = np.eye(3)
 X, Y, Z = E
-
-
-def _rand_quats(n, rng=RNG):
-    q = rng.standard_normal((n, 4))
-    return q / np.linalg.norm(q, axis=-1, keepdims=True)
-
-
-def _scipy_matrix(q):
-    q = np.asarray(q, dtype=float)
-    return Rotation.from_quat(q[..., [1, 2, 3, 0]]).as_matrix()
-
-
-def _hat(v):
-    x, y, z = v
-    return np.array([[0, -z, y], [z, 0, -x], [-y, x, 0]])
 
 
 def _lecture_rx(t):
@@ -135,7 +120,7 @@ def test_rot_z_90_maps_x_to_y_active_column_vector_convention():
 
 
 def test_orthonormalize_returns_the_nearest_rotation_and_orthonormality_error_measures_the_defect():
-    R = rotlib.quat_to_matrix(_rand_quats(5))
+    R = rotlib.quat_to_matrix(random_quats(5, RNG))
     M = R + 1e-3 * RNG.standard_normal((5, 3, 3))
     assert np.all(rotlib.orthonormality_error(M) > 1e-5)
     P = rotlib.orthonormalize(M)
@@ -145,7 +130,7 @@ def test_orthonormalize_returns_the_nearest_rotation_and_orthonormality_error_me
     # nearest: no other rotation among random perturbations of P is closer in Frobenius norm
     for k in range(5):
         d0 = np.linalg.norm(M[k] - P[k])
-        for q in _rand_quats(20) * [1, 1e-2, 1e-2, 1e-2] + [1, 0, 0, 0]:
+        for q in random_quats(20, RNG) * [1, 1e-2, 1e-2, 1e-2] + [1, 0, 0, 0]:
             assert np.linalg.norm(M[k] - P[k] @ rotlib.quat_to_matrix(q)) >= d0 - 1e-12
 
 
@@ -159,7 +144,7 @@ def test_translation_scaling_homogeneous_are_4x4_and_broadcast():
     assert np.array_equal(rotlib.scaling([2, 3, 4]), np.diag([2.0, 3, 4, 1]))
     assert np.array_equal(rotlib.scaling(2.0), np.diag([2.0, 2, 2, 1]))
     assert rotlib.scaling(RNG.uniform(1, 2, (7, 3))).shape == (7, 4, 4)
-    R = rotlib.quat_to_matrix(_rand_quats(5))
+    R = rotlib.quat_to_matrix(random_quats(5, RNG))
     H = rotlib.homogeneous(R, t)
     assert H.shape == (2, 5, 4, 4)
     assert np.array_equal(H[..., :3, :3], np.broadcast_to(R, (2, 5, 3, 3)))
@@ -169,7 +154,7 @@ def test_translation_scaling_homogeneous_are_4x4_and_broadcast():
 
 
 def test_transform_points_applies_rotation_then_translation_to_batches_of_points():
-    R = rotlib.quat_to_matrix(_rand_quats(1))[0]
+    R = rotlib.quat_to_matrix(random_quats(1, RNG))[0]
     t = np.array([1.0, -2.0, 0.5])
     p = RNG.standard_normal((4, 6, 3))
     out = rotlib.transform_points(rotlib.homogeneous(R, t), p)
@@ -185,7 +170,7 @@ def test_transform_points_applies_rotation_then_translation_to_batches_of_points
 # ============================================================================ Euler angles
 
 def _random_matrices(n=200):
-    return rotlib.quat_to_matrix(_rand_quats(n))
+    return rotlib.quat_to_matrix(random_quats(n, RNG))
 
 
 def _in_first_third_range(a):
@@ -338,7 +323,7 @@ def test_euler_singular_values_lose_one_dof_as_middle_angle_nears_lock(seq):
 # ============================================================================ axis-angle, quaternions, expmap
 
 def test_matrix_to_axis_angle_angle_in_0_pi_unit_axis_and_reproduces_r():
-    q = np.concatenate([_rand_quats(300), [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, 1], [0, 0.6, 0.8, 0], [1e-9, 1, 0, 0]]])
+    q = np.concatenate([random_quats(300, RNG), [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, 1], [0, 0.6, 0.8, 0], [1e-9, 1, 0, 0]]])
     q /= np.linalg.norm(q, axis=-1, keepdims=True)
     R = rotlib.quat_to_matrix(q)
     axis, angle = rotlib.matrix_to_axis_angle(R)
@@ -356,7 +341,7 @@ def test_axis_angle_to_matrix_is_rodrigues_and_axis_is_normalized():
         r = RNG.standard_normal(3)
         th = RNG.uniform(-7, 7)
         u = r / np.linalg.norm(r)
-        K = _hat(u)
+        K = hat(u)
         ref = np.eye(3) + math.sin(th) * K + (1 - math.cos(th)) * K @ K
         assert_rot_close(rotlib.axis_angle_to_matrix(r, th), ref, atol=1e-14)
         assert_rot_close(rotlib.axis_angle_to_matrix(5 * r, th), ref, atol=1e-14)
@@ -368,7 +353,7 @@ def test_axis_angle_to_matrix_is_rodrigues_and_axis_is_normalized():
 
 
 def test_quat_to_axis_angle_angle_in_0_pi_for_both_signs():
-    q = _rand_quats(200)
+    q = random_quats(200, RNG)
     for s in (q, -q):
         axis, angle = rotlib.quat_to_axis_angle(s)
         assert np.all((angle >= 0) & (angle <= PI))
@@ -391,7 +376,7 @@ CONVERSIONS_TO_QUAT = {
 @pytest.mark.parametrize("name", CONVERSIONS_TO_QUAT)
 def test_conversions_to_quaternions_return_the_canonical_sign_w_nonnegative(name):
     f = CONVERSIONS_TO_QUAT[name]
-    q = np.concatenate([_rand_quats(100), [[0, 1, 0, 0], [0, 0, -1, 0], [-1, 0, 0, 0], [-0.1, 0.9, 0.3, 0.3]]])
+    q = np.concatenate([random_quats(100, RNG), [[0, 1, 0, 0], [0, 0, -1, 0], [-1, 0, 0, 0], [-0.1, 0.9, 0.3, 0.3]]])
     q /= np.linalg.norm(q, axis=-1, keepdims=True)
     qs = np.concatenate([q, -q])
     with warnings.catch_warnings():
@@ -405,7 +390,7 @@ def test_conversions_to_quaternions_return_the_canonical_sign_w_nonnegative(name
 
 def test_random_quat_and_quat_mean_and_from_axis_angle_return_w_nonnegative():
     assert np.all(rotlib.random_quat(1000, rng=5)[:, 0] >= 0)
-    assert rotlib.quat_mean(-_rand_quats(5))[0] >= 0
+    assert rotlib.quat_mean(-random_quats(5, RNG))[0] >= 0
     assert rotlib.Quaternion.from_axis_angle([0, 0, 1], 3 * PI / 2).w >= 0
 
 
@@ -425,7 +410,7 @@ def test_quat_multiply_is_the_hamilton_product_and_composes_first_q1_then_q2():
     assert np.array_equal(rotlib.quat_multiply([0, 1, 0, 0], [0, 0, 1, 0]), [0, 0, 0, 1.0])  # ij = k
     assert np.array_equal(rotlib.quat_multiply([0, 0, 1, 0], [0, 1, 0, 0]), [0, 0, 0, -1.0])  # ji = -k
     assert np.array_equal(rotlib.quat_multiply([0, 1, 0, 0], [0, 1, 0, 0]), [-1, 0, 0, 0.0])  # i^2 = -1
-    q1, q2 = _rand_quats(30), _rand_quats(30)
+    q1, q2 = random_quats(30, RNG), random_quats(30, RNG)
     assert_rot_close(rotlib.quat_to_matrix(rotlib.quat_multiply(q2, q1)),
                      rotlib.quat_to_matrix(q2) @ rotlib.quat_to_matrix(q1), atol=1e-13)
     ref = (Rotation.from_quat(q2[:, [1, 2, 3, 0]]) * Rotation.from_quat(q1[:, [1, 2, 3, 0]])).as_quat()[:, [3, 0, 1, 2]]
@@ -445,21 +430,21 @@ def test_quat_conjugate_normalize_identity_canonical_do_what_they_say():
 
 
 def test_quat_rotate_and_quat_to_matrix_agree_with_the_sandwich_product_and_scipy():
-    q = _rand_quats(40)
+    q = random_quats(40, RNG)
     v = RNG.standard_normal((40, 3))
     sandwich = rotlib.quat_multiply(rotlib.quat_multiply(q, np.concatenate([np.zeros((40, 1)), v], -1)),
                                     rotlib.quat_inverse(q))
     assert np.allclose(sandwich[:, 0], 0, atol=1e-14)
     assert np.allclose(rotlib.quat_rotate(q, v), sandwich[:, 1:], atol=1e-14)
     R = rotlib.quat_to_matrix(q)
-    assert_rot_close(R, _scipy_matrix(q), atol=1e-14)
+    assert_rot_close(R, scipy_matrix(q), atol=1e-14)
     assert np.allclose(np.einsum("nij,nj->ni", R, v), rotlib.quat_rotate(q, v), atol=1e-14)
     assert np.allclose(rotlib.quat_rotate(q[0], v), v @ R[0].T, atol=1e-14)  # one q, many v
     assert np.allclose(rotlib.quat_rotate(q[5], v[5]), R[5] @ v[5], atol=1e-15)  # single path
 
 
 def test_non_unit_quaternions_are_normalized_where_a_rotation_is_meant():
-    q = _rand_quats(20)
+    q = random_quats(20, RNG)
     s = RNG.uniform(0.01, 100, (20, 1))
     v = RNG.standard_normal((20, 3))
     assert_rot_close(rotlib.quat_to_matrix(s * q), rotlib.quat_to_matrix(q), atol=1e-13)
@@ -489,7 +474,7 @@ def test_property_quaternion_identities_hold_for_any_rotations(a, b):
 
 
 def test_quat_to_expmap_lies_in_the_ball_of_radius_pi_and_inverts_expmap_to_quat():
-    q = np.concatenate([_rand_quats(500), -_rand_quats(500), [[0, 1, 0, 0], [0, 0, 0, -1], [-1e-17, 0, 1, 0]]])
+    q = np.concatenate([random_quats(500, RNG), -random_quats(500, RNG), [[0, 1, 0, 0], [0, 0, 0, -1], [-1e-17, 0, 1, 0]]])
     v = rotlib.quat_to_expmap(q)
     assert np.all(np.linalg.norm(v, axis=-1) <= PI)
     assert_quat_close(rotlib.expmap_to_quat(v), q / np.linalg.norm(q, axis=-1, keepdims=True), atol=1e-12)
@@ -521,7 +506,7 @@ def test_expmap_reparameterize_maps_long_vectors_into_the_ball_same_rotation():
 
 def test_quaternion_class_has_the_slides_notation_over_the_functions():
     Q = rotlib.Quaternion
-    a, b = _rand_quats(2)
+    a, b = random_quats(2, RNG)
     qa, qb = Q(*a), Q(*b)
     assert np.array_equal((qa * qb).array, rotlib.quat_multiply(a, b))
     assert np.array_equal(qa.conjugate().array, rotlib.quat_conjugate(a))
@@ -562,7 +547,7 @@ def test_quaternion_repr_is_readable_components_and_rotation():
 # ============================================================================ interpolation
 
 def test_slerp_takes_the_short_arc_for_either_sign_of_q1():
-    q0, q1 = _rand_quats(2, np.random.default_rng(11))
+    q0, q1 = random_quats(2, np.random.default_rng(11))
     q1 = q1 if q0 @ q1 < 0 else -q1  # force the long-way sign
     t = np.linspace(0, 1, 21)
     a = rotlib.slerp(q0, q1, t)
@@ -576,7 +561,7 @@ def test_slerp_takes_the_short_arc_for_either_sign_of_q1():
 
 
 def test_slerp_has_constant_angular_velocity():
-    q0, q1 = _rand_quats(2, np.random.default_rng(3))
+    q0, q1 = random_quats(2, np.random.default_rng(3))
     t = np.linspace(0, 1, 41)
     q = rotlib.slerp(q0, q1, t)
     steps = rotlib.angular_distance(q[:-1], q[1:])
@@ -592,7 +577,7 @@ def test_slerp_has_constant_angular_velocity():
 
 
 def test_slerp_stays_finite_and_exact_as_endpoints_coincide_and_at_antipodes():
-    q0 = _rand_quats(1)[0]
+    q0 = random_quats(1, RNG)[0]
     for eps in (0.0, 1e-17, 1e-12, 1e-8, 1e-6, 1e-5):
         q1 = q0 + eps * np.array([0.3, -0.1, 0.2, 0.5])
         q1 /= np.linalg.norm(q1)
@@ -635,7 +620,7 @@ def test_interpolate_uniform_entry_point_returns_matrices_and_hits_both_end_poin
         assert_rot_close(out[0], R0, atol=1e-12)
         assert_rot_close(out[-1], R1, atol=1e-12)
     assert rotlib.interpolate(R0, R1, 0.5, method=method).shape == (3, 3)
-    assert rotlib.interpolate(rotlib.quat_to_matrix(_rand_quats(4)), R1, 0.5, method=method).shape == (4, 3, 3)
+    assert rotlib.interpolate(rotlib.quat_to_matrix(random_quats(4, RNG)), R1, 0.5, method=method).shape == (4, 3, 3)
 
 
 def test_interpolate_covers_each_of_the_lectures_schemes():
@@ -701,7 +686,7 @@ def _random_axes(n):
 
 
 def test_swing_twist_multiplies_back_twist_about_axis_and_swing_axis_perpendicular():
-    q = _rand_quats(300)
+    q = random_quats(300, RNG)
     axis = _random_axes(300)
     swing, twist = rotlib.swing_twist(q, axis)
     assert np.allclose(rotlib.quat_multiply(swing, twist), q, atol=1e-14)  # q = swing ⊗ twist
@@ -716,7 +701,7 @@ def test_swing_twist_multiplies_back_twist_about_axis_and_swing_axis_perpendicul
 
 
 def test_cone_constraint_one_minus_cos_over_two_equals_y2_plus_z2_for_bone_along_x():
-    q = _rand_quats(200)
+    q = random_quats(200, RNG)
     theta = rotlib.cone_angle(q, [1, 0, 0])
     assert np.all((theta >= 0) & (theta <= PI))
     # for the swing-twist split with the twist applied first, y, z are those of the canonical swing
@@ -730,7 +715,7 @@ def test_cone_constraint_one_minus_cos_over_two_equals_y2_plus_z2_for_bone_along
 
 
 def test_twist_constraint_tan_half_angle_equals_q_axis_over_w():
-    q = rotlib.quat_canonical(_rand_quats(200))
+    q = rotlib.quat_canonical(random_quats(200, RNG))
     axis = _random_axes(200)
     psi = rotlib.twist_angle(q, axis)
     assert np.all((psi > -PI) & (psi <= PI))
@@ -746,7 +731,7 @@ def test_within_cone_and_within_twist_check_the_limits():
     q = rotlib.quat_multiply(rotlib.axis_angle_to_quat([0, 0, 1], d(40)), rotlib.axis_angle_to_quat([1, 0, 0], d(20)))
     assert rotlib.within_cone(q, [1, 0, 0], d(45)) and not rotlib.within_cone(q, [1, 0, 0], d(35))
     assert rotlib.within_twist(q, [1, 0, 0], d(-30), d(30)) and not rotlib.within_twist(q, [1, 0, 0], d(-10), d(10))
-    qs = _rand_quats(100)
+    qs = random_quats(100, RNG)
     assert np.array_equal(rotlib.within_cone(qs, [0, 1, 0], 1.0), rotlib.cone_angle(qs, [0, 1, 0]) <= 1.0 + 1e-9)
 
 
@@ -762,7 +747,7 @@ def test_clamps_return_an_allowed_rotation_no_farther_than_any_other_allowed_one
     clamp = {"cone": lambda q: rotlib.clamp_cone(q, axis, m),
              "twist": lambda q: rotlib.clamp_twist(q, axis, lo, hi),
              "swing_twist": lambda q: rotlib.clamp_swing_twist(q, axis, m, lo, hi)}[which]
-    q = _rand_quats(40, rng)
+    q = random_quats(40, rng)
     r = clamp(q)
     assert np.all(_allowed(r, axis, m, lo, hi))
     d = rotlib.angular_distance(q, r)
@@ -836,7 +821,7 @@ def test_squad_control_points_and_quat_spline_with_times():
 
 
 def test_angular_distance_is_the_rotation_angle_between_sign_invariant_in_0_pi():
-    a, b = _rand_quats(300), _rand_quats(300)
+    a, b = random_quats(300, RNG), random_quats(300, RNG)
     d = rotlib.angular_distance(a, b)
     assert np.all((d >= 0) & (d <= PI))
     ref = (Rotation.from_quat(a[:, [1, 2, 3, 0]]).inv() * Rotation.from_quat(b[:, [1, 2, 3, 0]])).magnitude()
@@ -851,7 +836,7 @@ def test_angular_distance_is_the_rotation_angle_between_sign_invariant_in_0_pi()
 def test_angular_velocity_recovers_a_constant_rate_in_world_and_body_frames():
     omega = np.array([0.3, -1.2, 0.5])
     dt = 0.01
-    q0 = _rand_quats(1)[0]
+    q0 = random_quats(1, RNG)[0]
     steps = rotlib.expmap_to_quat(omega[None] * dt * np.arange(50)[:, None])
     world = rotlib.quat_multiply(steps, q0)
     body = rotlib.quat_multiply(q0, steps)
@@ -1345,7 +1330,7 @@ def test_tiny_rotation_angle_keeps_full_relative_accuracy():
 
 
 def test_antipodal_quaternions_are_the_same_rotation_everywhere():
-    q = _rand_quats(50)
+    q = random_quats(50, RNG)
     assert_rot_close(rotlib.quat_to_matrix(-q), rotlib.quat_to_matrix(q), atol=0)
     assert np.allclose(rotlib.quat_to_expmap(-q), rotlib.quat_to_expmap(q), atol=1e-14)
     assert np.allclose(rotlib.angular_distance(q, -q), 0, atol=1e-15)
@@ -1403,7 +1388,7 @@ def test_gimbal_lock_warning_points_at_the_callers_line():
         assert locks[0].filename == __file__, (name, locks[0].filename)
 
 
-_Q2, _Q3 = _rand_quats(2), _rand_quats(3)
+_Q2, _Q3 = random_quats(2, RNG), random_quats(3, RNG)
 _V3, _A2 = RNG.standard_normal((3, 3)), RNG.standard_normal((2, 3))
 MISMATCHED = {
     "quat_multiply": (lambda: rotlib.quat_multiply(_Q2, _Q3), ("q1", "q2")),
@@ -1452,9 +1437,9 @@ def test_quat_spline_with_unequal_times_keeps_angular_velocity_continuous_in_tim
 
 
 @pytest.mark.parametrize("name,call", [
-    ("dt", lambda bad: rotlib.angular_velocity(_rand_quats(3), bad)),
-    ("weights", lambda bad: rotlib.quat_mean(_rand_quats(3), [1.0, bad, 1.0])),
-    ("times", lambda bad: rotlib.quat_spline(_rand_quats(3), [0.0, bad, 2.0], 1.0)),
+    ("dt", lambda bad: rotlib.angular_velocity(random_quats(3, RNG), bad)),
+    ("weights", lambda bad: rotlib.quat_mean(random_quats(3, RNG), [1.0, bad, 1.0])),
+    ("times", lambda bad: rotlib.quat_spline(random_quats(3, RNG), [0.0, bad, 2.0], 1.0)),
     ("h", lambda bad: rotlib.squad_segment(ID, ID, ID, ID, bad)),
 ])
 def test_non_finite_times_steps_and_weights_raise_naming_them(name, call):

@@ -11,18 +11,14 @@ from hypothesis import strategies as st
 from scipy import stats
 from scipy.spatial.transform import Rotation
 
-from helpers import assert_quat_close
+from helpers import assert_quat_close, scipy_quats
 
 import rotlib
 from rotlib import angular_distance, angular_velocity, quat_mean, random_quat, slerp
 
 
-def _scipy_quats(n, seed):
-    return Rotation.random(n, random_state=seed).as_quat(scalar_first=True)
-
-
 def test_angular_distance_matches_scipy_and_is_sign_invariant():
-    a, b = _scipy_quats(500, 1), _scipy_quats(500, 2)
+    a, b = scipy_quats(500, 1), scipy_quats(500, 2)
     ref = (Rotation.from_quat(a, scalar_first=True).inv() * Rotation.from_quat(b, scalar_first=True)).magnitude()
     d = angular_distance(a, b)
     np.testing.assert_allclose(d, ref, atol=1e-12)
@@ -53,7 +49,7 @@ def test_angular_distance_normalizes_and_rejects_bad_input():
 
 
 def test_angular_velocity_of_slerp_samples_is_constant_and_right_in_both_frames():
-    q0, q1 = _scipy_quats(2, 8)
+    q0, q1 = scipy_quats(2, 8)
     t = np.linspace(0, 1, 11)
     qs = slerp(q0, q1, t)
     dt = 0.05
@@ -155,7 +151,7 @@ def test_quat_mean_matches_scipy_and_is_sign_invariant():
 
 
 def test_quat_mean_of_two_is_slerp_midpoint_and_batches():
-    q0, q1 = _scipy_quats(2, 12)
+    q0, q1 = scipy_quats(2, 12)
     assert_quat_close(quat_mean(np.stack([q0, q1])), slerp(q0, q1, 0.5), atol=1e-12)
     qs = random_quat((4, 6), rng=9)
     m = quat_mean(qs)
@@ -182,7 +178,7 @@ def test_quat_mean_bad_weights():
 @given(st.integers(0, 10**6), st.floats(-3 * math.pi, 3 * math.pi, allow_nan=False))
 @settings(max_examples=100, deadline=None)
 def test_angular_distance_property_left_invariant(seed, angle):
-    q, p = _scipy_quats(2, seed)
+    q, p = scipy_quats(2, seed)
     r = rotlib.axis_angle_to_quat([1, 2, 3], angle)
     expected = abs(math.remainder(angle, 2 * math.pi))
     assert abs(angular_distance(q, rotlib.quat_multiply(q, r)) - expected) < 1e-12
