@@ -97,10 +97,15 @@ def assert_no_leak(feedback, expected, msg: str = "") -> None:
 # ---------------------------------------------------------------------- inputs and independent references
 
 
+def unit(v) -> np.ndarray:
+    """``v`` (..., k) scaled to unit length along its last axis."""
+    v = np.asarray(v, dtype=float)
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
 def random_quats(n: int, rng=None) -> np.ndarray:
     """``n`` random unit quaternions (n, 4), normalized Gaussians (uniform on S^3); ``rng`` a Generator or a seed."""
-    q = np.random.default_rng(rng).standard_normal((n, 4))
-    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+    return unit(np.random.default_rng(rng).standard_normal((n, 4)))
 
 
 def scipy_quats(n: int, seed) -> np.ndarray:

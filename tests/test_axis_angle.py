@@ -8,16 +8,11 @@ from hypothesis.extra.numpy import arrays
 from scipy.spatial.transform import Rotation
 
 import rotlib
-from helpers import assert_is_rotation, assert_quat_close, assert_rot_close
+from helpers import assert_is_rotation, assert_quat_close, assert_rot_close, unit
 
 SETTINGS = settings(deadline=None, max_examples=60)
 axes = arrays(float, 3, elements=st.floats(-1.0, 1.0, allow_nan=False)).filter(lambda a: np.linalg.norm(a) > 0.1)
 angles = st.floats(-10.0, 10.0, allow_nan=False)
-
-
-def unit(a):
-    a = np.asarray(a, float)
-    return a / np.linalg.norm(a, axis=-1, keepdims=True)
 
 
 def test_coordinate_axes_give_the_lectures_elementary_rotations():

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from scipy.optimize import minimize
 from scipy.spatial.transform import Rotation
 
-from helpers import assert_quat_close
+from helpers import assert_quat_close, random_quats, unit
 from rotlib import quat_multiply
 from rotlib.constraints import (
     clamp_cone,
@@ -26,15 +26,6 @@ PI = np.pi
 
 
 # ----------------------------------------------------------------------------- helpers
-
-def unit(v):
-    v = np.asarray(v, dtype=float)
-    return v / np.linalg.norm(v, axis=-1, keepdims=True)
-
-
-def random_quats(rng, n):
-    return unit(rng.normal(size=(n, 4)))
-
 
 def random_axes(rng, n):
     return unit(rng.normal(size=(n, 3)))
@@ -80,7 +71,7 @@ def scipy_quat(q):
 
 def test_distance_helper_agrees_with_scipy():
     rng = np.random.default_rng(0)
-    q, r = random_quats(rng, 100), random_quats(rng, 100)
+    q, r = random_quats(100, rng), random_quats(100, rng)
     np.testing.assert_allclose(rot_dist(q, r), (scipy_quat(q).inv() * scipy_quat(r)).magnitude(), atol=1e-12)
 
 
@@ -93,7 +84,7 @@ twist_range_st = st.tuples(st.floats(-PI, PI), st.floats(-PI, PI)).map(sorted)
 
 def test_swing_twist_product_reproduces_q_exactly_including_sign():
     rng = np.random.default_rng(1)
-    q, a = random_quats(rng, 2000), random_axes(rng, 2000)
+    q, a = random_quats(2000, rng), random_axes(rng, 2000)
     swing, twist = swing_twist(q, a)
     np.testing.assert_allclose(quat_multiply(swing, twist), q, atol=1e-14)
     # scipy as an independent oracle of the composition (q = swing ⊗ twist: twist first)
@@ -103,7 +94,7 @@ def test_swing_twist_product_reproduces_q_exactly_including_sign():
 
 def test_twist_is_about_the_axis_and_swing_axis_is_perpendicular():
     rng = np.random.default_rng(2)
-    q, a = random_quats(rng, 500), random_axes(rng, 500)
+    q, a = random_quats(500, rng), random_axes(rng, 500)
     swing, twist = swing_twist(q, a)
     assert np.abs(np.cross(twist[:, 1:], a)).max() < 1e-14
     assert np.abs(np.sum(swing[:, 1:] * a, axis=-1)).max() < 1e-14
@@ -114,7 +105,7 @@ def test_twist_is_about_the_axis_and_swing_axis_is_perpendicular():
 
 def test_twist_is_applied_first_so_the_swing_alone_moves_the_bone():
     rng = np.random.default_rng(3)
-    q, a = random_quats(rng, 300), random_axes(rng, 300)
+    q, a = random_quats(300, rng), random_axes(rng, 300)
     swing, twist = swing_twist(q, a)
     bone_q = scipy_quat(q).apply(a)
     bone_swing = scipy_quat(swing).apply(a)
@@ -151,7 +142,7 @@ def test_lecture_cone_constraint_y2_plus_z2_for_the_x_axis():
 def test_cone_constraint_for_a_general_axis_uses_the_perpendicular_part():
     """(1 - cos θ)/2 = |v - (v·a)a|² for any bone axis a."""
     rng = np.random.default_rng(6)
-    q, a = random_quats(rng, 500), random_axes(rng, 500)
+    q, a = random_quats(500, rng), random_axes(rng, 500)
     v = q[:, 1:]
     perp = v - np.sum(v * a, axis=-1, keepdims=True) * a
     theta = cone_angle(q, a)
@@ -163,7 +154,7 @@ def test_cone_constraint_for_a_general_axis_uses_the_perpendicular_part():
 
 def test_lecture_twist_constraint_tan_half_angle_is_q_axis_over_w():
     rng = np.random.default_rng(7)
-    q, a = random_quats(rng, 500), random_axes(rng, 500)
+    q, a = random_quats(500, rng), random_axes(rng, 500)
     q = q[np.abs(q[:, 0]) > 0.05]
     a = a[: len(q)]
     q_axis = np.sum(q[:, 1:] * a, axis=-1)
@@ -173,7 +164,7 @@ def test_lecture_twist_constraint_tan_half_angle_is_q_axis_over_w():
 
 def test_twist_angle_is_in_half_open_interval_and_equal_for_q_and_minus_q():
     rng = np.random.default_rng(8)
-    q, a = random_quats(rng, 500), random_axes(rng, 500)
+    q, a = random_quats(500, rng), random_axes(rng, 500)
     psi = twist_angle(q, a)
     assert ((psi > -PI) & (psi <= PI)).all()
     np.testing.assert_allclose(twist_angle(-q, a), psi, atol=1e-14)
@@ -229,7 +220,7 @@ def test_non_unit_q_and_axis_are_normalized():
 
 def test_functions_broadcast_q_against_axis_and_limits():
     rng = np.random.default_rng(9)
-    q = random_quats(rng, 5)[:, None, :]        # (5, 1, 4)
+    q = random_quats(5, rng)[:, None, :]        # (5, 1, 4)
     a = random_axes(rng, 3)                     # (3, 3)
     swing, twist = swing_twist(q, a)
     assert swing.shape == twist.shape == (5, 3, 4)
@@ -264,7 +255,7 @@ def test_within_cone_and_twist_agree_with_the_built_angles():
 def test_within_cone_is_the_lecture_inequality():
     """Inside the cone of half-angle m exactly when y² + z² <= (1 - cos m)/2 (bone along x)."""
     rng = np.random.default_rng(11)
-    q = random_quats(rng, 2000)
+    q = random_quats(2000, rng)
     m = 0.9
     lecture = q[:, 2] ** 2 + q[:, 3] ** 2 <= (1 - np.cos(m)) / 2
     np.testing.assert_array_equal(within_cone(q, [1, 0, 0], m, tol=0.0), lecture)
@@ -326,7 +317,7 @@ def test_clamp_is_no_farther_than_random_allowed_rotations():
     rng = np.random.default_rng(13)
     a = unit([0.3, -1.0, 0.4])
     m, lo, hi = 0.7, -0.4, 0.9
-    qs = random_quats(rng, 60)
+    qs = random_quats(60, rng)
     k = 4000
     samples, _, _ = build(a, rng.uniform(0, m, k), rng.uniform(0, 2 * PI, k), rng.uniform(lo, hi, k))
     for q in qs:
@@ -343,7 +334,7 @@ def test_clamp_is_locally_optimal_against_allowed_perturbations():
     rng = np.random.default_rng(14)
     a = unit([1.0, 0.2, -0.1])
     m, lo, hi = 0.9, -0.3, 0.5
-    for q in random_quats(rng, 80):
+    for q in random_quats(80, rng):
         r = clamp_swing_twist(q, a, m, lo, hi)
         pert = quat_multiply(r, aa_quat(random_axes(rng, 3000), rng.uniform(0, 0.05, 3000)))
         ok = within_cone(pert, a, m, tol=0) & within_twist(pert, a, lo, hi, tol=0)
@@ -356,7 +347,7 @@ def test_clamp_matches_a_numerical_optimizer():
     rng = np.random.default_rng(15)
     a = unit([0.0, 1.0, 0.0])
     m, lo, hi = 0.6, -0.8, 0.2
-    for q in random_quats(rng, 12):
+    for q in random_quats(12, rng):
         r = clamp_swing_twist(q, a, m, lo, hi)
 
         def f(x):
@@ -393,7 +384,7 @@ def test_clamp_twist_goes_to_the_nearer_limit_across_pi():
 
 def test_clamps_treat_q_and_minus_q_as_the_same_rotation():
     rng = np.random.default_rng(16)
-    q, a = random_quats(rng, 300), random_axes(rng, 300)
+    q, a = random_quats(300, rng), random_axes(rng, 300)
     assert_quat_close(clamp_swing_twist(q, a, 0.5, -0.3, 0.3), clamp_swing_twist(-q, a, 0.5, -0.3, 0.3), atol=1e-12)
     assert_quat_close(clamp_twist(q, a, -0.3, 0.3), clamp_twist(-q, a, -0.3, 0.3), atol=1e-12)
     assert (np.sum(clamp_swing_twist(q, a, 0.5, -0.3, 0.3) * q, axis=-1) >= 0).all(), "result on q's hemisphere"

@@ -12,7 +12,7 @@ from hypothesis.extra.numpy import arrays
 from scipy.spatial.transform import Rotation
 
 import rotlib
-from helpers import assert_is_rotation, assert_quat_close, assert_rot_close
+from helpers import assert_is_rotation, assert_quat_close, assert_rot_close, random_quats, scipy_matrix, unit
 from rotlib import Quaternion
 
 SETTINGS = settings(deadline=None, max_examples=60)
@@ -22,19 +22,6 @@ vecs = arrays(float, 3, elements=st.floats(-10.0, 10.0, allow_nan=False))
 scales = st.floats(0.01, 100.0)
 
 I, J, K, ONE = (np.array(x, float) for x in ([0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], [1, 0, 0, 0]))
-
-
-def unit(q):
-    q = np.asarray(q, float)
-    return q / np.linalg.norm(q, axis=-1, keepdims=True)
-
-
-def random_quats(n, seed=0):
-    return unit(np.random.default_rng(seed).normal(size=(n, 4)))
-
-
-def scipy_matrix(q):
-    return Rotation.from_quat(q, scalar_first=True).as_matrix()
 
 
 # --- the algebra ---------------------------------------------------------------------------------
@@ -155,7 +142,7 @@ def test_composition_q3_equals_q2_q1_means_first_q1_then_q2(q1, q2, p):
 
 
 def test_rotate_matches_scipy_batched_and_broadcast():
-    q = random_quats(500)
+    q = random_quats(500, 0)
     v = np.random.default_rng(2).normal(size=(500, 3))
     expected = Rotation.from_quat(q, scalar_first=True).apply(v)
     np.testing.assert_allclose(rotlib.quat_rotate(q, v), expected, atol=1e-13)
@@ -176,7 +163,7 @@ def test_rotate_90_degrees_about_z_takes_x_to_y():
 
 
 def test_quat_to_matrix_matches_scipy_and_is_a_rotation():
-    q = random_quats(1000)
+    q = random_quats(1000, 0)
     R = rotlib.quat_to_matrix(q)
     assert R.shape == (1000, 3, 3)
     assert_rot_close(R, scipy_matrix(q), atol=1e-14)
@@ -200,7 +187,7 @@ def test_quat_to_matrix_is_the_column_vector_matrix_and_the_slides_matrix_is_its
 
 
 def test_antipodal_and_scaled_quaternions_give_the_same_matrix():
-    q = random_quats(50, seed=3)
+    q = random_quats(50, 3)
     R = rotlib.quat_to_matrix(q)
     assert_rot_close(rotlib.quat_to_matrix(-q), R, atol=1e-15)
     assert_rot_close(rotlib.quat_to_matrix(q * 7.5), R, atol=1e-14)
@@ -226,7 +213,7 @@ def test_matrix_to_quat_round_trip_returns_the_canonical_quaternion(q):
 
 
 def test_matrix_to_quat_matches_scipy_batched():
-    q = random_quats(2000, seed=4)
+    q = random_quats(2000, 4)
     R = scipy_matrix(q)
     ours = rotlib.matrix_to_quat(R)
     assert (ours[:, 0] >= 0).all()
@@ -277,7 +264,7 @@ def test_matrix_to_quat_accepts_round_off_and_normalizes():
 
 def test_batched_kernels_span_several_chunks():
     n = rotlib.quaternion.CHUNK * 2 + 17 if hasattr(rotlib.quaternion, "CHUNK") else 20000
-    q = random_quats(n, seed=5)
+    q = random_quats(n, 5)
     v = np.random.default_rng(6).normal(size=(n, 3))
     R = rotlib.quat_to_matrix(q)
     assert_rot_close(R, scipy_matrix(q), atol=1e-14)
@@ -357,7 +344,7 @@ def test_bad_second_arguments_are_named():
     with pytest.raises(ValueError, match="finite vector for v"):
         rotlib.quat_rotate([1, 0, 0, 0], [1, np.nan, 3])
     with pytest.raises(ValueError, match="finite vector for v"):
-        rotlib.quat_rotate(random_quats(3), [[1, 2, 3], [4, 5, 6], [np.inf, 0, 0]])
+        rotlib.quat_rotate(random_quats(3, 0), [[1, 2, 3], [4, 5, 6], [np.inf, 0, 0]])
     with pytest.raises(ValueError, match="finite vector for v"):
         rotlib.quat_rotate([1, 0, 0, 0], [[1, 2, 3], [np.nan, 0, 0]])
 
@@ -385,7 +372,7 @@ def test_matrix_to_quat_rejects_non_rotations(batched):
 
 
 def test_quaternion_operators_are_the_functional_api():
-    a, b = random_quats(2, seed=7) * [[2.0], [0.5]]
+    a, b = random_quats(2, 7) * [[2.0], [0.5]]
     qa, qb = Quaternion(*a), Quaternion.from_array(b)
     np.testing.assert_array_equal((qa * qb).array, rotlib.quat_multiply(a, b))
     np.testing.assert_array_equal(qa.conjugate().array, rotlib.quat_conjugate(a))
