@@ -416,6 +416,9 @@ def test_quat_multiply_is_the_hamilton_product_and_composes_first_q1_then_q2():
     ref = (Rotation.from_quat(q2[:, [1, 2, 3, 0]]) * Rotation.from_quat(q1[:, [1, 2, 3, 0]])).as_quat()[:, [3, 0, 1, 2]]
     assert_quat_close(rotlib.quat_multiply(q2, q1), ref, atol=1e-14)
     assert rotlib.quat_multiply(q1[:, None], q2[None, :5]).shape == (30, 5, 4)
+    v = RNG.standard_normal((30, 3))  # first q1, then q2, applied step by step
+    np.testing.assert_allclose(rotlib.quat_rotate(rotlib.quat_multiply(q2, q1), v),
+                               rotlib.quat_rotate(q2, rotlib.quat_rotate(q1, v)), atol=1e-13)
 
 
 def test_quat_conjugate_normalize_identity_canonical_do_what_they_say():
@@ -423,10 +426,20 @@ def test_quat_conjugate_normalize_identity_canonical_do_what_they_say():
     assert np.array_equal(rotlib.quat_conjugate(q), q * [1, -1, -1, -1])
     n = rotlib.quat_normalize(q)
     assert np.allclose(np.linalg.norm(n, axis=-1), 1, atol=1e-15) and np.allclose(n * np.linalg.norm(q, axis=-1)[:, None], q)
+    np.testing.assert_allclose(rotlib.quat_normalize([0, 3, 0, 4]), [0, 0.6, 0, 0.8], rtol=1e-15)
+    np.testing.assert_allclose(np.linalg.norm(rotlib.quat_normalize(50 * q), axis=-1), 1.0, rtol=1e-15)
     assert np.array_equal(rotlib.quat_identity(), [1.0, 0, 0, 0])
     assert rotlib.quat_identity((2, 3)).shape == (2, 3, 4)
+    assert np.array_equal(rotlib.quat_identity(5), np.tile([1.0, 0, 0, 0], (5, 1)))
     c = rotlib.quat_canonical(q)
     assert np.all(c[:, 0] >= 0) and np.allclose(np.abs(c), np.abs(q))
+    # at w = 0 the first non-zero of x, y, z is made positive; the input is not modified
+    assert np.array_equal(rotlib.quat_canonical([-0.5, 0.5, -0.5, 0.5]), [0.5, -0.5, 0.5, -0.5])
+    assert np.array_equal(rotlib.quat_canonical([0.0, -1.0, 0.0, 0.0]), [0.0, 1.0, 0.0, 0.0])
+    assert np.array_equal(rotlib.quat_canonical([0.0, 0.0, -0.6, 0.8]), [0.0, 0.0, 0.6, -0.8])
+    batch = np.array([[-1.0, 0, 0, 0], [0, 0, 0, -1.0], [0.3, -0.1, 0, 0]])
+    assert np.array_equal(rotlib.quat_canonical(batch), [[1, 0, 0, 0], [0, 0, 0, 1], [0.3, -0.1, 0, 0]])
+    assert batch[0, 0] == -1.0, "input must not be modified"
 
 
 def test_quat_rotate_and_quat_to_matrix_agree_with_the_sandwich_product_and_scipy():
@@ -436,8 +449,17 @@ def test_quat_rotate_and_quat_to_matrix_agree_with_the_sandwich_product_and_scip
                                     rotlib.quat_inverse(q))
     assert np.allclose(sandwich[:, 0], 0, atol=1e-14)
     assert np.allclose(rotlib.quat_rotate(q, v), sandwich[:, 1:], atol=1e-14)
+    np.testing.assert_allclose(np.linalg.norm(rotlib.quat_rotate(q, v), axis=-1), np.linalg.norm(v, axis=-1), rtol=1e-14)
+    rot = Rotation.from_quat(q, scalar_first=True)
+    np.testing.assert_allclose(rotlib.quat_rotate(q, v), rot.apply(v), atol=1e-14)
+    np.testing.assert_allclose(rotlib.quat_rotate(q, v[0]), rot.apply(v[0]), atol=1e-14)  # many q, one v
+    out = rotlib.quat_rotate(q[:6].reshape(2, 3, 1, 4), v[:5])  # broadcast
+    assert out.shape == (2, 3, 5, 3)
+    np.testing.assert_allclose(out[1, 2, 4], rotlib.quat_rotate(q[5], v[4]), atol=1e-14)
     R = rotlib.quat_to_matrix(q)
     assert_rot_close(R, scipy_matrix(q), atol=1e-14)
+    assert_is_rotation(R, atol=1e-13)
+    assert_rot_close(rotlib.quat_to_matrix(q.reshape(4, 10, 4)), R.reshape(4, 10, 3, 3), atol=0)
     assert np.allclose(np.einsum("nij,nj->ni", R, v), rotlib.quat_rotate(q, v), atol=1e-14)
     assert np.allclose(rotlib.quat_rotate(q[0], v), v @ R[0].T, atol=1e-14)  # one q, many v
     assert np.allclose(rotlib.quat_rotate(q[5], v[5]), R[5] @ v[5], atol=1e-15)  # single path
@@ -828,7 +850,8 @@ def test_angular_distance_is_the_rotation_angle_between_sign_invariant_in_0_pi()
     assert np.allclose(d, ref, atol=1e-12)
     assert np.allclose(rotlib.angular_distance(a, -b), d, atol=1e-14)
     assert np.allclose(rotlib.angular_distance(b, a), d, atol=1e-14)
-    assert float(rotlib.angular_distance(a[0], a[0])) == 0.0
+    # equal inputs: round-off of the product only (~1e-17), not arccos's ~1e-8 (exactly 0 only for some inputs)
+    assert all(float(rotlib.angular_distance(x, x)) < 1e-15 for x in a[:20])
     tiny = rotlib.axis_angle_to_quat([0, 1, 0], 1e-10)
     assert math.isclose(float(rotlib.angular_distance([1, 0, 0, 0], tiny)), 1e-10, rel_tol=1e-6)
 

@@ -12,7 +12,7 @@ from hypothesis.extra.numpy import arrays
 from scipy.spatial.transform import Rotation
 
 import rotlib
-from helpers import assert_is_rotation, assert_quat_close, assert_rot_close, random_quats, scipy_matrix, unit
+from helpers import assert_quat_close, assert_rot_close, random_quats, scipy_matrix, unit
 from rotlib import Quaternion
 
 SETTINGS = settings(deadline=None, max_examples=60)
@@ -76,14 +76,6 @@ def test_conjugate_is_an_involution_and_reverses_products(q1, q2):
     np.testing.assert_allclose(lhs, rhs, atol=1e-15)
 
 
-@SETTINGS
-@given(quats, scales)
-def test_inverse_gives_identity_also_for_non_unit_quaternions(q, s):
-    q = q * s
-    np.testing.assert_allclose(rotlib.quat_multiply(q, rotlib.quat_inverse(q)), ONE, atol=1e-12)
-    np.testing.assert_allclose(rotlib.quat_multiply(rotlib.quat_inverse(q), q), ONE, atol=1e-12)
-
-
 def test_slides_inverse_q_star_over_norm_fails_for_non_unit_q():
     q = np.array([1.0, 2.0, 3.0, 4.0])
     slide = rotlib.quat_conjugate(q) / np.linalg.norm(q)
@@ -92,65 +84,7 @@ def test_slides_inverse_q_star_over_norm_fails_for_non_unit_q():
     assert "|q|^2" in rotlib.quat_inverse.__doc__ and "slide" in rotlib.quat_inverse.__doc__
 
 
-def test_identity_and_normalize():
-    np.testing.assert_array_equal(rotlib.quat_identity(), ONE)
-    assert rotlib.quat_identity((2, 3)).shape == (2, 3, 4)
-    np.testing.assert_array_equal(rotlib.quat_identity(5)[:, 0], np.ones(5))
-    np.testing.assert_allclose(rotlib.quat_normalize([0, 3, 0, 4]), [0, 0.6, 0, 0.8])
-    n = np.linalg.norm(rotlib.quat_normalize(np.random.default_rng(1).normal(size=(7, 4)) * 50), axis=-1)
-    np.testing.assert_allclose(n, 1.0, rtol=1e-15)
-
-
-def test_canonical_makes_w_nonnegative_and_breaks_ties_at_w_zero():
-    np.testing.assert_array_equal(rotlib.quat_canonical([-0.5, 0.5, -0.5, 0.5]), [0.5, -0.5, 0.5, -0.5])
-    np.testing.assert_array_equal(rotlib.quat_canonical([0.0, -1.0, 0.0, 0.0]), [0.0, 1.0, 0.0, 0.0])
-    np.testing.assert_array_equal(rotlib.quat_canonical([0.0, 0.0, -0.6, 0.8]), [0.0, 0.0, 0.6, -0.8])
-    batch = np.array([[-1.0, 0, 0, 0], [0, 0, 0, -1.0], [0.3, -0.1, 0, 0]])
-    out = rotlib.quat_canonical(batch)
-    np.testing.assert_array_equal(out, [[1, 0, 0, 0], [0, 0, 0, 1], [0.3, -0.1, 0, 0]])
-    assert batch[0, 0] == -1.0, "input must not be modified"
-
-
 # --- rotation ------------------------------------------------------------------------------------
-
-
-@SETTINGS
-@given(quats, vecs)
-def test_rotate_equals_the_sandwich_product_q_qp_q_inverse(q, p):
-    q = unit(q)
-    qp = np.concatenate([[0.0], p])
-    sandwich = rotlib.quat_multiply(rotlib.quat_multiply(q, qp), rotlib.quat_inverse(q))
-    assert abs(sandwich[0]) < 1e-12
-    np.testing.assert_allclose(rotlib.quat_rotate(q, p), sandwich[1:], atol=1e-12)
-
-
-@SETTINGS
-@given(quats, vecs, scales)
-def test_rotation_preserves_norms_and_normalizes_q(q, p, s):
-    r = rotlib.quat_rotate(q * s, p)
-    assert np.linalg.norm(r) == pytest.approx(np.linalg.norm(p), rel=1e-12, abs=1e-12)
-    np.testing.assert_allclose(r, rotlib.quat_rotate(unit(q), p), atol=1e-12)
-
-
-@SETTINGS
-@given(quats, quats, vecs)
-def test_composition_q3_equals_q2_q1_means_first_q1_then_q2(q1, q2, p):
-    q3 = rotlib.quat_multiply(q2, q1)
-    step_by_step = rotlib.quat_rotate(q2, rotlib.quat_rotate(q1, p))
-    np.testing.assert_allclose(rotlib.quat_rotate(q3, p), step_by_step, atol=1e-11)
-    np.testing.assert_allclose(rotlib.quat_to_matrix(q3), rotlib.quat_to_matrix(q2) @ rotlib.quat_to_matrix(q1), atol=1e-12)
-
-
-def test_rotate_matches_scipy_batched_and_broadcast():
-    q = random_quats(500, 0)
-    v = np.random.default_rng(2).normal(size=(500, 3))
-    expected = Rotation.from_quat(q, scalar_first=True).apply(v)
-    np.testing.assert_allclose(rotlib.quat_rotate(q, v), expected, atol=1e-13)
-    np.testing.assert_allclose(rotlib.quat_rotate(q[0], v), Rotation.from_quat(q[0], scalar_first=True).apply(v), atol=1e-13)
-    np.testing.assert_allclose(rotlib.quat_rotate(q, v[0]), Rotation.from_quat(q, scalar_first=True).apply(v[0]), atol=1e-13)
-    out = rotlib.quat_rotate(q[:6].reshape(2, 3, 1, 4), v[:5])
-    assert out.shape == (2, 3, 5, 3)
-    np.testing.assert_allclose(out[1, 2, 4], rotlib.quat_rotate(q[5], v[4]), atol=1e-14)
 
 
 def test_rotate_90_degrees_about_z_takes_x_to_y():
@@ -160,15 +94,6 @@ def test_rotate_90_degrees_about_z_takes_x_to_y():
 
 
 # --- quat <-> matrix -----------------------------------------------------------------------------
-
-
-def test_quat_to_matrix_matches_scipy_and_is_a_rotation():
-    q = random_quats(1000, 0)
-    R = rotlib.quat_to_matrix(q)
-    assert R.shape == (1000, 3, 3)
-    assert_rot_close(R, scipy_matrix(q), atol=1e-14)
-    assert_is_rotation(R, atol=1e-13)
-    assert_rot_close(rotlib.quat_to_matrix(q.reshape(10, 100, 4)), R.reshape(10, 100, 3, 3), atol=0)
 
 
 def test_quat_to_matrix_is_the_column_vector_matrix_and_the_slides_matrix_is_its_transpose():
