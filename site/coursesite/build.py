@@ -43,6 +43,7 @@ from pathlib import Path
 
 from .common import (APPS, DEFAULT_CACHE, DEFAULT_OUTPUT, KERNEL_PLUGIN, LOCK_DIR, NOTEBOOKS, SITE,
                      BuildError, installed_version, log, pyodide_cdn_url, pyodide_version, run)
+from .course import add_course_pages
 from .lock import PRELOAD, make_lock, preload_list, verify_lock
 from .pages import fix_extension_paths, index_notebook, remove_source_maps, write_root_index
 from .pyodide import (check_distribution_version, extract_pyodide_tarball, find_pyodide_root,
@@ -72,8 +73,9 @@ def build(args):
         run_jupyterlite(lite, output, contents)
     write_kernel_files(output, lock, stdlib)
     notebook, stray = finish_pages(output, contents, args.title)
+    scripts = add_course_pages(output)
     write_summary(output, version=version, pyodide=pyodide, notebook=notebook, packages=packages,
-                  dropped=dropped, stdlib=stdlib is not None, wheels=site_wheels)
+                  dropped=dropped, stdlib=stdlib is not None, wheels=site_wheels, scripts=scripts)
     size = sum(p.stat().st_size for p in output.rglob("*") if p.is_file())
     log(f"built {output} ({size / 1e6:.1f} MB, {stray} stray source maps removed); "
         f"index notebook: {notebook}; preloaded: {', '.join(packages)}")
@@ -195,6 +197,8 @@ def write_lite_config(lite, title, settings):
         "jupyter-lite-schema-version": 0,
         "jupyter-config-data": {
             "appName": title,
+            # window.jupyterapp: how the course's page code (site/course/*.js) reaches the app
+            "exposeAppInBrowser": True,
             "litePluginSettings": {KERNEL_PLUGIN: settings},
         },
     }
@@ -242,7 +246,7 @@ def finish_pages(output, contents, title):
     return notebook, stray
 
 
-def write_summary(output, *, version, pyodide, notebook, packages, dropped, stdlib, wheels):
+def write_summary(output, *, version, pyodide, notebook, packages, dropped, stdlib, wheels, scripts):
     """site-build.json: what this build holds (read by the tests and the benchmark)."""
     summary = {
         "pyodide_version": version,
@@ -253,6 +257,7 @@ def write_summary(output, *, version, pyodide, notebook, packages, dropped, stdl
         "stdlib": (f"{STDLIB_DIR}/python_stdlib.zip (with the start-up sitecustomize)"
                    if stdlib else "Pyodide's own"),
         "wheels": [w.name for w in wheels],
+        "course_scripts": scripts,
     }
     (output / "site-build.json").write_text(json.dumps(summary, indent=2))
 
