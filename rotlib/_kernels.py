@@ -3,18 +3,24 @@ r"""Numeric kernels shared by the representations: the floor below quaternion.py
 Two kinds of helpers live here, so that each formula is written once:
 
 - **Component formulas** (``quat_product``, ``quat_matrix_entries``,
-  ``rotate_entries``, ``rodrigues_entries``) take the components of a
-  rotation as Python floats *or* numpy arrays and return components; the same
-  expression serves the single-rotation fast path (plain floats, what a slider
-  callback calls 60 times a second) and a batch (arrays broadcast).
+  ``rotate_entries``, ``rodrigues_entries``, ``shepperd_row``,
+  ``vector_norm``, ``rotation_angle``, ``slerp_weights``) take the components
+  of a rotation as Python floats *or* numpy arrays and return components; the
+  same expression serves the single-rotation fast path (plain floats, what a
+  slider callback calls 60 times a second) and a batch (arrays broadcast).
 - **Small-angle series** (``sinc_series``, ``cosc_series``, ``half_sinc_series``,
   ``slerp_weight_series``), each in one place, with the threshold below which
   it replaces the exact ratio.
 
 and, for big batches, the chunked component-major machinery (``chunked``,
-``flat``) with the in-place kernels whose allocations the benchmark shows
-matter (``rodrigues_into``), plus the canonical sign ``w >= 0``
-(``canonical``, ``canonical_floats``).
+``flat``) with the in-place twins of three component formulas, kept only
+because the benchmark shows their saved allocations pay (``quat_matrix_into``,
+``rotate_into``, ``rodrigues_into``; each says what it saves), Shepperd's
+pivot choice for floats and arrays (``shepperd_floats``, ``shepperd_into``,
+both built on ``shepperd_row``), plus the canonical sign ``w >= 0``
+(``canonical``, ``canonical_floats``). ``tests/test_float_array_pairs.py``
+pins every float path to its array path, and every ``*_into`` kernel to its
+tuple formula.
 
 Conventions: quaternions ``[w, x, y, z]`` (scalar first, Hamilton product),
 matrices for column vectors (``p' = R p``), entries row-major. Nothing here
@@ -23,6 +29,8 @@ This module imports numpy alone.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -88,6 +96,69 @@ def rodrigues_entries(x, y, z, A, B):
         Bxy + Az, 1.0 - (xx + zz), Byz - Ax,
         Bzx - Ay, Byz + Ax, 1.0 - (xx + yy),
     )
+
+
+def shepperd_row(k, r00, r01, r02, r10, r11, r12, r20, r21, r22, tr):
+    r"""Row ``k`` of Shepperd's ``K = 4 q q^T`` from the rotation matrix entries (``tr = r00 + r11 + r22``).
+
+    ``K_00 = 1 + tr``, ``K_ii = 1 + 2 R_{i-1,i-1} - tr``, ``K_0i`` the
+    differences ``R_21 - R_12, R_02 - R_20, R_10 - R_01`` and ``K_ij`` (i, j >= 1)
+    the sums ``R_10 + R_01, R_02 + R_20, R_21 + R_12``. Row ``k`` is ``4 q_k q``:
+    the quaternion up to scale and sign, best conditioned for the largest
+    ``K_kk`` (:func:`shepperd_floats`, :func:`shepperd_into` pick it).
+    """
+    if k == 0:
+        return 1.0 + tr, r21 - r12, r02 - r20, r10 - r01
+    if k == 1:
+        return r21 - r12, 1.0 + 2.0 * r00 - tr, r10 + r01, r02 + r20
+    if k == 2:
+        return r02 - r20, r10 + r01, 1.0 + 2.0 * r11 - tr, r21 + r12
+    return r10 - r01, r02 + r20, r21 + r12, 1.0 + 2.0 * r22 - tr
+
+
+def vector_norm(x, y, z):
+    """``|(x, y, z)|`` with hypot (no underflow of the squares of components below ~1e-154)."""
+    if type(x) is float:  # (exactly float: a numpy scalar takes the numpy path and stays one)
+        return math.hypot(x, y, z)
+    return np.hypot(np.hypot(x, y), z)
+
+
+def rotation_angle(w, vnorm):
+    r"""The rotation angle ``2 atan2(|v|, |w|)`` in [0, pi] of ``q = [w, v]`` (any norm, either sign).
+
+    ``atan2`` keeps full relative accuracy at every angle (``2 arccos(w)`` loses
+    half the digits near 0); ``|w|`` makes ``q`` and ``-q`` give the same angle.
+    """
+    if type(vnorm) is float:
+        return 2.0 * math.atan2(vnorm, abs(w))
+    return 2.0 * np.arctan2(vnorm, np.abs(w))
+
+
+def slerp_weights(t, theta):
+    r"""Slerp's weights ``(sin((1-t) theta) / sin theta, sin(t theta) / sin theta)``.
+
+    Below :data:`SLERP_SMALL_ANGLE` both come from :func:`slerp_weight_series`
+    (finite for coinciding end points). Floats or arrays (``t`` and ``theta``
+    broadcast).
+    """
+    if type(theta) is float:  # (then t is a float too: the single-pair path)
+        if theta < SLERP_SMALL_ANGLE:
+            return slerp_weight_series(1.0 - t, theta), slerp_weight_series(t, theta)
+        s = math.sin(theta)
+        return math.sin((1.0 - t) * theta) / s, math.sin(t * theta) / s
+    small = theta < SLERP_SMALL_ANGLE
+    if np.all(small):
+        return slerp_weight_series(1.0 - t, theta), slerp_weight_series(t, theta)
+    s = np.sin(theta)
+    some_small = np.any(small)
+    if some_small:
+        s = np.where(small, 1.0, s)  # (no 0/0 where the series takes over)
+    s0 = np.sin((1.0 - t) * theta) / s
+    s1 = np.sin(t * theta) / s
+    if some_small:
+        s0 = np.where(small, slerp_weight_series(1.0 - t, theta), s0)
+        s1 = np.where(small, slerp_weight_series(t, theta), s1)
+    return s0, s1
 
 
 # ---------------------------------------------------------------------- small-angle series
@@ -201,3 +272,96 @@ def rodrigues_into(x, y, z, A, B, o) -> None:
                          (6, 2, np.multiply(Bz, x, out=Bz), Ay)):
         np.subtract(p, r, out=o[ij])
         np.add(p, r, out=o[ji])
+
+
+def quat_matrix_into(w, x, y, z, s, o) -> None:
+    """:func:`quat_matrix_entries` evaluated in place into the rows of ``o`` (9, m); ``s = 2 / |q|^2``.
+
+    The same expression with the temporaries reused: the tuple form's
+    allocations cost ~20% at N = 10^3 in ``bench_rotlib.py`` (quaternion -> matrix).
+    """
+    xs, ys, zs = x * s, y * s, z * s
+    xx, yy, zz = x * xs, y * ys, z * zs
+    np.subtract(1.0, np.add(yy, zz, out=o[0]), out=o[0])
+    np.subtract(1.0, np.add(xx, zz, out=o[4]), out=o[4])
+    np.subtract(1.0, np.add(xx, yy, out=o[8]), out=o[8])
+    # (i, j) flat index pairs of R[i, j] = p - r and R[j, i] = p + r
+    for ij, ji, p, r in ((1, 3, np.multiply(x, ys, out=xx), w * zs),
+                         (5, 7, np.multiply(y, zs, out=yy), w * xs),
+                         (6, 2, np.multiply(z, xs, out=zz), w * ys)):
+        np.subtract(p, r, out=o[ij])
+        np.add(p, r, out=o[ji])
+
+
+def rotate_into(w, x, y, z, px, py, pz, o) -> None:
+    """:func:`rotate_entries` (unit q) evaluated in place into the rows of ``o`` (3, m).
+
+    The same expression, ``p + w t + u x t`` with ``t = 2 u x p``, with
+    in-place updates: the tuple form's temporaries cost more than the
+    arithmetic at N = 10^3 in ``bench_rotlib.py`` (rotate vectors).
+    """
+    tx = y * pz
+    tx -= z * py
+    tx *= 2.0
+    ty = z * px
+    ty -= x * pz
+    ty *= 2.0
+    tz = x * py
+    tz -= y * px
+    tz *= 2.0
+    for k, (pk, tk, a1, b1, a2, b2) in enumerate(((px, tx, y, tz, z, ty), (py, ty, z, tx, x, tz),
+                                                   (pz, tz, x, ty, y, tx))):
+        ok = o[k]
+        np.multiply(w, tk, out=ok)
+        ok += pk
+        ok += a1 * b1
+        ok -= a2 * b2
+
+
+def shepperd_floats(rows):
+    """Shepperd's matrix -> quaternion for one matrix given as three rows of Python floats: the canonical unit quaternion, as four floats."""
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rows
+    tr = r00 + r11 + r22
+    # k = argmax of K[k, k] = argmax of (tr, r00, r11, r22)
+    k = 0
+    d = tr
+    if r00 > d:
+        k, d = 1, r00
+    if r11 > d:
+        k, d = 2, r11
+    if r22 > d:
+        k = 3
+    w, x, y, z = shepperd_row(k, r00, r01, r02, r10, r11, r12, r20, r21, r22, tr)
+    n = math.sqrt(w * w + x * x + y * y + z * z)
+    return canonical_floats(w / n, x / n, y / n, z / n)
+
+
+def shepperd_into(C, o) -> None:
+    """Shepperd's matrix -> quaternion for the rotation matrices ``C`` (3, 3, m), into the rows of ``o`` (4, m).
+
+    Every row of ``K`` (:func:`shepperd_row`), then per column the one of the
+    largest ``K_kk``, normalized with the sign that makes ``w >= 0`` (the
+    ``w = 0`` tie is left to :func:`canonical`).
+    """
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = C
+    tr = r00 + r11
+    tr += r22
+    # k = argmax of (tr, r00, r11, r22), as running comparisons: the pivot is 3 where m3, else 2 where m2,
+    # else 1 where m1, else 0 (np.argmax across rows and np.choose are much slower).
+    m1 = r00 > tr
+    best = np.maximum(tr, r00)
+    m2 = r11 > best
+    np.maximum(best, r11, out=best)
+    m3 = r22 > best
+    K0, K1, K2, K3 = (shepperd_row(k, r00, r01, r02, r10, r11, r12, r20, r21, r22, tr) for k in range(4))
+    q0, q1, q2, q3 = (np.where(m3, c3, np.where(m2, c2, np.where(m1, c1, c0))) for c0, c1, c2, c3 in zip(K0, K1, K2, K3))
+    # Row k has the sign of q_k; fold the normalization and the w >= 0 sign into one scale.
+    n = q0 * q0
+    n += q1 * q1
+    n += q2 * q2
+    n += q3 * q3
+    np.sqrt(n, out=n)
+    np.copysign(n, q0, out=n)
+    np.divide(1.0, n, out=n)
+    for j, qj in enumerate((q0, q1, q2, q3)):
+        np.multiply(qj, n, out=o[j])

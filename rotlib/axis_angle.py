@@ -39,7 +39,7 @@ from ._validation import (
     check_vector_shape,
     _as_float_array,
 )
-from ._kernels import canonical, canonical_floats, chunked, flat, rodrigues_entries, rodrigues_into
+from ._kernels import canonical, canonical_floats, chunked, flat, rodrigues_entries, rodrigues_into, rotation_angle, vector_norm
 from .quaternion import matrix_to_quat, quat_normalize
 
 __all__ = [
@@ -135,9 +135,8 @@ def quat_to_axis_angle(q):
     """
     a = canonical(quat_normalize(q))
     v = a[..., 1:]
-    # hypot, not sqrt(x^2 + y^2 + z^2): the squares of components below ~1e-154 are subnormal or 0
-    vn = np.hypot(np.hypot(v[..., 0], v[..., 1]), v[..., 2])
-    angle = 2.0 * np.arctan2(vn, a[..., 0])
+    vn = vector_norm(v[..., 0], v[..., 1], v[..., 2])
+    angle = rotation_angle(a[..., 0], vn)
     zero = vn == 0
     axis = v / np.where(zero, 1.0, vn)[..., None]
     if zero.any():

@@ -114,7 +114,7 @@ def _frame(intrinsic_seq: str):
     return (i, j, k), False, parity, (1, 1, 1)
 
 
-_FRAMES = {low: _frame(low) for low in ("xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz")}
+_FRAMES = {low: _frame(low) for low in EULER_SEQUENCES if low.islower()}
 
 
 def _intrinsic_angles(angles, es):

@@ -43,7 +43,9 @@ from ._kernels import (
     half_sinc_series,
     rodrigues_entries,
     rodrigues_into,
+    rotation_angle,
     sinc_series,
+    vector_norm,
 )
 from .quaternion import matrix_to_quat, quat_normalize
 
@@ -106,15 +108,15 @@ def quat_to_expmap(q) -> np.ndarray:
     f = quat_floats(q, "q")
     if f is not None:
         w, x, y, z = canonical_floats(*f)
-        s = math.sqrt(x * x + y * y + z * z)
-        k = 2.0 * math.atan2(s, w) / s if s > 0 else 2.0 / w
+        s = vector_norm(x, y, z)
+        k = rotation_angle(w, s) / s if s > 0 else 2.0 / w
         return np.array([k * x, k * y, k * z])
     a = canonical(quat_normalize(q))
     w, u = a[..., 0], a[..., 1:]
-    s = np.sqrt(np.sum(u * u, axis=-1))
+    s = vector_norm(u[..., 0], u[..., 1], u[..., 2])
     zero = s == 0
     with np.errstate(invalid="ignore", divide="ignore"):
-        k = 2.0 * np.arctan2(s, w) / s
+        k = rotation_angle(w, s) / s
         if zero.any():  # (2 / w is evaluated everywhere; w = 0 only where s > 0, which np.where discards)
             k = np.where(zero, 2.0 / w, k)
     return k[..., None] * u

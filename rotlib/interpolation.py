@@ -47,7 +47,7 @@ from ._validation import (
     check_vector,
     quat_floats,
 )
-from ._kernels import SLERP_SMALL_ANGLE, slerp_weight_series
+from ._kernels import slerp_weights
 from .axis_angle import axis_angle_to_matrix, matrix_to_axis_angle
 from .euler import _matrix_to_euler, euler_to_matrix
 from .expmap import expmap_to_matrix, matrix_to_expmap
@@ -151,11 +151,7 @@ def slerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
             if theta > 0.5 * math.pi:  # only with shortest=False: the sines cancel, use an orthonormal basis
                 return _slerp_wide(np.array([w0, x0, y0, z0]), np.array([w1, x1, y1, z1]), np.array(theta),
                                    np.array(t))
-            if theta < SLERP_SMALL_ANGLE:
-                s0, s1 = slerp_weight_series(1.0 - t, theta), slerp_weight_series(t, theta)
-            else:
-                s = math.sin(theta)
-                s0, s1 = math.sin((1.0 - t) * theta) / s, math.sin(t * theta) / s
+            s0, s1 = slerp_weights(t, theta)
             return np.array([s0 * w0 + s1 * w1, s0 * x0 + s1 * x1, s0 * y0 + s1 * y1, s0 * z0 + s1 * z1])
     a, b, dot, t, shape = _prepare_quats(q0, q1, t, shortest)
     m = np.sqrt(np.sum((a - b) ** 2, axis=-1))
@@ -168,18 +164,7 @@ def slerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
         b = np.where(antipodal[..., None], perp, b)
         theta = np.where(antipodal, np.pi / 2, theta)  # b is now 90 deg away; scale t below
     k = t if not np.any(antipodal) else np.where(antipodal, 2.0 * t, t)
-    small = theta < SLERP_SMALL_ANGLE
-    if np.all(small):
-        s0, s1 = slerp_weight_series(1.0 - k, theta), slerp_weight_series(k, theta)
-    else:
-        sin_theta = np.sin(theta)
-        if np.any(small):
-            sin_theta = np.where(small, 1.0, sin_theta)  # (no 0/0 where the series takes over)
-        s0 = np.sin((1.0 - k) * theta) / sin_theta
-        s1 = np.sin(k * theta) / sin_theta
-        if np.any(small):
-            s0 = np.where(small, slerp_weight_series(1.0 - k, theta), s0)
-            s1 = np.where(small, slerp_weight_series(k, theta), s1)
+    s0, s1 = slerp_weights(k, theta)
     s0 = np.broadcast_to(s0, shape)[..., None]
     s1 = np.broadcast_to(s1, shape)[..., None]
     out = s0 * a

@@ -64,13 +64,16 @@ from ._validation import (
 from ._kernels import (  # noqa: F401  (CHUNK, _chunked, _flat, _rodrigues_into: the old names, kept for importers)
     CHUNK,
     canonical as _canonical,
-    canonical_floats as _canonical_floats,
     chunked as _chunked,
     flat as _flat,
     quat_matrix_entries,
+    quat_matrix_into,
     quat_product,
     rodrigues_into as _rodrigues_into,
     rotate_entries,
+    rotate_into,
+    shepperd_floats,
+    shepperd_into,
 )
 
 __all__ = [
@@ -85,9 +88,6 @@ __all__ = [
     "quat_canonical",
     "Quaternion",
 ]
-
-_sqrt = math.sqrt
-
 
 def quat_identity(shape=()) -> np.ndarray:
     """The identity quaternion ``[1, 0, 0, 0]``, repeated over ``shape``.
@@ -221,7 +221,6 @@ def quat_rotate(q, v) -> np.ndarray:
 
 
 def _rotate_kernel(cols, o, checked=False):
-    # rotate_entries in place on the normalized components (the same expression, without its temporaries)
     (w, x, y, z), (px, py, pz) = cols
     n2 = w * w
     n2 += x * x
@@ -229,28 +228,10 @@ def _rotate_kernel(cols, o, checked=False):
     n2 += z * z
     if not checked and not (norm2_valid(n2) and math.isfinite(float(cols[1].sum()))):
         return False
-    # unit q: scale u by 1/|q|, and w too (w appears linearly below)
+    # unit q: scale u by 1/|q|, and w too (w appears linearly in rotate_entries)
     r = np.sqrt(n2, out=n2)
     np.divide(1.0, r, out=r)
-    x = x * r
-    y = y * r
-    z = z * r
-    w = w * r
-    tx = y * pz
-    tx -= z * py
-    tx *= 2.0
-    ty = z * px
-    ty -= x * pz
-    ty *= 2.0
-    tz = x * py
-    tz -= y * px
-    tz *= 2.0
-    for k, (pk, tk, a1, b1, a2, b2) in enumerate(((px, tx, y, tz, z, ty), (py, ty, z, tx, x, tz), (pz, tz, x, ty, y, tx))):
-        ok = o[k]
-        np.multiply(w, tk, out=ok)
-        ok += pk
-        ok += a1 * b1
-        ok -= a2 * b2
+    rotate_into(w * r, x * r, y * r, z * r, px, py, pz, o)
     return True
 
 
@@ -294,7 +275,6 @@ def quat_to_matrix(q) -> np.ndarray:
 
 
 def _to_matrix_kernel(cols, o):
-    # quat_matrix_entries in place (the tuple form's temporaries cost ~20% at N = 10^3; same expression)
     w, x, y, z = cols[0]
     n2 = w * w
     n2 += x * x
@@ -302,18 +282,7 @@ def _to_matrix_kernel(cols, o):
     n2 += z * z
     if not norm2_valid(n2):
         return False
-    s = np.divide(2.0, n2, out=n2)
-    xs, ys, zs = x * s, y * s, z * s
-    xx, yy, zz = x * xs, y * ys, z * zs
-    np.subtract(1.0, np.add(yy, zz, out=o[0]), out=o[0])
-    np.subtract(1.0, np.add(xx, zz, out=o[4]), out=o[4])
-    np.subtract(1.0, np.add(xx, yy, out=o[8]), out=o[8])
-    # (i, j) flat index pairs of R[i, j] = p - r and R[j, i] = p + r
-    for ij, ji, p, r in ((1, 3, np.multiply(x, ys, out=xx), w * zs),
-                         (5, 7, np.multiply(y, zs, out=yy), w * xs),
-                         (6, 2, np.multiply(z, xs, out=zz), w * ys)):
-        np.subtract(p, r, out=o[ij])
-        np.add(p, r, out=o[ji])
+    quat_matrix_into(w, x, y, z, np.divide(2.0, n2, out=n2), o)
     return True
 
 
@@ -336,7 +305,7 @@ def matrix_to_quat(R) -> np.ndarray:
     """
     rows = matrix_floats(R, "R")
     if rows is not None:
-        return np.array(_matrix_to_quat_floats(rows))
+        return np.array(shepperd_floats(rows))
     a = np.asarray(R, dtype=float)  # shape checked by matrix_floats
     out = _chunked(_from_matrix_kernel, [a.reshape(-1, 9)], 4)
     if out is None:
@@ -355,65 +324,8 @@ def _from_matrix_kernel(cols, o):
         return False
     if err > PROJECT_TOL:  # accepted but drifted: convert the nearest rotation, as check_matrix does
         C = nearest_rotation(C.transpose(2, 0, 1)).transpose(1, 2, 0)
-    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = C
-    tr = r00 + r11
-    tr += r22
-    # K[i, j] = 4 q_i q_j for an exact rotation; row k = argmax K[k, k] is 4 q_k q, the best conditioned.
-    # k = argmax of K[k, k] = argmax of (tr, r00, r11, r22), as running comparisons: the pivot is 3 where m3,
-    # else 2 where m2, else 1 where m1, else 0 (np.argmax across rows and np.choose are much slower).
-    m1 = r00 > tr
-    best = np.maximum(tr, r00)
-    m2 = r11 > best
-    np.maximum(best, r11, out=best)
-    m3 = r22 > best
-    k00 = 1.0 + tr
-    k11 = 2.0 * r00
-    k11 += 1.0 - tr
-    k22 = 2.0 * r11
-    k22 += 1.0 - tr
-    k33 = 2.0 * r22
-    k33 += 1.0 - tr
-    k01, k02, k03 = r21 - r12, r02 - r20, r10 - r01
-    k12, k13, k23 = r10 + r01, r02 + r20, r21 + r12
-    q0, q1, q2, q3 = (
-        np.where(m3, K3, np.where(m2, K2, np.where(m1, K1, K0)))
-        for K0, K1, K2, K3 in ((k00, k01, k02, k03), (k01, k11, k12, k13), (k02, k12, k22, k23), (k03, k13, k23, k33))
-    )
-    # Row k has the sign of q_k; fold the normalization and the w >= 0 sign into one scale.
-    n = q0 * q0
-    n += q1 * q1
-    n += q2 * q2
-    n += q3 * q3
-    np.sqrt(n, out=n)
-    np.copysign(n, q0, out=n)
-    np.divide(1.0, n, out=n)
-    for j, qj in enumerate((q0, q1, q2, q3)):
-        np.multiply(qj, n, out=o[j])
+    shepperd_into(C, o)
     return True
-
-
-def _matrix_to_quat_floats(rows):
-    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rows
-    tr = r00 + r11 + r22
-    k = 0
-    d = tr
-    if r00 > d:
-        k, d = 1, r00
-    if r11 > d:
-        k, d = 2, r11
-    if r22 > d:
-        k = 3
-    if k == 0:
-        q = (1.0 + tr, r21 - r12, r02 - r20, r10 - r01)
-    elif k == 1:
-        q = (r21 - r12, 1.0 + 2.0 * r00 - tr, r10 + r01, r02 + r20)
-    elif k == 2:
-        q = (r02 - r20, r10 + r01, 1.0 + 2.0 * r11 - tr, r21 + r12)
-    else:
-        q = (r10 - r01, r02 + r20, r21 + r12, 1.0 + 2.0 * r22 - tr)
-    w, x, y, z = q
-    n = _sqrt(w * w + x * x + y * y + z * z)
-    return _canonical_floats(w / n, x / n, y / n, z / n)
 
 
 def __getattr__(name):

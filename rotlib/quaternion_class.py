@@ -19,6 +19,7 @@ import math
 
 import numpy as np
 
+from ._kernels import rotation_angle, vector_norm
 from ._validation import check_shape, check_vector
 from .axis_angle import axis_angle_to_quat, quat_to_axis_angle
 from .expmap import expmap_to_quat, quat_to_expmap
@@ -219,8 +220,8 @@ class Quaternion:
         w, x, y, z = self._q.tolist()
         text = f"Quaternion(w={fmt(w)}, x={fmt(x)}, y={fmt(y)}, z={fmt(z)})"
         n = math.sqrt(w * w + x * x + y * y + z * z)
-        vn = math.sqrt(x * x + y * y + z * z)
-        angle = 2.0 * math.degrees(math.atan2(vn, abs(w)))
+        vn = vector_norm(x, y, z)
+        angle = math.degrees(rotation_angle(w, vn))
         if n == 0:
             comment = "zero quaternion, no rotation"
         elif vn <= 1e-12 * n:

@@ -15,13 +15,11 @@ True
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from ._validation import check_quat, check_t, quat_floats
 from .expmap import quat_to_expmap
-from ._kernels import canonical as _canonical, quat_product
+from ._kernels import canonical as _canonical, quat_product, rotation_angle, vector_norm
 from .quaternion import quat_multiply
 
 __all__ = ["angular_distance", "angular_velocity", "random_quat", "quat_mean"]
@@ -44,13 +42,12 @@ def angular_distance(q1, q2) -> np.ndarray:
     if f2 is not None:
         w1, x1, y1, z1 = f1
         w, x, y, z = quat_product(w1, -x1, -y1, -z1, *f2)  # conj(q1) q2, the product of quat_multiply
-        return np.float64(2.0 * math.atan2(math.hypot(x, y, z), abs(w)))
+        return np.float64(rotation_angle(w, vector_norm(x, y, z)))
     a = check_quat(q1, "q1")
     b = check_quat(q2, "q2")
     conj = a * np.array([1.0, -1.0, -1.0, -1.0])
     r = quat_multiply(conj, b)
-    v = np.hypot(np.hypot(r[..., 1], r[..., 2]), r[..., 3])  # (hypot: no underflow of tiny squares)
-    return 2.0 * np.arctan2(v, np.abs(r[..., 0]))
+    return rotation_angle(r[..., 0], vector_norm(r[..., 1], r[..., 2], r[..., 3]))
 
 
 def angular_velocity(qs, dt, frame: str = "world") -> np.ndarray:

@@ -1,4 +1,4 @@
-"""Every public function with a plain-float path for one rotation, pinned equal to its batched numpy path.
+"""Every public function with a plain-float path for one rotation, pinned equal to its batched numpy path; every kernel too.
 
 The single-rotation path (Python floats, what a slider callback calls 60 times
 a second) and the batched path evaluate the same formula (rotlib._kernels);
@@ -7,7 +7,9 @@ where a formula changes branch (angle 0 and pi, the small-angle series and its
 threshold, w = 0, antipodal and coinciding quaternions, gimbal lock, parallel
 axes). Item i of the batch must equal the single call on item i.
 
-To add a function with a float path, add one entry to PAIRS.
+To add a function with a float path, add one entry to PAIRS; a formula of
+rotlib._kernels evaluated on floats and on arrays, or an in-place ``*_into``
+kernel and its tuple formula, goes into KERNEL_PAIRS.
 """
 
 from __future__ import annotations
@@ -135,3 +137,80 @@ def test_single_rotation_float_path_equals_the_batched_path(name, fn, inputs, at
             for s, b in zip(single, batch):
                 assert s.shape == b[i].shape, (name, i, s.shape, b[i].shape)
                 np.testing.assert_allclose(s, b[i], rtol=0, atol=atol, err_msg=f"{name}, item {i}: {[a[i] for a in args]}")
+
+
+# ---------------------------------------------------------------------- the kernels' own pairs (rotlib._kernels)
+#
+# The same formula evaluated on Python floats (one rotation) and on numpy arrays (a batch), and every in-place
+# ``*_into`` kernel (kept where the benchmark shows its saved allocations pay) against the tuple formula it
+# evaluates. Entry: (name, per-item function of float components -> tuple, batched function of (n,) component
+# arrays -> tuple of (n,) arrays, () -> tuple of (n,) component arrays, atol).
+
+from rotlib import _kernels as K  # noqa: E402
+
+
+def _into(kernel, width):
+    def run(*cols):
+        o = np.empty((width, len(cols[0])))
+        kernel(*cols, o)
+        return tuple(o)
+    return run
+
+
+def _unit_cols():
+    q = quats()
+    q = q / np.linalg.norm(q, axis=1, keepdims=True)
+    return tuple(q.T.copy())
+
+
+def _matrix_cols():
+    return tuple(matrices().reshape(-1, 9).T.copy())
+
+
+def _shepperd_batch(*r):
+    o = np.empty((4, len(r[0])))
+    K.shepperd_into(np.array(r).reshape(3, 3, -1), o)
+    return tuple(K.canonical(o.T.copy()).T)  # (the w = 0 tie is left to canonical, as matrix_to_quat does)
+
+
+def _slerp_weight_inputs():
+    theta = np.concatenate([[0.0, 1e-9, K.SLERP_SMALL_ANGLE * (1 - 1e-9), K.SLERP_SMALL_ANGLE, 0.3, PI / 2],
+                            RNG.uniform(0, PI / 2, N_RANDOM)])
+    return RNG.uniform(-0.5, 1.5, len(theta)), theta
+
+
+def _rotation_angle_inputs():
+    q = quats()
+    return q[:, 0], K.vector_norm(q[:, 1], q[:, 2], q[:, 3])
+
+
+KERNEL_PAIRS = [
+    ("quat_matrix_entries / quat_matrix_into",
+     lambda w, x, y, z: K.quat_matrix_entries(w, x, y, z, 2.0 / (w * w + x * x + y * y + z * z)),
+     lambda w, x, y, z: _into(K.quat_matrix_into, 9)(w, x, y, z, 2.0 / (w * w + x * x + y * y + z * z)),
+     lambda: tuple(quats().T.copy()), 1e-15),
+    ("rotate_entries / rotate_into", K.rotate_entries, _into(K.rotate_into, 3),
+     lambda: _unit_cols() + tuple(RNG.standard_normal((3, len(quats())))), 1e-14),
+    ("rodrigues_entries / rodrigues_into", K.rodrigues_entries, _into(K.rodrigues_into, 9),
+     lambda: tuple(RNG.standard_normal((3, N_RANDOM))) + tuple(RNG.uniform(-1, 2, (2, N_RANDOM))), 1e-15),
+    ("shepperd_floats / shepperd_into", lambda *r: K.shepperd_floats((r[0:3], r[3:6], r[6:9])), _shepperd_batch,
+     _matrix_cols, 1e-15),
+    ("vector_norm", K.vector_norm, K.vector_norm,
+     lambda: tuple(np.concatenate([[[1e-200, 0, -3e-200], [0, 0, 0]], RNG.standard_normal((N_RANDOM, 3))]).T), 1e-15),  # (math.hypot of three vs hypot of hypot: an ulp)
+    ("rotation_angle", lambda w, v: (K.rotation_angle(w, v),), lambda w, v: (K.rotation_angle(w, v),),
+     _rotation_angle_inputs, 0.0),
+    ("slerp_weights", K.slerp_weights, K.slerp_weights, _slerp_weight_inputs, 1e-15),
+]
+
+
+@pytest.mark.parametrize("name,single,batch,inputs,atol", KERNEL_PAIRS, ids=[p[0] for p in KERNEL_PAIRS])
+def test_kernel_float_formula_equals_its_array_twin(name, single, batch, inputs, atol):
+    cols = inputs()
+    out = batch(*cols)
+    out = (out,) if isinstance(out, np.ndarray) else tuple(out)
+    for i in range(len(cols[0])):
+        items = [float(c[i]) for c in cols]
+        s = single(*items)
+        s = (s,) if isinstance(s, float) else tuple(s)
+        assert all(type(v) is float for v in s), (name, i, [type(v) for v in s])  # the float path stayed on floats
+        np.testing.assert_allclose(s, [b[i] for b in out], rtol=0, atol=atol, err_msg=f"{name}, item {i}: {items}")
