@@ -8,7 +8,7 @@ from hypothesis.extra.numpy import arrays
 from scipy.spatial.transform import Rotation
 
 import rotlib
-from helpers import assert_is_rotation, assert_quat_close, assert_rot_close, unit
+from helpers import assert_rot_close, unit
 
 SETTINGS = settings(deadline=None, max_examples=60)
 axes = arrays(float, 3, elements=st.floats(-1.0, 1.0, allow_nan=False)).filter(lambda a: np.linalg.norm(a) > 0.1)
@@ -22,38 +22,6 @@ def test_coordinate_axes_give_the_lectures_elementary_rotations():
 
 
 @SETTINGS
-@given(axes, angles)
-def test_axis_angle_to_matrix_matches_scipy_and_normalizes_the_axis(axis, angle):
-    expected = Rotation.from_rotvec(unit(axis) * angle).as_matrix()
-    assert_rot_close(rotlib.axis_angle_to_matrix(axis, angle), expected, atol=1e-13)
-    assert_rot_close(rotlib.axis_angle_to_matrix(5 * axis, angle), expected, atol=1e-13)
-    assert_rot_close(rotlib.axis_angle_to_matrix(axis[None], [angle])[0], expected, atol=1e-13)
-
-
-@SETTINGS
-@given(axes, angles)
-def test_axis_angle_to_quat_is_the_slides_half_angle_formula_made_canonical(axis, angle):
-    r = unit(axis)
-    q = rotlib.axis_angle_to_quat(axis, angle)
-    assert q[0] >= 0
-    assert_quat_close(q, np.concatenate([[np.cos(angle / 2)], np.sin(angle / 2) * r]), atol=1e-15)
-    assert_rot_close(rotlib.quat_to_matrix(q), rotlib.axis_angle_to_matrix(axis, angle), atol=1e-13)
-    np.testing.assert_allclose(rotlib.axis_angle_to_quat(axis[None], angle)[0], q, atol=1e-15)
-
-
-def test_batched_axis_angle_broadcasts_axes_against_angles():
-    axes_ = np.random.default_rng(0).normal(size=(5, 1, 3))
-    t = np.linspace(-3, 3, 4)
-    R = rotlib.axis_angle_to_matrix(axes_, t)
-    q = rotlib.axis_angle_to_quat(axes_, t)
-    assert R.shape == (5, 4, 3, 3) and q.shape == (5, 4, 4)
-    assert_is_rotation(R, atol=1e-13)
-    assert_rot_close(R[3, 2], rotlib.axis_angle_to_matrix(axes_[3, 0], t[2]), atol=1e-15)
-    assert_rot_close(rotlib.axis_angle_to_matrix([0, 0, 1], t), rotlib.rot_z(t), atol=1e-15)
-    assert (q[..., 0] >= 0).all()
-
-
-@SETTINGS
 @given(axes, st.floats(1e-6, np.pi - 1e-6))
 def test_matrix_to_axis_angle_inverts_axis_angle_to_matrix(axis, angle):
     R = rotlib.axis_angle_to_matrix(axis, angle)
@@ -63,16 +31,6 @@ def test_matrix_to_axis_angle_inverts_axis_angle_to_matrix(axis, angle):
     a2, t2 = rotlib.quat_to_axis_angle(rotlib.axis_angle_to_quat(axis, angle))
     assert t2 == pytest.approx(angle, abs=1e-14)
     np.testing.assert_allclose(a2, unit(axis), atol=1e-12)
-
-
-@SETTINGS
-@given(axes, angles)
-def test_angle_is_in_zero_to_pi_and_the_pair_reproduces_the_rotation(axis, angle):
-    R = rotlib.axis_angle_to_matrix(axis, angle)
-    a, t = rotlib.matrix_to_axis_angle(R)
-    assert 0 <= t <= np.pi
-    assert np.linalg.norm(a) == pytest.approx(1.0)
-    assert_rot_close(rotlib.axis_angle_to_matrix(a, t), R, atol=1e-12)
 
 
 def test_angles_beyond_pi_flip_the_axis():
@@ -113,25 +71,3 @@ def test_near_zero_and_near_pi_angles_keep_their_accuracy(angle):
     a2, t2 = rotlib.quat_to_axis_angle(rotlib.axis_angle_to_quat(axis, angle))
     assert t2 == pytest.approx(angle, rel=1e-14)
     np.testing.assert_allclose(a2, axis, atol=1e-15)
-
-
-def test_bad_input_names_the_argument_and_the_defect():
-    for f in (rotlib.axis_angle_to_matrix, rotlib.axis_angle_to_quat):
-        with pytest.raises(ValueError, match="non-zero rotation axis, got a zero vector"):
-            f([0, 0, 0], 1.0)
-        with pytest.raises(ValueError, match="non-zero rotation axis"):
-            f([[1, 0, 0], [0, 0, 0]], 1.0)
-        with pytest.raises(ValueError, match=r"vector axis with shape \(\.\.\., 3\), got \(2,\)"):
-            f([1, 0], 1.0)
-        with pytest.raises(ValueError, match="finite angle for angle"):
-            f([1, 0, 0], np.nan)
-        with pytest.raises(ValueError, match="finite angle for angle"):
-            f([[1, 0, 0]], [np.inf])
-        with pytest.raises(ValueError, match="finite vector for axis"):
-            f([1, np.nan, 0], 1.0)
-        with pytest.raises(ValueError, match="numeric"):
-            f([1, 0, 0], "ninety degrees")
-    with pytest.raises(ValueError, match="det = -1"):
-        rotlib.matrix_to_axis_angle(-np.eye(3))
-    with pytest.raises(ValueError, match="zero quaternion"):
-        rotlib.quat_to_axis_angle([0, 0, 0, 0])

@@ -8,7 +8,7 @@ from hypothesis.extra.numpy import arrays
 from scipy.spatial.transform import Rotation
 
 import rotlib
-from helpers import assert_is_rotation, assert_quat_close, assert_rot_close
+from helpers import assert_is_rotation, assert_rot_close
 
 SETTINGS = settings(deadline=None, max_examples=60)
 vecs = arrays(float, 3, elements=st.floats(-3.0, 3.0, allow_nan=False))
@@ -28,31 +28,6 @@ def test_zero_vector_is_exactly_the_identity():
     np.testing.assert_array_equal(rotlib.expmap_to_matrix(np.zeros((2, 3))), np.stack([np.eye(3)] * 2))
     np.testing.assert_array_equal(rotlib.quat_to_expmap([1, 0, 0, 0]), [0, 0, 0])
     np.testing.assert_array_equal(rotlib.matrix_to_expmap(np.eye(3)[None]), [[0, 0, 0]])
-
-
-@SETTINGS
-@given(big_vecs)
-def test_exp_matches_scipy_from_rotvec(v):
-    R = Rotation.from_rotvec(v)
-    assert_rot_close(rotlib.expmap_to_matrix(v), R.as_matrix(), atol=1e-12)
-    q = rotlib.expmap_to_quat(v)
-    assert q[0] >= 0
-    assert_quat_close(q, R.as_quat(scalar_first=True), atol=1e-13)
-    assert_rot_close(rotlib.quat_to_matrix(q), rotlib.expmap_to_matrix(v), atol=1e-12)
-
-
-@SETTINGS
-@given(quats)
-def test_log_is_in_the_pi_ball_and_matches_scipy_as_rotvec(q):
-    v = rotlib.quat_to_expmap(q)
-    assert np.linalg.norm(v) <= np.pi + 1e-15
-    R = Rotation.from_quat(q, scalar_first=True)
-    np.testing.assert_allclose(v, R.as_rotvec(), atol=1e-12)
-    assert_quat_close(rotlib.expmap_to_quat(v), q / np.linalg.norm(q), atol=1e-13)
-    vm = rotlib.matrix_to_expmap(R.as_matrix())
-    assert_rot_close(rotlib.expmap_to_matrix(vm), R.as_matrix(), atol=1e-12)
-    if np.linalg.norm(v) < np.pi - 1e-6:   # at pi, v and -v are both right
-        np.testing.assert_allclose(vm, v, atol=1e-11)
 
 
 @SETTINGS
@@ -89,19 +64,6 @@ def test_series_and_closed_form_meet_continuously_at_the_threshold():
     assert_rot_close(below, above, atol=1e-15)
     qb, qa = rotlib.expmap_to_quat(np.outer([SMALL * (1 - 1e-12), SMALL * (1 + 1e-12)], r))
     np.testing.assert_allclose(qb, qa, rtol=1e-11)
-
-
-@pytest.mark.parametrize("axis", [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, -2, 2]])
-def test_log_is_right_at_exactly_pi(axis):
-    r = np.asarray(axis, float) / np.linalg.norm(axis)
-    R = 2 * np.outer(r, r) - np.eye(3)              # exactly pi about r
-    v = rotlib.matrix_to_expmap(R)
-    assert np.linalg.norm(v) == pytest.approx(np.pi, abs=1e-15)
-    assert min(np.abs(v - np.pi * r).max(), np.abs(v + np.pi * r).max()) < 1e-14
-    assert_rot_close(rotlib.expmap_to_matrix(v), R, atol=1e-15)
-    np.testing.assert_allclose(rotlib.matrix_to_expmap(R[None])[0], v, atol=1e-15)
-    vq = rotlib.quat_to_expmap(np.concatenate([[0.0], r]))
-    np.testing.assert_allclose(vq, np.pi * r, atol=1e-15)
 
 
 @pytest.mark.parametrize("eps", [1e-9, 1e-6])
@@ -157,17 +119,3 @@ def test_batched_shapes():
     for i, j in ((0, 0), (3, 4)):
         np.testing.assert_allclose(rotlib.expmap_to_matrix(v[i, j]), R[i, j], atol=1e-15)
         np.testing.assert_allclose(rotlib.expmap_to_quat(v[i, j]), rotlib.expmap_to_quat(v)[i, j], atol=1e-15)
-
-
-def test_bad_input():
-    for f in (rotlib.expmap_to_quat, rotlib.expmap_to_matrix, rotlib.expmap_reparameterize):
-        with pytest.raises(ValueError, match=r"vector v with shape \(\.\.\., 3\), got \(4,\)"):
-            f([1, 0, 0, 0])
-        with pytest.raises(ValueError, match="finite vector for v"):
-            f([np.nan, 0, 0])
-        with pytest.raises(ValueError, match="finite vector for v"):
-            f([[0, 0, 0], [np.inf, 0, 0]])
-    with pytest.raises(ValueError, match="zero quaternion"):
-        rotlib.quat_to_expmap([0, 0, 0, 0])
-    with pytest.raises(ValueError, match="orthonormal"):
-        rotlib.matrix_to_expmap(np.ones((3, 3)))

@@ -345,11 +345,17 @@ def test_axis_angle_to_matrix_is_rodrigues_and_axis_is_normalized():
         ref = np.eye(3) + math.sin(th) * K + (1 - math.cos(th)) * K @ K
         assert_rot_close(rotlib.axis_angle_to_matrix(r, th), ref, atol=1e-14)
         assert_rot_close(rotlib.axis_angle_to_matrix(5 * r, th), ref, atol=1e-14)
-        assert_quat_close(rotlib.axis_angle_to_quat(r, th), [math.cos(th / 2), *(math.sin(th / 2) * u)], atol=1e-15)
+        assert_rot_close(rotlib.axis_angle_to_matrix(r, th), Rotation.from_rotvec(u * th).as_matrix(), atol=1e-13)
+        q = rotlib.axis_angle_to_quat(r, th)
+        assert_quat_close(q, [math.cos(th / 2), *(math.sin(th / 2) * u)], atol=1e-15)
+        assert_rot_close(rotlib.quat_to_matrix(q), ref, atol=1e-13)  # the quaternion is the same rotation
     rs = RNG.standard_normal((4, 1, 3))
     ths = RNG.uniform(-3, 3, (6,))
-    assert rotlib.axis_angle_to_matrix(rs, ths).shape == (4, 6, 3, 3)
-    assert rotlib.axis_angle_to_quat(rs, ths).shape == (4, 6, 4)
+    R, q = rotlib.axis_angle_to_matrix(rs, ths), rotlib.axis_angle_to_quat(rs, ths)
+    assert R.shape == (4, 6, 3, 3) and q.shape == (4, 6, 4)
+    assert_is_rotation(R, atol=1e-13)
+    assert_rot_close(R[3, 2], rotlib.axis_angle_to_matrix(rs[3, 0], ths[2]), atol=1e-15)
+    assert_quat_close(q[3, 2], rotlib.axis_angle_to_quat(rs[3, 0], ths[2]), atol=1e-15)
 
 
 def test_quat_to_axis_angle_angle_in_0_pi_for_both_signs():
@@ -500,15 +506,22 @@ def test_quat_to_expmap_lies_in_the_ball_of_radius_pi_and_inverts_expmap_to_quat
     v = rotlib.quat_to_expmap(q)
     assert np.all(np.linalg.norm(v, axis=-1) <= PI)
     assert_quat_close(rotlib.expmap_to_quat(v), q / np.linalg.norm(q, axis=-1, keepdims=True), atol=1e-12)
-    assert np.allclose(np.linalg.norm(v, axis=-1),
-                       np.linalg.norm(Rotation.from_quat(q[:, [1, 2, 3, 0]]).as_rotvec(), axis=-1), atol=1e-12)
+    ref = Rotation.from_quat(q[:, [1, 2, 3, 0]]).as_rotvec()
+    assert np.allclose(np.linalg.norm(v, axis=-1), np.linalg.norm(ref, axis=-1), atol=1e-12)
+    inside = np.linalg.norm(v, axis=-1) < PI - 1e-6  # (at pi, v and -v are both right)
+    assert np.allclose(v[inside], ref[inside], atol=1e-12)
+    assert np.allclose(rotlib.matrix_to_expmap(rotlib.quat_to_matrix(q[inside])), v[inside], atol=1e-11)
     for single in q[-3:]:
         assert np.linalg.norm(rotlib.quat_to_expmap(single)) <= PI
 
 
 def test_matrix_to_expmap_lies_in_the_ball_and_expmap_to_matrix_is_scipys_from_rotvec():
-    v = RNG.standard_normal((300, 3)) * 2
-    assert_rot_close(rotlib.expmap_to_matrix(v), Rotation.from_rotvec(v).as_matrix(), atol=1e-13)
+    v = RNG.standard_normal((300, 3)) * np.repeat([2.0, 10.0], 150)[:, None]  # inside and far beyond the pi ball
+    assert_rot_close(rotlib.expmap_to_matrix(v), Rotation.from_rotvec(v).as_matrix(), atol=1e-12)
+    q = rotlib.expmap_to_quat(v)
+    assert np.all(q[:, 0] >= 0)
+    assert_quat_close(q, Rotation.from_rotvec(v).as_quat(scalar_first=True), atol=1e-13)
+    assert_rot_close(rotlib.quat_to_matrix(q), rotlib.expmap_to_matrix(v), atol=1e-12)
     w = rotlib.matrix_to_expmap(rotlib.expmap_to_matrix(v))
     assert np.all(np.linalg.norm(w, axis=-1) <= PI)
     assert_rot_close(rotlib.expmap_to_matrix(w), rotlib.expmap_to_matrix(v), atol=1e-12)
@@ -1164,16 +1177,21 @@ def test_wrong_vector_shape_or_non_finite_vector_raises_naming_the_argument(func
     for bad in ([1.0, 0, 0, 0], np.ones((2, 2)), 1.0):
         msg = _raises_naming(fn, bad, name, re.escape("(..., 3)"))
         assert f"got {np.shape(bad)}" in msg, msg
+    what = "Euler angles" if func in EULER_ANGLE_ARGS else "vector"
     for bad in ([np.nan, 0, 1], [[1.0, 0, 0], [0, np.inf, 0]]):
-        _raises_naming(fn, bad, name, "finite|NaN|inf")
+        _raises_naming(fn, bad, name, rf"finite {what} for (\w+\.)?{re.escape(name)}, got NaN or inf")
 
 
 @pytest.mark.parametrize("func", AXIS_ARGS)
 def test_zero_rotation_axis_raises_naming_the_axis(func):
     fn, name = AXIS_ARGS[func]
-    _raises_naming(fn, [0.0, 0, 0], name, "zero")
-    if func != "ConeTwistLimit":
-        _raises_naming(fn, [[1.0, 0, 0], [0, 0, 0]], name, "zero")
+    if func == "ConeTwistLimit":
+        _raises_naming(fn, [0.0, 0, 0], name, "one non-zero 3-vector")
+        return
+    for bad in ([0.0, 0, 0], [[1.0, 0, 0], [0, 0, 0]]):
+        _raises_naming(fn, bad, name, rf"non-zero rotation {name}, got a zero vector")
+    _raises_naming(fn, [1.0, np.nan, 0], name, rf"finite vector for {name}")
+    _raises_naming(fn, ["a", 0, 0], name, "numeric")
 
 
 MATRIX_ARGS = {
@@ -1295,8 +1313,11 @@ ANGLE_ARGS = {
 @pytest.mark.parametrize("func", ANGLE_ARGS)
 def test_non_finite_angle_or_parameter_raises_naming_it(func):
     fn, name = ANGLE_ARGS[func]
+    what = {"t": "interpolation parameter", "axis_angle_interp.t": "(angle|interpolation parameter)"}.get(
+        func if func == "axis_angle_interp.t" else name, "angle")
     for bad in (np.nan, np.inf, [0.1, np.nan]):
-        _raises_naming(fn, bad, name, "finite|NaN|inf")
+        _raises_naming(fn, bad, name, rf"finite {what} for {name}")
+    _raises_naming(fn, "ninety degrees", name, "numeric")
 
 
 # ============================================================================ numerics
@@ -1322,6 +1343,13 @@ def test_log_map_is_right_at_exactly_pi():
         assert math.isclose(float(np.linalg.norm(v)), PI, rel_tol=1e-14)
         assert np.allclose(np.abs(v), PI * np.abs(axis), atol=1e-13)
         assert_rot_close(rotlib.expmap_to_matrix(v), R, atol=1e-14)
+        assert np.allclose(rotlib.matrix_to_expmap(R[None])[0], v, atol=1e-15)  # the batch gives the same sign
+        R2 = 2 * np.outer(axis, axis) - np.eye(3)  # exactly pi about the axis, not through axis_angle_to_matrix
+        v2 = rotlib.matrix_to_expmap(R2)
+        assert min(np.abs(v2 - PI * axis).max(), np.abs(v2 + PI * axis).max()) < 1e-14
+        assert_rot_close(rotlib.expmap_to_matrix(v2), R2, atol=1e-15)
+        v0 = rotlib.quat_to_expmap(np.concatenate([[0.0], axis]))  # w = 0: the canonical sign decides +-axis
+        assert np.allclose(v0, PI * rotlib.quat_canonical(np.concatenate([[0.0], axis]))[1:], atol=1e-15)
         axis_out, angle = rotlib.matrix_to_axis_angle(R)
         assert float(angle) == pytest.approx(PI, abs=1e-15) and np.allclose(np.abs(axis_out), np.abs(axis))
     assert np.array_equal(rotlib.quat_to_expmap([0.0, 1, 0, 0]), [PI, 0, 0])
