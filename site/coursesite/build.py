@@ -49,6 +49,7 @@ from .pages import fix_extension_paths, index_notebook, remove_source_maps, writ
 from .pyodide import (check_distribution_version, extract_pyodide_tarball, find_pyodide_root,
                       prepare_offline_pyodide, pyodide_stdlib_zip, read_npm_lock)
 from .startup import STARTUP_ENV, STDLIB_DIR, write_startup_stdlib
+from .versions import stamp_course_versions
 from .wheels import collect_kernel_wheels, kernel_extension_wheels
 
 
@@ -74,8 +75,10 @@ def build(args):
     write_kernel_files(output, lock, stdlib)
     notebook, stray = finish_pages(output, contents, args.title)
     scripts = add_course_pages(output)
+    versions = stamp_course_versions(output, contents)
     write_summary(output, version=version, pyodide=pyodide, notebook=notebook, packages=packages,
-                  dropped=dropped, stdlib=stdlib is not None, wheels=site_wheels, scripts=scripts)
+                  dropped=dropped, stdlib=stdlib is not None, wheels=site_wheels, scripts=scripts,
+                  versions=versions)
     size = sum(p.stat().st_size for p in output.rglob("*") if p.is_file())
     log(f"built {output} ({size / 1e6:.1f} MB, {stray} stray source maps removed); "
         f"index notebook: {notebook}; preloaded: {', '.join(packages)}")
@@ -246,7 +249,8 @@ def finish_pages(output, contents, title):
     return notebook, stray
 
 
-def write_summary(output, *, version, pyodide, notebook, packages, dropped, stdlib, wheels, scripts):
+def write_summary(output, *, version, pyodide, notebook, packages, dropped, stdlib, wheels, scripts,
+                  versions=None):
     """site-build.json: what this build holds (read by the tests and the benchmark)."""
     summary = {
         "pyodide_version": version,
@@ -258,6 +262,7 @@ def write_summary(output, *, version, pyodide, notebook, packages, dropped, stdl
                    if stdlib else "Pyodide's own"),
         "wheels": [w.name for w in wheels],
         "course_scripts": scripts,
+        "course_versions": versions and {"id": versions["id"], "notebooks": len(versions["notebooks"])},
     }
     (output / "site-build.json").write_text(json.dumps(summary, indent=2))
 
