@@ -16,8 +16,9 @@ and, for big batches, the chunked component-major machinery (``chunked``,
 ``flat``) with the in-place twins of three component formulas, kept only
 because the benchmark shows their saved allocations pay (``quat_matrix_into``,
 ``rotate_into``, ``rodrigues_into``; each says what it saves), Shepperd's
-pivot choice for floats and arrays (``shepperd_floats``, ``shepperd_into``,
-both built on ``shepperd_row``), plus the canonical sign ``w >= 0``
+pivot choice for floats (``shepperd_floats``, on ``shepperd_row``) and for
+arrays (``shepperd_into``, the same entries written out, which the benchmark
+shows pays), plus the canonical sign ``w >= 0``
 (``canonical``, ``canonical_floats``). ``tests/test_float_array_pairs.py``
 pins every float path to its array path, and every ``*_into`` kernel to its
 tuple formula.
@@ -339,7 +340,8 @@ def shepperd_floats(rows):
 def shepperd_into(C, o) -> None:
     """Shepperd's matrix -> quaternion for the rotation matrices ``C`` (3, 3, m), into the rows of ``o`` (4, m).
 
-    Every row of ``K`` (:func:`shepperd_row`), then per column the one of the
+    The entries of ``K`` (:func:`shepperd_row`'s, written out here so that the
+    six off-diagonals are computed once), then per column the row of the
     largest ``K_kk``, normalized with the sign that makes ``w >= 0`` (the
     ``w = 0`` tie is left to :func:`canonical`).
     """
@@ -353,8 +355,21 @@ def shepperd_into(C, o) -> None:
     m2 = r11 > best
     np.maximum(best, r11, out=best)
     m3 = r22 > best
-    K0, K1, K2, K3 = (shepperd_row(k, r00, r01, r02, r10, r11, r12, r20, r21, r22, tr) for k in range(4))
-    q0, q1, q2, q3 = (np.where(m3, c3, np.where(m2, c2, np.where(m1, c1, c0))) for c0, c1, c2, c3 in zip(K0, K1, K2, K3))
+    # The ten distinct entries of K (shepperd_row's formulas, each once: calling shepperd_row for the four rows
+    # computes the six off-diagonals twice, 7% slower at N = 10^3 in bench_rotlib.py's matrix -> quaternion).
+    k00 = 1.0 + tr
+    k11 = 2.0 * r00
+    k11 += 1.0 - tr
+    k22 = 2.0 * r11
+    k22 += 1.0 - tr
+    k33 = 2.0 * r22
+    k33 += 1.0 - tr
+    k01, k02, k03 = r21 - r12, r02 - r20, r10 - r01
+    k12, k13, k23 = r10 + r01, r02 + r20, r21 + r12
+    q0, q1, q2, q3 = (
+        np.where(m3, K3, np.where(m2, K2, np.where(m1, K1, K0)))
+        for K0, K1, K2, K3 in ((k00, k01, k02, k03), (k01, k11, k12, k13), (k02, k12, k22, k23), (k03, k13, k23, k33))
+    )
     # Row k has the sign of q_k; fold the normalization and the w >= 0 sign into one scale.
     n = q0 * q0
     n += q1 * q1
