@@ -46,6 +46,7 @@ from .common import (APPS, DEFAULT_CACHE, DEFAULT_OUTPUT, KERNEL_PLUGIN, LOCK_DI
 from .course import add_course_pages
 from .lock import PRELOAD, make_lock, preload_list, verify_lock
 from .pages import fix_extension_paths, index_notebook, remove_source_maps, write_root_index
+from .progress import add_startup_plan
 from .pyodide import (check_distribution_version, extract_pyodide_tarball, find_pyodide_root,
                       prepare_offline_pyodide, pyodide_stdlib_zip, read_npm_lock)
 from .startup import STARTUP_ENV, STDLIB_DIR, write_startup_stdlib
@@ -75,6 +76,7 @@ def build(args):
     write_kernel_files(output, lock, stdlib)
     notebook, stray = finish_pages(output, contents, args.title)
     scripts = add_course_pages(output)
+    add_startup_plan(output, lock, settings, version)
     versions = stamp_course_versions(output, contents)
     write_summary(output, version=version, pyodide=pyodide, notebook=notebook, packages=packages,
                   dropped=dropped, stdlib=stdlib is not None, wheels=site_wheels, scripts=scripts,
