@@ -127,3 +127,41 @@ def hat(v) -> np.ndarray:
     """The cross-product matrix ``[v]_x`` of one 3-vector: ``hat(v) @ p == np.cross(v, p)``."""
     x, y, z = v
     return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+
+
+def aa_quat(axis, angle) -> np.ndarray:
+    """The quaternion [cos(θ/2), sin(θ/2) r] of a turn by ``angle`` about ``axis``, built by hand (not by rotlib)."""
+    axis = unit(axis)
+    angle = np.asarray(angle, dtype=float)[..., None]
+    vec = np.sin(angle / 2) * axis
+    w = np.broadcast_to(np.cos(angle / 2), vec.shape[:-1] + (1,))
+    return np.concatenate([w, vec], axis=-1)
+
+
+def perpendicular(axis, beta) -> np.ndarray:
+    """A unit vector perpendicular to ``axis`` at angle ``beta`` around it."""
+    axis = unit(axis)
+    helper = np.where(np.abs(axis[..., :1]) < 0.9, [1.0, 0, 0], [0, 1.0, 0])
+    e1 = unit(np.cross(axis, helper))
+    e2 = np.cross(axis, e1)
+    beta = np.asarray(beta, dtype=float)[..., None]
+    return np.cos(beta) * e1 + np.sin(beta) * e2
+
+
+def swing_twist_quat(axis, swing_angle, beta, twist):
+    """(swing ⊗ twist, swing, twist): a swing by ``swing_angle`` about the perpendicular axis at ``beta`` after a
+    twist by ``twist`` about ``axis``, built by hand (the Hamilton product written out, not rotlib's)."""
+    s = aa_quat(perpendicular(axis, beta), swing_angle)
+    t = aa_quat(axis, twist)
+    s, t = np.broadcast_arrays(s, t)
+    w1, v1, w2, v2 = s[..., :1], s[..., 1:], t[..., :1], t[..., 1:]
+    q = np.concatenate([w1 * w2 - np.sum(v1 * v2, -1, keepdims=True), w1 * v2 + w2 * v1 + np.cross(v1, v2)], -1)
+    return q, s, t
+
+
+def rot_dist(q, r) -> np.ndarray:
+    """The rotation angle between quaternions q and r (sign-blind), stable near 0 (unlike 2 acos|q·r|)."""
+    q, r = unit(q), unit(r)
+    s = np.where(np.sum(q * r, axis=-1) < 0, -1.0, 1.0)[..., None]
+    # |q - r| / |q + r| = tan(angle / 4) for unit quaternions
+    return 4 * np.arctan2(np.linalg.norm(q - s * r, axis=-1), np.linalg.norm(q + s * r, axis=-1))

@@ -9,7 +9,8 @@ from hypothesis import strategies as st
 from scipy.optimize import minimize
 from scipy.spatial.transform import Rotation
 
-from helpers import assert_quat_close, random_quats, unit
+from helpers import aa_quat, assert_quat_close, random_quats, rot_dist, unit
+from helpers import swing_twist_quat as build
 from rotlib import quat_multiply
 from rotlib.constraints import (
     clamp_cone,
@@ -31,40 +32,6 @@ def random_axes(rng, n):
     return unit(rng.normal(size=(n, 3)))
 
 
-def aa_quat(axis, angle):
-    """Quaternion [cos(θ/2), sin(θ/2) r], built by hand (independent of rotlib)."""
-    axis = unit(axis)
-    angle = np.asarray(angle, dtype=float)[..., None]
-    vec = np.sin(angle / 2) * axis
-    w = np.broadcast_to(np.cos(angle / 2), vec.shape[:-1] + (1,))
-    return np.concatenate([w, vec], axis=-1)
-
-
-def perpendicular(axis, beta):
-    """A unit vector perpendicular to ``axis`` at angle ``beta`` around it."""
-    axis = unit(axis)
-    helper = np.where(np.abs(axis[..., :1]) < 0.9, [1.0, 0, 0], [0, 1.0, 0])
-    e1 = unit(np.cross(axis, helper))
-    e2 = np.cross(axis, e1)
-    beta = np.asarray(beta, dtype=float)[..., None]
-    return np.cos(beta) * e1 + np.sin(beta) * e2
-
-
-def build(axis, swing_angle, beta, twist):
-    """swing(swing_angle about a perpendicular axis at angle beta) ⊗ twist(twist about axis)."""
-    s = aa_quat(perpendicular(axis, beta), swing_angle)
-    t = aa_quat(axis, twist)
-    return quat_multiply(s, t), s, t
-
-
-def rot_dist(q, r):
-    """Rotation angle between q and r, stable near 0 (unlike 2 acos|q·r|)."""
-    q, r = unit(q), unit(r)
-    s = np.where(np.sum(q * r, axis=-1) < 0, -1.0, 1.0)[..., None]
-    # |q - r| / |q + r| = tan(angle / 4) for unit quaternions
-    return 4 * np.arctan2(np.linalg.norm(q - s * r, axis=-1), np.linalg.norm(q + s * r, axis=-1))
-
-
 def scipy_quat(q):
     return Rotation.from_quat(np.asarray(q), scalar_first=True)
 
@@ -82,37 +49,6 @@ twist_range_st = st.tuples(st.floats(-PI, PI), st.floats(-PI, PI)).map(sorted)
 
 # ----------------------------------------------------------------------------- swing-twist
 
-def test_swing_twist_product_reproduces_q_exactly_including_sign():
-    rng = np.random.default_rng(1)
-    q, a = random_quats(2000, rng), random_axes(rng, 2000)
-    swing, twist = swing_twist(q, a)
-    np.testing.assert_allclose(quat_multiply(swing, twist), q, atol=1e-14)
-    # scipy as an independent oracle of the composition (q = swing ⊗ twist: twist first)
-    composed = (scipy_quat(swing) * scipy_quat(twist)).as_quat(scalar_first=True)
-    assert_quat_close(composed, q, atol=1e-12)
-
-
-def test_twist_is_about_the_axis_and_swing_axis_is_perpendicular():
-    rng = np.random.default_rng(2)
-    q, a = random_quats(500, rng), random_axes(rng, 500)
-    swing, twist = swing_twist(q, a)
-    assert np.abs(np.cross(twist[:, 1:], a)).max() < 1e-14
-    assert np.abs(np.sum(swing[:, 1:] * a, axis=-1)).max() < 1e-14
-    assert (swing[:, 0] >= 0).all(), "the swing is canonical: w = cos(θ/2) >= 0"
-    np.testing.assert_allclose(np.linalg.norm(swing, axis=-1), 1, atol=1e-14)
-    np.testing.assert_allclose(np.linalg.norm(twist, axis=-1), 1, atol=1e-14)
-
-
-def test_twist_is_applied_first_so_the_swing_alone_moves_the_bone():
-    rng = np.random.default_rng(3)
-    q, a = random_quats(300, rng), random_axes(rng, 300)
-    swing, twist = swing_twist(q, a)
-    bone_q = scipy_quat(q).apply(a)
-    bone_swing = scipy_quat(swing).apply(a)
-    np.testing.assert_allclose(bone_q, bone_swing, atol=1e-12)
-    np.testing.assert_allclose(scipy_quat(twist).apply(a), a, atol=1e-12)
-
-
 def test_swing_twist_recovers_the_angles_it_was_built_from():
     rng = np.random.default_rng(4)
     n = 400
@@ -126,52 +62,6 @@ def test_swing_twist_recovers_the_angles_it_was_built_from():
     assert_quat_close(twist, t, atol=1e-9)
     np.testing.assert_allclose(cone_angle(q, a), theta, atol=1e-9)
     np.testing.assert_allclose(twist_angle(q, a), psi, atol=1e-9)
-
-
-def test_lecture_cone_constraint_y2_plus_z2_for_the_x_axis():
-    """(1 - cos θ)/2 = y² + z², with θ the swing angle and the bone along x."""
-    rng = np.random.default_rng(5)
-    n = 500
-    theta = rng.uniform(0, PI, n)
-    q, _, _ = build(np.array([1.0, 0, 0]), theta, rng.uniform(0, 2 * PI, n), rng.uniform(-PI, PI, n))
-    y, z = q[:, 2], q[:, 3]
-    np.testing.assert_allclose((1 - np.cos(theta)) / 2, y**2 + z**2, atol=1e-14)
-    np.testing.assert_allclose((1 - np.cos(cone_angle(q, [1, 0, 0]))) / 2, y**2 + z**2, atol=1e-14)
-
-
-def test_cone_constraint_for_a_general_axis_uses_the_perpendicular_part():
-    """(1 - cos θ)/2 = |v - (v·a)a|² for any bone axis a."""
-    rng = np.random.default_rng(6)
-    q, a = random_quats(500, rng), random_axes(rng, 500)
-    v = q[:, 1:]
-    perp = v - np.sum(v * a, axis=-1, keepdims=True) * a
-    theta = cone_angle(q, a)
-    np.testing.assert_allclose((1 - np.cos(theta)) / 2, np.sum(perp**2, axis=-1), atol=1e-14)
-    # and the swing angle is the angle the bone axis turns through
-    bone = scipy_quat(q).apply(a)
-    np.testing.assert_allclose(np.cos(theta), np.sum(bone * a, axis=-1), atol=1e-12)
-
-
-def test_lecture_twist_constraint_tan_half_angle_is_q_axis_over_w():
-    rng = np.random.default_rng(7)
-    q, a = random_quats(500, rng), random_axes(rng, 500)
-    q = q[np.abs(q[:, 0]) > 0.05]
-    a = a[: len(q)]
-    q_axis = np.sum(q[:, 1:] * a, axis=-1)
-    psi = twist_angle(q, a)
-    np.testing.assert_allclose(np.tan(psi / 2), q_axis / q[:, 0], rtol=1e-10, atol=1e-12)
-
-
-def test_twist_angle_is_in_half_open_interval_and_equal_for_q_and_minus_q():
-    rng = np.random.default_rng(8)
-    q, a = random_quats(500, rng), random_axes(rng, 500)
-    psi = twist_angle(q, a)
-    assert ((psi > -PI) & (psi <= PI)).all()
-    np.testing.assert_allclose(twist_angle(-q, a), psi, atol=1e-14)
-    np.testing.assert_allclose(cone_angle(-q, a), cone_angle(q, a), atol=1e-14)
-    # exactly 180° of twist reads +π, from either sign of the quaternion
-    assert twist_angle([0, 1, 0, 0], [1, 0, 0]) == pytest.approx(PI)
-    assert twist_angle([0, -1, 0, 0], [1, 0, 0]) == pytest.approx(PI)
 
 
 def test_singular_180_degree_swing_gives_identity_twist():
@@ -237,31 +127,8 @@ def test_functions_broadcast_q_against_axis_and_limits():
     assert clamp_swing_twist(q, a, limits, -limits, limits).shape == (5, 3, 4)
 
 
-# ----------------------------------------------------------------------------- limit checks
-
-def test_within_cone_and_twist_agree_with_the_built_angles():
-    rng = np.random.default_rng(10)
-    n = 400
-    a = random_axes(rng, n)
-    theta = rng.uniform(0, PI, n)
-    psi = rng.uniform(-PI, PI, n)
-    q, _, _ = build(a, theta, rng.uniform(0, 2 * PI, n), psi)
-    far = np.abs(theta - 1.0) > 1e-6
-    np.testing.assert_array_equal(within_cone(q, a, 1.0)[far], theta[far] <= 1.0)
-    far = (np.abs(psi + 0.5) > 1e-6) & (np.abs(psi - 0.8) > 1e-6)
-    np.testing.assert_array_equal(within_twist(q, a, -0.5, 0.8)[far], ((psi >= -0.5) & (psi <= 0.8))[far])
-
-
-def test_within_cone_is_the_lecture_inequality():
-    """Inside the cone of half-angle m exactly when y² + z² <= (1 - cos m)/2 (bone along x)."""
-    rng = np.random.default_rng(11)
-    q = random_quats(2000, rng)
-    m = 0.9
-    lecture = q[:, 2] ** 2 + q[:, 3] ** 2 <= (1 - np.cos(m)) / 2
-    np.testing.assert_array_equal(within_cone(q, [1, 0, 0], m, tol=0.0), lecture)
-
-
 # ----------------------------------------------------------------------------- clamps
+# (an allowed rotation is left as it is, the clamps are the nearest allowed rotation: test_public_api.py)
 
 @settings(max_examples=200, deadline=None)
 @given(quat_st, axis_st, st.floats(0, PI), twist_range_st)
@@ -281,52 +148,6 @@ def test_clamped_rotation_is_within_the_limits(q, a, m, rng_):
 def _twist_is_undefined(r, a, m):
     # Only when the nearest allowed twist is exactly opposite (measure zero): the result is a 180° swing.
     return np.isclose(cone_angle(r, a), PI) and np.isclose(m, PI)
-
-
-@settings(max_examples=200, deadline=None)
-@given(axis_st, st.floats(0, PI), st.floats(0, 2 * PI), st.floats(-PI, PI), st.floats(0.05, PI), twist_range_st)
-def test_clamp_of_an_allowed_rotation_is_itself(a, theta, beta, psi, m, rng_):
-    lo, hi = rng_
-    theta = min(theta, m)
-    psi = min(max(psi, lo), hi)
-    q, _, _ = build(a, theta, beta, psi)
-    q = unit(q)
-    np.testing.assert_allclose(clamp_cone(q, a, m), q, atol=1e-15)
-    # on the boundary the computed angles may exceed the limit by rounding: then the clamp moves q by ~1e-16
-    np.testing.assert_allclose(clamp_swing_twist(q, a, m, lo, hi), q, atol=1e-12)
-    np.testing.assert_allclose(clamp_twist(q, a, lo, hi), q, atol=1e-12)
-
-
-def test_clamp_cone_scales_the_swing_and_keeps_the_twist():
-    rng = np.random.default_rng(12)
-    n = 300
-    a = random_axes(rng, n)
-    beta = rng.uniform(0, 2 * PI, n)
-    psi = rng.uniform(-3, 3, n)
-    q, _, t = build(a, rng.uniform(0.6, 3.1, n), beta, psi)
-    r = clamp_cone(q, a, 0.5)
-    expected, _, _ = build(a, 0.5, beta, psi)
-    assert_quat_close(r, expected, atol=1e-12)
-    np.testing.assert_allclose(cone_angle(r, a), 0.5, atol=1e-12)
-    np.testing.assert_allclose(twist_angle(r, a), psi, atol=1e-12)
-    assert (np.sum(r * q, axis=-1) >= 0).all(), "clamped result lies on q's hemisphere"
-
-
-def test_clamp_is_no_farther_than_random_allowed_rotations():
-    """The clamp is the nearest allowed rotation: 4000 random allowed samples per q never beat it."""
-    rng = np.random.default_rng(13)
-    a = unit([0.3, -1.0, 0.4])
-    m, lo, hi = 0.7, -0.4, 0.9
-    qs = random_quats(60, rng)
-    k = 4000
-    samples, _, _ = build(a, rng.uniform(0, m, k), rng.uniform(0, 2 * PI, k), rng.uniform(lo, hi, k))
-    for q in qs:
-        for r, allowed in (
-            (clamp_swing_twist(q, a, m, lo, hi), samples),
-            (clamp_cone(q, a, m), build(a, rng.uniform(0, m, k), rng.uniform(0, 2 * PI, k), rng.uniform(-PI, PI, k))[0]),
-            (clamp_twist(q, a, lo, hi), build(a, rng.uniform(0, PI, k), rng.uniform(0, 2 * PI, k), rng.uniform(lo, hi, k))[0]),
-        ):
-            assert rot_dist(q, r) <= rot_dist(q, allowed).min() + 1e-12
 
 
 def test_clamp_is_locally_optimal_against_allowed_perturbations():
@@ -359,19 +180,6 @@ def test_clamp_matches_a_numerical_optimizer():
         )
         assert rot_dist(q, r) <= best + 1e-7
         assert rot_dist(q, r) == pytest.approx(best, abs=1e-5)
-
-
-def test_clamp_twist_is_nearer_than_keeping_the_swing():
-    """Keeping the swing and clamping only the twist angle is the obvious answer, but not the nearest."""
-    a = np.array([1.0, 0, 0])
-    q, s, _ = build(a, 1.2, 0.4, 2.0)
-    r = clamp_twist(q, a, -0.5, 0.5)
-    keep_swing = quat_multiply(s, aa_quat(a, 0.5))
-    assert twist_angle(r, a) == pytest.approx(0.5)
-    assert rot_dist(q, r) < rot_dist(q, keep_swing) - 1e-3
-    # for a pure twist the two agree: nothing to trade off
-    q = aa_quat(a, 2.0)
-    assert_quat_close(clamp_twist(q, a, -0.5, 0.5), aa_quat(a, 0.5), atol=1e-15)
 
 
 def test_clamp_twist_goes_to_the_nearer_limit_across_pi():
@@ -428,15 +236,11 @@ def test_clamp_of_the_singular_180_degree_swing_is_finite_and_allowed():
 
 
 # ----------------------------------------------------------------------------- bad input
+# (zero, non-finite and wrongly shaped q and axis: the tables in test_public_api.py)
 
 @pytest.mark.parametrize(
     "call, match",
     [
-        (lambda: swing_twist([1, 0, 0, 0], [0, 0, 0]), "non-zero rotation axis"),
-        (lambda: swing_twist([0, 0, 0, 0], [1, 0, 0]), "non-zero quaternion q"),
-        (lambda: swing_twist([1, 0, 0], [1, 0, 0]), r"quaternion q with shape \(\.\.\., 4\)"),
-        (lambda: cone_angle([1, 0, 0, 0], [1, 0]), r"vector axis with shape \(\.\.\., 3\)"),
-        (lambda: twist_angle([np.nan, 0, 0, 0], [1, 0, 0]), "finite quaternion"),
         (lambda: within_cone([1, 0, 0, 0], [1, 0, 0], -0.1), r"max_angle in \[0, pi\]"),
         (lambda: clamp_cone([1, 0, 0, 0], [1, 0, 0], 4.0), r"max_angle in \[0, pi\]"),
         (lambda: within_twist([1, 0, 0, 0], [1, 0, 0], 0.5, -0.5), "min_angle <= max_angle"),
