@@ -293,6 +293,9 @@ def test_euler_jacobian_maps_angle_rates_to_world_angular_velocity(seq):
         assert J.shape == (3, 3)
         for rates in [*np.eye(3), RNG.standard_normal(3)]:
             np.testing.assert_allclose(J @ rates, _angular_velocity_world(seq, ang, rates), atol=1e-8)
+            h = 1e-6  # and angular_velocity of the quaternions a step either side says the same
+            qs = rotlib.euler_to_quat(np.stack([ang - h * rates, ang + h * rates]), seq)
+            np.testing.assert_allclose(rotlib.angular_velocity(qs, 2 * h)[0], J @ rates, atol=1e-8)
     batch = RNG.uniform(-PI, PI, (4, 2, 3))
     Jb = rotlib.euler_jacobian(batch, seq)
     assert Jb.shape == (4, 2, 3, 3)
@@ -481,6 +484,7 @@ def test_non_unit_quaternions_are_normalized_where_a_rotation_is_meant():
     assert np.allclose(rotlib.quat_to_expmap(s * q), rotlib.quat_to_expmap(q), atol=1e-13)
     assert np.allclose(rotlib.quat_to_axis_angle(s * q)[1], rotlib.quat_to_axis_angle(q)[1], atol=1e-13)
     assert np.allclose(rotlib.angular_distance(s * q, q), 0, atol=1e-7)
+    assert abs(rotlib.angular_distance([2, 0, 0, 0], [0, 0, 0, 3]) - PI) < 1e-15
     np.testing.assert_allclose(rotlib.slerp(3 * q[0], 0.2 * q[1], 0.4), rotlib.slerp(q[0], q[1], 0.4), atol=1e-15)
     qs = rotlib.slerp(scipy_quats(100, 1), scipy_quats(100, 2), RNG.uniform(-1, 2, 100))
     np.testing.assert_allclose(np.linalg.norm(qs, axis=-1), 1, atol=1e-15)
@@ -1043,17 +1047,29 @@ def test_squad_control_points_and_quat_spline_with_times():
 
 
 def test_angular_distance_is_the_rotation_angle_between_sign_invariant_in_0_pi():
-    a, b = random_quats(300, RNG), random_quats(300, RNG)
+    a = np.concatenate([random_quats(300, RNG), scipy_quats(500, 1)])
+    b = np.concatenate([random_quats(300, RNG), scipy_quats(500, 2)])
     d = rotlib.angular_distance(a, b)
     assert np.all((d >= 0) & (d <= PI))
     ref = (Rotation.from_quat(a[:, [1, 2, 3, 0]]).inv() * Rotation.from_quat(b[:, [1, 2, 3, 0]])).magnitude()
-    assert np.allclose(d, ref, atol=1e-12)
-    assert np.allclose(rotlib.angular_distance(a, -b), d, atol=1e-14)
-    assert np.allclose(rotlib.angular_distance(b, a), d, atol=1e-14)
+    np.testing.assert_allclose(d, ref, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(rotlib.angular_distance(a, -b), d, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(rotlib.angular_distance(-a, b), d, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(rotlib.angular_distance(b, a), d, rtol=0, atol=1e-15)  # symmetric
     # equal inputs: round-off of the product only (~1e-17), not arccos's ~1e-8 (exactly 0 only for some inputs)
     assert all(float(rotlib.angular_distance(x, x)) < 1e-15 for x in a[:20])
     tiny = rotlib.axis_angle_to_quat([0, 1, 0], 1e-10)
     assert math.isclose(float(rotlib.angular_distance([1, 0, 0, 0], tiny)), 1e-10, rel_tol=1e-6)
+    # from a generic q: accurate next to 0 and next to pi (where 2 acos |q.r| is not)
+    q = rotlib.axis_angle_to_quat([0.2, 0.5, -1.0], 0.7)
+    for eps in [1e-15, 1e-12, 1e-9, 1e-6]:
+        r = rotlib.quat_multiply(q, rotlib.axis_angle_to_quat([1, -1, 2], eps))
+        assert abs(rotlib.angular_distance(q, r) - eps) < 1e-15 + 1e-9 * eps, eps
+    assert rotlib.angular_distance(q, q) == 0.0  # (this q; others give the product's round-off, < 1e-15 above)
+    flip = rotlib.quat_multiply(q, rotlib.axis_angle_to_quat([0, 1, 0], PI))
+    assert abs(rotlib.angular_distance(q, flip) - PI) < 1e-15
+    near = rotlib.quat_multiply(q, rotlib.axis_angle_to_quat([0, 1, 0], PI - 1e-9))
+    assert abs(rotlib.angular_distance(q, near) - (PI - 1e-9)) < 1e-14
 
 
 def test_angular_velocity_recovers_a_constant_rate_in_world_and_body_frames():
@@ -1069,6 +1085,18 @@ def test_angular_velocity_recovers_a_constant_rate_in_world_and_body_frames():
     # sign flips of samples do not matter
     flipped = world * np.where(np.arange(50) % 2, -1.0, 1.0)[:, None]
     assert np.allclose(rotlib.angular_velocity(flipped, dt), omega, atol=1e-10)
+    # slerp samples: the total turn (scipy's rotation vector) over the total time, world = R body
+    q0, q1 = scipy_quats(2, 8)
+    qs = rotlib.slerp(q0, q1, np.linspace(0, 1, 11))
+    dt = 0.05
+    w, wb = rotlib.angular_velocity(qs, dt), rotlib.angular_velocity(qs, dt, frame="body")
+    assert w.shape == wb.shape == (10, 3)
+    r0, r1 = Rotation.from_quat(q0, scalar_first=True), Rotation.from_quat(q1, scalar_first=True)
+    np.testing.assert_allclose(w, np.broadcast_to((r1 * r0.inv()).as_rotvec() / (10 * dt), w.shape), atol=1e-12)
+    np.testing.assert_allclose(wb, np.broadcast_to((r0.inv() * r1).as_rotvec() / (10 * dt), wb.shape), atol=1e-12)
+    np.testing.assert_allclose(w[0], r0.apply(wb[0]), atol=1e-12)
+    flipped = qs * np.where(np.arange(11) % 2 == 0, 1.0, -1.0)[:, None]
+    np.testing.assert_allclose(rotlib.angular_velocity(flipped, dt), w, atol=1e-12)
 
 
 def test_random_quat_is_uniform_on_so3():
@@ -1083,9 +1111,34 @@ def test_random_quat_is_uniform_on_so3():
     assert np.abs(cdf - emp).max() < 1.63 / math.sqrt(len(theta))  # 1% level
     # the mean rotation matrix of a uniform sample is ~0
     assert np.abs(rotlib.quat_to_matrix(q).mean(axis=0)).max() < 0.03
+    # a larger sample: scipy's KS test of the Haar angle CDF, E w = 4 / (3 pi), isotropic rotated axes
+    from scipy import stats
+
+    def haar_pvalue(q):
+        theta = 2 * np.arctan2(np.linalg.norm(q[:, 1:], axis=-1), np.abs(q[:, 0]))
+        return stats.kstest(theta, lambda x: (x - np.sin(x)) / PI).pvalue
+
+    q = rotlib.random_quat(200_000, rng=20261214)
+    assert haar_pvalue(q) > 0.01
+    assert abs(np.mean(q[:, 0]) - 4 / (3 * PI)) < 3e-3
+    x = rotlib.quat_rotate(q, [1.0, 0.0, 0.0])
+    assert np.abs(x.mean(axis=0)).max() < 1e-2
+    np.testing.assert_allclose(x.T @ x / len(x), np.eye(3) / 3, atol=5e-3)
+    # the check can fail: uniform components in [-1, 1]^4, normalized, are not Haar-uniform
+    g = np.random.default_rng(1).uniform(-1, 1, (200_000, 4))
+    assert haar_pvalue(g / np.linalg.norm(g, axis=-1, keepdims=True)) < 1e-6
+    # shapes, seeds, w >= 0
     assert np.array_equal(rotlib.random_quat(5, rng=9), rotlib.random_quat(5, rng=9))
-    assert rotlib.random_quat((2, 3), rng=np.random.default_rng(1)).shape == (2, 3, 4)
+    assert not np.array_equal(rotlib.random_quat(4, rng=42), rotlib.random_quat(4, rng=43))
+    qb = rotlib.random_quat((2, 3), rng=np.random.default_rng(1))
+    assert qb.shape == (2, 3, 4) and np.all(qb[..., 0] >= 0)
+    np.testing.assert_allclose(np.linalg.norm(qb, axis=-1), 1, atol=1e-15)
+    assert rotlib.random_quat(7, rng=0).shape == (7, 4)
     assert rotlib.random_quat().shape == (4,)
+    with pytest.raises(ValueError, match="rng"):
+        rotlib.random_quat(2, rng="seed")
+    with pytest.raises(ValueError, match="shape"):
+        rotlib.random_quat(-1)
 
 
 def test_quat_mean_of_symmetric_spread_is_the_centre_and_sign_invariant():
@@ -1101,6 +1154,28 @@ def test_quat_mean_of_symmetric_spread_is_the_centre_and_sign_invariant():
     w = np.array([1.0, 0, 0, 0])
     assert_quat_close(rotlib.quat_mean(qs, weights=w), qs[0], atol=1e-12)
     assert rotlib.quat_mean(np.stack([qs, qs])).shape == (2, 4)
+    # a noisy cloud with random signs: scipy's mean, weighted too
+    rng = np.random.default_rng(3)
+    centre = rotlib.axis_angle_to_quat([0.3, 1.0, -0.2], 1.2)
+    qs = rotlib.quat_multiply(centre, rotlib.expmap_to_quat(rng.normal(scale=0.3, size=(50, 3))))
+    signs = np.where(rng.random(50) < 0.5, -1.0, 1.0)[:, None]
+    m = rotlib.quat_mean(qs * signs)
+    assert m.shape == (4,) and m[0] >= 0
+    assert_quat_close(m, Rotation.from_quat(qs, scalar_first=True).mean().as_quat(scalar_first=True), atol=1e-12)
+    assert rotlib.angular_distance(m, centre) < 0.15
+    w = rng.random(50)
+    ref = Rotation.from_quat(qs, scalar_first=True).mean(weights=w).as_quat(scalar_first=True)
+    assert_quat_close(rotlib.quat_mean(qs * signs, weights=w), ref, atol=1e-12)
+    # the mean of two is slerp's midpoint; a batch of sets gives each set's mean; weights select
+    q0, q1 = scipy_quats(2, 12)
+    assert_quat_close(rotlib.quat_mean(np.stack([q0, q1])), rotlib.slerp(q0, q1, 0.5), atol=1e-12)
+    qs = rotlib.random_quat((4, 6), rng=9)
+    m = rotlib.quat_mean(qs)
+    assert m.shape == (4, 4)
+    assert_quat_close(m[2], rotlib.quat_mean(qs[2]), atol=1e-14)
+    w = np.zeros(6)
+    w[3] = 1.0
+    assert_quat_close(rotlib.quat_mean(qs[0], weights=w), qs[0, 3], atol=1e-14)
 
 
 # ============================================================================ kinematic chain
