@@ -165,3 +165,15 @@ def rot_dist(q, r) -> np.ndarray:
     s = np.where(np.sum(q * r, axis=-1) < 0, -1.0, 1.0)[..., None]
     # |q - r| / |q + r| = tan(angle / 4) for unit quaternions
     return 4 * np.arctan2(np.linalg.norm(q - s * r, axis=-1), np.linalg.norm(q + s * r, axis=-1))
+
+
+def keyframes(k: int = 6, seed=4) -> np.ndarray:
+    """``k`` animation keyframes (k, 4) a moderate step apart: each one a random turn (|v| ~ 0.8) after the last,
+    composed by scipy."""
+    from scipy.spatial.transform import Rotation
+
+    steps = Rotation.from_rotvec(np.random.default_rng(seed).normal(scale=0.8, size=(k, 3)))
+    keys = [steps[0]]
+    for s in steps[1:]:
+        keys.append(s * keys[-1])
+    return np.array([r.as_quat(scalar_first=True) for r in keys])

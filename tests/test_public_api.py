@@ -18,7 +18,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from helpers import (aa_quat, assert_is_rotation, assert_quat_close, assert_rot_close, hat, random_quats, rot_dist,
+from helpers import (aa_quat, assert_is_rotation, assert_quat_close, assert_rot_close, hat, keyframes, random_quats,
+                     rot_dist,
                      scipy_matrix, scipy_quats, swing_twist_quat, unit)
 
 import rotlib
@@ -1022,6 +1023,29 @@ def test_squad_passes_through_every_keyframe_with_unit_quaternions():
     assert np.allclose(np.linalg.norm(q, axis=-1), 1, atol=1e-14)
     assert_quat_close(rotlib.squad(k[:2], np.linspace(0, 1, 9)), rotlib.slerp(k[0], k[1], np.linspace(0, 1, 9)),
                       atol=1e-14)
+    # six animation keys, at unit and at given times; 2001 samples unit and without sign jumps
+    k = keyframes()
+    assert_quat_close(rotlib.quat_spline(k, np.arange(6.0)), k, atol=1e-14)
+    times = np.array([0.0, 0.5, 2.0, 2.2, 4.0, 7.5])
+    assert_quat_close(rotlib.quat_spline(k, times, times), k, atol=1e-14)
+    q = rotlib.quat_spline(k, np.linspace(0, 5, 2001))
+    assert q.shape == (2001, 4)
+    np.testing.assert_allclose(np.linalg.norm(q, axis=-1), 1, atol=1e-14)
+    assert np.all(np.sum(q[1:] * q[:-1], axis=-1) > 0.99)
+    # two keys: quat_spline and squad are slerp, with times too
+    q0, q1 = rotlib.random_quat(2, rng=11)
+    t = np.linspace(0, 1, 17)
+    assert_quat_close(rotlib.quat_spline(np.stack([q0, q1]), t), rotlib.slerp(q0, q1, t), atol=1e-14)
+    assert_quat_close(rotlib.squad(np.stack([q0, q1]), t), rotlib.slerp(q0, q1, t), atol=1e-14)
+    assert_quat_close(rotlib.quat_spline(np.stack([q0, q1]), [2.0, 4.0], 2 + 2 * t), rotlib.slerp(q0, q1, t),
+                      atol=1e-14)
+
+
+def _one_sided_velocities(keys, i, h, times=None):
+    t0 = float(i) if times is None else times[i]
+    tt = np.array([t0 - h, t0, t0 + h])
+    w = rotlib.angular_velocity(rotlib.quat_spline(keys, tt) if times is None else rotlib.quat_spline(keys, times, tt), h)
+    return w[0], w[1]
 
 
 def test_squad_angular_velocity_is_continuous_at_interior_keyframes():
@@ -1035,6 +1059,21 @@ def test_squad_angular_velocity_is_continuous_at_interior_keyframes():
     s_before = rotlib.angular_velocity(np.stack([rotlib.slerp(k[0], k[1], 1 - h), k[1]]), h)[0]
     s_after = rotlib.angular_velocity(np.stack([k[1], rotlib.slerp(k[1], k[2], h)]), h)[0]
     assert not np.allclose(s_before, s_after, atol=1e-2)
+    # six animation keys: the one-sided difference quotients converge to the same value (the jump shrinks with h)
+    k = keyframes()
+    for i in range(1, 5):
+        jumps = []
+        for h in (1e-3, 1e-4):
+            left, right = _one_sided_velocities(k, i, h)
+            jumps.append(np.linalg.norm(left - right))
+        assert jumps[1] < 2e-3 * max(1.0, np.linalg.norm(left)), (i, jumps)
+        assert jumps[1] < 0.2 * jumps[0] + 1e-9, (i, jumps)
+    h = 1e-4  # the same check sees piecewise slerp's corner
+    q = np.concatenate([rotlib.slerp(k[1], k[2], np.array([1 - h, 1.0])), rotlib.slerp(k[2], k[3], np.array([h]))])
+    w = rotlib.angular_velocity(q, h)
+    assert np.linalg.norm(w[0] - w[1]) > 0.1
+    left, right = _one_sided_velocities(k, 2, h)
+    assert np.linalg.norm(left - right) < 1e-2
 
 
 def test_squad_control_points_and_quat_spline_with_times():
@@ -1044,6 +1083,17 @@ def test_squad_control_points_and_quat_spline_with_times():
     assert_quat_close(s[[0, -1]], k[[0, -1]], atol=1e-15)
     times = np.array([0.0, 0.5, 2.0, 2.5])
     assert_quat_close(rotlib.quat_spline(k, times, times), k, atol=1e-14)
+    # Shoemake's formula s_i = q_i exp(-(log(q_i^-1 q_i+1) + log(q_i^-1 q_i-1)) / 4), end points kept exactly
+    k = rotlib.make_sign_consistent(keyframes(4))
+    s = rotlib.squad_control_points(k)
+    np.testing.assert_allclose(s[0], k[0])
+    np.testing.assert_allclose(s[-1], k[-1])
+    inv = lambda q: q * np.array([1, -1, -1, -1])  # noqa: E731
+    log = lambda q: rotlib.quat_to_expmap(q) / 2  # the vector part of the pure quaternion log  # noqa: E731
+    exp = lambda u: rotlib.expmap_to_quat(2 * u)  # noqa: E731
+    for i in (1, 2):
+        u = log(rotlib.quat_multiply(inv(k[i]), k[i + 1])) + log(rotlib.quat_multiply(inv(k[i]), k[i - 1]))
+        assert_quat_close(s[i], rotlib.quat_multiply(k[i], exp(-u / 4)), atol=1e-14)
 
 
 def test_angular_distance_is_the_rotation_angle_between_sign_invariant_in_0_pi():
@@ -1755,6 +1805,20 @@ def test_quat_spline_with_unequal_times_keeps_angular_velocity_continuous_in_tim
         before = rotlib.angular_velocity(rotlib.quat_spline(k, times, [ti - h, ti]), h)[0]
         after = rotlib.angular_velocity(rotlib.quat_spline(k, times, [ti, ti + h]), h)[0]
         assert np.allclose(before, after, atol=1e-4), (ti, before, after)
+    # six animation keys: the jump shrinks with h
+    k = keyframes()
+    times = np.array([0.0, 0.5, 2.0, 2.2, 4.0, 7.5])
+    for i in range(1, 5):
+        jumps = [np.linalg.norm(np.subtract(*_one_sided_velocities(k, i, h, times))) for h in (1e-3, 1e-4)]
+        assert jumps[1] < 0.2 * jumps[0] + 1e-9, (i, jumps)
+        assert jumps[1] < 2e-2, (i, jumps)
+    # Shoemake's unweighted points with these times would leave a jump (the check can fail)
+    k = rotlib.make_sign_consistent(k)
+    s = rotlib.squad_control_points(k)
+    h, i = 1e-5, 3
+    left = rotlib.squad_segment(k[i - 1], k[i], s[i - 1], s[i], np.array([1 - h / 0.2, 1.0]))
+    right = rotlib.squad_segment(k[i], k[i + 1], s[i], s[i + 1], np.array([0.0, h / 1.8]))
+    assert np.linalg.norm(rotlib.angular_velocity(left, h)[0] - rotlib.angular_velocity(right, h)[0]) > 0.1
 
 
 @pytest.mark.parametrize("name,call", [
