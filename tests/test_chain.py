@@ -10,7 +10,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from helpers import assert_rot_close
-from rotlib import clamp_swing_twist, euler_to_matrix, matrix_to_quat, quat_to_matrix
+from rotlib import euler_to_matrix
 from rotlib.chain import ConeTwistLimit, Joint, KinematicChain, compose_terms, humanoid, lecture_arm
 
 PI = np.pi
@@ -39,39 +39,8 @@ def Rz(t):
     return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
 
 
-def lecture_partial_products(root, ang, h):
-    """The lecture's p = T(x0,y0,z0) R(θ0)R(φ0)R(σ0) T(0,h0,0) ... R(θ3)R(φ3) x, prefix by prefix.
-
-    Axes as documented in lecture_arm: θ about z, φ about x, σ about y; joint3's φ3 about y.
-    """
-    t0, f0, s0, t1, f1, s1, t2, t3, f3 = ang
-    h0, h1, h2, h3 = h
-    M0 = T(*root) @ Rz(t0) @ Rx(f0) @ Ry(s0)
-    M1 = M0 @ T(0, h0, 0) @ Rz(t1) @ Rx(f1) @ Ry(s1)
-    M2 = M1 @ T(0, h1, 0) @ Rz(t2)
-    M3 = M2 @ T(0, h2, 0) @ Rz(t3) @ Ry(f3)
-    x = np.array([h3, 0, 0, 1.0])
-    p = M3 @ x
-    return [M0, M1, M2, M3], p
-
-
 # ----------------------------------------------------------------------------- lecture formula
-
-def test_forward_kinematics_equals_the_lecture_product_built_by_hand():
-    rng = np.random.default_rng(0)
-    for _ in range(50):
-        h = rng.uniform(0.1, 2.0, 4)
-        root = rng.uniform(-3, 3, 3)
-        ang = rng.uniform(-PI, PI, 9)
-        arm = lecture_arm(h)
-        W = arm.forward_kinematics(root, ang)
-        mats, p = lecture_partial_products(root, ang, h)
-        assert W.shape == (5, 4, 4)
-        for j in range(4):
-            assert_rot_close(W[j], mats[j], atol=1e-12)
-        np.testing.assert_allclose(arm.joint_positions(root, ang)[-1], p[:3], atol=1e-12)
-        np.testing.assert_allclose(W[-1] @ [0, 0, 0, 1], p, atol=1e-12)
-
+# (forward kinematics = the lecture's product, prefix by prefix, on 50 random arms: test_public_api.py)
 
 def test_product_terms_are_the_lecture_formula_term_by_term():
     arm = lecture_arm()
@@ -202,49 +171,8 @@ def test_lecture_arm_has_the_formula_dofs():
 
 
 # ----------------------------------------------------------------------------- limits
-
-def test_euler_limits_clamp_each_angle():
-    arm = lecture_arm()
-    ang = np.zeros(9)
-    ang[6] = -0.5                                   # elbow below its [0, 150°] range
-    ang[7], ang[8] = 2.0, -1.0                      # wrist beyond ±70°, ±30°
-    out = arm.clamp_to_limits(ang)
-    assert out[6] == 0.0
-    assert out[7] == pytest.approx(np.radians(70)) and out[8] == pytest.approx(-np.radians(30))
-    np.testing.assert_array_equal(out[:6], ang[:6])
-    assert not arm.within_limits(ang)[2:4].any()
-    assert arm.within_limits(out).all()
-    np.testing.assert_allclose(arm.dof_ranges()[6], [0, np.radians(150)])
-    np.testing.assert_allclose(arm.dof_ranges()[0], [-PI, PI])
-
-
-def test_angles_inside_the_limits_are_unchanged():
-    hum = humanoid()
-    rng = np.random.default_rng(7)
-    lo, hi = hum.dof_ranges().T
-    ang = rng.uniform(lo, hi, (200, hum.n_dofs))
-    for sl in (hum.dof_slice("shoulder_l"), hum.dof_slice("shoulder_r")):
-        ang[:, sl] *= 0.2                           # keep the cone-limited shoulders well inside
-    assert hum.within_limits(ang).all()
-    np.testing.assert_array_equal(hum.clamp_to_limits(ang), ang)
-
-
-def test_cone_twist_limit_clamps_to_the_nearest_allowed_rotation():
-    arm = lecture_arm()
-    lim = arm.joints[1].limits
-    rng = np.random.default_rng(8)
-    ang = rng.uniform(-PI, PI, (300, 9))
-    out = arm.clamp_to_limits(ang)
-    assert out.shape == ang.shape
-    assert arm.within_limits(out).all()
-    sl = arm.dof_slice("shoulder")
-    q = matrix_to_quat(euler_to_matrix(ang[:, sl], "ZXY"))
-    expected = quat_to_matrix(clamp_swing_twist(q, lim.axis, lim.max_swing, lim.twist_min, lim.twist_max))
-    assert_rot_close(euler_to_matrix(out[:, sl], "ZXY"), expected, atol=1e-9)
-    inside = arm.within_limits(ang)[:, 1]
-    assert 0 < inside.sum() < len(ang)
-    np.testing.assert_array_equal(out[inside][:, sl], ang[inside][:, sl])
-
+# (Euler limits clamp each angle, allowed angles are kept, the cone-twist clamp is clamp_swing_twist's:
+# test_public_api.py)
 
 def test_cone_clamp_at_gimbal_lock_is_finite_and_silent():
     hum = humanoid()
@@ -260,14 +188,10 @@ def test_cone_clamp_at_gimbal_lock_is_finite_and_silent():
 
 # ----------------------------------------------------------------------------- bad input
 
-def test_wrong_number_of_angles_is_a_value_error_naming_the_shape():
-    hum = humanoid()
-    with pytest.raises(ValueError, match=r"angles with shape \(\.\.\., 48\).*got shape \(47,\)"):
-        hum.forward_kinematics([0, 0, 0], np.zeros(47))
+def test_wrong_shapes_and_root_translation_are_value_errors_naming_them():
+    # (forward_kinematics' 47 angles and NaN: test_public_api.py)
     with pytest.raises(ValueError, match=r"shape \(\.\.\., 9\)"):
         lecture_arm().clamp_to_limits(np.zeros((2, 10)))
-    with pytest.raises(ValueError, match="finite"):
-        lecture_arm().forward_kinematics([0, 0, 0], [np.nan] + [0] * 8)
     with pytest.raises(ValueError, match=r"root_pos with shape \(\.\.\., 3\)"):
         lecture_arm().forward_kinematics([0, 0], np.zeros(9))
     with pytest.raises(ValueError, match="root_translation=False"):
@@ -278,7 +202,6 @@ def test_wrong_number_of_angles_is_a_value_error_naming_the_shape():
     "make, match",
     [
         (lambda: Joint("j", None, (0, 0, 0), "xw"), r"Unknown rotation axis letter\(s\) \['w'\].*'xw'.*joint 'j'"),
-        (lambda: Joint("j", None, (0, 0, 0), "xyzx"), "at most 3 rotational DOFs"),
         (lambda: Joint("j", None, (0, 0, 0), "xx"), "no axis twice in a row"),
         (lambda: Joint("j", None, (0, 0, 0), 3), "axis string"),
         (lambda: Joint("j", None, (0, 0), "x"), r"offset of joint 'j'.*shape \(\.\.\., 3\)"),
@@ -286,7 +209,6 @@ def test_wrong_number_of_angles_is_a_value_error_naming_the_shape():
         (lambda: Joint("j", None, (0, 0, 0), "x", limits=[[1, 0]]), "min <= max"),
         (lambda: Joint("j", None, (0, 0, 0), "zx", limits=ConeTwistLimit()), "only on a 3-DOF joint"),
         (lambda: Joint("j", None, (0, 0, 0), "zx", dof_labels=("a",)), "2 dof_labels"),
-        (lambda: ConeTwistLimit((0, 0, 0)), "non-zero 3-vector"),
         (lambda: ConeTwistLimit((0, 1, 0), 4.0), r"max_swing in \[0, pi\]"),
         (lambda: ConeTwistLimit((0, 1, 0), 1.0, 0.5, -0.5), "twist_min <= twist_max"),
         (lambda: KinematicChain([]), "at least one joint"),

@@ -1235,7 +1235,7 @@ def test_joints_have_1_2_or_3_rotational_dofs_with_euler_limits_clamped():
     wrist = rotlib.Joint("wrist", "knee", (0, 1, 0), "zy", limits=[[-1.0, 1.0], [-0.5, 0.5]])
     shoulder = rotlib.Joint("shoulder", "wrist", (0, 1, 0), "zxy")
     assert (knee.n_dofs, wrist.n_dofs, shoulder.n_dofs) == (1, 2, 3)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="at most 3 rotational DOFs"):
         rotlib.Joint("bad", None, (0, 0, 0), "zxyz")
     ch = rotlib.KinematicChain([knee, wrist, shoulder])
     assert ch.n_dofs == 6 and ch.n_translational_dofs == 3 and ch.n_total_dofs == 9
@@ -1244,6 +1244,25 @@ def test_joints_have_1_2_or_3_rotational_dofs_with_euler_limits_clamped():
     c = ch.clamp_to_limits(ang)
     assert np.array_equal(c, [2.5, -1.0, 0.2, 1.0, 2.0, 3.0])
     assert np.all(ch.within_limits(c))
+    # the lecture arm's documented ranges: elbow [0, 150°], wrist ±70° and ±30°, the rest unlimited
+    arm = _chain_mod.lecture_arm()
+    ang = np.zeros(9)
+    ang[6], ang[7], ang[8] = -0.5, 2.0, -1.0
+    out = arm.clamp_to_limits(ang)
+    assert out[6] == 0.0
+    assert out[7] == pytest.approx(np.radians(70)) and out[8] == pytest.approx(-np.radians(30))
+    np.testing.assert_array_equal(out[:6], ang[:6])
+    assert not arm.within_limits(ang)[2:4].any() and arm.within_limits(out).all()
+    np.testing.assert_allclose(arm.dof_ranges()[6], [0, np.radians(150)])
+    np.testing.assert_allclose(arm.dof_ranges()[0], [-PI, PI])
+    # angles inside every limit are left exactly as they are (200 humanoid poses)
+    hum = rotlib.humanoid()
+    lo, hi = hum.dof_ranges().T
+    ang = np.random.default_rng(7).uniform(lo, hi, (200, hum.n_dofs))
+    for sl in (hum.dof_slice("shoulder_l"), hum.dof_slice("shoulder_r")):
+        ang[:, sl] *= 0.2  # keep the cone-limited shoulders well inside
+    assert hum.within_limits(ang).all()
+    np.testing.assert_array_equal(hum.clamp_to_limits(ang), ang)
 
 
 def test_cone_twist_joint_limits_clamp_to_an_allowed_rotation():
@@ -1256,6 +1275,19 @@ def test_cone_twist_joint_limits_clamp_to_an_allowed_rotation():
     assert np.array_equal(c[1], ang[1])
     q = rotlib.euler_to_quat(c[0], "ZXY")
     assert rotlib.cone_angle(q, [0, 1, 0]) <= 0.5 + 1e-9
+    # the lecture arm's shoulder, 300 random poses: the clamp is clamp_swing_twist's nearest allowed rotation
+    arm = _chain_mod.lecture_arm()
+    lim = arm.joints[1].limits
+    ang = np.random.default_rng(8).uniform(-PI, PI, (300, 9))
+    out = arm.clamp_to_limits(ang)
+    assert out.shape == ang.shape and arm.within_limits(out).all()
+    sl = arm.dof_slice("shoulder")
+    q = rotlib.matrix_to_quat(rotlib.euler_to_matrix(ang[:, sl], "ZXY"))
+    expected = rotlib.quat_to_matrix(rotlib.clamp_swing_twist(q, lim.axis, lim.max_swing, lim.twist_min, lim.twist_max))
+    assert_rot_close(rotlib.euler_to_matrix(out[:, sl], "ZXY"), expected, atol=1e-9)
+    inside = arm.within_limits(ang)[:, 1]
+    assert 0 < inside.sum() < len(ang)
+    np.testing.assert_array_equal(out[inside][:, sl], ang[inside][:, sl])
 
 
 def _manual_world(chain, root, ang):
@@ -1298,6 +1330,23 @@ def test_lecture_arm_product_matches_the_lecture_formula_term_by_term():
          @ T([0, h1, 0]) @ H(Rz(th2)) @ T([0, h2, 0]) @ H(Rz(th3)) @ H(Ry(ph3)))
     tip = p @ [h3, 0, 0, 1]
     assert np.allclose(arm.joint_positions(x0, a)[-1], tip[:3], atol=1e-13)
+    # 50 random arms (lengths h, root, angles): every joint's W is the product's prefix up to that joint
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        h, x0, a = rng.uniform(0.1, 2.0, 4), rng.uniform(-3, 3, 3), rng.uniform(-PI, PI, 9)
+        th0, ph0, si0, th1, ph1, si1, th2, th3, ph3 = a
+        M0 = T(x0) @ H(Rz(th0)) @ H(Rx(ph0)) @ H(Ry(si0))
+        M1 = M0 @ T([0, h[0], 0]) @ H(Rz(th1)) @ H(Rx(ph1)) @ H(Ry(si1))
+        M2 = M1 @ T([0, h[1], 0]) @ H(Rz(th2))
+        M3 = M2 @ T([0, h[2], 0]) @ H(Rz(th3)) @ H(Ry(ph3))
+        arm = _chain_mod.lecture_arm(h)
+        W = arm.forward_kinematics(x0, a)
+        assert W.shape == (5, 4, 4)
+        for j, M in enumerate((M0, M1, M2, M3)):
+            assert_rot_close(W[j], M, atol=1e-12)
+        tip = M3 @ [h[3], 0, 0, 1]
+        np.testing.assert_allclose(arm.joint_positions(x0, a)[-1], tip[:3], atol=1e-12)
+        np.testing.assert_allclose(W[-1] @ [0, 0, 0, 1], tip, atol=1e-12)
 
 
 def test_humanoid_has_3_translational_and_48_rotational_dofs():
@@ -1723,6 +1772,10 @@ def test_kinematic_chain_bad_angles_and_limits_are_value_errors_naming_them():
     for bad in ("abc", object(), np.zeros(47), [np.nan] * 48):
         with pytest.raises(ValueError, match="angles"):
             h.forward_kinematics(None, bad)
+    with pytest.raises(ValueError, match=r"angles with shape \(\.\.\., 48\).*got shape \(47,\)"):
+        h.forward_kinematics([0, 0, 0], np.zeros(47))
+    with pytest.raises(ValueError, match="Expected finite joint angles for angles"):
+        _chain_mod.lecture_arm().forward_kinematics([0, 0, 0], [np.nan] + [0] * 8)
     for kw in ({"max_swing": "abc"}, {"twist_min": float("nan")}, {"twist_max": [0.1, 0.2]}):
         with pytest.raises(ValueError, match=list(kw)[0]):
             _chain_mod.ConeTwistLimit((0, 1, 0), **kw)
