@@ -119,9 +119,11 @@
     }
   }
 
-  const WHAT_TO_DO = '<p><b>What to do:</b> download each notebook you change before you close the tab '
-    + '(File → Download, or the button below); or open the site in a normal, not private, window; '
-    + 'or free space on the disk (or clear other sites’ data), then reload.</p>';
+  // File > Download saves first in JupyterLite, so it fails where saving fails: there, only our
+  // button (which downloads what the tab shows) works.
+  const whatToDo = (savingWorks) => '<p><b>What to do:</b> download each notebook you change before you close the tab '
+    + (savingWorks ? '(File → Download, or the button below)' : '(with the button below: File → Download fails here, it saves first)')
+    + '; or open the site in a normal, not private, window; or free space on the disk (or clear other sites’ data), then reload.</p>';
 
   function storageNotice(app, kind, detail) {
     const texts = {
@@ -144,7 +146,7 @@
     const el = site.notice('course-storage', {
       level: kind === 'low' || kind === 'fallback' ? 'warning' : 'error',
       title,
-      body: body + WHAT_TO_DO,
+      body: body + whatToDo(!(kind === 'none' || kind === 'full')),
       actions: [downloadAction(app), { label: 'Close', run: () => site.clearNotice('course-storage') }],
     });
     el.dataset.courseStorage = kind;
@@ -209,6 +211,27 @@
       } catch (e) {
         saveFailed(app, path, e);
         throw e;          // JupyterLab still shows its own "File Save Error"
+      }
+    };
+  }
+
+  // JupyterLab makes a checkpoint (a safety copy in the same storage) when it opens a file that
+  // has none. With the storage full that write fails, and JupyterLab then reports "File Load
+  // Error" and starts no kernel, although the notebook itself loaded: the student could not
+  // even run the course's cells. A checkpoint that cannot be stored is not worth that: we
+  // answer as if it had been made (only "Revert to Checkpoint" misses it) and say why saving
+  // will fail.
+  function tolerateCheckpointFailures(app) {
+    const contents = app.serviceManager.contents;
+    const createCheckpoint = contents.createCheckpoint.bind(contents);
+    contents.createCheckpoint = async function (path) {
+      try {
+        return await createCheckpoint(path);
+      } catch (e) {
+        if (!isQuota(e)) throw e;
+        console.warn(`course: no checkpoint for ${path}, the browser storage is full`, e);
+        if (!storage.findings.includes('full')) storageNotice(app, 'full');
+        return { id: 'none', last_modified: new Date().toISOString() };
       }
     };
   }
@@ -280,10 +303,12 @@
       }
       for (const path of [...announced]) if (!open.has(path)) announced.delete(path);
     }
-    for (const signal of [app.shell.currentChanged, app.shell.layoutModified]) {
-      if (signal && signal.connect) signal.connect(() => setTimeout(scan, 100));
-    }
-    scan();
+    app.started.then(() => {
+      for (const signal of [app.shell.currentChanged, app.shell.layoutModified]) {
+        if (signal && signal.connect) signal.connect(() => setTimeout(scan, 100));
+      }
+      scan();
+    });
     return {
       saved(path, model) {
         site.clearNotice(`course-tab-saved:${path}`);
@@ -295,8 +320,10 @@
   // ------------------------------------------------------------------ start
 
   async function start() {
+    // The service manager exists as soon as the app does: the wrappers are in place before
+    // JupyterLab opens the first document.
     const app = await site.app();
-    await app.started;
+    tolerateCheckpointFailures(app);
     const tabs = watchTabs(app);
     watchSaves(app, tabs);
     await app.restored;

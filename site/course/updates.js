@@ -100,6 +100,12 @@
     return found;
   }
 
+  // The path of the document in front (JupyterLab's current widget), or null.
+  function currentPath() {
+    const w = app.shell.currentWidget;
+    return w && w.context ? w.context.path : null;
+  }
+
   function fetchVersions() {
     return fetch(site.siteUrl('static/course/versions.json'), { cache: 'no-cache' })
       .then((r) => (r.ok ? r.json() : null))
@@ -169,14 +175,15 @@
     }
     states = await allStates(app, versions);
     markFileBrowser();
-    const open = new Set(openDocuments(app).map((w) => w.context.path));
+    // The notebook in front gets the question; the others are listed in one notice.
+    const current = currentPath();
     for (const path of Object.keys(states)) {
-      if (open.has(path)) noticeForOpen(path);
+      if (path === current) noticeForOpen(path);
       else if (document.querySelector(`[data-course-notice="${CSS.escape(`course-update:${path}`)}"][data-course-state="outdated"]`)) {
-        site.clearNotice(`course-update:${path}`);   // closed: the list and the file browser say it
+        site.clearNotice(`course-update:${path}`);   // not in front: the list and the file browser say it
       }
     }
-    listOthers();
+    listOthers(current);
   }
 
   function recheck() {
@@ -239,10 +246,9 @@
     el.dataset.coursePath = path;
   }
 
-  // One notice at start for outdated saved notebooks that are not open.
-  function listOthers() {
-    const open = new Set(openDocuments(app).map((w) => w.context.path));
-    const paths = Object.keys(states).filter((p) => states[p].state === 'outdated' && !open.has(p));
+  // One notice for the outdated saved notebooks other than the one in front.
+  function listOthers(current) {
+    const paths = Object.keys(states).filter((p) => states[p].state === 'outdated' && p !== current);
     const id = 'course-updates';
     if (!paths.length || shownThisPage.has(id)) {
       if (!paths.length) site.clearNotice(id);
@@ -251,8 +257,8 @@
     const body = document.createElement('div');
     const p = document.createElement('p');
     p.textContent = paths.length === 1
-      ? 'The course published a newer version of a notebook you saved. Open it to choose what to do:'
-      : `The course published newer versions of ${paths.length} notebooks you saved. Open one to choose what to do:`;
+      ? 'The course published a newer version of another notebook you saved. Open it to choose what to do:'
+      : `The course published newer versions of ${paths.length} other notebooks you saved. Open one to choose what to do:`;
     const list = document.createElement('ul');
     list.style.margin = '4px 0';
     for (const path of paths) {
@@ -409,7 +415,7 @@
     site.clearNotice(id);
     closeChanges();
     markFileBrowser();
-    listOthers();
+    listOthers(currentPath());
   }
 
   // ------------------------------------------------------------------ "See what changed"
