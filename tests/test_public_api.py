@@ -113,12 +113,29 @@ def test_elementary_rotations_are_the_lectures_matrices_and_broadcast(fn, ref):
         assert_rot_close(R[idx], ref(th[idx]), atol=1e-15)
         assert_rot_close(f(float(th[idx])), ref(th[idx]), atol=1e-15)
     assert f(0.25).shape == (3, 3)
+    # a batch is the stack of the single calls, exactly; rotations to 1e-15; any real scalar type
+    t = np.linspace(-4, 4, 12).reshape(3, 4)
+    R = f(t)
+    assert R.shape == (3, 4, 3, 3)
+    assert_is_rotation(R, atol=1e-15)
+    assert_rot_close(R[2, 1], f(t[2, 1]), atol=0)
+    assert_rot_close(f([0.5])[0], f(0.5), atol=0)
+    assert f(np.float32(1)).shape == (3, 3)
+    assert_rot_close(f(1), f(1.0), atol=0)
+    assert_rot_close(f(np.array(1.0)), f(1.0), atol=0)
+
+
+@given(st.floats(-10.0, 10.0))
+@settings(max_examples=60, deadline=None)
+def test_property_elementary_rotations_are_scipys(t):
+    for f, ax in ((rotlib.rot_x, "x"), (rotlib.rot_y, "y"), (rotlib.rot_z, "z")):
+        assert_rot_close(f(t), Rotation.from_euler(ax, t).as_matrix(), atol=1e-15)
 
 
 def test_rot_z_90_maps_x_to_y_active_column_vector_convention():
-    assert np.allclose(rotlib.rot_z(PI / 2) @ X, Y, atol=1e-15)
-    assert np.allclose(rotlib.rot_x(PI / 2) @ Y, Z, atol=1e-15)
-    assert np.allclose(rotlib.rot_y(PI / 2) @ Z, X, atol=1e-15)
+    np.testing.assert_allclose(rotlib.rot_z(PI / 2) @ X, Y, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(rotlib.rot_x(PI / 2) @ Y, Z, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(rotlib.rot_y(PI / 2) @ Z, X, rtol=0, atol=1e-15)
 
 
 def test_orthonormalize_returns_the_nearest_rotation_and_orthonormality_error_measures_the_defect():
@@ -134,6 +151,30 @@ def test_orthonormalize_returns_the_nearest_rotation_and_orthonormality_error_me
         d0 = np.linalg.norm(M[k] - P[k])
         for q in random_quats(20, RNG) * [1, 1e-2, 1e-2, 1e-2] + [1, 0, 0, 0]:
             assert np.linalg.norm(M[k] - P[k] @ rotlib.quat_to_matrix(q)) >= d0 - 1e-12
+    # ... nor among 200 rotations anywhere; a rotation is kept, and no reflection is ever returned
+    R = Rotation.from_rotvec([0.3, -1.2, 0.5]).as_matrix()
+    noisy = R + 1e-3 * np.random.default_rng(0).normal(size=(3, 3))
+    fixed = rotlib.orthonormalize(noisy)
+    assert_is_rotation(fixed, atol=1e-14)
+    assert np.abs(fixed - R).max() < 5e-3
+    d_best = np.linalg.norm(fixed - noisy)
+    for Q in Rotation.random(200, random_state=1).as_matrix():
+        assert np.linalg.norm(Q - noisy) >= d_best - 1e-12
+    assert_rot_close(rotlib.orthonormalize(R), R, atol=1e-14)
+    assert_rot_close(rotlib.orthonormalize(np.diag([2.0, 0.5, 1.0])), E, atol=1e-15)
+    out = rotlib.orthonormalize(np.stack([np.diag([1.0, 1.0, -1.0]), np.diag([0.0, 1.0, 0.0]), 3 * E]))
+    assert out.shape == (3, 3, 3)
+    assert_is_rotation(out, atol=1e-14)
+    np.testing.assert_allclose(out[1] @ [0, 1, 0], [0, 1, 0], atol=1e-15)  # keeps the one surviving direction
+    # the defect of the lecture's half-way matrix diag(0, 1, 0) is 1; reflections are orthonormal (defect 0)
+    R0, R1 = rotlib.rot_y(PI / 2), rotlib.rot_y(-PI / 2)
+    assert float(rotlib.orthonormality_error(0.5 * (R0 + R1))) == pytest.approx(1.0)
+    assert float(rotlib.orthonormality_error(R0)) < 1e-15
+    t = np.linspace(0, 1, 5)[:, None, None]
+    err = rotlib.orthonormality_error((1 - t) * R0 + t * R1)
+    assert err.shape == (5,)
+    assert err[0] < 1e-15 and err[-1] < 1e-15 and err[2] == pytest.approx(1.0)
+    assert float(rotlib.orthonormality_error(-E)) == 0.0
 
 
 def test_translation_scaling_homogeneous_are_4x4_and_broadcast():
@@ -153,6 +194,30 @@ def test_translation_scaling_homogeneous_are_4x4_and_broadcast():
     assert np.array_equal(H[..., :3, 3], t)
     H0 = rotlib.homogeneous(R)
     assert H0.shape == (5, 4, 4) and np.all(H0[..., :3, 3] == 0) and np.all(H0[..., 3, 3] == 1)
+    # the lecture's matrices, entry by entry
+    T1 = rotlib.translation([1.0, -2.0, 3.0])
+    np.testing.assert_array_equal(T1, [[1, 0, 0, 1], [0, 1, 0, -2], [0, 0, 1, 3], [0, 0, 0, 1]])
+    np.testing.assert_array_equal(T1 @ [4, 5, 6, 1], [5, 3, 9, 1])
+    np.testing.assert_array_equal(rotlib.scaling(2.5), np.diag([2.5, 2.5, 2.5, 1]))
+    np.testing.assert_array_equal(rotlib.scaling([2, 3, 4]) @ [1, 1, 1, 1], [2, 3, 4, 1])
+    S = rotlib.scaling(np.ones((5, 3)) * [[1], [2], [3], [4], [5]])
+    assert S.shape == (5, 4, 4)
+    np.testing.assert_array_equal(S[4], np.diag([5.0, 5, 5, 1]))
+    c, s = math.cos(0.6), math.sin(0.6)
+    np.testing.assert_array_equal(rotlib.homogeneous(rotlib.rot_x(0.6)),
+                                  [[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]])
+    H1 = rotlib.homogeneous(rotlib.rot_z(0.6), [1, 2, 3])
+    np.testing.assert_array_equal(H1[:3, :3], rotlib.rot_z(0.6))
+    np.testing.assert_array_equal(H1[:, 3], [1, 2, 3, 1])
+    np.testing.assert_array_equal(H1[3, :3], [0, 0, 0])
+    # R and t broadcast against each other
+    Rb, tb = rotlib.rot_y(np.linspace(0, 1, 4)), np.arange(12.0).reshape(4, 3)
+    Hb = rotlib.homogeneous(Rb, tb)
+    assert Hb.shape == (4, 4, 4)
+    np.testing.assert_array_equal(Hb[2, :3, 3], tb[2])
+    assert rotlib.homogeneous(Rb, [1, 2, 3]).shape == (4, 4, 4)
+    assert rotlib.homogeneous(rotlib.rot_x(0.1), tb).shape == (4, 4, 4)
+    assert rotlib.translation(tb).shape == (4, 4, 4)
 
 
 def test_transform_points_applies_rotation_then_translation_to_batches_of_points():
@@ -167,6 +232,20 @@ def test_transform_points_applies_rotation_then_translation_to_batches_of_points
     assert np.allclose(out, p + Ts[:, :3, 3], atol=1e-14)
     S = rotlib.scaling([2, 3, 4])
     assert np.allclose(rotlib.transform_points(S, [1, 1, 1]), [2, 3, 4])
+    # homogeneous(R, t) = translation(t) homogeneous(R): rotate first, then translate
+    Rz, tx = rotlib.rot_z(PI / 2), np.array([1.0, 0, 0])
+    H = rotlib.homogeneous(Rz, tx)
+    assert_rot_close(H, rotlib.translation(tx) @ rotlib.homogeneous(Rz), atol=0)
+    np.testing.assert_allclose(rotlib.transform_points(H, [1, 0, 0]), [1, 1, 0], atol=1e-15)
+    # every transform against every point, and one transform against many points
+    Rb = rotlib.rot_y(np.linspace(0, 1, 4))
+    tb = np.arange(12.0).reshape(4, 3)
+    Hb = rotlib.homogeneous(Rb, tb)
+    pts = np.random.default_rng(1).normal(size=(6, 3))
+    out = rotlib.transform_points(Hb[:, None], pts)
+    assert out.shape == (4, 6, 3)
+    np.testing.assert_allclose(out[3, 5], Rb[3] @ pts[5] + tb[3], atol=1e-14)
+    np.testing.assert_allclose(rotlib.transform_points(Hb[1], pts), pts @ Rb[1].T + tb[1], atol=1e-14)
 
 
 # ============================================================================ Euler angles
@@ -225,6 +304,7 @@ def test_lecture_identity_fixed_xyz_equals_moving_zyx_in_reverse_order():
     assert_rot_close(rotlib.euler_to_matrix(d([30, 60, 90]), "xyz"), lhs, atol=1e-15)
     assert_rot_close(rotlib.euler_to_matrix(d([90, 60, 30]), "ZYX"), lhs, atol=1e-15)
     assert_rot_close(lhs, Rotation.from_euler("xyz", [30, 60, 90], degrees=True).as_matrix(), atol=1e-15)
+    assert_rot_close(lhs, Rotation.from_euler("ZYX", [90, 60, 30], degrees=True).as_matrix(), atol=1e-15)
     # and in general: any sequence reversed with reversed angles, lower <-> upper case
     ang = RNG.uniform(-PI, PI, (20, 3))
     for seq in ALL_SEQS:
@@ -1567,13 +1647,15 @@ MATRIX_ARGS = {
     "interpolate.R1": (lambda R: rotlib.interpolate(E, R, 0.5, method="matrix"), "R1"),
     "Quaternion.from_matrix": (lambda R: rotlib.Quaternion.from_matrix(R), "R"),
 }
+_NOT_ORTHONORMAL = r"Expected rotation matrix \w+ \(orthonormal, \w+\^T \w+ = I\), got max \|"
+_REFLECTION = r"Expected rotation matrix \w+ with det = \+1, got det = -1 \(a reflection"
 BAD_MATRICES = {
-    "scaled (|R^T R - I| = 2e-5)": (E * (1 + 1e-5), r"orthonormal|R\^T R"),
-    "sheared": (E + [[0, 1e-3, 0], [0, 0, 0], [0, 0, 0]], r"orthonormal|R\^T R"),
-    "reflection (det = -1)": (np.diag([1.0, 1.0, -1.0]), r"det"),
-    "rotation times -1": (-rotlib.rot_z(0.3), r"det"),
-    "zero": (np.zeros((3, 3)), r"orthonormal|R\^T R"),
-    "nan": (np.where(E == 1, np.nan, 0.0), r"finite|NaN"),
+    "scaled (|R^T R - I| = 2e-5)": (E * (1 + 1e-5), _NOT_ORTHONORMAL),
+    "sheared": (E + [[0, 1e-3, 0], [0, 0, 0], [0, 0, 0]], _NOT_ORTHONORMAL),
+    "reflection (det = -1)": (np.diag([1.0, 1.0, -1.0]), _REFLECTION),
+    "rotation times -1": (-rotlib.rot_z(0.3), _REFLECTION),
+    "zero": (np.zeros((3, 3)), _NOT_ORTHONORMAL),
+    "nan": (np.where(E == 1, np.nan, 0.0), r"Expected finite rotation matrix for \w+, got NaN or inf"),
 }
 
 
