@@ -52,15 +52,6 @@ def test_identity_has_angle_zero_and_the_default_axis():
     assert t[2] == np.pi
 
 
-@pytest.mark.parametrize("axis", [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1], [-3, 1, 2]])
-def test_exactly_180_degrees_recovers_the_axis_up_to_sign(axis):
-    R = rotlib.axis_angle_to_matrix(axis, np.pi)
-    a, t = rotlib.matrix_to_axis_angle(R)
-    assert t == pytest.approx(np.pi, abs=1e-15)
-    assert min(np.abs(a - unit(axis)).max(), np.abs(a + unit(axis)).max()) < 1e-15
-    assert_rot_close(rotlib.axis_angle_to_matrix(a, t), R, atol=1e-15)
-
-
 @pytest.mark.parametrize("angle", [1e-12, 1e-8, np.pi - 1e-9])
 def test_near_zero_and_near_pi_angles_keep_their_accuracy(angle):
     axis = unit([0.2, -0.7, 0.4])

@@ -1683,6 +1683,26 @@ def test_matrices_within_the_1e_6_tolerance_are_accepted_as_their_nearest_rotati
         batch = np.stack([E, rotlib.rot_x(0.4)])
         for got, exact in zip(values(fn(batch * (1 - 4e-7))), values(fn(batch))):
             np.testing.assert_allclose(got, exact, atol=1e-15)
+    # a generic rotation with random drift of 4e-7 per entry is taken as its nearest rotation (orthonormalize's)
+    R = rotlib.axis_angle_to_matrix([0.3, 0.4, 0.5], 1.0)
+    for seed in (0, 1):
+        Rd = R + 4e-7 * np.random.default_rng(seed).normal(size=(3, 3))
+        assert 1e-7 < np.abs(Rd.T @ Rd - E).max() < 1e-6
+        Rn = rotlib.orthonormalize(Rd)
+        pairs = [(Rd, Rn)] + ([] if func == "Quaternion.from_matrix" else [(np.stack([Rd, Rd]), np.stack([Rn, Rn]))])
+        for drifted, nearest in pairs:
+            for got, exact in zip(values(fn(drifted)), values(fn(nearest))):
+                np.testing.assert_allclose(got, exact, atol=1e-12)
+    # and 1e-6 is the limit
+    _raises_naming(fn, R * (1 + 1e-6), MATRIX_ARGS[func][1], r"got max \|R\^T R - I\| = 2(\.\d+)?e-06 > 1e-06")
+
+
+def test_a_drifted_matrix_gives_the_quaternion_scipy_gives():
+    R = rotlib.axis_angle_to_matrix([0.3, 0.4, 0.5], 1.0)
+    Rd = R + 4e-7 * np.random.default_rng(0).normal(size=(3, 3))
+    ref = Rotation.from_matrix(Rd).as_quat(scalar_first=True)
+    assert rotlib.angular_distance(rotlib.matrix_to_quat(Rd), ref) < 1e-12
+    assert rotlib.angular_distance(rotlib.matrix_to_quat(np.stack([Rd, Rd]))[0], ref) < 1e-12
 
 
 @pytest.mark.parametrize("func", MATRIX_ARGS)
@@ -1692,6 +1712,7 @@ def test_wrong_matrix_shape_raises_expected_shape_message(func):
     for bad in (np.eye(2), np.ones(3)) if func.startswith("interpolate") else (np.eye(2), np.eye(4)[:3], np.ones(3)):
         msg = _raises_naming(fn, bad, name, re.escape("(..., 3, 3)"))
         assert f"got {bad.shape}" in msg or f"got shape {bad.shape}" in msg, msg
+        assert msg.startswith(f"Expected rotation matrix {name} with shape (..., 3, 3)"), msg
         if func.startswith("interpolate"):
             assert "(..., 3, 3) or a quaternion with shape (..., 4)" in msg, msg
 
@@ -1719,6 +1740,7 @@ BAD_SEQS = {
     "unknown letters": ("abc", r"letters from 'xyz'"),
     "letter twice at the end": ("xyy", r"twice in a row"),
     "mixed case, first upper": ("Xyz", r"mixed case"),
+    "letter twice at the end, upper": ("XYY", r"no axis twice in a row"),
     "not a string": (123, r"3 letters"),
     "None": (None, r"3 letters"),
 }
@@ -1783,7 +1805,7 @@ def test_matrix_to_quat_is_stable_near_and_at_180_degrees_against_scipy():
 
 
 def test_log_map_is_right_at_exactly_pi():
-    for axis in (X, Y, Z, np.array([1.0, 1, 0]) / math.sqrt(2), _random_axes(1)[0]):
+    for axis in (X, Y, Z, np.array([1.0, 1, 0]) / math.sqrt(2), _random_axes(1)[0], unit([1.0, 1, 1]), unit([-3.0, 1, 2])):
         R = rotlib.axis_angle_to_matrix(axis, PI)
         v = rotlib.matrix_to_expmap(R)
         assert math.isclose(float(np.linalg.norm(v)), PI, rel_tol=1e-14)
@@ -1797,7 +1819,9 @@ def test_log_map_is_right_at_exactly_pi():
         v0 = rotlib.quat_to_expmap(np.concatenate([[0.0], axis]))  # w = 0: the canonical sign decides +-axis
         assert np.allclose(v0, PI * rotlib.quat_canonical(np.concatenate([[0.0], axis]))[1:], atol=1e-15)
         axis_out, angle = rotlib.matrix_to_axis_angle(R)
-        assert float(angle) == pytest.approx(PI, abs=1e-15) and np.allclose(np.abs(axis_out), np.abs(axis))
+        assert float(angle) == pytest.approx(PI, abs=1e-15)
+        assert min(np.abs(axis_out - axis).max(), np.abs(axis_out + axis).max()) < 1e-15  # the axis up to sign
+        assert_rot_close(rotlib.axis_angle_to_matrix(axis_out, angle), R, atol=1e-15)
     assert np.array_equal(rotlib.quat_to_expmap([0.0, 1, 0, 0]), [PI, 0, 0])
     assert np.array_equal(rotlib.quat_to_expmap([0.0, 0, -1, 0]), [0, PI, 0])  # canonical sign at w = 0
 

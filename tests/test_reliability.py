@@ -7,7 +7,6 @@ rotation but drifted is converted as its nearest rotation (as scipy does), exact
 
 import numpy as np
 import pytest
-from scipy.spatial.transform import Rotation
 
 import rotlib as rl
 from helpers import assert_quat_close
@@ -68,40 +67,11 @@ def test_none_is_reported_as_none_not_as_nan(call, name):
     assert "nan" not in str(info.value).lower()
 
 
-def _drifted(seed=0, size=4e-7):
-    rng = np.random.default_rng(seed)
-    R = rl.axis_angle_to_matrix([0.3, 0.4, 0.5], 1.0)
-    return R, R + size * rng.normal(size=(3, 3))
-
-
-@pytest.mark.parametrize("batched", [False, True])
-def test_a_drifted_matrix_is_converted_as_its_nearest_rotation_like_scipy(batched):
-    _, Rd = _drifted()
-    assert 1e-7 < np.abs(Rd.T @ Rd - np.eye(3)).max() < 1e-6          # accepted as a rotation
-    nearest = rl.matrix_to_quat(rl.orthonormalize(Rd))
-    scipy_q = Rotation.from_matrix(Rd).as_quat(scalar_first=True)
-    q = rl.matrix_to_quat(np.stack([Rd, Rd])) [0] if batched else rl.matrix_to_quat(Rd)
-    assert rl.angular_distance(q, nearest) < 1e-12
-    assert rl.angular_distance(q, scipy_q) < 1e-12
-    # the conversions through matrix_to_quat give the nearest rotation's axis-angle and rotation vector too
-    Rn = rl.orthonormalize(Rd)
-    axis, angle = rl.matrix_to_axis_angle(np.stack([Rd, Rd]) if batched else Rd)
-    axis_n, angle_n = rl.matrix_to_axis_angle(Rn)
-    np.testing.assert_allclose(np.reshape(axis, (-1, 3)), np.broadcast_to(axis_n, (2 if batched else 1, 3)), atol=1e-12)
-    np.testing.assert_allclose(angle, angle_n, atol=1e-12)
-    v = rl.matrix_to_expmap(np.stack([Rd, Rd]) if batched else Rd)
-    np.testing.assert_allclose(np.reshape(v, (-1, 3)), np.broadcast_to(rl.matrix_to_expmap(Rn), (2 if batched else 1, 3)),
-                               atol=1e-12)
-
-
-def test_a_drifted_matrix_gives_euler_angles_of_its_nearest_rotation():
-    _, Rd = _drifted(1)
-    e = rl.matrix_to_euler(Rd, "ZYX")
-    np.testing.assert_allclose(rl.euler_to_matrix(e, "ZYX"), rl.orthonormalize(Rd), atol=1e-12)
-
+# (a drifted matrix accepted as a rotation is converted as its nearest rotation, like scipy: test_public_api.py's
+# tolerance test, for every function taking a matrix)
 
 def test_an_exact_rotation_is_converted_unchanged():
-    R, _ = _drifted()
+    R = rl.axis_angle_to_matrix([0.3, 0.4, 0.5], 1.0)
     batch = rl.axis_angle_to_matrix(np.random.default_rng(2).normal(size=(50, 3)), np.linspace(0, 3, 50))
     np.testing.assert_array_equal(rl.matrix_to_quat(batch)[7], rl.matrix_to_quat(batch[7]))
     assert np.abs(rl.quat_to_matrix(rl.matrix_to_quat(R)) - R).max() < 1e-15

@@ -103,27 +103,13 @@ def test_check_quat_shape_and_norm2_valid_for_the_chunked_kernels():
 
 
 @pytest.mark.parametrize("batched", [False, True])
-def test_check_matrix_accepts_rotations_within_tolerance(batched):
+def test_check_matrix_tolerance_is_a_keyword(batched):
+    # (the default 1e-6 on both sides, and each defect's message: test_public_api.py's matrix tables)
     R = rotlib.rot_z(0.3) @ rotlib.rot_x(-1.1)
     wrap = (lambda M: np.stack([np.eye(3), M, R])) if batched else np.asarray
-    V.check_matrix(wrap(R))
-    V.check_matrix(wrap(R * (1 + 4e-7)))               # ||R^T R - I|| ~ 8e-7 <= 1e-6
-    with pytest.raises(ValueError, match=r"got max \|R\^T R - I\| = 2(\.\d+)?e-06 > 1e-06"):
-        V.check_matrix(wrap(R * (1 + 1e-6)))
-    V.check_matrix(wrap(R * (1 + 1e-6)), tol=1e-5)
-
-
-@pytest.mark.parametrize("batched", [False, True])
-def test_check_matrix_rejects_each_defect_with_its_own_message(batched):
-    wrap = (lambda M: np.stack([np.eye(3), M])) if batched else np.asarray
-    with pytest.raises(ValueError, match=r"Expected rotation matrix A \(orthonormal, R\^T R = I\), got max"):
-        V.check_matrix(wrap(np.diag([1.0, 2.0, 1.0])), "A")
-    with pytest.raises(ValueError, match="Expected rotation matrix A with det = \\+1, got det = -1 \\(a reflection"):
-        V.check_matrix(wrap(rotlib.rot_y(0.5) @ np.diag([1.0, -1.0, 1.0])), "A")
-    with pytest.raises(ValueError, match="Expected finite rotation matrix for A"):
-        V.check_matrix(wrap(np.full((3, 3), np.inf)), "A")
-    with pytest.raises(ValueError, match=r"Expected rotation matrix A with shape \(\.\.\., 3, 3\), got \(3, 4\)"):
-        V.check_matrix(np.ones((3, 4)), "A")
+    assert V.check_matrix(wrap(R * (1 + 1e-6)), tol=1e-5) is not None
+    with pytest.raises(ValueError, match=r"> 1e-07"):
+        V.check_matrix(wrap(R * (1 + 4e-7)), tol=1e-7)
 
 
 def test_check_matrix_checks_every_chunk_of_a_large_stack():
@@ -163,15 +149,8 @@ def test_check_transform_and_check_t():
 @pytest.mark.parametrize("seq, expected", [("xyz", ("xyz", False)), ("ZYX", ("zyx", True)),
                                            ("zxz", ("zxz", False)), ("YXY", ("yxy", True))])
 def test_check_euler_seq_accepts_scipy_sequences(seq, expected):
+    # (bad sequences: test_public_api.py's BAD_SEQS, through every public function taking seq)
     assert V.check_euler_seq(seq) == expected
-
-
-@pytest.mark.parametrize("seq, msg", [("xy", "3 letters"), ("xyzx", "3 letters"), (123, "3 letters"),
-                                      ("xYz", "mixed case"), ("abc", "letters from 'xyz'"),
-                                      ("xxy", "no axis twice in a row"), ("XYY", "no axis twice in a row")])
-def test_check_euler_seq_rejects_bad_sequences(seq, msg):
-    with pytest.raises(ValueError, match=msg):
-        V.check_euler_seq(seq)
 
 
 @pytest.mark.parametrize("module", ["_validation", "matrix", "homogeneous", "quaternion", "quaternion_class", "axis_angle",
