@@ -46,8 +46,13 @@ def cell_fingerprint(cell):
     if isinstance(source, list):
         source = "".join(source)
     text = f"{cell.get('cell_type', '')}\n{source}".replace("\r\n", "\n")
+    return fnv1a_32(text.encode("utf-8"))
+
+
+def fnv1a_32(data):
+    """FNV-1a, 32 bit, as 8 hex digits."""
     h = 0x811C9DC5
-    for byte in text.encode("utf-8"):
+    for byte in data:
         h = ((h ^ byte) * 0x01000193) & 0xFFFFFFFF
     return f"{h:08x}"
 
