@@ -1,11 +1,19 @@
 #!/usr/bin/env python
 """Serve the built site (site/_output) on http://127.0.0.1:8000.
 
-    .venv/bin/python site/serve.py [--port 8000] [--host 127.0.0.1] [--dir site/_output]
+    .venv/bin/python site/serve.py [--port 8000] [--host 127.0.0.1] [--dir site/_output] [--max-age 600]
 
-A plain static server, as GitHub Pages would be: no caching tricks, but the MIME types a
-JupyterLite site needs (WebAssembly must be application/wasm for streaming compilation,
-ES modules a JavaScript type, the service worker a JavaScript type). Ctrl-C stops it.
+A plain static server: no caching tricks, but the MIME types a JupyterLite site needs
+(WebAssembly must be application/wasm for streaming compilation, ES modules a JavaScript type,
+the service worker a JavaScript type). Ctrl-C stops it.
+
+Caching: like any static host it sends Last-Modified and answers If-Modified-Since with 304.
+``--max-age N`` adds ``Cache-Control: max-age=N`` to every response, as GitHub Pages does
+(max-age=600): a stand-in for the deployed site's HTTP caching, which the benchmark's cold/warm
+start uses (tests/benchmarks/bench_site.py --cold-warm). It is off by default because the tests
+replace files under a running server and expect the next load to see them at once (a browser
+may reuse a response for max-age seconds without asking). The site does not depend on either:
+the kernel's files are kept by the course's own cache (site/course/worker/kernel-files.js).
 """
 
 import argparse
@@ -37,6 +45,11 @@ MIME_TYPES = {
 class SiteHandler(http.server.SimpleHTTPRequestHandler):
     extensions_map = {**http.server.SimpleHTTPRequestHandler.extensions_map, **MIME_TYPES}
 
+    def end_headers(self):
+        if self.server.max_age is not None:
+            self.send_header("Cache-Control", f"max-age={self.server.max_age}")
+        super().end_headers()
+
     def log_message(self, fmt, *args):
         if self.server.quiet:
             return
@@ -47,9 +60,10 @@ class SiteServer(http.server.ThreadingHTTPServer):
     daemon_threads = True
     allow_reuse_address = True
     quiet = False
+    max_age = None        # seconds for Cache-Control: max-age, or None: no such header
 
 
-def make_server(directory, host="127.0.0.1", port=8000, quiet=False):
+def make_server(directory, host="127.0.0.1", port=8000, quiet=False, max_age=None):
     """A SiteServer for ``directory`` (port 0 picks a free port); call serve_forever()."""
     directory = Path(directory).resolve()
     if not (directory / "index.html").is_file():
@@ -57,6 +71,7 @@ def make_server(directory, host="127.0.0.1", port=8000, quiet=False):
     handler = functools.partial(SiteHandler, directory=str(directory))
     server = SiteServer((host, port), handler)
     server.quiet = quiet
+    server.max_age = max_age
     return server
 
 
@@ -66,9 +81,11 @@ def main(argv=None):
     p.add_argument("--host", default="127.0.0.1")
     p.add_argument("--port", type=int, default=8000)
     p.add_argument("--quiet", action="store_true", help="do not log requests")
+    p.add_argument("--max-age", type=int, default=None, metavar="SECONDS",
+                   help="send Cache-Control: max-age=SECONDS, as GitHub Pages does (600); default: none")
     args = p.parse_args(argv)
     try:
-        server = make_server(args.dir, args.host, args.port, args.quiet)
+        server = make_server(args.dir, args.host, args.port, args.quiet, args.max_age)
     except (FileNotFoundError, OSError) as e:
         print(f"serve.py: {e}", file=sys.stderr)
         return 1

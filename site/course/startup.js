@@ -54,6 +54,7 @@
     hooked: false,         // the worker shim reports files
     files: null,           // the resolved plan of the current start (resolvePlan)
     coreDone: new Set(),
+    coreBytes: {},         // url -> size of Pyodide's own files, as they come
     packagesDone: new Set(),
     fromCache: 0,
     fromNetwork: 0,
@@ -136,6 +137,10 @@
   }
 
   function kernelWorkerStarted(worker, files) {
+    if (state.failure) {                 // a new try (the kernel restarted): show it afresh
+      state.failure = null;
+      state.step = null;
+    }
     // the first start counts from the page's open; a later one (a new notebook) from now
     if (state.step === null || state.step === 'ready') newStart();
     state.hooked = !!files;
@@ -168,16 +173,23 @@
       fail('Python could not be loaded', `${nameOf(url)}: ${why}`, url);
       return;
     }
-    if (event === 'start' || event === 'response') {
-      state.current = { name: files.packages.get(url) || nameOf(url), bytes: message.bytes || null };
-      if (!isCore) setStep('packages');
+    // Pyodide asks for the packages while its own files load, but the worker reports only when
+    // it is free: while Python boots (compiles its wasm, starts) it is not. So the first package
+    // reported means Python is up: the step is 'packages'; all m reported: 'kernel'.
+    if (event === 'response' && isCore) {
+      state.coreBytes[url] = message.bytes || 0;
+    } else if (event === 'start' && !isCore && state.step === 'packages') {
+      state.current = { name: files.packages.get(url), bytes: null };
     } else if (event === 'done') {
       (isCore ? state.coreDone : state.packagesDone).add(url);
       if (message.cached) state.fromCache += 1;
       else state.fromNetwork += 1;
-      const coreAll = state.coreDone.size >= files.core.size;
-      if (files.packages.size && state.packagesDone.size >= files.packages.size) setStep('kernel');
-      else if (!files.packages.size && coreAll) setStep('kernel');
+      if (isCore) state.coreBytes[url] = message.bytes || state.coreBytes[url] || 0;
+      if (!isCore) {
+        state.current = { name: files.packages.get(url), bytes: message.bytes || null };
+        setStep('packages');
+        if (state.packagesDone.size >= files.packages.size) setStep('kernel');
+      }
     }
     render();
   }
@@ -295,7 +307,7 @@
   let noKernelSince = null;
 
   function update() {
-    if (!restored || state.step === 'failed') return;
+    if (!restored || state.failure) return;     // a failure stays until dismissed or a new start
     const list = [...panels];
     const up = list.filter((p) => kernelStarting(p.sessionContext));
     if (up.length) {
@@ -348,7 +360,7 @@
 
   function newStart() {
     Object.assign(state, {
-      since: now(), coreDone: new Set(), packagesDone: new Set(), fromCache: 0, fromNetwork: 0,
+      since: now(), coreDone: new Set(), coreBytes: {}, packagesDone: new Set(), fromCache: 0, fromNetwork: 0,
       current: null, lastEvent: 0,
     });
   }
@@ -376,12 +388,13 @@
 
   const seconds = () => Math.max(0, Math.round((now() - state.since) / 1000));
   const mb = (bytes) => (bytes ? ` (${(bytes / 1e6).toFixed(1)} MB)` : '');
+  const coreSize = () => mb(Object.values(state.coreBytes).reduce((a, b) => a + b, 0));
 
   function progress() {
     const { n, m, core } = counts();
     switch (state.step) {
       case 'interface': return 0.05;
-      case 'python': return 0.1 + (core ? (0.3 * state.coreDone.size) / core : 0);
+      case 'python': return 0.1 + (core ? (0.2 * Object.keys(state.coreBytes).length) / core : 0);
       case 'packages': return 0.4 + (m ? (0.45 * n) / m : 0);
       case 'kernel': return 0.9;
       default: return 1;
@@ -400,10 +413,10 @@
         if (!state.hooked && !(plan && plan.worker)) {
           return 'Python (Pyodide) and the packages the notebooks use are loading in this page.';
         }
-        return `Pyodide, Python for the browser${host && host !== window.location.host ? `, from ${e(host)}` : ''}.`
-          + (file ? ` Now: ${file}.` : '');
+        return `Pyodide, Python for the browser${host && host !== window.location.host ? `, from ${e(host)}` : ''}: `
+          + (Object.keys(state.coreBytes).length ? `its files${coreSize()}, then Python starts up.` : 'its files, then Python starts up.');
       case 'packages':
-        return `Packages: <span class="course-startup-count">${n} of ${m}</span>.` + (file ? ` Now: ${file}.` : '');
+        return `Packages: <span class="course-startup-count">${n} of ${m}</span>.` + (file ? ` Last: ${file}.` : '');
       case 'kernel':
         return 'Installing the packages and starting IPython.';
       default:

@@ -2,6 +2,7 @@
 """Measure the JupyterLite site: size, first-load bytes, time to UI ready and to a live kernel.
 
     .venv/bin/python tests/benchmarks/bench_site.py [--runs 3] [--no-compare] [--importtime]
+    .venv/bin/python tests/benchmarks/bench_site.py --cold-warm [--runs 3]
 
 Not part of the test run (nothing here passes or fails). It builds, into a temporary folder:
 
@@ -30,6 +31,15 @@ by the server (every file it sent, also those fetched by the service worker, whi
 does not report), and the gzip size of the same files is given as what a compressing host
 (GitHub Pages) would send. Medians over the runs; the machine's load average is printed
 because this 2-core machine is shared.
+
+``--cold-warm`` measures only the start a student sees, first visit against later ones, on the
+test site served with GitHub Pages' caching header (``serve.py --max-age 600``). Per run, in
+one new browser profile, the root page (the index notebook in JupyterLab) is opened three times,
+each until its kernel is idle (the course's start-up notice reports 'ready'):
+cold (empty profile), warm (same profile: HTTP cache, service worker and the course's kernel-file
+cache in Cache Storage), and warm with the course's cache emptied first (HTTP cache only: what
+the kernel files cost without site/course/worker/kernel-files.js). Side by side: seconds from
+page open to kernel idle, the steps of the start-up notice, and what the server sent.
 """
 
 import argparse
@@ -256,6 +266,114 @@ def measure(browser, variants, runs, log_dir, importtime=False):
     return results, imports
 
 
+class CachingSiteServer(SiteServer):
+    """site/serve.py with ``--max-age`` (GitHub Pages sends Cache-Control: max-age=600)."""
+
+    def __init__(self, root, log_path, max_age=600):
+        import subprocess
+        from browser_support import free_port, wait_for_http
+        from lite_support import SERVE_PY
+        self.port = free_port(8100, 8199)
+        self.base = f"http://127.0.0.1:{self.port}/"
+        self.log = open(log_path, "w")
+        self.proc = subprocess.Popen(
+            [sys.executable, str(SERVE_PY), "--dir", str(root), "--port", str(self.port), "--max-age", str(max_age)],
+            stdout=self.log, stderr=subprocess.STDOUT)
+        wait_for_http(self.base + "index.html", timeout=30, proc=self.proc)
+
+
+#: The start-up notice's steps (site/course/startup.js), in order.
+START_STEPS = ("interface", "python", "packages", "kernel", "ready")
+EMPTY_COURSE_CACHE = """async () => {
+  for (const name of await caches.keys()) if (name.startsWith('course-kernel-files')) await caches.delete(name);
+}"""
+
+
+def start_visit(ctx, server, served, empty_course_cache=False):
+    """Open the root page until its kernel is idle: seconds, steps, what the server sent."""
+    page = ctx.new_page()
+    if empty_course_cache:
+        page.goto(server.base + "static/course/startup.json")   # an origin page to reach Cache Storage
+        page.evaluate(EMPTY_COURSE_CACHE)
+    mark = len(server.requests())
+    t0 = time.monotonic()
+    page.goto(server.base)
+    page.wait_for_function("() => window.courseSite && courseSite.startup.history.some(h => h.step === 'ready')",
+                           timeout=600000, polling=50)
+    seconds = time.monotonic() - t0
+    history = page.evaluate("courseSite.startup.history")
+    page.wait_for_timeout(1000)        # late requests (settings, icons) and cache writes land
+    page.close()
+    at = {}
+    for h in history:
+        at.setdefault(h["step"], h["at"])
+    steps = {a: at[b] - at[a] for a, b in zip(START_STEPS, START_STEPS[1:]) if a in at and b in at}
+    ready = [h for h in history if h["step"] == "ready"][-1]
+    return {"seconds": seconds, "steps": steps, "served": served.totals(server.requests()[mark:]),
+            "from_cache": ready["fromCache"], "from_network": ready["fromNetwork"]}
+
+
+def cold_warm(args):
+    """The --cold-warm measurement (see the module's doc)."""
+    from playwright.sync_api import sync_playwright
+
+    load0 = os.getloadavg()
+    kinds = ("cold", "warm", "warm, HTTP cache only")
+    results = {k: [] for k in kinds}
+    with tempfile.TemporaryDirectory(prefix="bench-site-") as tmp:
+        tmp = Path(tmp)
+        full = full_pyodide_dir()
+        root = tmp / "test" / "_output"
+        build_site(root, *(["--pyodide-dir", str(full)] if full else ["--offline-test-pyodide"]))
+        server = CachingSiteServer(root, tmp / "serve.log")
+        served = Served(root)
+        try:
+            with sync_playwright() as pw:
+                browser = launch_chromium(pw)
+                try:
+                    for i in range(args.runs):
+                        ctx = browser.new_context(viewport={"width": 1400, "height": 900}, service_workers="allow")
+                        try:
+                            for kind in kinds:
+                                r = start_visit(ctx, server, served, empty_course_cache=kind.endswith("only"))
+                                results[kind].append(r)
+                                steps = ", ".join(f"{k} {v:.1f}" for k, v in r["steps"].items())
+                                print(f"  run {i + 1} {kind}: kernel idle {r['seconds']:.1f} s ({steps}); "
+                                      f"{r['served'][1] / 1e6:.1f} MB in {r['served'][0]} responses; kernel "
+                                      f"files {r['from_cache']} from the course cache, {r['from_network']} "
+                                      f"from the network  (load {os.getloadavg()[0]:.1f})", flush=True)
+                        finally:
+                            ctx.close()
+                finally:
+                    browser.close()
+        finally:
+            server.stop()
+    load1 = os.getloadavg()
+
+    cold = statistics.median(r["seconds"] for r in results["cold"])
+    print()
+    print(f"{'full' if full else 'offline-test'} Pyodide, served with Cache-Control: max-age=600 "
+          f"(GitHub Pages); {args.runs} runs, each a new profile; medians")
+    print()
+    print("| | " + " | ".join(kinds) + " |")
+    print("|---|" + "---|" * len(kinds))
+
+    def row(label, fmt):
+        print(f"| {label} | " + " | ".join(fmt(results[k]) for k in kinds) + " |")
+
+    row("page open -> kernel idle", lambda rs: f"{statistics.median(r['seconds'] for r in rs):.1f} s")
+    row("... relative to cold", lambda rs: f"{statistics.median(r['seconds'] for r in rs) / cold:.2f}")
+    row("each run", lambda rs: ", ".join(f"{r['seconds']:.1f}" for r in rs))
+    for a in START_STEPS[:-1]:
+        row(f"step '{a}'", lambda rs, a=a: f"{statistics.median(r['steps'].get(a, 0) for r in rs):.1f} s")
+    row("sent by the server", lambda rs: f"{statistics.median(r['served'][1] for r in rs) / 1e6:.1f} MB in "
+                                         f"{statistics.median(r['served'][0] for r in rs):.0f} responses")
+    row("kernel files from the course cache / the network",
+        lambda rs: f"{statistics.median(r['from_cache'] for r in rs):.0f} / "
+                   f"{statistics.median(r['from_network'] for r in rs):.0f}")
+    print(f"\nload average (1 min) before / after: {load0[0]:.1f} / {load1[0]:.1f} (2 cores)")
+
+
 def med(results, key, idx=None):
     vals = [r[key] if idx is None else r[key][idx] for r in results]
     return statistics.median(vals)
@@ -269,7 +387,12 @@ def main(argv=None):
     ap.add_argument("--no-deploy", action="store_true", help="skip the deployable (CDN) build's size")
     ap.add_argument("--importtime", action="store_true",
                     help="one more run per variant with PYTHONPROFILEIMPORTTIME: import IPython etc.")
+    ap.add_argument("--cold-warm", action="store_true",
+                    help="only the start-up: first visit (cold) against a second one in the same profile "
+                         "(warm), time from page open to kernel idle, with GitHub Pages' max-age=600")
     args = ap.parse_args(argv)
+    if args.cold_warm:
+        return cold_warm(args)
 
     from playwright.sync_api import sync_playwright
 

@@ -67,6 +67,8 @@ def visit(ctx, server):
     page.wait_for_function("() => window.courseSite && courseSite.startup.history.some(h => h.step === 'ready')",
                            timeout=START_TIMEOUT * 1000)
     seconds = time.monotonic() - t0
+    # ready was said on 'idle'; the kernel may be busy a moment later (the page's first requests)
+    page.wait_for_function(f"() => ({KERNEL_STATUS})() === 'idle'", timeout=30000)
     status = page.evaluate(KERNEL_STATUS)
     page.wait_for_selector(NOTICE, state="detached", timeout=10000)
     result = dict(seconds=seconds, status=status, seen=page.evaluate("window.__startupSeen"),
@@ -96,7 +98,7 @@ def test_startup_names_each_step_in_order_until_the_kernel_is_idle(visits):
     cold, _ = visits
     seen = cold["seen"]
     at = [first_index(seen, title) for title in STEP_TITLES]
-    assert None not in at, f"steps seen: {[s['text'] for s in seen][:40]}"
+    assert None not in at, "steps seen: " + "\n".join(f"{s['t']:.1f} {s['text']}" for s in seen)
     assert at == sorted(at), f"steps out of order: {dict(zip(STEP_TITLES, at))}"
     # each step is numbered and timed while it runs
     for title, index in zip(STEP_TITLES[:4], at):
