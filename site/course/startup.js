@@ -248,7 +248,7 @@
     ].filter(Boolean);
     return `<p>The page could not load Python (Pyodide)${where} (${e(detail)}).
       You can read the notebooks, but their code cells will not run.</p>
-      <p>What you can do:</p><ul>${advice.map((a) => `<li>${a}</li>`).join('')}</ul>`;
+      <p>What you can do:</p><ul style="margin: 4px 0; padding-left: 20px">${advice.map((a) => `<li>${a}</li>`).join('')}</ul>`;
   }
 
   function failureActions() {
