@@ -186,11 +186,19 @@
     listOthers(current);
   }
 
+  // One check at a time; a request that comes while one runs (say, another notebook came to
+  // the front) gets a new check after it, so no change is missed.
+  let again = false;
   function recheck() {
-    if (!checking) {
-      checking = check().catch((e) => console.warn('course updates: check failed', e))
-        .finally(() => { checking = null; });
+    if (checking) {
+      again = true;
+      return checking;
     }
+    checking = check().catch((e) => console.warn('course updates: check failed', e))
+      .finally(() => {
+        checking = null;
+        if (again) { again = false; recheck(); }
+      });
     return checking;
   }
   updates.check = recheck;
@@ -256,9 +264,10 @@
     }
     const body = document.createElement('div');
     const p = document.createElement('p');
+    const other = current ? 'other ' : '';
     p.textContent = paths.length === 1
-      ? 'The course published a newer version of another notebook you saved. Open it to choose what to do:'
-      : `The course published newer versions of ${paths.length} other notebooks you saved. Open one to choose what to do:`;
+      ? `The course published a newer version of ${current ? 'another' : 'a'} notebook you saved. Open it to choose what to do:`
+      : `The course published newer versions of ${paths.length} ${other}notebooks you saved. Open one to choose what to do:`;
     const list = document.createElement('ul');
     list.style.margin = '4px 0';
     for (const path of paths) {
