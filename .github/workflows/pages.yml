@@ -22,6 +22,8 @@ jobs:
     runs-on: ubuntu-latest
     steps:
       - uses: actions/checkout@v4
+        with:
+          fetch-depth: 0   # each notebook's publication time is its last commit's (site/coursesite/versions.py)
       - uses: actions/setup-python@v5
         with:
           python-version: "3.11"
