@@ -210,10 +210,12 @@
   function preflight() {
     const url = pyodideUrl();
     if (!url) return;
+    // The body is read to its end, not cancelled: a cancelled body is a request the browser reports
+    // as aborted (net::ERR_ABORTED), and the file is small (~20 kB) and imported next anyway.
     fetch(url, { mode: 'cors', credentials: 'same-origin' })
-      .then((response) => {
-        if (response.body) response.body.cancel().catch(() => {});
+      .then(async (response) => {
         if (!response.ok) fail('Python could not be loaded', `pyodide.mjs: HTTP ${response.status}`, url);
+        await response.arrayBuffer();
       })
       .catch((err) => fail('Python could not be loaded', `pyodide.mjs: ${err.message || err}`, url));
   }

@@ -205,6 +205,17 @@ class Lite:
         self.page.goto(self.base + url)
         self.wait_app(timeout)
 
+    def wait_saved(self, timeout=60):
+        """Wait until no tab is dirty (the save landed). A dialog in the way (File Changed, File
+        Save Error) fails at once with its text and the course's notices, not by a timeout."""
+        self.page.wait_for_function(
+            "() => !document.querySelector('.lm-TabBar-tab.jp-mod-dirty') || document.querySelector('.jp-Dialog')",
+            timeout=timeout * 1000)
+        dialog = self.page.locator(".jp-Dialog")
+        if dialog.count():
+            notices = self.page.locator("[data-course-notice]").all_inner_texts()
+            raise AssertionError(f"a dialog instead of a save: {dialog.first.inner_text()!r}; notices: {notices}")
+
     def wait_app(self, timeout=60):
         self.page.wait_for_selector(".jp-DirListing-content", timeout=timeout * 1000)
 

@@ -248,7 +248,7 @@ def test_students_edit_survives_reload_download_and_reset(fresh):
     page.keyboard.insert_text(marker)
     page.keyboard.press("Escape")
     page.keyboard.press("Control+s")
-    page.wait_for_function("() => !document.querySelector('.lm-TabBar-tab.jp-mod-dirty')", timeout=30000)
+    lite.wait_saved()
 
     page.reload()
     lite.wait_app()
@@ -296,7 +296,7 @@ def test_clear_browser_data_resets_everything(fresh):
     page.keyboard.insert_text(marker)
     page.keyboard.press("Escape")
     page.keyboard.press("Control+s")
-    page.wait_for_function("() => !document.querySelector('.lm-TabBar-tab.jp-mod-dirty')", timeout=30000)
+    lite.wait_saved()
     # Help > Clear Browser Data > Clear (the page reloads by itself)
     page.get_by_role("menuitem", name="Help").click()
     page.get_by_role("menuitem", name="Clear Browser Data").click()
