@@ -185,6 +185,16 @@ preview'''
 NOTEBOOK = ".jp-NotebookPanel:not(.lm-mod-hidden)"
 
 
+def add_cell(page, text):
+    """A new cell under the open notebook's first one, typed in, as a student does (no save)."""
+    page.locator(f"{NOTEBOOK} .jp-Cell").first.locator(".jp-InputArea-prompt").click()
+    page.keyboard.press("Escape")
+    page.keyboard.press("b")
+    page.keyboard.press("Enter")
+    page.keyboard.insert_text(text)
+    page.keyboard.press("Escape")
+
+
 class Lite:
     """One page of the site."""
 

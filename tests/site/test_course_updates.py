@@ -16,19 +16,17 @@ Each test uses a fresh browser profile and publishes version 1 first.
 
 import datetime
 import functools
-import http.server
 import json
 import os
 import re
 import shutil
 import sys
 import threading
-from pathlib import Path
 
 import pytest
 
 from browser_support import free_port
-from lite_support import NOTEBOOK, NOTEBOOKS, REPO, Lite, build_site
+from lite_support import NOTEBOOK, NOTEBOOKS, REPO, Lite, add_cell, build_site
 from conftest import new_context
 
 sys.path.append(str(REPO / "site"))     # appended: site/build.py must not shadow PyPA's `build`
@@ -157,16 +155,6 @@ def open_notebook(lite, path):
     lite.page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
     lite.page.wait_for_function("() => window.courseSite && window.courseSite.updates && window.courseSite.storage")
     lite.page.evaluate("() => Promise.all([window.courseSite.updates.ready, window.courseSite.storage.ready])")
-
-
-def add_cell(page, text):
-    """A new cell under the first one, typed in, as a student does (no save)."""
-    page.locator(f"{NOTEBOOK} .jp-Cell").first.locator(".jp-InputArea-prompt").click()
-    page.keyboard.press("Escape")
-    page.keyboard.press("b")
-    page.keyboard.press("Enter")
-    page.keyboard.insert_text(text)
-    page.keyboard.press("Escape")
 
 
 def save(page):

@@ -10,8 +10,8 @@ import time
 
 import pytest
 
-from browser_support import canvas_is_nonblank, element_pixels, images_differ
-from lite_support import NO_NUMPY_REASON, NOTEBOOK, NOTEBOOKS, THREE_WITHOUT_NUMPY, DriveLog, Lite, upload
+from browser_support import canvas_is_nonblank
+from lite_support import NO_NUMPY_REASON, NOTEBOOK, NOTEBOOKS, THREE_WITHOUT_NUMPY, DriveLog, Lite, add_cell, upload
 from conftest import new_context
 
 WIDGET_EXTENSIONS = ("@jupyter-widgets/jupyterlab-manager", "jupyter-threejs", "jupyterlab-datawidgets")
@@ -241,12 +241,7 @@ def test_students_edit_survives_reload_download_and_reset(fresh):
     page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
     original_text = page.locator(NOTEBOOK).inner_text()
     # edit: a new cell under the first one, then save (Ctrl+S) as the README says
-    page.locator(f"{NOTEBOOK} .jp-Cell").first.locator(".jp-InputArea-prompt").click()
-    page.keyboard.press("Escape")
-    page.keyboard.press("b")
-    page.keyboard.press("Enter")
-    page.keyboard.insert_text(marker)
-    page.keyboard.press("Escape")
+    add_cell(page, marker)
     page.keyboard.press("Control+s")
     lite.wait_saved()
 
@@ -289,12 +284,7 @@ def test_clear_browser_data_resets_everything(fresh):
     marker = "# scratch 777"
     lite.open(f"lab/index.html?path={nb}")
     page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
-    page.locator(f"{NOTEBOOK} .jp-Cell").first.locator(".jp-InputArea-prompt").click()
-    page.keyboard.press("Escape")
-    page.keyboard.press("b")
-    page.keyboard.press("Enter")
-    page.keyboard.insert_text(marker)
-    page.keyboard.press("Escape")
+    add_cell(page, marker)
     page.keyboard.press("Control+s")
     lite.wait_saved()
     # Help > Clear Browser Data > Clear (the page reloads by itself)

@@ -13,7 +13,7 @@ IndexedDB that works until the window closes), so a full quota is the real failu
 
 import json
 
-from lite_support import NOTEBOOK, Lite
+from lite_support import NOTEBOOK, Lite, add_cell
 from conftest import new_context
 
 NB = "05-axis-angle.ipynb"
@@ -24,15 +24,6 @@ def open_notebook(lite, path=NB):
     lite.page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
     lite.page.wait_for_function("() => window.courseSite && window.courseSite.storage")
     lite.page.evaluate("() => window.courseSite.storage.ready")
-
-
-def add_cell(page, text):
-    page.locator(f"{NOTEBOOK} .jp-Cell").first.locator(".jp-InputArea-prompt").click()
-    page.keyboard.press("Escape")
-    page.keyboard.press("b")
-    page.keyboard.press("Enter")
-    page.keyboard.insert_text(text)
-    page.keyboard.press("Escape")
 
 
 def wait_saved(page):
