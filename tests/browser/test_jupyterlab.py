@@ -211,11 +211,14 @@ def test_play_runs_in_the_browser_while_the_kernel_sends_no_threejs_message(lab,
 
         buttons.nth(0).click()                           # pause: the slider and readout catch up
         slider = nb.sliders()[0]
-        page.wait_for_function("el => el.getAttribute('aria-valuenow') !== '0'", arg=slider.element_handle(),
-                               timeout=15000)
-        frame = int(float(slider.get_attribute("aria-valuenow")))
-        page.wait_for_function("f => [...document.querySelectorAll('.jp-OutputArea-output')]"
-                               ".some(e => e.innerText.includes(f.toFixed(3)))", arg=frame, timeout=15000)
+        # The slider may move more than once while the pause lands (the frame on screen when the
+        # pause arrived, then the last one drawn): the readout must end up at the slider's own
+        # value, read in the same poll (reading the slider first raced with its second move in CI).
+        page.wait_for_function(
+            "el => { const f = parseFloat(el.getAttribute('aria-valuenow'));"
+            " return f !== 0 && [...document.querySelectorAll('.jp-OutputArea-output')]"
+            ".some(e => e.innerText.includes(f.toFixed(3))); }",
+            arg=slider.element_handle(), timeout=30000)
 
         assert _count(page, "mark") == "marked"
         buttons.nth(1).click()                           # the control case: Python-driven frames
