@@ -298,3 +298,28 @@ def test_clear_browser_data_resets_everything(fresh):
     page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
     page.wait_for_timeout(1000)
     assert marker not in page.locator(NOTEBOOK).inner_text()
+
+
+def test_opening_a_notebook_does_not_mark_it_changed(fresh):
+    """site/course/clean-open.js: the kernel's name and language_info, which JupyterLab writes
+    into a notebook when it opens and when the kernel answers, leave an unchanged notebook
+    unchanged, so autosave does not store a notebook the student only read (a stored copy
+    would shadow the course's file); the first real edit marks it changed as before."""
+    lite, _ = fresh
+    page = lite.page
+    lite.open("lab/index.html?path=05-axis-angle.ipynb")
+    page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+    state = """() => { const w = [...window.jupyterapp.shell.widgets('main')].find(w => w.model && w.context);
+        return w && { dirty: w.model.dirty, spec: (w.model.getMetadata('kernelspec') || {}).name,
+                      answered: !!(w.model.getMetadata('language_info') || {}).mimetype }; }"""
+    # the kernel has answered: both writes have happened
+    page.wait_for_function(f"() => {{ const s = ({state})(); return s && s.answered; }}",
+                           timeout=KERNEL_BOOT_TIMEOUT * 1000)
+    page.wait_for_timeout(500)
+    now = page.evaluate(state)
+    assert now["spec"] == "python", now          # the site's kernel was written into the notebook
+    assert now["dirty"] is False, f"opening marked the notebook changed: {now}"
+    assert page.locator(".lm-TabBar-tab.jp-mod-dirty").count() == 0
+    add_cell(page, "# my edit 55")
+    page.wait_for_function(f"() => ({state})().dirty === true", timeout=10000)
+    assert page.locator(".lm-TabBar-tab.jp-mod-dirty").count() == 1
