@@ -8,6 +8,7 @@
 //   courseSite.siteUrl(path)      a URL relative to the site's root (where jupyter-lite.json is)
 //   courseSite.notice(id, opts)   show (or replace) a message in the page; returns its element
 //   courseSite.clearNotice(id)    remove it
+//   courseSite.baseName(path)     a file's name without its folders; courseSite.escape(text) for HTML
 //
 // A notice is an element [data-course-notice=<id>] in the box #course-notices at the bottom right of
 // the page: a title, a text, and buttons ({label, run, primary}); level "info", "warning" or
@@ -116,6 +117,9 @@
     const el = document.querySelector(`[data-course-notice="${id}"]`);
     if (el) el.remove();
   };
+
+  // A file's name without its folders.
+  site.baseName = (path) => String(path).split('/').pop();
 
   // Text put into a notice's HTML body from data (file names): escaped.
   site.escape = (s) => String(s).replace(/[&<>"']/g, (c) => `&#${c.charCodeAt(0)};`);

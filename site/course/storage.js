@@ -23,7 +23,7 @@
   const MB = 1024 * 1024;
   const LOW_SPACE = 5 * MB;            // less than this left for the site: saves may soon fail
 
-  const baseName = (path) => path.split('/').pop();
+  const baseName = site.baseName;
 
   function openDocuments(app, path) {
     const found = [];

@@ -68,7 +68,7 @@
 
   const cellText = (cell) => (Array.isArray(cell.source) ? cell.source.join('') : cell.source || '');
   const sameList = (a, b) => Array.isArray(a) && Array.isArray(b) && a.length === b.length && a.every((x, i) => x === b[i]);
-  const baseName = (path) => path.split('/').pop();
+  const baseName = site.baseName;
   const dirName = (path) => path.split('/').slice(0, -1).join('/');
   const joinPath = (dir, name) => (dir ? `${dir}/${name}` : name);
 
