@@ -226,6 +226,19 @@ class Lite:
             notices = self.page.locator("[data-course-notice]").all_inner_texts()
             raise AssertionError(f"a dialog instead of a save: {dialog.first.inner_text()!r}; notices: {notices}")
 
+    def wait_notebook_shown(self, timeout=60):
+        """Wait until every cell of the open notebook is in the page. JupyterLab attaches a long
+        notebook's cells over several frames, so right after the first cell shows, text further
+        down may be missing (a check that a cell is there, or is not, would read a half-drawn
+        notebook)."""
+        self.page.wait_for_function(
+            """(sel) => { const node = document.querySelector(sel);
+                          const w = node && window.jupyterapp &&
+                                    [...window.jupyterapp.shell.widgets('main')].find(w => w.node === node);
+                          const n = w && w.content && w.content.model && w.content.model.cells.length;
+                          return !!n && node.querySelectorAll('.jp-Notebook .jp-Cell').length === n; }""",
+            arg=NOTEBOOK, timeout=timeout * 1000)
+
     def wait_app(self, timeout=60):
         self.page.wait_for_selector(".jp-DirListing-content", timeout=timeout * 1000)
 

@@ -152,7 +152,7 @@ def student(browser, published):
 
 def open_notebook(lite, path):
     lite.open(f"lab/index.html?path={path}")
-    lite.page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+    lite.wait_notebook_shown()
     lite.page.wait_for_function("() => window.courseSite && window.courseSite.updates && window.courseSite.storage")
     lite.page.evaluate("() => Promise.all([window.courseSite.updates.ready, window.courseSite.storage.ready])")
 

@@ -44,7 +44,7 @@ def test_app_loads_with_the_index_notebook_and_no_failed_request(fresh, server, 
         tab = lite.page.locator(".lm-DockPanel-tabBar .lm-TabBar-tab.lm-mod-current")
         tab.wait_for()
         assert tab.inner_text().strip() == nb
-        lite.page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+        lite.wait_notebook_shown()
     lite.page.wait_for_timeout(3000)  # let late requests (settings, translations, icons) land
     # The root page replaces itself with the lab (window.location.replace): when that navigation
     # starts before the root document's request has settled, Chromium reports the root request as
@@ -238,7 +238,7 @@ def test_students_edit_survives_reload_download_and_reset(fresh):
     nb = index_notebook()
     marker = "# my answer 4242"
     lite.open(f"lab/index.html?path={nb}")
-    page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+    lite.wait_notebook_shown()
     original_text = page.locator(NOTEBOOK).inner_text()
     # edit: a new cell under the first one, then save (Ctrl+S) as the README says
     add_cell(page, marker)
@@ -247,7 +247,7 @@ def test_students_edit_survives_reload_download_and_reset(fresh):
 
     page.reload()
     lite.wait_app()
-    page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+    lite.wait_notebook_shown()
     page.wait_for_function("(m) => document.body.innerText.includes(m)",
                            arg=marker, timeout=30000)
 
@@ -271,7 +271,7 @@ def test_students_edit_survives_reload_download_and_reset(fresh):
     page.wait_for_timeout(1000)
     page.goto(lite.base + f"lab/index.html?path={nb}")
     lite.wait_app()
-    page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+    lite.wait_notebook_shown()
     page.wait_for_timeout(1000)
     assert marker not in page.locator(NOTEBOOK).inner_text()
     assert page.locator(NOTEBOOK).inner_text().split("\n")[:5] == original_text.split("\n")[:5]
@@ -283,7 +283,7 @@ def test_clear_browser_data_resets_everything(fresh):
     nb = index_notebook()
     marker = "# scratch 777"
     lite.open(f"lab/index.html?path={nb}")
-    page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+    lite.wait_notebook_shown()
     add_cell(page, marker)
     page.keyboard.press("Control+s")
     lite.wait_saved()
@@ -295,7 +295,7 @@ def test_clear_browser_data_resets_everything(fresh):
     lite.wait_app()
     page.goto(lite.base + f"lab/index.html?path={nb}")
     lite.wait_app()
-    page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+    lite.wait_notebook_shown()
     page.wait_for_timeout(1000)
     assert marker not in page.locator(NOTEBOOK).inner_text()
 
@@ -308,7 +308,7 @@ def test_opening_a_notebook_does_not_mark_it_changed(fresh):
     lite, _ = fresh
     page = lite.page
     lite.open("lab/index.html?path=05-axis-angle.ipynb")
-    page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+    lite.wait_notebook_shown()
     state = """() => { const w = [...window.jupyterapp.shell.widgets('main')].find(w => w.model && w.context);
         return w && { dirty: w.model.dirty, spec: (w.model.getMetadata('kernelspec') || {}).name,
                       answered: !!(w.model.getMetadata('language_info') || {}).mimetype }; }"""

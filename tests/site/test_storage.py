@@ -21,7 +21,7 @@ NB = "05-axis-angle.ipynb"
 
 def open_notebook(lite, path=NB):
     lite.open(f"lab/index.html?path={path}")
-    lite.page.wait_for_selector(f"{NOTEBOOK} .jp-Cell", timeout=60000)
+    lite.wait_notebook_shown()
     lite.page.wait_for_function("() => window.courseSite && window.courseSite.storage")
     lite.page.evaluate("() => window.courseSite.storage.ready")
 
