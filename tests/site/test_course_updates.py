@@ -255,6 +255,30 @@ def test_a_notebook_never_saved_shows_the_newest_version_after_a_reload(student,
     assert marked(page) == []
 
 
+# --------------------------------------------------------------------------- a build published while open
+
+def test_a_build_published_while_the_page_is_open_asks_to_save_and_reload(student, published):
+    """The contents index is read once per page life, so a build published while a student works
+    is seen at their next action (here a save); the notice asks them to reload, and after the
+    reload their saved copy gets the usual question."""
+    page = student.page
+    open_notebook(student, NB)
+    add_cell(page, "# working when the course changed 31")
+    published.publish(2)
+    save(page)
+    reload_notice = notice(page, "course-updates-reload")
+    reload_notice.wait_for(timeout=30000)
+    assert "A new version of the course was published" in reload_notice.inner_text()
+    assert "# working when the course changed 31" in json.dumps(stored(page, NB)["content"])
+    assert notice(page, f"course-update:{NB}").count() == 0   # the old index cannot tell yet
+    with page.expect_navigation(timeout=60000):
+        reload_notice.get_by_role("button", name="Reload now").click()
+    student.wait_notebook_shown()
+    notice(page, f"course-update:{NB}").wait_for(timeout=30000)
+    assert notice(page, "course-updates-reload").count() == 0
+    assert "# working when the course changed 31" in shown_text(page)
+
+
 # --------------------------------------------------------------------------- saved copies
 
 def test_outdated_saved_copies_are_announced_and_marked_and_not_replaced(student, published):
