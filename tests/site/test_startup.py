@@ -9,16 +9,22 @@ Pyodide at a closed port of 127.0.0.1: a real refused connection, the browser's 
 blocked CDN or no network.
 """
 
+import functools
 import json
 import re
 import shutil
+import sys
+import threading
 import time
 
 import pytest
 
 from browser_support import free_port
 from conftest import new_context
-from lite_support import Lite, SiteServer
+from lite_support import REPO, Lite, SiteServer
+
+sys.path.append(str(REPO / "site"))     # appended: site/build.py must not shadow PyPA's `build`
+import serve  # noqa: E402  (site/serve.py's handler, for the holding server)
 
 KERNEL_PLUGIN = "@jupyterlite/pyodide-kernel-extension:kernel"
 START_TIMEOUT = 300  # s: a cold Pyodide start under a loaded 2-core machine
@@ -219,6 +225,70 @@ def test_pyodide_that_cannot_load_yields_a_message_with_what_to_do(browser, bloc
         # JupyterLite's own unhandled rejection of the kernel's start, nothing else
         assert [e for e in lite.page_errors if host not in e] == []
         print("\n" + text)
+    finally:
+        ctx.close()
+        server.stop()
+
+
+# --------------------------------------------------------------------------- a slow start
+
+class HoldingServer:
+    """site/serve.py's handler in this process, holding back one file until ``release()``: a
+    connection that stalls on one download, as a congested school network does."""
+
+    def __init__(self, root, held_path):
+        self.held_path = held_path
+        self.released = threading.Event()
+        self.asked = threading.Event()
+        outer = self
+
+        class Handler(serve.SiteHandler):
+            def do_GET(self):
+                if self.path.split("?")[0] == outer.held_path:
+                    outer.asked_at = time.monotonic()
+                    outer.asked.set()
+                    outer.released.wait(timeout=300)
+                super().do_GET()
+
+        port = free_port(8400, 8499)
+        self.httpd = serve.SiteServer(("127.0.0.1", port), functools.partial(Handler, directory=str(root)))
+        self.httpd.quiet = True
+        threading.Thread(target=self.httpd.serve_forever, daemon=True).start()
+        self.base = f"http://127.0.0.1:{port}/"
+
+    def release(self):
+        self.released.set()
+
+    def stop(self):
+        self.released.set()
+        self.httpd.shutdown()
+        self.httpd.server_close()
+
+
+def test_a_stalled_download_says_still_loading_and_the_start_then_completes(browser, site):
+    """No file for 20 s during a step: the notice says so (an info, not an error or a warning),
+    not before, and once the file arrives the start goes on to an idle kernel."""
+    held = "/" + plan_of(site)["packages"][-1]["url"]
+    server = HoldingServer(site.root, held)
+    ctx, _ = new_context(browser, server)
+    try:
+        page = ctx.new_page()
+        lite = Lite(page, server.base)
+        page.add_init_script(RECORDER)
+        page.goto(server.base)
+        assert server.asked.wait(timeout=START_TIMEOUT), f"{held} was never requested"
+        still = page.wait_for_selector(f'{NOTICE}:has-text("Still loading")', timeout=120000)
+        assert still.get_attribute("data-level") == "info"
+        assert still.get_attribute("data-step") == "packages"
+        said = time.monotonic()
+        server.release()
+        page.wait_for_function("() => courseSite.startup.history.some(h => h.step === 'ready')",
+                               timeout=START_TIMEOUT * 1000)
+        page.wait_for_function(f"() => ({KERNEL_STATUS})() === 'idle'", timeout=30000)
+        seen = page.evaluate("window.__startupSeen")
+        assert [s for s in seen if s.get("level") in ("warning", "error")] == [], seen
+        assert said - server.asked_at >= 19.5, f"said {said - server.asked_at:.1f} s after the held request"
+        assert lite.page_errors == []
     finally:
         ctx.close()
         server.stop()
