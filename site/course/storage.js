@@ -158,10 +158,13 @@
     const driver = await contentsDriver(app);
     storage.driver = driver;
     storage.probe = probe.ok;
-    if (driver === null) return storageNotice(app, 'none');
-    if (probe.ok === false) return storageNotice(app, isQuota(probe.error) ? 'full' : 'none');
+    // The driver decides first: on localforage's localStorage fallback a failed IndexedDB probe
+    // is expected (there is no IndexedDB) and saving works, within about 5 MB.
     if (driver === 'memoryStorageDriver') return storageNotice(app, 'memory');
-    if (driver !== 'asyncStorage') return storageNotice(app, 'fallback');
+    if (driver !== null && driver !== 'asyncStorage') return storageNotice(app, 'fallback');
+    if (driver === null || probe.ok === false) {
+      return storageNotice(app, probe.ok === false && isQuota(probe.error) ? 'full' : 'none');
+    }
     const space = await estimate();
     if (space && space.quota && space.quota - space.usage < LOW_SPACE) {
       const left = Math.max(0, space.quota - space.usage);

@@ -79,6 +79,34 @@ def test_full_storage_is_said_at_start_and_notebooks_still_open(browser, server)
         ctx.close()
 
 
+def test_a_browser_without_indexeddb_is_told_saving_is_limited_and_saves_to_local_storage(browser, server):
+    """A page given no IndexedDB (as with Firefox's dom.indexedDB.enabled off, or older private
+    windows): the API is removed before any page script runs. JupyterLite's localforage then
+    falls back to localStorage without a word; storage.js says saving is limited (a warning,
+    not "cannot be saved"), and a save lands in localStorage."""
+    ctx, _ = new_context(browser, server)
+    try:
+        page = ctx.new_page()
+        page.add_init_script("Object.defineProperty(window, 'indexedDB', {value: undefined, configurable: true})")
+        lite = Lite(page, server.base)
+        open_notebook(lite)
+        warning = notice(page, "course-storage")
+        warning.wait_for(timeout=30000)
+        assert warning.get_attribute("data-course-storage") == "fallback"
+        assert warning.get_attribute("data-level") == "warning"
+        assert "Saving is limited in this browser" in warning.inner_text()
+        assert page.evaluate("() => window.courseSite.storage.driver") == "localStorageWrapper"
+        add_cell(page, "# saved without IndexedDB 31")
+        page.keyboard.press("Control+s")
+        wait_saved(page)
+        assert "# saved without IndexedDB 31" in stored_text(page)
+        in_local_storage = page.evaluate(
+            "() => Object.keys(localStorage).filter(k => localStorage.getItem(k).includes('# saved without IndexedDB 31'))")
+        assert in_local_storage, "the save is not in localStorage"
+    finally:
+        ctx.close()
+
+
 def test_a_failed_save_says_what_to_do_and_the_download_keeps_the_edits(browser, server):
     ctx, lite = full_storage_page(browser, server)
     try:
