@@ -139,8 +139,9 @@ def test_two_tabs_warn_early_and_jupyterlab_asks_before_overwriting(browser, ser
     ctx, _ = new_context(browser, server)
     try:
         a, b = Lite(ctx.new_page(), server.base), Lite(ctx.new_page(), server.base)
-        open_notebook(a)
-        open_notebook(b)
+        for tab in (a, b):      # a tab in the background draws no frames, so its cells would not attach
+            tab.page.bring_to_front()
+            open_notebook(tab)
         for tab in (a, b):
             notice(tab.page, f"course-tab-open:{NB}").wait_for(timeout=15000)
         # B edits and saves; A hears of it
