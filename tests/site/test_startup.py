@@ -265,9 +265,10 @@ class HoldingServer:
         self.httpd.server_close()
 
 
-def test_a_stalled_download_says_still_loading_and_the_start_then_completes(browser, site):
-    """No file for 20 s during a step: the notice says so (an info, not an error or a warning),
-    not before, and once the file arrives the start goes on to an idle kernel."""
+def test_a_stalled_download_says_still_loading_then_warns_and_the_start_then_completes(browser, site):
+    """No file for 20 s during a step: the notice says "Still loading" (an info), not before; after
+    90 s it warns with what to check (never an error). Once the file arrives the warning goes and
+    the start goes on to an idle kernel."""
     held = "/" + plan_of(site)["packages"][-1]["url"]
     server = HoldingServer(site.root, held)
     ctx, _ = new_context(browser, server)
@@ -280,14 +281,20 @@ def test_a_stalled_download_says_still_loading_and_the_start_then_completes(brow
         still = page.wait_for_selector(f'{NOTICE}:has-text("Still loading")', timeout=120000)
         assert still.get_attribute("data-level") == "info"
         assert still.get_attribute("data-step") == "packages"
-        said = time.monotonic()
+        assert time.monotonic() - server.asked_at >= 19.5, "'Still loading' before 20 s without a file"
+        stalled = page.wait_for_selector(f'{NOTICE}:has-text("Still not ready after")', timeout=150000)
+        assert time.monotonic() - server.asked_at >= 89.5, "the warning before 90 s without a file"
+        assert stalled.get_attribute("data-level") == "warning"
+        assert "check the connection and reload the page" in " ".join(stalled.inner_text().split())
+        released_at = page.evaluate("performance.now() / 1000")
         server.release()
         page.wait_for_function("() => courseSite.startup.history.some(h => h.step === 'ready')",
                                timeout=START_TIMEOUT * 1000)
         page.wait_for_function(f"() => ({KERNEL_STATUS})() === 'idle'", timeout=30000)
         seen = page.evaluate("window.__startupSeen")
-        assert [s for s in seen if s.get("level") in ("warning", "error")] == [], seen
-        assert said - server.asked_at >= 19.5, f"said {said - server.asked_at:.1f} s after the held request"
+        assert [s for s in seen if s.get("level") == "error"] == [], seen
+        after = [s for s in seen if s["t"] > released_at + 2]
+        assert after and [s for s in after if s.get("level") == "warning"] == [], seen
         assert lite.page_errors == []
     finally:
         ctx.close()
