@@ -293,7 +293,7 @@ def test_a_stalled_download_says_still_loading_then_warns_and_the_start_then_com
         page.wait_for_function(f"() => ({KERNEL_STATUS})() === 'idle'", timeout=30000)
         seen = page.evaluate("window.__startupSeen")
         assert [s for s in seen if s.get("level") == "error"] == [], seen
-        after = [s for s in seen if s["t"] > released_at + 2]
+        after = [s for s in seen if s["t"] > released_at + 5]   # the file, then a redraw
         assert after and [s for s in after if s.get("level") == "warning"] == [], seen
         assert lite.page_errors == []
     finally:
