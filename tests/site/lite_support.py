@@ -195,6 +195,24 @@ def add_cell(page, text):
     page.keyboard.press("Escape")
 
 
+def notebook_text(page):
+    """The sources of the open notebook's cells, one after another: what the notebook in front
+    holds. Read from its model, not from the page's text, which lags behind it (markdown is
+    rendered and editors are created after the cells are attached)."""
+    text = page.evaluate(
+        """(sel) => { const node = document.querySelector(sel);
+                      const w = node && window.jupyterapp &&
+                                [...window.jupyterapp.shell.widgets('main')].find(w => w.node === node);
+                      const cells = w && w.content && w.content.model && w.content.model.cells;
+                      if (!cells) return null;
+                      return Array.from({length: cells.length},
+                                        (_, i) => cells.get(i).sharedModel.getSource()).join('\\n'); }""",
+        NOTEBOOK)
+    if text is None:
+        raise AssertionError("no notebook is open in front")
+    return text
+
+
 class Lite:
     """One page of the site."""
 

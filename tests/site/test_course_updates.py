@@ -26,7 +26,7 @@ import threading
 import pytest
 
 from browser_support import free_port
-from lite_support import NOTEBOOK, NOTEBOOKS, REPO, Lite, add_cell, build_site
+from lite_support import NOTEBOOKS, REPO, Lite, add_cell, build_site, notebook_text
 from conftest import new_context
 
 sys.path.append(str(REPO / "site"))     # appended: site/build.py must not shadow PyPA's `build`
@@ -163,7 +163,7 @@ def save(page):
 
 
 def shown_text(page):
-    return page.locator(NOTEBOOK).inner_text()
+    return notebook_text(page)
 
 
 def notice(page, notice_id):
