@@ -24,6 +24,7 @@ import sys
 import threading
 
 import pytest
+from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
 
 from browser_support import free_port
 from lite_support import NOTEBOOKS, REPO, Lite, add_cell, build_site, notebook_text
@@ -177,11 +178,23 @@ def stored(page, path):
                           return await s.getItem(p); }""", path)
 
 
-def marked(page):
-    """Names of the file browser's items marked 'new version'."""
+MARKED = ".jp-DirListing-item[data-course-update] .jp-DirListing-itemText"
+
+
+def marked(page, expect=()):
+    """Names of the file browser's items marked 'new version'. The marks follow the listing's
+    rendering and the update check, so names in ``expect`` are waited for (up to 15 s; the
+    caller's assertion then says what was marked)."""
     page.wait_for_selector(".jp-DirListing-item")
-    page.wait_for_timeout(500)      # the marks follow the listing's rendering
-    return sorted(page.locator(".jp-DirListing-item[data-course-update] .jp-DirListing-itemText").all_inner_texts())
+    page.wait_for_timeout(500)
+    if expect:
+        try:
+            page.wait_for_function(
+                "([sel, names]) => { const got = [...document.querySelectorAll(sel)].map(e => e.innerText);"
+                " return names.every(n => got.includes(n)); }", arg=[MARKED, list(expect)], timeout=15000)
+        except PlaywrightTimeoutError:
+            pass
+    return sorted(page.locator(MARKED).all_inner_texts())
 
 
 def saved_on_v1_then_v2(lite, published):
@@ -293,7 +306,7 @@ def test_outdated_saved_copies_are_announced_and_marked_and_not_replaced(student
     # the other outdated notebook is listed at start; the unchanged one is not
     listed = notice(page, "course-updates").locator("[data-course-path]").all_inner_texts()
     assert listed == [OTHER]
-    assert marked(page) == sorted([NB, OTHER])
+    assert marked(page, [NB, OTHER]) == sorted([NB, OTHER])
 
 
 def test_choice_open_the_new_version_keeps_mine_under_another_name(student, published):
@@ -316,7 +329,7 @@ def test_choice_open_the_new_version_keeps_mine_under_another_name(student, publ
     page.reload()
     open_notebook(student, NB)
     assert notice(page, f"course-update:{NB}").count() == 0
-    assert marked(page) == [OTHER]
+    assert marked(page, [OTHER]) == [OTHER]
 
 
 def test_choice_keep_mine_is_remembered_until_a_newer_version(student, published):
@@ -329,14 +342,14 @@ def test_choice_keep_mine_is_remembered_until_a_newer_version(student, published
     open_notebook(student, NB)
     page.wait_for_timeout(1000)
     assert notice(page, f"course-update:{NB}").count() == 0
-    assert marked(page) == [OTHER]                            # a choice per notebook
+    assert marked(page, [OTHER]) == [OTHER]                    # a choice per notebook
     assert "# my answer 4242" in json.dumps(stored(page, NB)["content"])
     # a still newer version asks again
     published.publish(3)
     page.reload()
     open_notebook(student, NB)
     notice(page, f"course-update:{NB}").wait_for(timeout=30000)
-    assert NB in marked(page)
+    assert NB in marked(page, [NB])
 
 
 def test_choice_see_what_changed_shows_the_cells_without_changing_anything(student, published):
@@ -378,7 +391,7 @@ def test_a_copy_saved_before_versions_were_recorded(student, published):
     open_notebook(student, NB)
     text = notice(page, f"course-update:{NB}").inner_text()
     assert "saved before the course recorded versions" in text
-    assert marked(page) == [NB]
+    assert marked(page, [NB]) == [NB]
     notice(page, f"course-update:{NB}").get_by_role("button", name="See what changed").click()
     page.locator("#course-diff").wait_for(timeout=10000)
     assert "saved before the course recorded versions" in page.locator("#course-diff .course-diff-summary").inner_text()
