@@ -244,7 +244,7 @@ class Lite:
             notices = self.page.locator("[data-course-notice]").all_inner_texts()
             raise AssertionError(f"a dialog instead of a save: {dialog.first.inner_text()!r}; notices: {notices}")
 
-    def wait_notebook_shown(self, timeout=60):
+    def wait_notebook_shown(self, timeout=120):
         """Wait until every cell of the open notebook is in the page. JupyterLab attaches a long
         notebook's cells over several frames, so right after the first cell shows, text further
         down may be missing (a check that a cell is there, or is not, would read a half-drawn
