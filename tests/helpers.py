@@ -50,6 +50,31 @@ def assert_rot_close(R1, R2, atol: float = 1e-9, msg: str = "") -> None:
         )
 
 
+#: Machine epsilon of float64: one ulp at 1.0.
+EPS = float(np.finfo(float).eps)
+
+
+def assert_close_ulps(actual, expected, ulps: float = 8, atol: float = 0.0, msg: str = "") -> None:
+    """Assert ``|actual - expected| <= max(atol, ulps * eps * max(1, |expected|))`` entry-wise.
+
+    What two evaluations of one formula can promise on any CPU: equal to a few units in the last
+    place, scaled by the magnitude (numpy's SIMD kernels for sin, cos, hypot and sqrt may differ
+    from ``math``'s by an ulp or two, and which kernels run depends on the processor). ``atol`` is
+    a floor for results that pass through a cancellation (a difference of nearly equal terms).
+    """
+    a, b = np.broadcast_arrays(_as_array(actual), _as_array(expected))
+    tol = np.maximum(atol, ulps * EPS * np.maximum(1.0, np.abs(b)))
+    err = np.abs(a - b)
+    bad = ~(err <= tol)
+    if np.any(bad):
+        worst = np.unravel_index(int(np.argmax(np.where(bad, err / tol, 0))), err.shape) if err.ndim else ()
+        raise AssertionError(
+            f"differ by {float(err[worst]):.3g} > {float(tol[worst]):.3g} ({ulps:g} ulps scaled by the magnitude"
+            f"{f', atol {atol:g}' if atol else ''}) at index {tuple(int(i) for i in worst)}: "
+            f"{float(a[worst])!r} vs {float(b[worst])!r} {msg}"
+        )
+
+
 def assert_is_rotation(R, atol: float = 1e-9) -> None:
     """Assert that (..., 3, 3) matrices are orthonormal with det = +1."""
     a = _as_array(R)

@@ -5,7 +5,11 @@ a second) and the batched path evaluate the same formula (rotlib._kernels);
 this is the one test that holds them to it, on random inputs and on the edges
 where a formula changes branch (angle 0 and pi, the small-angle series and its
 threshold, w = 0, antipodal and coinciding quaternions, gimbal lock, parallel
-axes). Item i of the batch must equal the single call on item i.
+axes). Item i of the batch must equal the single call on item i to a few ulps,
+scaled by the magnitude (tests/helpers.py ``assert_close_ulps``): what one formula
+evaluated twice promises on any CPU. Bit equality is not promised: numpy's SIMD
+kernels (AVX-512 on some processors) may round sin, cos or hypot an ulp away from
+``math``.
 
 To add a function with a float path, add one entry to PAIRS; a formula of
 rotlib._kernels evaluated on floats and on arrays, or an in-place ``*_into``
@@ -21,7 +25,7 @@ import numpy as np
 import pytest
 
 import rotlib as rl
-from helpers import random_quats
+from helpers import assert_close_ulps, random_quats
 
 PI = math.pi
 RNG = np.random.default_rng(88)
@@ -93,29 +97,30 @@ def _seq_pairs(name, fn, inputs):
     return [(f"{name}[{seq}]", (lambda s: (lambda *a: fn(*a, s)))(seq), (lambda s: (lambda: inputs(s)))(seq)) for seq in SEQS]
 
 
-#: (name, function of per-item arguments, () -> tuple of batched arguments, atol)
+#: (name, function of per-item arguments, () -> tuple of batched arguments, atol: a floor for results
+#: that pass through a cancellation, above the ulp tolerance)
 PAIRS = [
     ("rot_x", rl.rot_x, lambda: (angles(),), 0.0),
     ("rot_y", rl.rot_y, lambda: (angles(),), 0.0),
     ("rot_z", rl.rot_z, lambda: (angles(),), 0.0),
-    ("quat_multiply", rl.quat_multiply, lambda: (quats(), quats()[::-1]), 1e-15),
+    ("quat_multiply", rl.quat_multiply, lambda: (quats(), quats()[::-1]), 0.0),
     ("quat_rotate", rl.quat_rotate, lambda: (quats(), RNG.standard_normal((len(quats()), 3))), 1e-14),
-    ("quat_to_matrix", rl.quat_to_matrix, lambda: (quats(),), 1e-15),
-    ("matrix_to_quat", rl.matrix_to_quat, lambda: (matrices(),), 1e-15),
-    ("axis_angle_to_matrix", rl.axis_angle_to_matrix, lambda: (axes(), angles()[:len(axes())]), 1e-15),
-    ("axis_angle_to_quat", rl.axis_angle_to_quat, lambda: (axes(), angles()[:len(axes())]), 1e-15),
-    ("expmap_to_quat", rl.expmap_to_quat, lambda: (rotvecs(),), 1e-15),
-    ("expmap_to_matrix", rl.expmap_to_matrix, lambda: (rotvecs(),), 1e-15),
-    ("quat_to_expmap", rl.quat_to_expmap, lambda: (quats(),), 1e-15),
-    ("slerp", rl.slerp, lambda: slerp_inputs(True), 1e-15),
+    ("quat_to_matrix", rl.quat_to_matrix, lambda: (quats(),), 0.0),
+    ("matrix_to_quat", rl.matrix_to_quat, lambda: (matrices(),), 0.0),
+    ("axis_angle_to_matrix", rl.axis_angle_to_matrix, lambda: (axes(), angles()[:len(axes())]), 0.0),
+    ("axis_angle_to_quat", rl.axis_angle_to_quat, lambda: (axes(), angles()[:len(axes())]), 0.0),
+    ("expmap_to_quat", rl.expmap_to_quat, lambda: (rotvecs(),), 0.0),
+    ("expmap_to_matrix", rl.expmap_to_matrix, lambda: (rotvecs(),), 0.0),
+    ("quat_to_expmap", rl.quat_to_expmap, lambda: (quats(),), 0.0),
+    ("slerp", rl.slerp, lambda: slerp_inputs(True), 0.0),
     ("slerp(shortest=False)", lambda a, b, t: rl.slerp(a, b, t, shortest=False), lambda: slerp_inputs(False), 1e-12),
-    ("axis_angle_interp", rl.axis_angle_interp, axis_interp_inputs, 1e-15),
-    ("angular_distance", rl.angular_distance, lambda: (quats(), quats()[::-1]), 1e-15),
-    *[(n, f, i, 1e-15) for n, f, i in _seq_pairs("euler_to_matrix", rl.euler_to_matrix, lambda s: (euler_angles(s),))],
-    *[(n, f, i, 1e-15) for n, f, i in _seq_pairs("euler_to_quat", rl.euler_to_quat, lambda s: (euler_angles(s),))],
-    *[(n, f, i, 1e-15) for n, f, i in _seq_pairs("matrix_to_euler", rl.matrix_to_euler,
+    ("axis_angle_interp", rl.axis_angle_interp, axis_interp_inputs, 0.0),
+    ("angular_distance", rl.angular_distance, lambda: (quats(), quats()[::-1]), 0.0),
+    *[(n, f, i, 0.0) for n, f, i in _seq_pairs("euler_to_matrix", rl.euler_to_matrix, lambda s: (euler_angles(s),))],
+    *[(n, f, i, 0.0) for n, f, i in _seq_pairs("euler_to_quat", rl.euler_to_quat, lambda s: (euler_angles(s),))],
+    *[(n, f, i, 0.0) for n, f, i in _seq_pairs("matrix_to_euler", rl.matrix_to_euler,
                                                   lambda s: (rl.euler_to_matrix(euler_angles(s), s),))],
-    *[(n, f, i, 1e-15) for n, f, i in _seq_pairs("quat_to_euler", rl.quat_to_euler,
+    *[(n, f, i, 0.0) for n, f, i in _seq_pairs("quat_to_euler", rl.quat_to_euler,
                                                   lambda s: (rl.euler_to_quat(euler_angles(s), s),))],
 ]
 
@@ -136,7 +141,7 @@ def test_single_rotation_float_path_equals_the_batched_path(name, fn, inputs, at
             single = _items(fn(*(float(a[i]) if a.ndim == 1 else a[i] for a in args)))
             for s, b in zip(single, batch):
                 assert s.shape == b[i].shape, (name, i, s.shape, b[i].shape)
-                np.testing.assert_allclose(s, b[i], rtol=0, atol=atol, err_msg=f"{name}, item {i}: {[a[i] for a in args]}")
+                assert_close_ulps(s, b[i], atol=atol, msg=f"{name}, item {i}: {[a[i] for a in args]}")
 
 
 # ---------------------------------------------------------------------- the kernels' own pairs (rotlib._kernels)
@@ -188,18 +193,18 @@ KERNEL_PAIRS = [
     ("quat_matrix_entries / quat_matrix_into",
      lambda w, x, y, z: K.quat_matrix_entries(w, x, y, z, 2.0 / (w * w + x * x + y * y + z * z)),
      lambda w, x, y, z: _into(K.quat_matrix_into, 9)(w, x, y, z, 2.0 / (w * w + x * x + y * y + z * z)),
-     lambda: tuple(quats().T.copy()), 1e-15),
+     lambda: tuple(quats().T.copy()), 0.0),
     ("rotate_entries / rotate_into", K.rotate_entries, _into(K.rotate_into, 3),
      lambda: _unit_cols() + tuple(RNG.standard_normal((3, len(quats())))), 1e-14),
     ("rodrigues_entries / rodrigues_into", K.rodrigues_entries, _into(K.rodrigues_into, 9),
-     lambda: tuple(RNG.standard_normal((3, N_RANDOM))) + tuple(RNG.uniform(-1, 2, (2, N_RANDOM))), 1e-15),
+     lambda: tuple(RNG.standard_normal((3, N_RANDOM))) + tuple(RNG.uniform(-1, 2, (2, N_RANDOM))), 0.0),
     ("shepperd_floats / shepperd_into", lambda *r: K.shepperd_floats((r[0:3], r[3:6], r[6:9])), _shepperd_batch,
-     _matrix_cols, 1e-15),
+     _matrix_cols, 0.0),
     ("vector_norm", K.vector_norm, K.vector_norm,
-     lambda: tuple(np.concatenate([[[1e-200, 0, -3e-200], [0, 0, 0]], RNG.standard_normal((N_RANDOM, 3))]).T), 1e-15),  # (math.hypot of three vs hypot of hypot: an ulp)
+     lambda: tuple(np.concatenate([[[1e-200, 0, -3e-200], [0, 0, 0]], RNG.standard_normal((N_RANDOM, 3))]).T), 0.0),  # (math.hypot of three vs hypot of hypot: an ulp)
     ("rotation_angle", lambda w, v: (K.rotation_angle(w, v),), lambda w, v: (K.rotation_angle(w, v),),
      _rotation_angle_inputs, 0.0),
-    ("slerp_weights", K.slerp_weights, K.slerp_weights, _slerp_weight_inputs, 1e-15),
+    ("slerp_weights", K.slerp_weights, K.slerp_weights, _slerp_weight_inputs, 0.0),
 ]
 
 
@@ -213,4 +218,14 @@ def test_kernel_float_formula_equals_its_array_twin(name, single, batch, inputs,
         s = single(*items)
         s = (s,) if isinstance(s, float) else tuple(s)
         assert all(type(v) is float for v in s), (name, i, [type(v) for v in s])  # the float path stayed on floats
-        np.testing.assert_allclose(s, [b[i] for b in out], rtol=0, atol=atol, err_msg=f"{name}, item {i}: {items}")
+        assert_close_ulps(s, [b[i] for b in out], atol=atol, msg=f"{name}, item {i}: {items}")
+
+
+def test_the_ulp_comparison_passes_rounding_and_fails_a_real_difference():
+    """The control for the two tests above: a few ulps pass, a formula that differs does not."""
+    x = np.array([PI, 1.0, 1e-3, 0.0])
+    assert_close_ulps(x + 2 * np.spacing(x), x)                 # two ulps: rounding
+    with pytest.raises(AssertionError, match="ulps"):
+        assert_close_ulps(x * (1 + 1e-13), x)                   # ~450 ulps: another formula
+    with pytest.raises(AssertionError):
+        assert_close_ulps([np.nan], [0.0])                      # NaN never passes

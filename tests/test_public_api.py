@@ -18,7 +18,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from helpers import (aa_quat, assert_is_rotation, assert_quat_close, assert_rot_close, hat, keyframes, random_quats,
+from helpers import (aa_quat, assert_close_ulps, assert_is_rotation, assert_quat_close, assert_rot_close, hat, keyframes, random_quats,
                      rot_dist,
                      scipy_matrix, scipy_quats, swing_twist_quat, unit)
 
@@ -113,16 +113,17 @@ def test_elementary_rotations_are_the_lectures_matrices_and_broadcast(fn, ref):
         assert_rot_close(R[idx], ref(th[idx]), atol=1e-15)
         assert_rot_close(f(float(th[idx])), ref(th[idx]), atol=1e-15)
     assert f(0.25).shape == (3, 3)
-    # a batch is the stack of the single calls, exactly; rotations to 1e-15; any real scalar type
+    # a batch is the stack of the single calls (to a few ulps: numpy's and math's cos may round
+    # apart); rotations to 1e-15; any real scalar type
     t = np.linspace(-4, 4, 12).reshape(3, 4)
     R = f(t)
     assert R.shape == (3, 4, 3, 3)
     assert_is_rotation(R, atol=1e-15)
-    assert_rot_close(R[2, 1], f(t[2, 1]), atol=0)
-    assert_rot_close(f([0.5])[0], f(0.5), atol=0)
+    assert_close_ulps(R[2, 1], f(t[2, 1]))
+    assert_close_ulps(f([0.5])[0], f(0.5))
     assert f(np.float32(1)).shape == (3, 3)
     assert_rot_close(f(1), f(1.0), atol=0)
-    assert_rot_close(f(np.array(1.0)), f(1.0), atol=0)
+    assert_close_ulps(f(np.array(1.0)), f(1.0))
 
 
 @given(st.floats(-10.0, 10.0))
