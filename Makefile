@@ -32,7 +32,7 @@ serve: site
 # Unit tests, the static notebook checks, every notebook executed by nbmake, and
 # the browser tests (JupyterLab and the built JupyterLite site).
 test: $(STAMP) chromium
-	$(PY) -m pytest tests notebooks --nbmake --nbmake-timeout=300
+	$(PY) -m pytest tests notebooks --nbmake --nbmake-timeout=300 --durations=15
 
 # The fast loop while editing rotlib: unit and property tests only (no notebooks, no browser).
 unit: $(STAMP)
