@@ -121,6 +121,21 @@
   // A file's name without its folders.
   site.baseName = (path) => String(path).split('/').pop();
 
+  // The document widgets open in this page (JupyterLab's main area, or the notebook app's), of
+  // ``path`` only if given.
+  site.openDocuments = (app, path) => [...app.shell.widgets('main')]
+    .filter((w) => w.context && w.context.path && (path === undefined || w.context.path === path));
+
+  // The document in front, or null: the focused one. A page load restores the documents of the
+  // last visit without focusing any, so none is focused until the student clicks: then it is the
+  // one document shown in the main area.
+  site.currentDocument = (app) => {
+    const w = app.shell.currentWidget;
+    if (w && w.context) return w;
+    const shown = site.openDocuments(app).filter((d) => d.isVisible);
+    return shown.length === 1 ? shown[0] : null;
+  };
+
   // Text put into a notice's HTML body from data (file names): escaped.
   site.escape = (s) => String(s).replace(/[&<>"']/g, (c) => `&#${c.charCodeAt(0)};`);
 })();

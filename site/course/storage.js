@@ -25,18 +25,7 @@
 
   const baseName = site.baseName;
 
-  function openDocuments(app, path) {
-    const found = [];
-    for (const w of app.shell.widgets('main')) {
-      if (w.context && w.context.path && (path === undefined || w.context.path === path)) found.push(w);
-    }
-    return found;
-  }
-
-  function currentDocument(app) {
-    const w = app.shell.currentWidget;
-    return w && w.context ? w : openDocuments(app)[0] || null;
-  }
+  const openDocuments = site.openDocuments;
 
   // Download a document as it is in the page (unsaved edits included), without saving.
   function downloadFromPage(widget) {
@@ -59,7 +48,7 @@
       label: 'Download this notebook',
       primary: true,
       run: () => {
-        const w = currentDocument(app);
+        const w = site.currentDocument(app) || openDocuments(app)[0];
         if (w) downloadFromPage(w);
       },
     };

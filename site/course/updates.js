@@ -91,19 +91,11 @@
     try { localStorage.setItem(KEPT_KEY, JSON.stringify(kept)); } catch (e) { /* then it asks again next time */ }
   }
 
-  // The document widgets open in this page (JupyterLab's main area, or the notebook app's).
-  function openDocuments(app, path) {
-    const found = [];
-    for (const w of app.shell.widgets('main')) {
-      if (w.context && w.context.path && (path === undefined || w.context.path === path)) found.push(w);
-    }
-    return found;
-  }
+  const openDocuments = site.openDocuments;
 
-  // The path of the document in front (JupyterLab's current widget), or null.
   function currentPath() {
-    const w = app.shell.currentWidget;
-    return w && w.context ? w.context.path : null;
+    const w = site.currentDocument(app);
+    return w ? w.context.path : null;
   }
 
   function fetchVersions() {
@@ -201,7 +193,12 @@
       });
     return checking;
   }
-  updates.check = recheck;
+  // A check that starts now (after any under way, which may have read the state before the
+  // latest change); resolves once its marks and notices are shown.
+  updates.check = async () => {
+    while (checking) await checking;
+    return recheck();
+  };
 
   // The page's contents index is read once per page life: a build published while the page is
   // open is only seen after a reload.
@@ -659,14 +656,15 @@
     app = await site.app();
     await app.restored;
     watchFileBrowser();
-    await recheck();
-    // a notebook opened later, and the student's own saves, renames and deletes
+    // a notebook opened later, and the student's own saves, renames and deletes; connected before
+    // the first check, since a restored notebook may come to the front while that check runs
     let queued = null;
     const soon = () => { clearTimeout(queued); queued = setTimeout(recheck, 300); };
     for (const signal of [app.shell.currentChanged, app.shell.layoutModified]) {
       if (signal && signal.connect) signal.connect(soon);
     }
     app.serviceManager.contents.fileChanged.connect(soon);
+    await recheck();
   }
   updates.ready = start().catch((e) => console.warn('course updates: not started', e));
 })();

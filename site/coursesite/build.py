@@ -4,6 +4,7 @@
     .venv/bin/python site/build.py --pyodide-tarball pyodide-314.0.6.tar.bz2   # self-hosted Pyodide
     .venv/bin/python site/build.py --pyodide-dir /srv/pyodide                 # self-hosted Pyodide
     .venv/bin/python site/build.py --offline-test-pyodide                     # core-only Pyodide for tests
+    .venv/bin/python site/build.py --contents-only      # a changed notebook into the last build
 
 What the site holds (see site/README.md for why each piece is there;
 the steps are in :func:`build`):
@@ -33,6 +34,7 @@ Downloads (PyPI wheels, the npm ``pyodide`` package) are cached in site/.cache.
 """
 
 import argparse
+import importlib.metadata
 import json
 import re
 import shutil
@@ -52,6 +54,27 @@ from .pyodide import (check_distribution_version, extract_pyodide_tarball, find_
 from .startup import STARTUP_ENV, STDLIB_DIR, write_startup_stdlib
 from .versions import stamp_course_versions
 from .wheels import collect_kernel_wheels, kernel_extension_wheels
+
+
+def republish(args):
+    """Only the steps that depend on the notebooks, into an existing build: the contents, the
+    root page's index notebook and the course versions. What an instructor runs after editing a
+    notebook (seconds, not a whole build), and how the tests publish new versions of the course."""
+    cache, contents, _ = prepare_folders(args, empty_output=False)
+    output = Path(args.output_dir).resolve()
+    summary_path = output / "site-build.json"
+    if not summary_path.is_file():
+        raise BuildError(f"--contents-only: {output} holds no built site (no site-build.json); "
+                         f"build the whole site there first")
+    replace_contents(output, contents, cache)
+    notebook = index_notebook(contents)
+    write_root_index(output, notebook, args.title)
+    versions = stamp_course_versions(output, contents)
+    summary = json.loads(summary_path.read_text())
+    summary.update(index_notebook=notebook, course_versions=version_summary(versions))
+    summary_path.write_text(json.dumps(summary, indent=2))
+    log(f"republished {contents} into {output}; index notebook: {notebook}")
+    return output
 
 
 def build(args):
@@ -89,14 +112,15 @@ def build(args):
 
 # --------------------------------------------------------------------------- the steps
 
-def prepare_folders(args):
-    """(cache, contents, output) as absolute paths; the output emptied (only an earlier build)."""
+def prepare_folders(args, empty_output=True):
+    """(cache, contents, output) as absolute paths; the output emptied (only an earlier build),
+    or None with ``empty_output=False``."""
     cache = Path(args.cache_dir).resolve()
     cache.mkdir(parents=True, exist_ok=True)
     contents = Path(args.contents).resolve()
     if not contents.is_dir():
         raise BuildError(f"--contents: {contents} is not a directory")
-    return cache, contents, prepare_output(args.output_dir)
+    return cache, contents, prepare_output(args.output_dir) if empty_output else None
 
 
 def prepare_output(output):
@@ -210,23 +234,32 @@ def write_lite_config(lite, title, settings):
     (lite / "jupyter-lite.json").write_text(json.dumps(config, indent=2))
 
 
+def jupyterlite_build(lite, output, contents, *options):
+    """``jupyter lite build`` of the lite folder into output, with ``contents`` in the file browser."""
+    run([sys.executable, "-m", "jupyterlite_core", "build", "--lite-dir", lite, "--output-dir", output,
+         "--contents", contents, *options], cwd=lite)
+
+
 def run_jupyterlite(lite, output, contents):
-    """``jupyter lite build`` of the lite folder (config, wheels, local Pyodide) into output."""
-    cmd = [
-        sys.executable, "-m", "jupyterlite_core", "build",
-        "--lite-dir", lite,
-        "--output-dir", output,
-        "--contents", contents,
-        "--piplite-wheels", lite / "wheels",
-        "--no-sourcemaps",
-        "--no-unused-shared-packages",
-    ]
+    """The whole JupyterLite build of the lite folder (config, wheels, local Pyodide) into output."""
+    options = ["--piplite-wheels", lite / "wheels", "--no-sourcemaps", "--no-unused-shared-packages"]
     for app in APPS:
-        cmd += ["--apps", app]
+        options += ["--apps", app]
     overrides = SITE / "overrides.json"
     if overrides.exists():
-        cmd += ["--settings-overrides", overrides]
-    run(cmd, cwd=lite)
+        options += ["--settings-overrides", overrides]
+    jupyterlite_build(lite, output, contents, *options)
+
+
+def replace_contents(output, contents, cache):
+    """JupyterLite's contents step alone (its ``contents`` addon, every other addon disabled):
+    ``files/`` and the contents index ``api/contents/`` of a built site made anew from ``contents``."""
+    others = sorted(e.name for e in importlib.metadata.entry_points(group="jupyterlite.addon.v0")
+                    if e.name != "contents")
+    for old in (output / "files", output / "api" / "contents"):
+        shutil.rmtree(old, ignore_errors=True)
+    with tempfile.TemporaryDirectory(prefix="lite-contents-", dir=cache) as tmp:
+        jupyterlite_build(Path(tmp), output, contents, *(f"--disable-addons={name}" for name in others))
 
 
 def write_kernel_files(output, lock, stdlib):
@@ -251,6 +284,10 @@ def finish_pages(output, contents, title):
     return notebook, stray
 
 
+def version_summary(versions):
+    return versions and {"id": versions["id"], "notebooks": len(versions["notebooks"])}
+
+
 def write_summary(output, *, version, pyodide, notebook, packages, dropped, stdlib, wheels, scripts,
                   versions=None):
     """site-build.json: what this build holds (read by the tests and the benchmark)."""
@@ -264,7 +301,7 @@ def write_summary(output, *, version, pyodide, notebook, packages, dropped, stdl
                    if stdlib else "Pyodide's own"),
         "wheels": [w.name for w in wheels],
         "course_scripts": scripts,
-        "course_versions": versions and {"id": versions["id"], "notebooks": len(versions["notebooks"])},
+        "course_versions": version_summary(versions),
     }
     (output / "site-build.json").write_text(json.dumps(summary, indent=2))
 
@@ -278,6 +315,10 @@ def parse_args(argv=None):
     p.add_argument("--cache-dir", default=DEFAULT_CACHE, help="download cache (default: site/.cache)")
     p.add_argument("--contents", default=NOTEBOOKS, help="the folder shown in the file browser (default: notebooks/)")
     p.add_argument("--title", default="3D orientation", help="the application name")
+    p.add_argument("--contents-only", action="store_true",
+                   help="republish the notebooks into an existing build at --output-dir: only the "
+                        "contents, the root page and the course versions are made anew (seconds; "
+                        "the other options are not used)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--pyodide-url", metavar="URL_OR_PATH",
                        help="Pyodide to use: a URL of pyodide.mjs (or of its folder) serving a full "
@@ -318,7 +359,7 @@ def parse_args(argv=None):
 def main(argv=None):
     args = parse_args(argv)
     try:
-        build(args)
+        (republish if args.contents_only else build)(args)
     except BuildError as e:
         print(f"[site] build failed: {e}", file=sys.stderr)
         return 1

@@ -1,6 +1,7 @@
 """Driving the built JupyterLite site in a real Chromium, as a student would.
 
 - ``build_site(out, ...)``: run site/build.py into ``out`` (a real JupyterLite build).
+- ``derive_site(root, dest, contents)``: that build with other notebooks (``--contents-only``).
 - ``SiteServer``: site/serve.py in a subprocess on a free port in 8100-8199.
 - ``NetLog``: every response and failed request of a browser context.
 - ``Lite``: a page of the site: open JupyterLab, create a notebook from the launcher, type and
@@ -10,9 +11,11 @@
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import time
+import urllib.parse
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
@@ -45,6 +48,30 @@ def build_site(out, *extra):
     if proc.returncode != 0:
         raise RuntimeError(f"site build failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
     return json.loads((Path(out) / "site-build.json").read_text())
+
+
+#: What ``site/build.py --contents-only`` writes: copied into a derived build, not linked.
+REPUBLISHED = ("files/", "api/", "static/course/", "index.html", "jupyter-lite.json", "site-build.json")
+
+
+def derive_site(root, dest, contents):
+    """The built site at ``root`` republished with ``contents`` into ``dest``, as an instructor
+    republishes a changed notebook (``site/build.py --contents-only``). ``dest`` links to root's
+    files except those the step rewrites, so a derived build costs seconds and little disk."""
+    root, dest = Path(root), Path(dest)
+
+    def place(src, dst):
+        if Path(src).relative_to(root).as_posix().startswith(REPUBLISHED):
+            shutil.copy2(src, dst)
+        else:
+            os.symlink(src, dst)
+
+    shutil.copytree(root, dest, copy_function=place)
+    cmd = [sys.executable, str(BUILD_PY), "--contents-only", "--output-dir", str(dest), "--contents", str(contents)]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    if proc.returncode != 0:
+        raise RuntimeError(f"--contents-only failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    return json.loads((dest / "site-build.json").read_text())
 
 
 class SiteServer:
@@ -184,6 +211,16 @@ preview'''
 
 NOTEBOOK = ".jp-NotebookPanel:not(.lm-mod-hidden)"
 
+#: JavaScript, with ``sel`` = NOTEBOOK: ``w``, the notebook panel in front as JupyterLab's shell
+#: holds it (its ``content.model.cells`` are the notebook's cells), or a falsy value.
+FRONT_PANEL = """const node = document.querySelector(sel);
+                 const w = node && window.jupyterapp &&
+                           [...window.jupyterapp.shell.widgets('main')].find(w => w.node === node);"""
+
+#: Opens a notebook as JupyterLab's "Open With → Notebook (no kernel)" does.
+OPEN_WITHOUT_KERNEL = """(path) => window.jupyterapp.commands.execute('docmanager:open',
+    {path, kernelPreference: {shouldStart: false, shouldReuse: false}})"""
+
 
 def add_cell(page, text):
     """A new cell under the open notebook's first one, typed in, as a student does (no save)."""
@@ -200,13 +237,11 @@ def notebook_text(page):
     holds. Read from its model, not from the page's text, which lags behind it (markdown is
     rendered and editors are created after the cells are attached)."""
     text = page.evaluate(
-        """(sel) => { const node = document.querySelector(sel);
-                      const w = node && window.jupyterapp &&
-                                [...window.jupyterapp.shell.widgets('main')].find(w => w.node === node);
+        f"""(sel) => {{ {FRONT_PANEL}
                       const cells = w && w.content && w.content.model && w.content.model.cells;
                       if (!cells) return null;
-                      return Array.from({length: cells.length},
-                                        (_, i) => cells.get(i).sharedModel.getSource()).join('\\n'); }""",
+                      return Array.from({{length: cells.length}},
+                                        (_, i) => cells.get(i).sharedModel.getSource()).join('\\n'); }}""",
         NOTEBOOK)
     if text is None:
         raise AssertionError("no notebook is open in front")
@@ -250,12 +285,25 @@ class Lite:
         down may be missing (a check that a cell is there, or is not, would read a half-drawn
         notebook)."""
         self.page.wait_for_function(
-            """(sel) => { const node = document.querySelector(sel);
-                          const w = node && window.jupyterapp &&
-                                    [...window.jupyterapp.shell.widgets('main')].find(w => w.node === node);
+            f"""(sel) => {{ {FRONT_PANEL}
                           const n = w && w.content && w.content.model && w.content.model.cells.length;
-                          return !!n && node.querySelectorAll('.jp-Notebook .jp-Cell').length === n; }""",
+                          return !!n && node.querySelectorAll('.jp-Notebook .jp-Cell').length === n; }}""",
             arg=NOTEBOOK, timeout=timeout * 1000)
+
+    def open_notebook(self, path, kernel=False, timeout=120):
+        """Open ``path`` in JupyterLab in a new page life and wait until all its cells are shown.
+
+        ``kernel=True``: as a student's link does (``lab/index.html?path=``), which starts the
+        notebook's Pyodide kernel. ``kernel=False``: as "Open With → Notebook (no kernel)" does, for
+        tests of files, storage and notices, which need no Python: a kernel start is the slowest
+        thing the site does. The layout an earlier page life left is cleared first (``?reset``):
+        JupyterLab would reopen its notebooks, each with its kernel."""
+        if kernel:
+            self.open("lab/index.html?path=" + urllib.parse.quote(path))
+        else:
+            self.open("lab/index.html?reset")
+            self.page.evaluate(OPEN_WITHOUT_KERNEL, path)
+        self.wait_notebook_shown(timeout)
 
     def wait_app(self, timeout=60):
         self.page.wait_for_selector(".jp-DirListing-content", timeout=timeout * 1000)

@@ -1,17 +1,20 @@
 """Course updates in Chromium: a student's saved copy against a newer published version.
 
-Real builds of the site (site/build.py, offline-test Pyodide) from three versions of the
-course's notebooks, built once for the module:
+Three versions of the course's notebooks, each a real build:
 
-- version 1: notebooks/ as it is;
+- version 1: notebooks/ as it is: the session's site build itself;
 - version 2: 05-axis-angle gets a corrected first cell and a new cell, 03-rotation-matrices a
   corrected first cell; the other notebooks are unchanged;
 - version 3: version 2 plus one more new cell in 05-axis-angle.
 
-They are published in turn at the same origin (browser storage is per origin) by swapping the
-served folder. The server sends ``Cache-Control: max-age=600`` as GitHub Pages does, so a test
-that sees version 2 after a reload shows the site does not rely on the HTTP cache expiring.
-Each test uses a fresh browser profile and publishes version 1 first.
+Versions 2 and 3 are derived from the session's build by its contents and versions steps alone
+(``site/build.py --contents-only``, as an instructor republishes a changed notebook). They are
+published in turn at the same origin (browser storage is per origin) by pointing the served
+folder at another build. The server sends ``Cache-Control: max-age=600`` as GitHub Pages does,
+so a test that sees version 2 after a reload shows the site does not rely on the HTTP cache
+expiring. Each test uses a fresh browser profile and publishes version 1 first. Notebooks are
+opened without a kernel (nothing here runs Python), and every read of the marks and notices
+follows a fresh update check (``courseSite.updates.check()``), never a fixed wait.
 """
 
 import datetime
@@ -24,10 +27,9 @@ import sys
 import threading
 
 import pytest
-from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
 
 from browser_support import free_port
-from lite_support import NOTEBOOKS, REPO, Lite, add_cell, build_site, notebook_text
+from lite_support import NOTEBOOKS, REPO, Lite, add_cell, derive_site, notebook_text
 from conftest import new_context
 
 sys.path.append(str(REPO / "site"))     # appended: site/build.py must not shadow PyPA's `build`
@@ -75,14 +77,6 @@ def version_3(folder):
     change_notebook(folder / NB, lambda cells: cells.append(markdown(NEW_3)))
 
 
-class CachingHandler(serve.SiteHandler):
-    """site/serve.py's handler plus GitHub Pages' caching header."""
-
-    def end_headers(self):
-        self.send_header("Cache-Control", "max-age=600")
-        super().end_headers()
-
-
 class QuietServer(serve.SiteServer):
     """A page left while it loads resets its connections: not a server error."""
 
@@ -92,17 +86,20 @@ class QuietServer(serve.SiteServer):
 
 
 class Publisher:
-    """Serves ``live`` over HTTP and puts a build there on demand (same origin throughout)."""
+    """Serves ``live``, a link to one of the builds, over HTTP; publishing a version points the
+    link at its build (one atomic rename: a request sees the old build or the new, whole)."""
 
     def __init__(self, root, builds):
         self.builds = builds
         self.live = root / "live"
-        shutil.copytree(builds[1], self.live, symlinks=True)
+        self.live.symlink_to(builds[1], target_is_directory=True)
         self.version = 1
         port = free_port(8100, 8199)
-        handler = functools.partial(CachingHandler, directory=str(self.live))
+        # the link itself, not its target: each request follows it to the build published now
+        handler = functools.partial(serve.SiteHandler, directory=str(self.live))
         self.httpd = QuietServer(("127.0.0.1", port), handler)
         self.httpd.quiet = True
+        self.httpd.max_age = 600                      # GitHub Pages' caching
         self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
         self.thread.start()
         self.base = f"http://127.0.0.1:{port}/"
@@ -110,10 +107,10 @@ class Publisher:
     def publish(self, version):
         if version == self.version:
             return
-        old = self.live.with_name(f"old-{os.getpid()}-{self.version}")
-        os.rename(self.live, old)            # the handler serves the path: the new folder replaces it
-        shutil.copytree(self.builds[version], self.live, symlinks=True)
-        shutil.rmtree(old)
+        link = self.live.with_name("live-next")
+        link.unlink(missing_ok=True)
+        link.symlink_to(self.builds[version], target_is_directory=True)
+        os.replace(link, self.live)
         self.version = version
 
     def stop(self):
@@ -122,18 +119,17 @@ class Publisher:
 
 
 @pytest.fixture(scope="module")
-def published(tmp_path_factory):
+def published(site, tmp_path_factory):
     root = tmp_path_factory.mktemp("versions")
-    contents = {1: root / "nb1", 2: root / "nb2", 3: root / "nb3"}
-    shutil.copytree(NOTEBOOKS, contents[1])
-    shutil.copytree(contents[1], contents[2])
+    contents = {2: root / "nb2", 3: root / "nb3"}
+    shutil.copytree(NOTEBOOKS, contents[2])
     version_2(contents[2])
     shutil.copytree(contents[2], contents[3])
     version_3(contents[3])
-    builds = {}
+    builds = {1: site.root}
     for v, folder in contents.items():
         builds[v] = root / f"site{v}"
-        build_site(builds[v], "--offline-test-pyodide", "--contents", str(folder))
+        derive_site(site.root, builds[v], folder)
     pub = Publisher(root, builds)
     yield pub
     pub.stop()
@@ -152,10 +148,11 @@ def student(browser, published):
 # --------------------------------------------------------------------------- the student's actions
 
 def open_notebook(lite, path):
-    lite.open(f"lab/index.html?path={path}")
-    lite.wait_notebook_shown()
+    """A new page life with ``path`` in front (no kernel), once the update check has run for it."""
+    lite.open_notebook(path)
     lite.page.wait_for_function("() => window.courseSite && window.courseSite.updates && window.courseSite.storage")
-    lite.page.evaluate("() => Promise.all([window.courseSite.updates.ready, window.courseSite.storage.ready])")
+    lite.page.evaluate("() => Promise.all([window.courseSite.updates.ready, window.courseSite.storage.ready])"
+                       ".then(() => window.courseSite.updates.check())")
 
 
 def save(page):
@@ -181,19 +178,11 @@ def stored(page, path):
 MARKED = ".jp-DirListing-item[data-course-update] .jp-DirListing-itemText"
 
 
-def marked(page, expect=()):
-    """Names of the file browser's items marked 'new version'. The marks follow the listing's
-    rendering and the update check, so names in ``expect`` are waited for (up to 15 s; the
-    caller's assertion then says what was marked)."""
+def marked(page):
+    """Names of the file browser's items marked 'new version', read after a fresh update check
+    (which marks the listing as it is)."""
     page.wait_for_selector(".jp-DirListing-item")
-    page.wait_for_timeout(500)
-    if expect:
-        try:
-            page.wait_for_function(
-                "([sel, names]) => { const got = [...document.querySelectorAll(sel)].map(e => e.innerText);"
-                " return names.every(n => got.includes(n)); }", arg=[MARKED, list(expect)], timeout=15000)
-        except PlaywrightTimeoutError:
-            pass
+    page.evaluate("() => window.courseSite.updates.check()")
     return sorted(page.locator(MARKED).all_inner_texts())
 
 
@@ -259,8 +248,7 @@ def test_a_notebook_never_saved_shows_the_newest_version_after_a_reload(student,
     open_notebook(student, NB)
     assert FIX_2 not in shown_text(page)
     published.publish(2)
-    page.reload()
-    open_notebook(student, NB)
+    open_notebook(student, NB)                                # a new page life: as a reload
     page.wait_for_function("(t) => document.body.innerText.includes(t)", arg=FIX_2, timeout=30000)
     assert NEW_2 in shown_text(page)
     assert stored(page, NB) is None
@@ -306,7 +294,7 @@ def test_outdated_saved_copies_are_announced_and_marked_and_not_replaced(student
     # the other outdated notebook is listed at start; the unchanged one is not
     listed = notice(page, "course-updates").locator("[data-course-path]").all_inner_texts()
     assert listed == [OTHER]
-    assert marked(page, [NB, OTHER]) == sorted([NB, OTHER])
+    assert marked(page) == sorted([NB, OTHER])
 
 
 def test_choice_open_the_new_version_keeps_mine_under_another_name(student, published):
@@ -326,10 +314,9 @@ def test_choice_open_the_new_version_keeps_mine_under_another_name(student, publ
     mine = json.dumps(stored(page, copy)["content"])
     assert "# my answer 4242" in mine and "# not saved yet 99" in mine and FIX_2 not in mine
     # after a reload: no question about 05 any more, the copy is not a course notebook
-    page.reload()
-    open_notebook(student, NB)
+    open_notebook(student, NB)                                # a new page life: as a reload
     assert notice(page, f"course-update:{NB}").count() == 0
-    assert marked(page, [OTHER]) == [OTHER]
+    assert marked(page) == [OTHER]
 
 
 def test_choice_keep_mine_is_remembered_until_a_newer_version(student, published):
@@ -338,18 +325,15 @@ def test_choice_keep_mine_is_remembered_until_a_newer_version(student, published
     notice(page, f"course-update:{NB}").get_by_role("button", name="Keep mine").click()
     assert notice(page, f"course-update:{NB}").count() == 0
     assert "# my answer 4242" in shown_text(page)
-    page.reload()
-    open_notebook(student, NB)
-    page.wait_for_timeout(1000)
+    open_notebook(student, NB)                                # a new page life: as a reload
     assert notice(page, f"course-update:{NB}").count() == 0
-    assert marked(page, [OTHER]) == [OTHER]                    # a choice per notebook
+    assert marked(page) == [OTHER]                    # a choice per notebook
     assert "# my answer 4242" in json.dumps(stored(page, NB)["content"])
     # a still newer version asks again
     published.publish(3)
-    page.reload()
-    open_notebook(student, NB)
+    open_notebook(student, NB)                                # a new page life: as a reload
     notice(page, f"course-update:{NB}").wait_for(timeout=30000)
-    assert NB in marked(page, [NB])
+    assert NB in marked(page)
 
 
 def test_choice_see_what_changed_shows_the_cells_without_changing_anything(student, published):
@@ -387,11 +371,10 @@ def test_a_copy_saved_before_versions_were_recorded(student, published):
         const s = await window.jupyterapp.serviceManager.contents.defaultDrive.storage;
         for (const p of paths) { const r = await s.getItem(p); delete r.course_version; await s.setItem(p, r); } }""",
                   [NB, SAME])
-    page.reload()
-    open_notebook(student, NB)
+    open_notebook(student, NB)                                # a new page life: as a reload
     text = notice(page, f"course-update:{NB}").inner_text()
     assert "saved before the course recorded versions" in text
-    assert marked(page, [NB]) == [NB]
+    assert marked(page) == [NB]
     notice(page, f"course-update:{NB}").get_by_role("button", name="See what changed").click()
     page.locator("#course-diff").wait_for(timeout=10000)
     assert "saved before the course recorded versions" in page.locator("#course-diff .course-diff-summary").inner_text()
