@@ -8,6 +8,8 @@ JupyterLite build). Everything here is real: a real Chromium, real pixels.
   Playwright's bundled one; headless, with WebGL rendered by SwiftShader.
 - ``free_port(lo, hi)``: a TCP port on 127.0.0.1 that nobody listens on.
 - ``wait_for_http(url, timeout)``: poll until a server answers.
+- ``wait_until(probe, done, timeout, what)``: poll until a condition holds; a time-out says what
+  it waited for and what it saw.
 - ``PageErrors``: collects ``pageerror`` events and console errors.
 - ``png_to_array(png_bytes)``: decode a PNG (as Playwright screenshots it)
   into a numpy (h, w, channels) uint8 array, with zlib only (no PIL).
@@ -106,6 +108,19 @@ def wait_for_http(url, timeout=60.0, proc=None):
             last = e
         time.sleep(0.25)
     raise TimeoutError(f"{url} did not answer within {timeout:.0f} s (last error: {last})")
+
+
+def wait_until(probe, done=bool, timeout=30.0, what="the condition", interval=0.2):
+    """Call ``probe()`` until ``done(value)`` holds and return that value. On time-out, raise an
+    AssertionError that says what was waited for and the last value seen."""
+    deadline = time.monotonic() + timeout
+    while True:
+        value = probe()
+        if done(value):
+            return value
+        if time.monotonic() > deadline:
+            raise AssertionError(f"waited {timeout:g} s for {what}; last saw {value!r}")
+        time.sleep(interval)
 
 
 class PageErrors:

@@ -328,7 +328,8 @@ class LabNotebook:
         vp = page.viewport_size
         page.set_viewport_size({"width": vp["width"], "height": int(min(max(height, vp["height"]), max_height))})
         page.evaluate("() => { const o = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-WindowedPanel-outer'); if (o) o.scrollTop = 0; }")
-        time.sleep(1.0)
+        # the resized page drawn (two frames), before the picture is taken
+        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
         path.parent.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(path))
         page.set_viewport_size(vp)

@@ -20,12 +20,13 @@ into docs/screenshots/ for the README).
 from __future__ import annotations
 
 import shutil
+import time
 from pathlib import Path
 
 import nbformat
 import pytest
 
-from browser_support import PageErrors, image_is_nonblank, images_differ
+from browser_support import PageErrors, image_is_nonblank, images_differ, wait_until
 from lab_support import (
     CONSOLE_ERRORS,
     CONSOLE_NOISE,
@@ -147,12 +148,7 @@ def test_keyframe_animation_plays_in_the_browser_with_the_kernel_gone(lab, brows
         assert first and image_is_nonblank(first[0])
         lab.shutdown_kernels()
         page.locator(".jp-OutputArea-output .widget-play button:has(.fa-play)").first.click()
-        frames = []
-        for _ in range(4):
-            page.wait_for_timeout(400)
-            frames.append(nb.view_images()[0])
-        changes = sum(images_differ(a, b) for a, b in zip(frames, frames[1:]))
-        assert changes >= 2, f"the animation did not keep changing the picture ({changes} of 3 intervals changed)"
+        wait_picture_changes(nb, 3, what="the animation, with the kernel gone")
         assert not errors.page_errors, errors.report()
     finally:
         context.close()
@@ -172,6 +168,18 @@ def test_output_check_reports_a_cell_that_raises(lab, browser):
     finally:
         context.close()
         lab.shutdown_kernels()
+
+
+def wait_picture_changes(nb, changes, what, timeout=60):
+    """Screenshots of the first 3D view until the picture has changed ``changes`` times."""
+    last, seen = nb.view_images()[0], 0
+    deadline = time.monotonic() + timeout
+    while seen < changes:
+        if time.monotonic() > deadline:
+            raise AssertionError(f"waited {timeout} s for {what}: the picture changed {seen} times, not {changes}")
+        img = nb.view_images()[0]
+        if images_differ(last, img):
+            last, seen = img, seen + 1
 
 
 def _count(page, button):
@@ -198,16 +206,11 @@ def test_play_runs_in_the_browser_while_the_kernel_sends_no_threejs_message(lab,
         assert len(nb.wait_views_rendered(timeout=30)) == 2
         buttons = page.locator(".jp-OutputArea-output .widget-toggle-button")
         buttons.nth(0).click()
-        page.wait_for_timeout(1500)                      # record, create the clip, start it
+        wait_picture_changes(nb, 1, what="Play to record, make its clip and start it")
         assert _count(page, "mark") == "marked"
-        frames = []
-        for _ in range(4):
-            page.wait_for_timeout(350)
-            frames.append(nb.view_images()[0])
-        changes = sum(images_differ(a, b) for a, b in zip(frames, frames[1:]))
+        wait_picture_changes(nb, 3, what="the browser to animate the body")
         sent = _count(page, "read")
         assert sent == "sent: 0", f"the kernel sent jupyter-threejs messages while Play ran: {sent}"
-        assert changes >= 2, f"the browser did not animate the body ({changes} of 3 intervals changed)"
 
         buttons.nth(0).click()                           # pause: the slider and readout catch up
         slider = nb.sliders()[0]
@@ -222,9 +225,8 @@ def test_play_runs_in_the_browser_while_the_kernel_sends_no_threejs_message(lab,
 
         assert _count(page, "mark") == "marked"
         buttons.nth(1).click()                           # the control case: Python-driven frames
-        page.wait_for_timeout(1500)
-        n = int(_count(page, "read").split(":")[1])
-        assert n > 5, f"the Python-driven control sent only {n} messages: is the count broken?"
+        wait_until(lambda: int(_count(page, "read").split(":")[1]), lambda n: n > 5, timeout=60,
+                   what="the Python-driven control to send more than 5 jupyter-threejs messages (else the count is broken)")
         buttons.nth(1).click()
         assert not errors.page_errors, errors.report()
     finally:

@@ -217,6 +217,10 @@ FRONT_PANEL = """const node = document.querySelector(sel);
                  const w = node && window.jupyterapp &&
                            [...window.jupyterapp.shell.widgets('main')].find(w => w.node === node);"""
 
+#: JavaScript: a student's stored record of a path (what a save put in browser storage), or null.
+STORED_RECORD = """async (p) => { const s = await window.jupyterapp.serviceManager.contents.defaultDrive.storage;
+                                 return await s.getItem(p); }"""
+
 #: Opens a notebook as JupyterLab's "Open With → Notebook (no kernel)" does.
 OPEN_WITHOUT_KERNEL = """(path) => window.jupyterapp.commands.execute('docmanager:open',
     {path, kernelPreference: {shouldStart: false, shouldReuse: false}})"""
@@ -246,6 +250,11 @@ def notebook_text(page):
     if text is None:
         raise AssertionError("no notebook is open in front")
     return text
+
+
+def stored(page, path):
+    """The student's stored record of ``path`` (its ``content`` is the notebook), or None if never saved."""
+    return page.evaluate(STORED_RECORD, path)
 
 
 class Lite:
@@ -290,18 +299,20 @@ class Lite:
                           return !!n && node.querySelectorAll('.jp-Notebook .jp-Cell').length === n; }}""",
             arg=NOTEBOOK, timeout=timeout * 1000)
 
-    def open_notebook(self, path, kernel=False, timeout=120):
+    def open_notebook(self, path, kernel=False, same_page=False, timeout=120):
         """Open ``path`` in JupyterLab in a new page life and wait until all its cells are shown.
 
         ``kernel=True``: as a student's link does (``lab/index.html?path=``), which starts the
         notebook's Pyodide kernel. ``kernel=False``: as "Open With → Notebook (no kernel)" does, for
         tests of files, storage and notices, which need no Python: a kernel start is the slowest
         thing the site does. The layout an earlier page life left is cleared first (``?reset``):
-        JupyterLab would reopen its notebooks, each with its kernel."""
+        JupyterLab would reopen its notebooks, each with its kernel. ``same_page=True`` (no
+        kernel only): in the page as it is, beside the notebooks already open."""
         if kernel:
             self.open("lab/index.html?path=" + urllib.parse.quote(path))
         else:
-            self.open("lab/index.html?reset")
+            if not same_page:
+                self.open("lab/index.html?reset")
             self.page.evaluate(OPEN_WITHOUT_KERNEL, path)
         self.wait_notebook_shown(timeout)
 

@@ -29,7 +29,7 @@ import threading
 import pytest
 
 from browser_support import free_port
-from lite_support import NOTEBOOKS, REPO, Lite, add_cell, derive_site, notebook_text
+from lite_support import NOTEBOOKS, REPO, STORED_RECORD, Lite, add_cell, derive_site, notebook_text, stored
 from conftest import new_context
 
 sys.path.append(str(REPO / "site"))     # appended: site/build.py must not shadow PyPA's `build`
@@ -147,9 +147,10 @@ def student(browser, published):
 
 # --------------------------------------------------------------------------- the student's actions
 
-def open_notebook(lite, path):
-    """A new page life with ``path`` in front (no kernel), once the update check has run for it."""
-    lite.open_notebook(path)
+def open_notebook(lite, path, same_page=False):
+    """A new page life (or the same, ``same_page``) with ``path`` in front, without a kernel, once
+    the update check has run for it."""
+    lite.open_notebook(path, same_page=same_page)
     lite.page.wait_for_function("() => window.courseSite && window.courseSite.updates && window.courseSite.storage")
     lite.page.evaluate("() => Promise.all([window.courseSite.updates.ready, window.courseSite.storage.ready])"
                        ".then(() => window.courseSite.updates.check())")
@@ -168,11 +169,8 @@ def notice(page, notice_id):
     return page.locator(f'[data-course-notice="{notice_id}"]')
 
 
-def stored(page, path):
-    """The student's stored record of ``path`` (None if never saved)."""
-    return page.evaluate(
-        """async (p) => { const s = await window.jupyterapp.serviceManager.contents.defaultDrive.storage;
-                          return await s.getItem(p); }""", path)
+def wait_stored(page, path):
+    page.wait_for_function(f"async (p) => !!(await ({STORED_RECORD})(p))", arg=path, timeout=30000)
 
 
 MARKED = ".jp-DirListing-item[data-course-update] .jp-DirListing-itemText"
@@ -191,11 +189,12 @@ def saved_on_v1_then_v2(lite, published):
     published and the student reloads with 05 open."""
     page = lite.page
     for path, marker in ((NB, "# my answer 4242"), (OTHER, "# my matrix notes")):
-        open_notebook(lite, path)
+        open_notebook(lite, path, same_page=path != NB)
         add_cell(page, marker)
         save(page)
-    open_notebook(lite, SAME)
+    open_notebook(lite, SAME, same_page=True)
     save(page)
+    wait_stored(page, SAME)                 # saved unchanged: no dirty mark to see go
     assert stored(page, NB)["course_version"]["sha256"] == version_of(published, 1, NB)["sha256"]
     published.publish(2)
     open_notebook(lite, NB)
@@ -365,8 +364,9 @@ def test_a_copy_saved_before_versions_were_recorded(student, published):
     open_notebook(student, NB)
     add_cell(page, "# old answer 17")
     save(page)
-    open_notebook(student, SAME)
+    open_notebook(student, SAME, same_page=True)
     save(page)
+    wait_stored(page, SAME)
     page.evaluate("""async (paths) => {
         const s = await window.jupyterapp.serviceManager.contents.defaultDrive.storage;
         for (const p of paths) { const r = await s.getItem(p); delete r.course_version; await s.setItem(p, r); } }""",

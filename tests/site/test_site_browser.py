@@ -10,8 +10,9 @@ import time
 
 import pytest
 
-from browser_support import canvas_is_nonblank
-from lite_support import NO_NUMPY_REASON, NOTEBOOK, NOTEBOOKS, THREE_WITHOUT_NUMPY, DriveLog, Lite, add_cell, upload
+from browser_support import canvas_is_nonblank, wait_until
+from lite_support import (NO_NUMPY_REASON, NOTEBOOK, NOTEBOOKS, STORED_RECORD, THREE_WITHOUT_NUMPY, DriveLog, Lite, add_cell,
+                          notebook_text, stored, upload)
 from conftest import new_context
 
 WIDGET_EXTENSIONS = ("@jupyter-widgets/jupyterlab-manager", "jupyter-threejs", "jupyterlab-datawidgets")
@@ -45,7 +46,7 @@ def test_app_loads_with_the_index_notebook_and_no_failed_request(fresh, server, 
         tab.wait_for()
         assert tab.inner_text().strip() == nb
         lite.wait_notebook_shown()
-    lite.page.wait_for_timeout(3000)  # let late requests (settings, translations, icons) land
+    lite.page.wait_for_load_state("networkidle")   # late requests (settings, translations, icons) landed
     # The root page replaces itself with the lab (window.location.replace): when that navigation
     # starts before the root document's request has settled, Chromium reports the root request as
     # aborted. That is the redirect working, not a failed resource; anything else still counts.
@@ -163,8 +164,7 @@ def test_threejs_front_end_renders_and_follows_the_kernel(kernel):
     cell = kernel.run_cell(THREE_WITHOUT_NUMPY)
     canvas = cell.locator(".jp-OutputArea-output canvas")
     canvas.wait_for(timeout=30000)
-    kernel.page.wait_for_timeout(500)
-    assert canvas_is_nonblank(canvas), "the jupyter-threejs canvas is blank"
+    wait_until(lambda: canvas_is_nonblank(canvas), timeout=30, what="the jupyter-threejs canvas to draw")
     width = canvas.bounding_box()["width"]
     kernel.run_cell("preview._width = 360")
     kernel.page.wait_for_function("([el, w]) => el.getBoundingClientRect().width > w + 60",
@@ -176,10 +176,7 @@ def test_threejs_front_end_renders_and_follows_the_kernel(kernel):
     page.mouse.down()
     page.mouse.move(box["x"] + box["width"] / 2 + 40, box["y"] + box["height"] / 2 + 10, steps=5)
     page.mouse.up()
-    deadline = time.monotonic() + 10
-    while time.monotonic() < deadline and not canvas_is_nonblank(canvas):
-        time.sleep(0.2)
-    assert canvas_is_nonblank(canvas), "the resized canvas stays blank after a drag"
+    wait_until(lambda: canvas_is_nonblank(canvas), timeout=30, what="the resized canvas to draw after a drag")
     assert not kernel.matching_console("Could not create a view", "can not be instantiated",
                                        "Error displaying widget", "is not registered")
 
@@ -197,8 +194,7 @@ def test_rotlib_and_pythreejs_import_and_render(kernel, site):
         "p3.Renderer(camera=cam, scene=scene, controls=[p3.OrbitControls(controlling=cam)], width=240, height=160)")
     canvas = cell.locator(".jp-OutputArea-output canvas")
     canvas.wait_for(timeout=60000)
-    kernel.page.wait_for_timeout(500)
-    assert canvas_is_nonblank(canvas)
+    wait_until(lambda: canvas_is_nonblank(canvas), timeout=30, what="the pythreejs canvas to draw")
 
 
 def test_kernel_start_makes_no_drive_request_and_a_students_module_still_imports(browser, server):
@@ -237,19 +233,15 @@ def test_students_edit_survives_reload_download_and_reset(fresh):
     page = lite.page
     nb = index_notebook()
     marker = "# my answer 4242"
-    lite.open(f"lab/index.html?path={nb}")
-    lite.wait_notebook_shown()
-    original_text = page.locator(NOTEBOOK).inner_text()
+    lite.open_notebook(nb)
+    original_text = notebook_text(page)
     # edit: a new cell under the first one, then save (Ctrl+S) as the README says
     add_cell(page, marker)
     page.keyboard.press("Control+s")
     lite.wait_saved()
 
-    page.reload()
-    lite.wait_app()
-    lite.wait_notebook_shown()
-    page.wait_for_function("(m) => document.body.innerText.includes(m)",
-                           arg=marker, timeout=30000)
+    lite.open_notebook(nb)                                  # a new page life
+    assert marker in notebook_text(page)
 
     # download: File > Download gives the student's version
     page.locator(f"{NOTEBOOK} .jp-Cell").first.click()
@@ -268,13 +260,9 @@ def test_students_edit_survives_reload_download_and_reset(fresh):
     page.wait_for_function(
         "(n) => ![...document.querySelectorAll('.lm-DockPanel-tabBar .lm-TabBar-tabLabel')].some(e => e.innerText === n)",
         arg=nb, timeout=30000)
-    page.wait_for_timeout(1000)
-    page.goto(lite.base + f"lab/index.html?path={nb}")
-    lite.wait_app()
-    lite.wait_notebook_shown()
-    page.wait_for_timeout(1000)
-    assert marker not in page.locator(NOTEBOOK).inner_text()
-    assert page.locator(NOTEBOOK).inner_text().split("\n")[:5] == original_text.split("\n")[:5]
+    page.wait_for_function(f"async (p) => !(await ({STORED_RECORD})(p))", arg=nb, timeout=30000)
+    lite.open_notebook(nb)
+    assert notebook_text(page) == original_text
 
 
 def test_clear_browser_data_resets_everything(fresh):
@@ -282,8 +270,7 @@ def test_clear_browser_data_resets_everything(fresh):
     page = lite.page
     nb = index_notebook()
     marker = "# scratch 777"
-    lite.open(f"lab/index.html?path={nb}")
-    lite.wait_notebook_shown()
+    lite.open_notebook(nb)
     add_cell(page, marker)
     page.keyboard.press("Control+s")
     lite.wait_saved()
@@ -293,11 +280,9 @@ def test_clear_browser_data_resets_everything(fresh):
     with page.expect_navigation(timeout=60000):
         page.locator(".jp-Dialog").get_by_role("button", name="Clear").click()
     lite.wait_app()
-    page.goto(lite.base + f"lab/index.html?path={nb}")
-    lite.wait_app()
-    lite.wait_notebook_shown()
-    page.wait_for_timeout(1000)
-    assert marker not in page.locator(NOTEBOOK).inner_text()
+    lite.open_notebook(nb)
+    assert marker not in notebook_text(page)
+    assert stored(page, nb) is None
 
 
 def test_opening_a_notebook_does_not_mark_it_changed(fresh):
@@ -315,7 +300,7 @@ def test_opening_a_notebook_does_not_mark_it_changed(fresh):
     # the kernel has answered: both writes have happened
     page.wait_for_function(f"() => {{ const s = ({state})(); return s && s.answered; }}",
                            timeout=KERNEL_BOOT_TIMEOUT * 1000)
-    page.wait_for_timeout(500)
+    lite.wait_kernel_idle()                     # and the kernel's start is over
     now = page.evaluate(state)
     assert now["spec"] == "python", now          # the site's kernel was written into the notebook
     assert now["dirty"] is False, f"opening marked the notebook changed: {now}"

@@ -218,8 +218,7 @@ def test_pyodide_that_cannot_load_yields_a_message_with_what_to_do(browser, bloc
             error.query_selector('button:has-text("Download this notebook")').click()
         assert download.value.suggested_filename.endswith(".ipynb")
         assert error.query_selector('button:has-text("Reload the page")') is not None
-        # it stays (no "ready" after it)
-        page.wait_for_timeout(2000)
+        # it stays after the student's action (no "ready" after it)
         assert page.locator(f'{NOTICE}[data-level="error"]').count() == 1
         assert [h["step"] for h in page.evaluate("courseSite.startup.history")][-1] == "failed"
         # JupyterLite's own unhandled rejection of the kernel's start, nothing else

@@ -13,15 +13,14 @@ IndexedDB that works until the window closes), so a full quota is the real failu
 
 import json
 
-from lite_support import NOTEBOOK, Lite, add_cell
+from lite_support import NOTEBOOK, Lite, add_cell, stored
 from conftest import new_context
 
 NB = "05-axis-angle.ipynb"
 
 
-def open_notebook(lite, path=NB):
-    lite.open(f"lab/index.html?path={path}")
-    lite.wait_notebook_shown()
+def open_notebook(lite, path=NB, kernel=False):
+    lite.open_notebook(path, kernel=kernel)
     lite.page.wait_for_function("() => window.courseSite && window.courseSite.storage")
     lite.page.evaluate("() => window.courseSite.storage.ready")
 
@@ -31,9 +30,7 @@ def wait_saved(page):
 
 
 def stored_text(page, path=NB):
-    record = page.evaluate(
-        """async (p) => { const s = await window.jupyterapp.serviceManager.contents.defaultDrive.storage;
-                          return await s.getItem(p); }""", path)
+    record = stored(page, path)
     return json.dumps(record["content"]) if record else None
 
 
@@ -61,7 +58,7 @@ def test_normal_storage_gives_no_warning(fresh):
 def test_full_storage_is_said_at_start_and_notebooks_still_open(browser, server):
     ctx, lite = full_storage_page(browser, server)
     try:
-        open_notebook(lite)
+        open_notebook(lite, kernel=True)
         page = lite.page
         warning = notice(page, "course-storage")
         warning.wait_for(timeout=30000)
