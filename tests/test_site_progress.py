@@ -132,6 +132,14 @@ def test_the_step_writes_the_plan_and_a_worker_that_imports_the_shim_then_jupyte
                               "url": f"static/course/worker/kernel-worker.js?v={sha(worker_dir / 'kernel-worker.js')[:12]}"}
 
 
+def test_the_plan_says_still_loading_after_20_s_and_warns_after_90_s(output):
+    """The times the README promises; startup.js falls back to the same without a plan."""
+    plan = progress.startup_plan(output, lock(), settings(), "314.0.6")
+    assert (plan["quiet_s"], plan["stalled_s"]) == (20, 90)
+    script = (progress.SITE / "course" / "startup.js").read_text()
+    assert "(plan && plan.quiet_s) || 20" in script and "(plan && plan.stalled_s) || 90" in script
+
+
 @pytest.mark.parametrize("workers", [[], [WORKER, "comlink.worker.fedcba9876543210.js"]])
 def test_no_single_kernel_worker_means_no_hook(output, workers):
     for old in (output / progress.KERNEL_STATIC).glob("comlink.worker.*.js"):

@@ -38,8 +38,10 @@
     packages: 'Loading packages',
     kernel: 'Starting the kernel',
   };
-  const QUIET_S = 20;        // no new file for this long: "still loading"
-  const STALLED_S = 90;      // ... for this long: a warning with what to check (never an error)
+  // No new file for this long: "still loading"; for the longer: a warning with what to check
+  // (never an error). The plan's numbers (site/coursesite/progress.py), these without a plan.
+  const quietS = () => (plan && plan.quiet_s) || 20;
+  const stalledS = () => (plan && plan.stalled_s) || 90;
   const READY_SHOWN_MS = 2000;
   const KERNEL_WORKER = /pyodide-kernel-extension\/static\/(comlink|coincident)\.worker\.[0-9a-f]+\.js$/;
   const LOAD_FAILURE = /pyodide|dynamically imported module|module script failed|failed to fetch|networkerror|load failed/i;
@@ -429,14 +431,14 @@
   function slowNote() {
     if (!['python', 'packages', 'kernel'].includes(state.step)) return { level: 'info', text: '' };
     const quiet = (now() - Math.max(state.lastEvent, state.since)) / 1000;
-    if (quiet > STALLED_S) {
+    if (quiet > stalledS()) {
       return {
         level: 'warning',
         text: `Still not ready after ${seconds()} s. A very slow or interrupted connection? Keep this tab
           open; if nothing changes, check the connection and reload the page.`,
       };
     }
-    if (quiet > QUIET_S) {
+    if (quiet > quietS()) {
       const text = state.step === 'kernel'
         ? 'Still starting: on a busy or slow computer this step takes longer.'
         : 'Still loading: a slow connection takes longer, the first start especially.';

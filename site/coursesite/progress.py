@@ -8,7 +8,8 @@ The build writes, into ``static/course/``:
   wasm, standard library and lock file: the "core"; and one file per package of the lock
   closure of ``loadPyodideOptions.packages``: the "packages", m of them), each with a cache key
   that changes when its content does (the lock's sha256, or Pyodide's version for Pyodide's own
-  immutable files). Plus the name of JupyterLite's kernel worker script and of ours.
+  immutable files). Plus the name of JupyterLite's kernel worker script and of ours, and how
+  long a step may go without a new file before the notice says so (``quiet_s``, ``stalled_s``).
 - ``worker/kernel-files.js`` (copied from ``site/course/worker/``): a shim for the kernel's worker
   that reports those fetches to the page and keeps the files in Cache Storage.
 - ``worker/kernel-worker.js`` (generated): the module the page starts instead of JupyterLite's
@@ -38,6 +39,11 @@ KERNEL_STATIC = "extensions/@jupyterlite/pyodide-kernel-extension/static"
 PYODIDE_CORE = ("pyodide.asm.wasm",)
 #: The name of the Cache Storage cache (startup.js adds the site's path: one per site).
 CACHE_NAME = "course-kernel-files-v1"
+#: Seconds without a new file in a step before the notice says "Still loading" (an info), and
+#: before it warns with what to check (never an error). startup.js falls back to the same numbers
+#: without a plan; a plan may set others (the tests do, to wait seconds rather than minutes).
+QUIET_S = 20
+STALLED_S = 90
 
 
 def site_path(file_name, base):
@@ -88,6 +94,8 @@ def startup_plan(output, lock, settings, version, worker=None):
         # the kernel's own default when the settings name no pyodideUrl (the CDN)
         "pyodide_url": settings.get("pyodideUrl") or pyodide_cdn_url(version),
         "cache": CACHE_NAME,
+        "quiet_s": QUIET_S,
+        "stalled_s": STALLED_S,
         "core": core,
         "packages": packages,
         "worker": None,

@@ -1,7 +1,8 @@
 """Driving the built JupyterLite site in a real Chromium, as a student would.
 
 - ``build_site(out, ...)``: run site/build.py into ``out`` (a real JupyterLite build).
-- ``derive_site(root, dest, contents)``: that build with other notebooks (``--contents-only``).
+- ``derive_site(root, dest, contents)``: that build with other notebooks (``--contents-only``);
+  ``linked_copy(root, dest, copied)``: a copy of a build that links to its files but a few.
 - ``SiteServer``: site/serve.py in a subprocess on a free port in 8100-8199.
 - ``NetLog``: every response and failed request of a browser context.
 - ``Lite``: a page of the site: open JupyterLab, create a notebook from the launcher, type and
@@ -54,19 +55,26 @@ def build_site(out, *extra):
 REPUBLISHED = ("files/", "api/", "static/course/", "index.html", "jupyter-lite.json", "site-build.json")
 
 
-def derive_site(root, dest, contents):
-    """The built site at ``root`` republished with ``contents`` into ``dest``, as an instructor
-    republishes a changed notebook (``site/build.py --contents-only``). ``dest`` links to root's
-    files except those the step rewrites, so a derived build costs seconds and little disk."""
+def linked_copy(root, dest, copied):
+    """``dest``: the built site ``root`` as links to its files, but for the paths that start with
+    one of ``copied``, which are real copies (to be rewritten without touching ``root``)."""
     root, dest = Path(root), Path(dest)
 
     def place(src, dst):
-        if Path(src).relative_to(root).as_posix().startswith(REPUBLISHED):
+        if Path(src).relative_to(root).as_posix().startswith(tuple(copied)):
             shutil.copy2(src, dst)
         else:
             os.symlink(src, dst)
 
     shutil.copytree(root, dest, copy_function=place)
+    return dest
+
+
+def derive_site(root, dest, contents):
+    """The built site at ``root`` republished with ``contents`` into ``dest``, as an instructor
+    republishes a changed notebook (``site/build.py --contents-only``). ``dest`` links to root's
+    files except those the step rewrites, so a derived build costs seconds and little disk."""
+    linked_copy(root, dest, REPUBLISHED)
     cmd = [sys.executable, str(BUILD_PY), "--contents-only", "--output-dir", str(dest), "--contents", str(contents)]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     if proc.returncode != 0:

@@ -21,7 +21,7 @@ import pytest
 
 from browser_support import free_port
 from conftest import new_context
-from lite_support import REPO, Lite, SiteServer
+from lite_support import REPO, Lite, SiteServer, linked_copy
 
 sys.path.append(str(REPO / "site"))     # appended: site/build.py must not shadow PyPA's `build`
 import serve  # noqa: E402  (site/serve.py's handler, for the holding server)
@@ -177,11 +177,7 @@ def test_file_list_page_shows_the_interface_step_only(fresh):
 @pytest.fixture(scope="module")
 def blocked_site(site, tmp_path_factory):
     """The session site, its kernel's pyodideUrl at a port where nothing listens."""
-    root = tmp_path_factory.mktemp("blocked") / "_output"
-    root.mkdir()
-    for entry in site.root.iterdir():
-        if entry.name != "jupyter-lite.json":
-            (root / entry.name).symlink_to(entry)
+    root = linked_copy(site.root, tmp_path_factory.mktemp("blocked") / "_output", ["jupyter-lite.json"])
     port = free_port(8300, 8399)        # free: nothing listens, the connection is refused
     config = json.loads((site.root / "jupyter-lite.json").read_text())
     settings = config["jupyter-config-data"]["litePluginSettings"][KERNEL_PLUGIN]
@@ -264,12 +260,27 @@ class HoldingServer:
         self.httpd.server_close()
 
 
-def test_a_stalled_download_says_still_loading_then_warns_and_the_start_then_completes(browser, site):
-    """No file for 20 s during a step: the notice says "Still loading" (an info), not before; after
-    90 s it warns with what to check (never an error). Once the file arrives the warning goes and
-    the start goes on to an idle kernel."""
+#: The plan's times for the stalled-download test: seconds, not the site's 20 and 90 (which
+#: tests/test_site_progress.py checks the build writes); startup.js reads them from the plan.
+QUICK = {"quiet_s": 5, "stalled_s": 15}
+
+
+@pytest.fixture(scope="module")
+def quick_site(site, tmp_path_factory):
+    """The session site, its start-up plan with the QUICK times."""
+    root = linked_copy(site.root, tmp_path_factory.mktemp("quick") / "_output", ["static/course/startup.json"])
+    plan = {**plan_of(site), **QUICK}
+    (root / "static" / "course" / "startup.json").write_text(json.dumps(plan))
+    return root
+
+
+def test_a_stalled_download_says_still_loading_then_warns_and_the_start_then_completes(browser, site, quick_site):
+    """No file for quiet_s during a step: the notice says "Still loading" (an info), not before;
+    after stalled_s it warns with what to check (never an error). Once the file arrives the
+    warning goes and the start goes on to an idle kernel."""
     held = "/" + plan_of(site)["packages"][-1]["url"]
-    server = HoldingServer(site.root, held)
+    quiet, stalled = QUICK["quiet_s"], QUICK["stalled_s"]
+    server = HoldingServer(quick_site, held)
     ctx, _ = new_context(browser, server)
     try:
         page = ctx.new_page()
@@ -277,14 +288,13 @@ def test_a_stalled_download_says_still_loading_then_warns_and_the_start_then_com
         page.add_init_script(RECORDER)
         page.goto(server.base)
         assert server.asked.wait(timeout=START_TIMEOUT), f"{held} was never requested"
-        still = page.wait_for_selector(f'{NOTICE}:has-text("Still loading")', timeout=120000)
+        still = page.wait_for_selector(f'{NOTICE}[data-step="packages"]:has-text("Still loading")', timeout=120000)
         assert still.get_attribute("data-level") == "info"
-        assert still.get_attribute("data-step") == "packages"
-        assert time.monotonic() - server.asked_at >= 19.5, "'Still loading' before 20 s without a file"
-        stalled = page.wait_for_selector(f'{NOTICE}:has-text("Still not ready after")', timeout=150000)
-        assert time.monotonic() - server.asked_at >= 89.5, "the warning before 90 s without a file"
-        assert stalled.get_attribute("data-level") == "warning"
-        assert "check the connection and reload the page" in " ".join(stalled.inner_text().split())
+        assert time.monotonic() - server.asked_at >= quiet - 0.5, f"'Still loading' before {quiet} s without a file"
+        stalled_notice = page.wait_for_selector(f'{NOTICE}:has-text("Still not ready after")', timeout=150000)
+        assert time.monotonic() - server.asked_at >= stalled - 0.5, f"the warning before {stalled} s without a file"
+        assert stalled_notice.get_attribute("data-level") == "warning"
+        assert "check the connection and reload the page" in " ".join(stalled_notice.inner_text().split())
         released_at = page.evaluate("performance.now() / 1000")
         server.release()
         page.wait_for_function("() => courseSite.startup.history.some(h => h.step === 'ready')",
