@@ -9,6 +9,9 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 PIP    := $(VENV)/bin/pip
 STAMP  := $(VENV)/.installed
+# make test's pytest workers: one per core of the 2-core machine it is sized for (tests/conftest.py
+# keeps each browser tier on one worker).
+WORKERS ?= 2
 
 .PHONY: serve test unit site bench chromium screenshots
 
@@ -32,7 +35,7 @@ serve: site
 # Unit tests, the static notebook checks, every notebook executed by nbmake, and
 # the browser tests (JupyterLab and the built JupyterLite site).
 test: $(STAMP) chromium
-	$(PY) -m pytest tests notebooks --nbmake --nbmake-timeout=300 --durations=15
+	$(PY) -m pytest tests notebooks --nbmake --nbmake-timeout=300 --durations=15 -n $(WORKERS) --dist loadgroup
 
 # The fast loop while editing rotlib: unit and property tests only (no notebooks, no browser).
 unit: $(STAMP)

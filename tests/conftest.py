@@ -37,10 +37,16 @@ BROWSER_DIRS = tuple(os.path.join(TESTS, d) + os.sep for d in ("browser", "site"
 FAILURES = Path(TESTS) / "artifacts" / "failures"
 
 
+@pytest.hookimpl(tryfirst=True)     # before xdist reads the groups into the node ids
 def pytest_collection_modifyitems(items):
     for item in items:
-        if str(item.fspath).startswith(BROWSER_DIRS):
+        path = str(item.fspath)
+        if path.startswith(BROWSER_DIRS):
             item.add_marker(pytest.mark.browser)
+            # make test runs two workers (pytest-xdist, --dist loadgroup): each browser tier stays
+            # whole on one of them, so the site is built once and one JupyterLab server serves
+            # every notebook, while the other worker runs the other tier, then the rest
+            item.add_marker(pytest.mark.xdist_group("site" if path.startswith(BROWSER_DIRS[1]) else "lab"))
 
 
 # --------------------------------------------------------------------------- time per tier

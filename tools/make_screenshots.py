@@ -1,6 +1,6 @@
 """Regenerate the README's screenshots (docs/screenshots/) from the browser test's artifacts.
 
-The JupyterLab browser test (tests/browser/test_jupyterlab.py) saves, for every
+The JupyterLab browser test (tests/browser/test_jupyterlab.py), with ROTLIB_SCREENSHOTS=1, saves, for every
 notebook after "run all", a full screenshot tests/artifacts/screenshots/<nb>.png
 and one of its first 3D view with its controls, <nb>-view.png. This script
 copies the view screenshots of the lecture notebooks to docs/screenshots/<nb>.png.
@@ -13,6 +13,7 @@ copies the view screenshots of the lecture notebooks to docs/screenshots/<nb>.pn
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
 import subprocess
 import sys
@@ -29,7 +30,8 @@ def main(argv=None) -> int:
     ap.add_argument("--full", action="store_true", help="copy whole-notebook screenshots, not the 3D views")
     args = ap.parse_args(argv)
     if args.run:
-        r = subprocess.run([sys.executable, "-m", "pytest", "-q", "tests/browser/test_jupyterlab.py"], cwd=REPO)
+        r = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:xdist", "tests/browser/test_jupyterlab.py"],
+                           cwd=REPO, env={**os.environ, "ROTLIB_SCREENSHOTS": "1"})
         if r.returncode:
             print("browser test failed; copying whatever screenshots it saved", file=sys.stderr)
     notebooks = sorted((REPO / "notebooks").glob("*.ipynb"))

@@ -124,6 +124,7 @@ class LabServer:
                                      start_new_session=True)
         try:
             wait_for_http(f"{self.base}/api/status?token={self.token}", timeout=120, proc=self.proc)
+            self.api("/api/status")   # our token: the server that answered is this one, not another on the port
         except Exception:
             self.stop()
             raise

@@ -11,14 +11,16 @@ runs all cells from the Run menu and checks:
 - at least one pythreejs view, and every view has rendered a picture (pixels, not a flat fill);
 - moving a slider (keyboard on its handle) changes a rendered image.
 
-A screenshot of each notebook after "run all" goes to
-tests/artifacts/screenshots/<notebook>.png, and one of its first 3D view with
-its controls to <notebook>-view.png (tools/make_screenshots.py copies those
-into docs/screenshots/ for the README).
+With ROTLIB_SCREENSHOTS=1 (tools/make_screenshots.py --run sets it), a screenshot
+of each notebook after "run all" goes to tests/artifacts/screenshots/<notebook>.png,
+and one of its first 3D view with its controls to <notebook>-view.png
+(tools/make_screenshots.py copies those into docs/screenshots/ for the README).
+A failure's evidence goes to tests/artifacts/failures/ in any case (tests/conftest.py).
 """
 
 from __future__ import annotations
 
+import os
 import shutil
 import time
 from pathlib import Path
@@ -48,6 +50,8 @@ ANIMATION = "zz-viz-animation.ipynb"
 FAILING = "zz-raises.ipynb"
 PLAY = "zz-viz-play.ipynb"
 RUN_TIMEOUT = 180  # seconds per notebook
+#: The README's pictures are taken only when asked (tools/make_screenshots.py --run sets this).
+SCREENSHOTS = bool(os.environ.get("ROTLIB_SCREENSHOTS"))
 
 
 def notebook_names():
@@ -68,10 +72,18 @@ def lab(tmp_path_factory):
     server.stop()
 
 
+@pytest.fixture
+def page(lab, browser):
+    """A page of a fresh browser context; closed, with every kernel of the server, after the test
+    (so that a failure's evidence, tests/conftest.py, shows the page as the test left it)."""
+    context = browser.new_context(viewport={"width": 1280, "height": 1100})
+    yield context.new_page()
+    context.close()
+    lab.shutdown_kernels()
+
+
 @pytest.mark.parametrize("name", notebook_names())
-def test_notebook_runs_renders_and_responds_in_jupyterlab(lab, browser, name):
-    context = browser.new_context(viewport={"width": 1280, "height": 1000})
-    page = context.new_page()
+def test_notebook_runs_renders_and_responds_in_jupyterlab(lab, page, name):
     errors = PageErrors(page)
     nb = LabNotebook(page, lab, name)
     try:
@@ -103,71 +115,52 @@ def test_notebook_runs_renders_and_responds_in_jupyterlab(lab, browser, name):
         bad_console = [e for e in errors.matching(*CONSOLE_ERRORS) if not any(n in e for n in CONSOLE_NOISE)]
         assert not bad_console, f"{name}: widget/3D errors in the console:\n" + "\n".join(bad_console)
     finally:
-        try:
-            nb.view_screenshot(ARTIFACTS / (Path(name).stem + "-view.png"))
-            nb.full_screenshot(ARTIFACTS / (Path(name).stem + ".png"))
-        except Exception as exc:  # the screenshot is an artifact, not the assertion
-            print(f"screenshot of {name} failed: {exc}")
-        context.close()
-        lab.shutdown_kernels()
+        if SCREENSHOTS:
+            try:
+                nb.view_screenshot(ARTIFACTS / (Path(name).stem + "-view.png"))
+                nb.full_screenshot(ARTIFACTS / (Path(name).stem + ".png"))
+            except Exception as exc:  # the screenshot is an artifact, not the assertion
+                print(f"screenshot of {name} failed: {exc}")
 
 
-def test_console_check_catches_light_children_created_in_javascript(lab, browser):
+def test_console_check_catches_light_children_created_in_javascript(lab, page):
     # The guard above is real: plain pythreejs lights (target/shadow left Uninitialized, so
     # jupyter-threejs creates them on the JS side) log "Error setting state: t.on is not a
     # function" with these versions; rotlib.viz passes them explicitly and the sample is clean.
-    context = browser.new_context(viewport={"width": 1280, "height": 900})
-    page = context.new_page()
     errors = PageErrors(page)
     nb = LabNotebook(page, lab, BARE)
-    try:
-        nb.open()
-        nb.run_all(timeout=RUN_TIMEOUT)
-        nb.wait_views_rendered(timeout=10)
-        assert errors.matching(*CONSOLE_ERRORS), (
-            "expected the widget-state error from Uninitialized light children; if it is gone, "
-            "the pythreejs/ipywidgets combination changed: review README's pythreejs notes\n" + errors.report()
-        )
-    finally:
-        context.close()
-        lab.shutdown_kernels()
+    nb.open()
+    nb.run_all(timeout=RUN_TIMEOUT)
+    nb.wait_views_rendered(timeout=10)
+    assert errors.matching(*CONSOLE_ERRORS), (
+        "expected the widget-state error from Uninitialized light children; if it is gone, "
+        "the pythreejs/ipywidgets combination changed: review README's pythreejs notes\n" + errors.report()
+    )
 
 
-def test_keyframe_animation_plays_in_the_browser_with_the_kernel_gone(lab, browser):
+def test_keyframe_animation_plays_in_the_browser_with_the_kernel_gone(lab, page):
     # animate_quaternions: three.js runs the clock and slerps between keys; Python does nothing per
     # frame, so the body keeps turning after the kernel is shut down.
-    context = browser.new_context(viewport={"width": 1280, "height": 900})
-    page = context.new_page()
     errors = PageErrors(page)
     nb = LabNotebook(page, lab, ANIMATION)
-    try:
-        nb.open()
-        nb.run_all(timeout=RUN_TIMEOUT)
-        assert not nb.output_problems()
-        first = nb.wait_views_rendered(timeout=30)
-        assert first and image_is_nonblank(first[0])
-        lab.shutdown_kernels()
-        page.locator(".jp-OutputArea-output .widget-play button:has(.fa-play)").first.click()
-        wait_picture_changes(nb, 3, what="the animation, with the kernel gone")
-        assert not errors.page_errors, errors.report()
-    finally:
-        context.close()
-        lab.shutdown_kernels()
+    nb.open()
+    nb.run_all(timeout=RUN_TIMEOUT)
+    assert not nb.output_problems()
+    first = nb.wait_views_rendered(timeout=30)
+    assert first and image_is_nonblank(first[0])
+    lab.shutdown_kernels()
+    page.locator(".jp-OutputArea-output .widget-play button:has(.fa-play)").first.click()
+    wait_picture_changes(nb, 3, what="the animation, with the kernel gone")
+    assert not errors.page_errors, errors.report()
 
 
-def test_output_check_reports_a_cell_that_raises(lab, browser):
+def test_output_check_reports_a_cell_that_raises(lab, page):
     # The output check above is real: a ValueError from rotlib shows up as a traceback in the DOM.
-    context = browser.new_context(viewport={"width": 1280, "height": 900})
-    page = context.new_page()
     nb = LabNotebook(page, lab, FAILING)
-    try:
-        nb.open()
-        nb.run_all(timeout=RUN_TIMEOUT)
-        problems = nb.output_problems()
-        assert len(problems) == 1 and "ValueError" in problems[0], problems
-    finally:
-        context.close()
-        lab.shutdown_kernels()
+    nb.open()
+    nb.run_all(timeout=RUN_TIMEOUT)
+    problems = nb.output_problems()
+    assert len(problems) == 1 and "ValueError" in problems[0], problems
 
 
 def wait_picture_changes(nb, changes, what, timeout=60):
@@ -191,44 +184,38 @@ def _count(page, button):
     return label.inner_text()
 
 
-def test_play_runs_in_the_browser_while_the_kernel_sends_no_threejs_message(lab, browser):
+def test_play_runs_in_the_browser_while_the_kernel_sends_no_threejs_message(lab, page):
     # Issue 12: while Play runs, Python sends no pythreejs update; the picture still moves. The
     # second view (a callback that rewrites geometry, so it cannot be baked) plays through Python
     # and must show up in the same count: that proves the count is real.
-    context = browser.new_context(viewport={"width": 1280, "height": 1100})
-    page = context.new_page()
     errors = PageErrors(page)
     nb = LabNotebook(page, lab, PLAY)
-    try:
-        nb.open()
-        nb.run_all(timeout=RUN_TIMEOUT)
-        assert not nb.output_problems(), nb.output_problems()
-        assert len(nb.wait_views_rendered(timeout=30)) == 2
-        buttons = page.locator(".jp-OutputArea-output .widget-toggle-button")
-        buttons.nth(0).click()
-        wait_picture_changes(nb, 1, what="Play to record, make its clip and start it")
-        assert _count(page, "mark") == "marked"
-        wait_picture_changes(nb, 3, what="the browser to animate the body")
-        sent = _count(page, "read")
-        assert sent == "sent: 0", f"the kernel sent jupyter-threejs messages while Play ran: {sent}"
+    nb.open()
+    nb.run_all(timeout=RUN_TIMEOUT)
+    assert not nb.output_problems(), nb.output_problems()
+    assert len(nb.wait_views_rendered(timeout=30)) == 2
+    buttons = page.locator(".jp-OutputArea-output .widget-toggle-button")
+    buttons.nth(0).click()
+    wait_picture_changes(nb, 1, what="Play to record, make its clip and start it")
+    assert _count(page, "mark") == "marked"
+    wait_picture_changes(nb, 3, what="the browser to animate the body")
+    sent = _count(page, "read")
+    assert sent == "sent: 0", f"the kernel sent jupyter-threejs messages while Play ran: {sent}"
 
-        buttons.nth(0).click()                           # pause: the slider and readout catch up
-        slider = nb.sliders()[0]
-        # The slider may move more than once while the pause lands (the frame on screen when the
-        # pause arrived, then the last one drawn): the readout must end up at the slider's own
-        # value, read in the same poll (reading the slider first raced with its second move in CI).
-        page.wait_for_function(
-            "el => { const f = parseFloat(el.getAttribute('aria-valuenow'));"
-            " return f !== 0 && [...document.querySelectorAll('.jp-OutputArea-output')]"
-            ".some(e => e.innerText.includes(f.toFixed(3))); }",
-            arg=slider.element_handle(), timeout=30000)
+    buttons.nth(0).click()                           # pause: the slider and readout catch up
+    slider = nb.sliders()[0]
+    # The slider may move more than once while the pause lands (the frame on screen when the
+    # pause arrived, then the last one drawn): the readout must end up at the slider's own
+    # value, read in the same poll (reading the slider first raced with its second move in CI).
+    page.wait_for_function(
+        "el => { const f = parseFloat(el.getAttribute('aria-valuenow'));"
+        " return f !== 0 && [...document.querySelectorAll('.jp-OutputArea-output')]"
+        ".some(e => e.innerText.includes(f.toFixed(3))); }",
+        arg=slider.element_handle(), timeout=30000)
 
-        assert _count(page, "mark") == "marked"
-        buttons.nth(1).click()                           # the control case: Python-driven frames
-        wait_until(lambda: int(_count(page, "read").split(":")[1]), lambda n: n > 5, timeout=60,
-                   what="the Python-driven control to send more than 5 jupyter-threejs messages (else the count is broken)")
-        buttons.nth(1).click()
-        assert not errors.page_errors, errors.report()
-    finally:
-        context.close()
-        lab.shutdown_kernels()
+    assert _count(page, "mark") == "marked"
+    buttons.nth(1).click()                           # the control case: Python-driven frames
+    wait_until(lambda: int(_count(page, "read").split(":")[1]), lambda n: n > 5, timeout=60,
+               what="the Python-driven control to send more than 5 jupyter-threejs messages (else the count is broken)")
+    buttons.nth(1).click()
+    assert not errors.page_errors, errors.report()

@@ -89,14 +89,21 @@ def test_widget_and_threejs_extensions_are_registered(fresh):
 
 @pytest.fixture(scope="module")
 def kernel(browser, server):
-    """A new notebook whose Pyodide kernel has executed its first cell."""
+    """A new notebook whose Pyodide kernel has executed its first cell; a student's module
+    (``my_answers.py``) was uploaded before, and the kernel's /api/drive requests are recorded
+    from its start (``drive``, ``drive_mark``). One kernel start for every test of it: the
+    slowest thing the site does."""
     ctx, net = new_context(browser, server)
+    drive = DriveLog(ctx)
     lite = Lite(ctx.new_page(), server.base)
     lite.open("lab/index.html")
+    upload(lite.page, "my_answers.py", "ANSWER = 6 * 7\n")
+    lite.drive, lite.drive_mark = drive, len(drive.requests)
     lite.new_notebook()
     t0 = time.monotonic()
     first = lite.run_cell("import sys; print(sys.platform, 6 * 7)", timeout=KERNEL_BOOT_TIMEOUT)
     lite.boot_seconds = time.monotonic() - t0
+    lite.drive_at_start = drive.since(lite.drive_mark)
     lite.first_cell = first
     lite.net = net
     yield lite
@@ -197,33 +204,22 @@ def test_rotlib_and_pythreejs_import_and_render(kernel, site):
     wait_until(lambda: canvas_is_nonblank(canvas), timeout=30, what="the pythreejs canvas to draw")
 
 
-def test_kernel_start_makes_no_drive_request_and_a_students_module_still_imports(browser, server):
+def test_kernel_start_makes_no_drive_request_and_a_students_module_still_imports(kernel):
     """The kernel runs in /drive, the browser's files, where each file-system call is a
     synchronous /api/drive request. Its start (piplite, IPython, pyodide_kernel) makes none
     (site/build.py's sitecustomize); afterwards the working directory is on sys.path again:
     a student's .py next to the notebook imports, and later calls reach the drive as before."""
-    ctx, _ = new_context(browser, server)
-    drive = DriveLog(ctx)
-    lite = Lite(ctx.new_page(), server.base)
-    try:
-        lite.open("lab/index.html")
-        upload(lite.page, "my_answers.py", "ANSWER = 6 * 7\n")
-        mark = len(drive.requests)
-        lite.new_notebook()
-        first = lite.run_cell("6 * 7", timeout=KERNEL_BOOT_TIMEOUT)
-        assert lite.output_text(first) == "42"
-        at_start = drive.since(mark)
-        assert at_start == [], f"{len(at_start)} /api/drive requests while the kernel started: {at_start[:20]}"
-        cell = lite.run_cell("import sys, my_answers\nprint(my_answers.ANSWER, my_answers.__file__, sys.path[0] == '')")
-        assert lite.output_text(cell) == "42 /drive/my_answers.py True"
-        assert ("get", "/my_answers.py") in drive.since(mark)
-        # a module the student writes from Python, after the start, imports too
-        cell = lite.run_cell("from pathlib import Path\nimport importlib\n"
-                             "Path('later.py').write_text('X = 5')\nimportlib.invalidate_caches()\n"
-                             "import later\nprint(later.X)")
-        assert lite.output_text(cell) == "5"
-    finally:
-        ctx.close()
+    assert kernel.output_text(kernel.first_cell) == "emscripten 42"
+    at_start = kernel.drive_at_start
+    assert at_start == [], f"{len(at_start)} /api/drive requests while the kernel started: {at_start[:20]}"
+    cell = kernel.run_cell("import sys, my_answers\nprint(my_answers.ANSWER, my_answers.__file__, sys.path[0] == '')")
+    assert kernel.output_text(cell) == "42 /drive/my_answers.py True"
+    assert ("get", "/my_answers.py") in kernel.drive.since(kernel.drive_mark)
+    # a module the student writes from Python, after the start, imports too
+    cell = kernel.run_cell("from pathlib import Path\nimport importlib\n"
+                           "Path('later.py').write_text('X = 5')\nimportlib.invalidate_caches()\n"
+                           "import later\nprint(later.X)")
+    assert kernel.output_text(cell) == "5"
 
 
 # --------------------------------------------------------------------------- students' work
