@@ -12,22 +12,22 @@ JupyterLite build). Everything here is real: a real Chromium, real pixels.
   it waited for and what it saw.
 - ``PageErrors``: collects ``pageerror`` events and console errors.
 - ``png_to_array(png_bytes)``: decode a PNG (as Playwright screenshots it)
-  into a numpy (h, w, channels) uint8 array, with zlib only (no PIL).
+  into a numpy (h, w, channels) uint8 array.
 - ``canvas_pixels(locator)`` / ``canvas_is_nonblank(page_or_locator)``:
   screenshot an element and check that it shows more than one flat colour.
   A screenshot reads the composited page, so WebGL canvases need no
   ``preserveDrawingBuffer``.
 """
 
+import io
 import os
 import shutil
 import socket
-import struct
 import time
 import urllib.request
-import zlib
 
 import numpy as np
+from PIL import Image
 
 CHROMIUM_PATH = "/usr/bin/chromium"
 
@@ -153,64 +153,13 @@ class PageErrors:
 
 
 def png_to_array(data):
-    """Decode PNG bytes (8-bit RGB/RGBA/grey, non-interlaced) to (h, w, c) uint8."""
+    """Decode PNG bytes (as Playwright screenshots them) to an (h, w, c) uint8 array (Pillow's
+    C decoder: the tests decode hundreds of screenshots)."""
     if data[:8] != b"\x89PNG\r\n\x1a\n":
         raise ValueError("png_to_array: data is not a PNG (bad signature)")
-    pos, idat, header = 8, [], None
-    while pos < len(data):
-        (length,) = struct.unpack(">I", data[pos:pos + 4])
-        kind = data[pos + 4:pos + 8]
-        body = data[pos + 8:pos + 8 + length]
-        if kind == b"IHDR":
-            header = struct.unpack(">IIBBBBB", body)
-        elif kind == b"IDAT":
-            idat.append(body)
-        elif kind == b"IEND":
-            break
-        pos += 12 + length
-    width, height, depth, color, _, _, interlace = header
-    channels = {0: 1, 2: 3, 4: 2, 6: 4}.get(color)
-    if depth != 8 or channels is None or interlace:
-        raise ValueError(f"png_to_array: unsupported PNG (depth {depth}, colour type {color}, interlace {interlace})")
-    raw = zlib.decompress(b"".join(idat))
-    stride = width * channels
-    out = bytearray(height * stride)
-    prev = bytearray(stride)
-    c = channels
-    for y in range(height):
-        base = y * (stride + 1)
-        f = raw[base]
-        line = raw[base + 1:base + 1 + stride]
-        if f == 0:
-            cur = bytearray(line)
-        elif f == 2:
-            cur = bytearray((a + b) & 0xFF for a, b in zip(line, prev))
-        elif f == 1:
-            cur = bytearray(line)
-            for x in range(c, stride):
-                cur[x] = (cur[x] + cur[x - c]) & 0xFF
-        elif f == 3:
-            cur = bytearray(line)
-            for x in range(stride):
-                a = cur[x - c] if x >= c else 0
-                cur[x] = (cur[x] + ((a + prev[x]) >> 1)) & 0xFF
-        elif f == 4:
-            cur = bytearray(line)
-            for x in range(stride):
-                if x >= c:
-                    a, cc = cur[x - c], prev[x - c]
-                else:
-                    a = cc = 0
-                b = prev[x]
-                pa, pb, pc = abs(b - cc), abs(a - cc), abs(a + b - 2 * cc)
-                p = a if (pa <= pb and pa <= pc) else (b if pb <= pc else cc)
-                cur[x] = (cur[x] + p) & 0xFF
-        else:
-            raise ValueError(f"png_to_array: bad filter type {f} in row {y}")
-        out[y * stride:(y + 1) * stride] = cur
-        prev = cur
-    out = np.frombuffer(bytes(out), dtype=np.uint8)
-    return out.reshape(height, width, channels)
+    with Image.open(io.BytesIO(data)) as img:
+        img.load()
+        return np.asarray(img)
 
 
 def element_pixels(locator):

@@ -229,9 +229,10 @@ FRONT_PANEL = """const node = document.querySelector(sel);
 STORED_RECORD = """async (p) => { const s = await window.jupyterapp.serviceManager.contents.defaultDrive.storage;
                                  return await s.getItem(p); }"""
 
-#: Opens a notebook as JupyterLab's "Open With → Notebook (no kernel)" does.
-OPEN_WITHOUT_KERNEL = """(path) => window.jupyterapp.commands.execute('docmanager:open',
-    {path, kernelPreference: {shouldStart: false, shouldReuse: false}})"""
+#: Opens a notebook as JupyterLab's "Open With → Notebook (no kernel)" does. Returns nothing:
+#: Playwright would serialise the widget the command resolves to, its whole object graph.
+OPEN_WITHOUT_KERNEL = """async (path) => { await window.jupyterapp.commands.execute('docmanager:open',
+    {path, kernelPreference: {shouldStart: false, shouldReuse: false}}); }"""
 
 
 def add_cell(page, text):
