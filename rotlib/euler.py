@@ -235,10 +235,6 @@ class _ArrayOps:
         return np.where(y <= -np.pi, np.pi, y)
 
 
-_wrap = _ArrayOps.wrap
-_wrap_float = _FloatOps.wrap
-
-
 def _matrix_to_intrinsic(rows, moving: str, zero_first: bool, ops=_ArrayOps):
     """Angles (a, b, c) of R = R_m0(a) R_m1(b) R_m2(c) and the gimbal-lock flag(s).
 

@@ -1,7 +1,7 @@
 r"""Kinematic chains, the model: joints with 1, 2 or 3 rotational DOFs, joint limits, forward kinematics.
 
 The preset chains (:func:`rotlib.presets.lecture_arm`, :func:`rotlib.presets.humanoid`)
-live one floor up in :mod:`rotlib.presets`; :mod:`rotlib.chain` re-exports both.
+live one floor up in :mod:`rotlib.presets`.
 
 The lecture's composite transformation for an articulated arm,
 

@@ -3,8 +3,7 @@ r"""Preset kinematic chains: the lecture's arm and a humanoid with 3 + 48 DOFs.
 Data only: each preset lists its :class:`rotlib.kinematics.Joint` s (bones,
 DOF axes, limits) and builds a :class:`rotlib.kinematics.KinematicChain`.
 Conventions are those of :mod:`rotlib.kinematics` (column vectors, radians,
-a joint's ``dofs`` in multiplication order); :mod:`rotlib.chain` re-exports
-both presets.
+a joint's ``dofs`` in multiplication order).
 
 >>> import numpy as np
 >>> arm = lecture_arm()

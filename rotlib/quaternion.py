@@ -61,15 +61,13 @@ from ._validation import (
     quat_floats,
     vector_floats,
 )
-from ._kernels import (  # noqa: F401  (CHUNK, _chunked, _flat, _rodrigues_into: the old names, kept for importers)
-    CHUNK,
+from ._kernels import (
     canonical as _canonical,
     chunked as _chunked,
     flat as _flat,
     quat_matrix_entries,
     quat_matrix_into,
     quat_product,
-    rodrigues_into as _rodrigues_into,
     rotate_entries,
     rotate_into,
     shepperd_floats,
@@ -86,7 +84,6 @@ __all__ = [
     "matrix_to_quat",
     "quat_identity",
     "quat_canonical",
-    "Quaternion",
 ]
 
 def quat_identity(shape=()) -> np.ndarray:
@@ -326,13 +323,3 @@ def _from_matrix_kernel(cols, o):
         C = nearest_rotation(C.transpose(2, 0, 1)).transpose(1, 2, 0)
     shepperd_into(C, o)
     return True
-
-
-def __getattr__(name):
-    # The Quaternion class sits one floor above these functions (rotlib.quaternion_class, which also uses
-    # axis_angle and expmap); ``from rotlib.quaternion import Quaternion`` keeps working through this lazy re-export.
-    if name == "Quaternion":
-        from .quaternion_class import Quaternion
-
-        return Quaternion
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -2,8 +2,7 @@ r"""The ``Quaternion`` class: the slides' notation, a thin layer over the functi
 
 It sits one floor above the functions it calls (:mod:`rotlib.quaternion`,
 :mod:`rotlib.axis_angle`, :mod:`rotlib.expmap`), so none of them imports
-upward; :mod:`rotlib.quaternion` re-exports it (``from rotlib.quaternion
-import Quaternion`` keeps working).
+upward. Import it from here or from :mod:`rotlib`.
 
 Conventions are those of :mod:`rotlib.quaternion`: scalar-first
 ``[w, x, y, z]``, the Hamilton product, ``q`` and ``-q`` the same rotation.

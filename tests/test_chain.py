@@ -1,4 +1,4 @@
-"""Tests for rotlib.chain: the lecture's composite product, batching, limits, the humanoid preset, bad input."""
+"""Tests for rotlib.kinematics and rotlib.presets: the lecture's composite product, batching, limits, the humanoid preset, bad input."""
 
 from __future__ import annotations
 
@@ -11,7 +11,8 @@ from scipy.spatial.transform import Rotation
 
 from helpers import assert_rot_close
 from rotlib import euler_to_matrix
-from rotlib.chain import ConeTwistLimit, Joint, KinematicChain, compose_terms, humanoid, lecture_arm
+from rotlib.kinematics import ConeTwistLimit, Joint, KinematicChain, compose_terms
+from rotlib.presets import humanoid, lecture_arm
 
 PI = np.pi
 

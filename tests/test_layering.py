@@ -1,10 +1,7 @@
 """rotlib's import layering (issue 8, part 2; README "Layout"): no import circle, nothing reaches up a floor.
 
 Every intra-package import of ``rotlib/*.py`` (top level or inside a function,
-read with ast) must name a module on a lower floor. One exception, listed
-here: ``rotlib.quaternion``'s module ``__getattr__`` re-exports ``Quaternion``
-from the floor above, lazily, so that the old path
-``from rotlib.quaternion import Quaternion`` keeps working.
+read with ast) must name a module on a lower floor, with no exception.
 
 The floors, lowest first, are the README's diagram with one correction:
 ``spline`` sits on the floor above ``interpolation`` (squad is built of
@@ -29,14 +26,10 @@ FLOORS = [
     {"spline"},
     {"kinematics"},
     {"presets"},
-    {"chain", "bvh", "viz", "exercises"},
+    {"bvh", "viz", "exercises"},
     {"__init__"},
 ]
 FLOOR = {name: i for i, names in enumerate(FLOORS) for name in names}
-
-#: (importer, imported, the function it happens in): lazy re-exports of an old path.
-ALLOWED_UP = {("quaternion", "quaternion_class", "__getattr__")}
-
 
 def intra_package_imports(path: Path) -> list:
     """(imported module, enclosing function or None, line) for every ``from .x import`` / ``import rotlib.x``."""
@@ -76,7 +69,7 @@ def test_every_module_of_rotlib_has_a_floor():
 def test_no_module_imports_a_floor_above_it(path):
     me = path.stem
     bad = [(mod, func, line) for mod, func, line in intra_package_imports(path)
-           if (me, mod, func) not in ALLOWED_UP and not (me == "__init__" or FLOOR.get(mod, 99) < FLOOR[me])]
+           if not (me == "__init__" or FLOOR.get(mod, 99) < FLOOR[me])]
     assert not bad, f"rotlib/{path.name} imports from its own floor or above: {bad} (floors: {FLOORS})"
 
 
@@ -87,18 +80,18 @@ def test_the_math_modules_never_import_viz_or_exercises():
         assert not [m for m, _, _ in intra_package_imports(path) if m in ("viz", "exercises")], path.name
 
 
-def test_the_scan_sees_function_level_imports_and_the_allowed_one_is_still_needed():
-    found = intra_package_imports(ROTLIB / "quaternion.py")
-    assert ("quaternion_class", "__getattr__") in {(m, f) for m, f, _ in found}
-    from rotlib.quaternion import Quaternion
-    import rotlib
-
-    assert Quaternion is rotlib.Quaternion
+def test_the_scan_sees_function_level_imports(tmp_path):
+    """The control for the floors: an import inside a function (a lazy one) is found too."""
+    source = tmp_path / "probe.py"
+    source.write_text("from .matrix import rot_x\n\ndef later():\n    from .quaternion_class import Quaternion\n"
+                      "    import rotlib.spline\n")
+    found = {(m, f) for m, f, _ in intra_package_imports(source)}
+    assert found == {("matrix", None), ("quaternion_class", "later"), ("spline", "later")}
 
 
 def test_import_graph_has_no_circle():
     graph = {p.stem: {m for m, f, _ in intra_package_imports(p)
-                      if (p.stem, m, f) not in ALLOWED_UP and (ROTLIB / f"{m}.py").exists()}
+                      if (ROTLIB / f"{m}.py").exists()}
              for p in MODULES if p.stem != "__init__"}
     state = {}
 

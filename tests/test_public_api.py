@@ -60,7 +60,8 @@ PUBLIC_NAMES = {
     "matrix": ["rot_x", "rot_y", "rot_z", "orthonormality_error", "orthonormalize"],
     "homogeneous": ["translation", "scaling", "homogeneous", "transform_points"],
     "quaternion": ["quat_multiply", "quat_conjugate", "quat_inverse", "quat_normalize", "quat_rotate",
-                   "quat_to_matrix", "matrix_to_quat", "quat_identity", "quat_canonical", "Quaternion"],
+                   "quat_to_matrix", "matrix_to_quat", "quat_identity", "quat_canonical"],
+    "quaternion_class": ["Quaternion"],
     "axis_angle": ["axis_angle_to_matrix", "matrix_to_axis_angle", "axis_angle_to_quat", "quat_to_axis_angle"],
     "expmap": ["expmap_to_quat", "quat_to_expmap", "expmap_to_matrix", "matrix_to_expmap", "expmap_reparameterize"],
     "euler": ["euler_to_matrix", "matrix_to_euler", "GimbalLockWarning", "euler_jacobian", "euler_singular_values",
@@ -71,7 +72,8 @@ PUBLIC_NAMES = {
     "statistics": ["angular_distance", "angular_velocity", "random_quat", "quat_mean"],
     "constraints": ["swing_twist", "cone_angle", "twist_angle", "within_cone", "within_twist", "clamp_cone",
                     "clamp_twist", "clamp_swing_twist"],
-    "chain": ["Joint", "KinematicChain", "humanoid"],
+    "kinematics": ["Joint", "KinematicChain"],
+    "presets": ["humanoid"],
 }
 
 
@@ -85,7 +87,7 @@ def test_every_contract_name_is_exported_from_top_level_and_its_module_all(modul
 
 @pytest.mark.parametrize("module", ["matrix", "homogeneous", "quaternion", "axis_angle", "expmap", "euler",
                                     "interpolation", "spline", "statistics", "constraints", "kinematics", "presets",
-                                    "chain"])
+                                    "quaternion_class"])
 def test_every_name_of_every_module_all_is_the_top_level_object(module):
     mod = sys.modules[f"rotlib.{module}"]
     assert mod.__all__
@@ -1326,7 +1328,7 @@ def test_joints_have_1_2_or_3_rotational_dofs_with_euler_limits_clamped():
     assert np.array_equal(c, [2.5, -1.0, 0.2, 1.0, 2.0, 3.0])
     assert np.all(ch.within_limits(c))
     # the lecture arm's documented ranges: elbow [0, 150°], wrist ±70° and ±30°, the rest unlimited
-    arm = _chain_mod.lecture_arm()
+    arm = _presets.lecture_arm()
     ang = np.zeros(9)
     ang[6], ang[7], ang[8] = -0.5, 2.0, -1.0
     out = arm.clamp_to_limits(ang)
@@ -1347,7 +1349,7 @@ def test_joints_have_1_2_or_3_rotational_dofs_with_euler_limits_clamped():
 
 
 def test_cone_twist_joint_limits_clamp_to_an_allowed_rotation():
-    lim = sys.modules["rotlib.chain"].ConeTwistLimit((0, 1, 0), 0.5, -0.3, 0.3)
+    lim = sys.modules["rotlib.kinematics"].ConeTwistLimit((0, 1, 0), 0.5, -0.3, 0.3)
     ch = rotlib.KinematicChain([rotlib.Joint("s", None, (0, 0, 0), "zxy", limits=lim)])
     ang = np.array([[1.0, 0.2, 1.0], [0.1, 0.1, 0.1]])
     assert np.array_equal(ch.within_limits(ang)[:, 0], [False, True])
@@ -1357,7 +1359,7 @@ def test_cone_twist_joint_limits_clamp_to_an_allowed_rotation():
     q = rotlib.euler_to_quat(c[0], "ZXY")
     assert rotlib.cone_angle(q, [0, 1, 0]) <= 0.5 + 1e-9
     # the lecture arm's shoulder, 300 random poses: the clamp is clamp_swing_twist's nearest allowed rotation
-    arm = _chain_mod.lecture_arm()
+    arm = _presets.lecture_arm()
     lim = arm.joints[1].limits
     ang = np.random.default_rng(8).uniform(-PI, PI, (300, 9))
     out = arm.clamp_to_limits(ang)
@@ -1389,7 +1391,7 @@ def _manual_world(chain, root, ang):
 
 @pytest.mark.parametrize("preset", ["lecture_arm", "humanoid"])
 def test_forward_kinematics_evaluates_the_composite_product_for_every_joint_at_once(preset):
-    chain = getattr(sys.modules["rotlib.chain"], preset)()
+    chain = getattr(sys.modules["rotlib.presets"], preset)()
     ang = RNG.uniform(-1, 1, (5, chain.n_dofs))
     root = RNG.standard_normal((5, 3))
     W = chain.forward_kinematics(root, ang)
@@ -1401,7 +1403,7 @@ def test_forward_kinematics_evaluates_the_composite_product_for_every_joint_at_o
 
 
 def test_lecture_arm_product_matches_the_lecture_formula_term_by_term():
-    arm = sys.modules["rotlib.chain"].lecture_arm()
+    arm = _presets.lecture_arm()
     h0, h1, h2, h3 = 1.0, 0.8, 0.6, 0.25
     x0 = np.array([0.3, -0.2, 0.5])
     a = RNG.uniform(-1, 1, 9)
@@ -1420,7 +1422,7 @@ def test_lecture_arm_product_matches_the_lecture_formula_term_by_term():
         M1 = M0 @ T([0, h[0], 0]) @ H(Rz(th1)) @ H(Rx(ph1)) @ H(Ry(si1))
         M2 = M1 @ T([0, h[1], 0]) @ H(Rz(th2))
         M3 = M2 @ T([0, h[2], 0]) @ H(Rz(th3)) @ H(Ry(ph3))
-        arm = _chain_mod.lecture_arm(h)
+        arm = _presets.lecture_arm(h)
         W = arm.forward_kinematics(x0, a)
         assert W.shape == (5, 4, 4)
         for j, M in enumerate((M0, M1, M2, M3)):
@@ -1460,7 +1462,8 @@ def _pair(q):
     return np.concatenate([np.eye(1, q.shape[-1]), q.reshape(-1, q.shape[-1])])
 
 
-_chain_mod = sys.modules["rotlib.chain"]
+_presets = sys.modules["rotlib.presets"]
+_kinematics = sys.modules["rotlib.kinematics"]
 
 #: Functions taking a quaternion where a *rotation* is meant: name -> (call with the bad quaternion, argument name)
 QUAT_ARGS = {
@@ -1601,7 +1604,7 @@ AXIS_ARGS = {
     "clamp_cone": (lambda a: rotlib.clamp_cone(ID, a, 1.0), "axis"),
     "clamp_twist": (lambda a: rotlib.clamp_twist(ID, a, -1.0, 1.0), "axis"),
     "clamp_swing_twist": (lambda a: rotlib.clamp_swing_twist(ID, a, 1.0, -1.0, 1.0), "axis"),
-    "ConeTwistLimit": (lambda a: _chain_mod.ConeTwistLimit(a, 1.0, -1.0, 1.0), "axis"),
+    "ConeTwistLimit": (lambda a: _kinematics.ConeTwistLimit(a, 1.0, -1.0, 1.0), "axis"),
 }
 EULER_ANGLE_ARGS = {
     "euler_to_matrix": (lambda e: rotlib.euler_to_matrix(e, "xyz"), "angles"),
@@ -1882,10 +1885,10 @@ def test_kinematic_chain_bad_angles_and_limits_are_value_errors_naming_them():
     with pytest.raises(ValueError, match=r"angles with shape \(\.\.\., 48\).*got shape \(47,\)"):
         h.forward_kinematics([0, 0, 0], np.zeros(47))
     with pytest.raises(ValueError, match="Expected finite joint angles for angles"):
-        _chain_mod.lecture_arm().forward_kinematics([0, 0, 0], [np.nan] + [0] * 8)
+        _presets.lecture_arm().forward_kinematics([0, 0, 0], [np.nan] + [0] * 8)
     for kw in ({"max_swing": "abc"}, {"twist_min": float("nan")}, {"twist_max": [0.1, 0.2]}):
         with pytest.raises(ValueError, match=list(kw)[0]):
-            _chain_mod.ConeTwistLimit((0, 1, 0), **kw)
+            _kinematics.ConeTwistLimit((0, 1, 0), **kw)
 
 
 def test_quat_identity_and_from_axis_angle_reject_bad_shapes_with_value_errors():

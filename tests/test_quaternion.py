@@ -188,7 +188,9 @@ def test_matrix_to_quat_accepts_round_off_and_normalizes():
 
 
 def test_batched_kernels_span_several_chunks():
-    n = rotlib.quaternion.CHUNK * 2 + 17 if hasattr(rotlib.quaternion, "CHUNK") else 20000
+    from rotlib._kernels import CHUNK
+
+    n = CHUNK * 2 + 17
     q = random_quats(n, 5)
     v = np.random.default_rng(6).normal(size=(n, 3))
     R = rotlib.quat_to_matrix(q)

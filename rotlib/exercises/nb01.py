@@ -26,7 +26,8 @@ import tokenize
 
 import numpy as np
 
-from ..chain import Joint, KinematicChain, humanoid, lecture_arm
+from ..kinematics import Joint, KinematicChain
+from ..presets import humanoid, lecture_arm
 from ._core import (Feedback, _placeholder_feedback, check_function, function_source, not_answered, parse_numbers,
                     parse_scalar, predict, right, wrong)
 from ._core import _ATTEMPTS

@@ -20,7 +20,7 @@ import math
 
 import numpy as np
 
-from ..chain import lecture_arm
+from ..presets import lecture_arm
 from ..homogeneous import homogeneous, translation
 from ..matrix import rot_x, rot_y, rot_z
 from ..quaternion import quat_to_matrix
