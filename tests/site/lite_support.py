@@ -298,13 +298,14 @@ class Lite:
             raise AssertionError(f"a dialog instead of a save: {dialog.first.inner_text()!r}; notices: {notices}")
 
     def wait_notebook_shown(self, timeout=120):
-        """Wait until every cell of the open notebook is in the page. JupyterLab attaches a long
-        notebook's cells over several frames, so right after the first cell shows, text further
-        down may be missing (a check that a cell is there, or is not, would read a half-drawn
-        notebook)."""
+        """Wait until the open notebook's file is loaded and every cell of it is in the page.
+        Before its content arrives a notebook panel holds one empty cell; then JupyterLab attaches
+        a long notebook's cells over several frames, so right after the first cell shows, text
+        further down may be missing (a check that a cell is there, or is not, would read a
+        half-drawn notebook)."""
         self.page.wait_for_function(
             f"""(sel) => {{ {FRONT_PANEL}
-                          const n = w && w.content && w.content.model && w.content.model.cells.length;
+                          const n = w && w.context && w.context.isReady && w.content.model.cells.length;
                           return !!n && node.querySelectorAll('.jp-Notebook .jp-Cell').length === n; }}""",
             arg=NOTEBOOK, timeout=timeout * 1000)
 

@@ -240,7 +240,6 @@ class HoldingServer:
         class Handler(serve.SiteHandler):
             def do_GET(self):
                 if self.path.split("?")[0] == outer.held_path:
-                    outer.asked_at = time.monotonic()
                     outer.asked.set()
                     outer.released.wait(timeout=300)
                 super().do_GET()
@@ -290,10 +289,15 @@ def test_a_stalled_download_says_still_loading_then_warns_and_the_start_then_com
         assert server.asked.wait(timeout=START_TIMEOUT), f"{held} was never requested"
         still = page.wait_for_selector(f'{NOTICE}[data-step="packages"]:has-text("Still loading")', timeout=120000)
         assert still.get_attribute("data-level") == "info"
-        assert time.monotonic() - server.asked_at >= quiet - 0.5, f"'Still loading' before {quiet} s without a file"
         stalled_notice = page.wait_for_selector(f'{NOTICE}:has-text("Still not ready after")', timeout=150000)
-        assert time.monotonic() - server.asked_at >= stalled - 0.5, f"the warning before {stalled} s without a file"
         assert stalled_notice.get_attribute("data-level") == "warning"
+        # not before its time, on the page's own clock: counted from the last file the page got
+        # (the time n of m last grew), which may be before the held file was even asked for
+        seen = page.evaluate("window.__startupSeen")
+        for needle, after in (("Still loading", quiet), ("Still not ready after", stalled)):
+            first = next(x for x in seen if needle in (x["text"] or ""))
+            last_file = min(x["t"] for x in seen if x.get("step") == "packages" and x["n"] == first["n"])
+            assert first["t"] - last_file >= after - 0.5, f"{needle!r} {first['t'] - last_file:.1f} s after the last file"
         assert "check the connection and reload the page" in " ".join(stalled_notice.inner_text().split())
         released_at = page.evaluate("performance.now() / 1000")
         server.release()
@@ -302,8 +306,9 @@ def test_a_stalled_download_says_still_loading_then_warns_and_the_start_then_com
         page.wait_for_function(f"() => ({KERNEL_STATUS})() === 'idle'", timeout=30000)
         seen = page.evaluate("window.__startupSeen")
         assert [s for s in seen if s.get("level") == "error"] == [], seen
-        after = [s for s in seen if s["t"] > released_at + 5]   # the file, then a redraw
-        assert after and [s for s in after if s.get("level") == "warning"] == [], seen
+        # the warning goes with the file (a slow kernel step may later earn its own, at these times)
+        arrived = [s for s in seen if s["t"] > released_at and s.get("n") == s.get("m")]
+        assert arrived and arrived[0].get("level") != "warning", arrived[:2]
         assert lite.page_errors == []
     finally:
         ctx.close()
