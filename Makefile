@@ -1,7 +1,7 @@
 # The two commands of the README:
 #   make serve   build the JupyterLite site and serve it on http://127.0.0.1:8000
 #   make test    run every test (unit, notebooks, browser)
-#   make unit    the unit and property tests alone (about 45 s; no notebooks, no browser)
+#   make unit    the unit and property tests alone (about 30 s; no notebooks, no browser)
 # Both create their own virtual environment (.venv) with pinned packages.
 
 PYTHON ?= python3
