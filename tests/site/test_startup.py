@@ -289,13 +289,16 @@ def test_a_stalled_download_says_still_loading_then_warns_and_the_start_then_com
         assert server.asked.wait(timeout=START_TIMEOUT), f"{held} was never requested"
         still = page.wait_for_selector(f'{NOTICE}[data-step="packages"]:has-text("Still loading")', timeout=120000)
         assert still.get_attribute("data-level") == "info"
-        stalled_notice = page.wait_for_selector(f'{NOTICE}:has-text("Still not ready after")', timeout=150000)
+        stalled_notice = page.wait_for_selector(f'{NOTICE}[data-step="packages"]:has-text("Still not ready after")',
+                                                timeout=150000)
         assert stalled_notice.get_attribute("data-level") == "warning"
         # not before its time, on the page's own clock: counted from the last file the page got
-        # (the time n of m last grew), which may be before the held file was even asked for
+        # (the time n of m last grew), which may be before the held file was even asked for.
+        # Only the packages step counts: on a loaded machine an earlier step may be slow enough
+        # to earn its own notice at these short times.
         seen = page.evaluate("window.__startupSeen")
         for needle, after in (("Still loading", quiet), ("Still not ready after", stalled)):
-            first = next(x for x in seen if needle in (x["text"] or ""))
+            first = next(x for x in seen if x.get("step") == "packages" and needle in (x["text"] or ""))
             last_file = min(x["t"] for x in seen if x.get("step") == "packages" and x["n"] == first["n"])
             assert first["t"] - last_file >= after - 0.5, f"{needle!r} {first['t'] - last_file:.1f} s after the last file"
         assert "check the connection and reload the page" in " ".join(stalled_notice.inner_text().split())
