@@ -259,3 +259,15 @@ def test_the_root_page_opens_the_index_notebook_and_keeps_the_apps_configuration
     (tmp_path / "index.html").write_text("<html></html>")
     with pytest.raises(BuildError, match="no #jupyter-config-data"):
         pages.write_root_index(tmp_path, None, "t")
+
+
+def test_contents_only_refuses_a_folder_that_holds_no_built_site(tmp_path):
+    """``site/build.py --contents-only`` republishes into an existing build, never into nothing."""
+    contents = tmp_path / "notebooks"
+    contents.mkdir()
+    args = steps.parse_args(["--contents-only", "--output-dir", str(tmp_path / "empty"),
+                             "--contents", str(contents), "--cache-dir", str(tmp_path / "cache")])
+    with pytest.raises(BuildError, match="holds no built site .* build the whole site there first"):
+        steps.republish(args)
+    assert steps.main(["--contents-only", "--output-dir", str(tmp_path / "empty"), "--contents", str(contents),
+                       "--cache-dir", str(tmp_path / "cache")]) == 1
