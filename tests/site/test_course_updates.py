@@ -161,10 +161,6 @@ def save(page):
     page.wait_for_function("() => !document.querySelector('.lm-TabBar-tab.jp-mod-dirty')", timeout=30000)
 
 
-def shown_text(page):
-    return notebook_text(page)
-
-
 def notice(page, notice_id):
     return page.locator(f'[data-course-notice="{notice_id}"]')
 
@@ -245,11 +241,11 @@ def test_the_pages_cell_fingerprints_match_the_builds(student):
 def test_a_notebook_never_saved_shows_the_newest_version_after_a_reload(student, published):
     page = student.page
     open_notebook(student, NB)
-    assert FIX_2 not in shown_text(page)
+    assert FIX_2 not in notebook_text(page)
     published.publish(2)
     open_notebook(student, NB)                                # a new page life: as a reload
     page.wait_for_function("(t) => document.body.innerText.includes(t)", arg=FIX_2, timeout=30000)
-    assert NEW_2 in shown_text(page)
+    assert NEW_2 in notebook_text(page)
     assert stored(page, NB) is None
     assert notice(page, f"course-update:{NB}").count() == 0
     assert marked(page) == []
@@ -276,7 +272,7 @@ def test_a_build_published_while_the_page_is_open_asks_to_save_and_reload(studen
     student.wait_notebook_shown()
     notice(page, f"course-update:{NB}").wait_for(timeout=30000)
     assert notice(page, "course-updates-reload").count() == 0
-    assert "# working when the course changed 31" in shown_text(page)
+    assert "# working when the course changed 31" in notebook_text(page)
 
 
 # --------------------------------------------------------------------------- saved copies
@@ -289,7 +285,7 @@ def test_outdated_saved_copies_are_announced_and_marked_and_not_replaced(student
     for choice in ("Open the new version", "Keep mine", "See what changed"):
         assert notice(page, f"course-update:{NB}").get_by_role("button", name=choice).count() == 1
     # the tab still shows the student's copy
-    assert "# my answer 4242" in shown_text(page) and FIX_2 not in shown_text(page)
+    assert "# my answer 4242" in notebook_text(page) and FIX_2 not in notebook_text(page)
     # the other outdated notebook is listed at start; the unchanged one is not
     listed = notice(page, "course-updates").locator("[data-course-path]").all_inner_texts()
     assert listed == [OTHER]
@@ -307,7 +303,7 @@ def test_choice_open_the_new_version_keeps_mine_under_another_name(student, publ
     day = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
     assert copy == f"05-axis-angle (my copy, {day}).ipynb"
     page.wait_for_function("(t) => document.body.innerText.includes(t)", arg=FIX_2, timeout=30000)
-    assert "# my answer 4242" not in shown_text(page)
+    assert "# my answer 4242" not in notebook_text(page)
     assert stored(page, NB) is None                           # the published file shows again
     assert copy in student.listed_files()
     mine = json.dumps(stored(page, copy)["content"])
@@ -323,7 +319,7 @@ def test_choice_keep_mine_is_remembered_until_a_newer_version(student, published
     saved_on_v1_then_v2(student, published)
     notice(page, f"course-update:{NB}").get_by_role("button", name="Keep mine").click()
     assert notice(page, f"course-update:{NB}").count() == 0
-    assert "# my answer 4242" in shown_text(page)
+    assert "# my answer 4242" in notebook_text(page)
     open_notebook(student, NB)                                # a new page life: as a reload
     assert notice(page, f"course-update:{NB}").count() == 0
     assert marked(page) == [OTHER]                    # a choice per notebook
