@@ -42,11 +42,11 @@ unit: $(STAMP)
 	$(PY) -m pytest tests -q -m "not notebooks and not browser" --ignore=tests/browser --ignore=tests/site
 
 bench: $(STAMP) chromium
-	$(PY) tests/benchmarks/bench_rotlib.py
-	$(PY) tests/benchmarks/bench_site.py
-	$(PY) tests/benchmarks/bench_slider_latency.py --all
-	$(PY) tests/benchmarks/bench_play.py
-	$(PY) tests/benchmarks/bench_lite_latency.py
+	$(PY) benchmarks/bench_rotlib.py
+	$(PY) benchmarks/bench_site.py
+	$(PY) benchmarks/bench_slider_latency.py --all
+	$(PY) benchmarks/bench_play.py
+	$(PY) benchmarks/bench_lite_latency.py
 
 # Regenerate docs/screenshots/ from a fresh browser-test run.
 screenshots: $(STAMP) chromium

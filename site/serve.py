@@ -10,7 +10,7 @@ the service worker a JavaScript type). Ctrl-C stops it.
 Caching: like any static host it sends Last-Modified and answers If-Modified-Since with 304.
 ``--max-age N`` adds ``Cache-Control: max-age=N`` to every response, as GitHub Pages does
 (max-age=600): a stand-in for the deployed site's HTTP caching, which the benchmark's cold/warm
-start uses (tests/benchmarks/bench_site.py --cold-warm). It is off by default because the tests
+start uses (benchmarks/bench_site.py --cold-warm). It is off by default because the tests
 replace files under a running server and expect the next load to see them at once (a browser
 may reuse a response for max-age seconds without asking). The site does not depend on either:
 the kernel's files are kept by the course's own cache (site/course/worker/kernel-files.js).

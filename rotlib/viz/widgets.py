@@ -151,7 +151,7 @@ class PlayControl:
     """
 
     #: Play records and plays in the browser; False makes every Play drive frames through Python
-    #: (the old way: one kernel round trip per frame), which tests/benchmarks/bench_play.py compares.
+    #: (the old way: one kernel round trip per frame), which benchmarks/bench_play.py compares.
     in_browser = True
 
     def __init__(self, min=0, max=100, step=1, interval=40, value=0, description="t", loop=True):

@@ -8,7 +8,7 @@ pop-ups, no notebook windowing so every output is in the DOM) and
 ``rotlib``. ``LabNotebook`` opens a notebook in a Playwright page, runs all
 cells through the Run menu, and inspects outputs, 3D views and sliders.
 
-Shared by tests/browser/test_jupyterlab.py and tests/benchmarks/bench_slider_latency.py.
+Shared by tests/browser/test_jupyterlab.py and benchmarks/bench_slider_latency.py.
 """
 
 from __future__ import annotations
@@ -66,7 +66,7 @@ def _write(path: Path, obj) -> None:
 #: A jupyter_server config that turns Nagle's algorithm off on the kernel websockets. Stock
 #: jupyter_server leaves it on, and with the browser's delayed ACKs each small message that follows
 #: another (a widget update after a status message) can wait ~40 ms on loopback: measured by
-#: tests/benchmarks/bench_slider_latency.py --stock-server (see README, "Slider latency").
+#: benchmarks/bench_slider_latency.py --stock-server (see README, "Slider latency").
 NODELAY_CONFIG = """\
 from jupyter_server.services.kernels import websocket as _ws
 

@@ -14,8 +14,8 @@ Each notebook is measured twice in the same run: the browser-played clip (rotlib
 PlayControl, the default) and the old Python-driven frames (``PlayControl.in_browser = False``:
 an ipywidgets Play jslinked to the slider, the callback run per frame).
 
-    .venv/bin/python tests/benchmarks/bench_play.py                 # every notebook with a Play
-    .venv/bin/python tests/benchmarks/bench_play.py 07-quaternion-interpolation.ipynb --seconds 5
+    .venv/bin/python benchmarks/bench_play.py                 # every notebook with a Play
+    .venv/bin/python benchmarks/bench_play.py 07-quaternion-interpolation.ipynb --seconds 5
 """
 
 from __future__ import annotations
@@ -29,8 +29,8 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve()
-sys.path.insert(0, str(HERE.parents[1] / "browser"))
-sys.path.insert(0, str(HERE.parents[1]))
+sys.path.insert(0, str(HERE.parents[1] / "tests" / "browser"))
+sys.path.insert(0, str(HERE.parents[1] / "tests"))
 
 from playwright.sync_api import sync_playwright  # noqa: E402
 

@@ -16,7 +16,7 @@ message for the answer; then the page's ``seen`` (label changed) or ``draw``. Pr
 (each waits for its answer and 250 ms): single-step latency, as bench_slider_latency.py's
 default mode.
 
-    .venv/bin/python tests/benchmarks/bench_lite_latency.py [--samples 15] [--site-dir DIR]
+    .venv/bin/python benchmarks/bench_lite_latency.py [--samples 15] [--site-dir DIR]
 """
 
 from __future__ import annotations
@@ -30,8 +30,8 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve()
-sys.path.insert(0, str(HERE.parents[1]))
-sys.path.insert(0, str(HERE.parents[1] / "site"))
+sys.path.insert(0, str(HERE.parents[1] / "tests"))
+sys.path.insert(0, str(HERE.parents[1] / "tests" / "site"))
 
 from playwright.sync_api import sync_playwright  # noqa: E402
 

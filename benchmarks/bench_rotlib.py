@@ -3,8 +3,8 @@
 Rerunnable, not part of the pass/fail test suite (pytest collects
 ``test_*.py`` only; this file is ``bench_*.py``). Run from the repository root:
 
-    .venv/bin/python tests/benchmarks/bench_rotlib.py            # batches 1, 1e3, 1e6
-    .venv/bin/python tests/benchmarks/bench_rotlib.py --quick    # batches 1, 1e3, 1e5, fewer repeats
+    .venv/bin/python benchmarks/bench_rotlib.py            # batches 1, 1e3, 1e6
+    .venv/bin/python benchmarks/bench_rotlib.py --quick    # batches 1, 1e3, 1e5, fewer repeats
 
 Each timing is the best of several ``timeit`` repeats (the minimum is the
 least disturbed by other processes on the machine), rotlib's and scipy's
@@ -29,7 +29,7 @@ import sys
 import time
 import timeit
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 if ROOT not in sys.path:
     sys.path.insert(0, ROOT)
 

@@ -9,7 +9,7 @@ repeats, so the ratio holds on a busy machine. The clip is generated here
 and positions written with 4 decimals as capture files are). Issue 9's target:
 ratio <= 1.5, and rotlib should beat it (ratio < 1).
 
-    .venv/bin/python tests/benchmarks/bench_bvh.py [--frames 7000] [--joints 20] [--repeats 7]
+    .venv/bin/python benchmarks/bench_bvh.py [--frames 7000] [--joints 20] [--repeats 7]
 """
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent.parent))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import rotlib  # noqa: E402
 from bvh_reference import world_positions_reference  # noqa: E402

@@ -1,8 +1,8 @@
 #!/usr/bin/env python
 """Measure the JupyterLite site: size, first-load bytes, time to UI ready and to a live kernel.
 
-    .venv/bin/python tests/benchmarks/bench_site.py [--runs 3] [--no-compare] [--importtime]
-    .venv/bin/python tests/benchmarks/bench_site.py --cold-warm [--runs 3]
+    .venv/bin/python benchmarks/bench_site.py [--runs 3] [--no-compare] [--importtime]
+    .venv/bin/python benchmarks/bench_site.py --cold-warm [--runs 3]
 
 Not part of the test run (nothing here passes or fails). It builds, into a temporary folder:
 
@@ -53,7 +53,7 @@ import tempfile
 import time
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tests"))
 sys.path.insert(0, str(REPO / "tests" / "site"))
 

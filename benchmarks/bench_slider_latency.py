@@ -10,9 +10,9 @@ animation frame after that draw (the frame that shows the new picture). The
 path is the whole round trip: slider model -> kernel -> Python callback ->
 pythreejs trait update -> three.js render.
 
-    .venv/bin/python tests/benchmarks/bench_slider_latency.py            # the viz sample notebook
-    .venv/bin/python tests/benchmarks/bench_slider_latency.py --all      # + every notebook in notebooks/
-    .venv/bin/python tests/benchmarks/bench_slider_latency.py 04-euler-angles-and-gimbal-lock.ipynb
+    .venv/bin/python benchmarks/bench_slider_latency.py            # the viz sample notebook
+    .venv/bin/python benchmarks/bench_slider_latency.py --all      # + every notebook in notebooks/
+    .venv/bin/python benchmarks/bench_slider_latency.py 04-euler-angles-and-gimbal-lock.ipynb
 
 Two cases, printed with every result (issue 12 asked why two measurements
 disagreed):
@@ -53,8 +53,8 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve()
-sys.path.insert(0, str(HERE.parents[1] / "browser"))
-sys.path.insert(0, str(HERE.parents[1]))
+sys.path.insert(0, str(HERE.parents[1] / "tests" / "browser"))
+sys.path.insert(0, str(HERE.parents[1] / "tests"))
 
 import nbformat  # noqa: E402
 from playwright.sync_api import sync_playwright  # noqa: E402
