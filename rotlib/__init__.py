@@ -5,24 +5,11 @@ and in the browser's Pyodide kernel alike. ``import rotlib`` needs numpy
 alone; the 3D helpers in :mod:`rotlib.viz` import pythreejs and ipywidgets
 only when used.
 
-Conventions
------------
-- Angles are in radians; frames are right-handed.
-- Column vectors and active rotations: ``p' = R @ p``, as the lecture's
-  R_x, R_y, R_z.
-- Quaternions are scalar-first ``[w, x, y, z]`` with the Hamilton product.
-  ``q`` and ``-q`` are the same rotation; conversions *to* quaternions return
-  the canonical one with ``w >= 0``. Where a rotation is meant, non-unit (but
-  non-zero) quaternions are normalized first.
-- Every function broadcasts over leading batch dimensions: vectors
-  ``(..., 3)``, quaternions ``(..., 4)``, rotation matrices ``(..., 3, 3)``,
-  homogeneous transforms ``(..., 4, 4)``, Euler angles ``(..., 3)``.
-- Euler sequences as in scipy: three letters from ``xyz``, no letter twice in
-  a row; lowercase = fixed (extrinsic) axes, uppercase = moving (intrinsic)
-  axes, the lecture's "Euler angles". All 12 sequences in both kinds.
-- Bad input (wrong shapes, zero or non-finite quaternions, zero axes, unknown
-  or mixed-case Euler sequences, matrices that are not rotations) raises
-  ``ValueError`` naming the argument, the defect and what was expected.
+In short: radians, right-handed frames, column vectors and
+active rotations (``p' = R @ p``), quaternions scalar-first ``[w, x, y, z]``
+with the Hamilton product, Euler sequences as scipy's (lowercase fixed axes,
+uppercase moving axes), batches broadcast over leading dimensions. The
+conventions in full, the angle ranges and the API by module: docs/rotlib.md.
 
 Example
 -------
