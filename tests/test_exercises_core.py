@@ -195,3 +195,101 @@ def test_parse_number_reads_fractions_and_names_what_it_expected():
     assert core.parse_number(" pi/4 ", "θ")[0] == pytest.approx(np.pi / 4)
     value, bad = core.parse_number([1, 2], "θ", "radians")
     assert value is None and "one number (radians)" in bad.message
+
+
+# --- exercises as data: Exercise, Mistake, Lab, solutions ------------------------------------------
+
+def _exercise(**kw):
+    spec = dict(key="core-test-exercise", what="the angle", solution=lambda: 1.5, right="yes, 1.5 rad.",
+                hints=["first hint", "second hint"])
+    spec.update(kw)
+    return core.Exercise(**spec)
+
+
+def test_exercise_asks_for_the_placeholder_and_accepts_the_solution_in_any_forgiving_form():
+    ex = _exercise()
+    assert not ex.check(...) and "placeholder" in ex.check(...).message
+    assert ex.check(1.5) and ex.check("1.5") and ex.check([1.5]) is not None
+    assert repr(ex.check("3/2")).startswith("Correct")
+
+
+def test_exercise_parse_message_names_what_it_expected():
+    fb = _exercise().check("one and a half")
+    assert not fb and "the angle as one number" in fb.message
+
+
+def test_exercise_names_a_known_mistake_given_as_a_value_or_a_predicate_without_the_answer():
+    ex = _exercise(mistakes=[core.Mistake(3.0, "that is twice it."),
+                             core.Mistake(lambda a: a < 0, lambda a: f"{a:g} is negative.")])
+    fb = ex.check(3.0)
+    assert not fb and "twice" in fb.message and "first hint" in fb.message
+    assert "-2 is negative." in ex.check(-2).message
+    for fb in (ex.check(3.0), ex.check(-2)):
+        assert_no_leak(fb, 1.5)
+
+
+def test_exercise_mistake_hints_replace_the_exercises_and_an_empty_tuple_gives_none():
+    ex = _exercise(mistakes=[core.Mistake(3.0, "twice.", hints="own hint"), core.Mistake(0.0, "zero.", hints=())])
+    assert ex.check(3.0).message == "twice. Hint: own hint"
+    assert ex.check(0.0).message == "zero."
+
+
+def test_exercise_hints_strengthen_on_repetition_and_reset_when_right():
+    ex = _exercise(key="core-test-repetition")
+    messages = [ex.check(0.1).message for _ in range(3)]
+    assert "first hint" in messages[0] and "second hint" in messages[1] and "second hint" in messages[2]
+    assert ex.check(1.5)
+    assert "first hint" in ex.check(0.1).message
+
+
+def test_exercise_fallback_diagnoses_an_unknown_wrong_answer_without_the_answer():
+    fb = _exercise().check(np.degrees(1.5))
+    assert "degrees" in fb.message
+    fb = _exercise(fallback=core.sized).check(2.0)
+    assert fb.message.startswith("the angle: that is too large.")
+    assert_no_leak(fb, 1.5)
+
+
+def test_exercise_with_up_to_sign_comparison_accepts_minus_q():
+    q = rl.matrix_to_quat(R)
+    ex = core.Exercise("core-test-q", "q", lambda: q, "yes.", compare=core.close_up_to_sign,
+                       fallback=core.diagnosed_rotation)
+    assert ex.check(-q) and ex.check(list(q))
+    assert_no_leak(ex.check(q[[0, 2, 1, 3]]), q)
+
+
+def test_exercise_accept_predicate_allows_many_right_answers():
+    ex = _exercise(accept=lambda a: a > 1)
+    assert ex.check(7) and not ex.check(0.5)
+
+
+def test_exercise_right_message_may_quote_the_answer():
+    assert "1.5 it is" in _exercise(right=lambda a: f"{a:g} it is").check("1.5").message
+
+
+def test_lab_runs_its_typical_wrong_implementations_and_refuses_shortcuts():
+    lab = core.Lab("core-test-lab", "double(x)", _double, lambda: [(1.0,), (2.0,)],
+                   mistakes=[(lambda x: x * x, "you squared it")], forbidden=[(r"\*\*", "no powers")],
+                   hints="add x to itself")
+    assert lab.check(lambda x: x + x)
+    fb = lab.check(lambda x: x * x)
+    assert "input 1 of 2" in fb.message and "squared" in fb.message and "add x to itself" in fb.message
+
+    def power(x):
+        return x ** 1 * 2
+
+    assert lab.check(power).message == "no powers"
+    assert "placeholder" in lab.check(...).message
+
+
+def test_solutions_lists_the_modules_solutions_and_shows_one_on_request():
+    def solution_x():
+        return 42
+
+    solution = core.solutions({"solution_x": solution_x})
+    assert "42" in repr(solution("x")) and "'x'" in repr(solution())
+
+
+def test_parse_number_reads_text_with_spaces_around_an_operator():
+    assert core.parse_number("pi / 4", "θ")[0] == pytest.approx(np.pi / 4)
+    assert core.parse_number(" 1 / 4 ", "t") == (0.25, None)

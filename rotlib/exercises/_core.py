@@ -1,6 +1,6 @@
 """The checking machinery shared by every exercise module.
 
-The rules every checker follows (issue 7):
+The rules every checker follows:
 
 - A wrong answer gets a *diagnosis* (what is wrong: transposed, degrees for
   radians, wrong order, |q| for |q|^2, nlerp for slerp, ...) and a *hint*,
@@ -12,6 +12,11 @@ The rules every checker follows (issue 7):
 - A *lab* (:func:`check_function`) runs the student's function on many random
   and edge-case inputs against rotlib and reports the first input that fails,
   naming the mistake when it matches a typical wrong implementation.
+
+A notebook's module declares its exercises as data: an :class:`Exercise` (the
+kind of answer, the solution, the known :class:`Mistake` s, the hints) or a
+:class:`Lab` (the reference, the inputs, the typical wrong implementations);
+their ``check`` walks the rules above, once for all of them.
 """
 
 from __future__ import annotations
@@ -72,7 +77,8 @@ def not_answered(answer) -> bool:
     return answer is None or answer is Ellipsis
 
 
-def _placeholder_feedback(what: str) -> Feedback:
+def ask_for(what: str) -> Feedback:
+    """The answer to an exercise cell still holding its placeholder: ask for ``what``."""
     return Feedback(False, f"replace the placeholder (... or None) with {what}, then run the cell again.")
 
 
@@ -100,6 +106,7 @@ def wrong(message: str, hints=(), key=None) -> Feedback:
 
 
 def right(message: str, key=None) -> Feedback:
+    """A right answer; it resets the attempts counted under ``key``, so the next wrong one starts from hint 1."""
     if key is not None:
         _ATTEMPTS.pop(key, None)
     return Feedback(True, message)
@@ -112,6 +119,11 @@ def predict(answer, question: str = "your prediction") -> Note | Feedback:
                                "the cell again: any guess will do, the point is to commit before you look.")
     return Note("Prediction noted", f"{question}: {answer!r}. Now run the view below and see whether it holds; "
                                     "then open 'Why?' under it.")
+
+
+def forget_attempts(key) -> None:
+    """Start the hints for ``key`` from the first again (a check run quietly must not use up hints)."""
+    _ATTEMPTS.pop(key, None)
 
 
 # --- forgiving parsing -----------------------------------------------------------
@@ -157,12 +169,22 @@ def to_array(answer) -> np.ndarray:
     return np.asarray(answer, dtype=float)
 
 
+def _one_number(answer):
+    # parse_scalar first: to_array splits text on spaces, and "pi / 4" is one number
+    if isinstance(answer, str):
+        try:
+            return np.asarray(parse_scalar(answer))
+        except ValueError:
+            pass
+    try:
+        return to_array(answer)
+    except (TypeError, ValueError):
+        return None
+
+
 def parse_number(answer, what: str, unit: str = ""):
     """``(float, None)`` for one finite number (also text: ``"0.87"``, ``"1/4"``, ``"pi/4"``), else ``(None, Feedback)``."""
-    try:
-        a = to_array(answer)
-    except (TypeError, ValueError):
-        a = None
+    a = _one_number(answer)
     if a is None or a.shape != () or not np.isfinite(a):
         unit = f" ({unit})" if unit else ""
         return None, Feedback(False, f"expected {what} as one number{unit}, got {str(answer)[:40]!r}.")
@@ -186,7 +208,8 @@ def parse_numbers(answer, n, what: str, hint: str = ""):
 
 # --- diagnosing a numeric answer ----------------------------------------------------
 
-def _close(a, b, atol):
+def close(a, b, atol=1e-6) -> bool:
+    """True when ``a`` and ``b`` have one shape and no entry differs by more than ``atol``."""
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     return a.shape == b.shape and bool(np.all(np.abs(a - b) <= atol))
 
@@ -198,22 +221,22 @@ def diagnose(a, e, atol=1e-6, angle=False, rotation=False) -> str:
         return f"the shape is {a.shape}, but the answer has shape {e.shape}."
     if not np.isfinite(a).all():
         return "it contains nan or inf: a division by zero (sin θ = 0? |v| = 0?) or an arccos outside [-1, 1]."
-    if a.ndim == 2 and a.shape[0] == a.shape[1] and _close(a.T, e, atol):
+    if a.ndim == 2 and a.shape[0] == a.shape[1] and close(a.T, e, atol):
         return ("it is the transpose of the right matrix: rows and columns are swapped (the inverse rotation, "
                 "or the row-vector convention instead of the lecture's column vectors).")
-    if e.any() and _close(-a, e, atol):
+    if e.any() and close(-a, e, atol):
         return "every sign is flipped" + (": for a rotation matrix that is not even a rotation (det -1)." if
                                          a.ndim == 2 else ".")
     if angle or a.ndim <= 1:
-        if e.any() and _close(np.radians(a), e, max(atol, 1e-4)):
+        if e.any() and close(np.radians(a), e, max(atol, 1e-4)):
             return "the numbers look like degrees; this answer is in radians (np.radians converts)."
-        if e.any() and _close(np.degrees(a), e, max(atol, 1e-3)):
+        if e.any() and close(np.degrees(a), e, max(atol, 1e-3)):
             return "the numbers look like radians; this answer is in degrees (np.degrees converts)."
     if a.ndim == 0:
         return "that is too large." if a > e else "that is too small."
     if e.any() and a.any():
         k = float(np.vdot(a, e) / np.vdot(e, e))
-        if abs(k) > 1e-9 and abs(k - 1) > 1e-6 and _close(a, k * e, atol * max(1.0, abs(k))):
+        if abs(k) > 1e-9 and abs(k - 1) > 1e-6 and close(a, k * e, atol * max(1.0, abs(k))):
             return ("it is a multiple of the right answer, with the wrong length: check the normalization "
                     "(divide by |q|^2, not |q|? a unit axis?).")
     if rotation and a.ndim == 2 and a.shape == (3, 3):
@@ -234,7 +257,7 @@ def diagnose(a, e, atol=1e-6, angle=False, rotation=False) -> str:
 def check_array(answer, expected, what: str, hint="", atol: float = 1e-6, key=None, angle=False) -> Feedback:
     """Compare a numeric answer with the expected array; a mismatch gets a diagnosis, never ``expected``."""
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     e = np.asarray(expected, dtype=float)
     a, bad = parse_numbers(answer, e.shape if e.ndim else (), what) if e.ndim else (None, None)
     if e.ndim == 0:
@@ -246,7 +269,7 @@ def check_array(answer, expected, what: str, hint="", atol: float = 1e-6, key=No
             return Feedback(False, f"expected {what} as one number, got shape {a.shape}.")
     elif bad is not None:
         return bad
-    if _close(a, e, atol):
+    if close(a, e, atol):
         return right(f"{what} matches.", key=key or what)
     return wrong(f"{what}: {diagnose(a, e, atol, angle=angle)}", hint, key=key or what)
 
@@ -254,7 +277,7 @@ def check_array(answer, expected, what: str, hint="", atol: float = 1e-6, key=No
 def check_rotation(answer, expected, what: str, hint="", atol: float = 1e-6, key=None) -> Feedback:
     """Like :func:`check_array`, but a quaternion answer may differ by sign (q and -q are one rotation)."""
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     e = np.asarray(expected, dtype=float)
     try:
         a = to_array(answer)
@@ -300,7 +323,7 @@ def check_choice(answer, expected, what: str, explanation: str, wrong_explanatio
     the ``hint``; an answer outside ``options`` is told the options.
     """
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     accepted = expected if isinstance(expected, (set, frozenset, list, tuple)) else {expected}
     accepted = {normalize_choice(o) for o in accepted}
     given = normalize_choice(answer)
@@ -347,7 +370,7 @@ def refuse_lab_answer(fn, what: str, forbidden=(), passing: str = "it by name", 
     function's source by a ``forbidden`` ``(regex, message)`` pair gets that message.
     """
     if not_answered(fn):
-        return _placeholder_feedback(placeholder or what)
+        return ask_for(placeholder or what)
     if not callable(fn):
         return Feedback(False, f"expected a function (pass {passing}, without calling it), got {type(fn).__name__}.")
     src = function_source(fn)
@@ -380,7 +403,7 @@ def check_function(fn, reference, inputs, what: str, wrong_impls=(), forbidden=(
         except Exception as exc:  # the student's code: report it, do not crash the notebook
             return wrong(f"{what} raised {type(exc).__name__}: {exc} for the input ({shown}).", hint, key=key)
         if not_answered(got):
-            return _placeholder_feedback(f"the body of {what} (it must return a value)")
+            return ask_for(f"the body of {what} (it must return a value)")
         expected = np.asarray(reference(*args), dtype=float)
         try:
             g = to_array(got)
@@ -389,14 +412,14 @@ def check_function(fn, reference, inputs, what: str, wrong_impls=(), forbidden=(
         if g.shape != expected.shape:
             return Feedback(False, f"{what} returned shape {g.shape} for ({shown}); it should return shape "
                                    f"{expected.shape}.")
-        if _close(g, expected, atol) or (up_to_sign and _close(-g, expected, atol)):
+        if close(g, expected, atol) or (up_to_sign and close(-g, expected, atol)):
             continue
         for bad_fn, message in wrong_impls:
             try:
                 b = np.asarray(bad_fn(*args), dtype=float)
             except Exception:  # a typical mistake that crashes on this input is simply not this one
                 continue
-            if b.shape == g.shape and (_close(g, b, atol) or (up_to_sign and _close(-g, b, atol))):
+            if b.shape == g.shape and (close(g, b, atol) or (up_to_sign and close(-g, b, atol))):
                 return wrong(f"{what} fails on input {n + 1} of {len(inputs)}, ({shown}): {message}", hint, key=key)
         return wrong(f"{what} fails on input {n + 1} of {len(inputs)}, ({shown}): it returned {_fmt(g)}; "
                      f"{diagnose(g, expected, atol)}", hint, key=key)
@@ -449,3 +472,202 @@ def random_axis_angles(n: int = 40, seed: int = 0, unit_axis: bool = True) -> li
             a *= rng.uniform(0.2, 3.0)
         out.append((a, float(rng.uniform(-np.pi, np.pi))))
     return out
+
+
+# --- exercises as data ------------------------------------------------------------------------
+#
+# A notebook's module declares each exercise as an Exercise (a value to give) or a Lab (a function
+# to write); the ladder every checker used to walk by hand (placeholder, parse, right?, the known
+# mistakes one by one, a generic diagnosis) is walked here once.
+
+def _text(message, value) -> str:
+    """A message that may quote the answer: a string, or a function of the parsed answer."""
+    return message(value) if callable(message) else message
+
+
+def close_up_to_sign(a, b, atol=1e-6) -> bool:
+    """:func:`close` for quaternions: ``q`` and ``-q`` are one rotation."""
+    return close(a, b, atol) or close(-np.asarray(a, dtype=float), b, atol)
+
+
+class Mistake:
+    """A known wrong answer and what it tells the student.
+
+    Parameters
+    ----------
+    match : array_like or callable
+        The wrong answer itself, compared with the exercise's comparison and tolerance, or a
+        predicate on the parsed answer (for a mistake that is a family of answers).
+    message : str or callable
+        The diagnosis; a callable gets the parsed answer, for a message that quotes it. It must
+        not give the expected answer away.
+    hints : str or sequence of str, optional
+        The hints after the diagnosis; ``None`` (the default) means the exercise's hints, ``()``
+        none.
+    atol : float, optional
+        The tolerance for this mistake alone (an answer in degrees wants a looser one).
+    """
+
+    def __init__(self, match, message, hints=None, atol=None):
+        self.match, self.message, self.hints, self.atol = match, message, hints, atol
+
+    def fits(self, value, compare, atol) -> bool:
+        """True when the parsed answer ``value`` is this mistake."""
+        if callable(self.match):
+            return bool(self.match(value))
+        return compare(value, self.match, atol if self.atol is None else self.atol)
+
+
+def as_number(unit: str = ""):
+    """A parser for an answer of one finite number; ``unit`` is named in the message when it is not one."""
+    return lambda answer, what: parse_number(answer, what, unit)
+
+
+def as_numbers(shape, hint: str = ""):
+    """A parser for an answer of ``shape`` finite numbers (``3``, ``(3, 3)``)."""
+    return lambda answer, what: parse_numbers(answer, shape, what, hint)
+
+
+def diagnosed(exercise, value, expected) -> Feedback:
+    """The fallback for an unknown wrong answer: :func:`diagnose` says what is off, and the hints follow."""
+    return check_array(value, expected, exercise.what, hint=exercise.hints, atol=exercise.atol, key=exercise.key)
+
+
+def diagnosed_rotation(exercise, value, expected) -> Feedback:
+    """:func:`diagnosed` for a quaternion, which may be given as ``-q``."""
+    return check_rotation(value, expected, exercise.what, hint=exercise.hints, atol=exercise.atol, key=exercise.key)
+
+
+def sized(exercise, value, expected) -> Feedback:
+    """The fallback for a number that is no known mistake: only whether it is too large or too small."""
+    size = "too large." if value > expected else "too small."
+    return wrong(f"{exercise.what}: that is {size}", exercise.hints, key=exercise.key)
+
+
+class Exercise:
+    """An exercise with one right answer, declared as data; :meth:`check` is its checker.
+
+    Parameters
+    ----------
+    key : str
+        Names the exercise for the hint count (repeated wrong answers get stronger hints).
+    what : str
+        The answer in words, as messages name it ("M(1/4) for R_x(+90°) → R_x(−90°)").
+    solution : callable
+        The module's ``solution_<name>``: the expected answer, computed.
+    right : str or callable
+        The explanation shown for a right answer (a callable gets the parsed answer).
+    parse : callable, optional
+        ``parse(answer, what) -> (value, None)`` or ``(None, Feedback)``; by default one number or
+        an array of the solution's shape (:func:`as_number`, :func:`as_numbers`).
+    mistakes : sequence of Mistake, optional
+        The known wrong answers, tried in order; the first that fits gives its diagnosis.
+    hints : str or sequence of str, optional
+        The hints after a diagnosis, stronger on each repetition.
+    atol : float, optional
+        The tolerance of the comparisons.
+    compare : callable, optional
+        ``compare(a, b, atol) -> bool``: :func:`close` by default, :func:`close_up_to_sign` for
+        quaternions.
+    accept : callable, optional
+        A predicate on the parsed answer for exercises with many right answers (it replaces the
+        comparison with the solution).
+    fallback : callable, optional
+        ``fallback(exercise, value, expected) -> Feedback`` for a wrong answer that is no known
+        mistake: :func:`diagnosed` by default, or :func:`diagnosed_rotation`, :func:`sized`.
+    ask : str, optional
+        What the placeholder message asks for (default ``what``).
+    """
+
+    def __init__(self, key, what, solution, right, parse=None, mistakes=(), hints=(), atol=1e-6,
+                 compare=close, accept=None, fallback=diagnosed, ask=None):
+        self.key, self.what, self.solution, self.right = key, what, solution, right
+        self.parse, self.mistakes, self.hints, self.atol = parse, tuple(mistakes), hints, atol
+        self.compare, self.accept, self.fallback, self.ask = compare, accept, fallback, ask
+
+    def _parsed(self, answer, expected):
+        if self.parse is not None:
+            return self.parse(answer, self.what)
+        shape = np.shape(expected)
+        return parse_number(answer, self.what) if shape == () else parse_numbers(answer, shape, self.what)
+
+    def is_right(self, value, expected) -> bool:
+        """True when the parsed answer ``value`` is right."""
+        if self.accept is not None:
+            return bool(self.accept(value))
+        return self.compare(value, expected, self.atol)
+
+    def check(self, answer) -> Feedback:
+        """The feedback for the student's ``answer``: the explanation, a diagnosis with a hint, or what to give."""
+        if not_answered(answer):
+            return ask_for(self.ask or self.what)
+        expected = self.solution()
+        value, bad = self._parsed(answer, expected)
+        if bad is not None:
+            return bad
+        if self.is_right(value, expected):
+            return right(_text(self.right, value), key=self.key)
+        for mistake in self.mistakes:
+            if mistake.fits(value, self.compare, self.atol):
+                hints = self.hints if mistake.hints is None else mistake.hints
+                return wrong(_text(mistake.message, value), hints, key=self.key)
+        return self.fallback(self, value, expected)
+
+
+class Lab:
+    """A lab declared as data: the student writes a function, :meth:`check` runs it against the reference.
+
+    Parameters
+    ----------
+    key : str
+        Names the lab for the hint count.
+    what : str
+        The function in words, as messages name it ("hamilton(q1, q2)").
+    reference : callable
+        The right function (rotlib's, or the module's ``solution_<name>``).
+    inputs : callable or sequence
+        The argument tuples to try, edge cases among them; a callable is called on each check.
+    mistakes : sequence of (callable, str), optional
+        The typical wrong implementations, each with the message that names its mistake.
+    forbidden : sequence of (str, str), optional
+        ``(regex, message)``: shortcuts refused when found in the student's source.
+    hints : str or sequence of str, optional
+        The hints after a failure, stronger on each repetition.
+    atol : float, optional
+        The tolerance of the comparisons.
+    up_to_sign : bool, optional
+        Whether ``-output`` counts as the output (quaternions).
+    """
+
+    def __init__(self, key, what, reference, inputs, mistakes=(), forbidden=(), hints=(), atol=1e-6,
+                 up_to_sign=False):
+        self.key, self.what, self.reference, self.inputs = key, what, reference, inputs
+        self.mistakes, self.forbidden, self.hints = list(mistakes), list(forbidden), hints
+        self.atol, self.up_to_sign = atol, up_to_sign
+
+    def check(self, fn) -> Feedback:
+        """The feedback for the student's function ``fn``: all inputs pass, or the first that fails and why."""
+        inputs = self.inputs() if callable(self.inputs) else self.inputs
+        return check_function(fn, self.reference, inputs, self.what, wrong_impls=self.mistakes,
+                              forbidden=self.forbidden, hint=self.hints, atol=self.atol,
+                              up_to_sign=self.up_to_sign, key=self.key)
+
+
+def solutions(module_globals):
+    """The ``solution(name)`` of an exercise module whose globals are ``module_globals``.
+
+    Parameters
+    ----------
+    module_globals : dict
+        The module's ``globals()``, where its ``solution_<name>`` functions are.
+
+    Returns
+    -------
+    callable
+        ``solution(name=None)``: the :class:`Note` with the reference solution of one exercise,
+        or the list of names when ``name`` is not one of them.
+    """
+    def solution(name=None):
+        """The reference solution of one exercise, shown only when you ask: solution("name")."""
+        return solution_of(module_globals, name)
+    return solution

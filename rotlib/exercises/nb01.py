@@ -28,9 +28,9 @@ import numpy as np
 
 from ..kinematics import Joint, KinematicChain
 from ..presets import humanoid, lecture_arm
-from ._core import (Feedback, _placeholder_feedback, check_function, function_source, not_answered, parse_numbers,
+from ._core import (Feedback, ask_for, check_function, function_source, not_answered, parse_numbers,
                     parse_scalar, predict, right, wrong)
-from ._core import _ATTEMPTS
+from ._core import forget_attempts
 from ._core import solution_of as _solution_of
 
 __all__ = [
@@ -91,7 +91,7 @@ def check_joint_dofs(answer) -> Feedback:
     """A dict {"knee": n, "wrist": n, "shoulder": n} with each joint's number of rotational DOFs."""
     what = 'the dict {"knee": ..., "wrist": ..., "shoulder": ...}'
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     if not isinstance(answer, dict):
         return Feedback(False, f"expected {what}, got {type(answer).__name__}.")
     expected = solution_joint_dofs()
@@ -100,7 +100,7 @@ def check_joint_dofs(answer) -> Feedback:
     if missing:
         return Feedback(False, f"the dict needs the keys {list(expected)}; missing {missing}.")
     if any(not_answered(given[k]) for k in expected):
-        return _placeholder_feedback("each ... in the dict with a number")
+        return ask_for("each ... in the dict with a number")
     counts = {k: _count(given[k]) for k in expected}
     bad = [k for k in expected if counts[k] is None or counts[k] < 0]
     if bad:
@@ -113,7 +113,7 @@ def check_joint_dofs(answer) -> Feedback:
         return wrong(f"the {k} does not have {counts[k]} rotational DOF(s); it has {side}.", hints,
                      key=f"joint_dofs:{k}")
     for k in expected:
-        _ATTEMPTS.pop(f"joint_dofs:{k}", None)
+        forget_attempts(f"joint_dofs:{k}")
     return right("knee 1 (a hinge), wrist 2, shoulder 3. No joint needs more than 3 rotational DOFs: the "
                  "orientations of a rigid body form a 3-dimensional space, so 3 angles are the fewest that can reach "
                  "every orientation, and 3 about suitable axes (such as the shoulder's z, y, x) do. A 4th angle reaches "
@@ -153,7 +153,7 @@ def check_arm_forward(answer) -> Feedback:
     """The left shoulder's three slider values [z, y, x] in degrees that point the upper arm forward (+z)."""
     what = "the shoulder_l angles [z, y, x] in degrees"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     a, bad = parse_numbers(answer, 3, what)
     if bad is not None:
         return bad
@@ -199,7 +199,7 @@ def check_formula_dofs(answer) -> Feedback:
     """The total number of DOFs (translational + rotational) in the lecture's arm formula p = T(x0, y0, z0) R ... x."""
     what = "the number of DOFs of the arm formula"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     n = _count(answer)
     if n is None:
         return Feedback(False, f"expected {what} as one whole number, got {type(answer).__name__} {str(answer)[:40]!r}.")
@@ -298,7 +298,7 @@ def check_count_rotational_dofs(fn) -> Feedback:
     """Lab: ``fn(chain)`` returns the number of rotational DOFs, from ``chain.joints`` only."""
     what = "count_rotational_dofs"
     if not_answered(fn):
-        return _placeholder_feedback(f"your function {what}")
+        return ask_for(f"your function {what}")
     if not callable(fn):
         return Feedback(False, f"expected a function (pass {what} itself, without calling it), got "
                                f"{type(fn).__name__}.")

@@ -24,7 +24,7 @@ from ..presets import lecture_arm
 from ..homogeneous import homogeneous, translation
 from ..matrix import rot_x, rot_y, rot_z
 from ..quaternion import quat_to_matrix
-from ._core import (Feedback, _placeholder_feedback, check_array, check_function, not_answered, parse_numbers,
+from ._core import (Feedback, ask_for, check_array, check_function, not_answered, parse_numbers,
                     parse_scalar, predict, random_quaternions, right, to_array, wrong)
 from ._core import solution_of as _solution_of
 
@@ -64,7 +64,7 @@ def check_pivot_rotation(answer) -> Feedback:
     """The 4x4 matrix that turns by 90° about the z axis through c = (1, 0, 0) (c itself stays put)."""
     what = "the 4x4 matrix of R_z(90°) about c = (1, 0, 0)"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     a, bad = parse_numbers(answer, (4, 4), what)
     if bad is not None:
         return bad
@@ -187,7 +187,7 @@ def check_level_elbow(answer) -> Feedback:
     """The elbow angle θ2 in degrees, in [0°, 150°], that puts the fingertip at the elbow's height (others 0)."""
     what = "the elbow angle θ2 in degrees"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     try:
         deg = parse_scalar(answer) if isinstance(answer, str) else float(to_array(answer))
     except (TypeError, ValueError):

@@ -35,7 +35,7 @@ from ..axis_angle import matrix_to_axis_angle
 from ..interpolation import matrix_lerp
 from ..matrix import orthonormalize, rot_x, rot_y, rot_z
 from ._core import (
-    _ATTEMPTS, Feedback, _close, _placeholder_feedback, check_array, check_function, not_answered, parse_numbers,
+    Feedback, ask_for, close, forget_attempts, check_array, check_function, not_answered, parse_numbers,
     parse_scalar, predict, right, solution_of, wrong,
 )
 
@@ -99,7 +99,7 @@ def check_is_rotation(fn) -> Feedback:
     """``fn(M)`` must return True exactly for rotation matrices; tried on rotations, a mirror, a shear, ..."""
     what = "your is_rotation function"
     if not_answered(fn):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     if not callable(fn):
         return Feedback(False, f"expected a function (pass is_rotation itself, without calling it), got {type(fn).__name__}.")
     for name, M, expected, why in _rotation_cases():
@@ -108,7 +108,7 @@ def check_is_rotation(fn) -> Feedback:
         except Exception as exc:  # the student's code: report, do not crash the notebook
             return Feedback(False, f"your function raised {type(exc).__name__}: {exc} for {name}.")
         if not_answered(got):
-            return _placeholder_feedback("the body of is_rotation (return True or False)")
+            return ask_for("the body of is_rotation (return True or False)")
         if bool(got) != expected:
             verdict = "a rotation" if got else "not a rotation"
             extra = "" if got else (" In floating point M^T M equals I only up to round-off: compare with a "
@@ -222,7 +222,7 @@ def check_quarter_matrix(answer) -> Feedback:
     what = "M(1/4) for R_x(+90°) → R_x(−90°)"
     key = "quarter_matrix"
     if not_answered(answer):
-        return _placeholder_feedback(f"{what}, a 3x3 array")
+        return ask_for(f"{what}, a 3x3 array")
     try:
         from ._core import to_array
         a = to_array(answer)
@@ -233,7 +233,7 @@ def check_quarter_matrix(answer) -> Feedback:
     a, bad = parse_numbers(answer, (3, 3), what)
     if bad is not None:
         return bad
-    if _close(a, solution_quarter_matrix(), 1e-6):
+    if close(a, solution_quarter_matrix(), 1e-6):
         return right(f"{what} matches: the x column stays put, the other two are squeezed to half their length "
                      "and turned by 90°; det = 1/4, as for the y pair.", key=key)
     messages = [
@@ -245,7 +245,7 @@ def check_quarter_matrix(answer) -> Feedback:
         (0.75 * _R0 + 0.25 * _R1, "that is the slide's y-axis pair; this one is about x: start from R_x(+90°)."),
     ]
     for M, msg in messages:
-        if _close(a, M, 1e-6):
+        if close(a, M, 1e-6):
             return wrong(msg, key=key)
     return check_array(a, solution_quarter_matrix(), what, key=key,
                        hint=_hints("write R_x(+90°) and R_x(−90°) out (cos 90° = 0, sin 90° = 1), then mix them entry "
@@ -278,7 +278,7 @@ def check_det_half_general(answer) -> Feedback:
     what = "det M(1/2) for the general pair"
     key = "det_half_general"
     if not_answered(answer):
-        return _placeholder_feedback(f"{what}, one number")
+        return ask_for(f"{what}, one number")
     try:
         a = _scalar(answer)
     except (TypeError, ValueError):
@@ -404,7 +404,7 @@ def check_gram_schmidt(fn) -> Feedback:
 def gram_schmidt_to_use(fn):
     """Your ``gram_schmidt`` once it passes the lab (quietly tested), the reference until then."""
     fb = check_gram_schmidt(fn)
-    _ATTEMPTS.pop("gram_schmidt", None)
+    forget_attempts("gram_schmidt")
     if fb.ok:
         print("using YOUR gram_schmidt (it passes the lab)")
         return fn
@@ -426,7 +426,7 @@ def check_travelled_third(answer) -> Feedback:
     what = "the angle turned at t = 1/3 (degrees)"
     key = "travelled_third"
     if not_answered(answer):
-        return _placeholder_feedback(f"{what}, one number")
+        return ask_for(f"{what}, one number")
     try:
         a = _scalar(answer)
     except (TypeError, ValueError):

@@ -28,7 +28,7 @@ import numpy as np
 
 from ..euler import EULER_SEQUENCES, GimbalLockWarning, euler_singular_values, euler_to_matrix, matrix_to_euler
 from ..matrix import rot_x, rot_y, rot_z
-from ._core import (check_function, Feedback, not_answered, parse_scalar, _placeholder_feedback,
+from ._core import (check_function, Feedback, not_answered, parse_scalar, ask_for,
     predict, refuse_lab_answer, right, solution_of, to_array, wrong)
 
 __all__ = [
@@ -114,7 +114,7 @@ def check_moving_equivalent(answer) -> Feedback:
     """``answer = (seq, angles_deg)``: moving axes (UPPERCASE) giving the same matrix as fixed 'zxy' (10, 20, 30)."""
     key = "moving_equivalent"
     if not_answered(answer):
-        return _placeholder_feedback('a pair ("ABC", [a, b, c]): a moving-axis sequence and its angles in degrees')
+        return ask_for('a pair ("ABC", [a, b, c]): a moving-axis sequence and its angles in degrees')
     parsed = _parse_seq_angles(answer)
     if isinstance(parsed, Feedback):
         return parsed
@@ -153,7 +153,7 @@ def check_lost_dof(answer) -> Feedback:
     """``answer`` = angles (deg) for "ZYX", different from (30, 90, 10) but giving the same matrix."""
     key = "lost_dof"
     if not_answered(answer):
-        return _placeholder_feedback("three angles [alpha, beta, gamma] in degrees for the sequence 'ZYX'")
+        return ask_for("three angles [alpha, beta, gamma] in degrees for the sequence 'ZYX'")
     a = _angles_deg(answer)
     if a is None:
         return Feedback(False, f"expected three finite angles [alpha, beta, gamma] in degrees, got "
@@ -365,7 +365,7 @@ def check_lock_angles(answer) -> Feedback:
     key = "lock_angles"
     what = "a dict {order: [middle angles in degrees]} for the 12 orders"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     if not isinstance(answer, dict):
         return Feedback(False, f"expected {what}, got {type(answer).__name__}.")
     given, raw = {}, {}

@@ -21,7 +21,7 @@ from ..axis_angle import axis_angle_to_matrix, axis_angle_to_quat, quat_to_axis_
 from ..interpolation import axis_angle_interp, slerp
 from ..quaternion import quat_multiply
 from ._core import (check_choice, check_function, Feedback, not_answered, parse_scalar,
-    _placeholder_feedback, predict, random_axis_angles, refuse_lab_answer, right, solution_of,
+    ask_for, predict, random_axis_angles, refuse_lab_answer, right, solution_of,
     to_array, wrong)
 
 __all__ = [
@@ -114,7 +114,7 @@ def check_composition(answer) -> Feedback:
     """``answer = (axis, angle_deg)`` of: first 90 deg about z, then 90 deg about x."""
     key = "nb05.composition"
     if not_answered(answer):
-        return _placeholder_feedback("a pair (axis, angle_in_degrees) for the combined rotation")
+        return ask_for("a pair (axis, angle_in_degrees) for the combined rotation")
     if isinstance(answer, dict) and {"axis", "angle_deg"} <= set(answer):
         answer = (answer["axis"], answer["angle_deg"])
     parsed = _parse_axis_angle(answer)
@@ -347,7 +347,7 @@ def check_antiparallel(answer) -> Feedback:
     """``answer`` = the angle (deg) about +z that is the same rotation as 60 deg about -z."""
     key = "nb05.antiparallel"
     if not_answered(answer):
-        return _placeholder_feedback("an angle in degrees about the axis +z")
+        return ask_for("an angle in degrees about the axis +z")
     try:
         t = _angle(answer)
     except (TypeError, ValueError):

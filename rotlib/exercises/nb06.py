@@ -22,7 +22,7 @@ import numpy as np
 
 from ..axis_angle import axis_angle_to_quat
 from ..quaternion import quat_conjugate, quat_inverse, quat_multiply, quat_to_matrix
-from ._core import (Feedback, _placeholder_feedback, check_array, check_function, check_rotation, not_answered,
+from ._core import (Feedback, ask_for, check_array, check_function, check_rotation, not_answered,
                     parse_numbers, predict, random_quaternions, right, solution_of, to_array, wrong)
 
 __all__ = [
@@ -167,7 +167,7 @@ def check_inverse_of_product(answer) -> Feedback:
     """``answer`` = (Q_A Q_B)^-1, the quaternion with (Q_A Q_B) (Q_A Q_B)^-1 = [1, 0, 0, 0]."""
     key = "nb06.inverse_of_product"
     if not_answered(answer):
-        return _placeholder_feedback("the inverse of Q_A Q_B as [w, x, y, z]")
+        return ask_for("the inverse of Q_A Q_B as [w, x, y, z]")
     a = _as_quat(answer, "(Q_A Q_B)^-1")
     if isinstance(a, Feedback):
         return a
@@ -209,7 +209,7 @@ def check_composition(answer) -> Feedback:
     """``answer`` = one quaternion for: first Q_FIRST (90 deg about y), then Q_SECOND (180 deg about z)."""
     key = "nb06.composition"
     if not_answered(answer):
-        return _placeholder_feedback("one quaternion for 'first Q_FIRST, then Q_SECOND'")
+        return ask_for("one quaternion for 'first Q_FIRST, then Q_SECOND'")
     a = _as_quat(answer, "the combined rotation")
     if isinstance(a, Feedback):
         return a
@@ -321,7 +321,7 @@ def check_sum_norm(answer) -> Feedback:
     """``answer`` = |q1 + q2| for q1 = the identity, q2 = 90 deg about z (both unit quaternions)."""
     key = "nb06.sum_norm"
     if not_answered(answer):
-        return _placeholder_feedback("the length |q1 + q2| (one number)")
+        return ask_for("the length |q1 + q2| (one number)")
     expected = solution_sum_norm()
     hints = ["|q1 + q2|^2 = |q1|^2 + 2 q1 . q2 + |q2|^2: what is the dot product of the two quaternions?",
              "q1 . q2 = cos of the angle between them on the 4D sphere, which is half the rotation angle between them."]
@@ -357,7 +357,7 @@ def check_half_w(answer) -> Feedback:
     key = "nb06.half_w"
     what = "[w of q q_p, w of q_p q^-1]"
     if not_answered(answer):
-        return _placeholder_feedback(what + " (two numbers)")
+        return ask_for(what + " (two numbers)")
     a, bad = parse_numbers(answer, 2, what, " [w_left, w_right]")
     if bad is not None:
         return bad

@@ -27,7 +27,7 @@ import numpy as np
 from ..axis_angle import axis_angle_to_quat
 from ..interpolation import nlerp, quat_lerp, slerp
 from ..quaternion import quat_multiply
-from ._core import (Feedback, _placeholder_feedback, check_array, check_choice, check_function, check_rotation,
+from ._core import (Feedback, ask_for, check_array, check_choice, check_function, check_rotation,
                     not_answered, parse_numbers, predict, random_quaternions, right, solution_of, to_array, wrong)
 
 __all__ = [
@@ -111,7 +111,7 @@ def check_nlerp_time(answer) -> Feedback:
     what = "the t at which nlerp(Q0, Q1, t) = slerp(Q0, Q1, 1/4)"
     key = "nb07-nlerp-time"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     try:
         frac = re.fullmatch(r"\s*([-+]?\d*\.?\d+)\s*/\s*(\d*\.?\d+)\s*", answer) if isinstance(answer, str) else None
         a = np.array(float(frac.group(1)) / float(frac.group(2))) if frac else to_array(answer)
@@ -159,7 +159,7 @@ def check_slerp_quarter(answer) -> Feedback:
     what = "slerp(Q0, Q_NEG, 1/4), the short way, as [w, x, y, z]"
     key = "nb07-slerp-quarter"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     a, bad = parse_numbers(answer, 4, what)
     if bad is not None:
         return bad
@@ -311,7 +311,7 @@ def check_slerp(fn) -> Feedback:
     what = "your slerp(q0, q1, t)"
     key = "nb07-slerp-lab"
     if not_answered(fn):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     edges, regular = slerp_inputs(split=True)
     options = dict(
         wrong_impls=_SLERP_MISTAKES,
@@ -350,7 +350,7 @@ def check_ribbon_end(answer) -> Feedback:
     what = "the body end's lifted quaternion [w, x, y, z]"
     key = "nb07-ribbon-end"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     a, bad = parse_numbers(answer, 4, what)
     if bad is not None:
         return bad
@@ -391,7 +391,7 @@ def check_unproject(answer) -> Feedback:
     what = "the unit quaternion projected to S3_POINT"
     key = "nb07-unproject"
     if not_answered(answer):
-        return _placeholder_feedback(what + " as [w, x, y, z]")
+        return ask_for(what + " as [w, x, y, z]")
     a, bad = parse_numbers(answer, 4, what)
     if bad is not None:
         return bad

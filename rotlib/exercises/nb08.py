@@ -22,7 +22,7 @@ from ..axis_angle import axis_angle_to_quat
 from ..constraints import cone_angle, swing_twist, twist_angle, within_cone, within_twist
 from ..quaternion import quat_conjugate, quat_multiply
 from ._core import (check_array, check_choice, check_function, Feedback, not_answered, parse_number,
-    _placeholder_feedback, predict, random_quaternions, refuse_lab_answer, right, solution_of,
+    ask_for, predict, random_quaternions, refuse_lab_answer, right, solution_of,
     to_array, wrong)
 
 __all__ = [
@@ -77,7 +77,7 @@ def check_swing_angle(answer) -> Feedback:
     what = "the swing angle θ of Q_EX about BONE_EX in radians"
     key = "nb08-swing-angle"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     a, bad = _scalar(answer, what)
     if bad is not None:
         return bad
@@ -118,7 +118,7 @@ def check_twist_angle(answer) -> Feedback:
     what = "the twist angle ψ of Q_EX about BONE_EX in radians"
     key = "nb08-twist-angle"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     a, bad = _scalar(answer, what)
     if bad is not None:
         return bad

@@ -17,7 +17,7 @@ import re
 import numpy as np
 
 from ..expmap import expmap_to_matrix, expmap_to_quat
-from ._core import (Feedback, _placeholder_feedback, check_array, check_function, function_source, not_answered,
+from ._core import (Feedback, ask_for, check_array, check_function, function_source, not_answered,
                     parse_numbers, predict, right, solution_of, to_array, wrong)
 
 __all__ = [
@@ -160,7 +160,7 @@ def check_log_vector(answer) -> Feedback:
     what = "the rotation vector of Q, with |v| <= π"
     key = "nb09-log"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     a, bad = parse_numbers(answer, 3, what)
     if bad is not None:
         return bad
@@ -207,7 +207,7 @@ def check_outer_representative(answer) -> Feedback:
     what = "the equivalent of V_LONG with 2π < |v| <= 3π"
     key = "nb09-outer"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     a, bad = parse_numbers(answer, 3, what)
     if bad is not None:
         return bad
@@ -250,7 +250,7 @@ def check_safe_radius(answer) -> Feedback:
     what = "the largest |v| (radians) with cross singular values >= 1/2"
     key = "nb09-safe"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     try:
         a = float(to_array(answer).reshape(()))
     except (TypeError, ValueError):

@@ -21,7 +21,7 @@ import re
 import numpy as np
 
 from ..matrix import rot_x, rot_y, rot_z
-from ._core import (check_choice, Feedback, normalize_choice, not_answered, _placeholder_feedback,
+from ._core import (check_choice, Feedback, normalize_choice, not_answered, ask_for,
     predict, refuse_lab_answer, right, solution_of, to_array, wrong)
 
 __all__ = [
@@ -192,7 +192,7 @@ def check_gram_schmidt_lab(fn) -> Feedback:
         except Exception as exc:  # the student's code: report it, do not crash the notebook
             return wrong(f"{what} raised {type(exc).__name__}: {exc} for {where}.", hints, key=key)
         if not_answered(got):
-            return _placeholder_feedback(f"the body of {what} (it must return a 3 x 3 matrix)")
+            return ask_for(f"the body of {what} (it must return a 3 x 3 matrix)")
         try:
             R = to_array(got)
         except (TypeError, ValueError):
@@ -257,7 +257,7 @@ def check_singular_representations(answer) -> Feedback:
     what = "a set of names from REPRESENTATIONS"
     key = "nb10-singular"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     names = _names(answer)
     if names is None:
         return Feedback(False, f"expected {what}, e.g. {{'matrix', 'quaternion'}}, got {answer!r}.")
@@ -303,7 +303,7 @@ def check_interpolation_schemes(answer) -> Feedback:
     """A dict {representation: letter from SCHEMES} for every name in REPRESENTATIONS."""
     what = "a dict {representation: letter from SCHEMES}"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     if not isinstance(answer, dict):
         return Feedback(False, f"expected {what}, got {type(answer).__name__}.")
     got = {representation_name(k): str(v).strip().upper() for k, v in answer.items()}
@@ -369,7 +369,7 @@ def check_best_for(answer) -> Feedback:
     what = "a dict {job: representation} for every job in JOBS"
     key = "nb10-best-for"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     if not isinstance(answer, dict):
         return Feedback(False, f"expected {what}, got {type(answer).__name__}.")
     got = {str(k).strip().lower(): representation_name(v) for k, v in answer.items()}

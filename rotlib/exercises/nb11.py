@@ -26,7 +26,7 @@ from ..bvh import fit_cone_twist, read_bvh
 from ..euler import GimbalLockWarning, euler_to_quat, quat_to_euler
 from ..quaternion import quat_multiply
 from ._core import (check_choice, check_function, Feedback, not_answered, parse_number,
-    _placeholder_feedback, predict, right, solution_of, wrong)
+    ask_for, predict, right, solution_of, wrong)
 
 __all__ = [
     "CLIP_PATH", "use_clip", "clip",
@@ -196,7 +196,7 @@ def check_knee_lock_in_xzy(answer) -> Feedback:
     what = "the RightKnee's smallest distance to gimbal lock in XZY, in degrees"
     key = "nb11-knee-xzy"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     a, bad = _scalar(answer, what)
     if bad is not None:
         return bad
@@ -283,7 +283,7 @@ def check_right_shoulder_cone(answer) -> Feedback:
     what = "the right shoulder's cone half-angle in degrees"
     key = "nb11-right-cone"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     a, bad = _scalar(answer, what)
     if bad is not None:
         return bad
@@ -318,7 +318,7 @@ def check_numbers_per_frame(answer) -> Feedback:
     what = "the count of numbers per frame"
     key = "nb11-storage"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     a, bad = _scalar(answer, what)
     if bad is not None:
         return bad

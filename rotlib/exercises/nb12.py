@@ -31,7 +31,7 @@ import numpy as np
 from ..axis_angle import axis_angle_to_matrix, axis_angle_to_quat
 from ..euler import euler_to_matrix
 from ..quaternion import quat_conjugate, quat_multiply, quat_to_matrix
-from ._core import (Feedback, _placeholder_feedback, check_array, check_function, not_answered, parse_numbers,
+from ._core import (Feedback, ask_for, check_array, check_function, not_answered, parse_numbers,
                     predict, random_quaternions, right, solution_of, to_array, wrong)
 
 __all__ = [
@@ -197,7 +197,7 @@ def check_jpl_product(answer) -> Feedback:
     what = "P_JPL ⊗ Q_JPL (JPL), as [x, y, z, w]"
     key = "nb12-jpl-product"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     a, bad = parse_numbers(answer, 4, what)
     if bad is not None:
         return bad
@@ -247,7 +247,7 @@ def check_passive_coords(answer) -> Feedback:
     what = "the coordinates of P_WORLD in the body's frame"
     key = "nb12-passive"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     a, bad = parse_numbers(answer, 3, what)
     if bad is not None:
         return bad
@@ -284,7 +284,7 @@ def check_row_vector_matrix(answer) -> Feedback:
     what = "the column-vector matrix of 'A_ROW, then B_ROW'"
     key = "nb12-row-vector"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     a, bad = parse_numbers(answer, (3, 3), what)
     if bad is not None:
         return bad
@@ -341,7 +341,7 @@ def check_unity_euler(answer) -> Feedback:
     what = "a rotlib Euler sequence and its angles in degrees, as (seq, [a, b, c])"
     key = "nb12-unity-euler"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     parsed = _parse_seq_angles(answer)
     if parsed is None:
         return Feedback(False, f"expected {what}: a sequence like 'xyz' (fixed axes) or 'XYZ' (moving axes) and "
@@ -431,7 +431,7 @@ def check_jpl_to_gltf(fn) -> Feedback:
     what = "your jpl_to_gltf(q_jpl)"
     key = "nb12-jpl-gltf-lab"
     if not_answered(fn):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     return check_function(
         fn, solution_jpl_to_gltf, [(q,) for q in jpl_to_gltf_inputs()], what, wrong_impls=_GLTF_MISTAKES,
         forbidden=[(r"\bnb12\s*\.\s*solution", "write the conversion yourself, not with the solution.")],

@@ -17,7 +17,7 @@ import numpy as np
 
 from ..axis_angle import axis_angle_to_quat
 from ..quaternion import quat_multiply, quat_rotate
-from ._core import (Feedback, _placeholder_feedback, check_array, check_function, not_answered,
+from ._core import (Feedback, ask_for, check_array, check_function, not_answered,
                     parse_numbers, predict, random_quaternions, right, solution_of, to_array, wrong)
 
 __all__ = [
@@ -51,7 +51,7 @@ def check_world_omega(answer) -> Feedback:
     what = "the world-frame angular velocity (rad/s)"
     key = "nb13-world-omega"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     a, bad = parse_numbers(answer, 3, what)
     if bad is not None:
         return bad
@@ -90,7 +90,7 @@ def check_euler_norm(answer) -> Feedback:
     what = f"|q| after {N_STEPS} Euler steps"
     key = "nb13-euler-norm"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     try:
         a = to_array(answer)
     except (TypeError, ValueError):
@@ -147,7 +147,7 @@ def check_stable_axes(answer) -> Feedback:
     what = "the body axes about which a spin is stable"
     key = "nb13-stable-axes"
     if not_answered(answer):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     given = _axes_of(answer)
     if given is None:
         return Feedback(False, f"expected {what} as axis letters, e.g. {{\"x\"}} or \"y and z\"; got "
@@ -244,7 +244,7 @@ def check_exp_step(fn) -> Feedback:
     what = "your exp_step(q, omega, dt, frame)"
     key = "nb13-exp-step-lab"
     if not_answered(fn):
-        return _placeholder_feedback(what)
+        return ask_for(what)
     inputs = exp_step_inputs()
     with np.errstate(all="ignore"):
         fb = check_function(
