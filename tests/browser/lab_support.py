@@ -66,7 +66,7 @@ def _write(path: Path, obj) -> None:
 #: A jupyter_server config that turns Nagle's algorithm off on the kernel websockets. Stock
 #: jupyter_server leaves it on, and with the browser's delayed ACKs each small message that follows
 #: another (a widget update after a status message) can wait ~40 ms on loopback: measured by
-#: benchmarks/bench_slider_latency.py --stock-server (see README, "Slider latency").
+#: benchmarks/bench_slider_latency.py --stock-server (see benchmarks/RESULTS.md, "Slider latency in JupyterLab").
 NODELAY_CONFIG = """\
 from jupyter_server.services.kernels import websocket as _ws
 
