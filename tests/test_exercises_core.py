@@ -7,6 +7,7 @@ mistakes.
 """
 
 import importlib
+import itertools
 
 import numpy as np
 import pytest
@@ -199,8 +200,12 @@ def test_parse_number_reads_fractions_and_names_what_it_expected():
 
 # --- exercises as data: Exercise, Mistake, Lab, solutions ------------------------------------------
 
+_KEYS = itertools.count()
+
+
 def _exercise(**kw):
-    spec = dict(key="core-test-exercise", what="the angle", solution=lambda: 1.5, right="yes, 1.5 rad.",
+    """An exercise with hints counted apart from every other test's."""
+    spec = dict(key=f"core-test-{next(_KEYS)}", what="the angle", solution=lambda: 1.5, right="yes, 1.5 rad.",
                 hints=["first hint", "second hint"])
     spec.update(kw)
     return core.Exercise(**spec)
@@ -235,7 +240,7 @@ def test_exercise_mistake_hints_replace_the_exercises_and_an_empty_tuple_gives_n
 
 
 def test_exercise_hints_strengthen_on_repetition_and_reset_when_right():
-    ex = _exercise(key="core-test-repetition")
+    ex = _exercise()
     messages = [ex.check(0.1).message for _ in range(3)]
     assert "first hint" in messages[0] and "second hint" in messages[1] and "second hint" in messages[2]
     assert ex.check(1.5)
@@ -252,7 +257,7 @@ def test_exercise_fallback_diagnoses_an_unknown_wrong_answer_without_the_answer(
 
 def test_exercise_with_up_to_sign_comparison_accepts_minus_q():
     q = rl.matrix_to_quat(R)
-    ex = core.Exercise("core-test-q", "q", lambda: q, "yes.", compare=core.close_up_to_sign,
+    ex = core.Exercise("q", lambda: q, "yes.", compare=core.close_up_to_sign,
                        fallback=core.diagnosed_rotation)
     assert ex.check(-q) and ex.check(list(q))
     assert_no_leak(ex.check(q[[0, 2, 1, 3]]), q)
@@ -268,7 +273,7 @@ def test_exercise_right_message_may_quote_the_answer():
 
 
 def test_lab_runs_its_typical_wrong_implementations_and_refuses_shortcuts():
-    lab = core.Lab("core-test-lab", "double(x)", _double, lambda: [(1.0,), (2.0,)],
+    lab = core.Lab("double(x)", _double, lambda: [(1.0,), (2.0,)],
                    mistakes=[(lambda x: x * x, "you squared it")], forbidden=[(r"\*\*", "no powers")],
                    hints="add x to itself")
     assert lab.check(lambda x: x + x)
@@ -280,6 +285,22 @@ def test_lab_runs_its_typical_wrong_implementations_and_refuses_shortcuts():
 
     assert lab.check(power).message == "no powers"
     assert "placeholder" in lab.check(...).message
+
+
+def test_exercise_decorator_keeps_the_checkers_name_and_docstring_and_counts_hints_per_checker():
+    @core.exercise("the angle", lambda: 1.5, "yes.", hints=["first hint", "second hint"])
+    def check_angle(answer):
+        """The angle, in radians."""
+
+    assert check_angle.__name__ == "check_angle" and check_angle.__doc__ == "The angle, in radians."
+    assert check_angle.__module__ == __name__ and check_angle.spec.key.endswith(".check_angle")
+    assert check_angle(1.5) and "first hint" in check_angle(0.0).message and "second" in check_angle(0.0).message
+
+    @core.lab("double(x)", _double, [(1.0,)])
+    def check_double(fn):
+        """Lab: double."""
+
+    assert check_double(lambda x: x + x) and not check_double(lambda x: x)
 
 
 def test_solutions_lists_the_modules_solutions_and_shows_one_on_request():

@@ -21,6 +21,7 @@ their ``check`` walks the rules above, once for all of them.
 
 from __future__ import annotations
 
+import functools
 import html
 import inspect
 import re
@@ -549,8 +550,6 @@ class Exercise:
 
     Parameters
     ----------
-    key : str
-        Names the exercise for the hint count (repeated wrong answers get stronger hints).
     what : str
         The answer in words, as messages name it ("M(1/4) for R_x(+90°) → R_x(−90°)").
     solution : callable
@@ -560,8 +559,10 @@ class Exercise:
     parse : callable, optional
         ``parse(answer, what) -> (value, None)`` or ``(None, Feedback)``; by default one number or
         an array of the solution's shape (:func:`as_number`, :func:`as_numbers`).
-    mistakes : sequence of Mistake, optional
-        The known wrong answers, tried in order; the first that fits gives its diagnosis.
+    mistakes : sequence of Mistake, or callable, optional
+        The known wrong answers, tried in order; the first that fits gives its diagnosis. A
+        callable returning them is called on each check (for mistakes computed from data that is
+        loaded lazily).
     hints : str or sequence of str, optional
         The hints after a diagnosis, stronger on each repetition.
     atol : float, optional
@@ -577,12 +578,15 @@ class Exercise:
         mistake: :func:`diagnosed` by default, or :func:`diagnosed_rotation`, :func:`sized`.
     ask : str, optional
         What the placeholder message asks for (default ``what``).
+    key : str, optional
+        Names the exercise for the hint count (default ``what``); :func:`exercise` names it after
+        its checker.
     """
 
-    def __init__(self, key, what, solution, right, parse=None, mistakes=(), hints=(), atol=1e-6,
-                 compare=close, accept=None, fallback=diagnosed, ask=None):
-        self.key, self.what, self.solution, self.right = key, what, solution, right
-        self.parse, self.mistakes, self.hints, self.atol = parse, tuple(mistakes), hints, atol
+    def __init__(self, what, solution, right, parse=None, mistakes=(), hints=(), atol=1e-6,
+                 compare=close, accept=None, fallback=diagnosed, ask=None, key=None):
+        self.key, self.what, self.solution, self.right = key or what, what, solution, right
+        self.parse, self.mistakes, self.hints, self.atol = parse, mistakes, hints, atol
         self.compare, self.accept, self.fallback, self.ask = compare, accept, fallback, ask
 
     def _parsed(self, answer, expected):
@@ -607,7 +611,7 @@ class Exercise:
             return bad
         if self.is_right(value, expected):
             return right(_text(self.right, value), key=self.key)
-        for mistake in self.mistakes:
+        for mistake in self.mistakes() if callable(self.mistakes) else self.mistakes:
             if mistake.fits(value, self.compare, self.atol):
                 hints = self.hints if mistake.hints is None else mistake.hints
                 return wrong(_text(mistake.message, value), hints, key=self.key)
@@ -619,8 +623,6 @@ class Lab:
 
     Parameters
     ----------
-    key : str
-        Names the lab for the hint count.
     what : str
         The function in words, as messages name it ("hamilton(q1, q2)").
     reference : callable
@@ -637,11 +639,13 @@ class Lab:
         The tolerance of the comparisons.
     up_to_sign : bool, optional
         Whether ``-output`` counts as the output (quaternions).
+    key : str, optional
+        Names the lab for the hint count (default ``what``); :func:`lab` names it after its checker.
     """
 
-    def __init__(self, key, what, reference, inputs, mistakes=(), forbidden=(), hints=(), atol=1e-6,
-                 up_to_sign=False):
-        self.key, self.what, self.reference, self.inputs = key, what, reference, inputs
+    def __init__(self, what, reference, inputs, mistakes=(), forbidden=(), hints=(), atol=1e-6,
+                 up_to_sign=False, key=None):
+        self.key, self.what, self.reference, self.inputs = key or what, what, reference, inputs
         self.mistakes, self.forbidden, self.hints = list(mistakes), list(forbidden), hints
         self.atol, self.up_to_sign = atol, up_to_sign
 
@@ -651,6 +655,56 @@ class Lab:
         return check_function(fn, self.reference, inputs, self.what, wrong_impls=self.mistakes,
                               forbidden=self.forbidden, hint=self.hints, atol=self.atol,
                               up_to_sign=self.up_to_sign, key=self.key)
+
+
+def _checker(spec, stub):
+    """The checker a module calls: ``stub``'s name, signature and docstring, ``spec.check``'s work."""
+    spec.key = f"{stub.__module__}.{stub.__name__}"
+
+    @functools.wraps(stub)
+    def check(answer) -> Feedback:
+        return spec.check(answer)
+
+    check.spec = spec
+    return check
+
+
+def exercise(what, solution, right, **spec):
+    """Declare an :class:`Exercise` on the stub of its checker.
+
+    Parameters
+    ----------
+    what, solution, right
+        As for :class:`Exercise`.
+    **spec
+        The other parameters of :class:`Exercise` (``mistakes``, ``hints``, ``parse``, ...).
+
+    Returns
+    -------
+    callable
+        A decorator for ``def check_<name>(answer): "docstring"``: the stub keeps its name and
+        docstring (what the notebook shows) and becomes the exercise's checker; its ``spec`` is
+        the :class:`Exercise`.
+    """
+    return lambda stub: _checker(Exercise(what, solution, right, **spec), stub)
+
+
+def lab(what, reference, inputs, **spec):
+    """Declare a :class:`Lab` on the stub of its checker, like :func:`exercise`.
+
+    Parameters
+    ----------
+    what, reference, inputs
+        As for :class:`Lab`.
+    **spec
+        The other parameters of :class:`Lab` (``mistakes``, ``forbidden``, ``hints``, ...).
+
+    Returns
+    -------
+    callable
+        A decorator for ``def check_<name>(fn): "docstring"``.
+    """
+    return lambda stub: _checker(Lab(what, reference, inputs, **spec), stub)
 
 
 def solutions(module_globals):

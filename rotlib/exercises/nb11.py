@@ -25,8 +25,7 @@ from ..axis_angle import axis_angle_to_quat
 from ..bvh import fit_cone_twist, read_bvh
 from ..euler import GimbalLockWarning, euler_to_quat, quat_to_euler
 from ..quaternion import quat_multiply
-from ._core import (check_choice, check_function, Feedback, not_answered, parse_number,
-    ask_for, predict, right, solution_of, wrong)
+from ._core import Feedback, Mistake, check_choice, exercise, lab, predict, sized, solutions
 
 __all__ = [
     "CLIP_PATH", "use_clip", "clip",
@@ -59,13 +58,7 @@ def clip():
     return _CLIP["motion"]
 
 
-def solution(name=None):
-    """The reference solution of one exercise, shown only when you ask: solution("channels_to_quat")."""
-    return solution_of(globals(), name)
-
-
-def _scalar(answer, what):
-    return parse_number(answer, what)
+solution = solutions(globals())
 
 
 # --- the lab: channels to a quaternion -----------------------------------------------------------
@@ -148,28 +141,28 @@ def channels_to_quat_inputs(n=36, seed=11):
     return out
 
 
+@lab(
+    "channels_to_quat", solution_channels_to_quat, channels_to_quat_inputs,
+    mistakes=[
+        (_fixed_axes, "that composes the rotations about the fixed (parent's) axes, q3 q2 q1. BVH turns about "
+                      "the moving axes in the order listed: R = R_c1 R_c2 R_c3, so each new turn multiplies on "
+                      "the right."),
+        (_degrees_as_radians, "the file's angles are degrees; axis_angle_to_quat wants radians (np.radians)."),
+        (_first_three, "that reads the first numbers of the frame as the angles, but a 6-channel joint lists its "
+                       "positions first: pair each value with its own channel name."),
+        (_always_zxy, "that assumes every joint is Zrotation Xrotation Yrotation, as in this clip; read the order "
+                      "from the channel names."),
+        (_full_angle, "a turn by θ is [cos(θ/2), sin(θ/2) axis]: the half angle."),
+    ],
+    forbidden=[(r"euler_to_(quat|matrix)", "write the step yourself: no rl.euler_to_quat / euler_to_matrix "
+                                           "(rl.axis_angle_to_quat and rl.quat_multiply are fine)."),
+               (r"read_bvh|channels_to_quaternions|from_euler|local_quaternions",
+                "write the step yourself from the channel names and values, without a BVH reader.")],
+    hints=["Start from q = [1, 0, 0, 0]; for each rotation channel in order, multiply by the turn about its axis.",
+           "q = q ⊗ axis_angle_to_quat(axis, np.radians(value)) for each rotation channel; skip position channels."],
+    up_to_sign=True)
 def check_channels_to_quat(fn) -> Feedback:
     """The lab: ``fn(channels, values)`` -> the joint's local quaternion [w, x, y, z] for one frame."""
-    return check_function(
-        fn, solution_channels_to_quat, [(c, v) for c, v in channels_to_quat_inputs()], "channels_to_quat",
-        wrong_impls=[
-            (_fixed_axes, "that composes the rotations about the fixed (parent's) axes, q3 q2 q1. BVH turns about "
-                          "the moving axes in the order listed: R = R_c1 R_c2 R_c3, so each new turn multiplies on "
-                          "the right."),
-            (_degrees_as_radians, "the file's angles are degrees; axis_angle_to_quat wants radians (np.radians)."),
-            (_first_three, "that reads the first numbers of the frame as the angles, but a 6-channel joint lists its "
-                           "positions first: pair each value with its own channel name."),
-            (_always_zxy, "that assumes every joint is Zrotation Xrotation Yrotation, as in this clip; read the order "
-                          "from the channel names."),
-            (_full_angle, "a turn by θ is [cos(θ/2), sin(θ/2) axis]: the half angle."),
-        ],
-        forbidden=[(r"euler_to_(quat|matrix)", "write the step yourself: no rl.euler_to_quat / euler_to_matrix "
-                                               "(rl.axis_angle_to_quat and rl.quat_multiply are fine)."),
-                   (r"read_bvh|channels_to_quaternions|from_euler|local_quaternions",
-                    "write the step yourself from the channel names and values, without a BVH reader.")],
-        hint=["Start from q = [1, 0, 0, 0]; for each rotation channel in order, multiply by the turn about its axis.",
-              "q = q ⊗ axis_angle_to_quat(axis, np.radians(value)) for each rotation channel; skip position channels."],
-        up_to_sign=True, key="nb11-channels-to-quat")
 
 
 # --- the knee in another channel order -------------------------------------------------------------
@@ -191,37 +184,29 @@ def _lock_min(joint, seq, m):
     return float(np.degrees(np.min(np.pi / 2 - np.abs(b))))
 
 
+def _knee_mistakes():
+    m, e = clip(), solution_knee_lock_in_xzy()
+    return [
+        Mistake(np.radians(e), "that looks like radians; the question asks for degrees (np.degrees).", (), atol=1e-3),
+        Mistake(_lock_min("RightKnee", "ZXY", m), "that is the distance in the file's own order, ZXY. Re-express the "
+                "knee's rotations (its local quaternions) in XZY first.",
+                ["rl.quat_to_euler(q, 'XZY') gives the new angles.", "The middle angle is column 1; lock is at ±90°."]),
+        Mistake(_lock_min("LeftKnee", "XZY", m), "that is the left knee; the question is about the RightKnee.", ()),
+        Mistake(_lock_min("RightKnee", "xzy", m), "lowercase 'xzy' is fixed axes; BVH channels turn about moving "
+                                                  "axes: 'XZY'.", ()),
+        Mistake(90.0 - e, "that is the largest |middle angle|; the distance to lock is 90° minus it.", ()),
+    ]
+
+
+@exercise(
+    "the RightKnee's smallest distance to gimbal lock in XZY, in degrees", solution_knee_lock_in_xzy,
+    "with the hinge's axis (x) first, the knee's big bend is the first angle and the middle angle stays small: the "
+    "same rotations, far from lock. Gimbal lock belongs to the order chosen, not to the motion.",
+    mistakes=_knee_mistakes, atol=0.05, fallback=sized,
+    hints=["Take m.local_quaternions[:, m.index('RightKnee')] and convert them with rl.quat_to_euler(q, 'XZY').",
+           "The distance is 90° - |middle angle|, smallest over all frames."])
 def check_knee_lock_in_xzy(answer) -> Feedback:
     """The RightKnee's rotations written as XZY Euler angles: their closest approach to gimbal lock, in degrees."""
-    what = "the RightKnee's smallest distance to gimbal lock in XZY, in degrees"
-    key = "nb11-knee-xzy"
-    if not_answered(answer):
-        return ask_for(what)
-    a, bad = _scalar(answer, what)
-    if bad is not None:
-        return bad
-    m = clip()
-    e = solution_knee_lock_in_xzy()
-    if abs(a - e) <= 0.05:
-        return right("with the hinge's axis (x) first, the knee's big bend is the first angle and the middle angle "
-                     "stays small: the same rotations, far from lock. Gimbal lock belongs to the order chosen, "
-                     "not to the motion.", key=key)
-    if abs(a - np.radians(e)) <= 1e-3:
-        return wrong("that looks like radians; the question asks for degrees (np.degrees).", key=key)
-    if abs(a - _lock_min("RightKnee", "ZXY", m)) <= 0.05:
-        return wrong("that is the distance in the file's own order, ZXY. Re-express the knee's rotations "
-                     "(its local quaternions) in XZY first.", ["rl.quat_to_euler(q, 'XZY') gives the new angles.",
-                                                               "The middle angle is column 1; lock is at ±90°."],
-                     key=key)
-    if abs(a - _lock_min("LeftKnee", "XZY", m)) <= 0.05:
-        return wrong("that is the left knee; the question is about the RightKnee.", key=key)
-    if abs(a - _lock_min("RightKnee", "xzy", m)) <= 0.05:
-        return wrong("lowercase 'xzy' is fixed axes; BVH channels turn about moving axes: 'XZY'.", key=key)
-    if abs(a - (90.0 - e)) <= 0.05:
-        return wrong("that is the largest |middle angle|; the distance to lock is 90° minus it.", key=key)
-    return wrong(f"{what}: that is {'too large' if a > e else 'too small'}.",
-                 ["Take m.local_quaternions[:, m.index('RightKnee')] and convert them with rl.quat_to_euler(q, 'XZY').",
-                  "The distance is 90° - |middle angle|, smallest over all frames."], key=key)
 
 
 # --- a sign flip ------------------------------------------------------------------------------------
@@ -278,31 +263,30 @@ def solution_right_shoulder_cone():
     return float(np.degrees(lim.max_swing))
 
 
+def _largest_rotation_deg(m, joint):
+    q = m.local_quaternions[:, m.index(joint)]
+    return float(np.degrees(np.max(2 * np.arccos(np.clip(np.abs(q[:, 0]), 0, 1)))))
+
+
+def _cone_mistakes():
+    m, e = clip(), solution_right_shoulder_cone()
+    return [
+        Mistake(np.radians(e), "that looks like radians; answer in degrees.", (), atol=1e-3),
+        Mistake(np.degrees(fit_cone_twist(m, "LeftShoulder").max_swing), "that is the left shoulder's cone, the one "
+                "fitted above; fit the RightShoulder.", ()),
+        Mistake(_largest_rotation_deg(m, "RightShoulder"), "that is the largest rotation angle of the joint, swing and "
+                "twist together; the cone limits the swing of the bone alone (rl.cone_angle about the bone axis).", ()),
+    ]
+
+
+@exercise(
+    "the right shoulder's cone half-angle in degrees", solution_right_shoulder_cone,
+    "the cone holds every frame of the right shoulder, and no smaller one does.",
+    mistakes=_cone_mistakes, atol=0.05, fallback=sized,
+    hints=["bvh.fit_cone_twist(motion, 'RightShoulder') fits it; .max_swing is in radians.",
+           "The bone axis is the direction to the RightElbow (bvh.bone_axis)."])
 def check_right_shoulder_cone(answer) -> Feedback:
     """The half-angle (degrees) of the tightest cone about its bone that holds the RightShoulder in every frame."""
-    what = "the right shoulder's cone half-angle in degrees"
-    key = "nb11-right-cone"
-    if not_answered(answer):
-        return ask_for(what)
-    a, bad = _scalar(answer, what)
-    if bad is not None:
-        return bad
-    e = solution_right_shoulder_cone()
-    m = clip()
-    if abs(a - e) <= 0.05:
-        return right("the cone holds every frame of the right shoulder, and no smaller one does.", key=key)
-    if abs(a - np.radians(e)) <= 1e-3:
-        return wrong("that looks like radians; answer in degrees.", key=key)
-    if abs(a - np.degrees(fit_cone_twist(m, "LeftShoulder").max_swing)) <= 0.05:
-        return wrong("that is the left shoulder's cone, the one fitted above; fit the RightShoulder.", key=key)
-    q = m.local_quaternions[:, m.index("RightShoulder")]
-    total = float(np.degrees(np.max(2 * np.arccos(np.clip(np.abs(q[:, 0]), 0, 1)))))
-    if abs(a - total) <= 0.05:
-        return wrong("that is the largest rotation angle of the joint, swing and twist together; the cone limits "
-                     "the swing of the bone alone (rl.cone_angle about the bone axis).", key=key)
-    return wrong(f"{what}: that is {'too large' if a > e else 'too small'}.",
-                 ["bvh.fit_cone_twist(motion, 'RightShoulder') fits it; .max_swing is in radians.",
-                  "The bone axis is the direction to the RightElbow (bvh.bone_axis)."], key=key)
 
 
 # --- storage ----------------------------------------------------------------------------------------------
@@ -313,26 +297,23 @@ def solution_numbers_per_frame():
     return 4 * rotating + 3                                                                 # + the root position
 
 
+def _storage_mistakes():
+    m, e = clip(), solution_numbers_per_frame()
+    end_sites = "End Sites do not rotate: they have no channels, so they store nothing."
+    return [
+        Mistake(e - 3, "the root also moves: its position channels are stored too.", ()),
+        Mistake(sum(len(c) for c in m.channels), "that is the file's count, with 3 Euler angles per joint; a "
+                                                 "quaternion takes 4.", ()),
+        Mistake(4 * m.n_joints + 3, end_sites, ()),
+        Mistake(4 * m.n_joints, end_sites, ()),
+    ]
+
+
+@exercise(
+    "the count of numbers per frame", solution_numbers_per_frame,
+    "4 per rotating joint and 3 for the root's position: a third more than the file's Euler channels, for no "
+    "singularities and no wraps.",
+    mistakes=_storage_mistakes, fallback=sized,
+    hints="count the joints that have rotation channels (not the End Sites), 4 numbers each, then the root.")
 def check_numbers_per_frame(answer) -> Feedback:
     """How many numbers per frame store this clip as unit quaternions (one per rotating joint) plus the root position?"""
-    what = "the count of numbers per frame"
-    key = "nb11-storage"
-    if not_answered(answer):
-        return ask_for(what)
-    a, bad = _scalar(answer, what)
-    if bad is not None:
-        return bad
-    e = solution_numbers_per_frame()
-    m = clip()
-    if a == e:
-        return right("4 per rotating joint and 3 for the root's position: a third more than the file's Euler "
-                     "channels, for no singularities and no wraps.", key=key)
-    if a == e - 3:
-        return wrong("the root also moves: its position channels are stored too.", key=key)
-    if a == sum(len(c) for c in m.channels):
-        return wrong("that is the file's count, with 3 Euler angles per joint; a quaternion takes 4.", key=key)
-    if a == 4 * m.n_joints + 3 or a == 4 * m.n_joints:
-        return wrong("End Sites do not rotate: they have no channels, so they store nothing.", key=key)
-    return wrong(f"{what}: that is {'too large' if a > e else 'too small'}.",
-                 "count the joints that have rotation channels (not the End Sites), 4 numbers each, then the root.",
-                 key=key)
