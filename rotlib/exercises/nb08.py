@@ -21,9 +21,8 @@ import numpy as np
 from ..axis_angle import axis_angle_to_quat
 from ..constraints import cone_angle, swing_twist, twist_angle, within_cone, within_twist
 from ..quaternion import quat_conjugate, quat_multiply
-from ._core import (check_array, check_choice, check_function, Feedback, not_answered, parse_number,
-    ask_for, predict, random_quaternions, refuse_lab_answer, right, solution_of,
-    to_array, wrong)
+from ._core import (Feedback, Mistake, as_number, check_choice, check_function, exercise, not_answered, predict,
+                    random_quaternions, refuse_lab_answer, solutions, to_array, wrong)
 
 __all__ = [
     "BONE", "BONE_EX", "Q_EX", "MAX_SWING", "TWIST_MIN", "TWIST_MAX",
@@ -46,21 +45,11 @@ MAX_SWING = np.radians(60.0)
 TWIST_MIN, TWIST_MAX = np.radians(-30.0), np.radians(30.0)
 
 
-def solution(name=None):
-    """The reference solution of one exercise, shown only when you ask: solution("swing_twist")."""
-    return solution_of(globals(), name)
+solution = solutions(globals())
 
 
 def _total_angle(q):
     return float(2.0 * np.arccos(min(abs(q[0]), 1.0)))
-
-
-def _scalar(answer, what):
-    return parse_number(answer, what, "radians")
-
-
-def _close(a, b, tol=1e-4):
-    return abs(a - b) <= tol
 
 
 # --- the cone formula for another bone ------------------------------------------------------
@@ -72,37 +61,31 @@ def solution_swing_angle():
     return float(np.arccos(1.0 - 2.0 * perp2))       # (1 - cos θ)/2 = |v_perp|²
 
 
+_SWING = float(cone_angle(Q_EX, BONE_EX))
+_W, _X, _Y, _Z = Q_EX
+
+
+@exercise(
+    "the swing angle θ of Q_EX about BONE_EX in radians", solution_swing_angle,
+    "the swing angle comes from the part of the vector perpendicular to the bone: (1 - cos θ)/2 = |v|² - (v·a)², "
+    "which is y² + z² only for a bone along x.",
+    parse=as_number("radians"), atol=1e-4,
+    hints=["Split the vector part v of Q_EX into its component along BONE_EX and the rest, v_perp.",
+           "(1 - cos θ)/2 = |v_perp|² = |v|² - (v·a)²: solve for θ."],
+    mistakes=[
+        Mistake(np.degrees(_SWING), "that is the right angle in degrees; rotlib and the formulas work in radians "
+                                    "(np.radians).", (), atol=1e-2),
+        Mistake(_total_angle(Q_EX), "that is the whole rotation angle 2 acos|w| of Q_EX, which includes the twist. "
+                                    "The cone angle comes from the vector part perpendicular to the bone alone.", (),
+                atol=1e-6),
+        Mistake(float(np.arccos(1.0 - 2.0 * (_Y * _Y + _Z * _Z))),
+                "that is the cone formula for a bone along x (y² + z² are the components perpendicular to x). This "
+                "bone is BONE_EX: use the components perpendicular to it.",
+                ["|v_perp|² = |v|² - (v·a)² with a = BONE_EX.", "θ = arccos(1 - 2(|v|² - (v·a)²))."]),
+        Mistake(_SWING / 2, "that is θ/2: (1 - cos θ)/2 = sin²(θ/2), so arcsin|v_perp| is half the angle.", ()),
+    ])
 def check_swing_angle(answer) -> Feedback:
     """The cone (swing) angle θ of Q_EX about BONE_EX, in radians."""
-    what = "the swing angle θ of Q_EX about BONE_EX in radians"
-    key = "nb08-swing-angle"
-    if not_answered(answer):
-        return ask_for(what)
-    a, bad = _scalar(answer, what)
-    if bad is not None:
-        return bad
-    expected = float(cone_angle(Q_EX, BONE_EX))
-    w, x, y, z = Q_EX
-    if _close(a, expected):
-        return right("the swing angle comes from the part of the vector perpendicular to the bone: "
-                     "(1 - cos θ)/2 = |v|² - (v·a)², which is y² + z² only for a bone along x.", key=key)
-    if _close(a, np.degrees(expected), 1e-2):
-        return wrong("that is the right angle in degrees; rotlib and the formulas work in radians (np.radians).",
-                     key=key)
-    if _close(a, _total_angle(Q_EX), 1e-6):
-        return wrong("that is the whole rotation angle 2 acos|w| of Q_EX, which includes the twist. The cone angle "
-                     "comes from the vector part perpendicular to the bone alone.", key=key)
-    if _close(a, float(np.arccos(1.0 - 2.0 * (y * y + z * z)))):
-        return wrong("that is the cone formula for a bone along x (y² + z² are the components perpendicular to x). "
-                     "This bone is BONE_EX: use the components perpendicular to it.",
-                     ["|v_perp|² = |v|² - (v·a)² with a = BONE_EX.",
-                      "θ = arccos(1 - 2(|v|² - (v·a)²))."], key=key)
-    if _close(a, expected / 2):
-        return wrong("that is θ/2: (1 - cos θ)/2 = sin²(θ/2), so arcsin|v_perp| is half the angle.", key=key)
-    return check_array(a, expected, what, [
-        "Split the vector part v of Q_EX into its component along BONE_EX and the rest, v_perp.",
-        "(1 - cos θ)/2 = |v_perp|² = |v|² - (v·a)²: solve for θ.",
-    ], atol=1e-4, key=key)
 
 
 # --- the twist formula for another bone -------------------------------------------------------
@@ -113,39 +96,40 @@ def solution_twist_angle():
     return float(2.0 * np.arctan(p / w))             # tan(ψ/2) = q_axis / w (the ratio ignores q's sign)
 
 
+_TWIST = float(twist_angle(Q_EX, BONE_EX))
+
+
+def _off_by_a_turn(a, b):
+    return abs(abs(a - b) - 2 * np.pi) <= 1e-4
+
+
+def _one_coordinate(a):
+    twists = [2.0 * np.arctan(c / _W) for c in (_X, _Y, _Z)]
+    return any(abs(a - t) <= 1e-4 or _off_by_a_turn(a, t) for t in twists)
+
+
+@exercise(
+    "the twist angle ψ of Q_EX about BONE_EX in radians", solution_twist_angle,
+    "ψ = 2 atan(q_axis / w) with q_axis = v·a: the ratio is the same for q and -q, so the sign of Q_EX does not "
+    "matter here.",
+    parse=as_number("radians"), atol=1e-4,
+    hints=["q_axis = v·a, the vector part of Q_EX projected onto BONE_EX.", "ψ = 2 atan(q_axis / w)."],
+    mistakes=[
+        Mistake(np.degrees(_TWIST), "that is the right angle in degrees; answer in radians (np.radians).", (),
+                atol=1e-2),
+        Mistake(_TWIST / 2, "that is ψ/2: the formula is tan(ψ/2) = q_axis / w.", ()),
+        Mistake(lambda a: _off_by_a_turn(a, _TWIST),
+                "that is the right twist plus or minus a full turn (2π): Q_EX has w < 0, and atan2(q_axis, w) then "
+                "lands in the other half plane. Flip to -Q_EX (the same rotation) first, or use the ratio "
+                "q_axis / w.", ()),
+        Mistake(_total_angle(Q_EX), "that is the whole rotation angle of Q_EX (swing and twist together). The twist "
+                                    "is read off w and the component of the vector part along the bone.", (),
+                atol=1e-6),
+        Mistake(_one_coordinate, "q_axis is the component of the vector part *along the bone*, v·a with a = BONE_EX, "
+                                 "not one coordinate (the bone is not a coordinate axis here).", ()),
+    ])
 def check_twist_angle(answer) -> Feedback:
     """The twist angle ψ of Q_EX about BONE_EX, in radians."""
-    what = "the twist angle ψ of Q_EX about BONE_EX in radians"
-    key = "nb08-twist-angle"
-    if not_answered(answer):
-        return ask_for(what)
-    a, bad = _scalar(answer, what)
-    if bad is not None:
-        return bad
-    expected = float(twist_angle(Q_EX, BONE_EX))
-    w, x, y, z = Q_EX
-    if _close(a, expected):
-        return right("ψ = 2 atan(q_axis / w) with q_axis = v·a: the ratio is the same for q and -q, so the sign of "
-                     "Q_EX does not matter here.", key=key)
-    if _close(a, np.degrees(expected), 1e-2):
-        return wrong("that is the right angle in degrees; answer in radians (np.radians).", key=key)
-    if _close(a, expected / 2):
-        return wrong("that is ψ/2: the formula is tan(ψ/2) = q_axis / w.", key=key)
-    if _close(abs(a - expected), 2 * np.pi):
-        return wrong("that is the right twist plus or minus a full turn (2π): Q_EX has w < 0, and atan2(q_axis, w) "
-                     "then lands in the other half plane. Flip to -Q_EX (the same rotation) first, or use the ratio "
-                     "q_axis / w.", key=key)
-    if _close(a, _total_angle(Q_EX), 1e-6):
-        return wrong("that is the whole rotation angle of Q_EX (swing and twist together). The twist is read off w "
-                     "and the component of the vector part along the bone.", key=key)
-    if any(_close(a, 2.0 * np.arctan(c / w)) or _close(abs(a - 2.0 * np.arctan(c / w)), 2 * np.pi)
-           for c in (x, y, z)):
-        return wrong("q_axis is the component of the vector part *along the bone*, v·a with a = BONE_EX, not one "
-                     "coordinate (the bone is not a coordinate axis here).", key=key)
-    return check_array(a, expected, what, [
-        "q_axis = v·a, the vector part of Q_EX projected onto BONE_EX.",
-        "ψ = 2 atan(q_axis / w).",
-    ], atol=1e-4, key=key)
 
 
 # --- which limit does Q_EX break? ----------------------------------------------------------------
