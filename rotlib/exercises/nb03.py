@@ -34,10 +34,8 @@ import numpy as np
 from ..axis_angle import matrix_to_axis_angle
 from ..interpolation import matrix_lerp
 from ..matrix import orthonormalize, rot_x, rot_y, rot_z
-from ._core import (
-    Feedback, ask_for, close, forget_attempts, check_array, check_function, not_answered, parse_numbers,
-    parse_scalar, predict, right, solution_of, wrong,
-)
+from ._core import (Feedback, Mistake, as_number, ask_for, exercise, forget_attempts, lab, not_answered,
+                    parse_numbers, predict, right, sized, solutions, to_array, wrong)
 
 __all__ = [
     "solution",
@@ -52,9 +50,7 @@ __all__ = [
 ]
 
 
-def solution(name=None):
-    """The reference solution of one exercise, shown only when you ask: solution("quarter_matrix")."""
-    return solution_of(globals(), name)
+solution = solutions(globals())
 
 
 _R0 = rot_y(math.pi / 2)
@@ -62,10 +58,6 @@ _R1 = rot_y(-math.pi / 2)
 
 #: The notebook's general pair: from the identity to R_z(120°) R_x(60°).
 GENERAL_PAIR = (np.eye(3), rot_z(math.radians(120)) @ rot_x(math.radians(60)))
-
-
-def _hints(*h):
-    return list(h)
 
 
 # --- 1. a rotation test -----------------------------------------------------
@@ -167,36 +159,34 @@ def _swap(axis, theta):
     return out
 
 
+@lab(
+    "elementary(axis, theta)", _ref_elementary, _elementary_inputs,
+    mistakes=[
+        (_y_transposed, "R_x and R_z are right, but R_y has the signs of its sines swapped (it is R_y(-θ)). "
+                        "R_y looks different from the other two only because the cyclic order is x → y → z → x: "
+                        "a positive turn about y takes z towards x, so R_y e_z = (sin θ, 0, cos θ)."),
+        (lambda a, t: _ROT[a](-t), "it is the transpose: the signs of the sines are swapped, which is the "
+                                   "rotation by −θ (the inverse). Column j is the image of axis j: for example "
+                                   "R_z(θ) e_x = (cos θ, sin θ, 0)."),
+        (lambda a, t: _ROT[a](math.radians(t)), "it treats θ as degrees (np.radians, or math.radians, of an "
+                                                "angle that is already in radians): θ is in radians here."),
+        (_swap, "cos and sin are swapped: at θ = 0 the matrix must be the identity (cos 0 = 1 on the diagonal)."),
+        (_next_axis, "that is a rotation about another axis: the axis' own row and column are those of the "
+                     "identity (R e_axis = e_axis), and the other two rows and columns hold cos and sin."),
+        (_prev_axis, "that is a rotation about another axis: the axis' own row and column are those of the "
+                     "identity (R e_axis = e_axis), and the other two rows and columns hold cos and sin."),
+    ],
+    forbidden=[
+        (r"\brot_[xyz]\b", "write the matrices yourself: rl.rot_x, rot_y, rot_z are what this lab rebuilds."),
+        (r"axis_angle_to_matrix|euler_to_matrix|quat_to_matrix|expmap|scipy",
+         "write the matrices yourself from cos θ and sin θ, without another rotlib (or scipy) conversion."),
+    ],
+    hints=["compare your matrix, column by column, with where the axes must go: for a positive θ about z, "
+           "x turns towards y.",
+           "check R @ [1, 0, 0], R @ [0, 1, 0], R @ [0, 0, 1] for θ = 90° against the right-hand rule, "
+           "one axis at a time."])
 def check_elementary(fn) -> Feedback:
     """LAB: ``fn(axis, theta)`` with axis "x", "y" or "z" and theta in radians must return R_axis(theta), 3x3."""
-    return check_function(
-        fn, _ref_elementary, _elementary_inputs(), "elementary(axis, theta)",
-        wrong_impls=[
-            (_y_transposed, "R_x and R_z are right, but R_y has the signs of its sines swapped (it is R_y(-θ)). "
-                            "R_y looks different from the other two only because the cyclic order is x → y → z → x: "
-                            "a positive turn about y takes z towards x, so R_y e_z = (sin θ, 0, cos θ)."),
-            (lambda a, t: _ROT[a](-t), "it is the transpose: the signs of the sines are swapped, which is the "
-                                       "rotation by −θ (the inverse). Column j is the image of axis j: for example "
-                                       "R_z(θ) e_x = (cos θ, sin θ, 0)."),
-            (lambda a, t: _ROT[a](math.radians(t)), "it treats θ as degrees (np.radians, or math.radians, of an "
-                                                    "angle that is already in radians): θ is in radians here."),
-            (_swap, "cos and sin are swapped: at θ = 0 the matrix must be the identity (cos 0 = 1 on the diagonal)."),
-            (_next_axis, "that is a rotation about another axis: the axis' own row and column are those of the "
-                         "identity (R e_axis = e_axis), and the other two rows and columns hold cos and sin."),
-            (_prev_axis, "that is a rotation about another axis: the axis' own row and column are those of the "
-                         "identity (R e_axis = e_axis), and the other two rows and columns hold cos and sin."),
-        ],
-        forbidden=[
-            (r"\brot_[xyz]\b", "write the matrices yourself: rl.rot_x, rot_y, rot_z are what this lab rebuilds."),
-            (r"axis_angle_to_matrix|euler_to_matrix|quat_to_matrix|expmap|scipy",
-             "write the matrices yourself from cos θ and sin θ, without another rotlib (or scipy) conversion."),
-        ],
-        hint=_hints("compare your matrix, column by column, with where the axes must go: for a positive θ about z, "
-                    "x turns towards y.",
-                    "check R @ [1, 0, 0], R @ [0, 1, 0], R @ [0, 0, 1] for θ = 90° against the right-hand rule, "
-                    "one axis at a time."),
-        key="elementary",
-    )
 
 
 # --- 3. M(1/4) for the x-axis pair -------------------------------------------------
@@ -209,49 +199,36 @@ def solution_quarter_matrix():
     return 0.75 * _RX0 + 0.25 * _RX1
 
 
-def _numeric(x) -> bool:
+def _block_3x3(answer, what):
+    """A 3x3 answer; a 4x4 one is told to give its rotation block."""
     try:
-        np.asarray(x, dtype=float)
+        shape = to_array(answer).shape
     except (TypeError, ValueError):
-        return False
-    return True
+        shape = None
+    if shape == (4, 4):
+        return None, Feedback(False, "that is a 4x4 matrix; give the 3x3 rotation block (the upper-left 3x3).")
+    return parse_numbers(answer, (3, 3), what)
 
 
+@exercise(
+    "M(1/4) for R_x(+90°) → R_x(−90°)", solution_quarter_matrix,
+    "M(1/4) for R_x(+90°) → R_x(−90°) matches: the x column stays put, the other two are squeezed to half their "
+    "length and turned by 90°; det = 1/4, as for the y pair.",
+    parse=_block_3x3, ask="M(1/4) for R_x(+90°) → R_x(−90°), a 3x3 array",
+    mistakes=[
+        Mistake(0.25 * _RX0 + 0.75 * _RX1, "that is M(3/4): in M(t) = (1 − t) R_0 + t R_1 the start R_0 = R_x(+90°) "
+                                           "carries the weight 1 − t, which is the larger one at t = 1/4.", ()),
+        Mistake(rot_x(math.radians(45)), "that is R_x(45°), a quarter of the way by ROTATING (what slerp gives). The "
+                                         "entry-wise lerp mixes the entries of the two matrices instead.", ()),
+        Mistake(0.5 * _RX0 + 0.5 * _RX1, "that is the halfway matrix M(1/2); the exercise asks for t = 1/4.", ()),
+        Mistake(0.75 * _R0 + 0.25 * _R1, "that is the slide's y-axis pair; this one is about x: start from "
+                                         "R_x(+90°).", ()),
+    ],
+    hints=["write R_x(+90°) and R_x(−90°) out (cos 90° = 0, sin 90° = 1), then mix them entry by entry: (1 − t) "
+           "times the first plus t times the second.",
+           "only the entries that hold ±sin differ between the two matrices; the others are equal and stay."])
 def check_quarter_matrix(answer) -> Feedback:
     """M(1/4) of the entry-wise lerp from R_x(+90°) to R_x(-90°), as a 3x3 array (or a nested list / text)."""
-    what = "M(1/4) for R_x(+90°) → R_x(−90°)"
-    key = "quarter_matrix"
-    if not_answered(answer):
-        return ask_for(f"{what}, a 3x3 array")
-    try:
-        from ._core import to_array
-        a = to_array(answer)
-    except (TypeError, ValueError):
-        a = None
-    if a is not None and a.shape == (4, 4):
-        return Feedback(False, "that is a 4x4 matrix; give the 3x3 rotation block (the upper-left 3x3).")
-    a, bad = parse_numbers(answer, (3, 3), what)
-    if bad is not None:
-        return bad
-    if close(a, solution_quarter_matrix(), 1e-6):
-        return right(f"{what} matches: the x column stays put, the other two are squeezed to half their length "
-                     "and turned by 90°; det = 1/4, as for the y pair.", key=key)
-    messages = [
-        (0.25 * _RX0 + 0.75 * _RX1, "that is M(3/4): in M(t) = (1 − t) R_0 + t R_1 the start R_0 = R_x(+90°) carries "
-                                    "the weight 1 − t, which is the larger one at t = 1/4."),
-        (rot_x(math.radians(45)), "that is R_x(45°), a quarter of the way by ROTATING (what slerp gives). The "
-                                  "entry-wise lerp mixes the entries of the two matrices instead."),
-        (0.5 * _RX0 + 0.5 * _RX1, "that is the halfway matrix M(1/2); the exercise asks for t = 1/4."),
-        (0.75 * _R0 + 0.25 * _R1, "that is the slide's y-axis pair; this one is about x: start from R_x(+90°)."),
-    ]
-    for M, msg in messages:
-        if close(a, M, 1e-6):
-            return wrong(msg, key=key)
-    return check_array(a, solution_quarter_matrix(), what, key=key,
-                       hint=_hints("write R_x(+90°) and R_x(−90°) out (cos 90° = 0, sin 90° = 1), then mix them entry "
-                                   "by entry: (1 − t) times the first plus t times the second.",
-                                   "only the entries that hold ±sin differ between the two matrices; the others "
-                                   "are equal and stay."))
 
 
 # --- 4. det M(1/2) for the general pair ------------------------------------------------
@@ -263,50 +240,32 @@ def solution_det_half_general():
     return float(np.cos(theta / 2) ** 2)
 
 
-def _scalar(answer):
-    """A number from 0.25, "0.25", "1/4", "pi/2" ...; ValueError otherwise."""
-    if isinstance(answer, str):
-        return parse_scalar(answer)
-    a = np.asarray(answer, dtype=float)
-    if a.shape != ():
-        raise ValueError("not one number")
-    return float(a)
+_, _THETA = matrix_to_axis_angle(GENERAL_PAIR[1])
 
 
+@exercise(
+    "det M(1/2) for the general pair", solution_det_half_general,
+    "det M(1/2) for the general pair matches: halfway the two squeezed directions each shrink by cos(θ/2), so the "
+    "volume shrinks by its square; it is 0 only for a half turn (θ = 180°, the slide's pair).",
+    parse=as_number('0.5, "1/2" and "pi/4" all work'), ask="det M(1/2) for the general pair, one number",
+    atol=1e-4, fallback=sized,
+    mistakes=[
+        Mistake(1.0, "1 is the determinant of a rotation, but M(1/2) is not a rotation any more.",
+                ["the Why? above writes M(t) = R_0 [(1 − t) I + t R_0^T R_1]; what does the bracket do to volumes?"],
+                atol=1e-6),
+        Mistake(0.0, "0 would mean M(1/2) is singular, as for the slide's pair. That happens only when the two "
+                     "rotations are a half turn apart; these two are not.",
+                ["find the angle θ of R_0^T R_1 (rl.matrix_to_axis_angle), then use s(1/2)."], atol=1e-6),
+        Mistake(math.cos(_THETA / 2), "that is the squeeze factor s(1/2) of one direction. Two directions are "
+                                      "squeezed by it (the singular values are 1, s, s).", (), atol=1e-3),
+        Mistake(math.cos(math.degrees(_THETA) / 2) ** 2, "that is cos² of the angle in degrees taken as radians: "
+                                                         "np.cos wants radians.", (), atol=1e-3),
+    ],
+    hints=["det M(1/2) = s(1/2)², with s(1/2) = |(1 + e^{iθ}) / 2| and θ the angle between the two rotations.",
+           "θ is the angle of R_0^T R_1 = R_z(120°) R_x(60°): rl.matrix_to_axis_angle returns it, or use "
+           "cos θ = (trace − 1) / 2. Or check numerically with np.linalg.det."])
 def check_det_half_general(answer) -> Feedback:
     """det M(1/2) for the entry-wise lerp from I to R_z(120°) R_x(60°)."""
-    what = "det M(1/2) for the general pair"
-    key = "det_half_general"
-    if not_answered(answer):
-        return ask_for(f"{what}, one number")
-    try:
-        a = _scalar(answer)
-    except (TypeError, ValueError):
-        return Feedback(False, f"expected {what} as one number (0.5, \"1/2\" and \"pi/4\" all work), got "
-                               f"{str(answer)[:40]!r}.")
-    e = solution_det_half_general()
-    if abs(a - e) <= 1e-4:
-        return right(f"{what} matches: halfway the two squeezed directions each shrink by cos(θ/2), so the volume "
-                     "shrinks by its square; it is 0 only for a half turn (θ = 180°, the slide's pair).", key=key)
-    _, theta = matrix_to_axis_angle(GENERAL_PAIR[1])
-    if abs(a - 1.0) < 1e-6:
-        return wrong("1 is the determinant of a rotation, but M(1/2) is not a rotation any more.", key=key,
-                     hints=_hints("the Why? above writes M(t) = R_0 [(1 − t) I + t R_0^T R_1]; what does the bracket "
-                                  "do to volumes?"))
-    if abs(a) < 1e-6:
-        return wrong("0 would mean M(1/2) is singular, as for the slide's pair. That happens only when the two "
-                     "rotations are a half turn apart; these two are not.", key=key,
-                     hints=_hints("find the angle θ of R_0^T R_1 (rl.matrix_to_axis_angle), then use s(1/2)."))
-    if abs(a - math.cos(theta / 2)) < 1e-3:
-        return wrong("that is the squeeze factor s(1/2) of one direction. Two directions are squeezed by it (the "
-                     "singular values are 1, s, s).", key=key)
-    if abs(a - math.cos(math.degrees(theta) / 2) ** 2) < 1e-3:
-        return wrong("that is cos² of the angle in degrees taken as radians: np.cos wants radians.", key=key)
-    return wrong(f"{what}: that is " + ("too large." if a > e else "too small."), key=key,
-                 hints=_hints("det M(1/2) = s(1/2)², with s(1/2) = |(1 + e^{iθ}) / 2| and θ the angle between "
-                              "the two rotations.",
-                              "θ is the angle of R_0^T R_1 = R_z(120°) R_x(60°): rl.matrix_to_axis_angle returns it, "
-                              "or use cos θ = (trace − 1) / 2. Or check numerically with np.linalg.det."))
 
 
 # --- 5. lab: Gram-Schmidt ----------------------------------------------------------------
@@ -368,43 +327,41 @@ def _gram_schmidt_inputs():
     return [(M,) for M in out]
 
 
+@lab(
+    "gram_schmidt(M)", solution_gram_schmidt, _gram_schmidt_inputs,
+    mistakes=[
+        (orthonormalize, "that is the NEAREST rotation (the SVD / polar factor, rl.orthonormalize): a rotation "
+                         "too, and a good repair, but not Gram–Schmidt, which keeps the direction of the first "
+                         "column exactly."),
+        (_gs_third_by_projection, "for a matrix closer to a mirror (det M < 0) your third column makes a "
+                                  "reflection, det = −1. The third column of a rotation is fixed by the first "
+                                  "two (right-handed): there is a product that gives it."),
+        (_normalize_only, "the columns have length 1 but are not perpendicular: before normalizing the second "
+                          "column, subtract its part along the first."),
+        (_forgot_second_norm, "the second column is perpendicular to the first but not of length 1: normalize "
+                              "it after subtracting."),
+        (lambda M: solution_gram_schmidt(np.asarray(M, dtype=float).T).T,
+         "you orthonormalized the rows. The columns of a rotation matrix are the images of the axes "
+         "(column vectors, p' = R p): work on M[:, 0], M[:, 1]."),
+        (_squared_norms, "it divides by |v|² where it should divide by |v| (a unit vector is v / |v|)."),
+    ],
+    forbidden=[
+        (r"orthonormalize|svd|polar", "write Gram–Schmidt yourself: no SVD and no rl.orthonormalize (that is "
+                                      "the other repair)."),
+        (r"linalg\.qr|\bqr\(", "np.linalg.qr does Gram–Schmidt for you (with signs of its own choosing): write "
+                               "the steps yourself."),
+    ],
+    hints=["three steps: normalize the first column; remove from the second its part along the first and "
+           "normalize; then the third.",
+           "test your function on M = 2 * np.eye(3) and on a shear: print it and its det."])
 def check_gram_schmidt(fn) -> Feedback:
     """LAB: ``fn(M)`` returns the rotation Gram–Schmidt makes of M's columns (first column's direction kept)."""
-    return check_function(
-        fn, solution_gram_schmidt, _gram_schmidt_inputs(), "gram_schmidt(M)",
-        wrong_impls=[
-            (orthonormalize, "that is the NEAREST rotation (the SVD / polar factor, rl.orthonormalize): a rotation "
-                             "too, and a good repair, but not Gram–Schmidt, which keeps the direction of the first "
-                             "column exactly."),
-            (_gs_third_by_projection, "for a matrix closer to a mirror (det M < 0) your third column makes a "
-                                      "reflection, det = −1. The third column of a rotation is fixed by the first "
-                                      "two (right-handed): there is a product that gives it."),
-            (_normalize_only, "the columns have length 1 but are not perpendicular: before normalizing the second "
-                              "column, subtract its part along the first."),
-            (_forgot_second_norm, "the second column is perpendicular to the first but not of length 1: normalize "
-                                  "it after subtracting."),
-            (lambda M: solution_gram_schmidt(np.asarray(M, dtype=float).T).T,
-             "you orthonormalized the rows. The columns of a rotation matrix are the images of the axes "
-             "(column vectors, p' = R p): work on M[:, 0], M[:, 1]."),
-            (_squared_norms, "it divides by |v|² where it should divide by |v| (a unit vector is v / |v|)."),
-        ],
-        forbidden=[
-            (r"orthonormalize|svd|polar", "write Gram–Schmidt yourself: no SVD and no rl.orthonormalize (that is "
-                                          "the other repair)."),
-            (r"linalg\.qr|\bqr\(", "np.linalg.qr does Gram–Schmidt for you (with signs of its own choosing): write "
-                                   "the steps yourself."),
-        ],
-        hint=_hints("three steps: normalize the first column; remove from the second its part along the first and "
-                    "normalize; then the third.",
-                    "test your function on M = 2 * np.eye(3) and on a shear: print it and its det."),
-        key="gram_schmidt",
-    )
 
 
 def gram_schmidt_to_use(fn):
     """Your ``gram_schmidt`` once it passes the lab (quietly tested), the reference until then."""
     fb = check_gram_schmidt(fn)
-    forget_attempts("gram_schmidt")
+    forget_attempts(check_gram_schmidt.spec.key)
     if fb.ok:
         print("using YOUR gram_schmidt (it passes the lab)")
         return fn
@@ -421,28 +378,21 @@ def solution_travelled_third():
     return float(np.degrees(ang))
 
 
+@exercise(
+    "the angle turned at t = 1/3 (degrees)", solution_travelled_third,
+    "the angle turned at t = 1/3 (degrees) matches: less than slerp's θ/3, the repaired lerp lags behind at the "
+    "start and catches up in the middle.",
+    ask="the angle turned at t = 1/3 (degrees), one number", atol=0.05, fallback=sized,
+    mistakes=[
+        Mistake(math.degrees(_THETA) / 3, "that is slerp's value, t θ: constant speed. The re-orthonormalized lerp "
+                                          "turns by arg((1 − t) + t e^{iθ}) instead, which is not proportional to t.",
+                ()),
+        Mistake(lambda a: abs(math.degrees(a) - solution_travelled_third()) <= 0.05,
+                "the number looks like radians; give the angle in degrees (np.degrees converts).", ()),
+    ],
+    hints=["in the plane perpendicular to the axis the bracket acts like the complex number (1 − t) + t e^{iθ}; its "
+           "argument is the angle turned.",
+           "or numerically: rl.orthonormalize(rl.matrix_lerp(Ra, Rb, 1/3)), then the angle of Ra.T @ that "
+           "(rl.matrix_to_axis_angle), in degrees."])
 def check_travelled_third(answer) -> Feedback:
     """The angle (degrees) from R_0 to the re-orthonormalized M(1/3), general pair I -> R_z(120°) R_x(60°)."""
-    what = "the angle turned at t = 1/3 (degrees)"
-    key = "travelled_third"
-    if not_answered(answer):
-        return ask_for(f"{what}, one number")
-    try:
-        a = _scalar(answer)
-    except (TypeError, ValueError):
-        return Feedback(False, f"expected {what} as one number, got {str(answer)[:40]!r}.")
-    e = solution_travelled_third()
-    _, theta = matrix_to_axis_angle(GENERAL_PAIR[1])
-    if abs(a - e) <= 0.05:
-        return right(f"{what} matches: less than slerp's θ/3, the repaired lerp lags behind at the start and "
-                     "catches up in the middle.", key=key)
-    if abs(a - math.degrees(theta) / 3) <= 0.05:
-        return wrong("that is slerp's value, t θ: constant speed. The re-orthonormalized lerp turns by "
-                     "arg((1 − t) + t e^{iθ}) instead, which is not proportional to t.", key=key)
-    if abs(math.degrees(a) - e) <= 0.05:
-        return wrong("the number looks like radians; give the angle in degrees (np.degrees converts).", key=key)
-    return wrong(f"{what}: that is " + ("too large." if a > e else "too small."), key=key,
-                 hints=_hints("in the plane perpendicular to the axis the bracket acts like the complex number "
-                              "(1 − t) + t e^{iθ}; its argument is the angle turned.",
-                              "or numerically: rl.orthonormalize(rl.matrix_lerp(Ra, Rb, 1/3)), then the angle of "
-                              "Ra.T @ that (rl.matrix_to_axis_angle), in degrees."))
