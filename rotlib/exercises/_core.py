@@ -624,23 +624,19 @@ class Lab:
     Parameters
     ----------
     what : str
-        The function in words, as messages name it ("hamilton(q1, q2)").
+        How messages name the student's function: "hamilton(q1, q2)".
     reference : callable
-        The right function (rotlib's, or the module's ``solution_<name>``).
+        The right function: rotlib's, or the module's ``solution_<name>``.
     inputs : callable or sequence
         The argument tuples to try, edge cases among them; a callable is called on each check.
     mistakes : sequence of (callable, str), optional
         The typical wrong implementations, each with the message that names its mistake.
     forbidden : sequence of (str, str), optional
         ``(regex, message)``: shortcuts refused when found in the student's source.
-    hints : str or sequence of str, optional
-        The hints after a failure, stronger on each repetition.
-    atol : float, optional
-        The tolerance of the comparisons.
+    hints, atol, key : optional
+        As for :class:`Exercise` (:func:`lab` names the key after the checker).
     up_to_sign : bool, optional
         Whether ``-output`` counts as the output (quaternions).
-    key : str, optional
-        Names the lab for the hint count (default ``what``); :func:`lab` names it after its checker.
     """
 
     def __init__(self, what, reference, inputs, mistakes=(), forbidden=(), hints=(), atol=1e-6,
@@ -690,19 +686,9 @@ def exercise(what, solution, right, **spec):
 
 
 def lab(what, reference, inputs, **spec):
-    """Declare a :class:`Lab` on the stub of its checker, like :func:`exercise`.
+    """Declare a :class:`Lab` on the stub ``def check_<name>(fn): "docstring"`` of its checker.
 
-    Parameters
-    ----------
-    what, reference, inputs
-        As for :class:`Lab`.
-    **spec
-        The other parameters of :class:`Lab` (``mistakes``, ``forbidden``, ``hints``, ...).
-
-    Returns
-    -------
-    callable
-        A decorator for ``def check_<name>(fn): "docstring"``.
+    The arguments are those of :class:`Lab`; the decorator it returns works as :func:`exercise`'s.
     """
     return lambda stub: _checker(Lab(what, reference, inputs, **spec), stub)
 

@@ -17,8 +17,8 @@ import re
 import numpy as np
 
 from ..expmap import expmap_to_matrix, expmap_to_quat
-from ._core import (Feedback, ask_for, check_array, check_function, function_source, not_answered,
-                    parse_numbers, predict, right, solution_of, to_array, wrong)
+from ._core import (Feedback, Mistake, check_function, close, exercise, function_source, not_answered, predict,
+                    solutions, to_array, wrong)
 
 __all__ = [
     "Q", "V_LONG",
@@ -30,9 +30,7 @@ __all__ = [
 ]
 
 
-def solution(name=None):
-    """The reference solution of one exercise, shown only when you ask: solution("log_vector")."""
-    return solution_of(globals(), name)
+solution = solutions(globals())
 
 
 # --- lab: exp by hand ------------------------------------------------------------------
@@ -155,39 +153,40 @@ def solution_log_vector():
     return theta * u / np.linalg.norm(u)
 
 
+_LOG = solution_log_vector()
+
+
+def _same_rotation(a, b):
+    return float(np.linalg.norm(a)) < 1e3 and np.allclose(expmap_to_matrix(a), expmap_to_matrix(b), atol=1e-6)
+
+
+def _direction_only(a):
+    n = float(np.linalg.norm(a))
+    return n > 0 and np.allclose(a / n, _LOG / np.linalg.norm(_LOG), atol=1e-6)
+
+
+@exercise(
+    "the rotation vector of Q, with |v| <= π", solution_log_vector,
+    "the canonical -Q = [0.5, -0.5, -0.5, -0.5] is 120 degrees about -(1, 1, 1)/√3; the log map answers inside "
+    "the ball.",
+    mistakes=[
+        Mistake(lambda a: _same_rotation(a, _LOG) and np.linalg.norm(a) > np.pi + 1e-9,
+                lambda a: f"it is the same rotation, but |v| = {np.linalg.norm(a):.4f} > π: 2 acos(w) with w < 0 "
+                          "gives an angle over 180 degrees. The log map answers inside the ball.",
+                ["flip the whole quaternion first (q and -q are one rotation) so that w >= 0."]),
+        Mistake(-_LOG, "the right length, but the opposite axis: a different rotation (the inverse).",
+                ["after making w >= 0, the axis is the vector part divided by its length, signs included."]),
+        Mistake(lambda a: close(np.radians(a), _LOG, 1e-4),
+                "the length is the angle in degrees; a rotation vector's length is in radians.", ()),
+        Mistake(lambda a: abs(np.linalg.norm(a) - 1) < 1e-6,
+                "that is a unit vector: in the exponential map the length of v is the angle, v = θ r.", ()),
+        Mistake(_direction_only, lambda a: f"the right direction, but the length {np.linalg.norm(a):.4f} is not the "
+                                           "angle.",
+                ["the angle is θ = 2 atan2(|u|, w), twice the angle in the 4D formula (the half angle)."]),
+    ],
+    hints=["θ = 2 atan2(|u|, w) and v = θ u/|u| for q = [w, u] with w >= 0."])
 def check_log_vector(answer) -> Feedback:
     """The rotation vector v with |v| <= pi of the rotation Q (mind the sign of w)."""
-    what = "the rotation vector of Q, with |v| <= π"
-    key = "nb09-log"
-    if not_answered(answer):
-        return ask_for(what)
-    a, bad = parse_numbers(answer, 3, what)
-    if bad is not None:
-        return bad
-    expected = solution_log_vector()
-    n = float(np.linalg.norm(a))
-    if np.allclose(a, expected, atol=1e-6):
-        return right("the canonical -Q = [0.5, -0.5, -0.5, -0.5] is 120 degrees about -(1, 1, 1)/√3; the log map "
-                     "answers inside the ball.", key=key)
-    same = n < 1e3 and np.allclose(expmap_to_matrix(a), expmap_to_matrix(expected), atol=1e-6)
-    if same and n > np.pi + 1e-9:
-        return wrong(f"it is the same rotation, but |v| = {n:.4f} > π: 2 acos(w) with w < 0 gives an angle over "
-                     "180 degrees. The log map answers inside the ball.",
-                     ["flip the whole quaternion first (q and -q are one rotation) so that w >= 0."], key=key)
-    if np.allclose(a, -expected, atol=1e-6):
-        return wrong("the right length, but the opposite axis: a different rotation (the inverse).",
-                     ["after making w >= 0, the axis is the vector part divided by its length, signs included."],
-                     key=key)
-    if np.allclose(np.radians(a), expected, atol=1e-4):
-        return wrong("the length is the angle in degrees; a rotation vector's length is in radians.", key=key)
-    if abs(n - 1) < 1e-6:
-        return wrong("that is a unit vector: in the exponential map the length of v is the angle, v = θ r.", key=key)
-    if np.linalg.norm(a) > 0 and np.allclose(a / n, expected / np.linalg.norm(expected), atol=1e-6):
-        return wrong(f"the right direction, but the length {n:.4f} is not the angle.",
-                     ["the angle is θ = 2 atan2(|u|, w), twice the angle in the 4D formula (the half angle)."],
-                     key=key)
-    return check_array(a, expected, what, ["θ = 2 atan2(|u|, w) and v = θ u/|u| for q = [w, u] with w >= 0."],
-                       key=key)
 
 
 # --- 2. the next layer out ----------------------------------------------------------------
@@ -202,33 +201,30 @@ def solution_outer_representative():
     return next(v for v in candidates if 2 * np.pi < np.linalg.norm(v) <= 3 * np.pi)
 
 
+def _one_turn_too_far(exercise, a, expected):
+    """What is left: the same rotation as V_LONG, beyond 3π."""
+    return wrong(f"the same rotation, but |v| = {np.linalg.norm(a):.4f} > 3π: one full turn too far.",
+                 ["step back by 2π along the axis line."], key=exercise.key)
+
+
+@exercise(
+    "the equivalent of V_LONG with 2π < |v| <= 3π", solution_outer_representative,
+    "all the vectors (θ + 2πk) r are one rotation; on this line the one between 2π and 3π points along -z.",
+    fallback=_one_turn_too_far,
+    mistakes=[
+        Mistake(lambda a: close(np.radians(a), solution_outer_representative(), 1e-4),
+                "those look like degrees; a rotation vector's length is the angle in radians.", ()),
+        Mistake(lambda a: not _same_rotation(a, V_LONG),
+                lambda a: f"that vector (|v| = {np.linalg.norm(a):.4f}) is a different rotation from V_LONG.",
+                ["adding a full turn 2π along the SAME axis line keeps the rotation; which way along the line is a "
+                 "full turn from V_LONG?",
+                 "V_LONG is 270° about +z; 270° - 360° = -90°; one more full turn the same way ..."]),
+        Mistake(lambda a: np.linalg.norm(a) <= 2 * np.pi,
+                lambda a: f"the same rotation, but |v| = {np.linalg.norm(a):.4f} is not between 2π and 3π.",
+                ["go one full turn further along the same axis line, past the shell |v| = 2π."]),
+    ])
 def check_outer_representative(answer) -> Feedback:
     """The rotation vector with 2 pi < |v| <= 3 pi that is the same rotation as V_LONG."""
-    what = "the equivalent of V_LONG with 2π < |v| <= 3π"
-    key = "nb09-outer"
-    if not_answered(answer):
-        return ask_for(what)
-    a, bad = parse_numbers(answer, 3, what)
-    if bad is not None:
-        return bad
-    expected = solution_outer_representative()
-    n = float(np.linalg.norm(a))
-    if np.allclose(a, expected, atol=1e-6):
-        return right("all the vectors (θ + 2πk) r are one rotation; on this line the one between 2π and 3π points "
-                     "along -z.", key=key)
-    if np.allclose(np.radians(a), expected, atol=1e-4):
-        return wrong("those look like degrees; a rotation vector's length is the angle in radians.", key=key)
-    same = n < 1e3 and np.allclose(expmap_to_matrix(a), expmap_to_matrix(V_LONG), atol=1e-6)
-    if not same:
-        return wrong(f"that vector (|v| = {n:.4f}) is a different rotation from V_LONG.",
-                     ["adding a full turn 2π along the SAME axis line keeps the rotation; which way along the "
-                      "line is a full turn from V_LONG?",
-                      "V_LONG is 270° about +z; 270° - 360° = -90°; one more full turn the same way ..."], key=key)
-    if n <= 2 * np.pi:
-        return wrong(f"the same rotation, but |v| = {n:.4f} is not between 2π and 3π.",
-                     ["go one full turn further along the same axis line, past the shell |v| = 2π."], key=key)
-    return wrong(f"the same rotation, but |v| = {n:.4f} > 3π: one full turn too far.",
-                 ["step back by 2π along the axis line."], key=key)
 
 
 # --- 3. how close to the shell ---------------------------------------------------------------
@@ -245,36 +241,44 @@ def solution_safe_radius():
     return lo
 
 
-def check_safe_radius(answer) -> Feedback:
-    """The largest |v| in (0, 2 pi) at which both cross-direction singular values are still >= 1/2."""
-    what = "the largest |v| (radians) with cross singular values >= 1/2"
-    key = "nb09-safe"
-    if not_answered(answer):
-        return ask_for(what)
+_SAFE = solution_safe_radius()
+
+
+def _one_value(answer, what):
+    """One number, also as a one-element list ([4.5])."""
     try:
-        a = float(to_array(answer).reshape(()))
+        return float(to_array(answer).reshape(())), None
     except (TypeError, ValueError):
-        return Feedback(False, f"expected {what} as one number, got {type(answer).__name__} {str(answer)[:40]!r}.")
-    expected = solution_safe_radius()
-    if abs(a - expected) <= 2e-3:
-        return right(f"2 sin(θ/2)/θ = 1/2 at θ ≈ {a:.3f} rad: inside that radius no direction of rotation costs "
-                     "more than twice its angle in v.", key=key)
-    if abs(np.radians(a) - expected) <= 0.05:
-        return wrong("that looks like degrees; give the radius in radians.", key=key)
-    if abs(a - np.pi) < 1e-3:
-        return wrong("at |v| = π the cross singular value is 2/π ≈ 0.64, still above 1/2: you can go farther.",
-                     key=key)
-    if a > 0 and abs(np.sin(a) / a - 0.5) < 2e-3:
-        return wrong("that solves sin θ / θ = 1/2; the cross singular value is 2 sin(θ/2)/θ (the half angle).",
-                     key=key)
-    if a > 0 and abs(2 * np.pi - a - expected) < 2e-3:
-        return wrong("that is the distance from the shell 2π, not the radius |v| itself.", key=key)
+        return None, Feedback(False, f"expected {what} as one number, got {type(answer).__name__} "
+                                     f"{str(answer)[:40]!r}.")
+
+
+def _which_side(exercise, a, expected):
     if not 0 < a < 2 * np.pi:
         side = "the radius lies between 0 and the shell 2π"
     elif a > expected:
         side = "there the cross singular value is already below 1/2"
     else:
         side = "a larger |v| still keeps both cross singular values at least 1/2"
-    return wrong(f"{what}: {side}.", ["solve 2 sin(θ/2)/θ = 1/2 between π and 2π (bisection, or read the plot "
-                                      "and refine).", "evaluate 2*np.sin(t/2)/t on np.linspace(np.pi, 2*np.pi, "
-                                                      "100001) and take the last t where it is >= 0.5."], key=key)
+    return wrong(f"{exercise.what}: {side}.", exercise.hints, key=exercise.key)
+
+
+@exercise(
+    "the largest |v| (radians) with cross singular values >= 1/2", solution_safe_radius,
+    lambda a: f"2 sin(θ/2)/θ = 1/2 at θ ≈ {a:.3f} rad: inside that radius no direction of rotation costs more than "
+              "twice its angle in v.",
+    parse=_one_value, atol=2e-3, fallback=_which_side,
+    mistakes=[
+        Mistake(lambda a: abs(np.radians(a) - _SAFE) <= 0.05, "that looks like degrees; give the radius in radians.",
+                ()),
+        Mistake(np.pi, "at |v| = π the cross singular value is 2/π ≈ 0.64, still above 1/2: you can go farther.", (),
+                atol=1e-3),
+        Mistake(lambda a: a > 0 and abs(np.sin(a) / a - 0.5) < 2e-3,
+                "that solves sin θ / θ = 1/2; the cross singular value is 2 sin(θ/2)/θ (the half angle).", ()),
+        Mistake(lambda a: a > 0 and abs(2 * np.pi - a - _SAFE) < 2e-3,
+                "that is the distance from the shell 2π, not the radius |v| itself.", ()),
+    ],
+    hints=["solve 2 sin(θ/2)/θ = 1/2 between π and 2π (bisection, or read the plot and refine).",
+           "evaluate 2*np.sin(t/2)/t on np.linspace(np.pi, 2*np.pi, 100001) and take the last t where it is >= 0.5."])
+def check_safe_radius(answer) -> Feedback:
+    """The largest |v| in (0, 2 pi) at which both cross-direction singular values are still >= 1/2."""
