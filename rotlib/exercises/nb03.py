@@ -161,6 +161,15 @@ def _swap(axis, theta):
 
 @lab(
     "elementary(axis, theta)", _ref_elementary, _elementary_inputs,
+    hints=["compare your matrix, column by column, with where the axes must go: for a positive θ about z, "
+           "x turns towards y.",
+           "check R @ [1, 0, 0], R @ [0, 1, 0], R @ [0, 0, 1] for θ = 90° against the right-hand rule, "
+           "one axis at a time."],
+    forbidden=[
+        (r"\brot_[xyz]\b", "write the matrices yourself: rl.rot_x, rot_y, rot_z are what this lab rebuilds."),
+        (r"axis_angle_to_matrix|euler_to_matrix|quat_to_matrix|expmap|scipy",
+         "write the matrices yourself from cos θ and sin θ, without another rotlib (or scipy) conversion."),
+    ],
     mistakes=[
         (_y_transposed, "R_x and R_z are right, but R_y has the signs of its sines swapped (it is R_y(-θ)). "
                         "R_y looks different from the other two only because the cyclic order is x → y → z → x: "
@@ -175,16 +184,7 @@ def _swap(axis, theta):
                      "identity (R e_axis = e_axis), and the other two rows and columns hold cos and sin."),
         (_prev_axis, "that is a rotation about another axis: the axis' own row and column are those of the "
                      "identity (R e_axis = e_axis), and the other two rows and columns hold cos and sin."),
-    ],
-    forbidden=[
-        (r"\brot_[xyz]\b", "write the matrices yourself: rl.rot_x, rot_y, rot_z are what this lab rebuilds."),
-        (r"axis_angle_to_matrix|euler_to_matrix|quat_to_matrix|expmap|scipy",
-         "write the matrices yourself from cos θ and sin θ, without another rotlib (or scipy) conversion."),
-    ],
-    hints=["compare your matrix, column by column, with where the axes must go: for a positive θ about z, "
-           "x turns towards y.",
-           "check R @ [1, 0, 0], R @ [0, 1, 0], R @ [0, 0, 1] for θ = 90° against the right-hand rule, "
-           "one axis at a time."])
+    ])
 def check_elementary(fn) -> Feedback:
     """LAB: ``fn(axis, theta)`` with axis "x", "y" or "z" and theta in radians must return R_axis(theta), 3x3."""
 
@@ -329,6 +329,15 @@ def _gram_schmidt_inputs():
 
 @lab(
     "gram_schmidt(M)", solution_gram_schmidt, _gram_schmidt_inputs,
+    hints=["three steps: normalize the first column; remove from the second its part along the first and "
+           "normalize; then the third.",
+           "test your function on M = 2 * np.eye(3) and on a shear: print it and its det."],
+    forbidden=[
+        (r"orthonormalize|svd|polar", "write Gram–Schmidt yourself: no SVD and no rl.orthonormalize (that is "
+                                      "the other repair)."),
+        (r"linalg\.qr|\bqr\(", "np.linalg.qr does Gram–Schmidt for you (with signs of its own choosing): write "
+                               "the steps yourself."),
+    ],
     mistakes=[
         (orthonormalize, "that is the NEAREST rotation (the SVD / polar factor, rl.orthonormalize): a rotation "
                          "too, and a good repair, but not Gram–Schmidt, which keeps the direction of the first "
@@ -344,16 +353,7 @@ def _gram_schmidt_inputs():
          "you orthonormalized the rows. The columns of a rotation matrix are the images of the axes "
          "(column vectors, p' = R p): work on M[:, 0], M[:, 1]."),
         (_squared_norms, "it divides by |v|² where it should divide by |v| (a unit vector is v / |v|)."),
-    ],
-    forbidden=[
-        (r"orthonormalize|svd|polar", "write Gram–Schmidt yourself: no SVD and no rl.orthonormalize (that is "
-                                      "the other repair)."),
-        (r"linalg\.qr|\bqr\(", "np.linalg.qr does Gram–Schmidt for you (with signs of its own choosing): write "
-                               "the steps yourself."),
-    ],
-    hints=["three steps: normalize the first column; remove from the second its part along the first and "
-           "normalize; then the third.",
-           "test your function on M = 2 * np.eye(3) and on a shear: print it and its det."])
+    ])
 def check_gram_schmidt(fn) -> Feedback:
     """LAB: ``fn(M)`` returns the rotation Gram–Schmidt makes of M's columns (first column's direction kept)."""
 

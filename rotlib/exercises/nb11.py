@@ -143,6 +143,13 @@ def channels_to_quat_inputs(n=36, seed=11):
 
 @lab(
     "channels_to_quat", solution_channels_to_quat, channels_to_quat_inputs,
+    hints=["Start from q = [1, 0, 0, 0]; for each rotation channel in order, multiply by the turn about its axis.",
+           "q = q ⊗ axis_angle_to_quat(axis, np.radians(value)) for each rotation channel; skip position channels."],,
+    forbidden=[(r"euler_to_(quat|matrix)", "write the step yourself: no rl.euler_to_quat / euler_to_matrix "
+                                           "(rl.axis_angle_to_quat and rl.quat_multiply are fine)."),
+               (r"read_bvh|channels_to_quaternions|from_euler|local_quaternions",
+                "write the step yourself from the channel names and values, without a BVH reader.")],
+    up_to_sign=True,
     mistakes=[
         (_fixed_axes, "that composes the rotations about the fixed (parent's) axes, q3 q2 q1. BVH turns about "
                       "the moving axes in the order listed: R = R_c1 R_c2 R_c3, so each new turn multiplies on "
@@ -153,14 +160,7 @@ def channels_to_quat_inputs(n=36, seed=11):
         (_always_zxy, "that assumes every joint is Zrotation Xrotation Yrotation, as in this clip; read the order "
                       "from the channel names."),
         (_full_angle, "a turn by θ is [cos(θ/2), sin(θ/2) axis]: the half angle."),
-    ],
-    forbidden=[(r"euler_to_(quat|matrix)", "write the step yourself: no rl.euler_to_quat / euler_to_matrix "
-                                           "(rl.axis_angle_to_quat and rl.quat_multiply are fine)."),
-               (r"read_bvh|channels_to_quaternions|from_euler|local_quaternions",
-                "write the step yourself from the channel names and values, without a BVH reader.")],
-    hints=["Start from q = [1, 0, 0, 0]; for each rotation channel in order, multiply by the turn about its axis.",
-           "q = q ⊗ axis_angle_to_quat(axis, np.radians(value)) for each rotation channel; skip position channels."],
-    up_to_sign=True)
+    ])
 def check_channels_to_quat(fn) -> Feedback:
     """The lab: ``fn(channels, values)`` -> the joint's local quaternion [w, x, y, z] for one frame."""
 
