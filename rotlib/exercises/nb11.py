@@ -144,7 +144,7 @@ def channels_to_quat_inputs(n=36, seed=11):
 @lab(
     "channels_to_quat", solution_channels_to_quat, channels_to_quat_inputs,
     hints=["Start from q = [1, 0, 0, 0]; for each rotation channel in order, multiply by the turn about its axis.",
-           "q = q ⊗ axis_angle_to_quat(axis, np.radians(value)) for each rotation channel; skip position channels."],,
+           "q = q ⊗ axis_angle_to_quat(axis, np.radians(value)) for each rotation channel; skip position channels."],
     forbidden=[(r"euler_to_(quat|matrix)", "write the step yourself: no rl.euler_to_quat / euler_to_matrix "
                                            "(rl.axis_angle_to_quat and rl.quat_multiply are fine)."),
                (r"read_bvh|channels_to_quaternions|from_euler|local_quaternions",
