@@ -314,3 +314,4 @@ def test_solutions_lists_the_modules_solutions_and_shows_one_on_request():
 def test_parse_number_reads_text_with_spaces_around_an_operator():
     assert core.parse_number("pi / 4", "θ")[0] == pytest.approx(np.pi / 4)
     assert core.parse_number(" 1 / 4 ", "t") == (0.25, None)
+    assert core.parse_number(".5/2", "t") == (0.25, None)

@@ -133,7 +133,7 @@ _PI = re.compile(r"^\s*([-+]?\s*\d*\.?\d*)\s*\*?\s*(?:pi|π)\s*(?:/\s*(\d+(?:\.\
 _UNITS = re.compile(r"\s*(°|deg(rees?)?|rad(ians?)?)\s*$", re.IGNORECASE)
 
 
-_FRACTION = re.compile(r"^\s*([-+]?\d+(?:\.\d*)?)\s*/\s*(\d+(?:\.\d*)?)\s*$")
+_FRACTION = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+))\s*/\s*(\d+\.?\d*|\.\d+)\s*$")
 
 
 def parse_scalar(text: str) -> float:

@@ -27,8 +27,8 @@ import numpy as np
 from ..axis_angle import axis_angle_to_quat
 from ..interpolation import nlerp, quat_lerp, slerp
 from ..quaternion import quat_multiply
-from ._core import (Feedback, ask_for, check_array, check_choice, check_function, check_rotation,
-                    not_answered, parse_numbers, predict, random_quaternions, right, solution_of, to_array, wrong)
+from ._core import (Feedback, Mistake, as_number, ask_for, check_choice, check_function, check_rotation, close,
+                    close_up_to_sign, exercise, not_answered, predict, random_quaternions, solutions, wrong)
 
 __all__ = [
     "Q0", "Q1", "Q_NEG", "U",
@@ -54,9 +54,7 @@ RIBBON_TURN_DEG = 450.0
 S3_POINT = (0.0, 0.0, 2.0)
 
 
-def solution(name=None):
-    """The reference solution of one exercise, shown only when you ask: solution("slerp_quarter")."""
-    return solution_of(globals(), name)
+solution = solutions(globals())
 
 
 def _turn(q):
@@ -106,44 +104,31 @@ def solution_nlerp_time():
     return float(_nlerp_time(U, theta))                     # (1-t) : t = sin((1-U)θ) : sin(Uθ)
 
 
+_THETA = float(np.arccos(Q0 @ Q1))
+_RATIO_HINT = ("nlerp(t) and slerp(u) are the same point when their weights are proportional: (1-t) : t = "
+               "sin((1-u)θ) : sin(uθ).")
+
+
+@exercise(
+    "the t at which nlerp(Q0, Q1, t) = slerp(Q0, Q1, 1/4)", solution_nlerp_time,
+    "the t at which nlerp(Q0, Q1, t) = slerp(Q0, Q1, 1/4): yes. nlerp's weights (1-t) and t must be in the ratio of "
+    "slerp's weights sin((1-u)θ) : sin(uθ); the normalization then puts both on the same point of the sphere.",
+    parse=as_number('e.g. 0.3 or "0.3"'), atol=1e-4,
+    hints=[_RATIO_HINT, "Solve t / (1 - t) = sin(uθ) / sin((1-u)θ) for t, with u = 1/4 and cos θ = Q0·Q1."],
+    mistakes=[
+        Mistake(U, "t = u would be right only if nlerp moved at constant speed. It does not: it is slow near the end "
+                   "points, so after a quarter of the time it has not yet turned a quarter of the way.", _RATIO_HINT,
+                atol=1e-9),
+        Mistake(_nlerp_time(U, 2 * _THETA), "you used the rotation angle between Q0 and Q1 as θ. In slerp's weights θ "
+                                            "is the 4D angle between the quaternions, cos θ = Q0·Q1: half the "
+                                            "rotation angle.", ()),
+        Mistake(_nlerp_time(1 - U, _THETA), "that t lands three quarters of the way: the weights are swapped (Q0's "
+                                            "weight is sin((1-u)θ), Q1's is sin(uθ)).", ()),
+        Mistake(lambda a: abs(a - np.degrees(solution_nlerp_time())) < 1e-2 or a < 0 or a > 1,
+                "t is a fraction of the way, between 0 and 1.", ()),
+    ])
 def check_nlerp_time(answer) -> Feedback:
     """The t with nlerp(Q0, Q1, t) the same rotation as slerp(Q0, Q1, U) (U = 1/4)."""
-    what = "the t at which nlerp(Q0, Q1, t) = slerp(Q0, Q1, 1/4)"
-    key = "nb07-nlerp-time"
-    if not_answered(answer):
-        return ask_for(what)
-    try:
-        frac = re.fullmatch(r"\s*([-+]?\d*\.?\d+)\s*/\s*(\d*\.?\d+)\s*", answer) if isinstance(answer, str) else None
-        a = np.array(float(frac.group(1)) / float(frac.group(2))) if frac else to_array(answer)
-    except (TypeError, ValueError, ZeroDivisionError):
-        a = np.array([np.nan, np.nan])
-    if a.shape != () or not np.isfinite(a):
-        return Feedback(False, f"expected {what} as one number (e.g. 0.3 or \"0.3\"), got {str(answer)[:40]!r}.")
-    a = float(a)
-    expected = solution_nlerp_time()
-    theta = float(np.arccos(Q0 @ Q1))
-    if abs(a - expected) <= 1e-4:
-        return right(f"{what}: yes. nlerp's weights (1-t) and t must be in the ratio of slerp's weights "
-                     "sin((1-u)θ) : sin(uθ); the normalization then puts both on the same point of the sphere.",
-                     key=key)
-    if abs(a - U) <= 1e-9:
-        return wrong("t = u would be right only if nlerp moved at constant speed. It does not: it is slow near "
-                     "the end points, so after a quarter of the time it has not yet turned a quarter of the way.",
-                     "nlerp(t) and slerp(u) are the same point when their weights are proportional: "
-                     "(1-t) : t = sin((1-u)θ) : sin(uθ).", key=key)
-    if abs(a - _nlerp_time(U, 2 * theta)) <= 1e-4:
-        return wrong("you used the rotation angle between Q0 and Q1 as θ. In slerp's weights θ is the 4D angle "
-                     "between the quaternions, cos θ = Q0·Q1: half the rotation angle.", key=key)
-    if abs(a - _nlerp_time(1 - U, theta)) <= 1e-4:
-        return wrong("that t lands three quarters of the way: the weights are swapped (Q0's weight is "
-                     "sin((1-u)θ), Q1's is sin(uθ)).", key=key)
-    if abs(a - np.degrees(expected)) < 1e-2 or a < 0 or a > 1:
-        return wrong("t is a fraction of the way, between 0 and 1.", key=key)
-    return check_array(a, expected, what, [
-        "nlerp(t) and slerp(u) are the same point when their weights are proportional: "
-        "(1-t) : t = sin((1-u)θ) : sin(uθ).",
-        "Solve t / (1 - t) = sin(uθ) / sin((1-u)θ) for t, with u = 1/4 and cos θ = Q0·Q1.",
-    ], atol=1e-4, key=key)
 
 
 # --- exercise 2: a quarter of the short way ---------------------------------------------------
@@ -154,55 +139,60 @@ def solution_slerp_quarter():
     return (np.sin((1 - 0.25) * theta) * Q0 + np.sin(0.25 * theta) * q1) / np.sin(theta)
 
 
+def _long_way():
+    th = float(np.arccos(np.clip(Q0 @ Q_NEG, -1, 1)))
+    return (np.sin(0.75 * th) * Q0 + np.sin(0.25 * th) * Q_NEG) / np.sin(th)
+
+
+def _rotation_angle_as_theta():
+    """The formula with the rotation angle for θ (None where that angle makes it 0/0)."""
+    th = float(2 * np.arccos(np.clip(Q0 @ -Q_NEG, -1, 1)))
+    if not (np.isfinite(th) and np.sin(th) > 1e-9):
+        return None
+    return (np.sin(0.75 * th) * Q0 + np.sin(0.25 * th) * -Q_NEG) / np.sin(th)
+
+
+_ROTATION_ANGLE = _rotation_angle_as_theta()
+_NLERP = "that is nlerp (it turns {:.2f} degrees): on the right great circle, but normalizing the chord does not " \
+         "space the angles evenly. Use slerp's sines."
+_LERP = "that is the plain lerp (1-t) q0 + t q1: its norm is {:.4f}, not 1, so it lies inside the 4D sphere. Use " \
+        "the sines of the slerp formula."
+
+
+def _turns_about(exercise, a, expected):
+    deg, axis = _turn(a)
+    return check_rotation(a, expected, exercise.what, [
+        f"yours turns {deg:.2f} degrees about {np.round(axis, 3).tolist()}. Slerp from the identity turns about the "
+        "end point's axis, by a fraction u of the angle of the short arc.",
+        "Flip Q_NEG if Q0·Q_NEG < 0, then q0 sin((1-u)θ)/sin θ + q1 sin(uθ)/sin θ with cos θ = q0·q1.",
+    ], key=exercise.key)
+
+
+@exercise(
+    "slerp(Q0, Q_NEG, 1/4), the short way, as [w, x, y, z]", solution_slerp_quarter,
+    "a quarter of the short way: flip Q_NEG to -Q_NEG (same rotation, on Q0's side), and slerp turns a quarter of "
+    "that arc's angle, at constant speed.",
+    compare=close_up_to_sign, fallback=_turns_about,
+    mistakes=[
+        Mistake(_long_way(), lambda a: f"that is a quarter of the *long* way round (it turns {_turn(a)[0]:.2f} "
+                                       f"degrees, the other way about x). Q0·Q_NEG = {float(Q0 @ Q_NEG):.3f} < 0: the "
+                                       "formula as printed heads for Q_NEG itself, across the far side of the 4D "
+                                       "sphere.",
+                ["q and -q are the same rotation; which of the two is on Q0's side?",
+                 "Use -Q_NEG as the end point, then the formula."]),
+        Mistake(nlerp(Q0, Q_NEG, 0.25), lambda a: _NLERP.format(_turn(a)[0]), ()),
+        Mistake(nlerp(Q0, Q_NEG, 0.25, shortest=False), lambda a: _NLERP.format(_turn(a)[0]), ()),
+        Mistake(quat_lerp(Q0, -Q_NEG, 0.25), lambda a: _LERP.format(np.linalg.norm(a)), ()),
+        Mistake(quat_lerp(Q0, Q_NEG, 0.25), lambda a: _LERP.format(np.linalg.norm(a)), ()),
+        Mistake(lambda a: _ROTATION_ANGLE is not None and close_up_to_sign(a, _ROTATION_ANGLE),
+                "θ in the formula is the 4D angle between the quaternions, cos θ = q0·q1, not the rotation angle "
+                "(twice as large).", ()),
+        Mistake(lambda a: abs(np.linalg.norm(a) - 1.0) > 1e-6,
+                lambda a: f"a rotation is a unit quaternion; yours has norm {np.linalg.norm(a):.4f}.",
+                "Check the weights sin((1-u)θ)/sin θ and sin(uθ)/sin θ, with cos θ = q0·q1."),
+    ])
 def check_slerp_quarter(answer) -> Feedback:
     """slerp(Q0, Q_NEG, 1/4) the short way round, as [w, x, y, z] (q or -q)."""
-    what = "slerp(Q0, Q_NEG, 1/4), the short way, as [w, x, y, z]"
-    key = "nb07-slerp-quarter"
-    if not_answered(answer):
-        return ask_for(what)
-    a, bad = parse_numbers(answer, 4, what)
-    if bad is not None:
-        return bad
-    expected = slerp(Q0, Q_NEG, 0.25)
-
-    def same(b):
-        b = np.asarray(b, dtype=float)
-        return min(np.abs(a - b).max(), np.abs(a + b).max()) <= 1e-6
-
-    if same(expected):
-        return right("a quarter of the short way: flip Q_NEG to -Q_NEG (same rotation, on Q0's side), and slerp "
-                     "turns a quarter of that arc's angle, at constant speed.", key=key)
-    norm = float(np.linalg.norm(a))
-    deg, axis = _turn(a)
-    d = float(Q0 @ Q_NEG)
-    flipped = -Q_NEG
-    th_long = float(np.arccos(np.clip(d, -1, 1)))
-    th_rot = float(2 * np.arccos(np.clip(Q0 @ flipped, -1, 1)))
-    long_q = (np.sin(0.75 * th_long) * Q0 + np.sin(0.25 * th_long) * Q_NEG) / np.sin(th_long)
-    if same(long_q):
-        return wrong(f"that is a quarter of the *long* way round (it turns {deg:.2f} degrees, the other way about "
-                     f"x). Q0·Q_NEG = {d:.3f} < 0: the formula as printed heads for Q_NEG itself, across the far "
-                     "side of the 4D sphere.", ["q and -q are the same rotation; which of the two is on Q0's side?",
-                                                "Use -Q_NEG as the end point, then the formula."], key=key)
-    if same(nlerp(Q0, Q_NEG, 0.25)) or same(nlerp(Q0, Q_NEG, 0.25, shortest=False)):
-        return wrong(f"that is nlerp (it turns {deg:.2f} degrees): on the right great circle, but normalizing the "
-                     "chord does not space the angles evenly. Use slerp's sines.", key=key)
-    if same(quat_lerp(Q0, flipped, 0.25)) or same(quat_lerp(Q0, Q_NEG, 0.25)):
-        return wrong(f"that is the plain lerp (1-t) q0 + t q1: its norm is {norm:.4f}, not 1, so it lies inside "
-                     "the 4D sphere. Use the sines of the slerp formula.", key=key)
-    if np.isfinite(th_rot) and np.sin(th_rot) > 1e-9:
-        alt = (np.sin(0.75 * th_rot) * Q0 + np.sin(0.25 * th_rot) * flipped) / np.sin(th_rot)
-        if same(alt):
-            return wrong("θ in the formula is the 4D angle between the quaternions, cos θ = q0·q1, not the rotation "
-                         "angle (twice as large).", key=key)
-    if abs(norm - 1.0) > 1e-6:
-        return wrong(f"a rotation is a unit quaternion; yours has norm {norm:.4f}.",
-                     "Check the weights sin((1-u)θ)/sin θ and sin(uθ)/sin θ, with cos θ = q0·q1.", key=key)
-    return check_rotation(a, expected, what, [
-        f"yours turns {deg:.2f} degrees about {np.round(axis, 3).tolist()}. Slerp from the identity turns about "
-        "the end point's axis, by a fraction u of the angle of the short arc.",
-        "Flip Q_NEG if Q0·Q_NEG < 0, then q0 sin((1-u)θ)/sin θ + q1 sin(uθ)/sin θ with cos θ = q0·q1.",
-    ], key=key)
 
 
 # --- the lab: slerp from the formula ------------------------------------------------------------
@@ -345,36 +335,32 @@ def solution_ribbon_end():
     return np.array([np.cos(half), np.sin(half), 0.0, 0.0])
 
 
+_RIBBON = solution_ribbon_end()
+_RIBBON_HINTS = ["the segments' quaternions are q_x(alpha s) = [cos(alpha s / 2), sin(alpha s / 2), 0, 0] for s from "
+                 "0 to 1, with no sign chosen on the way: follow them to s = 1.",
+                 "at 360 degrees the lift is at -1; a further 90 degrees moves it on by 45 degrees on S^3."]
+
+
+@exercise(
+    "the body end's lifted quaternion [w, x, y, z]", solution_ribbon_end,
+    "the ribbon's path on S^3 has gone past -1 (360 degrees) and a further 45 degrees: the same orientation as 90 "
+    "degrees about x, but the other of its two quaternions.",
+    atol=1e-4, hints=_RIBBON_HINTS,
+    mistakes=[
+        Mistake(-_RIBBON, "that is the same orientation (90 degrees about x), but the other quaternion of it, the one "
+                          "with w > 0 that rl.axis_angle_to_quat would choose. The ribbon does not choose: its "
+                          "quaternions change continuously from [1, 0, 0, 0] at the wall."),
+        Mistake([np.cos(np.radians(RIBBON_TURN_DEG)), np.sin(np.radians(RIBBON_TURN_DEG)), 0, 0],
+                "you used the full angle: a quaternion carries the half angle, [cos(alpha/2), sin(alpha/2) r].",
+                _RIBBON_HINTS[:1]),
+        Mistake(lambda a: close(np.abs(a), np.abs(_RIBBON), 1e-4),
+                "the sizes are right, one sign is off: w and x come from cos and sin of the same half angle; which "
+                "quadrant is that half angle in?", _RIBBON_HINTS[1:]),
+        Mistake(lambda a: abs(float(np.linalg.norm(a)) - 1) > 1e-3,
+                lambda a: f"a rotation's quaternion has length 1; yours has {np.linalg.norm(a):.4f}."),
+    ])
 def check_ribbon_end(answer) -> Feedback:
     """``answer`` = the body end's quaternion after RIBBON_TURN_DEG about x, lifted along the ribbon (sign matters)."""
-    what = "the body end's lifted quaternion [w, x, y, z]"
-    key = "nb07-ribbon-end"
-    if not_answered(answer):
-        return ask_for(what)
-    a, bad = parse_numbers(answer, 4, what)
-    if bad is not None:
-        return bad
-    e = solution_ribbon_end()
-    half = np.radians(RIBBON_TURN_DEG) / 2
-    hints = ["the segments' quaternions are q_x(alpha s) = [cos(alpha s / 2), sin(alpha s / 2), 0, 0] for s from 0 "
-             "to 1, with no sign chosen on the way: follow them to s = 1.",
-             "at 360 degrees the lift is at -1; a further 90 degrees moves it on by 45 degrees on S^3."]
-    if np.allclose(a, e, atol=1e-4):
-        return right("the ribbon's path on S^3 has gone past -1 (360 degrees) and a further 45 degrees: the same "
-                     "orientation as 90 degrees about x, but the other of its two quaternions.", key=key)
-    if np.allclose(a, -e, atol=1e-4):
-        return wrong("that is the same orientation (90 degrees about x), but the other quaternion of it, the one "
-                     "with w > 0 that rl.axis_angle_to_quat would choose. The ribbon does not choose: its "
-                     "quaternions change continuously from [1, 0, 0, 0] at the wall.", hints, key=key)
-    if np.allclose(a, [np.cos(2 * half), np.sin(2 * half), 0, 0], atol=1e-4):
-        return wrong("you used the full angle: a quaternion carries the half angle, [cos(alpha/2), sin(alpha/2) r].",
-                     hints[:1], key=key)
-    if np.allclose(np.abs(a), np.abs(e), atol=1e-4):
-        return wrong("the sizes are right, one sign is off: w and x come from cos and sin of the same half angle; "
-                     "which quadrant is that half angle in?", hints[1:], key=key)
-    if abs(float(np.linalg.norm(a)) - 1) > 1e-3:
-        return wrong(f"a rotation's quaternion has length 1; yours has {np.linalg.norm(a):.4f}.", hints, key=key)
-    return check_array(a, e, what, hint=hints, atol=1e-4, key=key)
 
 
 # --- the picture of S^3: undo the stereographic projection ------------------------------------------------
@@ -386,39 +372,35 @@ def solution_unproject():
     return np.concatenate([[(1 - n2) / (1 + n2)], 2 * x / (1 + n2)])
 
 
+_Q3 = solution_unproject()
+_X3 = np.asarray(S3_POINT, dtype=float)
+_CENTRAL = np.concatenate([[1.0], _X3]) / np.sqrt(1 + _X3 @ _X3)
+_UNPROJECT_HINTS = ["write q = [w, v] with v = k x (the projection keeps the direction); then v / (1 + w) = x and "
+                    "w^2 + |v|^2 = 1 are two equations for w and k.",
+                    "|x|^2 = |v|^2 / (1 + w)^2 = (1 - w^2) / (1 + w)^2 = (1 - w) / (1 + w): solve for w first."]
+_CENTRAL_PROJECTION = ("that is [1, x] normalized: the central projection v / w (from the centre of S^3), not the "
+                       "stereographic one v / (1 + w).")
+
+
+@exercise(
+    "the unit quaternion projected to S3_POINT", solution_unproject,
+    "w = (1 - |x|^2) / (1 + |x|^2) and v = 2x / (1 + |x|^2): a point outside the unit sphere is a quaternion with "
+    "w < 0, a rotation by more than 180 degrees written the long way.",
+    ask="the unit quaternion projected to S3_POINT as [w, x, y, z]", atol=1e-4, hints=_UNPROJECT_HINTS,
+    mistakes=[
+        Mistake(-_Q3, "that is -q: the same rotation, but the projection sends it elsewhere, to -x / |x|^2 (inside the "
+                      "unit sphere, on the other side). Here q and -q are two different points.",
+                _UNPROJECT_HINTS[1:]),
+        Mistake([-_Q3[0], *_Q3[1:]], "the sign of w is off: that quaternion projects from -1 to x / |x|^2 (it is what "
+                                     "the projection from +1, v / (1 - w), would send to this point).",
+                _UNPROJECT_HINTS[1:]),
+        Mistake(_CENTRAL, _CENTRAL_PROJECTION),
+        Mistake(-_CENTRAL, _CENTRAL_PROJECTION),
+        Mistake(lambda a: abs(float(np.linalg.norm(a)) - 1) > 1e-3,
+                lambda a: f"a point of S^3 has length 1; yours has {np.linalg.norm(a):.4f}. Both w and v are divided "
+                          "by the same 1 + |x|^2."),
+        Mistake(lambda a: not np.allclose(np.cross(a[1:], _X3), 0, atol=1e-4) or a[1:] @ _X3 < 0,
+                "its vector part does not point along x: the projection keeps the direction of v."),
+    ])
 def check_unproject(answer) -> Feedback:
     """``answer`` = the unit quaternion [w, x, y, z] that the projection from -1, v / (1 + w), sends to S3_POINT."""
-    what = "the unit quaternion projected to S3_POINT"
-    key = "nb07-unproject"
-    if not_answered(answer):
-        return ask_for(what + " as [w, x, y, z]")
-    a, bad = parse_numbers(answer, 4, what)
-    if bad is not None:
-        return bad
-    e = solution_unproject()
-    x = np.asarray(S3_POINT, dtype=float)
-    n2 = x @ x
-    hints = ["write q = [w, v] with v = k x (the projection keeps the direction); then v / (1 + w) = x and "
-             "w^2 + |v|^2 = 1 are two equations for w and k.",
-             "|x|^2 = |v|^2 / (1 + w)^2 = (1 - w^2) / (1 + w)^2 = (1 - w) / (1 + w): solve for w first."]
-    if np.allclose(a, e, atol=1e-4):
-        return right("w = (1 - |x|^2) / (1 + |x|^2) and v = 2x / (1 + |x|^2): a point outside the unit sphere is "
-                     "a quaternion with w < 0, a rotation by more than 180 degrees written the long way.", key=key)
-    if np.allclose(a, -e, atol=1e-4):
-        return wrong("that is -q: the same rotation, but the projection sends it elsewhere, to -x / |x|^2 (inside "
-                     "the unit sphere, on the other side). Here q and -q are two different points.", hints[1:],
-                     key=key)
-    if np.allclose(a, [-e[0], *e[1:]], atol=1e-4):
-        return wrong("the sign of w is off: that quaternion projects from -1 to x / |x|^2 (it is what the projection "
-                     "from +1, v / (1 - w), would send to this point).", hints[1:], key=key)
-    central = np.concatenate([[1.0], x]) / np.sqrt(1 + n2)
-    if np.allclose(a, central, atol=1e-4) or np.allclose(a, -central, atol=1e-4):
-        return wrong("that is [1, x] normalized: the central projection v / w (from the centre of S^3), not the "
-                     "stereographic one v / (1 + w).", hints, key=key)
-    if abs(float(np.linalg.norm(a)) - 1) > 1e-3:
-        return wrong(f"a point of S^3 has length 1; yours has {np.linalg.norm(a):.4f}. Both w and v are divided by "
-                     "the same 1 + |x|^2.", hints, key=key)
-    if not np.allclose(np.cross(a[1:], x), 0, atol=1e-4) or a[1:] @ x < 0:
-        return wrong("its vector part does not point along x: the projection keeps the direction of v.", hints,
-                     key=key)
-    return check_array(a, e, what, hint=hints, atol=1e-4, key=key)
