@@ -31,8 +31,7 @@ import numpy as np
 from ..axis_angle import axis_angle_to_matrix, axis_angle_to_quat
 from ..euler import euler_to_matrix
 from ..quaternion import quat_conjugate, quat_multiply, quat_to_matrix
-from ._core import (Feedback, ask_for, check_array, check_function, not_answered, parse_numbers,
-                    predict, random_quaternions, right, solution_of, to_array, wrong)
+from ._core import Feedback, Mistake, exercise, lab, predict, random_quaternions, solutions, to_array, wrong
 
 __all__ = [
     "scalar_last", "scalar_first", "jpl_multiply", "jpl_to_matrix", "ros_rpy_to_matrix",
@@ -48,9 +47,7 @@ __all__ = [
 ]
 
 
-def solution(name=None):
-    """The reference solution of one exercise, shown only when you ask: solution("jpl_to_gltf")."""
-    return solution_of(globals(), name)
+solution = solutions(globals())
 
 
 # --- the conventions, as numpy functions ---------------------------------------------------------
@@ -192,42 +189,33 @@ def solution_jpl_product():
     return scalar_last(quat_multiply(scalar_first(Q_JPL), scalar_first(P_JPL)))
 
 
+_JPL_HINTS = ["which single term of the product changes sign when the factors swap?",
+              "Write both products out: p4 q_v + q4 p_v ± p_v × q_v. Which order of the Hamilton product gives JPL's "
+              "sign?"]
+_READ_AS_WXYZ = ("rl.quat_multiply read your scalar-last arrays as [w, x, y, z]: it took x for the scalar. Reorder "
+                 "first (nb12.scalar_first), then back.")
+
+
+@exercise(
+    "P_JPL ⊗ Q_JPL (JPL), as [x, y, z, w]", solution_jpl_product,
+    "P_JPL ⊗ Q_JPL (JPL), as [x, y, z, w]: yes. Swapping the factors flips the sign of the cross product, which is "
+    "all that separates the two algebras: p ⊗_JPL q = q ⊗_Hamilton p.",
+    hints=["JPL and Hamilton differ in one sign: the cross product of the vector parts.",
+           "Try rl.quat_multiply on reordered arrays, with the factors in the other order."],
+    mistakes=[
+        Mistake(scalar_last(quat_multiply(scalar_first(P_JPL), scalar_first(Q_JPL))),
+                "that is the Hamilton product P ⊗ Q: the cross product p_v × q_v has the Hamilton sign. In JPL's "
+                "algebra ij = -k, so the cross product enters with the other sign.", _JPL_HINTS),
+        Mistake(scalar_first(jpl_multiply(P_JPL, Q_JPL)), "the numbers are right but in the order [w, x, y, z]; JPL "
+                                                          "(and this exercise) writes the scalar last.", _JPL_HINTS),
+        Mistake(quat_multiply(P_JPL, Q_JPL), _READ_AS_WXYZ, _JPL_HINTS),
+        Mistake(quat_multiply(Q_JPL, P_JPL), _READ_AS_WXYZ, _JPL_HINTS),
+        Mistake(scalar_last(quat_conjugate(quat_multiply(scalar_first(P_JPL), scalar_first(Q_JPL)))),
+                "that is the conjugate of the Hamilton product: the scalar is right but the vector part is negated; "
+                "the JPL product differs from Hamilton's only in the sign of the cross product.", _JPL_HINTS),
+    ])
 def check_jpl_product(answer) -> Feedback:
     """P_JPL ⊗ Q_JPL in JPL's algebra, as [x, y, z, w]."""
-    what = "P_JPL ⊗ Q_JPL (JPL), as [x, y, z, w]"
-    key = "nb12-jpl-product"
-    if not_answered(answer):
-        return ask_for(what)
-    a, bad = parse_numbers(answer, 4, what)
-    if bad is not None:
-        return bad
-    expected = jpl_multiply(P_JPL, Q_JPL)
-    if np.abs(a - expected).max() <= 1e-6:
-        return right(f"{what}: yes. Swapping the factors flips the sign of the cross product, which is all that "
-                     "separates the two algebras: p ⊗_JPL q = q ⊗_Hamilton p.", key=key)
-    hamilton = scalar_last(quat_multiply(scalar_first(P_JPL), scalar_first(Q_JPL)))
-    mistakes = [
-        (hamilton, "that is the Hamilton product P ⊗ Q: the cross product p_v × q_v has the Hamilton sign. In "
-                   "JPL's algebra ij = -k, so the cross product enters with the other sign."),
-        (scalar_first(expected), "the numbers are right but in the order [w, x, y, z]; JPL (and this "
-                                 "exercise) writes the scalar last."),
-        (quat_multiply(P_JPL, Q_JPL), "rl.quat_multiply read your scalar-last arrays as [w, x, y, z]: it took "
-                                      "x for the scalar. Reorder first (nb12.scalar_first), then back."),
-        (quat_multiply(Q_JPL, P_JPL), "rl.quat_multiply read your scalar-last arrays as [w, x, y, z]: it took "
-                                      "x for the scalar. Reorder first (nb12.scalar_first), then back."),
-        (scalar_last(quat_conjugate(quat_multiply(scalar_first(P_JPL), scalar_first(Q_JPL)))),
-         "that is the conjugate of the Hamilton product: the scalar is right but the vector part is negated; "
-         "the JPL product differs from Hamilton's only in the sign of the cross product."),
-    ]
-    for m, msg in mistakes:
-        if np.abs(a - np.asarray(m)).max() <= 1e-6:
-            return wrong(msg, ["which single term of the product changes sign when the factors swap?",
-                               "Write both products out: p4 q_v + q4 p_v ± p_v × q_v. Which order of the "
-                               "Hamilton product gives JPL's sign?"], key=key)
-    return check_array(a, expected, what, [
-        "JPL and Hamilton differ in one sign: the cross product of the vector parts.",
-        "Try rl.quat_multiply on reordered arrays, with the factors in the other order.",
-    ], key=key)
 
 
 # --- exercise 2: active vs passive -----------------------------------------------------------------
@@ -242,29 +230,22 @@ def solution_passive_coords():
     return R.T @ P_WORLD                 # so p_body = R^T p_world
 
 
+@exercise(
+    "the coordinates of P_WORLD in the body's frame", solution_passive_coords,
+    "the coordinates of P_WORLD in the body's frame: yes. The point stays put and the frame turns, so its "
+    "coordinates turn the other way: R^T p (passive), not R p (active).",
+    hints=["p_world = R p_body with R = rl.quat_to_matrix(Q_BODY).", "Solve p_world = R p_body for p_body (R⁻¹ = Rᵀ)."],
+    mistakes=[
+        Mistake(quat_to_matrix(Q_BODY) @ P_WORLD,
+                "that is R p: the active reading, where the point is carried along by the body. Here the point stays "
+                "where it is and you describe it from the turned body.",
+                ["p_world = R p_body: solve for p_body.", "R is orthonormal: R⁻¹ = Rᵀ."]),
+        Mistake(lambda a: abs(np.linalg.norm(a) - np.linalg.norm(P_WORLD)) > 1e-4,
+                lambda a: f"a rotation keeps lengths: |P_WORLD| = {np.linalg.norm(P_WORLD):.4f}, yours has "
+                          f"{np.linalg.norm(a):.4f}.", "p_world = R p_body with R = rl.quat_to_matrix(Q_BODY)."),
+    ])
 def check_passive_coords(answer) -> Feedback:
     """The coordinates of the world point P_WORLD in the frame of the body turned by Q_BODY."""
-    what = "the coordinates of P_WORLD in the body's frame"
-    key = "nb12-passive"
-    if not_answered(answer):
-        return ask_for(what)
-    a, bad = parse_numbers(answer, 3, what)
-    if bad is not None:
-        return bad
-    R = quat_to_matrix(Q_BODY)
-    expected = R.T @ P_WORLD
-    if np.abs(a - expected).max() <= 1e-6:
-        return right(f"{what}: yes. The point stays put and the frame turns, so its coordinates turn the other "
-                     "way: R^T p (passive), not R p (active).", key=key)
-    if np.abs(a - R @ P_WORLD).max() <= 1e-6:
-        return wrong("that is R p: the active reading, where the point is carried along by the body. Here the "
-                     "point stays where it is and you describe it from the turned body.",
-                     ["p_world = R p_body: solve for p_body.", "R is orthonormal: R⁻¹ = Rᵀ."], key=key)
-    if abs(np.linalg.norm(a) - np.linalg.norm(P_WORLD)) > 1e-4:
-        return wrong(f"a rotation keeps lengths: |P_WORLD| = {np.linalg.norm(P_WORLD):.4f}, yours has "
-                     f"{np.linalg.norm(a):.4f}.", "p_world = R p_body with R = rl.quat_to_matrix(Q_BODY).", key=key)
-    return check_array(a, expected, what, ["p_world = R p_body with R = rl.quat_to_matrix(Q_BODY).",
-                                           "Solve p_world = R p_body for p_body (R⁻¹ = Rᵀ)."], key=key)
 
 
 # --- exercise 3: row vectors -------------------------------------------------------------------------
@@ -279,28 +260,23 @@ def solution_row_vector_matrix():
     return (A_ROW @ B_ROW).T
 
 
+_WRONG_ORDER = ("the two turns are in the wrong order: yours applies B_ROW's turn first. In column vectors the "
+                "first-applied matrix stands next to p, on the right.")
+
+
+@exercise(
+    "the column-vector matrix of 'A_ROW, then B_ROW'", solution_row_vector_matrix,
+    "the column-vector matrix of 'A_ROW, then B_ROW': yes. Transposing a product reverses it, so the row-vector "
+    "p A B becomes Bᵀ Aᵀ p: the first-applied factor ends up on the right, next to p.",
+    hints=["write p' = (p A) B, then transpose both sides to get a column vector.", "(A B)ᵀ = Bᵀ Aᵀ."],
+    mistakes=[
+        Mistake((B_ROW @ A_ROW).T, _WRONG_ORDER),
+        Mistake(A_ROW.T @ B_ROW.T, _WRONG_ORDER),
+        Mistake(B_ROW @ A_ROW, "that is B_ROW A_ROW without transposing: those are row-vector matrices, each the "
+                               "transpose of its column-vector one."),
+    ])
 def check_row_vector_matrix(answer) -> Feedback:
     """The column-vector matrix R (p' = R p) of: A_ROW applied first, then B_ROW (row vectors, p' = p M)."""
-    what = "the column-vector matrix of 'A_ROW, then B_ROW'"
-    key = "nb12-row-vector"
-    if not_answered(answer):
-        return ask_for(what)
-    a, bad = parse_numbers(answer, (3, 3), what)
-    if bad is not None:
-        return bad
-    expected = solution_row_vector_matrix()
-    if np.abs(a - expected).max() <= 1e-6:
-        return right(f"{what}: yes. Transposing a product reverses it, so the row-vector p A B becomes "
-                     "Bᵀ Aᵀ p: the first-applied factor ends up on the right, next to p.", key=key)
-    hints = ["write p' = (p A) B, then transpose both sides to get a column vector.",
-             "(A B)ᵀ = Bᵀ Aᵀ."]
-    if np.abs(a - (B_ROW @ A_ROW).T).max() <= 1e-6 or np.abs(a - A_ROW.T @ B_ROW.T).max() <= 1e-6:
-        return wrong("the two turns are in the wrong order: yours applies B_ROW's turn first. In column "
-                     "vectors the first-applied matrix stands next to p, on the right.", hints, key=key)
-    if np.abs(a - B_ROW @ A_ROW).max() <= 1e-6:
-        return wrong("that is B_ROW A_ROW without transposing: those are row-vector matrices, each the "
-                     "transpose of its column-vector one.", hints, key=key)
-    return check_array(a, expected, what, hints, key=key)
 
 
 # --- exercise 4: Unity's Euler angles in rotlib ----------------------------------------------------------
@@ -336,36 +312,48 @@ def _first_axis(seq):
     return (seq[0] if seq.islower() else seq[-1]).lower()
 
 
-def check_unity_euler(answer) -> Feedback:
-    """A rotlib (seq, angles in degrees) with the same matrix as Unity's Quaternion.Euler(*UNITY_EULER)."""
-    what = "a rotlib Euler sequence and its angles in degrees, as (seq, [a, b, c])"
-    key = "nb12-unity-euler"
-    if not_answered(answer):
-        return ask_for(what)
+_UNITY = unity_euler_to_matrix(*np.radians(UNITY_EULER))
+
+
+def _seq_angles(answer, what):
     parsed = _parse_seq_angles(answer)
     if parsed is None:
-        return Feedback(False, f"expected {what}: a sequence like 'xyz' (fixed axes) or 'XYZ' (moving axes) and "
-                               f"three numbers, e.g. (\"xyz\", [10, 20, 30]); got {str(answer)[:60]!r}.")
-    seq, ang = parsed
-    expected = unity_euler_to_matrix(*np.radians(UNITY_EULER))
+        return None, Feedback(False, f"expected {what}: a sequence like 'xyz' (fixed axes) or 'XYZ' (moving axes) and "
+                                     f"three numbers, e.g. (\"xyz\", [10, 20, 30]); got {str(answer)[:60]!r}.")
+    return parsed, None
+
+
+def _off_deg(seq, ang):
+    """How far (degrees) the rotation of ``seq`` with ``ang`` is from Unity's."""
     R = euler_to_matrix(np.radians(ang), seq)
-    if np.abs(R - expected).max() <= 1e-6:
-        return right(f"{what}: yes. Unity turns about z, then x, then y, all about the fixed axes; moving axes "
-                     "read the same turns in the reverse order.", key=key)
-    hints = ["which axis does Unity turn about first? Lowercase = fixed axes in the order turned.",
-             "rotlib's angles follow the letters of the sequence, not x, y, z."]
-    if np.allclose(euler_to_matrix(ang, seq), expected, atol=1e-6):
-        return wrong("the angles look like radians; this answer wants degrees.", hints, key=key)
-    off = float(np.degrees(np.arccos(np.clip((np.trace(R.T @ expected) - 1) / 2, -1, 1))))
-    first = _first_axis(seq)
-    if first != "z":
-        return wrong(f"your sequence turns about {first} first; Unity turns about z first. Yours is "
-                     f"{off:.1f}° away from Unity's rotation.", hints, key=key)
-    if sorted(seq.lower()) != ["x", "y", "z"]:
-        return wrong(f"Unity turns about three different axes; {seq!r} repeats one ({off:.1f}° away).",
-                     hints, key=key)
+    return float(np.degrees(np.arccos(np.clip((np.trace(R.T @ _UNITY) - 1) / 2, -1, 1))))
+
+
+def _later_turns(exercise, parsed, expected):
     return wrong(f"the first turn is right, but the order of the others or the angles' order is not: "
-                 f"{off:.1f}° away from Unity's rotation.", hints, key=key)
+                 f"{_off_deg(*parsed):.1f}° away from Unity's rotation.", exercise.hints, key=exercise.key)
+
+
+@exercise(
+    "a rotlib Euler sequence and its angles in degrees, as (seq, [a, b, c])", solution_unity_euler,
+    "a rotlib Euler sequence and its angles in degrees, as (seq, [a, b, c]): yes. Unity turns about z, then x, then "
+    "y, all about the fixed axes; moving axes read the same turns in the reverse order.",
+    parse=_seq_angles, accept=lambda sa: np.abs(euler_to_matrix(np.radians(sa[1]), sa[0]) - _UNITY).max() <= 1e-6,
+    fallback=_later_turns,
+    hints=["which axis does Unity turn about first? Lowercase = fixed axes in the order turned.",
+           "rotlib's angles follow the letters of the sequence, not x, y, z."],
+    mistakes=[
+        Mistake(lambda sa: np.allclose(euler_to_matrix(sa[1], sa[0]), _UNITY, atol=1e-6),
+                "the angles look like radians; this answer wants degrees."),
+        Mistake(lambda sa: _first_axis(sa[0]) != "z",
+                lambda sa: f"your sequence turns about {_first_axis(sa[0])} first; Unity turns about z first. Yours "
+                           f"is {_off_deg(*sa):.1f}° away from Unity's rotation."),
+        Mistake(lambda sa: sorted(sa[0].lower()) != ["x", "y", "z"],
+                lambda sa: f"Unity turns about three different axes; {sa[0]!r} repeats one ({_off_deg(*sa):.1f}° "
+                           "away)."),
+    ])
+def check_unity_euler(answer) -> Feedback:
+    """A rotlib (seq, angles in degrees) with the same matrix as Unity's Quaternion.Euler(*UNITY_EULER)."""
 
 
 # --- the lab: a JPL attitude in a ROS world -> a glTF node rotation --------------------------------------
@@ -426,17 +414,13 @@ def jpl_to_gltf_inputs(n=36, seed=12):
     return gen + rest[:4] + edges + rest[4:]
 
 
+@lab(
+    "your jpl_to_gltf(q_jpl)", solution_jpl_to_gltf, lambda: [(q,) for q in jpl_to_gltf_inputs()],
+    hints=["three steps: read JPL's numbers (scalar last), decide whether the attitude needs conjugating, remap the "
+           "axes.",
+           "Compare the matrices: C(q) from nb12.jpl_to_matrix against rl.quat_to_matrix of the same numbers; then "
+           "R' = M R Mᵀ with M = nb12.ROS_TO_GLTF."],
+    forbidden=[(r"\bnb12\s*\.\s*solution", "write the conversion yourself, not with the solution.")],
+    atol=1e-9, up_to_sign=True, mistakes=_GLTF_MISTAKES)
 def check_jpl_to_gltf(fn) -> Feedback:
     """The lab: ``fn(q_jpl)`` -> the glTF node rotation [x, y, z, w] of the same attitude (q or -q)."""
-    what = "your jpl_to_gltf(q_jpl)"
-    key = "nb12-jpl-gltf-lab"
-    if not_answered(fn):
-        return ask_for(what)
-    return check_function(
-        fn, solution_jpl_to_gltf, [(q,) for q in jpl_to_gltf_inputs()], what, wrong_impls=_GLTF_MISTAKES,
-        forbidden=[(r"\bnb12\s*\.\s*solution", "write the conversion yourself, not with the solution.")],
-        hint=["three steps: read JPL's numbers (scalar last), decide whether the attitude needs conjugating, "
-              "remap the axes.",
-              "Compare the matrices: C(q) from nb12.jpl_to_matrix against rl.quat_to_matrix of the same numbers; "
-              "then R' = M R Mᵀ with M = nb12.ROS_TO_GLTF."],
-        atol=1e-9, up_to_sign=True, key=key)
