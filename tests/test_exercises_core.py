@@ -315,3 +315,10 @@ def test_parse_number_reads_text_with_spaces_around_an_operator():
     assert core.parse_number("pi / 4", "θ")[0] == pytest.approx(np.pi / 4)
     assert core.parse_number(" 1 / 4 ", "t") == (0.25, None)
     assert core.parse_number(".5/2", "t") == (0.25, None)
+
+
+def test_read_with_tells_an_unreadable_answer_the_form_expected():
+    parse = core.read_with(lambda a: a if isinstance(a, set) else None, " as a set, e.g. {1}")
+    assert parse({1}, "the set") == ({1}, None)
+    value, bad = parse("one", "the set")
+    assert value is None and bad.message == "expected the set as a set, e.g. {1}; got 'one'."

@@ -529,6 +529,32 @@ def as_numbers(shape, hint: str = ""):
     return lambda answer, what: parse_numbers(answer, shape, what, hint)
 
 
+def read_with(read, how: str, width: int = 40):
+    """A parser from ``read(answer)``: the value, or ``None`` when the answer cannot be read.
+
+    Parameters
+    ----------
+    read : callable
+        Reads the student's answer; ``None`` means it is no answer of this kind.
+    how : str
+        Follows the exercise's ``what`` in the message for an unreadable answer ("expected
+        <what><how>; got <answer>."): the form expected, with an example.
+    width : int, optional
+        How many characters of the answer the message quotes.
+
+    Returns
+    -------
+    callable
+        ``parse(answer, what) -> (value, None)`` or ``(None, Feedback)``, for :class:`Exercise`.
+    """
+    def parse(answer, what):
+        value = read(answer)
+        if value is None:
+            return None, Feedback(False, f"expected {what}{how}; got {str(answer)[:width]!r}.")
+        return value, None
+    return parse
+
+
 def diagnosed(exercise, value, expected) -> Feedback:
     """The fallback for an unknown wrong answer: :func:`diagnose` says what is off, and the hints follow."""
     return check_array(value, expected, exercise.what, hint=exercise.hints, atol=exercise.atol, key=exercise.key)

@@ -25,12 +25,9 @@ from ._core import (Feedback, Mistake, as_number, check_choice, check_function, 
                     random_quaternions, refuse_lab_answer, solutions, to_array, wrong)
 
 __all__ = [
-    "BONE", "BONE_EX", "Q_EX", "MAX_SWING", "TWIST_MIN", "TWIST_MAX",
-    "check_swing_angle", "solution_swing_angle",
-    "check_twist_angle", "solution_twist_angle",
-    "check_inside_limits", "solution_inside_limits",
-    "check_swing_twist", "solution_swing_twist", "swing_twist_inputs",
-    "solution", "predict",
+    "BONE", "BONE_EX", "Q_EX", "MAX_SWING", "TWIST_MIN", "TWIST_MAX", "check_swing_angle", "solution_swing_angle",
+    "check_twist_angle", "solution_twist_angle", "check_inside_limits", "solution_inside_limits", "check_swing_twist",
+    "solution_swing_twist", "swing_twist_inputs", "solution", "predict",
 ]
 
 #: The notebook's bone axis (the shoulder's upper arm) in the joint's local frame.

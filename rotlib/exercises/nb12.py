@@ -31,7 +31,7 @@ import numpy as np
 from ..axis_angle import axis_angle_to_matrix, axis_angle_to_quat
 from ..euler import euler_to_matrix
 from ..quaternion import quat_conjugate, quat_multiply, quat_to_matrix
-from ._core import Feedback, Mistake, exercise, lab, predict, random_quaternions, solutions, to_array, wrong
+from ._core import Feedback, Mistake, exercise, lab, predict, random_quaternions, read_with, solutions, to_array, wrong
 
 __all__ = [
     "scalar_last", "scalar_first", "jpl_multiply", "jpl_to_matrix", "ros_rpy_to_matrix",
@@ -315,14 +315,6 @@ def _first_axis(seq):
 _UNITY = unity_euler_to_matrix(*np.radians(UNITY_EULER))
 
 
-def _seq_angles(answer, what):
-    parsed = _parse_seq_angles(answer)
-    if parsed is None:
-        return None, Feedback(False, f"expected {what}: a sequence like 'xyz' (fixed axes) or 'XYZ' (moving axes) and "
-                                     f"three numbers, e.g. (\"xyz\", [10, 20, 30]); got {str(answer)[:60]!r}.")
-    return parsed, None
-
-
 def _off_deg(seq, ang):
     """How far (degrees) the rotation of ``seq`` with ``ang`` is from Unity's."""
     R = euler_to_matrix(np.radians(ang), seq)
@@ -338,7 +330,9 @@ def _later_turns(exercise, parsed, expected):
     "a rotlib Euler sequence and its angles in degrees, as (seq, [a, b, c])", solution_unity_euler,
     "a rotlib Euler sequence and its angles in degrees, as (seq, [a, b, c]): yes. Unity turns about z, then x, then "
     "y, all about the fixed axes; moving axes read the same turns in the reverse order.",
-    parse=_seq_angles, accept=lambda sa: np.abs(euler_to_matrix(np.radians(sa[1]), sa[0]) - _UNITY).max() <= 1e-6,
+    parse=read_with(_parse_seq_angles, ": a sequence like 'xyz' (fixed axes) or 'XYZ' (moving axes) and three "
+                    'numbers, e.g. ("xyz", [10, 20, 30])', width=60),
+    accept=lambda sa: np.abs(euler_to_matrix(np.radians(sa[1]), sa[0]) - _UNITY).max() <= 1e-6,
     fallback=_later_turns,
     hints=["which axis does Unity turn about first? Lowercase = fixed axes in the order turned.",
            "rotlib's angles follow the letters of the sequence, not x, y, z."],

@@ -17,22 +17,17 @@ import numpy as np
 
 from ..axis_angle import axis_angle_to_quat
 from ..quaternion import quat_multiply, quat_rotate
-from ._core import (Feedback, ask_for, check_array, check_function, not_answered,
-                    parse_numbers, predict, random_quaternions, right, solution_of, to_array, wrong)
+from ._core import (Feedback, Mistake, ask_for, check_function, exercise, not_answered, predict, random_quaternions,
+                    read_with, solutions, wrong)
 
 __all__ = [
-    "Q_SPIN", "OMEGA_BODY", "N_STEPS", "OMEGA_RATE", "DT", "INERTIA",
-    "check_world_omega", "solution_world_omega",
-    "check_euler_norm", "solution_euler_norm",
-    "check_stable_axes", "solution_stable_axes",
-    "check_exp_step", "solution_exp_step", "exp_step_inputs",
-    "solution", "predict",
+    "Q_SPIN", "OMEGA_BODY", "N_STEPS", "OMEGA_RATE", "DT", "INERTIA", "check_world_omega", "solution_world_omega",
+    "check_euler_norm", "solution_euler_norm", "check_stable_axes", "solution_stable_axes", "check_exp_step",
+    "solution_exp_step", "exp_step_inputs", "solution", "predict",
 ]
 
 
-def solution(name=None):
-    """The reference solution of one exercise, shown only when you ask: solution("exp_step")."""
-    return solution_of(globals(), name)
+solution = solutions(globals())
 
 
 # --- exercise 1: body angular velocity -> world -------------------------------------------------------
@@ -46,31 +41,22 @@ def solution_world_omega():
     return quat_rotate(Q_SPIN, OMEGA_BODY)          # ω_world = R ω_body
 
 
+@exercise(
+    "the world-frame angular velocity (rad/s)", solution_world_omega,
+    "the world-frame angular velocity (rad/s): yes. ω is a vector like any other: the body's z axis, turned into the "
+    "world by R, times the rate.",
+    hints=["the body spins about its own z axis. Where does that axis point in the world?",
+           "ω_world = R ω_body, R = rl.quat_to_matrix(Q_SPIN)."],
+    mistakes=[
+        Mistake(OMEGA_BODY, "those are the body-frame components: the body's z axis is not the world's z axis once "
+                            "the body is turned."),
+        Mistake(quat_rotate([Q_SPIN[0], *-Q_SPIN[1:]], OMEGA_BODY),
+                "that is Rᵀ ω_body: the inverse rotation (world to body). R takes body coordinates to world ones."),
+        Mistake(lambda a: abs(np.linalg.norm(a) - 2.0) > 1e-4,
+                lambda a: f"the spin rate is |ω| = 2 rad/s in any frame; yours has |ω| = {np.linalg.norm(a):.4f}."),
+    ])
 def check_world_omega(answer) -> Feedback:
     """The world-frame angular velocity of the body at Q_SPIN spinning with OMEGA_BODY (body frame)."""
-    what = "the world-frame angular velocity (rad/s)"
-    key = "nb13-world-omega"
-    if not_answered(answer):
-        return ask_for(what)
-    a, bad = parse_numbers(answer, 3, what)
-    if bad is not None:
-        return bad
-    expected = solution_world_omega()
-    if np.abs(a - expected).max() <= 1e-6:
-        return right(f"{what}: yes. ω is a vector like any other: the body's z axis, turned into the world by R, "
-                     "times the rate.", key=key)
-    hints = ["the body spins about its own z axis. Where does that axis point in the world?",
-             "ω_world = R ω_body, R = rl.quat_to_matrix(Q_SPIN)."]
-    if np.abs(a - OMEGA_BODY).max() <= 1e-6:
-        return wrong("those are the body-frame components: the body's z axis is not the world's z axis once the "
-                     "body is turned.", hints, key=key)
-    if np.abs(a - quat_rotate([Q_SPIN[0], *-Q_SPIN[1:]], OMEGA_BODY)).max() <= 1e-6:
-        return wrong("that is Rᵀ ω_body: the inverse rotation (world to body). R takes body coordinates to world "
-                     "ones.", hints, key=key)
-    if abs(np.linalg.norm(a) - 2.0) > 1e-4:
-        return wrong(f"the spin rate is |ω| = 2 rad/s in any frame; yours has |ω| = {np.linalg.norm(a):.4f}.",
-                     hints, key=key)
-    return check_array(a, expected, what, hints, key=key)
 
 
 # --- exercise 2: how far plain Euler steps drift -------------------------------------------------------
@@ -85,40 +71,35 @@ def solution_euler_norm():
     return float((1 + (OMEGA_RATE * DT / 2) ** 2) ** (N_STEPS / 2))
 
 
+_H = OMEGA_RATE * DT / 2
+
+
+def _near(*values):
+    """The answer is one of ``values``, to 1e-4 of itself (the norms grow large)."""
+    return lambda a: any(abs(a - v) <= 1e-4 * a for v in values)
+
+
+@exercise(
+    f"|q| after {N_STEPS} Euler steps", solution_euler_norm,
+    f"|q| after {N_STEPS} Euler steps: yes. Each step adds a piece orthogonal to q, so by Pythagoras the norm grows "
+    "by the same factor every step: the drift compounds.",
+    atol=1e-4 * solution_euler_norm(),
+    hints=["compare q and the increment ½ Δt [0, ω] q: what is their dot product?",
+           "The increment is orthogonal to q and has length ½ |ω| Δt |q|. Pythagoras, once per step."],
+    mistakes=[
+        Mistake(1.0, "a unit quaternion stays unit only under the exact update; the Euler step adds a straight piece "
+                     "tangent to the sphere, which points outward.", atol=1e-6),
+        Mistake(_near((1 + (2 * _H) ** 2) ** (N_STEPS / 2)), "you dropped the ½ of q' = ½ ω q: the increment is "
+                                                             "½ Δt [0, ω] q."),
+        Mistake(_near((1 + _H * _H) ** N_STEPS), "that is the growth of |q|², not of |q|."),
+        Mistake(_near((1 + _H) ** N_STEPS), "the increment does not point along q: adding its length to |q| "
+                                            "overestimates the growth."),
+        Mistake(_near(1 + N_STEPS * _H * _H, np.sqrt(1 + N_STEPS * _H * _H)),
+                "each step multiplies the norm (the increment is proportional to the current q), it does not add a "
+                "fixed amount."),
+    ])
 def check_euler_norm(answer) -> Feedback:
     """|q| after N_STEPS plain Euler steps (no renormalizing) from a unit quaternion."""
-    what = f"|q| after {N_STEPS} Euler steps"
-    key = "nb13-euler-norm"
-    if not_answered(answer):
-        return ask_for(what)
-    try:
-        a = to_array(answer)
-    except (TypeError, ValueError):
-        a = np.array([np.nan, np.nan])
-    if a.shape != () or not np.isfinite(a):
-        return Feedback(False, f"expected {what} as one number, got {str(answer)[:40]!r}.")
-    a = float(a)
-    expected = solution_euler_norm()
-    if abs(a - expected) <= 1e-4 * expected:
-        return right(f"{what}: yes. Each step adds a piece orthogonal to q, so by Pythagoras the norm grows by the "
-                     "same factor every step: the drift compounds.", key=key)
-    h = OMEGA_RATE * DT / 2
-    hints = ["compare q and the increment ½ Δt [0, ω] q: what is their dot product?",
-             "The increment is orthogonal to q and has length ½ |ω| Δt |q|. Pythagoras, once per step."]
-    if abs(a - 1.0) <= 1e-6:
-        return wrong("a unit quaternion stays unit only under the exact update; the Euler step adds a straight "
-                     "piece tangent to the sphere, which points outward.", hints, key=key)
-    if abs(a - (1 + (2 * h) ** 2) ** (N_STEPS / 2)) <= 1e-4 * a:
-        return wrong("you dropped the ½ of q' = ½ ω q: the increment is ½ Δt [0, ω] q.", hints, key=key)
-    if abs(a - (1 + h * h) ** N_STEPS) <= 1e-4 * a:
-        return wrong("that is the growth of |q|², not of |q|.", hints, key=key)
-    if abs(a - (1 + h) ** N_STEPS) <= 1e-4 * a:
-        return wrong("the increment does not point along q: adding its length to |q| overestimates the growth.",
-                     hints, key=key)
-    if abs(a - (1 + N_STEPS * h * h)) <= 1e-4 * a or abs(a - np.sqrt(1 + N_STEPS * h * h)) <= 1e-4 * a:
-        return wrong("each step multiplies the norm (the increment is proportional to the current q), it does "
-                     "not add a fixed amount.", hints, key=key)
-    return check_array(a, expected, what, hints, atol=1e-4 * expected, key=key)
 
 
 # --- exercise 3: which axes spin stably ------------------------------------------------------------------
@@ -142,29 +123,26 @@ def _axes_of(answer):
     return None
 
 
+def _not_it(exercise, given, expected):
+    return wrong(f"{sorted(given)} is not it.", exercise.hints, key=exercise.key)
+
+
+@exercise(
+    "the body axes about which a spin is stable", solution_stable_axes,
+    "the body axes about which a spin is stable: yes, the axes of the smallest and of the largest moment; the middle "
+    "one flips. Only the order of the moments matters, not the axis names.",
+    parse=read_with(_axes_of, ' as axis letters, e.g. {"x"} or "y and z"'), compare=lambda a, b, atol: a == b, fallback=_not_it,
+    hints=["sort the three moments. Which one is in the middle?",
+           "In the notebook the middle moment was the unstable one, whichever axis carries it."],
+    mistakes=[
+        Mistake(lambda given: "xyz"[int(np.argsort(INERTIA)[1])] in given,
+                "your set contains the axis of the middle moment: a small wobble about that spin grows exponentially "
+                "(the T-handle's flip)."),
+        Mistake(lambda given: len(given) < 2, "there are two stable axes, one at each end of the order of the "
+                                              "moments."),
+    ])
 def check_stable_axes(answer) -> Feedback:
     """Which body axes (x, y, z) spin stably for the moments INERTIA: a set like {"x", "z"} or "x and z"."""
-    what = "the body axes about which a spin is stable"
-    key = "nb13-stable-axes"
-    if not_answered(answer):
-        return ask_for(what)
-    given = _axes_of(answer)
-    if given is None:
-        return Feedback(False, f"expected {what} as axis letters, e.g. {{\"x\"}} or \"y and z\"; got "
-                               f"{str(answer)[:40]!r}.")
-    expected = solution_stable_axes()
-    middle = "xyz"[int(np.argsort(INERTIA)[1])]
-    if given == expected:
-        return right(f"{what}: yes, the axes of the smallest and of the largest moment; the middle one flips. "
-                     "Only the order of the moments matters, not the axis names.", key=key)
-    hints = ["sort the three moments. Which one is in the middle?",
-             "In the notebook the middle moment was the unstable one, whichever axis carries it."]
-    if middle in given:
-        return wrong("your set contains the axis of the middle moment: a small wobble about that spin grows "
-                     "exponentially (the T-handle's flip).", hints, key=key)
-    if len(given) < 2:
-        return wrong("there are two stable axes, one at each end of the order of the moments.", hints, key=key)
-    return wrong(f"{sorted(given)} is not it.", hints, key=key)
 
 
 # --- the lab: one exponential-map step --------------------------------------------------------------------
