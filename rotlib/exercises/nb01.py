@@ -34,16 +34,8 @@ from ._core import forget_attempts
 from ._core import solution_of as _solution_of
 
 __all__ = [
-    "predict",
-    "solution",
-    "check_joint_dofs",
-    "solution_joint_dofs",
-    "check_arm_forward",
-    "solution_arm_forward",
-    "check_formula_dofs",
-    "solution_formula_dofs",
-    "check_count_rotational_dofs",
-    "solution_count_rotational_dofs",
+    "predict", "solution", "check_joint_dofs", "solution_joint_dofs", "check_arm_forward", "solution_arm_forward",
+    "check_formula_dofs", "solution_formula_dofs", "check_count_rotational_dofs", "solution_count_rotational_dofs",
 ]
 
 

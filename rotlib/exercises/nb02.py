@@ -29,15 +29,8 @@ from ._core import (Feedback, ask_for, check_array, check_function, not_answered
 from ._core import solution_of as _solution_of
 
 __all__ = [
-    "predict",
-    "solution",
-    "check_pivot_rotation",
-    "solution_pivot_rotation",
-    "check_invert_rigid",
-    "solution_invert_rigid",
-    "rigid_transforms",
-    "check_level_elbow",
-    "solution_level_elbow",
+    "predict", "solution", "check_pivot_rotation", "solution_pivot_rotation", "check_invert_rigid",
+    "solution_invert_rigid", "rigid_transforms", "check_level_elbow", "solution_level_elbow",
 ]
 
 

@@ -38,15 +38,10 @@ from ._core import (Feedback, Mistake, as_number, ask_for, exercise, forget_atte
                     parse_numbers, predict, right, sized, solutions, to_array, wrong)
 
 __all__ = [
-    "solution",
-    "predict",
-    "check_is_rotation", "solution_is_rotation",
-    "check_elementary", "solution_elementary",
-    "check_quarter_matrix", "solution_quarter_matrix",
-    "check_det_half_general", "solution_det_half_general",
-    "check_gram_schmidt", "solution_gram_schmidt", "gram_schmidt_to_use",
-    "check_travelled_third", "solution_travelled_third",
-    "GENERAL_PAIR",
+    "solution", "predict", "check_is_rotation", "solution_is_rotation", "check_elementary", "solution_elementary",
+    "check_quarter_matrix", "solution_quarter_matrix", "check_det_half_general", "solution_det_half_general",
+    "check_gram_schmidt", "solution_gram_schmidt", "gram_schmidt_to_use", "check_travelled_third",
+    "solution_travelled_third", "GENERAL_PAIR",
 ]
 
 

@@ -32,23 +32,9 @@ from ._core import (check_function, Feedback, not_answered, parse_scalar, ask_fo
     predict, refuse_lab_answer, right, solution_of, to_array, wrong)
 
 __all__ = [
-    "solution",
-    "predict",
-    "FIXED_SEQ",
-    "FIXED_ANGLES",
-    "LOCKED_SEQ",
-    "LOCKED_ANGLES",
-    "LIMITS_LO",
-    "LIMITS_HI",
-    "ORDERS",
-    "check_moving_equivalent",
-    "solution_moving_equivalent",
-    "check_lost_dof",
-    "solution_lost_dof",
-    "check_euler_zyx",
-    "solution_euler_zyx",
-    "check_lock_angles",
-    "solution_lock_angles",
+    "solution", "predict", "FIXED_SEQ", "FIXED_ANGLES", "LOCKED_SEQ", "LOCKED_ANGLES", "LIMITS_LO", "LIMITS_HI",
+    "ORDERS", "check_moving_equivalent", "solution_moving_equivalent", "check_lost_dof", "solution_lost_dof",
+    "check_euler_zyx", "solution_euler_zyx", "check_lock_angles", "solution_lock_angles",
 ]
 
 

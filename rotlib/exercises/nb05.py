@@ -25,20 +25,9 @@ from ._core import (check_choice, check_function, Feedback, not_answered, parse_
     to_array, wrong)
 
 __all__ = [
-    "FIRST",
-    "SECOND",
-    "check_composition",
-    "solution_composition",
-    "check_rodrigues",
-    "solution_rodrigues",
-    "check_lecture_interp",
-    "solution_lecture_interp",
-    "check_antiparallel",
-    "solution_antiparallel",
-    "check_half_turn_singular",
-    "solution_half_turn_singular",
-    "solution",
-    "predict",
+    "FIRST", "SECOND", "check_composition", "solution_composition", "check_rodrigues", "solution_rodrigues",
+    "check_lecture_interp", "solution_lecture_interp", "check_antiparallel", "solution_antiparallel",
+    "check_half_turn_singular", "solution_half_turn_singular", "solution", "predict",
 ]
 
 #: Exercise 1: first FIRST, then SECOND, as (axis, angle in degrees).

@@ -26,27 +26,9 @@ from ._core import (Feedback, Mistake, as_numbers, close_up_to_sign, diagnosed_r
                     parse_numbers, predict, random_quaternions, solutions)
 
 __all__ = [
-    "Q_A",
-    "Q_B",
-    "Q_FIRST",
-    "Q_SECOND",
-    "SUM_PAIR",
-    "check_hamilton",
-    "solution_hamilton",
-    "check_inverse_of_product",
-    "solution_inverse_of_product",
-    "check_composition",
-    "solution_composition",
-    "check_matrix_of",
-    "solution_matrix_of",
-    "check_sum_norm",
-    "solution_sum_norm",
-    "Q_HALF",
-    "P_HALF",
-    "check_half_w",
-    "solution_half_w",
-    "solution",
-    "predict",
+    "Q_A", "Q_B", "Q_FIRST", "Q_SECOND", "SUM_PAIR", "check_hamilton", "solution_hamilton", "check_inverse_of_product",
+    "solution_inverse_of_product", "check_composition", "solution_composition", "check_matrix_of", "solution_matrix_of",
+    "check_sum_norm", "solution_sum_norm", "Q_HALF", "P_HALF", "check_half_w", "solution_half_w", "solution", "predict",
 ]
 
 #: Exercise 2: two non-unit quaternions (|Q_A|^2 = 2, |Q_B|^2 = 5).

@@ -31,14 +31,10 @@ from ._core import (Feedback, Mistake, as_number, ask_for, check_choice, check_f
                     close_up_to_sign, exercise, not_answered, predict, random_quaternions, solutions, wrong)
 
 __all__ = [
-    "Q0", "Q1", "Q_NEG", "U",
-    "check_fastest_part", "solution_fastest_part",
-    "check_nlerp_time", "solution_nlerp_time",
-    "check_slerp_quarter", "solution_slerp_quarter",
-    "check_slerp", "solution_slerp", "slerp_inputs",
-    "RIBBON_TURN_DEG", "check_ribbon_end", "solution_ribbon_end",
-    "S3_POINT", "check_unproject", "solution_unproject",
-    "solution", "predict",
+    "Q0", "Q1", "Q_NEG", "U", "check_fastest_part", "solution_fastest_part", "check_nlerp_time", "solution_nlerp_time",
+    "check_slerp_quarter", "solution_slerp_quarter", "check_slerp", "solution_slerp", "slerp_inputs", "RIBBON_TURN_DEG",
+    "check_ribbon_end", "solution_ribbon_end", "S3_POINT", "check_unproject", "solution_unproject", "solution",
+    "predict",
 ]
 
 #: The end points of exercise 1: the identity and 120 degrees about z.

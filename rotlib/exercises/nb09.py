@@ -21,12 +21,9 @@ from ._core import (Feedback, Mistake, check_function, close, exercise, function
                     solutions, to_array, wrong)
 
 __all__ = [
-    "Q", "V_LONG",
-    "check_expmap_lab", "solution_expmap_lab", "expmap_lab_inputs",
-    "check_log_vector", "solution_log_vector",
-    "check_outer_representative", "solution_outer_representative",
-    "check_safe_radius", "solution_safe_radius",
-    "solution", "predict",
+    "Q", "V_LONG", "check_expmap_lab", "solution_expmap_lab", "expmap_lab_inputs", "check_log_vector",
+    "solution_log_vector", "check_outer_representative", "solution_outer_representative", "check_safe_radius",
+    "solution_safe_radius", "solution", "predict",
 ]
 
 

@@ -25,13 +25,10 @@ from ._core import (check_choice, Feedback, normalize_choice, not_answered, ask_
     predict, refuse_lab_answer, right, solution_of, to_array, wrong)
 
 __all__ = [
-    "REPRESENTATIONS", "GIMBAL_LOCK_OPTIONS", "SCHEMES", "JOBS",
-    "check_gram_schmidt_lab", "solution_gram_schmidt_lab", "gram_schmidt_lab_inputs",
-    "check_gimbal_lock", "solution_gimbal_lock",
-    "check_singular_representations", "solution_singular_representations",
-    "check_interpolation_schemes", "solution_interpolation_schemes",
-    "check_best_for", "solution_best_for",
-    "solution", "predict",
+    "REPRESENTATIONS", "GIMBAL_LOCK_OPTIONS", "SCHEMES", "JOBS", "check_gram_schmidt_lab", "solution_gram_schmidt_lab",
+    "gram_schmidt_lab_inputs", "check_gimbal_lock", "solution_gimbal_lock", "check_singular_representations",
+    "solution_singular_representations", "check_interpolation_schemes", "solution_interpolation_schemes",
+    "check_best_for", "solution_best_for", "solution", "predict",
 ]
 
 

@@ -28,14 +28,10 @@ from ..quaternion import quat_multiply
 from ._core import Feedback, Mistake, check_choice, exercise, lab, predict, sized, solutions
 
 __all__ = [
-    "CLIP_PATH", "use_clip", "clip",
-    "check_channels_to_quat", "solution_channels_to_quat", "channels_to_quat_inputs",
-    "check_knee_lock_in_xzy", "solution_knee_lock_in_xzy",
-    "check_flip_meaning", "solution_flip_meaning",
-    "check_resample_method", "solution_resample_method",
-    "check_right_shoulder_cone", "solution_right_shoulder_cone",
-    "check_numbers_per_frame", "solution_numbers_per_frame",
-    "solution", "predict",
+    "CLIP_PATH", "use_clip", "clip", "check_channels_to_quat", "solution_channels_to_quat", "channels_to_quat_inputs",
+    "check_knee_lock_in_xzy", "solution_knee_lock_in_xzy", "check_flip_meaning", "solution_flip_meaning",
+    "check_resample_method", "solution_resample_method", "check_right_shoulder_cone", "solution_right_shoulder_cone",
+    "check_numbers_per_frame", "solution_numbers_per_frame", "solution", "predict",
 ]
 
 #: The clip, as the notebook reads it (relative to the notebook's folder), and as the tests find it.

@@ -34,16 +34,12 @@ from ..quaternion import quat_conjugate, quat_multiply, quat_to_matrix
 from ._core import Feedback, Mistake, exercise, lab, predict, random_quaternions, read_with, solutions, to_array, wrong
 
 __all__ = [
-    "scalar_last", "scalar_first", "jpl_multiply", "jpl_to_matrix", "ros_rpy_to_matrix",
-    "threejs_euler_to_matrix", "unity_euler_to_matrix", "blender_euler_to_matrix", "unity_to_right_handed",
-    "ROS_TO_GLTF", "LIBRARIES", "as_stored",
-    "P_JPL", "Q_JPL", "Q_BODY", "P_WORLD", "A_ROW", "B_ROW", "UNITY_EULER",
-    "check_jpl_product", "solution_jpl_product",
-    "check_passive_coords", "solution_passive_coords",
-    "check_row_vector_matrix", "solution_row_vector_matrix",
-    "check_unity_euler", "solution_unity_euler",
-    "check_jpl_to_gltf", "solution_jpl_to_gltf", "jpl_to_gltf_inputs",
-    "solution", "predict",
+    "scalar_last", "scalar_first", "jpl_multiply", "jpl_to_matrix", "ros_rpy_to_matrix", "threejs_euler_to_matrix",
+    "unity_euler_to_matrix", "blender_euler_to_matrix", "unity_to_right_handed", "ROS_TO_GLTF", "LIBRARIES",
+    "as_stored", "P_JPL", "Q_JPL", "Q_BODY", "P_WORLD", "A_ROW", "B_ROW", "UNITY_EULER", "check_jpl_product",
+    "solution_jpl_product", "check_passive_coords", "solution_passive_coords", "check_row_vector_matrix",
+    "solution_row_vector_matrix", "check_unity_euler", "solution_unity_euler", "check_jpl_to_gltf",
+    "solution_jpl_to_gltf", "jpl_to_gltf_inputs", "solution", "predict",
 ]
 
 
