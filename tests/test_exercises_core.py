@@ -322,3 +322,10 @@ def test_read_with_tells_an_unreadable_answer_the_form_expected():
     assert parse({1}, "the set") == ({1}, None)
     value, bad = parse("one", "the set")
     assert value is None and bad.message == "expected the set as a set, e.g. {1}; got 'one'."
+
+
+def test_as_dict_reads_keys_forgivingly_and_names_the_missing_ones():
+    parse = core.as_dict(["knee", "hip"], value_of=int)
+    assert parse({" Knee ": "1", "HIP": 3}, "the dict") == ({"knee": 1, "hip": 3}, None)
+    assert "missing ['hip']" in parse({"knee": 1}, "the dict")[1].message
+    assert parse([1], "the dict")[1].message == "expected the dict, got list."

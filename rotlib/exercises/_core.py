@@ -555,6 +555,38 @@ def read_with(read, how: str, width: int = 40):
     return parse
 
 
+def as_dict(keys, key_of=None, value_of=None, missing: str = "the dict needs the keys {keys}; missing {missing}."):
+    """A parser for a dict answer with an entry for each of ``keys``.
+
+    Parameters
+    ----------
+    keys : sequence
+        The keys the answer must have (after ``key_of``).
+    key_of, value_of : callable, optional
+        Read each key and each value as the exercise compares them (the lecture's words for the
+        canonical ones, say); by default a key is stripped and lower-cased and a value kept.
+    missing : str
+        The message for missing keys, with ``{keys}`` and ``{missing}`` to fill in.
+
+    Returns
+    -------
+    callable
+        ``parse(answer, what) -> (dict, None)`` or ``(None, Feedback)``, for :class:`Exercise`.
+    """
+    key_of = key_of or (lambda k: str(k).strip().lower())
+    value_of = value_of or (lambda v: v)
+
+    def parse(answer, what):
+        if not isinstance(answer, dict):
+            return None, Feedback(False, f"expected {what}, got {type(answer).__name__}.")
+        given = {key_of(k): value_of(v) for k, v in answer.items()}
+        absent = [k for k in keys if k not in given]
+        if absent:
+            return None, Feedback(False, missing.format(keys=list(keys), missing=absent))
+        return given, None
+    return parse
+
+
 def diagnosed(exercise, value, expected) -> Feedback:
     """The fallback for an unknown wrong answer: :func:`diagnose` says what is off, and the hints follow."""
     return check_array(value, expected, exercise.what, hint=exercise.hints, atol=exercise.atol, key=exercise.key)

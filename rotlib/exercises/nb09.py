@@ -12,13 +12,11 @@ Every wrong answer gets a diagnosis and a hint, never the expected value; ``solu
 
 from __future__ import annotations
 
-import re
-
 import numpy as np
 
 from ..expmap import expmap_to_matrix, expmap_to_quat
-from ._core import (Feedback, Mistake, check_function, close, exercise, function_source, not_answered, predict,
-                    solutions, to_array, wrong)
+from ._core import (Feedback, Mistake, check_function, close, exercise, predict, refuse_lab_answer, solutions,
+                    to_array, wrong)
 
 __all__ = [
     "Q", "V_LONG", "check_expmap_lab", "solution_expmap_lab", "expmap_lab_inputs", "check_log_vector",
@@ -80,12 +78,6 @@ _LAB_WRONG = [
                        "is the angle in radians."),
 ]
 
-_LAB_FORBIDDEN = [
-    (r"expmap_to_quat|axis_angle_to_quat|expmap_to_matrix|matrix_to_quat|from_axis_angle|\bQuaternion\b|(?<!def )\bsolution_\w*\(",
-     "write exp from the formula: your function may not call rotlib's conversions (they are the reference it is "
-     "checked against)."),
-]
-
 
 def expmap_lab_inputs(n: int = 40, seed: int = 9) -> list:
     """Rotation vectors for the lab: pi, beyond pi, 2 pi and random ones up to 3 pi, then tiny ones, then zero."""
@@ -110,11 +102,13 @@ def check_expmap_lab(fn) -> Feedback:
     hints = ["θ = |v| is the angle in radians and r = v/θ the axis; q = [cos(θ/2), sin(θ/2) r].",
              "For v = 0 the quotient sin(θ/2)/θ is 0/0; below a small θ use its series 1/2 - θ²/48.",
              "Compare with solution('expmap_lab') if you are stuck."]
-    if not_answered(fn) or not callable(fn):
-        return check_function(fn, expmap_to_quat, [], what)
-    for token, message in _LAB_FORBIDDEN:
-        if re.search(token, function_source(fn)):
-            return Feedback(False, message)
+    refused = refuse_lab_answer(fn, what, [(
+        r"expmap_to_quat|axis_angle_to_quat|expmap_to_matrix|matrix_to_quat|from_axis_angle|\bQuaternion\b"
+        r"|(?<!def )\bsolution_\w*\(",
+        "write exp from the formula: your function may not call rotlib's conversions (they are the reference it is "
+        "checked against).")])
+    if refused is not None:
+        return refused
     inputs = expmap_lab_inputs()
     nonzero = [x for x in inputs if np.any(x[0])]
     fb = check_function(fn, expmap_to_quat, nonzero, what, wrong_impls=_LAB_WRONG, hint=hints, up_to_sign=True,

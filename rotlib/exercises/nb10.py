@@ -21,8 +21,8 @@ import re
 import numpy as np
 
 from ..matrix import rot_x, rot_y, rot_z
-from ._core import (check_choice, Feedback, normalize_choice, not_answered, ask_for,
-    predict, refuse_lab_answer, right, solution_of, to_array, wrong)
+from ._core import (Feedback, as_dict, ask_for, check_choice, exercise, normalize_choice, not_answered, predict,
+                    refuse_lab_answer, right, solutions, to_array, wrong)
 
 __all__ = [
     "REPRESENTATIONS", "GIMBAL_LOCK_OPTIONS", "SCHEMES", "JOBS", "check_gram_schmidt_lab", "solution_gram_schmidt_lab",
@@ -32,13 +32,20 @@ __all__ = [
 ]
 
 
-def solution(name=None):
-    """The reference solution of one exercise, shown only when you ask: solution("best_for")."""
-    return solution_of(globals(), name)
+solution = solutions(globals())
 
 
 #: The names the answers use (the lecture's words are read as these, see :func:`representation_name`).
 REPRESENTATIONS = ("matrix", "fixed", "euler", "axis_angle", "quaternion", "expmap")
+
+#: The interpolation schemes, by letter, for :func:`check_interpolation_schemes`.
+SCHEMES = {
+    "A": "move along the great circle of the 4D unit sphere at constant angular velocity",
+    "B": "interpolate each of the three angles separately",
+    "C": "rotate the axis about A1 x A2 and interpolate the angle",
+    "D": "interpolate every entry: the in-between matrices are not rotations",
+    "E": "interpolate the 3-vector θ r",
+}
 
 _CANONICAL = {"rotation matrix": "matrix", "euler angle": "euler", "fixed angle": "fixed", "axis-angle": "axis_angle",
               "quaternion": "quaternion", "expmap": "expmap", "euler": "euler", "fixed": "fixed",
@@ -128,12 +135,6 @@ _GS_WRONG = [
                "images of the axes; start from M's first column."),
 ]
 
-_GS_FORBIDDEN = [
-    (r"svd|\bqr\b|orthonormalize|polar|scipy|(?<!def )\bsolution_\w*\(|expm",
-     "do it with dot products, norms and one cross product: no SVD, QR, rl.orthonormalize or library shortcut "
-     "(Gram–Schmidt is the point: it needs none of them)."),
-]
-
 
 def gram_schmidt_lab_inputs(n: int = 36, seed: int = 10) -> list:
     """Drifted rotations, scalings, shears and random matrices with det > 0, then two with det < 0."""
@@ -177,7 +178,10 @@ def check_gram_schmidt_lab(fn) -> Feedback:
     hints = ["c1 = m1/|m1|; c2 = (m2 - (c1·m2) c1) normalized; c3 = c1 × c2.",
              "np.cross(c1, c2) gives a right-handed third column; np.column_stack([c1, c2, c3]) builds R.",
              "Compare with solution('gram_schmidt_lab') if you are stuck."]
-    refused = refuse_lab_answer(fn, what, _GS_FORBIDDEN, passing="gram_schmidt itself")
+    refused = refuse_lab_answer(fn, what, [(
+        r"svd|\bqr\b|orthonormalize|polar|scipy|(?<!def )\bsolution_\w*\(|expm",
+        "do it with dot products, norms and one cross product: no SVD, QR, rl.orthonormalize or library shortcut "
+        "(Gram–Schmidt is the point: it needs none of them).")], passing="gram_schmidt itself")
     if refused is not None:
         return refused
     inputs = gram_schmidt_lab_inputs()
@@ -249,24 +253,18 @@ def solution_singular_representations():
     return ", ".join(sorted(_SINGULAR))             # a set of names, as text (a Python set works too)
 
 
-def check_singular_representations(answer) -> Feedback:
-    """The names from REPRESENTATIONS with a configuration where a direction of motion is lost."""
-    what = "a set of names from REPRESENTATIONS"
-    key = "nb10-singular"
-    if not_answered(answer):
-        return ask_for(what)
+def _representation_set(answer, what):
     names = _names(answer)
     if names is None:
-        return Feedback(False, f"expected {what}, e.g. {{'matrix', 'quaternion'}}, got {answer!r}.")
+        return None, Feedback(False, f"expected {what}, e.g. {{'matrix', 'quaternion'}}, got {answer!r}.")
     unknown = names - set(REPRESENTATIONS)
     if unknown:
-        return Feedback(False, f"unknown names {sorted(unknown)}; use names from {REPRESENTATIONS}.")
+        return None, Feedback(False, f"unknown names {sorted(unknown)}; use names from {REPRESENTATIONS}.")
+    return names, None
+
+
+def _what_is_off(exercise, names, expected):
     missing, extra = _SINGULAR - names, names - _SINGULAR
-    if not missing and not extra:
-        return right("every 3-parameter description has singular points: fixed and Euler angles (gimbal lock, 04), "
-                     "axis-angle (at θ = 0 the axis does nothing, 05), the exponential map (the 2π shell, 09). The "
-                     "matrix (9 numbers, 6 constraints) and the quaternion (4 numbers, 1 constraint) have none.",
-                     key=key)
     notes = []
     if extra & {"matrix", "quaternion"}:
         notes.append(f"{' and '.join(sorted(extra & {'matrix', 'quaternion'}))}: no small rotation is ever out of "
@@ -276,19 +274,23 @@ def check_singular_representations(answer) -> Feedback:
         notes.append(f"{len(missing)} representation(s) with a singular point are missing: recall notebook 04 (two "
                      "axes line up), 05 (an angle where the axis does nothing) and 09 (a shell where every direction "
                      "gives the identity)")
-    return wrong("; ".join(notes) + ".", ["a 3-parameter description of the 3D space of rotations always has "
-                                          "singular points somewhere (05): count the parameters of each."], key=key)
+    return wrong("; ".join(notes) + ".", exercise.hints, key=exercise.key)
+
+
+@exercise(
+    "a set of names from REPRESENTATIONS", solution_singular_representations,
+    "every 3-parameter description has singular points: fixed and Euler angles (gimbal lock, 04), axis-angle (at "
+    "θ = 0 the axis does nothing, 05), the exponential map (the 2π shell, 09). The matrix (9 numbers, 6 constraints) "
+    "and the quaternion (4 numbers, 1 constraint) have none.",
+    parse=_representation_set, accept=lambda names: names == _SINGULAR, fallback=_what_is_off,
+    hints="a 3-parameter description of the 3D space of rotations always has singular points somewhere (05): count "
+          "the parameters of each.")
+def check_singular_representations(answer) -> Feedback:
+    """The names from REPRESENTATIONS with a configuration where a direction of motion is lost."""
 
 
 # --- interpolation schemes --------------------------------------------------------------------------
 
-SCHEMES = {
-    "A": "move along the great circle of the 4D unit sphere at constant angular velocity",
-    "B": "interpolate each of the three angles separately",
-    "C": "rotate the axis about A1 x A2 and interpolate the angle",
-    "D": "interpolate every entry: the in-between matrices are not rotations",
-    "E": "interpolate the 3-vector θ r",
-}
 _SCHEME_OF = {"matrix": "D", "fixed": "B", "euler": "B", "axis_angle": "C", "quaternion": "A", "expmap": "E"}
 
 
@@ -296,25 +298,26 @@ def solution_interpolation_schemes():
     return dict(_SCHEME_OF)
 
 
+def _not_its_scheme(got):
+    return [r for r in REPRESENTATIONS if got[r] != _SCHEME_OF[r]]
+
+
+def _schemes_off(exercise, got, expected):
+    bad = _not_its_scheme(got)
+    details = "; ".join(f"{r}: you said {got[r]} ({SCHEMES.get(got[r], 'not a scheme letter')})" for r in bad)
+    return wrong(f"{len(bad)} not right yet: {details}.", exercise.hints, key=exercise.key)
+
+
+@exercise(
+    "a dict {representation: letter from SCHEMES}", solution_interpolation_schemes,
+    "each scheme matches its representation; the side-by-side view below runs them all.",
+    parse=as_dict(REPRESENTATIONS, representation_name, lambda v: str(v).strip().upper(),
+                  missing="give a letter for every representation; missing {missing}."),
+    accept=lambda got: not _not_its_scheme(got), fallback=_schemes_off,
+    hints=["which numbers does each scheme change: angles, an axis and an angle, 4 numbers on a sphere, 9 entries, "
+           "or one 3-vector?"])
 def check_interpolation_schemes(answer) -> Feedback:
     """A dict {representation: letter from SCHEMES} for every name in REPRESENTATIONS."""
-    what = "a dict {representation: letter from SCHEMES}"
-    if not_answered(answer):
-        return ask_for(what)
-    if not isinstance(answer, dict):
-        return Feedback(False, f"expected {what}, got {type(answer).__name__}.")
-    got = {representation_name(k): str(v).strip().upper() for k, v in answer.items()}
-    missing = [r for r in REPRESENTATIONS if r not in got]
-    if missing:
-        return Feedback(False, f"give a letter for every representation; missing {missing}.")
-    bad = [r for r in REPRESENTATIONS if got[r] != _SCHEME_OF[r]]
-    if not bad:
-        return right("each scheme matches its representation; the side-by-side view below runs them all.",
-                     key="nb10-schemes")
-    details = "; ".join(f"{r}: you said {got[r]} ({SCHEMES.get(got[r], 'not a scheme letter')})" for r in bad)
-    return wrong(f"{len(bad)} not right yet: {details}.",
-                 ["which numbers does each scheme change: angles, an axis and an angle, 4 numbers on a sphere, "
-                  "9 entries, or one 3-vector?"], key="nb10-schemes")
 
 
 # --- which representation for the job -----------------------------------------------------------------
@@ -361,26 +364,37 @@ def solution_best_for():
             "drawing": "orientation matrix"}
 
 
+_JOBS_GIVEN = as_dict(JOBS, value_of=lambda v: (v, representation_name(v)),
+                      missing="give a representation for every job; missing {missing}.")
+
+
+def _jobs(answer, what):
+    """{job: (the student's words, the representation they name)}; unknown names are told the known ones."""
+    got, bad = _JOBS_GIVEN(answer, what)
+    if bad is not None:
+        return None, bad
+    unknown = sorted({got[j][1] for j in JOBS} - set(REPRESENTATIONS))
+    if unknown:
+        return None, Feedback(False, f"unknown representations {unknown}; use names from {REPRESENTATIONS} or the "
+                                     "lecture's words (orientation matrix, Euler angles, exponential map, ...).")
+    return got, None
+
+
+def _badly_fitted(got):
+    return [j for j in JOBS if got[j][1] not in _JOB_ANSWERS[j]]
+
+
+def _jobs_off(exercise, got, expected):
+    bad = _badly_fitted(got)
+    details = "; ".join(f"{j}: {got[j][0]!r} is not the best fit: {_JOB_WHY[j].get(got[j][1], _JOB_WHY[j]['_'])}"
+                        for j in bad)
+    return wrong(f"{len(bad)} of {len(JOBS)} not right yet. {details}", key=exercise.key)
+
+
+@exercise(
+    "a dict {job: representation} for every job in JOBS", solution_best_for,
+    "that is the lecture's table, applied: input in Euler angles, joint limits as angle ranges, slerp on "
+    "quaternions, products of quaternions or matrices, the matrix for rendering.",
+    parse=_jobs, accept=lambda got: not _badly_fitted(got), fallback=_jobs_off)
 def check_best_for(answer) -> Feedback:
     """A dict {job: representation} for the jobs of JOBS; the lecture's words count ("orientation matrix", ...)."""
-    what = "a dict {job: representation} for every job in JOBS"
-    key = "nb10-best-for"
-    if not_answered(answer):
-        return ask_for(what)
-    if not isinstance(answer, dict):
-        return Feedback(False, f"expected {what}, got {type(answer).__name__}.")
-    got = {str(k).strip().lower(): representation_name(v) for k, v in answer.items()}
-    missing = [j for j in JOBS if j not in got]
-    if missing:
-        return Feedback(False, f"give a representation for every job; missing {missing}.")
-    unknown = sorted({got[j] for j in JOBS} - set(REPRESENTATIONS))
-    if unknown:
-        return Feedback(False, f"unknown representations {unknown}; use names from {REPRESENTATIONS} or the "
-                               "lecture's words (orientation matrix, Euler angles, exponential map, ...).")
-    bad = [j for j in JOBS if got[j] not in _JOB_ANSWERS[j]]
-    if not bad:
-        return right("that is the lecture's table, applied: input in Euler angles, joint limits as angle ranges, "
-                     "slerp on quaternions, products of quaternions or matrices, the matrix for rendering.", key=key)
-    details = "; ".join(f"{j}: {answer.get(j, got[j])!r} is not the best fit: "
-                        f"{_JOB_WHY[j].get(got[j], _JOB_WHY[j]['_'])}" for j in bad)
-    return wrong(f"{len(bad)} of {len(JOBS)} not right yet. {details}", key=key)
