@@ -329,3 +329,9 @@ def test_as_dict_reads_keys_forgivingly_and_names_the_missing_ones():
     assert parse({" Knee ": "1", "HIP": 3}, "the dict") == ({"knee": 1, "hip": 3}, None)
     assert "missing ['hip']" in parse({"knee": 1}, "the dict")[1].message
     assert parse([1], "the dict")[1].message == "expected the dict, got list."
+
+
+def test_otherwise_catches_every_wrong_answer_left_with_the_exercises_hints():
+    ex = _exercise(mistakes=[core.Mistake(3.0, "twice.", ()), core.otherwise(lambda a: f"{a:g} is off.")])
+    assert ex.check(3.0).message == "twice."
+    assert ex.check(7.0).message == "7 is off. Hint: first hint"

@@ -587,6 +587,24 @@ def as_dict(keys, key_of=None, value_of=None, missing: str = "the dict needs the
     return parse
 
 
+def otherwise(message, hints=None) -> Mistake:
+    """The last of an exercise's mistakes: every answer still wrong gets ``message``.
+
+    Parameters
+    ----------
+    message : str or callable
+        As for :class:`Mistake`: a callable gets the parsed answer.
+    hints : str or sequence of str, optional
+        As for :class:`Mistake`.
+
+    Returns
+    -------
+    Mistake
+        A mistake that fits any answer; the exercise's fallback is never reached after it.
+    """
+    return Mistake(lambda value: True, message, hints)
+
+
 def diagnosed(exercise, value, expected) -> Feedback:
     """The fallback for an unknown wrong answer: :func:`diagnose` says what is off, and the hints follow."""
     return check_array(value, expected, exercise.what, hint=exercise.hints, atol=exercise.atol, key=exercise.key)

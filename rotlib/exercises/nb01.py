@@ -28,10 +28,8 @@ import numpy as np
 
 from ..kinematics import Joint, KinematicChain
 from ..presets import humanoid, lecture_arm
-from ._core import (Feedback, ask_for, check_function, function_source, not_answered, parse_numbers,
-                    parse_scalar, predict, right, wrong)
-from ._core import forget_attempts
-from ._core import solution_of as _solution_of
+from ._core import (Feedback, Mistake, as_dict, ask_for, check_function, exercise, forget_attempts, function_source,
+                    not_answered, otherwise, parse_scalar, predict, right, solutions, wrong)
 
 __all__ = [
     "predict", "solution", "check_joint_dofs", "solution_joint_dofs", "check_arm_forward", "solution_arm_forward",
@@ -39,9 +37,7 @@ __all__ = [
 ]
 
 
-def solution(name=None):
-    """The reference solution of one exercise, shown only when you ask: solution("formula_dofs")."""
-    return _solution_of(globals(), name)
+solution = solutions(globals())
 
 
 def _count(answer):
@@ -79,29 +75,39 @@ def solution_joint_dofs():
     return {"knee": 1, "wrist": 2, "shoulder": 3}
 
 
+_JOINTS = as_dict(solution_joint_dofs())
+
+
+def _joint_counts(answer, what):
+    """{joint: count} from the student's dict, or the Feedback that says what is missing or not a count."""
+    given, bad = _JOINTS(answer, what)
+    if bad is not None:
+        return None, bad
+    if any(not_answered(v) for v in given.values()):
+        return None, ask_for("each ... in the dict with a number")
+    counts = {k: _count(given[k]) for k in solution_joint_dofs()}
+    wrong_joint = next((k for k, n in counts.items() if n is None or n < 0), None)
+    if wrong_joint is not None:
+        return None, Feedback(False, f"the {wrong_joint}'s entry {given[wrong_joint]!r} is not a count: give a whole "
+                                     "number (0, 1, 2, ...).")
+    return counts, None
+
+
 def check_joint_dofs(answer) -> Feedback:
     """A dict {"knee": n, "wrist": n, "shoulder": n} with each joint's number of rotational DOFs."""
     what = 'the dict {"knee": ..., "wrist": ..., "shoulder": ...}'
     if not_answered(answer):
         return ask_for(what)
-    if not isinstance(answer, dict):
-        return Feedback(False, f"expected {what}, got {type(answer).__name__}.")
+    counts, bad = _joint_counts(answer, what)
+    if bad is not None:
+        return bad
     expected = solution_joint_dofs()
-    given = {str(k).strip().lower(): v for k, v in answer.items()}
-    missing = [k for k in expected if k not in given]
-    if missing:
-        return Feedback(False, f"the dict needs the keys {list(expected)}; missing {missing}.")
-    if any(not_answered(given[k]) for k in expected):
-        return ask_for("each ... in the dict with a number")
-    counts = {k: _count(given[k]) for k in expected}
-    bad = [k for k in expected if counts[k] is None or counts[k] < 0]
-    if bad:
-        return Feedback(False, f"the {bad[0]}'s entry {given[bad[0]]!r} is not a count: give a whole number (0, 1, 2, ...).")
     off = [k for k in expected if counts[k] != expected[k]]
     if off:
         k = off[0]
         hints = _TOO_MANY[k] if counts[k] > expected[k] else _TOO_FEW[k]
         side = "fewer" if counts[k] > expected[k] else "more"
+        # each joint counts its own attempts: its hints strengthen apart from the others'
         return wrong(f"the {k} does not have {counts[k]} rotational DOF(s); it has {side}.", hints,
                      key=f"joint_dofs:{k}")
     for k in expected:
@@ -141,33 +147,34 @@ def solution_arm_forward():
     return [0.0, -90.0, 0.0]
 
 
+def _points_forward(degrees):
+    return float(np.dot(_upper_arm_direction(degrees), _FORWARD)) > np.cos(np.radians(2))
+
+
+def _still_along_x(degrees):
+    return np.dot(_upper_arm_direction(degrees), [1.0, 0.0, 0.0]) > np.cos(np.radians(2))
+
+
+@exercise(
+    "the shoulder_l angles [z, y, x] in degrees", solution_arm_forward,
+    "the upper arm points forward. Now, in this pose, drag the z slider and then the x slider: both only spin the arm "
+    "about itself. R_y(-90°) has turned the x axis onto the z axis, so two of the shoulder's three axes line up and "
+    "one direction of motion is gone: that is gimbal lock (section 3).",
+    accept=_points_forward,
+    hints=["the upper arm lies along the shoulder's local x axis. R_x spins it about itself, so only the z and y "
+           "sliders change where it points: which of the two can swing +x towards +z?",
+           "R_z(α) R_y(β) R_x(γ) applied to (1, 0, 0): R_x leaves it alone, R_y(β) makes it (cos β, 0, -sin β), and "
+           "R_z(α) then turns that about z. Which β makes the z component +1?"],
+    mistakes=[
+        Mistake(lambda a: np.all(np.abs(a) <= 2 * np.pi + 1e-9) and np.any(a != 0) and _points_forward(np.degrees(a)),
+                "these look like radians; the sliders (and this answer) are in degrees (np.degrees converts).", ()),
+        Mistake(_still_along_x, "the upper arm still points along +x, as in the T-pose: the bone lies on the "
+                                "shoulder's x axis, so R_x only spins it about itself."),
+        otherwise(lambda a: f"with these angles the upper arm points along {_describe(_upper_arm_direction(a))}, not "
+                            "forward (+z, the way the figure faces)."),
+    ])
 def check_arm_forward(answer) -> Feedback:
     """The left shoulder's three slider values [z, y, x] in degrees that point the upper arm forward (+z)."""
-    what = "the shoulder_l angles [z, y, x] in degrees"
-    if not_answered(answer):
-        return ask_for(what)
-    a, bad = parse_numbers(answer, 3, what)
-    if bad is not None:
-        return bad
-    ok = lambda deg: float(np.dot(_upper_arm_direction(deg), _FORWARD)) > np.cos(np.radians(2))  # noqa: E731
-    if ok(a):
-        return right("the upper arm points forward. Now, in this pose, drag the z slider and then the x slider: "
-                     "both only spin the arm about itself. R_y(-90°) has turned the x axis onto the z axis, so two "
-                     "of the shoulder's three axes line up and one direction of motion is gone: that is gimbal lock "
-                     "(section 3).", key="arm_forward")
-    if np.all(np.abs(a) <= 2 * np.pi + 1e-9) and np.any(a != 0) and ok(np.degrees(a)):
-        return wrong("these look like radians; the sliders (and this answer) are in degrees (np.degrees converts).",
-                     key="arm_forward")
-    d = _upper_arm_direction(a)
-    hints = ["the upper arm lies along the shoulder's local x axis. R_x spins it about itself, so only the z and y "
-             "sliders change where it points: which of the two can swing +x towards +z?",
-             "R_z(α) R_y(β) R_x(γ) applied to (1, 0, 0): R_x leaves it alone, R_y(β) makes it (cos β, 0, -sin β), "
-             "and R_z(α) then turns that about z. Which β makes the z component +1?"]
-    if np.dot(d, [1.0, 0.0, 0.0]) > np.cos(np.radians(2)):
-        return wrong("the upper arm still points along +x, as in the T-pose: the bone lies on the shoulder's x axis, "
-                     "so R_x only spins it about itself.", hints, key="arm_forward")
-    return wrong(f"with these angles the upper arm points along {_describe(d)}, not forward (+z, the way the "
-                 f"figure faces).", hints, key="arm_forward")
 
 
 # --- 3. DOFs of the lecture's arm formula ------------------------------------------
@@ -187,28 +194,31 @@ def solution_formula_dofs():
     return lecture_arm().n_total_dofs
 
 
-def check_formula_dofs(answer) -> Feedback:
-    """The total number of DOFs (translational + rotational) in the lecture's arm formula p = T(x0, y0, z0) R ... x."""
-    what = "the number of DOFs of the arm formula"
-    if not_answered(answer):
-        return ask_for(what)
+def _whole_number(answer, what):
     n = _count(answer)
     if n is None:
-        return Feedback(False, f"expected {what} as one whole number, got {type(answer).__name__} {str(answer)[:40]!r}.")
-    expected = solution_formula_dofs()
-    if n == expected:
-        return right("3 translational (x0, y0, z0) + 9 rotational (θ0 φ0 σ0, θ1 φ1 σ1, θ2, θ3 φ3). The h_i are "
-                     "bone lengths: fixed numbers, not DOFs, because bones do not stretch; x = (h3, 0, 0) is a fixed "
-                     "point of the hand.", key="formula_dofs")
-    hints = ["a DOF is a number an animator can change: go through the product factor by factor and count the free "
-             "numbers in each.", "the h_i are lengths of rigid bones, and x is a fixed point in the hand's frame."]
-    if n in _FORMULA_WRONG:
-        return wrong(f"{n} is not it: {_FORMULA_WRONG[n]}", hints, key="formula_dofs")
-    if n > expected:
-        return wrong(f"{n} is too many: did you count the bone lengths h_i, or the coordinates of x? They are "
-                     f"fixed: bones do not stretch, and x is a fixed point of the hand.", hints, key="formula_dofs")
-    return wrong(f"{n} is too few: every R(...) carries one free angle, and T(x0, y0, z0) carries three numbers.",
-                 hints, key="formula_dofs")
+        return None, Feedback(False, f"expected {what} as one whole number, got {type(answer).__name__} "
+                                     f"{str(answer)[:40]!r}.")
+    return n, None
+
+
+@exercise(
+    "the number of DOFs of the arm formula", solution_formula_dofs,
+    "3 translational (x0, y0, z0) + 9 rotational (θ0 φ0 σ0, θ1 φ1 σ1, θ2, θ3 φ3). The h_i are bone lengths: fixed "
+    "numbers, not DOFs, because bones do not stretch; x = (h3, 0, 0) is a fixed point of the hand.",
+    parse=_whole_number,
+    hints=["a DOF is a number an animator can change: go through the product factor by factor and count the free "
+           "numbers in each.", "the h_i are lengths of rigid bones, and x is a fixed point in the hand's frame."],
+    mistakes=[
+        *(Mistake(n, f"{n} is not it: {why}") for n, why in _FORMULA_WRONG.items()),
+        Mistake(lambda n: n > solution_formula_dofs(),
+                lambda n: f"{n} is too many: did you count the bone lengths h_i, or the coordinates of x? They are "
+                          "fixed: bones do not stretch, and x is a fixed point of the hand."),
+        otherwise(lambda n: f"{n} is too few: every R(...) carries one free angle, and T(x0, y0, z0) carries three "
+                            "numbers."),
+    ])
+def check_formula_dofs(answer) -> Feedback:
+    """The total number of DOFs (translational + rotational) in the lecture's arm formula p = T(x0, y0, z0) R ... x."""
 
 
 # --- 4. lab: count the rotational DOFs of any chain ------------------------------------

@@ -15,8 +15,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..expmap import expmap_to_matrix, expmap_to_quat
-from ._core import (Feedback, Mistake, check_function, close, exercise, predict, refuse_lab_answer, solutions,
-                    to_array, wrong)
+from ._core import (Feedback, Mistake, check_function, close, exercise, otherwise, predict, refuse_lab_answer,
+                    solutions, to_array, wrong)
 
 __all__ = [
     "Q", "V_LONG", "check_expmap_lab", "solution_expmap_lab", "expmap_lab_inputs", "check_log_vector",
@@ -192,16 +192,9 @@ def solution_outer_representative():
     return next(v for v in candidates if 2 * np.pi < np.linalg.norm(v) <= 3 * np.pi)
 
 
-def _one_turn_too_far(exercise, a, expected):
-    """What is left: the same rotation as V_LONG, beyond 3π."""
-    return wrong(f"the same rotation, but |v| = {np.linalg.norm(a):.4f} > 3π: one full turn too far.",
-                 ["step back by 2π along the axis line."], key=exercise.key)
-
-
 @exercise(
     "the equivalent of V_LONG with 2π < |v| <= 3π", solution_outer_representative,
     "all the vectors (θ + 2πk) r are one rotation; on this line the one between 2π and 3π points along -z.",
-    fallback=_one_turn_too_far,
     mistakes=[
         Mistake(lambda a: close(np.radians(a), solution_outer_representative(), 1e-4),
                 "those look like degrees; a rotation vector's length is the angle in radians.", ()),
@@ -213,6 +206,8 @@ def _one_turn_too_far(exercise, a, expected):
         Mistake(lambda a: np.linalg.norm(a) <= 2 * np.pi,
                 lambda a: f"the same rotation, but |v| = {np.linalg.norm(a):.4f} is not between 2π and 3π.",
                 ["go one full turn further along the same axis line, past the shell |v| = 2π."]),
+        otherwise(lambda a: f"the same rotation, but |v| = {np.linalg.norm(a):.4f} > 3π: one full turn too far.",
+                  ["step back by 2π along the axis line."]),
     ])
 def check_outer_representative(answer) -> Feedback:
     """The rotation vector with 2 pi < |v| <= 3 pi that is the same rotation as V_LONG."""
@@ -244,21 +239,21 @@ def _one_value(answer, what):
                                      f"{str(answer)[:40]!r}.")
 
 
-def _which_side(exercise, a, expected):
+def _which_side(a):
     if not 0 < a < 2 * np.pi:
         side = "the radius lies between 0 and the shell 2π"
-    elif a > expected:
+    elif a > _SAFE:
         side = "there the cross singular value is already below 1/2"
     else:
         side = "a larger |v| still keeps both cross singular values at least 1/2"
-    return wrong(f"{exercise.what}: {side}.", exercise.hints, key=exercise.key)
+    return f"the largest |v| (radians) with cross singular values >= 1/2: {side}."
 
 
 @exercise(
     "the largest |v| (radians) with cross singular values >= 1/2", solution_safe_radius,
     lambda a: f"2 sin(θ/2)/θ = 1/2 at θ ≈ {a:.3f} rad: inside that radius no direction of rotation costs more than "
               "twice its angle in v.",
-    parse=_one_value, atol=2e-3, fallback=_which_side,
+    parse=_one_value, atol=2e-3,
     mistakes=[
         Mistake(lambda a: abs(np.radians(a) - _SAFE) <= 0.05, "that looks like degrees; give the radius in radians.",
                 ()),
@@ -268,6 +263,7 @@ def _which_side(exercise, a, expected):
                 "that solves sin θ / θ = 1/2; the cross singular value is 2 sin(θ/2)/θ (the half angle).", ()),
         Mistake(lambda a: a > 0 and abs(2 * np.pi - a - _SAFE) < 2e-3,
                 "that is the distance from the shell 2π, not the radius |v| itself.", ()),
+        otherwise(_which_side),
     ],
     hints=["solve 2 sin(θ/2)/θ = 1/2 between π and 2π (bisection, or read the plot and refine).",
            "evaluate 2*np.sin(t/2)/t on np.linspace(np.pi, 2*np.pi, 100001) and take the last t where it is >= 0.5."])

@@ -21,8 +21,8 @@ import re
 import numpy as np
 
 from ..matrix import rot_x, rot_y, rot_z
-from ._core import (Feedback, as_dict, ask_for, check_choice, exercise, normalize_choice, not_answered, predict,
-                    refuse_lab_answer, right, solutions, to_array, wrong)
+from ._core import (Feedback, as_dict, ask_for, check_choice, exercise, normalize_choice, not_answered, otherwise,
+                    predict, refuse_lab_answer, right, solutions, to_array, wrong)
 
 __all__ = [
     "REPRESENTATIONS", "GIMBAL_LOCK_OPTIONS", "SCHEMES", "JOBS", "check_gram_schmidt_lab", "solution_gram_schmidt_lab",
@@ -263,7 +263,7 @@ def _representation_set(answer, what):
     return names, None
 
 
-def _what_is_off(exercise, names, expected):
+def _what_is_off(names):
     missing, extra = _SINGULAR - names, names - _SINGULAR
     notes = []
     if extra & {"matrix", "quaternion"}:
@@ -274,7 +274,7 @@ def _what_is_off(exercise, names, expected):
         notes.append(f"{len(missing)} representation(s) with a singular point are missing: recall notebook 04 (two "
                      "axes line up), 05 (an angle where the axis does nothing) and 09 (a shell where every direction "
                      "gives the identity)")
-    return wrong("; ".join(notes) + ".", exercise.hints, key=exercise.key)
+    return "; ".join(notes) + "."
 
 
 @exercise(
@@ -282,7 +282,7 @@ def _what_is_off(exercise, names, expected):
     "every 3-parameter description has singular points: fixed and Euler angles (gimbal lock, 04), axis-angle (at "
     "θ = 0 the axis does nothing, 05), the exponential map (the 2π shell, 09). The matrix (9 numbers, 6 constraints) "
     "and the quaternion (4 numbers, 1 constraint) have none.",
-    parse=_representation_set, accept=lambda names: names == _SINGULAR, fallback=_what_is_off,
+    parse=_representation_set, accept=lambda names: names == _SINGULAR, mistakes=[otherwise(_what_is_off)],
     hints="a 3-parameter description of the 3D space of rotations always has singular points somewhere (05): count "
           "the parameters of each.")
 def check_singular_representations(answer) -> Feedback:
@@ -302,10 +302,10 @@ def _not_its_scheme(got):
     return [r for r in REPRESENTATIONS if got[r] != _SCHEME_OF[r]]
 
 
-def _schemes_off(exercise, got, expected):
+def _schemes_off(got):
     bad = _not_its_scheme(got)
     details = "; ".join(f"{r}: you said {got[r]} ({SCHEMES.get(got[r], 'not a scheme letter')})" for r in bad)
-    return wrong(f"{len(bad)} not right yet: {details}.", exercise.hints, key=exercise.key)
+    return f"{len(bad)} not right yet: {details}."
 
 
 @exercise(
@@ -313,7 +313,7 @@ def _schemes_off(exercise, got, expected):
     "each scheme matches its representation; the side-by-side view below runs them all.",
     parse=as_dict(REPRESENTATIONS, representation_name, lambda v: str(v).strip().upper(),
                   missing="give a letter for every representation; missing {missing}."),
-    accept=lambda got: not _not_its_scheme(got), fallback=_schemes_off,
+    accept=lambda got: not _not_its_scheme(got), mistakes=[otherwise(_schemes_off)],
     hints=["which numbers does each scheme change: angles, an axis and an angle, 4 numbers on a sphere, 9 entries, "
            "or one 3-vector?"])
 def check_interpolation_schemes(answer) -> Feedback:
@@ -384,17 +384,17 @@ def _badly_fitted(got):
     return [j for j in JOBS if got[j][1] not in _JOB_ANSWERS[j]]
 
 
-def _jobs_off(exercise, got, expected):
+def _jobs_off(got):
     bad = _badly_fitted(got)
     details = "; ".join(f"{j}: {got[j][0]!r} is not the best fit: {_JOB_WHY[j].get(got[j][1], _JOB_WHY[j]['_'])}"
                         for j in bad)
-    return wrong(f"{len(bad)} of {len(JOBS)} not right yet. {details}", key=exercise.key)
+    return f"{len(bad)} of {len(JOBS)} not right yet. {details}"
 
 
 @exercise(
     "a dict {job: representation} for every job in JOBS", solution_best_for,
     "that is the lecture's table, applied: input in Euler angles, joint limits as angle ranges, slerp on "
     "quaternions, products of quaternions or matrices, the matrix for rendering.",
-    parse=_jobs, accept=lambda got: not _badly_fitted(got), fallback=_jobs_off)
+    parse=_jobs, accept=lambda got: not _badly_fitted(got), mistakes=[otherwise(_jobs_off)])
 def check_best_for(answer) -> Feedback:
     """A dict {job: representation} for the jobs of JOBS; the lecture's words count ("orientation matrix", ...)."""

@@ -31,7 +31,8 @@ import numpy as np
 from ..axis_angle import axis_angle_to_matrix, axis_angle_to_quat
 from ..euler import euler_to_matrix
 from ..quaternion import quat_conjugate, quat_multiply, quat_to_matrix
-from ._core import Feedback, Mistake, exercise, lab, predict, random_quaternions, read_with, solutions, to_array, wrong
+from ._core import (Feedback, Mistake, exercise, lab, otherwise, predict, random_quaternions, read_with, solutions,
+                    to_array)
 
 __all__ = [
     "scalar_last", "scalar_first", "jpl_multiply", "jpl_to_matrix", "ros_rpy_to_matrix", "threejs_euler_to_matrix",
@@ -317,11 +318,6 @@ def _off_deg(seq, ang):
     return float(np.degrees(np.arccos(np.clip((np.trace(R.T @ _UNITY) - 1) / 2, -1, 1))))
 
 
-def _later_turns(exercise, parsed, expected):
-    return wrong(f"the first turn is right, but the order of the others or the angles' order is not: "
-                 f"{_off_deg(*parsed):.1f}° away from Unity's rotation.", exercise.hints, key=exercise.key)
-
-
 @exercise(
     "a rotlib Euler sequence and its angles in degrees, as (seq, [a, b, c])", solution_unity_euler,
     "a rotlib Euler sequence and its angles in degrees, as (seq, [a, b, c]): yes. Unity turns about z, then x, then "
@@ -329,7 +325,6 @@ def _later_turns(exercise, parsed, expected):
     parse=read_with(_parse_seq_angles, ": a sequence like 'xyz' (fixed axes) or 'XYZ' (moving axes) and three "
                     'numbers, e.g. ("xyz", [10, 20, 30])', width=60),
     accept=lambda sa: np.abs(euler_to_matrix(np.radians(sa[1]), sa[0]) - _UNITY).max() <= 1e-6,
-    fallback=_later_turns,
     hints=["which axis does Unity turn about first? Lowercase = fixed axes in the order turned.",
            "rotlib's angles follow the letters of the sequence, not x, y, z."],
     mistakes=[
@@ -341,6 +336,8 @@ def _later_turns(exercise, parsed, expected):
         Mistake(lambda sa: sorted(sa[0].lower()) != ["x", "y", "z"],
                 lambda sa: f"Unity turns about three different axes; {sa[0]!r} repeats one ({_off_deg(*sa):.1f}° "
                            "away)."),
+        otherwise(lambda sa: f"the first turn is right, but the order of the others or the angles' order is not: "
+                             f"{_off_deg(*sa):.1f}° away from Unity's rotation."),
     ])
 def check_unity_euler(answer) -> Feedback:
     """A rotlib (seq, angles in degrees) with the same matrix as Unity's Quaternion.Euler(*UNITY_EULER)."""

@@ -17,8 +17,8 @@ import numpy as np
 
 from ..axis_angle import axis_angle_to_quat
 from ..quaternion import quat_multiply, quat_rotate
-from ._core import (Feedback, Mistake, ask_for, check_function, exercise, not_answered, predict, random_quaternions,
-                    read_with, solutions, wrong)
+from ._core import (Feedback, Mistake, ask_for, check_function, exercise, not_answered, otherwise, predict,
+                    random_quaternions, read_with, solutions, wrong)
 
 __all__ = [
     "Q_SPIN", "OMEGA_BODY", "N_STEPS", "OMEGA_RATE", "DT", "INERTIA", "check_world_omega", "solution_world_omega",
@@ -123,15 +123,11 @@ def _axes_of(answer):
     return None
 
 
-def _not_it(exercise, given, expected):
-    return wrong(f"{sorted(given)} is not it.", exercise.hints, key=exercise.key)
-
-
 @exercise(
     "the body axes about which a spin is stable", solution_stable_axes,
     "the body axes about which a spin is stable: yes, the axes of the smallest and of the largest moment; the middle "
     "one flips. Only the order of the moments matters, not the axis names.",
-    parse=read_with(_axes_of, ' as axis letters, e.g. {"x"} or "y and z"'), compare=lambda a, b, atol: a == b, fallback=_not_it,
+    parse=read_with(_axes_of, ' as axis letters, e.g. {"x"} or "y and z"'), compare=lambda a, b, atol: a == b,
     hints=["sort the three moments. Which one is in the middle?",
            "In the notebook the middle moment was the unstable one, whichever axis carries it."],
     mistakes=[
@@ -140,6 +136,7 @@ def _not_it(exercise, given, expected):
                 "(the T-handle's flip)."),
         Mistake(lambda given: len(given) < 2, "there are two stable axes, one at each end of the order of the "
                                               "moments."),
+        otherwise(lambda given: f"{sorted(given)} is not it."),
     ])
 def check_stable_axes(answer) -> Feedback:
     """Which body axes (x, y, z) spin stably for the moments INERTIA: a set like {"x", "z"} or "x and z"."""
