@@ -28,8 +28,8 @@ import numpy as np
 
 from ..euler import EULER_SEQUENCES, GimbalLockWarning, euler_singular_values, euler_to_matrix, matrix_to_euler
 from ..matrix import rot_x, rot_y, rot_z
-from ._core import (check_function, Feedback, not_answered, parse_scalar, ask_for,
-    predict, refuse_lab_answer, right, solution_of, to_array, wrong)
+from ._core import (Feedback, Mistake, ask_for, check_function, exercise, not_answered, otherwise, parse_scalar,
+                    predict, refuse_lab_answer, right, solutions, to_array, wrong)
 
 __all__ = [
     "solution", "predict", "FIXED_SEQ", "FIXED_ANGLES", "LOCKED_SEQ", "LOCKED_ANGLES", "LIMITS_LO", "LIMITS_HI",
@@ -38,9 +38,7 @@ __all__ = [
 ]
 
 
-def solution(name=None):
-    """The reference solution of one exercise, shown only when you ask: solution("lost_dof")."""
-    return solution_of(globals(), name)
+solution = solutions(globals())
 
 
 #: Exercise 1: fixed axes, first 10 deg about world z, then 20 about world x, then 30 about world y.
@@ -76,103 +74,120 @@ def _angles_deg(angles):
     return a if a.shape == (3,) and np.isfinite(a).all() else None
 
 
-def _parse_seq_angles(answer):
-    """(seq, angles) from the student's ``("ABC", [a, b, c])``, or a Feedback saying what is wrong."""
+def _parse_seq_angles(answer, what):
+    """``((seq, angles), None)`` from the student's ``("ABC", [a, b, c])``, or ``(None, Feedback)`` saying what is wrong."""
     if not isinstance(answer, (tuple, list)) or len(answer) != 2:
-        return Feedback(False, "expected a pair (sequence, angles), e.g. (\"XYZ\", [1.0, 2.0, 3.0]).")
+        return None, Feedback(False, "expected a pair (sequence, angles), e.g. (\"XYZ\", [1.0, 2.0, 3.0]).")
     seq, angles = answer
     if not isinstance(seq, str) or len(seq.strip()) != 3 or not set(seq.strip().lower()) <= _VALID_LETTERS:
-        return Feedback(False, f"the sequence must be three letters from x, y, z, got {seq!r}.")
+        return None, Feedback(False, f"the sequence must be three letters from x, y, z, got {seq!r}.")
     seq = seq.strip()
     if seq[0].lower() == seq[1].lower() or seq[1].lower() == seq[2].lower():
-        return Feedback(False, f"{seq!r} repeats a letter twice in a row, which is not a valid Euler sequence.")
+        return None, Feedback(False, f"{seq!r} repeats a letter twice in a row, which is not a valid Euler sequence.")
     if not (seq.isupper() or seq.islower()):
-        return Feedback(False, f"{seq!r} mixes cases: use UPPERCASE for moving axes, lowercase for fixed axes.")
+        return None, Feedback(False, f"{seq!r} mixes cases: use UPPERCASE for moving axes, lowercase for fixed axes.")
     a = _angles_deg(angles)
     if a is None:
-        return Feedback(False, f"expected three finite angles in degrees, got {str(angles)[:40]!r}.")
-    return seq, a
+        return None, Feedback(False, f"expected three finite angles in degrees, got {str(angles)[:40]!r}.")
+    return (seq, a), None
 
 
 # --- 1. the reverse-order rule for another order --------------------------------------
-
-def check_moving_equivalent(answer) -> Feedback:
-    """``answer = (seq, angles_deg)``: moving axes (UPPERCASE) giving the same matrix as fixed 'zxy' (10, 20, 30)."""
-    key = "moving_equivalent"
-    if not_answered(answer):
-        return ask_for('a pair ("ABC", [a, b, c]): a moving-axis sequence and its angles in degrees')
-    parsed = _parse_seq_angles(answer)
-    if isinstance(parsed, Feedback):
-        return parsed
-    seq, a = parsed
-    target = _matrix_deg(FIXED_ANGLES, FIXED_SEQ)
-    if seq.islower():
-        return wrong(f"{seq!r} is lowercase, i.e. fixed axes again. The exercise asks for moving axes (UPPERCASE).",
-                     key=key)
-    got = _matrix_deg(a, seq)
-    if np.allclose(got, target, atol=1e-6):
-        return right(f"{seq} with {np.round(a, 3).tolist()} deg about moving axes is the same rotation as fixed "
-                     f"{FIXED_SEQ} {list(FIXED_ANGLES)}: the same turns, read in reverse order.", key=key)
-    if np.allclose(euler_to_matrix(a, seq), target, atol=1e-6):
-        return wrong("the angles look like radians; give them in degrees.", key=key)
-    if seq == FIXED_SEQ.upper():
-        return wrong(f"{seq} keeps the order of the fixed-axis sequence. Moving-axis rotations equal the fixed-axis "
-                     "ones only when written in REVERSE order (letters and angles).", key=key)
-    if seq == FIXED_SEQ[::-1].upper() and np.allclose(a, FIXED_ANGLES):
-        return wrong("the letters are reversed, but the angles are not: each angle belongs to its axis, so it moves "
-                     "with its letter.", key=key)
-    return wrong(f"{seq} with {np.round(a, 3).tolist()} deg is a different rotation.", key=key,
-                 hints=["fixed 'zxy' means R = R_y(30) R_x(20) R_z(10) (z first, applied on the right); read that "
-                        "product as turns about moving axes, left to right.",
-                        "in a moving-axis sequence the matrices multiply in the order of the letters: 'ABC' with "
-                        "(a, b, c) is R_A(a) R_B(b) R_C(c). Match that with R_y(30) R_x(20) R_z(10)."])
-
 
 def solution_moving_equivalent():
     """Reverse the letters (UPPERCASE) and the angles."""
     return (FIXED_SEQ[::-1].upper(), list(FIXED_ANGLES[::-1]))
 
 
+_FIXED = _matrix_deg(FIXED_ANGLES, FIXED_SEQ)
+
+
+def _moving_and_the_same(seq_angles):
+    seq, a = seq_angles
+    return seq.isupper() and np.allclose(_matrix_deg(a, seq), _FIXED, atol=1e-6)
+
+
+@exercise(
+    "a moving-axis sequence and its angles in degrees", solution_moving_equivalent,
+    lambda sa: f"{sa[0]} with {np.round(sa[1], 3).tolist()} deg about moving axes is the same rotation as fixed "
+               f"{FIXED_SEQ} {list(FIXED_ANGLES)}: the same turns, read in reverse order.",
+    parse=_parse_seq_angles, accept=_moving_and_the_same,
+    ask='a pair ("ABC", [a, b, c]): a moving-axis sequence and its angles in degrees',
+    mistakes=[
+        Mistake(lambda sa: sa[0].islower(), lambda sa: f"{sa[0]!r} is lowercase, i.e. fixed axes again. The exercise "
+                                                       "asks for moving axes (UPPERCASE)."),
+        Mistake(lambda sa: np.allclose(euler_to_matrix(sa[1], sa[0]), _FIXED, atol=1e-6),
+                "the angles look like radians; give them in degrees."),
+        Mistake(lambda sa: sa[0] == FIXED_SEQ.upper(),
+                lambda sa: f"{sa[0]} keeps the order of the fixed-axis sequence. Moving-axis rotations equal the "
+                           "fixed-axis ones only when written in REVERSE order (letters and angles)."),
+        Mistake(lambda sa: sa[0] == FIXED_SEQ[::-1].upper() and np.allclose(sa[1], FIXED_ANGLES),
+                "the letters are reversed, but the angles are not: each angle belongs to its axis, so it moves with "
+                "its letter."),
+        otherwise(lambda sa: f"{sa[0]} with {np.round(sa[1], 3).tolist()} deg is a different rotation.",
+                  ["fixed 'zxy' means R = R_y(30) R_x(20) R_z(10) (z first, applied on the right); read that product "
+                   "as turns about moving axes, left to right.",
+                   "in a moving-axis sequence the matrices multiply in the order of the letters: 'ABC' with (a, b, c) "
+                   "is R_A(a) R_B(b) R_C(c). Match that with R_y(30) R_x(20) R_z(10)."]),
+    ])
+def check_moving_equivalent(answer) -> Feedback:
+    """``answer = (seq, angles_deg)``: moving axes (UPPERCASE) giving the same matrix as fixed 'zxy' (10, 20, 30)."""
+
+
 # --- 2. the lost degree of freedom -----------------------------------------------------------
-
-def check_lost_dof(answer) -> Feedback:
-    """``answer`` = angles (deg) for "ZYX", different from (30, 90, 10) but giving the same matrix."""
-    key = "lost_dof"
-    if not_answered(answer):
-        return ask_for("three angles [alpha, beta, gamma] in degrees for the sequence 'ZYX'")
-    a = _angles_deg(answer)
-    if a is None:
-        return Feedback(False, f"expected three finite angles [alpha, beta, gamma] in degrees, got "
-                               f"{str(answer)[:40]!r}.")
-    target = _matrix_deg(LOCKED_ANGLES, LOCKED_SEQ)
-    same_rotation = np.allclose(_matrix_deg(a, LOCKED_SEQ), target, atol=1e-6)
-    if not same_rotation and np.all(np.abs(a) <= 2 * np.pi) and np.allclose(
-            _matrix_deg(np.degrees(a), LOCKED_SEQ), target, atol=1e-6):
-        return wrong("these look like radians; give the angles in degrees.", key=key)
-    wrapped = np.mod(a - np.asarray(LOCKED_ANGLES) + 180.0, 360.0) - 180.0
-    if same_rotation and np.allclose(wrapped, 0.0, atol=1e-6):
-        return wrong("that is the original triple (up to multiples of 360 deg). Find a genuinely different alpha "
-                     "and gamma with the same matrix.", key=key)
-    if same_rotation:
-        return right(f"{np.round(a, 3).tolist()} and {list(LOCKED_ANGLES)} give the same rotation: at beta = 90 deg "
-                     "only one combination of alpha and gamma matters, one degree of freedom is gone.", key=key)
-    if abs(((a[1] - 90.0) + 180.0) % 360.0 - 180.0) > 1e-6:
-        return wrong(f"beta = {a[1]:g} deg changes the rotation (and unlocks the gimbal). Keep the lock and trade "
-                     "alpha against gamma.", key=key)
-    s = a[0] + a[2]
-    if np.isclose((s - (LOCKED_ANGLES[0] + LOCKED_ANGLES[2]) + 180.0) % 360.0 - 180.0, 0.0, atol=1e-6):
-        return wrong("you kept alpha + gamma. For 'ZYX' at beta = +90 deg it is the difference alpha - gamma that "
-                     "stays fixed (compute R for both triples and compare).", key=key)
-    return wrong("with beta = 90 deg the matrix depends on one combination of alpha and gamma only, and yours is not "
-                 "the target's.", key=key,
-                 hints=["the Why? under the gimbal writes R_z(α) R_y(90°) R_x(γ) as a single turn about z followed by "
-                        "R_y(90°): which combination of α and γ is that turn?",
-                        "change α and γ by the same amount."])
-
 
 def solution_lost_dof():
     """Shift alpha and gamma by the same amount: alpha - gamma stays."""
     return [LOCKED_ANGLES[0] + 25.0, 90.0, LOCKED_ANGLES[2] + 25.0]
+
+
+_LOCKED = _matrix_deg(LOCKED_ANGLES, LOCKED_SEQ)
+
+
+def _three_angles(answer, what):
+    a = _angles_deg(answer)
+    if a is None:
+        return None, Feedback(False, f"expected {what}, got {str(answer)[:40]!r}.")
+    return a, None
+
+
+def _locked_rotation(a):
+    return np.allclose(_matrix_deg(a, LOCKED_SEQ), _LOCKED, atol=1e-6)
+
+
+def _original_triple(a):
+    return np.allclose(np.mod(a - np.asarray(LOCKED_ANGLES) + 180.0, 360.0) - 180.0, 0.0, atol=1e-6)
+
+
+def _off_by_turns(x, y):
+    return abs((x - y + 180.0) % 360.0 - 180.0)
+
+
+@exercise(
+    "three finite angles [alpha, beta, gamma] in degrees", solution_lost_dof,
+    lambda a: f"{np.round(a, 3).tolist()} and {list(LOCKED_ANGLES)} give the same rotation: at beta = 90 deg only one "
+              "combination of alpha and gamma matters, one degree of freedom is gone.",
+    parse=_three_angles, accept=lambda a: _locked_rotation(a) and not _original_triple(a),
+    ask="three angles [alpha, beta, gamma] in degrees for the sequence 'ZYX'",
+    mistakes=[
+        Mistake(lambda a: not _locked_rotation(a) and np.all(np.abs(a) <= 2 * np.pi)
+                and _locked_rotation(np.degrees(a)), "these look like radians; give the angles in degrees."),
+        Mistake(_original_triple, "that is the original triple (up to multiples of 360 deg). Find a genuinely "
+                                  "different alpha and gamma with the same matrix."),
+        Mistake(lambda a: _off_by_turns(a[1], 90.0) > 1e-6,
+                lambda a: f"beta = {a[1]:g} deg changes the rotation (and unlocks the gimbal). Keep the lock and "
+                          "trade alpha against gamma."),
+        Mistake(lambda a: _off_by_turns(a[0] + a[2], LOCKED_ANGLES[0] + LOCKED_ANGLES[2]) <= 1e-6,
+                "you kept alpha + gamma. For 'ZYX' at beta = +90 deg it is the difference alpha - gamma that stays "
+                "fixed (compute R for both triples and compare)."),
+        otherwise("with beta = 90 deg the matrix depends on one combination of alpha and gamma only, and yours is not "
+                  "the target's.",
+                  ["the Why? under the gimbal writes R_z(α) R_y(90°) R_x(γ) as a single turn about z followed by "
+                   "R_y(90°): which combination of α and γ is that turn?",
+                   "change α and γ by the same amount."]),
+    ])
+def check_lost_dof(answer) -> Feedback:
+    """``answer`` = angles (deg) for "ZYX", different from (30, 90, 10) but giving the same matrix."""
 
 
 # --- 3. lab: Euler angles from a matrix, moving "ZYX" ----------------------------------------
