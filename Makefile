@@ -13,7 +13,7 @@ STAMP  := $(VENV)/.installed
 # keeps each browser tier on one worker).
 WORKERS ?= 2
 
-.PHONY: serve test unit site bench chromium screenshots
+.PHONY: serve test unit site bench chromium nodejs screenshots
 
 $(STAMP): pyproject.toml .ci/constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -26,6 +26,12 @@ chromium:
 	@command -v chromium >/dev/null 2>&1 || [ -x /usr/bin/chromium ] || \
 	  { echo "installing Debian's chromium"; apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; }
 
+# Debian's nodejs: the site build runs Pyodide under Node to ship the kernel's start-up modules as
+# bytecode (without Node the build ships source and says so; the tests check the bytecode).
+nodejs:
+	@command -v node >/dev/null 2>&1 || \
+	  { echo "installing Debian's nodejs"; apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq nodejs; }
+
 site: $(STAMP)
 	$(PY) site/build.py
 
@@ -34,14 +40,14 @@ serve: site
 
 # Unit tests, the static notebook checks, every notebook executed by nbmake, and
 # the browser tests (JupyterLab and the built JupyterLite site).
-test: $(STAMP) chromium
+test: $(STAMP) chromium nodejs
 	$(PY) -m pytest tests notebooks --nbmake --nbmake-timeout=300 --durations=15 -n $(WORKERS) --dist loadgroup
 
 # The fast loop while editing rotlib: unit and property tests only (no notebooks, no browser).
 unit: $(STAMP)
 	$(PY) -m pytest tests -q -m "not notebooks and not browser" --ignore=tests/browser --ignore=tests/site
 
-bench: $(STAMP) chromium
+bench: $(STAMP) chromium nodejs
 	$(PY) benchmarks/bench_rotlib.py
 	$(PY) benchmarks/bench_site.py
 	$(PY) benchmarks/bench_slider_latency.py --all

@@ -24,7 +24,7 @@ if str(REPO / "site") not in sys.path:
     sys.path.append(str(REPO / "site"))    # appended: site/build.py must not shadow PyPA's `build`
 
 from coursesite import build as steps  # noqa: E402
-from coursesite import lock, pages, pyodide, startup, wheels  # noqa: E402
+from coursesite import bytecode, lock, pages, pyodide, pyodide_compile, startup, wheels  # noqa: E402
 from coursesite.common import BuildError, pyodide_version  # noqa: E402
 
 CACHE = REPO / "site" / ".cache"
@@ -271,3 +271,84 @@ def test_contents_only_refuses_a_folder_that_holds_no_built_site(tmp_path):
         steps.republish(args)
     assert steps.main(["--contents-only", "--output-dir", str(tmp_path / "empty"), "--contents", str(contents),
                        "--cache-dir", str(tmp_path / "cache")]) == 1
+
+
+# --------------------------------------------------------------------------- bytecode
+def test_runtime_requirements_are_judged_by_the_kernels_python_version_not_this_one():
+    requires = ['typing_extensions; python_version < "3.12"', 'tomli; python_version >= "3.11"']
+    assert wheels.runtime_requirements(requires) == ["tomli"]   # the kernel's Python is 3.12+
+
+
+def test_without_node_the_build_ships_source_and_says_so(monkeypatch, capsys, tmp_path):
+    monkeypatch.setattr(bytecode.shutil, "which", lambda name: None)
+    stdlib = b"PK\x05\x06" + bytes(18)   # an empty zip: untouched
+    out, summary = bytecode.compile_start(tmp_path, small_lock(), ["ipython"], stdlib, tmp_path)
+    assert out is stdlib
+    assert summary == {"compiled": False, "why": "no Node.js 18+ at build time"}
+    assert "ships Python source only" in capsys.readouterr().out
+
+
+def test_start_wheels_are_the_sites_own_files_of_the_preloaded_closure(tmp_path):
+    (tmp_path / "static" / "pyodide").mkdir(parents=True)
+    (tmp_path / "static" / "pyodide" / "traitlets-5-py3-none-any.whl").write_bytes(b"")
+    test_lock = small_lock()
+    test_lock["packages"]["traitlets"]["file_name"] = "../pyodide/traitlets-5-py3-none-any.whl"
+    found = bytecode.start_wheels(tmp_path, test_lock, ["ipython"])
+    # ipython is on another host (not the site's to rewrite); numpy is not in the closure
+    assert found == [("traitlets", (tmp_path / "static" / "pyodide" / "traitlets-5-py3-none-any.whl").resolve())]
+
+
+@pytest.fixture
+def compiled_wheel(tmp_path, monkeypatch):
+    """A wheel with two modules, rewritten with bytecode for one of them (on this Python)."""
+    monkeypatch.setattr(pyodide_compile, "HOST", "")
+    src = make_wheel(tmp_path, "demo", "1.0", {"demo/__init__.py": "VALUE = 'compiled'\n",
+                                               "demo/other.py": "X = 1\n"})
+    dst = tmp_path / "out" / src.name
+    dst.parent.mkdir()
+    n = pyodide_compile.rewrite(str(src), str(dst), "/site/", {"demo/__init__.py"}.__contains__,
+                                pyodide_compile.wheel_pyc_name)
+    return n, dst
+
+
+def test_the_compiler_writes_an_unchecked_hash_pyc_beside_each_chosen_source(compiled_wheel):
+    n, dst = compiled_wheel
+    tag = sys.implementation.cache_tag
+    with zipfile.ZipFile(dst) as z:
+        names = set(z.namelist())
+        pyc = z.read(f"demo/__pycache__/__init__.{tag}.pyc")
+        record = z.read("demo-1.0.dist-info/RECORD").decode()
+    assert n == 1
+    assert {"demo/__init__.py", "demo/other.py", f"demo/__pycache__/__init__.{tag}.pyc"} <= names
+    assert f"demo/__pycache__/other.{tag}.pyc" not in names      # not chosen: source only
+    assert int.from_bytes(pyc[4:8], "little") == 0b01             # PEP 552: hash-based, unchecked
+    digest = base64.urlsafe_b64encode(hashlib.sha256(pyc).digest()).rstrip(b"=").decode()
+    assert f"demo/__pycache__/__init__.{tag}.pyc,sha256={digest},{len(pyc)}" in record.splitlines()
+
+
+def test_an_unpacked_module_runs_from_its_pyc_whatever_its_sources_time_stamp(compiled_wheel, tmp_path):
+    import subprocess
+
+    _, dst = compiled_wheel
+    site = tmp_path / "unpacked"
+    zipfile.ZipFile(dst).extractall(site)   # as Pyodide unpacks a wheel: no time stamps kept
+    # a source that differs from what was compiled shows which one the import ran
+    (site / "demo" / "__init__.py").write_text("VALUE = 'source'\n")
+    out = subprocess.run([sys.executable, "-c", "import demo; print(demo.VALUE)"], cwd=site,
+                         capture_output=True, text=True, check=True).stdout.strip()
+    assert out == "compiled"
+
+
+def test_piplite_indexes_get_the_rewritten_wheels_digests_and_size(tmp_path):
+    whl = make_wheel(tmp_path, "demo", "1.0", {"demo/__init__.py": ""})
+    index = tmp_path / "pypi" / "all.json"
+    index.parent.mkdir()
+    entry = {"filename": whl.name, "digests": {"md5": "0", "sha256": "0"}, "md5_digest": "0", "size": 1}
+    index.write_text(json.dumps({"demo": {"releases": {"1.0": [entry]}}}))
+    (tmp_path / "api").mkdir()
+    (tmp_path / "api" / "all.json").write_text("[]")             # the contents index: not piplite's
+    bytecode.update_piplite_indexes(tmp_path, {whl.name: whl})
+    got = json.loads(index.read_text())["demo"]["releases"]["1.0"][0]
+    body = whl.read_bytes()
+    assert got["digests"] == {"md5": hashlib.md5(body).hexdigest(), "sha256": hashlib.sha256(body).hexdigest()}
+    assert got["size"] == len(body) and got["md5_digest"] == got["digests"]["md5"]

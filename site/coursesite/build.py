@@ -43,6 +43,7 @@ import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .bytecode import compile_start
 from .common import (APPS, DEFAULT_CACHE, DEFAULT_OUTPUT, KERNEL_PLUGIN, LOCK_DIR, NOTEBOOKS, SITE,
                      BuildError, installed_version, log, pyodide_cdn_url, pyodide_version, run)
 from .course import add_course_pages
@@ -50,7 +51,7 @@ from .lock import PRELOAD, make_lock, preload_list, verify_lock
 from .pages import fix_extension_paths, index_notebook, remove_source_maps, write_root_index
 from .progress import add_startup_plan
 from .pyodide import (check_distribution_version, extract_pyodide_tarball, find_pyodide_root,
-                      prepare_offline_pyodide, pyodide_stdlib_zip, read_npm_lock)
+                      prepare_offline_pyodide, pyodide_core_dir, pyodide_stdlib_zip, read_npm_lock)
 from .startup import STARTUP_ENV, STDLIB_DIR, write_startup_stdlib
 from .versions import stamp_course_versions
 from .wheels import collect_kernel_wheels, kernel_extension_wheels
@@ -96,6 +97,7 @@ def build(args):
                                    no_preload=args.no_preload, allow_pypi=args.allow_pypi)
         write_lite_config(lite, args.title, settings)
         run_jupyterlite(lite, output, contents)
+    stdlib, bytecode = bytecode_step(args, output, lock, packages, stdlib, pyodide, version, cache)
     write_kernel_files(output, lock, stdlib)
     notebook, stray = finish_pages(output, contents, args.title)
     scripts = add_course_pages(output)
@@ -103,7 +105,7 @@ def build(args):
     versions = stamp_course_versions(output, contents)
     write_summary(output, version=version, pyodide=pyodide, notebook=notebook, packages=packages,
                   dropped=dropped, stdlib=stdlib is not None, wheels=site_wheels, scripts=scripts,
-                  versions=versions)
+                  versions=versions, bytecode=bytecode)
     size = sum(p.stat().st_size for p in output.rglob("*") if p.is_file())
     log(f"built {output} ({size / 1e6:.1f} MB, {stray} stray source maps removed); "
         f"index notebook: {notebook}; preloaded: {', '.join(packages)}")
@@ -206,6 +208,15 @@ def startup_stdlib(args, pyodide, version, cache):
     return pyodide_stdlib_zip(pyodide.local_root, version, cache)
 
 
+def bytecode_step(args, output, lock, packages, stdlib, pyodide, version, cache):
+    """(the start-up stdlib, compiled where Node can, and a summary): the standard-library and
+    wheel modules the kernel imports at start as ``.pyc`` (site/coursesite/bytecode.py). Not with
+    ``--no-bytecode`` or without the start-up step (the benchmark's comparison builds)."""
+    if stdlib is None or args.no_bytecode:
+        return stdlib, {"compiled": False, "why": "--no-bytecode" if args.no_bytecode else "no start-up step"}
+    return compile_start(output, lock, packages, stdlib, pyodide_core_dir(pyodide.local_root, version, cache))
+
+
 def kernel_settings(pyodide, packages, startup_step, no_preload=False, allow_pypi=False):
     """The Pyodide kernel plugin's settings (``litePluginSettings``)."""
     settings = {"disablePyPIFallback": not allow_pypi}
@@ -289,7 +300,7 @@ def version_summary(versions):
 
 
 def write_summary(output, *, version, pyodide, notebook, packages, dropped, stdlib, wheels, scripts,
-                  versions=None):
+                  versions=None, bytecode=None):
     """site-build.json: what this build holds (read by the tests and the benchmark)."""
     summary = {
         "pyodide_version": version,
@@ -302,6 +313,7 @@ def write_summary(output, *, version, pyodide, notebook, packages, dropped, stdl
         "wheels": [w.name for w in wheels],
         "course_scripts": scripts,
         "course_versions": version_summary(versions),
+        "bytecode": bytecode,
     }
     (output / "site-build.json").write_text(json.dumps(summary, indent=2))
 
@@ -342,6 +354,9 @@ def parse_args(argv=None):
                    help="no start-up step: Pyodide's own standard library, whose imports search the "
                         "browser's drive while the kernel starts (about 100 synchronous /api/drive "
                         "requests; for the benchmark's comparison only)")
+    p.add_argument("--no-bytecode", action="store_true",
+                   help="ship the kernel's start-up modules as source only, as Pyodide does (each start "
+                        "compiles them; for the benchmark's comparison only)")
     p.add_argument("--allow-pypi", action="store_true",
                    help="let piplite fall back to PyPI for packages the site does not ship")
     args = p.parse_args(argv)

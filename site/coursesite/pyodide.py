@@ -117,6 +117,32 @@ OFFLINE_CORE_FILES = ("pyodide.mjs", "pyodide.asm.mjs", "pyodide.asm.wasm", "pyt
                       "pyodide-lock.json")
 
 
+def extract_core(version, cache, out):
+    """The core files (:data:`OFFLINE_CORE_FILES`) of the npm package ``pyodide`` into ``out``."""
+    out.mkdir(parents=True, exist_ok=True)
+    with tarfile.open(npm_pyodide_tarball(version, cache)) as t:
+        for member in t.getmembers():
+            name = member.name.removeprefix("package/")
+            if member.isfile() and name in OFFLINE_CORE_FILES:
+                with t.extractfile(member) as f:
+                    (out / name).write_bytes(f.read())
+    return out
+
+
+def pyodide_core_dir(local_root, version, cache):
+    """A folder with the Pyodide core files that can boot under Node: the self-hosted
+    distribution, else the npm package's core (cached)."""
+    if local_root:
+        return local_root
+    out = cache / "pyodide-core" / version
+    stamp = out.parent / f"{version}.complete"
+    if not stamp.exists():
+        shutil.rmtree(out, ignore_errors=True)
+        extract_core(version, cache, out)
+        stamp.write_text("ok\n")
+    return out
+
+
 def prepare_offline_pyodide(version, cache, start_packages):
     """A Pyodide 'distribution' that boots without the CDN: core + pure wheels from PyPI.
 
@@ -132,13 +158,7 @@ def prepare_offline_pyodide(version, cache, start_packages):
         return out
     if out.exists():
         shutil.rmtree(out)
-    out.mkdir(parents=True)
-    with tarfile.open(npm_pyodide_tarball(version, cache)) as t:
-        for member in t.getmembers():
-            name = member.name.removeprefix("package/")
-            if member.isfile() and name in OFFLINE_CORE_FILES:
-                with t.extractfile(member) as f:
-                    (out / name).write_bytes(f.read())
+    extract_core(version, cache, out)
     lock_path = out / "pyodide-lock.json"
     lock = json.loads(lock_path.read_text())
     for name in lock_closure(lock, start_packages):

@@ -18,6 +18,8 @@ from .common import REPO, BuildError, canonical, installed_version, log, run
 #: installed in this venv, i.e. pinned by pyproject.toml / .ci/constraints.txt.
 KERNEL_PACKAGES = (
     "comm",
+    "ipython",
+    "ipython_pygments_lexers",
     "ipywidgets",
     "jupyterlab_widgets",
     "widgetsnbextension",
@@ -81,10 +83,16 @@ def runtime_requirements(requires):
     """Canonical names of the Requires-Dist that apply in Pyodide (no extras)."""
     from packaging.requirements import Requirement
 
+    from jupyterlite_pyodide_kernel.constants import PYODIDE_PYTHON_VERSION
+
+    # the kernel's Python, not this one (``typing_extensions; python_version < "3.12"``); the
+    # full version as its first release: markers on the patch level are not in these wheels
+    env = {**PYODIDE_MARKERS, "python_version": PYODIDE_PYTHON_VERSION,
+           "python_full_version": f"{PYODIDE_PYTHON_VERSION}.0"}
     out = []
     for spec in requires:
         req = Requirement(spec)
-        if req.marker is not None and not req.marker.evaluate(PYODIDE_MARKERS):
+        if req.marker is not None and not req.marker.evaluate(env):
             continue
         out.append(canonical(req.name))
     return out

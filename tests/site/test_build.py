@@ -49,6 +49,12 @@ def pyodide_version():
     return PYODIDE_VERSION
 
 
+def pyodide_python():
+    from jupyterlite_pyodide_kernel.constants import PYODIDE_PYTHON_VERSION
+
+    return PYODIDE_PYTHON_VERSION
+
+
 def test_the_build_ships_no_source_maps(site):
     maps = [str(p.relative_to(site.root)) for p in site.root.rglob("*.map")]
     assert maps == [], f"source maps in {site.root}: {maps[:10]}"
@@ -132,10 +138,58 @@ def test_kernel_start_step_is_pyodides_stdlib_plus_our_sitecustomize(site):
     original = zipfile.ZipFile(io.BytesIO(coursesite.pyodide.pyodide_stdlib_zip(
         site.root / "static" / "pyodide", pyodide_version(), REPO / "site" / ".cache")))
     with zipfile.ZipFile(ours) as z:
-        assert sorted(z.namelist()) == sorted(original.namelist() + ["sitecustomize.py"])
+        added = set(z.namelist()) - set(original.namelist())
+        # the bytecode step's .pyc sit beside their sources (test_the_kernels_start_up_modules_...)
+        assert added - {"sitecustomize.py"} == {n + "c" for n in original.namelist() if n + "c" in added}
         for name in original.namelist():
             assert z.read(name) == original.read(name), name
         assert z.read("sitecustomize.py").decode() == coursesite.startup.STARTUP_SITECUSTOMIZE
+
+
+def pyc_header(data):
+    """(magic number, PEP 552 flags) of a .pyc."""
+    return data[:4], int.from_bytes(data[4:8], "little")
+
+
+def test_the_kernels_start_up_modules_ship_as_unchecked_bytecode_beside_their_sources(site):
+    """What the kernel imports when it starts, compiled at build time by Pyodide's own Python
+    under Node: standard library and wheels alike, each .pyc next to the source it was made from."""
+    assert site.summary["bytecode"]["compiled"] is True, site.summary["bytecode"]
+    # every preloaded package imported under Node (a CDN build's rotlib, whose numpy is on the
+    # CDN, would not, and is compiled whole: tests/test_site_build.py)
+    assert site.summary["bytecode"]["import_failed"] == []
+    magics = set()
+    with zipfile.ZipFile(site.root / "static" / "pyodide-stdlib" / "python_stdlib.zip") as z:
+        names = set(z.namelist())
+        for module in ("json/__init__.py", "json/decoder.py", "encodings/__init__.py", "inspect.py"):
+            assert module in names and module + "c" in names, module
+        for name in (n for n in names if n.endswith(".pyc")):
+            magic, flags = pyc_header(z.read(name))
+            magics.add(magic)
+            assert flags == 0b01, f"{name}: not an unchecked hash-based .pyc (flags {flags})"
+    path, lock = lock_of(site.root)
+    tag = "cpython-" + pyodide_python().replace(".", "")
+    for key, module in (("ipython", "IPython/__init__"), ("traitlets", "traitlets/__init__"),
+                        ("pyodide-kernel", "pyodide_kernel/__init__"), ("comm", "comm/__init__")):
+        wheel = (path.parent / lock["packages"][key]["file_name"]).resolve()
+        folder, _, stem = module.rpartition("/")
+        with zipfile.ZipFile(wheel) as z:
+            pyc = f"{folder}/__pycache__/{stem}.{tag}.pyc"
+            assert module + ".py" in z.namelist() and pyc in z.namelist(), f"{wheel.name}: no {pyc}"
+            record = z.read(next(n for n in z.namelist() if n.endswith(".dist-info/RECORD"))).decode()
+            assert any(row.startswith(pyc + ",sha256=") for row in record.splitlines())
+            magics.add(pyc_header(z.read(pyc))[0])
+    assert len(magics) == 1, f"bytecode of more than one Python: {magics}"
+
+
+def test_the_kernels_ipython_defers_its_terminal_imports(site):
+    """IPython 9.17 and later do not import IPython.terminal (and prompt_toolkit) when imported:
+    the site's lock carries the venv's pinned IPython, not Pyodide's older one."""
+    _, lock = lock_of(site.root)
+    version = lock["packages"]["ipython"]["version"]
+    assert tuple(int(p) for p in version.split(".")[:2]) >= (9, 17), version
+    assert version == importlib.metadata.version("ipython")
+    assert "ipython" in kernel_settings(site.root)["loadPyodideOptions"]["packages"]
 
 
 def test_a_self_hosted_pyodide_is_served_from_the_site(site):
@@ -143,7 +197,7 @@ def test_a_self_hosted_pyodide_is_served_from_the_site(site):
     assert kernel_settings(site.root)["pyodideUrl"] == "./static/pyodide/pyodide.mjs"
     assert (site.root / "static" / "pyodide" / "pyodide.asm.wasm").is_file()
     _, lock = lock_of(site.root)
-    assert lock["packages"]["ipython"]["file_name"].startswith("../pyodide/")
+    assert lock["packages"]["traitlets"]["file_name"].startswith("../pyodide/")
 
 
 def test_widget_and_threejs_extensions_are_in_the_build(site):

@@ -101,9 +101,11 @@ def kernel(browser, server):
     lite.drive, lite.drive_mark = drive, len(drive.requests)
     lite.new_notebook()
     t0 = time.monotonic()
+    lite.wait_kernel_idle(timeout=KERNEL_BOOT_TIMEOUT)
+    lite.drive_at_start = drive.since(lite.drive_mark)
     first = lite.run_cell("import sys; print(sys.platform, 6 * 7)", timeout=KERNEL_BOOT_TIMEOUT)
     lite.boot_seconds = time.monotonic() - t0
-    lite.drive_at_start = drive.since(lite.drive_mark)
+    lite.drive_first_cell = drive.since(lite.drive_mark)[len(lite.drive_at_start):]
     lite.first_cell = first
     lite.net = net
     yield lite
@@ -211,7 +213,11 @@ def test_kernel_start_makes_no_drive_request_and_a_students_module_still_imports
     a student's .py next to the notebook imports, and later calls reach the drive as before."""
     assert kernel.output_text(kernel.first_cell) == "emscripten 42"
     at_start = kernel.drive_at_start
-    assert at_start == [], f"{len(at_start)} /api/drive requests while the kernel started: {at_start[:20]}"
+    assert at_start == [], f"{len(at_start)} /api/drive requests while the kernel started: {at_start[:40]}"
+    # the first cell: IPython's first run imports a few modules, and with '' first on sys.path
+    # Python lists the folder once (then caches it), as it does for any first import there
+    listings = [r for r in kernel.drive_first_cell if r[0] == "readdir"]
+    assert len(listings) <= 1, f"the first cell listed the folder {len(listings)} times: {kernel.drive_first_cell}"
     cell = kernel.run_cell("import sys, my_answers\nprint(my_answers.ANSWER, my_answers.__file__, sys.path[0] == '')")
     assert kernel.output_text(cell) == "42 /drive/my_answers.py True"
     assert ("get", "/my_answers.py") in kernel.drive.since(kernel.drive_mark)
@@ -220,6 +226,23 @@ def test_kernel_start_makes_no_drive_request_and_a_students_module_still_imports
                            "Path('later.py').write_text('X = 5')\nimportlib.invalidate_caches()\n"
                            "import later\nprint(later.X)")
     assert kernel.output_text(cell) == "5"
+
+
+
+def test_the_kernel_imports_its_start_up_modules_from_bytecode_and_tracebacks_keep_their_source(kernel):
+    """The build ships .pyc for what the kernel imports at start (site/coursesite/bytecode.py):
+    the standard library's modules load from them (zipimport names the .pyc as ``__file__``),
+    IPython is one that does not import its terminal (prompt_toolkit), and a traceback through
+    compiled code still shows each line of source."""
+    cell = kernel.run_cell("import sys, json, IPython\n"
+                           "print(json.decoder.__file__, IPython.__version__, 'prompt_toolkit' in sys.modules)")
+    decoder, version, terminal = kernel.output_text(cell).split()
+    assert re.fullmatch(r"/lib/python3\d+\.zip/json/decoder\.pyc", decoder), decoder
+    assert version == importlib.metadata.version("ipython") and terminal == "False"
+    cell = kernel.run_cell("json.loads('{')")
+    text = kernel.output_text(cell)
+    assert "JSONDecodeError" in text, text
+    assert "obj, end = self.raw_decode(s, idx=_w(s, 0).end())" in text, text   # json/decoder.py's line
 
 
 # --------------------------------------------------------------------------- students' work
