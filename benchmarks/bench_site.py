@@ -2,7 +2,7 @@
 """Measure the JupyterLite site: size, first-load bytes, time to UI ready and to a live kernel.
 
     .venv/bin/python benchmarks/bench_site.py [--runs 3] [--no-compare] [--importtime]
-    .venv/bin/python benchmarks/bench_site.py --cold-warm [--runs 3]
+    .venv/bin/python benchmarks/bench_site.py --cold-warm [--runs 3] [--no-compare] [--site LABEL=DIR ...]
 
 Not part of the test run (nothing here passes or fails). It builds, into a temporary folder:
 
@@ -35,11 +35,14 @@ because this 2-core machine is shared.
 ``--cold-warm`` measures only the start a student sees, first visit against later ones, on the
 test site served with GitHub Pages' caching header (``serve.py --max-age 600``). Per run, in
 one new browser profile, the root page (the index notebook in JupyterLab) is opened three times,
-each until its kernel is idle (the course's start-up notice reports 'ready'):
+each until the result of a first cell, ``1 + 1``, is back:
 cold (empty profile), warm (same profile: HTTP cache, service worker and the course's kernel-file
 cache in Cache Storage), and warm with the course's cache emptied first (HTTP cache only: what
 the kernel files cost without site/course/worker/kernel-files.js). Side by side: seconds from
-page open to kernel idle, the steps of the start-up notice, and what the server sent.
+page open to the first result and to kernel idle, the steps of the start-up notice, and what
+the server sent. The sites measured, interleaved in the same run: this build, the same with its
+start-up modules as source only (``--no-bytecode``; not with ``--no-compare``), and every
+``--site LABEL=DIR`` (a site built from another commit, say).
 """
 
 import argparse
@@ -289,8 +292,21 @@ EMPTY_COURSE_CACHE = """async () => {
 }"""
 
 
+#: Runs ``1 + 1`` in the notebook in front, as its first cell would: resolves when the result is back.
+FIRST_RESULT = """async () => {
+  const widget = window.jupyterapp.shell.currentWidget;
+  const kernel = widget.context.sessionContext.session.kernel;
+  let result = null;
+  const future = kernel.requestExecute({ code: '1 + 1' });
+  future.onIOPub = (msg) => { if (msg.header.msg_type === 'execute_result') result = msg.content.data['text/plain']; };
+  await future.done;
+  return result;
+}"""
+
+
 def start_visit(ctx, server, served, empty_course_cache=False):
-    """Open the root page until its kernel is idle: seconds, steps, what the server sent."""
+    """Open the root page until the first cell's result is back: seconds (to kernel idle and to
+    the result), the start-up notice's steps, what the server sent."""
     page = ctx.new_page()
     if empty_course_cache:
         page.goto(server.base + "static/course/startup.json")   # an origin page to reach Cache Storage
@@ -301,16 +317,39 @@ def start_visit(ctx, server, served, empty_course_cache=False):
     page.wait_for_function("() => window.courseSite && courseSite.startup.history.some(h => h.step === 'ready')",
                            timeout=600000, polling=50)
     seconds = time.monotonic() - t0
+    result = page.evaluate(FIRST_RESULT)
+    first_result = time.monotonic() - t0
+    if result != "2":
+        raise RuntimeError(f"the first cell, 1 + 1, gave {result!r}")
     history = page.evaluate("courseSite.startup.history")
-    page.wait_for_timeout(1000)        # late requests (settings, icons) and cache writes land
+    page.wait_for_load_state("networkidle")   # late requests (settings, icons) and cache writes land
     page.close()
     at = {}
     for h in history:
         at.setdefault(h["step"], h["at"])
     steps = {a: at[b] - at[a] for a, b in zip(START_STEPS, START_STEPS[1:]) if a in at and b in at}
     ready = [h for h in history if h["step"] == "ready"][-1]
-    return {"seconds": seconds, "steps": steps, "served": served.totals(server.requests()[mark:]),
+    return {"seconds": seconds, "first_result": first_result, "steps": steps,
+            "served": served.totals(server.requests()[mark:]),
             "from_cache": ready["fromCache"], "from_network": ready["fromNetwork"]}
+
+
+def cold_warm_sites(args, tmp):
+    """[(label, built site)] to compare: this build and, unless --no-compare, the same with its
+    start-up modules as source only (--no-bytecode); then every --site LABEL=DIR."""
+    full = full_pyodide_dir()
+    flavour = ["--pyodide-dir", str(full)] if full else ["--offline-test-pyodide"]
+    sites = [("this build", tmp / "test" / "_output", [])]
+    if not args.no_compare:
+        sites.append(("source only (--no-bytecode)", tmp / "source" / "_output", ["--no-bytecode"]))
+    for label, root, extra in sites:
+        build_site(root, *flavour, *extra)
+    for spec in args.site:
+        label, _, folder = spec.rpartition("=")
+        if not (Path(folder) / "site-build.json").is_file():
+            raise SystemExit(f"--site {spec}: {folder} holds no built site (no site-build.json)")
+        sites.append((label or folder, Path(folder).resolve(), None))
+    return [(label, root) for label, root, *_ in sites], ("full" if full else "offline-test")
 
 
 def cold_warm(args):
@@ -319,64 +358,64 @@ def cold_warm(args):
 
     load0 = os.getloadavg()
     kinds = ("cold", "warm", "warm, HTTP cache only")
-    results = {k: [] for k in kinds}
     with tempfile.TemporaryDirectory(prefix="bench-site-") as tmp:
         tmp = Path(tmp)
-        full = full_pyodide_dir()
-        root = tmp / "test" / "_output"
-        build_site(root, *(["--pyodide-dir", str(full)] if full else ["--offline-test-pyodide"]))
-        server = CachingSiteServer(root, tmp / "serve.log")
-        served = Served(root)
+        sites, flavour = cold_warm_sites(args, tmp)
+        results = {(label, k): [] for label, _ in sites for k in kinds}
+        servers = [(label, CachingSiteServer(root, tmp / f"serve-{i}.log"), Served(root))
+                   for i, (label, root) in enumerate(sites)]
         try:
             with sync_playwright() as pw:
                 browser = launch_chromium(pw)
                 try:
                     for i in range(args.runs):
-                        ctx = browser.new_context(viewport={"width": 1400, "height": 900}, service_workers="allow")
-                        try:
-                            for kind in kinds:
-                                r = start_visit(ctx, server, served, empty_course_cache=kind.endswith("only"))
-                                results[kind].append(r)
-                                steps = ", ".join(f"{k} {v:.1f}" for k, v in r["steps"].items())
-                                print(f"  run {i + 1} {kind}: kernel idle {r['seconds']:.1f} s ({steps}); "
-                                      f"{r['served'][1] / 1e6:.1f} MB in {r['served'][0]} responses; kernel "
-                                      f"files {r['from_cache']} from the course cache, {r['from_network']} "
-                                      f"from the network  (load {os.getloadavg()[0]:.1f})", flush=True)
-                        finally:
-                            ctx.close()
+                        for label, server, served in servers:   # interleaved: they share the load alike
+                            ctx = browser.new_context(viewport={"width": 1400, "height": 900},
+                                                      service_workers="allow")
+                            try:
+                                for kind in kinds:
+                                    r = start_visit(ctx, server, served, empty_course_cache=kind.endswith("only"))
+                                    results[label, kind].append(r)
+                                    steps = ", ".join(f"{k} {v:.1f}" for k, v in r["steps"].items())
+                                    print(f"  run {i + 1} {label}, {kind}: first result {r['first_result']:.1f} s, "
+                                          f"kernel idle {r['seconds']:.1f} s ({steps}); "
+                                          f"{r['served'][1] / 1e6:.1f} MB in {r['served'][0]} responses; "
+                                          f"kernel files {r['from_cache']} from the course cache, "
+                                          f"{r['from_network']} from the network  (load {os.getloadavg()[0]:.1f})",
+                                          flush=True)
+                            finally:
+                                ctx.close()
                 finally:
                     browser.close()
         finally:
-            server.stop()
+            for _, server, _ in servers:
+                server.stop()
     load1 = os.getloadavg()
 
-    cold = statistics.median(r["seconds"] for r in results["cold"])
     print()
-    print(f"{'full' if full else 'offline-test'} Pyodide, served with Cache-Control: max-age=600 "
-          f"(GitHub Pages); {args.runs} runs, each a new profile; medians")
-    print()
-    print("| | " + " | ".join(kinds) + " |")
-    print("|---|" + "---|" * len(kinds))
+    print(f"{flavour} Pyodide, served with Cache-Control: max-age=600 (GitHub Pages); {args.runs} runs, "
+          f"each a new profile per site; medians")
+    for label, _ in sites:
+        print(f"\n**{label}**\n")
+        print("| | " + " | ".join(kinds) + " |")
+        print("|---|" + "---|" * len(kinds))
 
-    def row(label, fmt):
-        print(f"| {label} | " + " | ".join(fmt(results[k]) for k in kinds) + " |")
+        def row(name, fmt):
+            print(f"| {name} | " + " | ".join(fmt(results[label, k]) for k in kinds) + " |")
 
-    row("page open -> kernel idle", lambda rs: f"{statistics.median(r['seconds'] for r in rs):.1f} s")
-    row("... relative to cold", lambda rs: f"{statistics.median(r['seconds'] for r in rs) / cold:.2f}")
-    row("each run", lambda rs: ", ".join(f"{r['seconds']:.1f}" for r in rs))
-    for a in START_STEPS[:-1]:
-        row(f"step '{a}'", lambda rs, a=a: f"{statistics.median(r['steps'].get(a, 0) for r in rs):.1f} s")
-    row("sent by the server", lambda rs: f"{statistics.median(r['served'][1] for r in rs) / 1e6:.1f} MB in "
-                                         f"{statistics.median(r['served'][0] for r in rs):.0f} responses")
-    row("kernel files from the course cache / the network",
-        lambda rs: f"{statistics.median(r['from_cache'] for r in rs):.0f} / "
-                   f"{statistics.median(r['from_network'] for r in rs):.0f}")
+        def median(rs, key):
+            return statistics.median(r[key] for r in rs)
+
+        row("page open -> first cell's result", lambda rs: f"{median(rs, 'first_result'):.1f} s")
+        row("each run", lambda rs: ", ".join(f"{r['first_result']:.1f}" for r in rs))
+        row("page open -> kernel idle", lambda rs: f"{median(rs, 'seconds'):.1f} s")
+        for a in START_STEPS[:-1]:
+            row(f"step '{a}'", lambda rs, a=a: f"{statistics.median(r['steps'].get(a, 0) for r in rs):.1f} s")
+        row("sent by the server", lambda rs: f"{statistics.median(r['served'][1] for r in rs) / 1e6:.1f} MB in "
+            f"{statistics.median(r['served'][0] for r in rs):.0f} responses")
+        row("kernel files from the course cache / the network",
+            lambda rs: f"{median(rs, 'from_cache'):.0f} / {median(rs, 'from_network'):.0f}")
     print(f"\nload average (1 min) before / after: {load0[0]:.1f} / {load1[0]:.1f} (2 cores)")
-
-
-def med(results, key, idx=None):
-    vals = [r[key] if idx is None else r[key][idx] for r in results]
-    return statistics.median(vals)
 
 
 def main(argv=None):
@@ -390,6 +429,8 @@ def main(argv=None):
     ap.add_argument("--cold-warm", action="store_true",
                     help="only the start-up: first visit (cold) against a second one in the same profile "
                          "(warm), time from page open to kernel idle, with GitHub Pages' max-age=600")
+    ap.add_argument("--site", action="append", default=[], metavar="LABEL=DIR",
+                    help="with --cold-warm: also measure this built site (e.g. one built from another commit)")
     args = ap.parse_args(argv)
     if args.cold_warm:
         return cold_warm(args)
