@@ -209,6 +209,11 @@ def parse_numbers(answer, n, what: str, hint: str = ""):
 
 # --- diagnosing a numeric answer ----------------------------------------------------
 
+def degrees_apart(a, b) -> float:
+    """How far the angle ``a`` is from ``b``, both in degrees, up to whole turns (0 to 180)."""
+    return abs((a - b + 180.0) % 360.0 - 180.0)
+
+
 def close(a, b, atol=1e-6) -> bool:
     """True when ``a`` and ``b`` have one shape and no entry differs by more than ``atol``."""
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)

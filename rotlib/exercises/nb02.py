@@ -24,8 +24,8 @@ from ..presets import lecture_arm
 from ..homogeneous import homogeneous, translation
 from ..matrix import rot_x, rot_y, rot_z
 from ..quaternion import quat_to_matrix
-from ._core import (Feedback, Mistake, exercise, lab, otherwise, parse_scalar, predict, random_quaternions, solutions,
-                    to_array)
+from ._core import (Feedback, Mistake, degrees_apart, exercise, lab, otherwise, parse_scalar, predict,
+                    random_quaternions, solutions, to_array)
 
 __all__ = [
     "predict", "solution", "check_pivot_rotation", "solution_pivot_rotation", "check_invert_rigid",
@@ -171,7 +171,7 @@ def _degrees_answer(answer, what):
 def _level_outside_the_range(deg):
     """Level with the elbow (a half turn from the solution, or a full one), but not a bend the elbow can make."""
     e = solution_level_elbow()
-    level = any(abs(((deg - x + 180.0) % 360.0) - 180.0) <= 1.0 for x in (e, e - 180.0))
+    level = any(degrees_apart(deg, x) <= 1.0 for x in (e, e - 180.0))
     return level and not _ELBOW[0] <= deg <= _ELBOW[1]
 
 

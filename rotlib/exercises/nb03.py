@@ -34,8 +34,8 @@ import numpy as np
 from ..axis_angle import matrix_to_axis_angle
 from ..interpolation import matrix_lerp
 from ..matrix import orthonormalize, rot_x, rot_y, rot_z
-from ._core import (Feedback, Mistake, as_number, ask_for, exercise, forget_attempts, lab, not_answered,
-                    parse_numbers, predict, right, sized, solutions, to_array, wrong)
+from ._core import (Feedback, Mistake, as_number, ask_for, exercise, forget_attempts, lab, not_answered, parse_numbers,
+                    predict, right, sized, solutions, to_array, wrong)
 
 __all__ = [
     "solution", "predict", "check_is_rotation", "solution_is_rotation", "check_elementary", "solution_elementary",

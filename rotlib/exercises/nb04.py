@@ -28,8 +28,8 @@ import numpy as np
 
 from ..euler import EULER_SEQUENCES, GimbalLockWarning, euler_singular_values, euler_to_matrix, matrix_to_euler
 from ..matrix import rot_x, rot_y, rot_z
-from ._core import (Feedback, Mistake, ask_for, check_function, exercise, not_answered, otherwise, parse_scalar,
-                    predict, refuse_lab_answer, right, solutions, to_array, wrong)
+from ._core import (Feedback, Mistake, ask_for, check_function, degrees_apart, exercise, not_answered, otherwise,
+                    parse_scalar, predict, refuse_lab_answer, right, solutions, to_array, wrong)
 
 __all__ = [
     "solution", "predict", "FIXED_SEQ", "FIXED_ANGLES", "LOCKED_SEQ", "LOCKED_ANGLES", "LIMITS_LO", "LIMITS_HI",
@@ -159,10 +159,6 @@ def _original_triple(a):
     return np.allclose(np.mod(a - np.asarray(LOCKED_ANGLES) + 180.0, 360.0) - 180.0, 0.0, atol=1e-6)
 
 
-def _off_by_turns(x, y):
-    return abs((x - y + 180.0) % 360.0 - 180.0)
-
-
 @exercise(
     "three finite angles [alpha, beta, gamma] in degrees", solution_lost_dof,
     lambda a: f"{np.round(a, 3).tolist()} and {list(LOCKED_ANGLES)} give the same rotation: at beta = 90 deg only one "
@@ -174,10 +170,10 @@ def _off_by_turns(x, y):
                 and _locked_rotation(np.degrees(a)), "these look like radians; give the angles in degrees."),
         Mistake(_original_triple, "that is the original triple (up to multiples of 360 deg). Find a genuinely "
                                   "different alpha and gamma with the same matrix."),
-        Mistake(lambda a: _off_by_turns(a[1], 90.0) > 1e-6,
+        Mistake(lambda a: degrees_apart(a[1], 90.0) > 1e-6,
                 lambda a: f"beta = {a[1]:g} deg changes the rotation (and unlocks the gimbal). Keep the lock and "
                           "trade alpha against gamma."),
-        Mistake(lambda a: _off_by_turns(a[0] + a[2], LOCKED_ANGLES[0] + LOCKED_ANGLES[2]) <= 1e-6,
+        Mistake(lambda a: degrees_apart(a[0] + a[2], LOCKED_ANGLES[0] + LOCKED_ANGLES[2]) <= 1e-6,
                 "you kept alpha + gamma. For 'ZYX' at beta = +90 deg it is the difference alpha - gamma that stays "
                 "fixed (compute R for both triples and compare)."),
         otherwise("with beta = 90 deg the matrix depends on one combination of alpha and gamma only, and yours is not "

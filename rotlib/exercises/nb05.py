@@ -20,9 +20,8 @@ import numpy as np
 from ..axis_angle import axis_angle_to_matrix, axis_angle_to_quat, quat_to_axis_angle
 from ..interpolation import axis_angle_interp, slerp
 from ..quaternion import quat_multiply
-from ._core import (check_choice, check_function, Feedback, not_answered, parse_scalar,
-    ask_for, predict, random_axis_angles, refuse_lab_answer, right, solution_of,
-    to_array, wrong)
+from ._core import (Feedback, Mistake, check_choice, check_function, degrees_apart, exercise, lab, not_answered,
+                    otherwise, parse_scalar, predict, random_axis_angles, refuse_lab_answer, solutions, to_array)
 
 __all__ = [
     "FIRST", "SECOND", "check_composition", "solution_composition", "check_rodrigues", "solution_rodrigues",
@@ -35,9 +34,7 @@ FIRST = ((0.0, 0.0, 1.0), 90.0)
 SECOND = ((1.0, 0.0, 0.0), 90.0)
 
 
-def solution(name=None):
-    """The reference solution of one exercise, shown only when you ask: solution("rodrigues")."""
-    return solution_of(globals(), name)
+solution = solutions(globals())
 
 
 def _angle(x):
@@ -91,44 +88,45 @@ def solution_composition():
     return {"axis": axis.tolist(), "angle_deg": float(np.degrees(angle))}
 
 
-_COMPOSITION_HINTS = [
-    "convert each rotation to a quaternion (or a matrix), multiply, and convert back.",
-    "rl.axis_angle_to_quat for each, then q3 = q2 q1 (first q1 stands on the right), then rl.quat_to_axis_angle.",
-    "follow the x axis by hand: 90 deg about z sends x to y, then 90 deg about x sends y to z. The combined axis is "
-    "the one direction that comes back to itself.",
-]
+_TARGET = _R(*SECOND) @ _R(*FIRST)
+_SUMMED = np.radians(FIRST[1]) * np.asarray(FIRST[0]) + np.radians(SECOND[1]) * np.asarray(SECOND[0])
 
 
-def check_composition(answer) -> Feedback:
-    """``answer = (axis, angle_deg)`` of: first 90 deg about z, then 90 deg about x."""
-    key = "nb05.composition"
-    if not_answered(answer):
-        return ask_for("a pair (axis, angle_in_degrees) for the combined rotation")
+def _axis_angle_pair(answer, what):
     if isinstance(answer, dict) and {"axis", "angle_deg"} <= set(answer):
         answer = (answer["axis"], answer["angle_deg"])
     parsed = _parse_axis_angle(answer)
-    if isinstance(parsed, Feedback):
-        return parsed
-    axis, angle = parsed
-    got = _R(axis, angle)
-    target = _R(*SECOND) @ _R(*FIRST)
-    if abs(angle) <= 2 * np.pi and not _same(got, target) and _same(_R(axis, np.degrees(angle)), target):
-        return wrong(f"the axis is right and the angle {angle:g} looks like radians; give it in degrees.", key=key)
-    if _same(got, target):
-        return right("found by converting to quaternions (or matrices), multiplying q3 = q2 q1 and converting back. "
-                     "Neither the axis nor the angle is a sum of the inputs.", key=key)
-    if _same(got, _R(*FIRST) @ _R(*SECOND)):
-        return wrong("that is the other order (first about x, then about z). 'First q1, then q2' is "
-                     "q3 = q2 q1 (matrices: R2 @ R1).", _COMPOSITION_HINTS, key=key)
-    v = np.radians(FIRST[1]) * np.asarray(FIRST[0]) + np.radians(SECOND[1]) * np.asarray(SECOND[0])
-    if _same(got, _R(v, np.degrees(np.linalg.norm(v)))):
-        return wrong("that adds the two rotation vectors (axis times angle). Rotations do not add.",
-                     _COMPOSITION_HINTS, key=key)
-    if np.isclose(abs(angle) % 360.0, 180.0, atol=1e-3):
-        return wrong("the angles do not simply add up (90 + 90 = 180 is not the combined angle).",
-                     _COMPOSITION_HINTS, key=key)
-    err = _angle_between_deg(got, target)
-    return wrong(f"your rotation is {err:.3g} deg away from the combined one.", _COMPOSITION_HINTS, key=key)
+    return (None, parsed) if isinstance(parsed, Feedback) else (parsed, None)
+
+
+def _is(rotation):
+    return lambda pair: _same(_R(*pair), rotation)
+
+
+@exercise(
+    "the combined rotation", solution_composition,
+    "found by converting to quaternions (or matrices), multiplying q3 = q2 q1 and converting back. Neither the axis "
+    "nor the angle is a sum of the inputs.",
+    parse=_axis_angle_pair, accept=_is(_TARGET), ask="a pair (axis, angle_in_degrees) for the combined rotation",
+    hints=["convert each rotation to a quaternion (or a matrix), multiply, and convert back.",
+           "rl.axis_angle_to_quat for each, then q3 = q2 q1 (first q1 stands on the right), then rl.quat_to_axis_angle.",
+           "follow the x axis by hand: 90 deg about z sends x to y, then 90 deg about x sends y to z. The combined "
+           "axis is the one direction that comes back to itself."],
+    mistakes=[
+        Mistake(lambda pair: abs(pair[1]) <= 2 * np.pi and _same(_R(pair[0], np.degrees(pair[1])), _TARGET),
+                lambda pair: f"the axis is right and the angle {pair[1]:g} looks like radians; give it in degrees.",
+                ()),
+        Mistake(_is(_R(*FIRST) @ _R(*SECOND)), "that is the other order (first about x, then about z). 'First q1, "
+                                               "then q2' is q3 = q2 q1 (matrices: R2 @ R1)."),
+        Mistake(_is(_R(_SUMMED, np.degrees(np.linalg.norm(_SUMMED)))),
+                "that adds the two rotation vectors (axis times angle). Rotations do not add."),
+        Mistake(lambda pair: np.isclose(abs(pair[1]) % 360.0, 180.0, atol=1e-3),
+                "the angles do not simply add up (90 + 90 = 180 is not the combined angle)."),
+        otherwise(lambda pair: f"your rotation is {_angle_between_deg(_R(*pair), _TARGET):.3g} deg away from the "
+                               "combined one."),
+    ])
+def check_composition(answer) -> Feedback:
+    """``answer = (axis, angle_deg)`` of: first 90 deg about z, then 90 deg about x."""
 
 
 # --- exercise 2 (lab): Rodrigues' formula ------------------------------------------------------
@@ -170,38 +168,33 @@ def _rod_mixed_forms(axis, angle):
     return np.eye(3) + np.sin(angle) * _cross_matrix(r) + (1 - np.cos(angle)) * np.outer(r, r)
 
 
-RODRIGUES_MISTAKES = [
-    (_rod_transposed, "it rotates by -theta: the sin(theta) [r]x term has the wrong sign, or [r]x is transposed "
-                      "(the result is the transpose of R). [r]x p must equal the cross product r x p."),
-    (_rod_unnormalized, "the axis is not normalized: this input's axis is not of length 1, and the formula needs "
-                        "the unit axis r = A / |A|."),
-    (_rod_degrees, "the angle is already in radians: converting it with np.radians shrinks it by a factor 180/pi."),
-    (_rod_half_angle, "theta/2 belongs to quaternions; Rodrigues' formula uses the full angle theta."),
-    (_rod_mixed_forms, "two forms are mixed: with [r]x^2 the first term is I, with r r^T it is cos(theta) I "
-                       "([r]x^2 = r r^T - I)."),
-]
-
-_RODRIGUES_FORBIDDEN = [
-    (r"\b(axis_angle_to_matrix|axis_angle_to_quat|quat_to_matrix|expmap_to_matrix|expmap_to_quat|from_axis_angle|"
-     r"euler_to_matrix|rot_[xyz]|from_rotvec|expm)\b",
-     "build R from the formula itself (I, [r]x, sin, cos): rotlib's conversions are what your function is checked "
-     "against."),
-]
-
-
 def rodrigues_inputs():
     """The lab's inputs: angle 0, tiny, pi, near pi, negative, then 35 random axes of random length."""
     return random_axis_angles(40, seed=5, unit_axis=False)
 
 
+@lab(
+    "rodrigues(axis, angle)", axis_angle_to_matrix, rodrigues_inputs,
+    hints=["test your function on a case you know: rodrigues([0, 0, 1], np.pi / 2) @ [1, 0, 0] must be [0, 1, 0].",
+           "[r]x is the matrix with [r]x @ p == np.cross(r, p); check that first, then sin and cos."],
+    forbidden=[
+        (r"\b(axis_angle_to_matrix|axis_angle_to_quat|quat_to_matrix|expmap_to_matrix|expmap_to_quat|from_axis_angle|"
+         r"euler_to_matrix|rot_[xyz]|from_rotvec|expm)\b",
+         "build R from the formula itself (I, [r]x, sin, cos): rotlib's conversions are what your function is checked "
+         "against."),
+    ],
+    mistakes=[
+        (_rod_transposed, "it rotates by -theta: the sin(theta) [r]x term has the wrong sign, or [r]x is transposed "
+                          "(the result is the transpose of R). [r]x p must equal the cross product r x p."),
+        (_rod_unnormalized, "the axis is not normalized: this input's axis is not of length 1, and the formula needs "
+                            "the unit axis r = A / |A|."),
+        (_rod_degrees, "the angle is already in radians: converting it with np.radians shrinks it by a factor 180/pi."),
+        (_rod_half_angle, "theta/2 belongs to quaternions; Rodrigues' formula uses the full angle theta."),
+        (_rod_mixed_forms, "two forms are mixed: with [r]x^2 the first term is I, with r r^T it is cos(theta) I "
+                           "([r]x^2 = r r^T - I)."),
+    ])
 def check_rodrigues(fn) -> Feedback:
     """Lab: ``fn(axis, angle)`` returns the 3x3 matrix of a rotation by ``angle`` (radians) about ``axis`` (any length)."""
-    return check_function(
-        fn, axis_angle_to_matrix, rodrigues_inputs(), "rodrigues(axis, angle)",
-        wrong_impls=RODRIGUES_MISTAKES, forbidden=_RODRIGUES_FORBIDDEN,
-        hint=["test your function on a case you know: rodrigues([0, 0, 1], np.pi / 2) @ [1, 0, 0] must be [0, 1, 0].",
-              "[r]x is the matrix with [r]x @ p == np.cross(r, p); check that first, then sin and cos."],
-        key="nb05.rodrigues")
 
 
 # --- exercise 3 (lab): the lecture's interpolation -------------------------------------------------
@@ -332,29 +325,32 @@ def solution_antiparallel():
     return -60.0
 
 
-def check_antiparallel(answer) -> Feedback:
-    """``answer`` = the angle (deg) about +z that is the same rotation as 60 deg about -z."""
-    key = "nb05.antiparallel"
-    if not_answered(answer):
-        return ask_for("an angle in degrees about the axis +z")
+def _one_angle(answer, what):
     try:
         t = _angle(answer)
     except (TypeError, ValueError):
-        return Feedback(False, f"expected one angle in degrees, got {answer!r}.")
+        return None, Feedback(False, f"expected one angle in degrees, got {answer!r}.")
     if not np.isfinite(t):
-        return Feedback(False, f"expected a finite angle in degrees, got {t}.")
-    hints = ["point your right thumb along -z and curl your fingers: which way do they turn, seen from +z?",
-             "section 1 showed two ways of writing one rotation with a different axis."]
-    wrapped = (t + 60.0 + 180.0) % 360.0 - 180.0
-    if abs(wrapped) < 1e-6:
-        return right(f"(-z, 60 deg) = (z, {t:g} deg): flipping the axis flips the sense of rotation. With both "
-                     "endpoints about +z, B = A1 x A2 = 0 means 'same axis': just lerp the angle.", key=key)
-    if abs((t - 60.0 + 180.0) % 360.0 - 180.0) < 1e-6:
-        return wrong("60 deg about +z is the first endpoint itself, not 60 deg about -z. Turning the axis "
-                     "around reverses the direction of rotation (right-hand rule).", hints, key=key)
-    if np.isclose(abs(t), np.pi / 3, atol=1e-6):
-        return wrong("the angle is asked in degrees, not radians.", key=key)
-    return wrong(f"{t:g} deg about +z is a different rotation.", hints, key=key)
+        return None, Feedback(False, f"expected a finite angle in degrees, got {t}.")
+    return t, None
+
+
+@exercise(
+    "an angle in degrees about the axis +z", solution_antiparallel,
+    lambda t: f"(-z, 60 deg) = (z, {t:g} deg): flipping the axis flips the sense of rotation. With both endpoints "
+              "about +z, B = A1 x A2 = 0 means 'same axis': just lerp the angle.",
+    parse=_one_angle, accept=lambda t: degrees_apart(t, -60.0) < 1e-6,
+    hints=["point your right thumb along -z and curl your fingers: which way do they turn, seen from +z?",
+           "section 1 showed two ways of writing one rotation with a different axis."],
+    mistakes=[
+        Mistake(lambda t: degrees_apart(t, 60.0) < 1e-6, "60 deg about +z is the first endpoint itself, not 60 deg "
+                                                       "about -z. Turning the axis around reverses the direction of "
+                                                       "rotation (right-hand rule)."),
+        Mistake(lambda t: np.isclose(abs(t), np.pi / 3, atol=1e-6), "the angle is asked in degrees, not radians.", ()),
+        otherwise(lambda t: f"{t:g} deg about +z is a different rotation."),
+    ])
+def check_antiparallel(answer) -> Feedback:
+    """``answer`` = the angle (deg) about +z that is the same rotation as 60 deg about -z."""
 
 
 # --- exercise 5: ambiguity is not singularity ---------------------------------------------------------

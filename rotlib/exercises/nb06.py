@@ -22,8 +22,8 @@ import numpy as np
 
 from ..axis_angle import axis_angle_to_quat
 from ..quaternion import quat_conjugate, quat_inverse, quat_multiply, quat_to_matrix
-from ._core import (Feedback, Mistake, as_numbers, close_up_to_sign, diagnosed_rotation, exercise, lab,
-                    parse_numbers, predict, random_quaternions, solutions)
+from ._core import (Feedback, Mistake, as_numbers, close_up_to_sign, diagnosed_rotation, exercise, lab, parse_numbers,
+                    predict, random_quaternions, solutions)
 
 __all__ = [
     "Q_A", "Q_B", "Q_FIRST", "Q_SECOND", "SUM_PAIR", "check_hamilton", "solution_hamilton", "check_inverse_of_product",
