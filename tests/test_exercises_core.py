@@ -335,3 +335,11 @@ def test_otherwise_catches_every_wrong_answer_left_with_the_exercises_hints():
     ex = _exercise(mistakes=[core.Mistake(3.0, "twice.", ()), core.otherwise(lambda a: f"{a:g} is off.")])
     assert ex.check(3.0).message == "twice."
     assert ex.check(7.0).message == "7 is off. Hint: first hint"
+
+
+def test_lab_reads_every_output_alike_before_comparing():
+    lab = core.Lab("pair(x)", lambda x: (x, 2 * x), [(1.0,), (2.0,)], read=lambda out: np.hstack(out),
+                   mistakes=[(lambda x: (x, x), "the second is not doubled")], passing="pair itself")
+    assert lab.check(lambda x: [x, x + x])
+    assert "not doubled" in lab.check(lambda x: (x, x)).message
+    assert "pass pair itself" in lab.check(3).message

@@ -718,20 +718,39 @@ class Lab:
         As for :class:`Exercise` (:func:`lab` names the key after the checker).
     up_to_sign : bool, optional
         Whether ``-output`` counts as the output (quaternions).
+    read : callable, optional
+        How an output is read before it is compared (the student's, the reference's and the
+        mistakes' alike): a pair as one array, angles in one canonical range.
+    passing, ask : str, optional
+        As for :func:`refuse_lab_answer`: how to pass the function, what the placeholder asks for.
     """
 
     def __init__(self, what, reference, inputs, mistakes=(), forbidden=(), hints=(), atol=1e-6,
-                 up_to_sign=False, key=None):
+                 up_to_sign=False, key=None, read=None, passing="it by name", ask=None):
         self.key, self.what, self.reference, self.inputs = key or what, what, reference, inputs
         self.mistakes, self.forbidden, self.hints = list(mistakes), list(forbidden), hints
-        self.atol, self.up_to_sign = atol, up_to_sign
+        self.atol, self.up_to_sign, self.read = atol, up_to_sign, read
+        self.passing, self.ask = passing, ask
+
+    def _reading(self, fn):
+        if self.read is None:
+            return fn
+
+        def output(*args):
+            got = fn(*args)
+            return got if not_answered(got) else self.read(got)
+        return output
 
     def check(self, fn) -> Feedback:
         """The feedback for the student's function ``fn``: all inputs pass, or the first that fails and why."""
+        refused = refuse_lab_answer(fn, self.what, self.forbidden, self.passing, self.ask)
+        if refused is not None:
+            return refused
         inputs = self.inputs() if callable(self.inputs) else self.inputs
-        return check_function(fn, self.reference, inputs, self.what, wrong_impls=self.mistakes,
-                              forbidden=self.forbidden, hint=self.hints, atol=self.atol,
-                              up_to_sign=self.up_to_sign, key=self.key)
+        mistakes = [(self._reading(f), message) for f, message in self.mistakes]
+        return check_function(self._reading(fn), self._reading(self.reference), inputs, self.what,
+                              wrong_impls=mistakes, hint=self.hints, atol=self.atol, up_to_sign=self.up_to_sign,
+                              key=self.key)
 
 
 def _checker(spec, stub):

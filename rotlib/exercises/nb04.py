@@ -28,8 +28,8 @@ import numpy as np
 
 from ..euler import EULER_SEQUENCES, GimbalLockWarning, euler_singular_values, euler_to_matrix, matrix_to_euler
 from ..matrix import rot_x, rot_y, rot_z
-from ._core import (Feedback, Mistake, ask_for, check_function, degrees_apart, exercise, not_answered, otherwise,
-                    parse_scalar, predict, refuse_lab_answer, right, solutions, to_array, wrong)
+from ._core import (Feedback, Mistake, ask_for, degrees_apart, exercise, lab, not_answered, otherwise, parse_scalar,
+                    predict, right, solutions, to_array, wrong)
 
 __all__ = [
     "solution", "predict", "FIXED_SEQ", "FIXED_ANGLES", "LOCKED_SEQ", "LOCKED_ANGLES", "LIMITS_LO", "LIMITS_HI",
@@ -222,16 +222,12 @@ def _ref_euler_zyx(R):
         return _canonical(matrix_to_euler(R, "ZYX"))
 
 
-def _canonical_call(fn):
-    def wrapped(R):
-        got = fn(R)
-        if not_answered(got):
-            return got
-        try:
-            return _canonical(to_array(got))
-        except (TypeError, ValueError):
-            return got
-    return wrapped
+def _canonical_output(got):
+    """A student's angles as the triple the lab compares (an output that is no triple stays as it is)."""
+    try:
+        return _canonical(to_array(got))
+    except (TypeError, ValueError):
+        return got
 
 
 _YP = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])    # R_y(+90°), exactly
@@ -281,18 +277,20 @@ def _silent(seq):
     return angles
 
 
-def check_euler_zyx(fn) -> Feedback:
-    """LAB: ``fn(R)`` returns (alpha, beta, gamma) in radians with R = R_z(alpha) R_y(beta) R_x(gamma) ("ZYX")."""
-    what = "euler_zyx(R)"
-    refused = refuse_lab_answer(fn, what, [
+@lab(
+    "euler_zyx(R)", _ref_euler_zyx, _euler_zyx_inputs, read=_canonical_output, passing="euler_zyx itself",
+    hints=["multiply out R_z(α) R_y(β) R_x(γ) and find the entry that is ±sin β alone; then two entries of the "
+           "first column give α, two of the last row give γ.",
+           "the first column of R is R_z(α) R_y(β) e_x = (cos α cos β, sin α cos β, −sin β): which two entries "
+           "give α through np.arctan2? The last row does the same for γ. Clip before np.arcsin, and treat "
+           "cos β = 0 on its own."],
+    forbidden=[
         (r"matrix_to_euler|quat_to_euler|as_euler|scipy", "write the formulas yourself: rl.matrix_to_euler (or "
                                                           "scipy) is what this lab rebuilds."),
         (r"matrix_to_quat|matrix_to_axis_angle", "work on the entries of R directly (no detour through another "
                                                  "representation)."),
-    ], passing="euler_zyx itself")
-    if refused is not None:
-        return refused
-    wrong_impls = [
+    ],
+    mistakes=[
         (_naive_zyx, "at gimbal lock (cos β = 0) the entries your formulas for α and γ use are all 0, and "
                      "arctan2(0, 0) = 0 gives a triple that does not reproduce R. At the lock only α ∓ γ is "
                      "determined: read it from the entries that are left (look at column 1 of R) and set γ = 0, "
@@ -310,17 +308,9 @@ def check_euler_zyx(fn) -> Feedback:
         (_beta_sign_zyx, "β has the wrong sign: in R_z(α) R_y(β) R_x(γ) the entry R[2, 0] is −sin β."),
         (_other_triple, "your angles reproduce R, but they are the other triple (β outside [−90°, 90°]). Use "
                         "rotlib's convention: β in [−π/2, π/2], α and γ in (−π, π]."),
-    ]
-    wrong_impls = [(_canonical_call(f), m) for f, m in wrong_impls]
-    return check_function(
-        _canonical_call(fn), _ref_euler_zyx, _euler_zyx_inputs(), what, wrong_impls=wrong_impls,
-        hint=["multiply out R_z(α) R_y(β) R_x(γ) and find the entry that is ±sin β alone; then two entries of the "
-              "first column give α, two of the last row give γ.",
-              "the first column of R is R_z(α) R_y(β) e_x = (cos α cos β, sin α cos β, −sin β): which two entries "
-              "give α through np.arctan2? The last row does the same for γ. Clip before np.arcsin, and treat "
-              "cos β = 0 on its own."],
-        key="euler_zyx",
-    )
+    ])
+def check_euler_zyx(fn) -> Feedback:
+    """LAB: ``fn(R)`` returns (alpha, beta, gamma) in radians with R = R_z(alpha) R_y(beta) R_x(gamma) ("ZYX")."""
 
 
 # --- 4. the gimbal-lock angle of each of the 12 orders -------------------------------------------

@@ -20,8 +20,8 @@ import numpy as np
 from ..axis_angle import axis_angle_to_matrix, axis_angle_to_quat, quat_to_axis_angle
 from ..interpolation import axis_angle_interp, slerp
 from ..quaternion import quat_multiply
-from ._core import (Feedback, Mistake, check_choice, check_function, degrees_apart, exercise, lab, not_answered,
-                    otherwise, parse_scalar, predict, random_axis_angles, refuse_lab_answer, solutions, to_array)
+from ._core import (Feedback, Mistake, check_choice, degrees_apart, exercise, lab, otherwise, parse_scalar, predict,
+                    random_axis_angles, solutions, to_array)
 
 __all__ = [
     "FIRST", "SECOND", "check_composition", "solution_composition", "check_rodrigues", "solution_rodrigues",
@@ -214,27 +214,21 @@ def solution_lecture_interp(A1, theta1, A2, theta2, k):
 
 def _pair(result):
     """A student's ``(A_k, theta_k)`` as 4 numbers (what the lab compares)."""
-    if not_answered(result):
-        return result
     if not isinstance(result, (tuple, list)) or len(result) != 2:
         raise TypeError("return the pair (A_k, theta_k): a unit axis (3 numbers) and an angle in radians")
     axis, theta = result
     return np.concatenate([np.ravel(np.asarray(axis, dtype=float)), np.ravel(np.asarray(theta, dtype=float))])
 
 
-def _interp_reference(A1, t1, A2, t2, k):
-    return _pair(axis_angle_interp(A1, t1, A2, t2, k))
-
-
 def _interp_slerp(A1, t1, A2, t2, k):
     q = slerp(axis_angle_to_quat(A1, t1), axis_angle_to_quat(A2, t2), k)
-    return _pair(quat_to_axis_angle(q))
+    return quat_to_axis_angle(q)
 
 
 def _interp_lerp_axis(A1, t1, A2, t2, k):
     A1, A2 = np.asarray(A1, float) / np.linalg.norm(A1), np.asarray(A2, float) / np.linalg.norm(A2)
     a = (1 - k) * A1 + k * A2
-    return _pair((a / np.linalg.norm(a), (1 - k) * t1 + k * t2))
+    return a / np.linalg.norm(a), (1 - k) * t1 + k * t2
 
 
 def _interp_backwards(A1, t1, A2, t2, k):
@@ -242,44 +236,24 @@ def _interp_backwards(A1, t1, A2, t2, k):
     A2n = np.asarray(A2, float) / np.linalg.norm(A2)
     B = np.cross(A2n, A1n)
     if np.linalg.norm(B) < 1e-12:
-        return _pair((A1n, (1 - k) * t1 + k * t2))
+        return A1n, (1 - k) * t1 + k * t2
     phi = np.arccos(np.clip(A1n @ A2n, -1.0, 1.0))
-    return _pair((solution_rodrigues(B, k * phi) @ A1n, (1 - k) * t1 + k * t2))
+    return solution_rodrigues(B, k * phi) @ A1n, (1 - k) * t1 + k * t2
 
 
 def _interp_swapped_k(A1, t1, A2, t2, k):
     axis, _ = solution_lecture_interp(A1, t1, A2, t2, k)
-    return _pair((axis, k * t1 + (1 - k) * t2))
+    return axis, k * t1 + (1 - k) * t2
 
 
 def _interp_not_unit(A1, t1, A2, t2, k):
     axis, theta = solution_lecture_interp(A1, t1, A2, t2, k)
-    return _pair((axis * np.linalg.norm(A1), theta))
+    return axis * np.linalg.norm(A1), theta
 
 
 def _interp_no_k(A1, t1, A2, t2, k):
     _, theta = solution_lecture_interp(A1, t1, A2, t2, k)
-    return _pair((np.asarray(A2, float) / np.linalg.norm(A2), theta))
-
-
-INTERP_MISTAKES = [
-    (_interp_slerp, "that is slerp's rotation, written as axis and angle. The lecture's scheme interpolates the "
-                    "axis and the angle separately and lands elsewhere: use its formulas."),
-    (_interp_lerp_axis, "the axis was interpolated linearly (and normalized). The lecture rotates it instead: "
-                        "A_k = R_B(k phi) A_1, at constant speed about B = A_1 x A_2."),
-    (_interp_backwards, "the axis turns away from A_2: B = A_1 x A_2 (in this order), and a positive angle k phi "
-                        "about B takes A_1 towards A_2."),
-    (_interp_swapped_k, "theta_k runs backwards: at k = 0 it must be theta_1, at k = 1 theta_2."),
-    (_interp_not_unit, "the axis has the length of A_1: normalize A_1 and A_2 first (or A_k at the end) and return "
-                       "a unit axis."),
-    (_interp_no_k, "the axis is A_2 for every k: rotate A_1 by k phi, not by phi."),
-]
-
-_INTERP_FORBIDDEN = [
-    (r"\b(axis_angle_interp|slerp|nlerp|interpolate|quat_lerp|expmap_lerp)\b",
-     "write the lecture's formulas yourself: rotlib's interpolation is what your function is checked against "
-     "(rl.axis_angle_to_matrix for R_B is fine)."),
-]
+    return np.asarray(A2, float) / np.linalg.norm(A2), theta
 
 
 def lecture_interp_inputs():
@@ -300,23 +274,31 @@ def lecture_interp_inputs():
     return out
 
 
+@lab(
+    "lecture_interp(A1, theta1, A2, theta2, k)", axis_angle_interp, lecture_interp_inputs, read=_pair,
+    ask="your function lecture_interp (pass it by name)",
+    hints=["work the input it names by hand: B = A1 x A2, phi = the angle between the axes, A_k = R_B(k phi) A1.",
+           "parallel axes give B = 0: there is nothing to rotate about and phi = 0, so the axis stays A_1 (test "
+           "np.linalg.norm(B) against a tiny number before you build R_B)."],
+    forbidden=[
+        (r"\b(axis_angle_interp|slerp|nlerp|interpolate|quat_lerp|expmap_lerp)\b",
+         "write the lecture's formulas yourself: rotlib's interpolation is what your function is checked against "
+         "(rl.axis_angle_to_matrix for R_B is fine)."),
+    ],
+    mistakes=[
+        (_interp_slerp, "that is slerp's rotation, written as axis and angle. The lecture's scheme interpolates the "
+                        "axis and the angle separately and lands elsewhere: use its formulas."),
+        (_interp_lerp_axis, "the axis was interpolated linearly (and normalized). The lecture rotates it instead: "
+                            "A_k = R_B(k phi) A_1, at constant speed about B = A_1 x A_2."),
+        (_interp_backwards, "the axis turns away from A_2: B = A_1 x A_2 (in this order), and a positive angle k phi "
+                            "about B takes A_1 towards A_2."),
+        (_interp_swapped_k, "theta_k runs backwards: at k = 0 it must be theta_1, at k = 1 theta_2."),
+        (_interp_not_unit, "the axis has the length of A_1: normalize A_1 and A_2 first (or A_k at the end) and return "
+                           "a unit axis."),
+        (_interp_no_k, "the axis is A_2 for every k: rotate A_1 by k phi, not by phi."),
+    ])
 def check_lecture_interp(fn) -> Feedback:
     """Lab: ``fn(A1, theta1, A2, theta2, k)`` returns ``(A_k, theta_k)``: a unit axis and an angle (radians)."""
-    refused = refuse_lab_answer(fn, "lecture_interp", _INTERP_FORBIDDEN,
-                                placeholder="your function lecture_interp (pass it by name)")
-    if refused is not None:
-        return refused
-
-    def as_pair(*args):
-        return _pair(fn(*args))
-
-    return check_function(
-        as_pair, _interp_reference, lecture_interp_inputs(), "lecture_interp(A1, theta1, A2, theta2, k)",
-        wrong_impls=INTERP_MISTAKES,
-        hint=["work the input it names by hand: B = A1 x A2, phi = the angle between the axes, A_k = R_B(k phi) A1.",
-              "parallel axes give B = 0: there is nothing to rotate about and phi = 0, so the axis stays A_1 (test "
-              "np.linalg.norm(B) against a tiny number before you build R_B)."],
-        key="nb05.lecture_interp")
 
 
 # --- exercise 4: antiparallel endpoints ------------------------------------------------------------
