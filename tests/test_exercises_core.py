@@ -1,4 +1,4 @@
-"""The checking machinery every exercise shares (rotlib.exercises._core, issue 7 part 3).
+"""The checking machinery every exercise shares (rotlib.exercises._core).
 
 A wrong answer gets a diagnosis and a hint, never the expected answer; hints
 grow stronger on repeated attempts; solutions show only on request; answers

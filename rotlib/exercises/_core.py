@@ -483,8 +483,8 @@ def random_axis_angles(n: int = 40, seed: int = 0, unit_axis: bool = True) -> li
 # --- exercises as data ------------------------------------------------------------------------
 #
 # A notebook's module declares each exercise as an Exercise (a value to give) or a Lab (a function
-# to write); the ladder every checker used to walk by hand (placeholder, parse, right?, the known
-# mistakes one by one, a generic diagnosis) is walked here once.
+# to write), so that the ladder of a check (placeholder, parse, right?, the known mistakes one by
+# one, a generic diagnosis) is written once, here, and a module holds only what is its own.
 
 def _text(message, value) -> str:
     """A message that may quote the answer: a string, or a function of the parsed answer."""
