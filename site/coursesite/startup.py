@@ -52,6 +52,32 @@ def _cwd_finder():
     return sys.path_importer_cache[path]
 
 
+_PIP_OFFLINE = """%pip: {error}.
+This course site works offline: %pip installs only what the site ships, and the lecture's
+packages (rotlib, numpy, ipywidgets, pythreejs) are installed already. Nothing else can be
+installed here; check the name, or run the notebook in a Jupyter of your own for other packages."""
+
+
+def _explain_offline_pip():
+    """Once the kernel exists: a %pip of a package the site does not ship says so plainly,
+    instead of a traceback through piplite and micropip."""
+    global _explain_offline_pip
+    _explain_offline_pip = lambda: None  # noqa: E731 - once
+    try:
+        from IPython import get_ipython
+        from piplite.piplite import PiplitePyPIDisabled
+    except ImportError:
+        return
+    shell = get_ipython()
+    if shell is None:
+        return
+
+    def explain(shell, etype, value, tb, tb_offset=None):
+        print(_PIP_OFFLINE.format(error=value), file=sys.stderr)
+
+    shell.set_custom_exc((PiplitePyPIDisabled,), explain)
+
+
 class _WhileTheKernelStarts:
     """Finder of /drive and of the stand-in: finds nothing until the kernel is ready."""
 
@@ -67,6 +93,7 @@ class _WhileTheKernelStarts:
                 sys.path_importer_cache[_STAND_IN] = _WhileTheKernelStarts
         if not _kernel_ready():
             return None
+        _explain_offline_pip()
         if _STAND_IN in sys.path:
             sys.path[sys.path.index(_STAND_IN)] = ""
         sys.path_importer_cache.pop(_STAND_IN, None)

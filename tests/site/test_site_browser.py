@@ -245,6 +245,23 @@ def test_the_kernel_imports_its_start_up_modules_from_bytecode_and_tracebacks_ke
     assert "obj, end = self.raw_decode(s, idx=_w(s, 0).end())" in text, text   # json/decoder.py's line
 
 
+
+def test_magics_display_and_an_offline_pip_say_plainly_what_they_do(kernel):
+    """IPython's magics and rich display work in the site's kernel; %pip of a package the site
+    ships is quiet (installed already), and of one it does not ship says plainly why, without a
+    traceback through piplite."""
+    cell = kernel.run_cell("%pip install nosuchpackage-xyz")
+    text = kernel.output_text(cell)
+    assert "nosuchpackage-xyz could not be installed" in text and "works offline" in text, text
+    assert "Traceback" not in text and "piplite.py" not in text, text
+    cell = kernel.run_cell("%pip install ipywidgets")
+    assert "Error" not in kernel.output_text(cell), kernel.output_text(cell)
+    cell = kernel.run_cell("%timeit -n1 -r1 sum(range(10))")
+    assert "per loop" in kernel.output_text(cell), kernel.output_text(cell)
+    cell = kernel.run_cell("from IPython.display import Markdown\nMarkdown('**bold** words')")
+    assert cell.locator(".jp-RenderedMarkdown strong").inner_text() == "bold"
+
+
 # --------------------------------------------------------------------------- students' work
 
 def test_students_edit_survives_reload_download_and_reset(fresh):
