@@ -6,7 +6,7 @@ parser, ``scipy.spatial.transform.Rotation.from_euler`` and a loop over the
 joints), measured in the same run: process CPU time, best of N interleaved
 repeats, so the ratio holds on a busy machine. The clip is generated here
 (a root with 6 channels, 19 joints with 3, in several channel orders, angles
-and positions written with 4 decimals as capture files are). Issue 9's target:
+and positions written with 4 decimals as capture files are). The target:
 ratio <= 1.5, and rotlib should beat it (ratio < 1).
 
     .venv/bin/python benchmarks/bench_bvh.py [--frames 7000] [--joints 20] [--repeats 7]

@@ -1,4 +1,4 @@
-"""Slider -> redraw in the JupyterLite site's own Pyodide kernel, hop by hop (issue 12, part 3).
+"""Slider -> redraw in the JupyterLite site's own Pyodide kernel, hop by hop.
 
 A rerunnable benchmark, not a test. It builds the site the tests serve (``--offline-test-pyodide``:
 the Pyodide core without numpy, since numpy's Pyodide wheel cannot be fetched here), serves it,

@@ -1,6 +1,6 @@
 """Play, per notebook: messages Python sends to three.js while playing, and frames the browser draws.
 
-A rerunnable benchmark, not a test (issue 12). JupyterLab with a CPython kernel on a free port,
+A rerunnable benchmark, not a test. JupyterLab with a CPython kernel on a free port,
 headless Chromium. For each notebook: run all cells, press the first Play button, wait for the
 recording, then for ``--seconds`` count
 

@@ -1,4 +1,4 @@
-"""Slider input -> re-rendered 3D canvas, measured on the real front end (issue 4: target < 50 ms median).
+"""Slider input -> re-rendered 3D canvas, measured on the real front end (target: < 50 ms median).
 
 A rerunnable benchmark, not a test. It starts JupyterLab (this venv, CPython
 kernel) on a free port in 8200-8299, opens a notebook in headless Chromium,
@@ -14,7 +14,7 @@ pythreejs trait update -> three.js render.
     .venv/bin/python benchmarks/bench_slider_latency.py --all      # + every notebook in notebooks/
     .venv/bin/python benchmarks/bench_slider_latency.py 04-euler-angles-and-gimbal-lock.ipynb
 
-Two cases, printed with every result (issue 12 asked why two measurements
+Two cases, printed with every result (they explain why two measurements
 disagreed):
 
 - ``--mode spaced`` (default): one press, wait for its draw and for the kernel

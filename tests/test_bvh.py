@@ -1,4 +1,4 @@
-"""rotlib.bvh (issue 9): BVH in and out, posed through KinematicChain, and the motion tools.
+"""rotlib.bvh: BVH in and out, posed through KinematicChain, and the motion tools.
 
 The independent reference is tests/bvh_reference.py (str.split, numpy and
 scipy.spatial.transform, a loop over the joints), checked on the real clip

@@ -1,4 +1,4 @@
-"""rotlib's import layering (issue 8, part 2; README "Layout"): no import circle, nothing reaches up a floor.
+"""rotlib's import layering (docs/rotlib.md, "Inside rotlib"): no import circle, nothing reaches up a floor.
 
 Every intra-package import of ``rotlib/*.py`` (top level or inside a function,
 read with ast) must name a module on a lower floor, with no exception.

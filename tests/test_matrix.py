@@ -1,6 +1,6 @@
 """Elementary rotation matrices and the orthonormality tools: what the contract does not already check.
 
-The promises of issue 2 (the lecture's matrices and scipy's, batches = single calls, the quarter turns, fixed =
+The public promises (the lecture's matrices and scipy's, batches = single calls, the quarter turns, fixed =
 reversed moving, the nearest rotation, the half-way matrix's defect) and the rotations' bad angles are in
 test_public_api.py.
 """

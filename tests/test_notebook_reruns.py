@@ -1,4 +1,4 @@
-"""Cells that survive editing and re-running (issue 7, part 4).
+"""Cells that survive editing and re-running.
 
 Students run cells again, in any order. Executed for real in a Jupyter kernel
 (nbclient, the engine nbmake uses), each notebook is run top to bottom once,
@@ -37,7 +37,7 @@ print("ROTLIB-PROBE" + _json.dumps(_counts))
 
 
 # Runs in the notebook's kernel: press every linked Play once; what could not be baked into a
-# browser-side clip (issue 12: Play must not run Python per frame).
+# browser-side clip (Play must not run Python per frame).
 PLAY_PROBE = r"""
 import gc as _gc, json as _json
 from rotlib.viz.widgets import PlayControl as _PC

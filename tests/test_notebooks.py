@@ -1,4 +1,4 @@
-"""Static checks of the lecture notebooks (issue 3).
+"""Static checks of the lecture notebooks.
 
 Per notebook: stored without outputs, has at least one ipywidgets control and
 one pythreejs renderer (through rotlib.viz), covers its lecture topics, and
@@ -18,7 +18,7 @@ import pytest
 NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
 
 # Each lecture section, and the phrases (case-insensitive regexes) that show
-# its topics are covered. Drawn from issue 3's list.
+# its topics are covered.
 TOPICS = {
     "00-index": [r"01-joints", r"10-choosing", r"jupyterlite|in the browser", r"download"],
     "01-joints-and-dofs": [r"knee", r"wrist", r"shoulder", r"48", r"3 translational", r"humanoid"],
@@ -108,7 +108,7 @@ def test_notebook_imports_in_one_cell_at_the_top(path):
     assert not later, f"{path.name}: code cells {later} import; keep every import (exercise modules too) in the first code cell"
 
 
-# --- issue 7: views that survive re-running, predict before you look -----------------
+# --- views that survive re-running, predict before you look -----------------
 
 import ast  # noqa: E402
 import builtins  # noqa: E402

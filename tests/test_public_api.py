@@ -1,4 +1,4 @@
-"""The contract of issue 2 ("Public API", "Bad input", "Numerics"), promise by promise.
+"""The public contract ("Public API", "Bad input", "Numerics"), promise by promise.
 
 Every call goes through the top-level ``rotlib`` namespace, exactly as the
 tests outside this repository call it. scipy.spatial.transform is the

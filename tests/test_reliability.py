@@ -1,4 +1,4 @@
-"""Issue 8, part 6: reliability bugs found by running other libraries' test suites against rotlib.
+"""Reliability bugs found by running other libraries' test suites against rotlib.
 
 Each test names the promise it pins: slerp stays unit the long way round near the antipode; a
 Python int beyond the float range and None are ValueErrors that say so; a matrix accepted as a

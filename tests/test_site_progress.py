@@ -133,7 +133,7 @@ def test_the_step_writes_the_plan_and_a_worker_that_imports_the_shim_then_jupyte
 
 
 def test_the_plan_says_still_loading_after_20_s_and_warns_after_90_s(output):
-    """The times the README promises; startup.js falls back to the same without a plan."""
+    """The times docs/students.md promises; startup.js falls back to the same without a plan."""
     plan = progress.startup_plan(output, lock(), settings(), "314.0.6")
     assert (plan["quiet_s"], plan["stalled_s"]) == (20, 90)
     script = (progress.SITE / "course" / "startup.js").read_text()

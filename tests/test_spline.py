@@ -1,5 +1,5 @@
 """Squad splines beyond the contract: sign-flipped keys, segment end points and clamped t, the weighted control
-points at equal intervals, the argument checks, the doctests. The promises of issue 2 (through the keys, unit,
+points at equal intervals, the argument checks, the doctests. The public promises (through the keys, unit,
 C1 at interior keys with equal and unequal times, slerp for two keys, Shoemake's control points) are in
 test_public_api.py."""
 

@@ -1,5 +1,5 @@
 """Statistics beyond the contract: angular velocity's batches and per-interval steps, its and quat_mean's argument
-checks, the distance's left invariance, the doctests. The promises of issue 2 (the distance against scipy, sign
+checks, the distance's left invariance, the doctests. The public promises (the distance against scipy, sign
 invariance and accuracy, angular velocity in both frames, uniform random rotations, the mean against scipy) are
 in test_public_api.py."""
 

@@ -1,4 +1,4 @@
-"""Rules for the test suite itself (issue 8, part 5): no test without an assertion.
+"""Rules for the test suite itself: no test without an assertion.
 
 A test passes when nothing raises, so a test that only calls functions proves
 little more than "no exception". Every test function in ``tests/*.py`` must

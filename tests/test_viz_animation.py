@@ -1,4 +1,4 @@
-"""Play in the browser (issue 12 part 1), as Python models: what rotlib.viz.animation.bake
+"""Play in the browser, as Python models: what rotlib.viz.animation.bake
 records, what it sends, and how PlayControl hands frames between the browser and Python.
 The browser test (tests/browser/test_jupyterlab.py) proves the clip plays with the kernel silent."""
 

@@ -6,7 +6,7 @@
     .venv/bin/python site/build.py --offline-test-pyodide                     # core-only Pyodide for tests
     .venv/bin/python site/build.py --contents-only      # a changed notebook into the last build
 
-What the site holds (see site/README.md for why each piece is there;
+What the site holds (see docs/instructors.md for why each piece is there;
 the steps are in :func:`build`):
 
 - JupyterLab and Jupyter Notebook interfaces (apps ``lab``, ``tree``, ``notebooks``) with the
@@ -27,7 +27,7 @@ the steps are in :func:`build`):
 - A kernel start-up step (``static/pyodide-stdlib/python_stdlib.zip``, ``loadPyodideOptions.stdLibURL``):
   Pyodide's standard library plus a ``sitecustomize`` that keeps the browser's drive, the
   kernel's working directory, off ``sys.path`` until the kernel exists, so that its start makes
-  no synchronous /api/drive request (see STARTUP_SITECUSTOMIZE and site/README.md).
+  no synchronous /api/drive request (see STARTUP_SITECUSTOMIZE and docs/instructors.md).
 - No source maps anywhere in the output.
 
 Downloads (PyPI wheels, the npm ``pyodide`` package) are cached in site/.cache.

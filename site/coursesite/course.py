@@ -4,7 +4,7 @@ site and loaded by every app page (lab, tree, notebooks) before JupyterLite's bu
 Plain scripts (no compiled JupyterLab extension, no Node.js): they reach the application through
 ``window.jupyterapp``, which JupyterLite sets when the site's configuration says
 ``exposeAppInBrowser`` (the build does). What
-each script does is said at its top; site/README.md, "The course's page code", has the list.
+each script does is said at its top; docs/instructors.md, "The course's page code", has the list.
 """
 
 import hashlib

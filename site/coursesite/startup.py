@@ -1,5 +1,5 @@
 """The kernel start-up step: Pyodide's standard library plus a ``sitecustomize`` that keeps the
-browser's drive off ``sys.path`` while the kernel starts (site/README.md, "Kernel start")."""
+browser's drive off ``sys.path`` while the kernel starts (docs/instructors.md, "Kernel start")."""
 
 import zipfile
 
@@ -13,7 +13,7 @@ STDLIB_DIR = "static/pyodide-stdlib"
 STARTUP_ENV = {"PYTHONSAFEPATH": "1"}
 #: Run by Python's ``site`` when Pyodide starts, before the kernel mounts the drive.
 STARTUP_SITECUSTOMIZE = '''\
-"""Course site, written by site/build.py (see site/README.md, "Kernel start").
+"""Course site, written by site/build.py (see docs/instructors.md, "Kernel start").
 
 JupyterLite's Pyodide kernel mounts the browser's files at /drive and chdir()s there before it
 imports piplite, IPython and pyodide_kernel. Pyodide puts '' (the working directory) first on

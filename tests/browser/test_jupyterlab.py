@@ -1,4 +1,4 @@
-"""Issue 4, browser test 1 (and 5): every notebook in a real JupyterLab, real kernel, real widget front ends.
+"""Every notebook in a real JupyterLab, real kernel, real widget front ends.
 
 One JupyterLab server per session (this virtualenv's pinned ipywidgets /
 jupyterlab_widgets / jupyter-threejs extensions, CPython ipykernel) serves a
@@ -134,7 +134,7 @@ def test_console_check_catches_light_children_created_in_javascript(lab, page):
     nb.wait_views_rendered(timeout=10)
     assert errors.matching(*CONSOLE_ERRORS), (
         "expected the widget-state error from Uninitialized light children; if it is gone, "
-        "the pythreejs/ipywidgets combination changed: review README's pythreejs notes\n" + errors.report()
+        "the pythreejs/ipywidgets combination changed: review docs/instructors.md, 'pythreejs and its pins'\n" + errors.report()
     )
 
 
@@ -185,7 +185,7 @@ def _count(page, button):
 
 
 def test_play_runs_in_the_browser_while_the_kernel_sends_no_threejs_message(lab, page):
-    # Issue 12: while Play runs, Python sends no pythreejs update; the picture still moves. The
+    # While Play runs, Python sends no pythreejs update; the picture still moves. The
     # second view (a callback that rewrites geometry, so it cannot be baked) plays through Python
     # and must show up in the same count: that proves the count is real.
     errors = PageErrors(page)

@@ -230,7 +230,7 @@ def test_root_page_opens_the_index_notebook_in_jupyterlab(site):
         assert (site.root / app / "index.html").is_file(), f"the {app} interface is missing"
 
 
-# --- issue 12 part 5: no Node.js needed to build the site --------------------------
+# --- no npm needed to fetch Pyodide --------------------------
 
 def _registry_from_npm():
     import shutil

@@ -271,7 +271,7 @@ def test_students_edit_survives_reload_download_and_reset(fresh):
     marker = "# my answer 4242"
     lite.open_notebook(nb)
     original_text = notebook_text(page)
-    # edit: a new cell under the first one, then save (Ctrl+S) as the README says
+    # edit: a new cell under the first one, then save (Ctrl+S) as docs/students.md says
     add_cell(page, marker)
     page.keyboard.press("Control+s")
     lite.wait_saved()
