@@ -418,6 +418,11 @@ def cold_warm(args):
     print(f"\nload average (1 min) before / after: {load0[0]:.1f} / {load1[0]:.1f} (2 cores)")
 
 
+def med(results, key, idx=None):
+    vals = [r[key] if idx is None else r[key][idx] for r in results]
+    return statistics.median(vals)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--runs", type=int, default=3)
