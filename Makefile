@@ -2,6 +2,7 @@
 #   make serve   build the JupyterLite site and serve it on http://127.0.0.1:8000
 #   make test    run every test (unit, notebooks, browser)
 #   make unit    the unit and property tests alone (about 30 s; no notebooks, no browser)
+#   make lint    ruff check and ruff format --check (make test runs them first)
 # Both create their own virtual environment (.venv) with pinned packages.
 
 PYTHON ?= python3
@@ -13,7 +14,7 @@ STAMP  := $(VENV)/.installed
 # keeps each browser tier on one worker).
 WORKERS ?= 2
 
-.PHONY: serve test unit site bench chromium nodejs screenshots
+.PHONY: serve test unit lint site bench chromium nodejs screenshots
 
 $(STAMP): pyproject.toml .ci/constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -38,14 +39,20 @@ site: $(STAMP)
 serve: site
 	$(PY) site/serve.py
 
-# Unit tests, the static notebook checks, every notebook executed by nbmake, and
-# the browser tests (JupyterLab and the built JupyterLite site).
+# ruff's lint and format check, then the unit tests, the static notebook checks, every notebook
+# executed by nbmake, and the browser tests (JupyterLab and the built JupyterLite site).
 test: $(STAMP) chromium nodejs
+	$(PY) -m ruff check .
+	$(PY) -m ruff format --check .
 	$(PY) -m pytest tests notebooks --nbmake --nbmake-timeout=300 --durations=15 -n $(WORKERS) --dist loadgroup
 
 # The fast loop while editing rotlib: unit and property tests only (no notebooks, no browser).
 unit: $(STAMP)
 	$(PY) -m pytest tests -q -m "not notebooks and not browser" --ignore=tests/browser --ignore=tests/site
+
+# ruff (pinned in pyproject's dev extra): lint (pycodestyle E/W, pyflakes F; lines <= 110) and format.
+lint: $(STAMP)
+	$(PY) -m ruff check . && $(PY) -m ruff format --check .
 
 bench: $(STAMP) chromium nodejs
 	$(PY) benchmarks/bench_rotlib.py
