@@ -214,7 +214,8 @@ def bytecode_step(args, output, lock, packages, stdlib, pyodide, version, cache)
     ``--no-bytecode`` or without the start-up step (the benchmark's comparison builds)."""
     if stdlib is None or args.no_bytecode:
         return stdlib, {"compiled": False, "why": "--no-bytecode" if args.no_bytecode else "no start-up step"}
-    return compile_start(output, lock, packages, stdlib, pyodide_core_dir(pyodide.local_root, version, cache))
+    return compile_start(output, lock, packages, stdlib, pyodide_core_dir(pyodide.local_root, version, cache),
+                         remote_cache=None if pyodide.local_root else cache)
 
 
 def kernel_settings(pyodide, packages, startup_step, no_preload=False, allow_pypi=False):

@@ -36,6 +36,32 @@ def find_node():
     return node if found and int(found.group(1)) >= NODE_MAJOR else None
 
 
+#: Where a build with a remote Pyodide keeps its own copies of the start-up wheels.
+START_WHEELS_DIR = "static/pyodide-start"
+PURE_WHEEL = re.compile(r"-py[23.]*(py3)?-none-any\.whl$")
+
+
+def self_host_start_wheels(output, lock, packages, cache):
+    """With Pyodide on a CDN: the pure-Python wheels loaded at start (IPython's closure, micropip…)
+    from PyPI at the lock's versions into ``output``, and the lock pointed at them, so that the
+    bytecode step can compile them. Compiled packages (numpy) stay on the CDN. Returns their names."""
+    from .wheels import pip_download
+
+    hosted = []
+    for key in lock_closure(lock, packages):
+        entry = lock["packages"][key]
+        if not urllib.parse.urlparse(entry["file_name"]).scheme or not PURE_WHEEL.search(entry["file_name"]):
+            continue
+        wheel = pip_download(entry["name"], entry["version"], cache / "pyodide-pypi")
+        (output / START_WHEELS_DIR).mkdir(parents=True, exist_ok=True)
+        shutil.copy2(wheel, output / START_WHEELS_DIR / wheel.name)
+        # the lock's folder is static/pyodide-lock: its file names are relative to it
+        entry["file_name"] = f"../{START_WHEELS_DIR.removeprefix('static/')}/{wheel.name}"
+        entry["sha256"] = sha256_of(wheel)
+        hosted.append(key)
+    return hosted
+
+
 def start_wheels(output, lock, packages):
     """The site's own copies of the wheels loaded while Pyodide boots: [(lock key, path)]."""
     wheels = []
@@ -49,14 +75,18 @@ def start_wheels(output, lock, packages):
     return wheels
 
 
-def compile_start(output, lock, packages, stdlib, core_dir):
+def compile_start(output, lock, packages, stdlib, core_dir, remote_cache=None):
     """Compile the start-up modules of ``stdlib`` (bytes of python_stdlib.zip) and of the site's
-    start wheels in ``output``, in place; the lock's (and piplite indexes') sha256 follow.
+    start wheels in ``output``, in place; the lock's (and piplite indexes') sha256 follow. With
+    ``remote_cache`` (Pyodide on a CDN; the download cache) the start wheels are self-hosted first.
 
     Returns (the compiled stdlib's bytes, a summary for site-build.json); with no usable Node,
     (``stdlib`` unchanged, a summary that says so).
     """
     node = find_node()
+    if node is not None and remote_cache is not None:
+        hosted = self_host_start_wheels(output, lock, packages, remote_cache)
+        log(f"bytecode: {len(hosted)} start-up wheels of the remote Pyodide self-hosted in {START_WHEELS_DIR}")
     if node is None:
         log(f"no Node.js {NODE_MAJOR}+ on the PATH: the site ships Python source only, and the "
             f"kernel compiles it at every start (install Node.js for bytecode; Debian: nodejs)")
