@@ -31,7 +31,11 @@ def main(argv=None):
         if not entry["file_name"].startswith(base):
             continue
         remote = theirs.get(name)
-        if remote is None or base + remote["file_name"] != entry["file_name"] or remote["sha256"] != entry["sha256"]:
+        if (
+            remote is None
+            or base + remote["file_name"] != entry["file_name"]
+            or remote["sha256"] != entry["sha256"]
+        ):
             bad.append(name)
     if bad:
         print(f"the CDN lock at {base} differs for: {', '.join(sorted(bad))}", file=sys.stderr)

@@ -60,7 +60,7 @@ class SiteServer(http.server.ThreadingHTTPServer):
     daemon_threads = True
     allow_reuse_address = True
     quiet = False
-    max_age = None        # seconds for Cache-Control: max-age, or None: no such header
+    max_age = None  # seconds for Cache-Control: max-age, or None: no such header
 
 
 def make_server(directory, host="127.0.0.1", port=8000, quiet=False, max_age=None):
@@ -81,8 +81,13 @@ def main(argv=None):
     p.add_argument("--host", default="127.0.0.1")
     p.add_argument("--port", type=int, default=8000)
     p.add_argument("--quiet", action="store_true", help="do not log requests")
-    p.add_argument("--max-age", type=int, default=None, metavar="SECONDS",
-                   help="send Cache-Control: max-age=SECONDS, as GitHub Pages does (600); default: none")
+    p.add_argument(
+        "--max-age",
+        type=int,
+        default=None,
+        metavar="SECONDS",
+        help="send Cache-Control: max-age=SECONDS, as GitHub Pages does (600); default: none",
+    )
     args = p.parse_args(argv)
     try:
         server = make_server(args.dir, args.host, args.port, args.quiet, args.max_age)

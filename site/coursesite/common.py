@@ -14,7 +14,7 @@ DEFAULT_OUTPUT = SITE / "_output"
 DEFAULT_CACHE = SITE / ".cache"
 NOTEBOOKS = REPO / "notebooks"
 KERNEL_PLUGIN = "@jupyterlite/pyodide-kernel-extension:kernel"
-LOCK_DIR = "static/pyodide-lock"          # where the custom lock goes, relative to the output
+LOCK_DIR = "static/pyodide-lock"  # where the custom lock goes, relative to the output
 APPS = ("lab", "tree", "notebooks")
 
 

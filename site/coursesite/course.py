@@ -14,8 +14,8 @@ import shutil
 from .common import APPS, SITE, BuildError
 
 COURSE_SOURCES = SITE / "course"
-COURSE_DIR = "static/course"          # in the output
-FIRST = "common.js"                   # what the other scripts share; loaded first
+COURSE_DIR = "static/course"  # in the output
+FIRST = "common.js"  # what the other scripts share; loaded first
 MARK = "<!-- course page code -->"
 
 
@@ -51,5 +51,5 @@ def add_course_pages(output, sources=COURSE_SOURCES):
         found = re.search(r"\n\s*<script>\s*\n\s*\(async function", text)
         if not found:
             raise BuildError(f"{page}: JupyterLite's loader script not found; jupyterlite-core changed?")
-        page.write_text(text[:found.start()] + "\n    " + block + text[found.start():])
+        page.write_text(text[: found.start()] + "\n    " + block + text[found.start() :])
     return [s.name for s in scripts]

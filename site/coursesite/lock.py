@@ -11,9 +11,20 @@ from .wheels import runtime_requirements, wheel_metadata
 #: kernel itself needs (it would otherwise ``piplite.install`` them one after the other);
 #: the rest is what the lecture imports.
 PRELOAD = (
-    "micropip", "piplite", "pyodide-kernel", "ipykernel", "comm", "ipython", "jedi",
-    "widgetsnbextension", "jupyterlab-widgets", "ipywidgets",
-    "traittypes", "ipydatawidgets", "pythreejs", "rotlib",
+    "micropip",
+    "piplite",
+    "pyodide-kernel",
+    "ipykernel",
+    "comm",
+    "ipython",
+    "jedi",
+    "widgetsnbextension",
+    "jupyterlab-widgets",
+    "ipywidgets",
+    "traittypes",
+    "ipydatawidgets",
+    "pythreejs",
+    "rotlib",
 )
 
 
@@ -64,12 +75,14 @@ def make_lock(base_lock, base_url, site_wheels, ext_wheels):
     for wheel in ext_wheels:
         key, entry = lock_entry(wheel, ext_rel + wheel.name)
         lock["packages"][key] = entry
-    missing = sorted({
-        f"{key} needs {dep}"
-        for key, entry in lock["packages"].items()
-        for dep in entry["depends"]
-        if canonical(dep) not in lock["packages"]
-    })
+    missing = sorted(
+        {
+            f"{key} needs {dep}"
+            for key, entry in lock["packages"].items()
+            for dep in entry["depends"]
+            if canonical(dep) not in lock["packages"]
+        }
+    )
     if missing:
         raise BuildError("the Pyodide lock misses dependencies: " + "; ".join(missing))
     return lock

@@ -9,6 +9,7 @@ from pathlib import Path
 
 from .common import APPS, BuildError
 
+
 def index_notebook(contents):
     notebooks = sorted(p.name for p in Path(contents).glob("*.ipynb"))
     if not notebooks:
@@ -55,9 +56,15 @@ def write_root_index(output, notebook, title):
         lab_url = "./lab/index.html?path=" + urllib.parse.quote(notebook)
     else:
         lab_url = "./lab/index.html"
-    index.write_text(ROOT_INDEX.format(
-        title=html.escape(title), config=config, lab_url=html.escape(lab_url),
-        lab_url_js=json.dumps(lab_url), tree_url="./tree/index.html"))
+    index.write_text(
+        ROOT_INDEX.format(
+            title=html.escape(title),
+            config=config,
+            lab_url=html.escape(lab_url),
+            lab_url_js=json.dumps(lab_url),
+            tree_url="./tree/index.html",
+        )
+    )
 
 
 def fix_extension_paths(output):

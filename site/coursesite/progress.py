@@ -29,7 +29,7 @@ from .common import SITE, BuildError, log, pyodide_cdn_url, sha256_of
 from .course import COURSE_DIR
 from .lock import lock_closure
 
-WORKER_SOURCES = SITE / "course" / "worker"   # a subfolder: course.py loads only site/course/*.js
+WORKER_SOURCES = SITE / "course" / "worker"  # a subfolder: course.py loads only site/course/*.js
 SHIM = "kernel-files.js"
 WORKER_MODULE = "kernel-worker.js"
 PLAN = "startup.json"
@@ -61,8 +61,10 @@ def kernel_worker(output):
     """JupyterLite's kernel worker script (``comlink.worker.<hash>.js``), or None."""
     found = sorted((output / KERNEL_STATIC).glob("comlink.worker.*.js"))
     if len(found) != 1:
-        log(f"start-up progress: {len(found)} comlink.worker.*.js in {KERNEL_STATIC} (expected one); "
-            f"the page shows the kernel's coarse steps only")
+        log(
+            f"start-up progress: {len(found)} comlink.worker.*.js in {KERNEL_STATIC} (expected one); "
+            f"the page shows the kernel's coarse steps only"
+        )
         return None
     return found[0]
 
@@ -85,8 +87,13 @@ def startup_plan(output, lock, settings, version, worker=None):
         base = posixpath.dirname(lock_path)
         for name in lock_closure(lock, options.get("packages", [])):
             entry = lock["packages"][name]
-            packages.append({"name": entry["name"], "url": site_path(entry["file_name"], base),
-                             "key": "sha256-" + entry["sha256"]})
+            packages.append(
+                {
+                    "name": entry["name"],
+                    "url": site_path(entry["file_name"], base),
+                    "key": "sha256-" + entry["sha256"],
+                }
+            )
     else:
         core.append({"url": "pyodide:pyodide-lock.json", "key": f"pyodide-{version}"})
     plan = {
@@ -125,7 +132,8 @@ def write_worker(output, worker):
         "// it, after the course's shim (start-up progress, kernel files kept in the browser).\n"
         "// Static imports, evaluated in this order before the worker handles any message.\n"
         f"import './{SHIM}?v={digest(dest / SHIM)}';\n"
-        f"import '{original}';\n")
+        f"import '{original}';\n"
+    )
 
 
 def add_startup_plan(output, lock, settings, version):
@@ -136,7 +144,8 @@ def add_startup_plan(output, lock, settings, version):
     plan = startup_plan(output, lock, settings, version, worker)
     (output / COURSE_DIR).mkdir(parents=True, exist_ok=True)
     (output / COURSE_DIR / PLAN).write_text(json.dumps(plan, indent=1))
-    log(f"start-up plan: {len(plan['core'])} Pyodide files, {len(plan['packages'])} package files, "
-        f"worker hook {'on' if worker else 'off'}")
+    log(
+        f"start-up plan: {len(plan['core'])} Pyodide files, {len(plan['packages'])} package files, "
+        f"worker hook {'on' if worker else 'off'}"
+    )
     return plan
-

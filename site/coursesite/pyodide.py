@@ -33,8 +33,10 @@ def sri_of(path, algorithm="sha512"):
 def integrity_ok(path, version):
     expected = NPM_INTEGRITY.get(version)
     if expected is None:
-        raise BuildError(f"no pinned integrity for the npm package pyodide@{version}: add "
-                         f"`npm view pyodide@{version} dist.integrity` to NPM_INTEGRITY in site/build.py")
+        raise BuildError(
+            f"no pinned integrity for the npm package pyodide@{version}: add "
+            f"`npm view pyodide@{version} dist.integrity` to NPM_INTEGRITY in site/build.py"
+        )
     return sri_of(path, expected.split("-", 1)[0]) == expected
 
 
@@ -65,8 +67,10 @@ def fetch_npm_tarball(name, version, dest, registry):
             shutil.copyfileobj(r, f)
     except OSError as exc:
         tmp.unlink(missing_ok=True)
-        raise BuildError(f"could not fetch {url}: {exc}. Check the network, set NPM_CONFIG_REGISTRY, "
-                         "or pass --pyodide-dir/--pyodide-tarball") from exc
+        raise BuildError(
+            f"could not fetch {url}: {exc}. Check the network, set NPM_CONFIG_REGISTRY, "
+            "or pass --pyodide-dir/--pyodide-tarball"
+        ) from exc
     tmp.replace(dest)
 
 
@@ -90,16 +94,20 @@ def npm_pyodide_tarball(version, cache):
         elif registry:
             fetch_npm_tarball("pyodide", version, tgz, registry)
         else:
-            raise BuildError("fetching the npm package 'pyodide' needs npm or an npm registry: set "
-                             "NPM_CONFIG_REGISTRY (or a registry= line in .npmrc), install Node.js/npm, "
-                             "or pass --pyodide-dir/--pyodide-tarball")
+            raise BuildError(
+                "fetching the npm package 'pyodide' needs npm or an npm registry: set "
+                "NPM_CONFIG_REGISTRY (or a registry= line in .npmrc), install Node.js/npm, "
+                "or pass --pyodide-dir/--pyodide-tarball"
+            )
     if not tgz.exists():
         raise BuildError(f"npm pack pyodide@{version} did not produce {tgz}")
     if not integrity_ok(tgz, version):
         got = sri_of(tgz)
         tgz.unlink()
-        raise BuildError(f"the npm package pyodide@{version} failed its integrity check: expected "
-                         f"{NPM_INTEGRITY[version]}, got {got}; the file was removed")
+        raise BuildError(
+            f"the npm package pyodide@{version} failed its integrity check: expected "
+            f"{NPM_INTEGRITY[version]}, got {got}; the file was removed"
+        )
     return tgz
 
 
@@ -113,8 +121,13 @@ def read_npm_lock(version, cache):
 
 
 #: The files of the npm package ``pyodide`` a module worker needs (no classic pyodide.js, maps, docs).
-OFFLINE_CORE_FILES = ("pyodide.mjs", "pyodide.asm.mjs", "pyodide.asm.wasm", "python_stdlib.zip",
-                      "pyodide-lock.json")
+OFFLINE_CORE_FILES = (
+    "pyodide.mjs",
+    "pyodide.asm.mjs",
+    "pyodide.asm.wasm",
+    "python_stdlib.zip",
+    "pyodide-lock.json",
+)
 
 
 def extract_core(version, cache, out):
@@ -164,8 +177,10 @@ def prepare_offline_pyodide(version, cache, start_packages):
     for name in lock_closure(lock, start_packages):
         entry = lock["packages"][name]
         if not re.search(r"-py[23.]*(py3)?-none-any\.whl$", entry["file_name"]):
-            raise BuildError(f"{name} ({entry['file_name']}) is not a pure-Python wheel; the offline "
-                             f"test Pyodide can only hold wheels from PyPI")
+            raise BuildError(
+                f"{name} ({entry['file_name']}) is not a pure-Python wheel; the offline "
+                f"test Pyodide can only hold wheels from PyPI"
+            )
         whl = pip_download(entry["name"], entry["version"], cache / "pyodide-pypi")
         shutil.copy2(whl, out / whl.name)
         entry["file_name"] = whl.name
@@ -204,18 +219,22 @@ def find_pyodide_root(directory, what):
     for candidate in [directory, *sorted(p.parent for p in directory.rglob("pyodide.mjs"))]:
         if (candidate / "pyodide.mjs").is_file() and (candidate / "pyodide-lock.json").is_file():
             return candidate
-    raise BuildError(f"{what}: no directory with pyodide.mjs and pyodide-lock.json in {directory} "
-                     f"(expected a Pyodide distribution, e.g. pyodide-<version>.tar.bz2 from the "
-                     f"Pyodide releases)")
+    raise BuildError(
+        f"{what}: no directory with pyodide.mjs and pyodide-lock.json in {directory} "
+        f"(expected a Pyodide distribution, e.g. pyodide-<version>.tar.bz2 from the "
+        f"Pyodide releases)"
+    )
 
 
 def check_distribution_version(root, version):
     mjs = (root / "pyodide.mjs").read_text(errors="replace")
     found = re.search(r'var \w+="(\d+\.\d+\.\d+[^"]*)"', mjs)
     if found and found.group(1) != version:
-        raise BuildError(f"the Pyodide distribution in {root} is version {found.group(1)}, but "
-                         f"jupyterlite-pyodide-kernel {installed_version('jupyterlite-pyodide-kernel')} "
-                         f"targets {version}")
+        raise BuildError(
+            f"the Pyodide distribution in {root} is version {found.group(1)}, but "
+            f"jupyterlite-pyodide-kernel {installed_version('jupyterlite-pyodide-kernel')} "
+            f"targets {version}"
+        )
 
 
 def pyodide_stdlib_zip(local_root, version, cache):

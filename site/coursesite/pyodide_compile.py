@@ -90,15 +90,17 @@ def main(job_json):
     job = json.loads(job_json)
     loaded, failed = probe(job["imports"])
     report = {"import_failed": failed, "stdlib_pyc": 0, "wheels": {}}
-    stdlib_loaded = {f[len(STDLIB):] for f in loaded if f.startswith(STDLIB)}
-    report["stdlib_pyc"] = rewrite(job["stdlib_in"], job["stdlib_out"], STDLIB,
-                                   stdlib_loaded.__contains__, stdlib_pyc_name)
-    site_loaded = {f[len(SITE_PACKAGES):] for f in loaded if f.startswith(SITE_PACKAGES)}
+    stdlib_loaded = {f[len(STDLIB) :] for f in loaded if f.startswith(STDLIB)}
+    report["stdlib_pyc"] = rewrite(
+        job["stdlib_in"], job["stdlib_out"], STDLIB, stdlib_loaded.__contains__, stdlib_pyc_name
+    )
+    site_loaded = {f[len(SITE_PACKAGES) :] for f in loaded if f.startswith(SITE_PACKAGES)}
     for wheel in job["wheels"]:
         # a package that could not be imported here (it needs numpy, which only the CDN has)
         # is compiled whole: the kernel imports it in the lecture's first cell
         whole = any(name in failed for name in wheel["imports"])
         wanted = (lambda name: True) if whole else site_loaded.__contains__
-        report["wheels"][wheel["src"]] = rewrite(wheel["src"], wheel["dst"], SITE_PACKAGES, wanted,
-                                                 wheel_pyc_name)
+        report["wheels"][wheel["src"]] = rewrite(
+            wheel["src"], wheel["dst"], SITE_PACKAGES, wanted, wheel_pyc_name
+        )
     return json.dumps(report)

@@ -127,8 +127,10 @@ def write_startup_stdlib(stdlib, dest):
     dest.write_bytes(stdlib)
     with zipfile.ZipFile(dest, "a", compression=zipfile.ZIP_DEFLATED) as z:
         if "sitecustomize.py" in z.namelist():
-            raise BuildError("Pyodide's python_stdlib.zip has a sitecustomize.py of its own; "
-                             "site/build.py's start-up step would replace it: merge them first")
+            raise BuildError(
+                "Pyodide's python_stdlib.zip has a sitecustomize.py of its own; "
+                "site/build.py's start-up step would replace it: merge them first"
+            )
         info = zipfile.ZipInfo("sitecustomize.py", date_time=(2020, 1, 1, 0, 0, 0))
         info.external_attr = 0o644 << 16
         z.writestr(info, STARTUP_SITECUSTOMIZE, compress_type=zipfile.ZIP_DEFLATED)

@@ -33,7 +33,7 @@ from pathlib import Path
 from .common import BuildError, log, sha256_of
 
 VERSIONS_FILE = "static/course/versions.json"
-INDEX_KEY = "course_version"          # the custom key in the contents index entries
+INDEX_KEY = "course_version"  # the custom key in the contents index entries
 FORMAT = 1
 
 
@@ -118,8 +118,9 @@ def publication_times(contents, paths):
 def published_notebooks(output):
     """Paths (relative to ``files/``, posix) of every notebook the site publishes."""
     files = Path(output) / "files"
-    return sorted(p.relative_to(files).as_posix() for p in files.rglob("*.ipynb")
-                  if ".ipynb_checkpoints" not in p.parts)
+    return sorted(
+        p.relative_to(files).as_posix() for p in files.rglob("*.ipynb") if ".ipynb_checkpoints" not in p.parts
+    )
 
 
 def record_versions(output, contents):
@@ -130,8 +131,12 @@ def record_versions(output, contents):
     versions = {}
     for p in paths:
         published, source = times[p]
-        versions[p] = {"sha256": sha256_of(output / "files" / p), "published": published,
-                       "published_from": source, "cells": notebook_cells(output / "files" / p)}
+        versions[p] = {
+            "sha256": sha256_of(output / "files" / p),
+            "published": published,
+            "published_from": source,
+            "cells": notebook_cells(output / "files" / p),
+        }
     return versions
 
 
@@ -161,8 +166,9 @@ def stamp_course_versions(output, contents):
         "format": FORMAT,
         # one id for this set of versions: the page compares it with the one it started with,
         # to tell the student to reload when a new build was published while the page was open
-        "id": hashlib.sha256("".join(f"{p}\0{v['sha256']}\0" for p, v in versions.items())
-                             .encode()).hexdigest()[:16],
+        "id": hashlib.sha256(
+            "".join(f"{p}\0{v['sha256']}\0" for p, v in versions.items()).encode()
+        ).hexdigest()[:16],
         "notebooks": versions,
     }
     path = Path(output) / VERSIONS_FILE

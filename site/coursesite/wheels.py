@@ -70,12 +70,13 @@ def wheel_metadata(path):
         else:
             headers.setdefault(key, value.strip())
     if not top:
-        top = sorted({
-            n.split("/")[0].removesuffix(".py")
-            for n in names
-            if not n.split("/")[0].endswith((".dist-info", ".data"))
-            and (n.endswith(".py") or "/" in n)
-        })
+        top = sorted(
+            {
+                n.split("/")[0].removesuffix(".py")
+                for n in names
+                if not n.split("/")[0].endswith((".dist-info", ".data")) and (n.endswith(".py") or "/" in n)
+            }
+        )
     return headers["Name"], headers["Version"], requires, top
 
 
@@ -87,8 +88,11 @@ def runtime_requirements(requires):
 
     # the kernel's Python, not this one (``typing_extensions; python_version < "3.12"``); the
     # full version as its first release: markers on the patch level are not in these wheels
-    env = {**PYODIDE_MARKERS, "python_version": PYODIDE_PYTHON_VERSION,
-           "python_full_version": f"{PYODIDE_PYTHON_VERSION}.0"}
+    env = {
+        **PYODIDE_MARKERS,
+        "python_version": PYODIDE_PYTHON_VERSION,
+        "python_full_version": f"{PYODIDE_PYTHON_VERSION}.0",
+    }
     out = []
     for spec in requires:
         req = Requirement(spec)
@@ -116,8 +120,22 @@ def pip_download(dist, version, dest):
     # The wheels are for the Pyodide kernel: judge Requires-Python by its Python, not ours.
     from jupyterlite_pyodide_kernel.constants import PYODIDE_PYTHON_VERSION
 
-    run([sys.executable, "-m", "pip", "download", "--quiet", "--no-deps", "--only-binary=:all:",
-         "--python-version", PYODIDE_PYTHON_VERSION, "--dest", dest, f"{dist}=={version}"])
+    run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "download",
+            "--quiet",
+            "--no-deps",
+            "--only-binary=:all:",
+            "--python-version",
+            PYODIDE_PYTHON_VERSION,
+            "--dest",
+            dest,
+            f"{dist}=={version}",
+        ]
+    )
     found = find_cached_wheel(dest, dist, version)
     if not found:
         raise BuildError(f"pip download of {dist}=={version} produced no wheel in {dest}")
@@ -176,8 +194,9 @@ def build_rotlib_wheel(cache):
         tmp = Path(tmp)
         for p in extra:
             shutil.copy2(p, tmp / p.name)
-        shutil.copytree(REPO / "rotlib", tmp / "rotlib",
-                        ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+        shutil.copytree(
+            REPO / "rotlib", tmp / "rotlib", ignore=shutil.ignore_patterns("__pycache__", "*.pyc")
+        )
         run([sys.executable, "-m", "build", "--wheel", "--outdir", out_dir, tmp])
     wheels = sorted(out_dir.glob("rotlib-*.whl"))
     if len(wheels) != 1 or not wheels[0].name.endswith("-py3-none-any.whl"):
@@ -209,6 +228,9 @@ def kernel_extension_wheels():
     for base in ENV_JUPYTER_PATH:
         pypi = Path(base) / "labextensions" / "@jupyterlite" / "pyodide-kernel-extension" / "static" / "pypi"
         if pypi.is_dir():
-            return pypi, {canonical(w.name.split("-")[0]): w for w in pypi.glob("*.whl")
-                          if not w.name.startswith("widgetsnbextension-")}
+            return pypi, {
+                canonical(w.name.split("-")[0]): w
+                for w in pypi.glob("*.whl")
+                if not w.name.startswith("widgetsnbextension-")
+            }
     raise BuildError("the @jupyterlite/pyodide-kernel-extension labextension is not installed in this venv")
