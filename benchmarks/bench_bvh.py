@@ -47,11 +47,15 @@ def make_clip(n_frames=7000, n_joints=20, seed=0) -> str:
         lines.append(f"{pad}{{")
         off = rng.normal(0, 5, 3) if j else np.zeros(3)
         lines.append(f"{pad}\tOFFSET {off[0]:.4f} {off[1]:.4f} {off[2]:.4f}")
-        lines.append(f"{pad}\tCHANNELS 6 Xposition Yposition Zposition {rot}" if j == 0 else f"{pad}\tCHANNELS 3 {rot}")
+        lines.append(
+            f"{pad}\tCHANNELS 6 Xposition Yposition Zposition {rot}" if j == 0 else f"{pad}\tCHANNELS 3 {rot}"
+        )
         for k in children[j]:
             emit(k, depth + 1)
         if not children[j]:
-            lines.extend([f"{pad}\tEnd Site", f"{pad}\t{{", f"{pad}\t\tOFFSET 0.0000 4.0000 0.0000", f"{pad}\t}}"])
+            lines.extend(
+                [f"{pad}\tEnd Site", f"{pad}\t{{", f"{pad}\t\tOFFSET 0.0000 4.0000 0.0000", f"{pad}\t}}"]
+            )
         lines.append(f"{pad}}}")
 
     emit(0, 0)
@@ -100,10 +104,14 @@ def main(argv=None):
     err = float(np.abs(mine - theirs).max() / np.abs(theirs).max())
     ratio = best["rotlib"] / best["reference"]
     print(f"clip: {args.frames} frames, {args.joints} joints (+ end sites), {len(text) / 1e6:.1f} MB of text")
-    print(f"rotlib.read_bvh + world_positions: {best['rotlib'] * 1e3:7.1f} ms (best of {args.repeats}, CPU time)")
+    print(
+        f"rotlib.read_bvh + world_positions: {best['rotlib'] * 1e3:7.1f} ms (best of {args.repeats}, CPU time)"
+    )
     print(f"str.split + scipy from_euler + loop: {best['reference'] * 1e3:7.1f} ms")
-    print(f"ratio rotlib / reference = {ratio:.2f}  (target <= 1.5, should be < 1); "
-          f"max relative difference of the positions {err:.1e}")
+    print(
+        f"ratio rotlib / reference = {ratio:.2f}  (target <= 1.5, should be < 1); "
+        f"max relative difference of the positions {err:.1e}"
+    )
     return 0 if ratio <= 1.5 and err < 1e-9 else 1
 
 

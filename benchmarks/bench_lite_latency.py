@@ -38,7 +38,7 @@ from playwright.sync_api import sync_playwright  # noqa: E402
 from browser_support import launch_chromium  # noqa: E402
 from lite_support import THREE_WITHOUT_NUMPY, Lite, SiteServer, build_site  # noqa: E402
 
-HOOK = r'''import time, json, ipywidgets
+HOOK = r"""import time, json, ipywidgets
 HOPS, _cur = [], {}
 _handle, _send = ipywidgets.Widget._handle_msg, ipywidgets.Widget._send
 def _h(self, msg):
@@ -59,18 +59,21 @@ def _s(self, msg, buffers=None):
         rec["reply"] = time.time() * 1000
     return _send(self, msg, buffers)
 ipywidgets.Widget._handle_msg, ipywidgets.Widget._send = _h, _s
-print("hooked")'''
+print("hooked")"""
 
-ECHO = '''slider = ipywidgets.IntSlider(value=10, min=0, max=100, description="echo")
+ECHO = """slider = ipywidgets.IntSlider(value=10, min=0, max=100, description="echo")
 label = ipywidgets.HTML("10")
 label.add_class("rl-echo")
 slider.observe(lambda ch: setattr(label, "value", str(ch["new"])), names="value")
-ipywidgets.HBox([slider, label])'''
+ipywidgets.HBox([slider, label])"""
 
-THREE = THREE_WITHOUT_NUMPY + '''
+THREE = (
+    THREE_WITHOUT_NUMPY
+    + """
 s3 = ipywidgets.IntSlider(value=30, min=0, max=100, description="width")
 s3.observe(lambda ch: setattr(box, "width", 0.3 + ch["new"] / 100), names="value")
-ipywidgets.VBox([s3, preview])'''
+ipywidgets.VBox([s3, preview])"""
+)
 
 PAGE_HOOK = """([kind, el]) => {
   window.__key = 0; window.__seen = 0;
@@ -134,7 +137,9 @@ def med(rows, key):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--samples", type=int, default=15)
-    ap.add_argument("--site-dir", type=Path, help="an already built site (default: build the offline-test site)")
+    ap.add_argument(
+        "--site-dir", type=Path, help="an already built site (default: build the offline-test site)"
+    )
     args = ap.parse_args(argv)
     tmp = Path(tempfile.mkdtemp(prefix="bench-lite-"))
     root = args.site_dir
@@ -165,13 +170,22 @@ def main(argv=None):
             browser.close()
     finally:
         server.stop()
-    print(f"JupyterLite Pyodide kernel (no numpy), {args.samples} spaced presses; medians in ms after keydown")
-    print(f"{'round trip':34s} {'recv':>7s} {'cb_end':>7s} {'reply':>7s} {'seen/draw':>10s} {'min':>6s} {'max':>6s}")
-    for kind, label in (("echo", "ipywidgets echo (label text)"), ("three", "jupyter-threejs box (WebGL draw)")):
+    print(
+        f"JupyterLite Pyodide kernel (no numpy), {args.samples} spaced presses; medians in ms after keydown"
+    )
+    print(
+        f"{'round trip':34s} {'recv':>7s} {'cb_end':>7s} {'reply':>7s} {'seen/draw':>10s} {'min':>6s} {'max':>6s}"
+    )
+    for kind, label in (
+        ("echo", "ipywidgets echo (label text)"),
+        ("three", "jupyter-threejs box (WebGL draw)"),
+    ):
         rows = results[kind]
         s = [r["seen"] for r in rows]
-        print(f"{label:34s} {med(rows, 'recv'):7.1f} {med(rows, 'cb_end'):7.1f} {med(rows, 'reply'):7.1f} "
-              f"{statistics.median(s):10.1f} {min(s):6.1f} {max(s):6.1f}")
+        print(
+            f"{label:34s} {med(rows, 'recv'):7.1f} {med(rows, 'cb_end'):7.1f} {med(rows, 'reply'):7.1f} "
+            f"{statistics.median(s):10.1f} {min(s):6.1f} {max(s):6.1f}"
+        )
 
 
 if __name__ == "__main__":

@@ -118,8 +118,10 @@ def measure(server, browser, name, counter: Path, seconds: float, settle: bool =
         for line in lines:
             top[line] = top.get(line, 0) + 1
         if top:
-            print(f"  {name}: sent while playing: " + "; ".join(f"{k} x{v}" for k, v in
-                                                             sorted(top.items(), key=lambda kv: -kv[1])[:4]))
+            print(
+                f"  {name}: sent while playing: "
+                + "; ".join(f"{k} x{v}" for k, v in sorted(top.items(), key=lambda kv: -kv[1])[:4])
+            )
         return (sent1 - sent0) / seconds, (frames1 - frames0) / seconds
     finally:
         context.close()
@@ -144,13 +146,20 @@ def main(argv=None):
                 (ipython / "profile_default" / "startup").mkdir(parents=True)
                 (ipython / "profile_default" / "startup" / "00-rotlib-play.py").write_text(KERNEL_HOOK)
                 counter = tmp / f"sent-{mode}.txt"
-                server = LabServer(root, extra_env={"IPYTHONDIR": str(ipython), "ROTLIB_PLAY_FILE": str(counter),
-                                                    "ROTLIB_PLAY_MODE": mode})
+                server = LabServer(
+                    root,
+                    extra_env={
+                        "IPYTHONDIR": str(ipython),
+                        "ROTLIB_PLAY_FILE": str(counter),
+                        "ROTLIB_PLAY_MODE": mode,
+                    },
+                )
                 try:
                     for name in names:
                         try:
-                            results[(name, mode)] = measure(server, browser, name, counter, args.seconds,
-                                                            settle=mode == "browser")
+                            results[(name, mode)] = measure(
+                                server, browser, name, counter, args.seconds, settle=mode == "browser"
+                            )
                         except Exception as exc:
                             print(f"{name} ({mode}) failed: {exc}")
                 finally:
@@ -159,7 +168,9 @@ def main(argv=None):
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     print(f"While playing ({args.seconds:g} s per notebook, JupyterLab + CPython kernel, headless Chromium):")
-    print(f"{'notebook':40s} {'3js msgs/s':>11s} {'frames/s':>9s} | {'python-driven: msgs/s':>22s} {'frames/s':>9s}")
+    print(
+        f"{'notebook':40s} {'3js msgs/s':>11s} {'frames/s':>9s} | {'python-driven: msgs/s':>22s} {'frames/s':>9s}"
+    )
     for name in names:
         b, p = results.get((name, "browser")), results.get((name, "python"))
         fmt = lambda r: ("-", "-") if r is None else (f"{r[0]:.1f}", f"{r[1]:.1f}")  # noqa: E731

@@ -92,35 +92,45 @@ def make_cases(n: int, rng: np.random.Generator):
     t = rng.uniform(size=shape)
     cases = []
 
-    cases.append((
-        "quat → matrix",
-        lambda: rotlib.quat_to_matrix(q),
-        lambda: Rotation.from_quat(q, scalar_first=True).as_matrix(),
-    ))
-    cases.append((
-        "matrix → quat",
-        lambda: rotlib.matrix_to_quat(R),
-        lambda: Rotation.from_matrix(R).as_quat(scalar_first=True),
-    ))
+    cases.append(
+        (
+            "quat → matrix",
+            lambda: rotlib.quat_to_matrix(q),
+            lambda: Rotation.from_quat(q, scalar_first=True).as_matrix(),
+        )
+    )
+    cases.append(
+        (
+            "matrix → quat",
+            lambda: rotlib.matrix_to_quat(R),
+            lambda: Rotation.from_matrix(R).as_quat(scalar_first=True),
+        )
+    )
     if hasattr(rotlib, "euler_to_matrix"):
-        cases.append((
-            "Euler 'xyz' → matrix",
-            lambda: rotlib.euler_to_matrix(e, "xyz"),
-            lambda: Rotation.from_euler("xyz", e).as_matrix(),
-        ))
+        cases.append(
+            (
+                "Euler 'xyz' → matrix",
+                lambda: rotlib.euler_to_matrix(e, "xyz"),
+                lambda: Rotation.from_euler("xyz", e).as_matrix(),
+            )
+        )
     else:
         cases.append(("Euler 'xyz' → matrix", "rotlib.euler_to_matrix not implemented yet", None))
     rv = v * 0.5
-    cases.append((
-        "rotation vector → matrix",
-        lambda: rotlib.expmap_to_matrix(rv),
-        lambda: Rotation.from_rotvec(rv).as_matrix(),
-    ))
-    cases.append((
-        "rotate vectors (quat)",
-        lambda: rotlib.quat_rotate(q, v),
-        lambda: Rotation.from_quat(q, scalar_first=True).apply(v),
-    ))
+    cases.append(
+        (
+            "rotation vector → matrix",
+            lambda: rotlib.expmap_to_matrix(rv),
+            lambda: Rotation.from_rotvec(rv).as_matrix(),
+        )
+    )
+    cases.append(
+        (
+            "rotate vectors (quat)",
+            lambda: rotlib.quat_rotate(q, v),
+            lambda: Rotation.from_quat(q, scalar_first=True).apply(v),
+        )
+    )
     if hasattr(rotlib, "slerp"):
         # N independent pairs (q_i, q1_i) at parameters t_i; scipy has no pairwise slerp, so its
         # Rotation algebra is used: q0 * exp(t log(q0^-1 q1)).
@@ -135,11 +145,13 @@ def make_cases(n: int, rng: np.random.Generator):
         k0, k1 = q.reshape(-1, 4)[0], q1.reshape(-1, 4)[0]
         key = Slerp([0.0, 1.0], Rotation.from_quat(np.stack([k0, k1]), scalar_first=True))
         tt = t if n > 1 else float(t)
-        cases.append((
-            "slerp, 1 pair × N t",
-            lambda: rotlib.slerp(k0, k1, tt),
-            lambda: key(tt).as_quat(scalar_first=True),
-        ))
+        cases.append(
+            (
+                "slerp, 1 pair × N t",
+                lambda: rotlib.slerp(k0, k1, tt),
+                lambda: key(tt).as_quat(scalar_first=True),
+            )
+        )
     else:
         cases.append(("slerp", "rotlib.slerp not implemented yet", None))
     return cases
@@ -173,15 +185,24 @@ def import_times(runs: int = 7) -> dict[str, float]:
     for label in code:
         vals = []
         for _ in range(runs):
-            res = subprocess.run([sys.executable, "-c", code[label]], capture_output=True, text=True, env=env, cwd=ROOT)
+            res = subprocess.run(
+                [sys.executable, "-c", code[label]], capture_output=True, text=True, env=env, cwd=ROOT
+            )
             if res.returncode != 0:
                 raise SystemExit(f"import failed: {res.stderr}")
             vals.append(float(res.stdout.strip()))
         out[label] = statistics.median(vals)
     # rotlib must not pull in scipy or the viz stack
     res = subprocess.run(
-        [sys.executable, "-c", "import sys, rotlib; print(sorted(m for m in ('scipy', 'pythreejs', 'ipywidgets') if m in sys.modules))"],
-        capture_output=True, text=True, env=env, cwd=ROOT,
+        [
+            sys.executable,
+            "-c",
+            "import sys, rotlib; print(sorted(m for m in ('scipy', 'pythreejs', 'ipywidgets') if m in sys.modules))",
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=ROOT,
     )
     out["_heavy_modules"] = res.stdout.strip()
     return out
@@ -192,7 +213,9 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true", help="batches 1, 1e3, 1e5 and fewer repeats")
     ap.add_argument("--sizes", type=int, nargs="*", help="batch sizes (1 means a single, unbatched rotation)")
     ap.add_argument("--no-import", action="store_true", help="skip the import-time measurement")
-    ap.add_argument("--wall", action="store_true", help="time with the wall clock instead of process CPU time")
+    ap.add_argument(
+        "--wall", action="store_true", help="time with the wall clock instead of process CPU time"
+    )
     args = ap.parse_args(argv)
     global CLOCK
     if args.wall:
@@ -201,10 +224,12 @@ def main(argv=None) -> int:
     repeat = 3 if args.quick else 7
     min_total = 0.05 if args.quick else 0.2
 
-    print(f"rotlib {rotlib.__version__} vs scipy {scipy.__version__} (numpy {np.__version__}), "
-          f"Python {platform.python_version()} on {platform.machine()}, best of {repeat} interleaved repeats, "
-          f"{'wall-clock' if args.wall else 'process CPU'} time, load average {os.getloadavg()[0]:.1f} "
-          f"on {os.cpu_count()} CPUs\n")
+    print(
+        f"rotlib {rotlib.__version__} vs scipy {scipy.__version__} (numpy {np.__version__}), "
+        f"Python {platform.python_version()} on {platform.machine()}, best of {repeat} interleaved repeats, "
+        f"{'wall-clock' if args.wall else 'process CPU'} time, load average {os.getloadavg()[0]:.1f} "
+        f"on {os.cpu_count()} CPUs\n"
+    )
     rng = np.random.default_rng(20261214)
     rows = []
     notes = []
@@ -217,7 +242,10 @@ def main(argv=None) -> int:
             check_agreement(name, ours(), theirs())
             t_ours, t_theirs = best_times(ours, theirs, min_total, repeat)
             rows.append((name, n, t_ours, t_theirs))
-            print(f"  {name:24s} N={n:<8d} rotlib {fmt_time(t_ours):>10s}  scipy {fmt_time(t_theirs):>10s}", file=sys.stderr)
+            print(
+                f"  {name:24s} N={n:<8d} rotlib {fmt_time(t_ours):>10s}  scipy {fmt_time(t_theirs):>10s}",
+                file=sys.stderr,
+            )
 
     print("| operation | N | rotlib | scipy | rotlib / scipy | rotlib per rotation |")
     print("|---|---:|---:|---:|---:|---:|")

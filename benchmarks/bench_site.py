@@ -61,8 +61,15 @@ sys.path.insert(0, str(REPO / "tests"))
 sys.path.insert(0, str(REPO / "tests" / "site"))
 
 from browser_support import launch_chromium  # noqa: E402
-from lite_support import (THREE_WITHOUT_NUMPY, DriveLog, Lite, NetLog, SiteServer, build_site,  # noqa: E402
-                          full_pyodide_dir)
+from lite_support import (
+    THREE_WITHOUT_NUMPY,
+    DriveLog,
+    Lite,
+    NetLog,
+    SiteServer,
+    build_site,  # noqa: E402
+    full_pyodide_dir,
+)
 
 SLIDER = "import ipywidgets as w\nslider = w.IntSlider(value=5)\nslider"
 COMPRESSIBLE = {".js", ".mjs", ".css", ".json", ".html", ".svg", ".ipynb", ".txt", ".wasm", ".map"}
@@ -127,9 +134,13 @@ def instrument_worker(js):
     """The kernel worker script with a console marker at the start of each step (the page's copy
     only: the site's files are untouched)."""
     for step in ("initialize", *WORKER_STEPS):  # every definition: subclasses override some
-        js = js.replace(f"async {step}(e){{", f"async {step}(e){{console.log('BENCHSTEP {step} '+Date.now());")
-    return js.replace("null==(t=this._initializer)||t.resolve()",
-                      "console.log('BENCHSTEP ready '+Date.now()),null==(t=this._initializer)||t.resolve()")
+        js = js.replace(
+            f"async {step}(e){{", f"async {step}(e){{console.log('BENCHSTEP {step} '+Date.now());"
+        )
+    return js.replace(
+        "null==(t=this._initializer)||t.resolve()",
+        "console.log('BENCHSTEP ready '+Date.now()),null==(t=this._initializer)||t.resolve()",
+    )
 
 
 def with_env(config_text, env):
@@ -171,8 +182,8 @@ def one_run(browser, server, served, plain=False, importtime=False):
     ctx.set_default_timeout(120000)
     net = NetLog(ctx, server.base.rstrip("/"))
     drive = DriveLog(ctx)
-    marks = []      # (ms since the epoch, step) from the worker
-    imports = {}    # top-level module -> cumulative import seconds (with --importtime)
+    marks = []  # (ms since the epoch, step) from the worker
+    imports = {}  # top-level module -> cumulative import seconds (with --importtime)
 
     def worker_script(route):
         response = route.fetch()
@@ -240,8 +251,10 @@ def one_run(browser, server, served, plain=False, importtime=False):
 def measure(browser, variants, runs, log_dir, importtime=False):
     """Runs of each (label, root, plain) variant, interleaved so that they share the machine's
     load alike; with ``importtime`` one more run each, with PYTHONPROFILEIMPORTTIME."""
-    servers = {label: (SiteServer(root, log_dir / f"serve-{label}.log"), Served(root), plain)
-               for label, root, plain in variants}
+    servers = {
+        label: (SiteServer(root, log_dir / f"serve-{label}.log"), Served(root), plain)
+        for label, root, plain in variants
+    }
     results = {label: [] for label in servers}
     imports = {}
     try:
@@ -249,20 +262,28 @@ def measure(browser, variants, runs, log_dir, importtime=False):
             for label, (server, served, plain) in servers.items():
                 r = one_run(browser, server, served, plain=plain)
                 steps = ", ".join(f"{k} {v:.1f}" for k, v in r["steps"].items())
-                print(f"  {label} run {i + 1}: UI {r['ui_ready']:.1f} s, kernel {r['kernel_ready']:.1f} s "
-                      f"({r['kernel_from_new_notebook']:.1f} s after new notebook: {steps}), "
-                      f"{r['drive_at_start']} /api/drive requests at start, "
-                      f"widget {r['widget']:.1f} s, {r['to_widget'][1] / 1e6:.1f} MB in "
-                      f"{r['to_widget'][0]} responses  (load {os.getloadavg()[0]:.1f})", flush=True)
+                print(
+                    f"  {label} run {i + 1}: UI {r['ui_ready']:.1f} s, kernel {r['kernel_ready']:.1f} s "
+                    f"({r['kernel_from_new_notebook']:.1f} s after new notebook: {steps}), "
+                    f"{r['drive_at_start']} /api/drive requests at start, "
+                    f"widget {r['widget']:.1f} s, {r['to_widget'][1] / 1e6:.1f} MB in "
+                    f"{r['to_widget'][0]} responses  (load {os.getloadavg()[0]:.1f})",
+                    flush=True,
+                )
                 results[label].append(r)
         if importtime:
             for label, (server, served, plain) in servers.items():
                 r = one_run(browser, server, served, plain=plain, importtime=True)
                 imports[label] = r
-                print(f"  {label} importtime run: kernel {r['kernel_from_new_notebook']:.1f} s after new "
-                      f"notebook, slowest imports " + ", ".join(f"{k} {v:.2f} s" for k, v in sorted(
-                          r["imports"].items(), key=lambda kv: -kv[1])[:8])
-                      + f"  (load {os.getloadavg()[0]:.1f})", flush=True)
+                print(
+                    f"  {label} importtime run: kernel {r['kernel_from_new_notebook']:.1f} s after new "
+                    f"notebook, slowest imports "
+                    + ", ".join(
+                        f"{k} {v:.2f} s" for k, v in sorted(r["imports"].items(), key=lambda kv: -kv[1])[:8]
+                    )
+                    + f"  (load {os.getloadavg()[0]:.1f})",
+                    flush=True,
+                )
     finally:
         for server, _, _ in servers.values():
             server.stop()
@@ -276,12 +297,24 @@ class CachingSiteServer(SiteServer):
         import subprocess
         from browser_support import free_port, wait_for_http
         from lite_support import SERVE_PY
+
         self.port = free_port(8100, 8199)
         self.base = f"http://127.0.0.1:{self.port}/"
         self.log = open(log_path, "w")
         self.proc = subprocess.Popen(
-            [sys.executable, str(SERVE_PY), "--dir", str(root), "--port", str(self.port), "--max-age", str(max_age)],
-            stdout=self.log, stderr=subprocess.STDOUT)
+            [
+                sys.executable,
+                str(SERVE_PY),
+                "--dir",
+                str(root),
+                "--port",
+                str(self.port),
+                "--max-age",
+                str(max_age),
+            ],
+            stdout=self.log,
+            stderr=subprocess.STDOUT,
+        )
         wait_for_http(self.base + "index.html", timeout=30, proc=self.proc)
 
 
@@ -309,29 +342,37 @@ def start_visit(ctx, server, served, empty_course_cache=False):
     the result), the start-up notice's steps, what the server sent."""
     page = ctx.new_page()
     if empty_course_cache:
-        page.goto(server.base + "static/course/startup.json")   # an origin page to reach Cache Storage
+        page.goto(server.base + "static/course/startup.json")  # an origin page to reach Cache Storage
         page.evaluate(EMPTY_COURSE_CACHE)
     mark = len(server.requests())
     t0 = time.monotonic()
     page.goto(server.base)
-    page.wait_for_function("() => window.courseSite && courseSite.startup.history.some(h => h.step === 'ready')",
-                           timeout=600000, polling=50)
+    page.wait_for_function(
+        "() => window.courseSite && courseSite.startup.history.some(h => h.step === 'ready')",
+        timeout=600000,
+        polling=50,
+    )
     seconds = time.monotonic() - t0
     result = page.evaluate(FIRST_RESULT)
     first_result = time.monotonic() - t0
     if result != "2":
         raise RuntimeError(f"the first cell, 1 + 1, gave {result!r}")
     history = page.evaluate("courseSite.startup.history")
-    page.wait_for_load_state("networkidle")   # late requests (settings, icons) and cache writes land
+    page.wait_for_load_state("networkidle")  # late requests (settings, icons) and cache writes land
     page.close()
     at = {}
     for h in history:
         at.setdefault(h["step"], h["at"])
     steps = {a: at[b] - at[a] for a, b in zip(START_STEPS, START_STEPS[1:]) if a in at and b in at}
     ready = [h for h in history if h["step"] == "ready"][-1]
-    return {"seconds": seconds, "first_result": first_result, "steps": steps,
-            "served": served.totals(server.requests()[mark:]),
-            "from_cache": ready["fromCache"], "from_network": ready["fromNetwork"]}
+    return {
+        "seconds": seconds,
+        "first_result": first_result,
+        "steps": steps,
+        "served": served.totals(server.requests()[mark:]),
+        "from_cache": ready["fromCache"],
+        "from_network": ready["fromNetwork"],
+    }
 
 
 def cold_warm_sites(args, tmp):
@@ -362,27 +403,34 @@ def cold_warm(args):
         tmp = Path(tmp)
         sites, flavour = cold_warm_sites(args, tmp)
         results = {(label, k): [] for label, _ in sites for k in kinds}
-        servers = [(label, CachingSiteServer(root, tmp / f"serve-{i}.log"), Served(root))
-                   for i, (label, root) in enumerate(sites)]
+        servers = [
+            (label, CachingSiteServer(root, tmp / f"serve-{i}.log"), Served(root))
+            for i, (label, root) in enumerate(sites)
+        ]
         try:
             with sync_playwright() as pw:
                 browser = launch_chromium(pw)
                 try:
                     for i in range(args.runs):
-                        for label, server, served in servers:   # interleaved: they share the load alike
-                            ctx = browser.new_context(viewport={"width": 1400, "height": 900},
-                                                      service_workers="allow")
+                        for label, server, served in servers:  # interleaved: they share the load alike
+                            ctx = browser.new_context(
+                                viewport={"width": 1400, "height": 900}, service_workers="allow"
+                            )
                             try:
                                 for kind in kinds:
-                                    r = start_visit(ctx, server, served, empty_course_cache=kind.endswith("only"))
+                                    r = start_visit(
+                                        ctx, server, served, empty_course_cache=kind.endswith("only")
+                                    )
                                     results[label, kind].append(r)
                                     steps = ", ".join(f"{k} {v:.1f}" for k, v in r["steps"].items())
-                                    print(f"  run {i + 1} {label}, {kind}: first result {r['first_result']:.1f} s, "
-                                          f"kernel idle {r['seconds']:.1f} s ({steps}); "
-                                          f"{r['served'][1] / 1e6:.1f} MB in {r['served'][0]} responses; "
-                                          f"kernel files {r['from_cache']} from the course cache, "
-                                          f"{r['from_network']} from the network  (load {os.getloadavg()[0]:.1f})",
-                                          flush=True)
+                                    print(
+                                        f"  run {i + 1} {label}, {kind}: first result {r['first_result']:.1f} s, "
+                                        f"kernel idle {r['seconds']:.1f} s ({steps}); "
+                                        f"{r['served'][1] / 1e6:.1f} MB in {r['served'][0]} responses; "
+                                        f"kernel files {r['from_cache']} from the course cache, "
+                                        f"{r['from_network']} from the network  (load {os.getloadavg()[0]:.1f})",
+                                        flush=True,
+                                    )
                             finally:
                                 ctx.close()
                 finally:
@@ -393,8 +441,10 @@ def cold_warm(args):
     load1 = os.getloadavg()
 
     print()
-    print(f"{flavour} Pyodide, served with Cache-Control: max-age=600 (GitHub Pages); {args.runs} runs, "
-          f"each a new profile per site; medians")
+    print(
+        f"{flavour} Pyodide, served with Cache-Control: max-age=600 (GitHub Pages); {args.runs} runs, "
+        f"each a new profile per site; medians"
+    )
     for label, _ in sites:
         print(f"\n**{label}**\n")
         print("| | " + " | ".join(kinds) + " |")
@@ -411,10 +461,17 @@ def cold_warm(args):
         row("page open -> kernel idle", lambda rs: f"{median(rs, 'seconds'):.1f} s")
         for a in START_STEPS[:-1]:
             row(f"step '{a}'", lambda rs, a=a: f"{statistics.median(r['steps'].get(a, 0) for r in rs):.1f} s")
-        row("sent by the server", lambda rs: f"{statistics.median(r['served'][1] for r in rs) / 1e6:.1f} MB in "
-            f"{statistics.median(r['served'][0] for r in rs):.0f} responses")
-        row("kernel files from the course cache / the network",
-            lambda rs: f"{median(rs, 'from_cache'):.0f} / {median(rs, 'from_network'):.0f}")
+        row(
+            "sent by the server",
+            lambda rs: (
+                f"{statistics.median(r['served'][1] for r in rs) / 1e6:.1f} MB in "
+                f"{statistics.median(r['served'][0] for r in rs):.0f} responses"
+            ),
+        )
+        row(
+            "kernel files from the course cache / the network",
+            lambda rs: f"{median(rs, 'from_cache'):.0f} / {median(rs, 'from_network'):.0f}",
+        )
     print(f"\nload average (1 min) before / after: {load0[0]:.1f} / {load1[0]:.1f} (2 cores)")
 
 
@@ -426,16 +483,28 @@ def med(results, key, idx=None):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--runs", type=int, default=3)
-    ap.add_argument("--no-compare", action="store_true",
-                    help="skip the comparisons (no start-up step; plain JupyterLite)")
+    ap.add_argument(
+        "--no-compare", action="store_true", help="skip the comparisons (no start-up step; plain JupyterLite)"
+    )
     ap.add_argument("--no-deploy", action="store_true", help="skip the deployable (CDN) build's size")
-    ap.add_argument("--importtime", action="store_true",
-                    help="one more run per variant with PYTHONPROFILEIMPORTTIME: import IPython etc.")
-    ap.add_argument("--cold-warm", action="store_true",
-                    help="only the start-up: first visit (cold) against a second one in the same profile "
-                         "(warm), time from page open to kernel idle, with GitHub Pages' max-age=600")
-    ap.add_argument("--site", action="append", default=[], metavar="LABEL=DIR",
-                    help="with --cold-warm: also measure this built site (e.g. one built from another commit)")
+    ap.add_argument(
+        "--importtime",
+        action="store_true",
+        help="one more run per variant with PYTHONPROFILEIMPORTTIME: import IPython etc.",
+    )
+    ap.add_argument(
+        "--cold-warm",
+        action="store_true",
+        help="only the start-up: first visit (cold) against a second one in the same profile "
+        "(warm), time from page open to kernel idle, with GitHub Pages' max-age=600",
+    )
+    ap.add_argument(
+        "--site",
+        action="append",
+        default=[],
+        metavar="LABEL=DIR",
+        help="with --cold-warm: also measure this built site (e.g. one built from another commit)",
+    )
     args = ap.parse_args(argv)
     if args.cold_warm:
         return cold_warm(args)
@@ -466,8 +535,10 @@ def main(argv=None):
         if not args.no_compare:
             variants.append(("preloaded, no start-up step", before_site, False))
             variants.append(("plain JupyterLite", plain_site, True))
-        print(f"{'full' if full else 'offline-test'} Pyodide; 'plain JupyterLite' = no preloading, "
-              f"%pip install ipywidgets")
+        print(
+            f"{'full' if full else 'offline-test'} Pyodide; 'plain JupyterLite' = no preloading, "
+            f"%pip install ipywidgets"
+        )
         with sync_playwright() as pw:
             browser = launch_chromium(pw)
             try:
@@ -481,29 +552,47 @@ def main(argv=None):
     print("| measure | value |")
     print("|---|---|")
     if not args.no_deploy:
-        print(f"| deployable build (`make site`, CDN Pyodide): size | {total / 1e6:.1f} MB in {count} files |")
+        print(
+            f"| deployable build (`make site`, CDN Pyodide): size | {total / 1e6:.1f} MB in {count} files |"
+        )
         print(f"| deployable build: source maps | {len(maps)} |")
         print(f"| deployable build: time | {build_s:.0f} s |")
-        print("| deployable build: largest parts | " + ", ".join(f"{n} {s / 1e6:.1f} MB" for s, n in parts[:5]) + " |")
-    print(f"| test build (with local Pyodide core): size, source maps | {test_total / 1e6:.1f} MB, {len(test_maps)} |")
+        print(
+            "| deployable build: largest parts | "
+            + ", ".join(f"{n} {s / 1e6:.1f} MB" for s, n in parts[:5])
+            + " |"
+        )
+    print(
+        f"| test build (with local Pyodide core): size, source maps | {test_total / 1e6:.1f} MB, {len(test_maps)} |"
+    )
     print(f"| runs per variant (cold cache, new profile each, interleaved) | {args.runs} |")
 
     def rows(label, results):
         n, raw, gz = (med(results, "to_widget", i) for i in range(3))
-        print(f"| {label}: first load to a working slider | {raw / 1e6:.1f} MB ({gz / 1e6:.1f} MB gzip) "
-              f"in {n:.0f} responses |")
+        print(
+            f"| {label}: first load to a working slider | {raw / 1e6:.1f} MB ({gz / 1e6:.1f} MB gzip) "
+            f"in {n:.0f} responses |"
+        )
         if "to_threejs" in results[0]:
             n3, raw3, gz3 = (med(results, "to_threejs", i) for i in range(3))
-            print(f"| {label}: ... plus a jupyter-threejs view | {raw3 / 1e6:.1f} MB ({gz3 / 1e6:.1f} MB gzip) "
-                  f"in {n3:.0f} responses |")
+            print(
+                f"| {label}: ... plus a jupyter-threejs view | {raw3 / 1e6:.1f} MB ({gz3 / 1e6:.1f} MB gzip) "
+                f"in {n3:.0f} responses |"
+            )
         print(f"| {label}: UI ready (median) | {med(results, 'ui_ready'):.1f} s |")
-        print(f"| {label}: kernel ready, first result back (median, from page open) | "
-              f"{med(results, 'kernel_ready'):.1f} s |")
-        print(f"| {label}: kernel ready from 'new notebook' click (median) | "
-              f"{med(results, 'kernel_from_new_notebook'):.1f} s |")
+        print(
+            f"| {label}: kernel ready, first result back (median, from page open) | "
+            f"{med(results, 'kernel_ready'):.1f} s |"
+        )
+        print(
+            f"| {label}: kernel ready from 'new notebook' click (median) | "
+            f"{med(results, 'kernel_from_new_notebook'):.1f} s |"
+        )
         print(f"| {label}: working slider (median, from page open) | {med(results, 'widget'):.1f} s |")
-        print(f"| {label}: /api/drive requests from 'new notebook' to the first result (median) | "
-              f"{med(results, 'drive_at_start'):.0f} |")
+        print(
+            f"| {label}: /api/drive requests from 'new notebook' to the first result (median) | "
+            f"{med(results, 'drive_at_start'):.0f} |"
+        )
         steps = [r["steps"] for r in results if r["steps"]]
         if steps:
             total = statistics.median(sum(st.values()) for st in steps)
@@ -511,20 +600,30 @@ def main(argv=None):
                 vals = [st[key] for st in steps if key in st]
                 if vals:
                     v = statistics.median(vals)
-                    print(f"| {label}: kernel start step: {what} (median) | {v:.2f} s ({100 * v / total:.0f} %) |")
+                    print(
+                        f"| {label}: kernel start step: {what} (median) | {v:.2f} s ({100 * v / total:.0f} %) |"
+                    )
         if label in imports:
             top = sorted(imports[label]["imports"].items(), key=lambda kv: -kv[1])
-            wanted = [kv for kv in top if kv[0] in ("IPython", "pyodide_kernel", "piplite", "micropip",
-                                                    "ipykernel", "comm", "jedi")]
-            print(f"| {label}: cumulative import time (one PYTHONPROFILEIMPORTTIME run, kernel "
-                  f"{imports[label]['kernel_from_new_notebook']:.1f} s) | "
-                  + ", ".join(f"{k} {v:.2f} s" for k, v in wanted) + " |")
+            wanted = [
+                kv
+                for kv in top
+                if kv[0] in ("IPython", "pyodide_kernel", "piplite", "micropip", "ipykernel", "comm", "jedi")
+            ]
+            print(
+                f"| {label}: cumulative import time (one PYTHONPROFILEIMPORTTIME run, kernel "
+                f"{imports[label]['kernel_from_new_notebook']:.1f} s) | "
+                + ", ".join(f"{k} {v:.2f} s" for k, v in wanted)
+                + " |"
+            )
 
     for label, res in results.items():
         rows(label, res)
     print(f"| load average (1 min) before / after | {load0[0]:.1f} / {load1[0]:.1f} (2 cores) |")
-    print("\nNot measurable here: the numpy, rotlib-with-numpy and pythreejs kernel start (numpy's "
-          "Pyodide wheel cannot be fetched) unless ROTLIB_PYODIDE_DIR points at a full Pyodide.")
+    print(
+        "\nNot measurable here: the numpy, rotlib-with-numpy and pythreejs kernel start (numpy's "
+        "Pyodide wheel cannot be fetched) unless ROTLIB_PYODIDE_DIR points at a full Pyodide."
+    )
 
 
 if __name__ == "__main__":

@@ -211,22 +211,32 @@ def measure(nb: LabNotebook, samples: int, hops_file: Path, mode: str = "spaced"
                 time.sleep(burst_gap / 1000)
         page.wait_for_function(WAIT_DRAW, timeout=10000)
         k, d, f, snt, rcv = page.evaluate(
-            "() => [window.__key, window.__draw, window.__frame, window.__sent, window.__recv]")
+            "() => [window.__key, window.__draw, window.__frame, window.__sent, window.__recv]"
+        )
         time.sleep(0.25)  # let the kernel go idle before the next sample
         kernel, seen = _kernel_hops(hops_file, seen)
         key_abs = origin + k
         updates = [t for t, typ, method in rcv if typ == "comm_msg" and method == "update"]
-        row = {"draw": d - k, "frame": f - k, "sent": (snt - k) if snt else float("nan"),
-               "got": (updates[0] - k) if updates else float("nan"),
-               "got_last": (rcv[-1][0] - k) if rcv else float("nan"), "queued": len(kernel)}
+        row = {
+            "draw": d - k,
+            "frame": f - k,
+            "sent": (snt - k) if snt else float("nan"),
+            "got": (updates[0] - k) if updates else float("nan"),
+            "got_last": (rcv[-1][0] - k) if rcv else float("nan"),
+            "queued": len(kernel),
+        }
         # the kernel record that answered this sample: the last one that started after the keydown
         after = [r for r in kernel if r["recv"] >= key_abs - 1]
         if after:
             r = after[-1]
-            row.update(recv=r["recv"] - key_abs, cb_start=r.get("cb_start", float("nan")) - key_abs,
-                       cb_end=r.get("cb_end", float("nan")) - key_abs,
-                       reply_first=r.get("reply_first", float("nan")) - key_abs,
-                       reply_last=r.get("reply_last", float("nan")) - key_abs, n_threejs=r.get("n_threejs", 0))
+            row.update(
+                recv=r["recv"] - key_abs,
+                cb_start=r.get("cb_start", float("nan")) - key_abs,
+                cb_end=r.get("cb_end", float("nan")) - key_abs,
+                reply_first=r.get("reply_first", float("nan")) - key_abs,
+                reply_last=r.get("reply_last", float("nan")) - key_abs,
+                n_threejs=r.get("n_threejs", 0),
+            )
         out.append(row)
     return out
 
@@ -241,16 +251,25 @@ def _median(rows, k):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("notebooks", nargs="*", help="notebook file names in notebooks/ (default: the viz sample)")
+    ap.add_argument(
+        "notebooks", nargs="*", help="notebook file names in notebooks/ (default: the viz sample)"
+    )
     ap.add_argument("--all", action="store_true", help="also every notebook in notebooks/")
     ap.add_argument("--samples", type=int, default=15)
-    ap.add_argument("--mode", choices=("spaced", "burst"), default="spaced",
-                    help="spaced: one press at a time, the kernel idle in between (a single step); "
-                         "burst: 8 presses --burst-gap ms apart, measured from the last one (a drag)")
+    ap.add_argument(
+        "--mode",
+        choices=("spaced", "burst"),
+        default="spaced",
+        help="spaced: one press at a time, the kernel idle in between (a single step); "
+        "burst: 8 presses --burst-gap ms apart, measured from the last one (a drag)",
+    )
     ap.add_argument("--burst-gap", type=float, default=30.0, help="ms between presses in burst mode")
-    ap.add_argument("--stock-server", action="store_true",
-                    help="leave Nagle's algorithm on in jupyter_server's kernel websocket (its default); "
-                         "without this flag the server runs with TCP_NODELAY (lab_support.NODELAY_CONFIG)")
+    ap.add_argument(
+        "--stock-server",
+        action="store_true",
+        help="leave Nagle's algorithm on in jupyter_server's kernel websocket (its default); "
+        "without this flag the server runs with TCP_NODELAY (lab_support.NODELAY_CONFIG)",
+    )
     args = ap.parse_args(argv)
 
     names = list(args.notebooks)
@@ -267,14 +286,23 @@ def main(argv=None):
     (ipython / "profile_default" / "startup").mkdir(parents=True)
     (ipython / "profile_default" / "startup" / "00-rotlib-hops.py").write_text(KERNEL_HOOK)
     hops_file = tmp / "hops.jsonl"
-    server = LabServer(root, extra_env={"IPYTHONDIR": str(ipython), "ROTLIB_HOPS_FILE": str(hops_file)},
-                       nodelay=not args.stock_server)
-    case = ("spaced presses: one at a time, kernel idle in between" if args.mode == "spaced" else
-            f"bursts: 8 presses {args.burst_gap:g} ms apart, from the last keydown")
+    server = LabServer(
+        root,
+        extra_env={"IPYTHONDIR": str(ipython), "ROTLIB_HOPS_FILE": str(hops_file)},
+        nodelay=not args.stock_server,
+    )
+    case = (
+        "spaced presses: one at a time, kernel idle in between"
+        if args.mode == "spaced"
+        else f"bursts: 8 presses {args.burst_gap:g} ms apart, from the last keydown"
+    )
     tcp = "stock jupyter_server (Nagle on)" if args.stock_server else "TCP_NODELAY on the kernel websocket"
     print(f"JupyterLab (CPython kernel) on {server.base}, {tcp}; {args.samples} samples per notebook; {case}")
-    print(f"{'notebook':40s} {'draw':>6s} {'min':>6s} {'max':>6s} | " + " ".join(f"{h:>8s}" for h in HOPS[:-1])
-          + f" {'3js msgs':>8s}  (medians, ms after keydown)")
+    print(
+        f"{'notebook':40s} {'draw':>6s} {'min':>6s} {'max':>6s} | "
+        + " ".join(f"{h:>8s}" for h in HOPS[:-1])
+        + f" {'3js msgs':>8s}  (medians, ms after keydown)"
+    )
     try:
         with sync_playwright() as pw:
             browser = launch_chromium(pw)
@@ -289,9 +317,11 @@ def main(argv=None):
                     nb.wait_views_rendered()
                     rows = measure(nb, args.samples, hops_file, args.mode, args.burst_gap)
                     draws = [r["draw"] for r in rows]
-                    print(f"{name:40s} {statistics.median(draws):6.1f} {min(draws):6.1f} {max(draws):6.1f} | "
-                          + " ".join(f"{_median(rows, h):8.1f}" for h in HOPS[:-1])
-                          + f" {_median(rows, 'n_threejs'):8.0f}")
+                    print(
+                        f"{name:40s} {statistics.median(draws):6.1f} {min(draws):6.1f} {max(draws):6.1f} | "
+                        + " ".join(f"{_median(rows, h):8.1f}" for h in HOPS[:-1])
+                        + f" {_median(rows, 'n_threejs'):8.0f}"
+                    )
                 except Exception as exc:
                     print(f"{name:40s} failed: {exc}")
                 finally:

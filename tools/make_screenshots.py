@@ -30,8 +30,11 @@ def main(argv=None) -> int:
     ap.add_argument("--full", action="store_true", help="copy whole-notebook screenshots, not the 3D views")
     args = ap.parse_args(argv)
     if args.run:
-        r = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:xdist", "tests/browser/test_jupyterlab.py"],
-                           cwd=REPO, env={**os.environ, "ROTLIB_SCREENSHOTS": "1"})
+        r = subprocess.run(
+            [sys.executable, "-m", "pytest", "-q", "-p", "no:xdist", "tests/browser/test_jupyterlab.py"],
+            cwd=REPO,
+            env={**os.environ, "ROTLIB_SCREENSHOTS": "1"},
+        )
         if r.returncode:
             print("browser test failed; copying whatever screenshots it saved", file=sys.stderr)
     notebooks = sorted((REPO / "notebooks").glob("*.ipynb"))
@@ -46,7 +49,10 @@ def main(argv=None) -> int:
             missing.append(nb.stem)
     print(f"copied {len(copied)} screenshots to {DOCS.relative_to(REPO)}")
     if missing:
-        print("no screenshot for: " + ", ".join(missing) + " (run with --run, or run the browser test)", file=sys.stderr)
+        print(
+            "no screenshot for: " + ", ".join(missing) + " (run with --run, or run the browser test)",
+            file=sys.stderr,
+        )
     return 1 if missing and not copied else 0
 
 
