@@ -29,7 +29,9 @@ def read_reference(text):
         key = tokens[0]
         if key in ("ROOT", "JOINT"):
             name = lines[i - 1].strip().split(None, 1)[1].strip()
-            joints.append({"name": name, "parent": stack[-1][1] if stack else -1, "offset": None, "channels": []})
+            joints.append(
+                {"name": name, "parent": stack[-1][1] if stack else -1, "offset": None, "channels": []}
+            )
             stack.append(("joint", len(joints) - 1))
         elif key == "End":
             ends.append({"parent": stack[-1][1], "offset": None})
@@ -38,7 +40,7 @@ def read_reference(text):
             kind, k = stack[-1]
             (joints if kind == "joint" else ends)[k]["offset"] = np.array([float(x) for x in tokens[1:4]])
         elif key == "CHANNELS":
-            joints[stack[-1][1]]["channels"] = tokens[2:2 + int(tokens[1])]
+            joints[stack[-1][1]]["channels"] = tokens[2 : 2 + int(tokens[1])]
         elif key == "}":
             stack.pop()
         elif key == "MOTION":
@@ -46,10 +48,16 @@ def read_reference(text):
     n_frames = int(lines[i].split(":")[1])
     frame_time = float(lines[i + 1].split(":")[1])
     n_channels = sum(len(j["channels"]) for j in joints)
-    values = np.array(" ".join(lines[i + 2:]).split(), dtype=float).reshape(n_frames, n_channels)
+    values = np.array(" ".join(lines[i + 2 :]).split(), dtype=float).reshape(n_frames, n_channels)
     for e in ends:
-        joints.append({"name": joints[e["parent"]]["name"] + "_end", "parent": e["parent"], "offset": e["offset"],
-                       "channels": []})
+        joints.append(
+            {
+                "name": joints[e["parent"]]["name"] + "_end",
+                "parent": e["parent"],
+                "offset": e["offset"],
+                "channels": [],
+            }
+        )
     return joints, frame_time, values
 
 

@@ -37,7 +37,7 @@ BROWSER_DIRS = tuple(os.path.join(TESTS, d) + os.sep for d in ("browser", "site"
 FAILURES = Path(TESTS) / "artifacts" / "failures"
 
 
-@pytest.hookimpl(tryfirst=True)     # before xdist reads the groups into the node ids
+@pytest.hookimpl(tryfirst=True)  # before xdist reads the groups into the node ids
 def pytest_collection_modifyitems(items):
     for item in items:
         path = str(item.fspath)
@@ -88,23 +88,30 @@ class TierClock:
         terminalreporter.section("time per tier")
         for tier in TIERS:
             if self.tests[tier]:
-                terminalreporter.write_line(f"{tier:>20}: {self.seconds[tier]:7.1f} s  ({self.tests[tier]} tests)")
+                terminalreporter.write_line(
+                    f"{tier:>20}: {self.seconds[tier]:7.1f} s  ({self.tests[tier]} tests)"
+                )
         terminalreporter.write_line(f"{'whole run':>20}: {wall:7.1f} s")
         if FAILURES.exists() and any(FAILURES.iterdir()):
-            terminalreporter.write_line(f"evidence of failed browser tests (screenshots, console): {FAILURES}")
+            terminalreporter.write_line(
+                f"evidence of failed browser tests (screenshots, console): {FAILURES}"
+            )
 
 
 def pytest_configure(config):
     config.pluginmanager.register(TierClock(), "rotlib-tier-clock")
     if not hasattr(config, "workerinput"):
-        shutil.rmtree(FAILURES, ignore_errors=True)     # this run's evidence only
+        shutil.rmtree(FAILURES, ignore_errors=True)  # this run's evidence only
 
 
 # --------------------------------------------------------------------------- the browser
 
+
 @pytest.fixture(scope="session")
 def playwright_instance():
-    sync_api = pytest.importorskip("playwright.sync_api", reason="playwright (python) is needed for the browser tests")
+    sync_api = pytest.importorskip(
+        "playwright.sync_api", reason="playwright (python) is needed for the browser tests"
+    )
     pw = sync_api.sync_playwright().start()
     yield pw
     pw.stop()
@@ -118,7 +125,7 @@ class RecordingBrowser:
     def __init__(self, browser):
         self._browser = browser
         self._contexts = 0
-        self.log = []               # (context number, text) of the running test
+        self.log = []  # (context number, text) of the running test
 
     def __getattr__(self, name):
         return getattr(self._browser, name)

@@ -108,7 +108,8 @@ def assert_no_leak(feedback, expected, msg: str = "") -> None:
     text = feedback.message
     if isinstance(expected, str):
         assert not re.search(rf"(?<![\w-]){re.escape(expected)}(?![\w-])", text, re.IGNORECASE), (
-            f"the feedback names the right option {expected!r}: {text!r} {msg}")
+            f"the feedback names the right option {expected!r}: {text!r} {msg}"
+        )
         return
     values = np.ravel(np.asarray(expected, dtype=float))
     numbers = set(re.findall(r"-?\d+(?:\.\d+)?", text))
@@ -180,7 +181,9 @@ def swing_twist_quat(axis, swing_angle, beta, twist):
     t = aa_quat(axis, twist)
     s, t = np.broadcast_arrays(s, t)
     w1, v1, w2, v2 = s[..., :1], s[..., 1:], t[..., :1], t[..., 1:]
-    q = np.concatenate([w1 * w2 - np.sum(v1 * v2, -1, keepdims=True), w1 * v2 + w2 * v1 + np.cross(v1, v2)], -1)
+    q = np.concatenate(
+        [w1 * w2 - np.sum(v1 * v2, -1, keepdims=True), w1 * v2 + w2 * v1 + np.cross(v1, v2)], -1
+    )
     return q, s, t
 
 

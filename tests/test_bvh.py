@@ -57,14 +57,25 @@ def make_clip(joints=ODD, n_frames=40, seed=3, eol="\r\n", indent="\t", amplitud
         pad = indent * depth
         name, _, ch = joints[j]
         off = rng.normal(0, 6, 3) if j else np.zeros(3)
-        lines.extend([f"{pad}{'ROOT' if j == 0 else 'JOINT'} {name}", f"{pad}{{",
-                      f"{pad}{indent}OFFSET\t{off[0]:.5f} {off[1]:.5f}\t{off[2]:.5f}",
-                      f"{pad}{indent}CHANNELS {len(ch.split())} {ch}"])
+        lines.extend(
+            [
+                f"{pad}{'ROOT' if j == 0 else 'JOINT'} {name}",
+                f"{pad}{{",
+                f"{pad}{indent}OFFSET\t{off[0]:.5f} {off[1]:.5f}\t{off[2]:.5f}",
+                f"{pad}{indent}CHANNELS {len(ch.split())} {ch}",
+            ]
+        )
         for k in kids[j]:
             emit(k, depth + 1)
         if not kids[j] and end_sites:
-            lines.extend([f"{pad}{indent}End Site", f"{pad}{indent}{{", f"{pad}{indent * 2}OFFSET 0.0 3.5 1.0",
-                          f"{pad}{indent}}}"])
+            lines.extend(
+                [
+                    f"{pad}{indent}End Site",
+                    f"{pad}{indent}{{",
+                    f"{pad}{indent * 2}OFFSET 0.0 3.5 1.0",
+                    f"{pad}{indent}}}",
+                ]
+            )
         lines.append(f"{pad}}}")
 
     emit(0, 0)
@@ -87,7 +98,12 @@ def test_clip_has_the_documented_skeleton_and_members(clip):
     assert clip.n_frames == 455 and clip.frame_time == pytest.approx(1 / 30, rel=1e-4)
     assert clip.joint_names[:3] == ("Hips", "Chest", "Chest2")
     assert len(clip.joint_names) == 19 + 5 and clip.joint_names[-5:] == (
-        "LeftWrist_end", "RightWrist_end", "Head_end", "LeftAnkle_end", "RightAnkle_end")
+        "LeftWrist_end",
+        "RightWrist_end",
+        "Head_end",
+        "LeftAnkle_end",
+        "RightAnkle_end",
+    )
     assert clip.parents[0] == -1 and clip.joint_names[clip.parents[clip.index("Head_end")]] == "Head"
     assert clip.offsets.shape == (24, 3)
     assert clip.channels[0] == ("Xposition", "Yposition", "Zposition", "Zrotation", "Xrotation", "Yrotation")
@@ -139,8 +155,8 @@ Frame Time: 0.1
 """
     m = rl.read_bvh(text)
     P = m.world_positions()[0]
-    np.testing.assert_allclose(P[0], [1, 2, 3])                   # not (11, 22, 33)
-    np.testing.assert_allclose(P[1], [1 + 100, 2 + 5, 3 + 300])   # Yposition replaces only the y of the offset
+    np.testing.assert_allclose(P[0], [1, 2, 3])  # not (11, 22, 33)
+    np.testing.assert_allclose(P[1], [1 + 100, 2 + 5, 3 + 300])  # Yposition replaces only the y of the offset
     np.testing.assert_allclose(m.local_translations[0, :2], [[1, 2, 3], [100, 5, 300]])
 
 
@@ -163,8 +179,14 @@ def test_text_with_tabs_crlf_odd_names_and_mixed_3_and_6_channel_joints_is_read_
 # ============================================================================ the independent reference
 
 
-@pytest.mark.parametrize("which", ["real clip (ZXY)", "generated (YXZ, ZYX, XYZ, XZY, ZX, YZX, ZXY, 6-channel joint)",
-                                   "generated, LF and spaces, no end sites"])
+@pytest.mark.parametrize(
+    "which",
+    [
+        "real clip (ZXY)",
+        "generated (YXZ, ZYX, XYZ, XZY, ZX, YZX, ZXY, 6-channel joint)",
+        "generated, LF and spaces, no end sites",
+    ],
+)
 def test_world_positions_and_rotations_agree_with_a_scipy_reference(which, clip_text):
     if which.startswith("real"):
         text = clip_text
@@ -196,8 +218,15 @@ def test_motion_poses_rotlibs_kinematic_chain_and_world_positions_come_from_it(c
 
 
 def test_a_motion_built_from_quaternions_poses_the_same_chain_the_same_way(clip):
-    rebuilt = rl.Motion(clip.joint_names, clip.parents, clip.offsets, clip.channels, clip.frame_time,
-                        clip.local_quaternions, clip.local_translations)
+    rebuilt = rl.Motion(
+        clip.joint_names,
+        clip.parents,
+        clip.offsets,
+        clip.channels,
+        clip.frame_time,
+        clip.local_quaternions,
+        clip.local_translations,
+    )
     assert _rel(rebuilt.world_positions(), clip.world_positions()) < 1e-12
 
 
@@ -227,7 +256,7 @@ def test_write_then_read_gives_the_same_poses_to_1e_6_relative(clip, tmp_path, o
     assert back.frame_time == pytest.approx(clip.frame_time, rel=1e-9)
     assert _rel(back.world_positions(), clip.world_positions()) < 1e-6
     assert_quat_close(back.local_quaternions, clip.local_quaternions, atol=1e-6)
-    if order == "XYZ" or order == "yxz":    # fixed-axes "yxz" is moving-axes "ZXY" reversed ... = "ZXY"
+    if order == "XYZ" or order == "yxz":  # fixed-axes "yxz" is moving-axes "ZXY" reversed ... = "ZXY"
         want = "XYZ" if order == "XYZ" else "ZXY"
         assert all(back.rotation_order(j) == want for j in range(19))
     if isinstance(order, dict):
@@ -244,7 +273,7 @@ def test_write_then_read_round_trips_the_generated_clip_with_its_channel_orders(
 
 def test_written_euler_angles_are_continuous_even_where_the_file_jumps_by_360_degrees(clip, tmp_path):
     jumps = np.abs(np.diff(clip.euler_angles("LeftHip", degrees=True), axis=0)).max()
-    assert jumps > 180                                         # the capture file itself wraps
+    assert jumps > 180  # the capture file itself wraps
     rl.write_bvh(clip, tmp_path / "c.bvh")
     back = rl.read_bvh(tmp_path / "c.bvh")
     for j in range(19):
@@ -254,12 +283,18 @@ def test_written_euler_angles_are_continuous_even_where_the_file_jumps_by_360_de
 
 def test_a_joint_spinning_through_many_turns_is_written_without_jumps(tmp_path):
     F = 200
-    ang = np.linspace(0, 6 * np.pi, F)                          # three full turns about z, with a tilt
+    ang = np.linspace(0, 6 * np.pi, F)  # three full turns about z, with a tilt
     q = np.zeros((F, 2, 4))
     q[:, 0] = rl.euler_to_quat(np.stack([ang, 0.3 + 0 * ang, 0.5 * np.sin(ang)], -1), "ZXY")
     q[:, 1] = [1, 0, 0, 0]
-    m = rl.Motion(["r", "r_end"], [-1, 0], [[0, 0, 0], [0, 1, 0]], [("Zrotation", "Xrotation", "Yrotation"), ()],
-                  0.01, q)
+    m = rl.Motion(
+        ["r", "r_end"],
+        [-1, 0],
+        [[0, 0, 0], [0, 1, 0]],
+        [("Zrotation", "Xrotation", "Yrotation"), ()],
+        0.01,
+        q,
+    )
     rl.write_bvh(m, tmp_path / "spin.bvh")
     back = rl.read_bvh(tmp_path / "spin.bvh")
     e = back.euler_angles("r")
@@ -276,8 +311,15 @@ def test_written_file_adds_the_channels_a_new_motion_needs(tmp_path):
     t = np.zeros((3, 3, 3))
     t[:, 1] = [[0, 1, 0], [0, 1.5, 0], [0.2, 1, 0]]
     t[:, 2] = [0, 1, 0]
-    m = rl.Motion(["a", "b", "b_end"], [-1, 0, 1], [[0, 0, 0], [0, 1, 0], [0, 1, 0]],
-                  [("Zrotation",), ("Zrotation",), ()], 0.1, q, t)
+    m = rl.Motion(
+        ["a", "b", "b_end"],
+        [-1, 0, 1],
+        [[0, 0, 0], [0, 1, 0], [0, 1, 0]],
+        [("Zrotation",), ("Zrotation",), ()],
+        0.1,
+        q,
+        t,
+    )
     rl.write_bvh(m, tmp_path / "new.bvh")
     back = rl.read_bvh(tmp_path / "new.bvh")
     assert back.channels[1] == ("Xposition", "Yposition", "Zposition", "Zrotation", "Xrotation", "Yrotation")
@@ -309,32 +351,76 @@ def _motion_start():
 
 
 BAD = {
-    "truncated motion data": (lambda: "\n".join(_lines()[:_motion_start() + 1]) + "\n" + " ".join(
-        _lines()[_motion_start() + 1].split()[:10]) + "\n", lambda: _motion_start() + 2, "truncated"),
-    "truncated: fewer frame lines than Frames": (lambda: "\n".join(_lines()[:_motion_start() + 1]) + "\n",
-                                                 lambda: _motion_start() + 1, "truncated"),
-    "frame count larger than the data": (lambda: GOOD + GOOD.strip().split("\n")[-1] + "\n",
-                                         lambda: _motion_start() + 3, "Frames: 3"),
-    "a frame line with a value too many": (lambda: _replace(_motion_start(), _lines()[_motion_start() - 1] + " 1.0"),
-                                           lambda: _motion_start(), "expected 26"),
-    "unknown channel": (lambda: _replace(_line_of("CHANNELS 3 Zrotation Yrotation"),
-                                         "    CHANNELS 3 Zrotation Yrot Xrotation"),
-                        lambda: _line_of("CHANNELS 3 Zrotation Yrotation"), "unknown channel 'Yrot'"),
-    "unbalanced braces: one '}' missing": (lambda: "\n".join(l for i, l in enumerate(_lines(), 1)
-                                                             if i != _line_of("MOTION") - 1),
-                                           lambda: _line_of("MOTION") - 1, "unbalanced braces"),
-    "unbalanced braces: one '}' too many": (lambda: _replace(_line_of("MOTION"), "}\nMOTION"),
-                                            lambda: _line_of("MOTION"), "unbalanced braces"),
-    "non-numeric motion value": (lambda: _replace(_motion_start() + 1, _lines()[_motion_start()].replace(" ", " abc ", 1)
-                                                  if " " in _lines()[_motion_start()] else
-                                                  _lines()[_motion_start()].replace("\t", "\tabc\t", 1)),
-                                 lambda: _motion_start() + 1, "'abc'"),
-    "non-numeric offset": (lambda: _replace(_line_of("OFFSET"), "  OFFSET 0 zero 0"), lambda: _line_of("OFFSET"),
-                           "'zero'"),
-    "nan in the motion": (lambda: _replace(_motion_start(), "nan" + _lines()[_motion_start() - 1][
-        len(_lines()[_motion_start() - 1].split()[0]):]), lambda: _motion_start(), "finite"),
-    "non-numeric frame count": (lambda: _replace(_line_of("Frames"), "Frames: many"), lambda: _line_of("Frames"),
-                                "whole number"),
+    "truncated motion data": (
+        lambda: (
+            "\n".join(_lines()[: _motion_start() + 1])
+            + "\n"
+            + " ".join(_lines()[_motion_start() + 1].split()[:10])
+            + "\n"
+        ),
+        lambda: _motion_start() + 2,
+        "truncated",
+    ),
+    "truncated: fewer frame lines than Frames": (
+        lambda: "\n".join(_lines()[: _motion_start() + 1]) + "\n",
+        lambda: _motion_start() + 1,
+        "truncated",
+    ),
+    "frame count larger than the data": (
+        lambda: GOOD + GOOD.strip().split("\n")[-1] + "\n",
+        lambda: _motion_start() + 3,
+        "Frames: 3",
+    ),
+    "a frame line with a value too many": (
+        lambda: _replace(_motion_start(), _lines()[_motion_start() - 1] + " 1.0"),
+        lambda: _motion_start(),
+        "expected 26",
+    ),
+    "unknown channel": (
+        lambda: _replace(
+            _line_of("CHANNELS 3 Zrotation Yrotation"), "    CHANNELS 3 Zrotation Yrot Xrotation"
+        ),
+        lambda: _line_of("CHANNELS 3 Zrotation Yrotation"),
+        "unknown channel 'Yrot'",
+    ),
+    "unbalanced braces: one '}' missing": (
+        lambda: "\n".join(l for i, l in enumerate(_lines(), 1) if i != _line_of("MOTION") - 1),
+        lambda: _line_of("MOTION") - 1,
+        "unbalanced braces",
+    ),
+    "unbalanced braces: one '}' too many": (
+        lambda: _replace(_line_of("MOTION"), "}\nMOTION"),
+        lambda: _line_of("MOTION"),
+        "unbalanced braces",
+    ),
+    "non-numeric motion value": (
+        lambda: _replace(
+            _motion_start() + 1,
+            _lines()[_motion_start()].replace(" ", " abc ", 1)
+            if " " in _lines()[_motion_start()]
+            else _lines()[_motion_start()].replace("\t", "\tabc\t", 1),
+        ),
+        lambda: _motion_start() + 1,
+        "'abc'",
+    ),
+    "non-numeric offset": (
+        lambda: _replace(_line_of("OFFSET"), "  OFFSET 0 zero 0"),
+        lambda: _line_of("OFFSET"),
+        "'zero'",
+    ),
+    "nan in the motion": (
+        lambda: _replace(
+            _motion_start(),
+            "nan" + _lines()[_motion_start() - 1][len(_lines()[_motion_start() - 1].split()[0]) :],
+        ),
+        lambda: _motion_start(),
+        "finite",
+    ),
+    "non-numeric frame count": (
+        lambda: _replace(_line_of("Frames"), "Frames: many"),
+        lambda: _line_of("Frames"),
+        "whole number",
+    ),
     "empty file": (lambda: "", lambda: 1, "empty"),
     "blank file": (lambda: "\n\n  \r\n", lambda: 1, "empty"),
     "not a BVH file": (lambda: "hello\nworld\n", lambda: 1, "HIERARCHY"),
@@ -353,7 +439,7 @@ def test_bad_file_raises_a_value_error_naming_the_line_and_what_was_expected(cas
     assert "expected" in msg, msg
     path = tmp_path / "bad.bvh"
     path.write_text(text, encoding="utf-8")
-    with pytest.raises(ValueError, match=rf"bad\.bvh: line {line()}:"):   # from a path: the file is named too
+    with pytest.raises(ValueError, match=rf"bad\.bvh: line {line()}:"):  # from a path: the file is named too
         rl.read_bvh(path)
 
 
@@ -393,7 +479,7 @@ def test_resampling_to_4x_the_rate_passes_through_the_original_frames(clip, meth
 def test_euler_lerp_goes_the_long_way_where_the_file_wraps_and_slerp_does_not(clip):
     j = clip.index("LeftHip")
     e = clip.euler_angles(j, degrees=True)
-    f = int(np.argmax(np.abs(np.diff(e, axis=0)).max(axis=1)))       # a frame where the file jumps by ~360 deg
+    f = int(np.argmax(np.abs(np.diff(e, axis=0)).max(axis=1)))  # a frame where the file jumps by ~360 deg
     slerped = clip.frames(slice(f, f + 2)).resample(fps=4 / clip.frame_time, method="slerp")
     lerped = clip.frames(slice(f, f + 2)).resample(fps=4 / clip.frame_time, method="euler")
     step = np.degrees(rl.angular_distance(clip.local_quaternions[f, j], clip.local_quaternions[f + 1, j]))
@@ -409,7 +495,7 @@ def test_gimbal_lock_distance_is_90_minus_the_middle_angle_for_tait_bryan(clip):
     ok = np.abs(b) <= np.pi / 2
     np.testing.assert_allclose(d[ok, clip.index("LeftKnee")], np.pi / 2 - np.abs(b[ok]), atol=1e-12)
     assert np.isnan(d[:, clip.index("Head_end")]).all()
-    assert np.nanmin(d) < np.radians(2)                         # this clip gets within 2 degrees of lock
+    assert np.nanmin(d) < np.radians(2)  # this clip gets within 2 degrees of lock
 
 
 def test_gimbal_lock_distance_is_nan_for_a_joint_with_two_rotation_channels():
@@ -419,7 +505,9 @@ def test_gimbal_lock_distance_is_nan_for_a_joint_with_two_rotation_channels():
 
 
 def test_a_channel_listed_twice_in_a_joint_is_refused_with_its_line():
-    text = GOOD.replace("CHANNELS 3 Zrotation Yrotation Xrotation", "CHANNELS 3 Xrotation Zrotation Xrotation", 1)
+    text = GOOD.replace(
+        "CHANNELS 3 Zrotation Yrotation Xrotation", "CHANNELS 3 Xrotation Zrotation Xrotation", 1
+    )
     with pytest.raises(ValueError, match=r"line \d+: channel Xrotation twice"):
         rl.read_bvh(text)
 
@@ -429,8 +517,10 @@ def test_fitted_cone_twist_limit_holds_every_frame_and_is_tight(clip):
     q = clip.local_quaternions[:, clip.index("LeftShoulder")]
     assert rl.within_cone(q, lim.axis, lim.max_swing).all()
     assert rl.within_twist(q, lim.axis, lim.twist_min, lim.twist_max).all()
-    np.testing.assert_allclose(lim.axis, clip.offsets[clip.index("LeftElbow")] /
-                               np.linalg.norm(clip.offsets[clip.index("LeftElbow")]))
+    np.testing.assert_allclose(
+        lim.axis,
+        clip.offsets[clip.index("LeftElbow")] / np.linalg.norm(clip.offsets[clip.index("LeftElbow")]),
+    )
     assert np.max(rl.cone_angle(q, lim.axis)) == pytest.approx(lim.max_swing)
     assert np.min(rl.twist_angle(q, lim.axis)) == pytest.approx(lim.twist_min)
 
@@ -443,12 +533,15 @@ def test_clamping_a_motion_moves_only_the_frames_outside_and_puts_them_on_the_li
     q, r = clip.local_quaternions[:, j], out.local_quaternions[:, j]
     assert rl.within_cone(r, tight.axis, tight.max_swing).all()
     assert rl.within_twist(r, tight.axis, tight.twist_min, tight.twist_max, tol=1e-7).all()
-    inside = rl.within_cone(q, tight.axis, tight.max_swing) & rl.within_twist(q, tight.axis, tight.twist_min,
-                                                                                tight.twist_max)
+    inside = rl.within_cone(q, tight.axis, tight.max_swing) & rl.within_twist(
+        q, tight.axis, tight.twist_min, tight.twist_max
+    )
     assert inside.any() and (~inside).any()
     np.testing.assert_allclose(r[inside], q[inside], atol=1e-15)
     others = np.delete(np.arange(clip.n_joints), j)
-    np.testing.assert_allclose(out.local_quaternions[:, others], clip.local_quaternions[:, others], atol=1e-15)
+    np.testing.assert_allclose(
+        out.local_quaternions[:, others], clip.local_quaternions[:, others], atol=1e-15
+    )
 
 
 def test_quat_to_continuous_euler_reproduces_the_rotations_in_every_sequence():

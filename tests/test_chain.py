@@ -19,6 +19,7 @@ PI = np.pi
 
 # ----------------------------------------------------------------------------- the lecture's matrices, by hand
 
+
 def T(x, y, z):
     M = np.eye(4)
     M[:3, 3] = (x, y, z)
@@ -43,6 +44,7 @@ def Rz(t):
 # ----------------------------------------------------------------------------- lecture formula
 # (forward kinematics = the lecture's product, prefix by prefix, on 50 random arms: test_public_api.py)
 
+
 def test_product_terms_are_the_lecture_formula_term_by_term():
     arm = lecture_arm()
     rng = np.random.default_rng(1)
@@ -50,11 +52,37 @@ def test_product_terms_are_the_lecture_formula_term_by_term():
     terms = arm.product_terms(root, ang, "tip")
     labels = [lbl for lbl, _ in terms]
     assert labels == [
-        "T(x0, y0, z0)", "R_z(θ0)", "R_x(φ0)", "R_y(σ0)", "T(0, h0, 0)", "R_z(θ1)", "R_x(φ1)", "R_y(σ1)",
-        "T(0, h1, 0)", "R_z(θ2)", "T(0, h2, 0)", "R_z(θ3)", "R_y(φ3)", "T(h3, 0, 0)",
+        "T(x0, y0, z0)",
+        "R_z(θ0)",
+        "R_x(φ0)",
+        "R_y(σ0)",
+        "T(0, h0, 0)",
+        "R_z(θ1)",
+        "R_x(φ1)",
+        "R_y(σ1)",
+        "T(0, h1, 0)",
+        "R_z(θ2)",
+        "T(0, h2, 0)",
+        "R_z(θ3)",
+        "R_y(φ3)",
+        "T(h3, 0, 0)",
     ]
-    by_hand = [T(*root), Rz(ang[0]), Rx(ang[1]), Ry(ang[2]), T(0, 1.0, 0), Rz(ang[3]), Rx(ang[4]), Ry(ang[5]),
-               T(0, 0.8, 0), Rz(ang[6]), T(0, 0.6, 0), Rz(ang[7]), Ry(ang[8]), T(0.25, 0, 0)]
+    by_hand = [
+        T(*root),
+        Rz(ang[0]),
+        Rx(ang[1]),
+        Ry(ang[2]),
+        T(0, 1.0, 0),
+        Rz(ang[3]),
+        Rx(ang[4]),
+        Ry(ang[5]),
+        T(0, 0.8, 0),
+        Rz(ang[6]),
+        T(0, 0.6, 0),
+        Rz(ang[7]),
+        Ry(ang[8]),
+        T(0.25, 0, 0),
+    ]
     for (lbl, M), H in zip(terms, by_hand):
         assert_rot_close(M, H, atol=1e-14, msg=lbl)
     W = arm.forward_kinematics(root, ang)
@@ -71,7 +99,11 @@ def test_product_terms_of_the_humanoid_compose_to_forward_kinematics():
         terms = hum.product_terms(root, ang, j)
         assert terms[0][0] == "T(x0, y0, z0)"
         assert_rot_close(compose_terms(terms), W[hum.index(j)], atol=1e-12, msg=j)
-    assert [lbl for lbl, _ in hum.product_terms(root, ang, "knee_l")][-3:] == ["R_y(hip_l.y)", "T(0, -0.42, 0)", "R_x(knee_l.x)"]
+    assert [lbl for lbl, _ in hum.product_terms(root, ang, "knee_l")][-3:] == [
+        "R_y(hip_l.y)",
+        "T(0, -0.42, 0)",
+        "R_x(knee_l.x)",
+    ]
 
 
 def test_swapping_two_rotation_factors_changes_the_result():
@@ -80,7 +112,7 @@ def test_swapping_two_rotation_factors_changes_the_result():
     terms = arm.product_terms([0, 0, 0], ang, "tip")
     p = compose_terms(terms)[:3, 3]
     swapped = list(terms)
-    swapped[1], swapped[2] = swapped[2], swapped[1]           # R_z(θ0) R_x(φ0) -> R_x(φ0) R_z(θ0)
+    swapped[1], swapped[2] = swapped[2], swapped[1]  # R_z(θ0) R_x(φ0) -> R_x(φ0) R_z(θ0)
     p_swapped = compose_terms(swapped)[:3, 3]
     assert np.linalg.norm(p - p_swapped) > 0.1
     # the same as a chain: root dofs "xzy" instead of "zxy" with the angles swapped accordingly
@@ -92,7 +124,7 @@ def test_swapping_two_rotation_factors_changes_the_result():
     np.testing.assert_allclose(other.joint_positions([0, 0, 0], ang2)[-1], p_swapped, atol=1e-12)
     # and swapping a translation with a rotation moves the joint, not just the tip's orientation
     swapped = list(terms)
-    swapped[4], swapped[5] = swapped[5], swapped[4]           # T(0,h0,0) R_z(θ1) -> R_z(θ1) T(0,h0,0)
+    swapped[4], swapped[5] = swapped[5], swapped[4]  # T(0,h0,0) R_z(θ1) -> R_z(θ1) T(0,h0,0)
     assert np.linalg.norm(compose_terms(swapped)[:3, 3] - p) > 0.1
 
 
@@ -116,17 +148,20 @@ def test_bone_lengths_are_preserved_and_rotations_stay_orthonormal():
     assert err < 1e-12
     P = W[..., :3, 3]
     for p, c in hum.bones:
-        np.testing.assert_allclose(np.linalg.norm(P[:, c] - P[:, p], axis=-1), np.linalg.norm(hum.joints[c].offset), atol=1e-12)
+        np.testing.assert_allclose(
+            np.linalg.norm(P[:, c] - P[:, p], axis=-1), np.linalg.norm(hum.joints[c].offset), atol=1e-12
+        )
     np.testing.assert_array_equal(W[..., 3, :], np.broadcast_to([0, 0, 0, 1.0], W.shape[:-2] + (4,)))
 
 
 # ----------------------------------------------------------------------------- batching
 
+
 def test_forward_kinematics_batches_and_broadcasts_root_and_angles():
     hum = humanoid()
     rng = np.random.default_rng(5)
     ang = rng.uniform(-1, 1, (4, 3, hum.n_dofs))
-    root = rng.normal(size=(3, 3))                      # broadcasts against the (4, 3) batch
+    root = rng.normal(size=(3, 3))  # broadcasts against the (4, 3) batch
     W = hum.forward_kinematics(root, ang)
     assert W.shape == (4, 3, hum.n_joints, 4, 4)
     assert hum.joint_positions(root, ang).shape == (4, 3, hum.n_joints, 3)
@@ -137,14 +172,18 @@ def test_forward_kinematics_batches_and_broadcasts_root_and_angles():
     assert hum.forward_kinematics([0, 1, 0], ang).shape == (4, 3, hum.n_joints, 4, 4)
     W1 = hum.forward_kinematics(root, ang[0, 0])
     assert W1.shape == (3, hum.n_joints, 4, 4)
-    np.testing.assert_allclose(W1[2, :, :3, 3] - W1[0, :, :3, 3], np.broadcast_to(root[2] - root[0], (hum.n_joints, 3)), atol=1e-14)
+    np.testing.assert_allclose(
+        W1[2, :, :3, 3] - W1[0, :, :3, 3], np.broadcast_to(root[2] - root[0], (hum.n_joints, 3)), atol=1e-14
+    )
 
 
 def test_root_position_translates_every_joint():
     arm = lecture_arm()
     ang = np.random.default_rng(6).uniform(-PI, PI, 9)
     P0 = arm.joint_positions([0, 0, 0], ang)
-    np.testing.assert_allclose(arm.joint_positions([1, -2, 3], ang) - P0, np.broadcast_to([1, -2, 3], P0.shape), atol=1e-14)
+    np.testing.assert_allclose(
+        arm.joint_positions([1, -2, 3], ang) - P0, np.broadcast_to([1, -2, 3], P0.shape), atol=1e-14
+    )
     np.testing.assert_allclose(arm.joint_positions(None, ang), P0, atol=0)
 
 
@@ -155,12 +194,18 @@ def test_rest_pose_of_the_humanoid_is_a_symmetric_t_pose():
         if name.endswith("_l"):
             l, r = P[hum.index(name)], P[hum.index(name[:-2] + "_r")]
             np.testing.assert_allclose(l * [-1, 1, 1], r, atol=1e-14, err_msg=name)
-    assert P[hum.index("head_end"), 1] > P[hum.index("neck"), 1] > P[hum.index("pelvis"), 1] > P[hum.index("knee_l"), 1]
+    assert (
+        P[hum.index("head_end"), 1]
+        > P[hum.index("neck"), 1]
+        > P[hum.index("pelvis"), 1]
+        > P[hum.index("knee_l"), 1]
+    )
     assert P[hum.index("hand_end_l"), 0] > P[hum.index("elbow_l"), 0] > P[hum.index("shoulder_l"), 0] > 0
     assert P[hum.index("toe_end_l"), 2] > 0, "the figure faces +z"
 
 
 # ----------------------------------------------------------------------------- DOF counts
+
 
 def test_lecture_arm_has_the_formula_dofs():
     arm = lecture_arm()
@@ -175,10 +220,11 @@ def test_lecture_arm_has_the_formula_dofs():
 # (Euler limits clamp each angle, allowed angles are kept, the cone-twist clamp is clamp_swing_twist's:
 # test_public_api.py)
 
+
 def test_cone_clamp_at_gimbal_lock_is_finite_and_silent():
     hum = humanoid()
     ang = hum.zero_angles()
-    sl = hum.dof_slice("shoulder_l")                # "zyx": gimbal lock at y = ±90°
+    sl = hum.dof_slice("shoulder_l")  # "zyx": gimbal lock at y = ±90°
     ang[sl] = [2.5, PI / 2, 0.3]
     with warnings.catch_warnings():
         warnings.simplefilter("error")
@@ -189,6 +235,7 @@ def test_cone_clamp_at_gimbal_lock_is_finite_and_silent():
 
 # ----------------------------------------------------------------------------- bad input
 
+
 def test_wrong_shapes_and_root_translation_are_value_errors_naming_them():
     # (forward_kinematics' 47 angles and NaN: test_public_api.py)
     with pytest.raises(ValueError, match=r"shape \(\.\.\., 9\)"):
@@ -196,13 +243,18 @@ def test_wrong_shapes_and_root_translation_are_value_errors_naming_them():
     with pytest.raises(ValueError, match=r"root_pos with shape \(\.\.\., 3\)"):
         lecture_arm().forward_kinematics([0, 0], np.zeros(9))
     with pytest.raises(ValueError, match="root_translation=False"):
-        KinematicChain([Joint("a", None, (0, 0, 0), "x")], root_translation=False).forward_kinematics([1, 2, 3], [0.0])
+        KinematicChain([Joint("a", None, (0, 0, 0), "x")], root_translation=False).forward_kinematics(
+            [1, 2, 3], [0.0]
+        )
 
 
 @pytest.mark.parametrize(
     "make, match",
     [
-        (lambda: Joint("j", None, (0, 0, 0), "xw"), r"Unknown rotation axis letter\(s\) \['w'\].*'xw'.*joint 'j'"),
+        (
+            lambda: Joint("j", None, (0, 0, 0), "xw"),
+            r"Unknown rotation axis letter\(s\) \['w'\].*'xw'.*joint 'j'",
+        ),
         (lambda: Joint("j", None, (0, 0, 0), "xx"), "no axis twice in a row"),
         (lambda: Joint("j", None, (0, 0, 0), 3), "axis string"),
         (lambda: Joint("j", None, (0, 0), "x"), r"offset of joint 'j'.*shape \(\.\.\., 3\)"),
@@ -228,6 +280,7 @@ def test_bad_chain_definitions_raise_value_errors_naming_the_defect(make, match)
 
 
 # ----------------------------------------------------------------------------- performance
+
 
 def test_humanoid_forward_kinematics_at_one_pose_is_well_under_a_millisecond():
     """A slider callback evaluates one pose; the browser is ~2x slower than CPython here."""

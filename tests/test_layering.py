@@ -31,6 +31,7 @@ FLOORS = [
 ]
 FLOOR = {name: i for i, names in enumerate(FLOORS) for name in names}
 
+
 def intra_package_imports(path: Path) -> list:
     """(imported module, enclosing function or None, line) for every ``from .x import`` / ``import rotlib.x``."""
     tree = ast.parse(path.read_text())
@@ -48,8 +49,11 @@ def intra_package_imports(path: Path) -> list:
                 elif child.level > 1:
                     out.append(("..", func, child.lineno))
             elif isinstance(child, ast.Import):
-                out.extend((a.name.split(".")[1], func, child.lineno) for a in child.names
-                           if a.name.startswith("rotlib."))
+                out.extend(
+                    (a.name.split(".")[1], func, child.lineno)
+                    for a in child.names
+                    if a.name.startswith("rotlib.")
+                )
             visit(child, inner)
 
     visit(tree, None)
@@ -68,8 +72,11 @@ def test_every_module_of_rotlib_has_a_floor():
 @pytest.mark.parametrize("path", MODULES, ids=lambda p: p.stem)
 def test_no_module_imports_a_floor_above_it(path):
     me = path.stem
-    bad = [(mod, func, line) for mod, func, line in intra_package_imports(path)
-           if not (me == "__init__" or FLOOR.get(mod, 99) < FLOOR[me])]
+    bad = [
+        (mod, func, line)
+        for mod, func, line in intra_package_imports(path)
+        if not (me == "__init__" or FLOOR.get(mod, 99) < FLOOR[me])
+    ]
     assert not bad, f"rotlib/{path.name} imports from its own floor or above: {bad} (floors: {FLOORS})"
 
 
@@ -83,16 +90,20 @@ def test_the_math_modules_never_import_viz_or_exercises():
 def test_the_scan_sees_function_level_imports(tmp_path):
     """The control for the floors: an import inside a function (a lazy one) is found too."""
     source = tmp_path / "probe.py"
-    source.write_text("from .matrix import rot_x\n\ndef later():\n    from .quaternion_class import Quaternion\n"
-                      "    import rotlib.spline\n")
+    source.write_text(
+        "from .matrix import rot_x\n\ndef later():\n    from .quaternion_class import Quaternion\n"
+        "    import rotlib.spline\n"
+    )
     found = {(m, f) for m, f, _ in intra_package_imports(source)}
     assert found == {("matrix", None), ("quaternion_class", "later"), ("spline", "later")}
 
 
 def test_import_graph_has_no_circle():
-    graph = {p.stem: {m for m, f, _ in intra_package_imports(p)
-                      if (ROTLIB / f"{m}.py").exists()}
-             for p in MODULES if p.stem != "__init__"}
+    graph = {
+        p.stem: {m for m, f, _ in intra_package_imports(p) if (ROTLIB / f"{m}.py").exists()}
+        for p in MODULES
+        if p.stem != "__init__"
+    }
     state = {}
 
     def walk(node, trail):

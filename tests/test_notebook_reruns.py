@@ -73,8 +73,13 @@ def _errors(cell):
 def test_rerunning_cells_leaves_one_callback_per_control_and_no_error(path):
     nb = nbformat.read(path, as_version=4)
     code = [(i, c) for i, c in enumerate(nb.cells) if c.cell_type == "code"]
-    client = NotebookClient(nb, timeout=300, kernel_name="python3", allow_errors=True,
-                            resources={"metadata": {"path": str(NOTEBOOKS)}})
+    client = NotebookClient(
+        nb,
+        timeout=300,
+        kernel_name="python3",
+        allow_errors=True,
+        resources={"metadata": {"path": str(NOTEBOOKS)}},
+    )
     with client.setup_kernel():
         for i, cell in code:
             client.execute_cell(cell, i)
@@ -90,7 +95,9 @@ def test_rerunning_cells_leaves_one_callback_per_control_and_no_error(path):
             assert not _errors(cell), f"{path.name} cell {i} fails in a second run-all: {_errors(cell)}"
         after = _probe(client, nb)
     stacked = {k: (n, clean.get(k, 0)) for k, n in after.items() if n > max(clean.get(k, 0), 1)}
-    assert not stacked, (f"{path.name}: controls with more observers after re-running than after a clean run "
-                         f"(after, clean): {stacked}")
+    assert not stacked, (
+        f"{path.name}: controls with more observers after re-running than after a clean run "
+        f"(after, clean): {stacked}"
+    )
     python_driven = [p for p in plays if p["unbakeable"] or not p["actions"]]
     assert not python_driven, f"{path.name}: Play controls that would run Python per frame: {python_driven}"

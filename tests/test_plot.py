@@ -9,7 +9,9 @@ from rotlib.viz.plot import LinePlot, svg_line_plot
 
 
 def _polyline_points(svg):
-    return [[tuple(map(float, p.split(","))) for p in m.split()] for m in re.findall(r'points="([^"]+)"', svg)]
+    return [
+        [tuple(map(float, p.split(","))) for p in m.split()] for m in re.findall(r'points="([^"]+)"', svg)
+    ]
 
 
 def test_plot_maps_data_monotonically_to_pixels():

@@ -12,7 +12,7 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 if str(REPO / "site") not in sys.path:
-    sys.path.append(str(REPO / "site"))    # appended: site/build.py must not shadow PyPA's `build`
+    sys.path.append(str(REPO / "site"))  # appended: site/build.py must not shadow PyPA's `build`
 
 from coursesite import course, progress  # noqa: E402
 from coursesite.common import BuildError, pyodide_cdn_url  # noqa: E402
@@ -24,25 +24,54 @@ WORKER = "comlink.worker.0123456789abcdef.js"
 def lock():
     """Pyodide's entries rebased on ../pyodide/ (a self-hosted Pyodide), a site wheel in pypi/,
     one on a CDN, and one package nobody asks for."""
-    return {"info": {}, "packages": {
-        "ipython": {"name": "ipython", "file_name": "../pyodide/ipython-9-py3-none-any.whl",
-                    "depends": ["traitlets", "pygments"], "sha256": "1" * 64},
-        "traitlets": {"name": "traitlets", "file_name": "../pyodide/traitlets-5-py3-none-any.whl",
-                      "depends": [], "sha256": "2" * 64},
-        "pygments": {"name": "Pygments", "file_name": "https://cdn.example/pygments-2-py3-none-any.whl",
-                     "depends": [], "sha256": "3" * 64},
-        "rotlib": {"name": "rotlib", "file_name": "../../pypi/rotlib-0.1.0-py3-none-any.whl",
-                   "depends": ["traitlets"], "sha256": "4" * 64},
-        "numpy": {"name": "numpy", "file_name": "../pyodide/numpy-2-cp313-wasm32.whl",
-                  "depends": [], "sha256": "5" * 64},
-    }}
+    return {
+        "info": {},
+        "packages": {
+            "ipython": {
+                "name": "ipython",
+                "file_name": "../pyodide/ipython-9-py3-none-any.whl",
+                "depends": ["traitlets", "pygments"],
+                "sha256": "1" * 64,
+            },
+            "traitlets": {
+                "name": "traitlets",
+                "file_name": "../pyodide/traitlets-5-py3-none-any.whl",
+                "depends": [],
+                "sha256": "2" * 64,
+            },
+            "pygments": {
+                "name": "Pygments",
+                "file_name": "https://cdn.example/pygments-2-py3-none-any.whl",
+                "depends": [],
+                "sha256": "3" * 64,
+            },
+            "rotlib": {
+                "name": "rotlib",
+                "file_name": "../../pypi/rotlib-0.1.0-py3-none-any.whl",
+                "depends": ["traitlets"],
+                "sha256": "4" * 64,
+            },
+            "numpy": {
+                "name": "numpy",
+                "file_name": "../pyodide/numpy-2-cp313-wasm32.whl",
+                "depends": [],
+                "sha256": "5" * 64,
+            },
+        },
+    }
 
 
 def settings(**options):
-    base = {"lockFileURL": "./static/pyodide-lock/pyodide-lock.json", "packages": ["ipython", "rotlib"],
-            "stdLibURL": "./static/pyodide-stdlib/python_stdlib.zip"}
+    base = {
+        "lockFileURL": "./static/pyodide-lock/pyodide-lock.json",
+        "packages": ["ipython", "rotlib"],
+        "stdLibURL": "./static/pyodide-stdlib/python_stdlib.zip",
+    }
     base.update(options)
-    return {"disablePyPIFallback": True, "loadPyodideOptions": {k: v for k, v in base.items() if v is not None}}
+    return {
+        "disablePyPIFallback": True,
+        "loadPyodideOptions": {k: v for k, v in base.items() if v is not None},
+    }
 
 
 @pytest.fixture
@@ -64,8 +93,13 @@ def sha(path):
 
 def test_lock_file_names_become_site_root_paths():
     base = "static/pyodide-lock"
-    assert progress.site_path("../pyodide/x-1-py3-none-any.whl", base) == "static/pyodide/x-1-py3-none-any.whl"
-    assert progress.site_path("../../pypi/rotlib-0.1.0-py3-none-any.whl", base) == "pypi/rotlib-0.1.0-py3-none-any.whl"
+    assert (
+        progress.site_path("../pyodide/x-1-py3-none-any.whl", base) == "static/pyodide/x-1-py3-none-any.whl"
+    )
+    assert (
+        progress.site_path("../../pypi/rotlib-0.1.0-py3-none-any.whl", base)
+        == "pypi/rotlib-0.1.0-py3-none-any.whl"
+    )
     assert progress.site_path("y.whl", base) == "static/pyodide-lock/y.whl"
     assert progress.site_path("https://cdn.example/z.whl", base) == "https://cdn.example/z.whl"
     with pytest.raises(BuildError, match="outside the site"):
@@ -75,11 +109,14 @@ def test_lock_file_names_become_site_root_paths():
 def test_packages_are_the_lock_closure_of_the_preloaded_packages_keyed_by_sha256(output):
     plan = progress.startup_plan(output, lock(), settings(), "314.0.6")
     names = [p["name"] for p in plan["packages"]]
-    assert sorted(names) == ["Pygments", "ipython", "rotlib", "traitlets"]     # no numpy
+    assert sorted(names) == ["Pygments", "ipython", "rotlib", "traitlets"]  # no numpy
     assert len(names) == len(lock_closure(lock(), ["ipython", "rotlib"]))
     by_name = {p["name"]: p for p in plan["packages"]}
-    assert by_name["rotlib"] == {"name": "rotlib", "url": "pypi/rotlib-0.1.0-py3-none-any.whl",
-                                 "key": "sha256-" + "4" * 64}
+    assert by_name["rotlib"] == {
+        "name": "rotlib",
+        "url": "pypi/rotlib-0.1.0-py3-none-any.whl",
+        "key": "sha256-" + "4" * 64,
+    }
     assert by_name["traitlets"]["url"] == "static/pyodide/traitlets-5-py3-none-any.whl"
     assert by_name["Pygments"]["url"] == "https://cdn.example/pygments-2-py3-none-any.whl"
 
@@ -98,14 +135,20 @@ def test_a_changed_wheel_gets_a_new_cache_key(output):
 def test_core_files_are_the_wasm_the_stdlib_and_the_lock(output):
     plan = progress.startup_plan(output, lock(), settings(), "314.0.6")
     assert plan["core"] == [
-        {"url": "pyodide:pyodide.asm.wasm", "key": "pyodide-314.0.6"},     # beside pyodide.mjs, immutable
-        {"url": "static/pyodide-stdlib/python_stdlib.zip",
-         "key": "sha256-" + sha(output / "static/pyodide-stdlib/python_stdlib.zip")},
-        {"url": "static/pyodide-lock/pyodide-lock.json",
-         "key": "sha256-" + sha(output / "static/pyodide-lock/pyodide-lock.json")},
+        {"url": "pyodide:pyodide.asm.wasm", "key": "pyodide-314.0.6"},  # beside pyodide.mjs, immutable
+        {
+            "url": "static/pyodide-stdlib/python_stdlib.zip",
+            "key": "sha256-" + sha(output / "static/pyodide-stdlib/python_stdlib.zip"),
+        },
+        {
+            "url": "static/pyodide-lock/pyodide-lock.json",
+            "key": "sha256-" + sha(output / "static/pyodide-lock/pyodide-lock.json"),
+        },
     ]
-    assert plan["pyodide_url"] == pyodide_cdn_url("314.0.6")      # the kernel's default
-    custom = progress.startup_plan(output, lock(), {**settings(), "pyodideUrl": "https://mirror/p/pyodide.mjs"}, "314.0.6")
+    assert plan["pyodide_url"] == pyodide_cdn_url("314.0.6")  # the kernel's default
+    custom = progress.startup_plan(
+        output, lock(), {**settings(), "pyodideUrl": "https://mirror/p/pyodide.mjs"}, "314.0.6"
+    )
     assert custom["pyodide_url"] == "https://mirror/p/pyodide.mjs"
 
 
@@ -113,8 +156,11 @@ def test_without_a_lock_or_stdlib_setting_pyodides_own_files_are_planned(output)
     """--no-preload / --plain-kernel-start: Pyodide's own lock and stdlib, no packages."""
     plan = progress.startup_plan(output, lock(), {"loadPyodideOptions": {}}, "314.0.6")
     assert plan["packages"] == []
-    assert [f["url"] for f in plan["core"]] == ["pyodide:pyodide.asm.wasm", "pyodide:python_stdlib.zip",
-                                               "pyodide:pyodide-lock.json"]
+    assert [f["url"] for f in plan["core"]] == [
+        "pyodide:pyodide.asm.wasm",
+        "pyodide:python_stdlib.zip",
+        "pyodide:pyodide-lock.json",
+    ]
     assert {f["key"] for f in plan["core"]} == {"pyodide-314.0.6"}
 
 
@@ -128,8 +174,10 @@ def test_the_step_writes_the_plan_and_a_worker_that_imports_the_shim_then_jupyte
     assert shim == f"./{progress.SHIM}?v={sha(worker_dir / progress.SHIM)[:12]}"
     assert (worker_dir / progress.SHIM).read_text() == (progress.WORKER_SOURCES / progress.SHIM).read_text()
     assert (worker_dir / original).resolve() == (output / progress.KERNEL_STATIC / WORKER).resolve()
-    assert plan["worker"] == {"replaces": WORKER,
-                              "url": f"static/course/worker/kernel-worker.js?v={sha(worker_dir / 'kernel-worker.js')[:12]}"}
+    assert plan["worker"] == {
+        "replaces": WORKER,
+        "url": f"static/course/worker/kernel-worker.js?v={sha(worker_dir / 'kernel-worker.js')[:12]}",
+    }
 
 
 def test_the_plan_says_still_loading_after_20_s_and_warns_after_90_s(output):
@@ -147,7 +195,7 @@ def test_no_single_kernel_worker_means_no_hook(output, workers):
     for name in workers:
         (output / progress.KERNEL_STATIC / name).write_text("")
     plan = progress.add_startup_plan(output, lock(), settings(), "314.0.6")
-    assert plan["worker"] is None                      # the page shows the coarse steps
+    assert plan["worker"] is None  # the page shows the coarse steps
     assert not (output / "static/course/worker" / progress.WORKER_MODULE).exists()
     assert len(plan["packages"]) == 4
 

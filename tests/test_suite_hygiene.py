@@ -20,7 +20,11 @@ TESTS = Path(__file__).resolve().parent
 def _is_assert_call(call: ast.Call) -> bool:
     f = call.func
     if isinstance(f, ast.Attribute):
-        if f.attr in ("raises", "warns", "deprecated_call", "fail") and isinstance(f.value, ast.Name) and f.value.id == "pytest":
+        if (
+            f.attr in ("raises", "warns", "deprecated_call", "fail")
+            and isinstance(f.value, ast.Name)
+            and f.value.id == "pytest"
+        ):
             return True
         return f.attr.startswith("assert")  # np.testing.assert_allclose, helpers.assert_quat_close, ...
     return isinstance(f, ast.Name) and f.id.startswith("assert")
@@ -40,7 +44,11 @@ def _asserts_directly(fn: ast.AST) -> bool:
 
 
 def _called_names(fn: ast.AST) -> set:
-    return {node.func.id for node in ast.walk(fn) if isinstance(node, ast.Call) and isinstance(node.func, ast.Name)}
+    return {
+        node.func.id
+        for node in ast.walk(fn)
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
+    }
 
 
 def assertion_free_tests(source: str) -> list:
@@ -55,8 +63,7 @@ def assertion_free_tests(source: str) -> list:
             if name not in asserting and _called_names(fn) & asserting:
                 asserting.add(name)
                 grew = True
-    return [name for name, fn in local.items()
-            if name.startswith("test") and name not in asserting]
+    return [name for name, fn in local.items() if name.startswith("test") and name not in asserting]
 
 
 def test_the_scan_catches_a_test_that_only_calls_functions():
@@ -73,6 +80,9 @@ def test_the_scan_catches_a_test_that_only_calls_functions():
 
 
 def test_every_test_asserts_something():
-    offenders = [f"{path.name}::{name}" for path in sorted(TESTS.glob("*.py"))
-                 for name in assertion_free_tests(path.read_text())]
+    offenders = [
+        f"{path.name}::{name}"
+        for path in sorted(TESTS.glob("*.py"))
+        for name in assertion_free_tests(path.read_text())
+    ]
     assert not offenders, f"tests without any assertion: {offenders}"

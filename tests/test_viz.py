@@ -39,11 +39,13 @@ def threejs_quaternion_to_matrix(xyzw):
 def apply_threejs_elements(te, v):
     """three.js Vector3.applyMatrix4 (column-major elements)."""
     x, y, z = v
-    return np.array([
-        te[0] * x + te[4] * y + te[8] * z + te[12],
-        te[1] * x + te[5] * y + te[9] * z + te[13],
-        te[2] * x + te[6] * y + te[10] * z + te[14],
-    ])
+    return np.array(
+        [
+            te[0] * x + te[4] * y + te[8] * z + te[12],
+            te[1] * x + te[5] * y + te[9] * z + te[13],
+            te[2] * x + te[6] * y + te[10] * z + te[14],
+        ]
+    )
 
 
 # --- the convention boundary ------------------------------------------------
@@ -79,7 +81,9 @@ def test_matrix_to_threejs_is_column_major_and_agrees_with_threejs_quaternion_ma
         q = rng.normal(size=4)
         R = rotlib.quat_to_matrix(q)
         elements = convert.matrix_to_threejs(R)
-        np.testing.assert_allclose(elements, threejs_quaternion_to_matrix(convert.to_threejs_quaternion(q)), atol=1e-12)
+        np.testing.assert_allclose(
+            elements, threejs_quaternion_to_matrix(convert.to_threejs_quaternion(q)), atol=1e-12
+        )
         v = rng.normal(size=3)
         np.testing.assert_allclose(apply_threejs_elements(elements, v), R @ v, atol=1e-12)
     Rz = rotlib.axis_angle_to_matrix([0, 0, 1], np.pi / 2)
@@ -94,8 +98,10 @@ def test_matrix_to_threejs_keeps_translation_and_non_rotations():
     e = convert.matrix_to_threejs(T)
     assert e[12:15] == (1.0, 2.0, 3.0)
     np.testing.assert_allclose(convert.threejs_to_matrix(e), T)
-    np.testing.assert_allclose(convert.from_threejs_quaternion(convert.to_threejs_quaternion([1, 2, 3, 4])),
-                               np.array([1, 2, 3, 4]) / np.sqrt(30))
+    np.testing.assert_allclose(
+        convert.from_threejs_quaternion(convert.to_threejs_quaternion([1, 2, 3, 4])),
+        np.array([1, 2, 3, 4]) / np.sqrt(30),
+    )
 
 
 @pytest.mark.parametrize("bad, match", [(np.eye(2), r"\(3, 3\) or \(4, 4\)"), ([[np.nan] * 3] * 3, "finite")])
@@ -182,7 +188,9 @@ def test_trail_of_slerp_has_equally_spaced_markers():
     pts = geometry.trail_points(qs, [1, 0, 0])
     gaps = np.linalg.norm(np.diff(pts, axis=0), axis=1)
     np.testing.assert_allclose(gaps, gaps[0], rtol=1e-9)
-    lerp = geometry.trail_points(rotlib.quat_lerp(q0, rotlib.axis_angle_to_quat([0, 0, 1], 3.0), t), [1, 0, 0])
+    lerp = geometry.trail_points(
+        rotlib.quat_lerp(q0, rotlib.axis_angle_to_quat([0, 0, 1], 3.0), t), [1, 0, 0]
+    )
     lerp_gaps = np.linalg.norm(np.diff(lerp, axis=0), axis=1)
     assert lerp_gaps.max() / lerp_gaps.min() > 1.2  # plain lerp: uneven angular speed
 
@@ -257,15 +265,25 @@ def all_models(root):
         seen[id(w)] = w
         for name in w.keys:
             value = getattr(w, name)
-            items = value if isinstance(value, (list, tuple)) else (value.values() if isinstance(value, dict) else [value])
+            items = (
+                value
+                if isinstance(value, (list, tuple))
+                else (value.values() if isinstance(value, dict) else [value])
+            )
             stack.extend(v for v in items if isinstance(v, widgets.Widget))
     return list(seen.values())
 
 
 def full_scene():
     view = viz.make_scene()
-    view.add(viz.body_with_triad(), viz.gimbal("ZYX"), viz.orientation_trail(rotlib.quat_identity((3,))),
-             viz.swing_cone(), viz.chain_view(3), viz.arrow([0, 1, 0]))
+    view.add(
+        viz.body_with_triad(),
+        viz.gimbal("ZYX"),
+        viz.orientation_trail(rotlib.quat_identity((3,))),
+        viz.swing_cone(),
+        viz.chain_view(3),
+        viz.arrow([0, 1, 0]),
+    )
     return view
 
 
@@ -275,7 +293,9 @@ def test_no_model_is_left_for_jupyter_threejs_to_create_in_javascript():
     from pythreejs.traits import Uninitialized
 
     models = all_models(full_scene().renderer)
-    uninit = [(type(m).__name__, k) for m in models for k in m.keys if isinstance(getattr(m, k), Uninitialized)]
+    uninit = [
+        (type(m).__name__, k) for m in models for k in m.keys if isinstance(getattr(m, k), Uninitialized)
+    ]
     assert not uninit, f"traits left Uninitialized: {uninit}"
     lights = [m for m in models if isinstance(m, three.DirectionalLight)]
     assert lights and all(isinstance(light.shadow.camera, three.OrthographicCamera) for light in lights)
@@ -286,7 +306,11 @@ def test_scene_has_world_axes_coloured_and_labelled():
     view = viz.make_scene()
     models = all_models(view.scene)
     labels = {m.string: m.color for m in models if isinstance(m, three.TextTexture)}
-    assert labels == {"x": geometry.AXIS_COLORS["x"], "y": geometry.AXIS_COLORS["y"], "z": geometry.AXIS_COLORS["z"]}
+    assert labels == {
+        "x": geometry.AXIS_COLORS["x"],
+        "y": geometry.AXIS_COLORS["y"],
+        "z": geometry.AXIS_COLORS["z"],
+    }
     arrow_colors = {a.shaft.material.color for a in view.axes.arrows}
     assert arrow_colors == {"#d62728", "#2ca02c", "#1f77b4"}
 
@@ -333,8 +357,9 @@ def test_trail_set_path_updates_geometry_and_markers():
     assert [m.position for m in tr.markers.children] == [tuple(p) for p in expected[::2]]
     tr.set_path(qs[::-1])
     assert tr.line is line  # same object, new positions
-    np.testing.assert_allclose(line.geometry.attributes["position"].array.reshape(9, 6, 3)[0].mean(axis=0),
-                               [-1, 0, 0], atol=1e-6)
+    np.testing.assert_allclose(
+        line.geometry.attributes["position"].array.reshape(9, 6, 3)[0].mean(axis=0), [-1, 0, 0], atol=1e-6
+    )
     flat = viz.orientation_trail(qs, width=0)
     np.testing.assert_allclose(flat.line.geometry.attributes["position"].array, expected, atol=1e-6)
     tr.set_current(qs[4])
@@ -388,15 +413,15 @@ def test_batched_chain_view_is_one_mesh_whose_parts_sit_where_the_objects_would(
     ns = len(g._sphere)
     spheres = verts[: 4 * ns].reshape(4, ns, 3)
     centres = (spheres.min(axis=1) + spheres.max(axis=1)) / 2
-    np.testing.assert_allclose(centres, T[:, :3, 3], atol=2e-3)                  # each sphere around its joint
+    np.testing.assert_allclose(centres, T[:, :3, 3], atol=2e-3)  # each sphere around its joint
     nc = len(g._cyl)
-    bones = verts[4 * ns: 4 * ns + 3 * nc].reshape(3, nc, 3)
+    bones = verts[4 * ns : 4 * ns + 3 * nc].reshape(3, nc, 3)
     ref = viz.chain_view(parents=[-1, 0, 1, 1], batched=False)
     ref.set_transforms(T)
-    for k, i in enumerate(sorted(ref.bones)):            # each bone vertex = the per-object bone's transform of it
+    for k, i in enumerate(sorted(ref.bones)):  # each bone vertex = the per-object bone's transform of it
         M = convert.threejs_to_matrix(ref.bones[i].matrix)
         np.testing.assert_allclose(bones[k], (g._cyl @ M[:3, :3].T) + M[:3, 3], atol=1e-5)
-    tips = verts[4 * ns + 3 * nc:].reshape(4, 3, 8, 3).max(axis=2)               # triad boxes reach along x, y, z
+    tips = verts[4 * ns + 3 * nc :].reshape(4, 3, 8, 3).max(axis=2)  # triad boxes reach along x, y, z
     np.testing.assert_allclose(tips[3, 0, :2], T[3, :2, 3] + 0.25 * T[3, :2, 0], atol=0.02)
 
 
@@ -405,8 +430,11 @@ def test_batched_chain_view_sends_one_message_per_pose(monkeypatch):
     body = rotlib.humanoid()
     sent = []
     real = widgets.Widget._send
-    monkeypatch.setattr(widgets.Widget, "_send", lambda self, msg, buffers=None: (sent.append(self._model_name),
-                                                                                 real(self, msg, buffers)))
+    monkeypatch.setattr(
+        widgets.Widget,
+        "_send",
+        lambda self, msg, buffers=None: (sent.append(self._model_name), real(self, msg, buffers)),
+    )
     ch.set_transforms(body.forward_kinematics(None, np.zeros(body.n_dofs)))
     del sent[:]
     ch.set_transforms(body.forward_kinematics(None, np.full(body.n_dofs, 0.1)))
@@ -423,7 +451,9 @@ def test_arrow_length_is_the_vector_length():
 
 def test_play_control_is_linked_on_the_client_side():
     p = viz.play_control(21, interval=50)
-    assert isinstance(p.link, widgets.widgets.widget_link.Link)  # jslink: the browser moves the slider, no Python loop
+    assert isinstance(
+        p.link, widgets.widgets.widget_link.Link
+    )  # jslink: the browser moves the slider, no Python loop
     assert p.link.source == (p.play, "value") and p.link.target == (p.slider, "value")
     assert (p.play.min, p.play.max, p.play.interval) == (0, 20, 50)
     seen = []
@@ -460,13 +490,17 @@ def test_layout_accepts_viz_objects_and_widgets():
     assert list(box.children[1].children) == [s, out.widget]
 
 
-@pytest.mark.parametrize("seq, lock_middle", [("ZYX", np.pi / 2), ("xyz", -np.pi / 2), ("ZXZ", 0.0), ("yxy", np.pi)])
+@pytest.mark.parametrize(
+    "seq, lock_middle", [("ZYX", np.pi / 2), ("xyz", -np.pi / 2), ("ZXZ", 0.0), ("yxy", np.pi)]
+)
 def test_gimbal_flags_and_highlights_gimbal_lock(seq, lock_middle):
     g = viz.gimbal(seq)
     g.set_angles(0.3, 0.7, -0.2)
     assert not g.locked and g.rings[0].material.emissive == "#000000"
     g.set_angles(0.3, lock_middle + np.radians(0.5), -0.2)
-    assert g.locked and g.rings[0].material.emissive != "#000000" and g.rings[2].material.emissive != "#000000"
+    assert (
+        g.locked and g.rings[0].material.emissive != "#000000" and g.rings[2].material.emissive != "#000000"
+    )
     assert g.rings[1].material.emissive == "#000000"
     g.set_angles(0.3, lock_middle + np.radians(10), -0.2)
     assert not g.locked

@@ -25,7 +25,9 @@ def sent(monkeypatch):
     real = widgets.Widget._send
 
     def counting(self, msg, buffers=None):
-        log.append((self._model_module, self._model_name, msg.get("method"), msg.get("content", {}).get("type")))
+        log.append(
+            (self._model_module, self._model_name, msg.get("method"), msg.get("content", {}).get("type"))
+        )
         return real(self, msg, buffers)
 
     monkeypatch.setattr(widgets.Widget, "_send", counting)
@@ -61,12 +63,12 @@ def test_bake_sends_each_widget_at_most_once_however_many_frames(sent):
     per_model = {}
     for m in updates:
         per_model[m[1]] = per_model.get(m[1], 0) + 1
-    assert len(updates) <= 4, updates   # the body, the readout, the track name: not 21 of each
+    assert len(updates) <= 4, updates  # the body, the readout, the track name: not 21 of each
 
 
 def test_bake_keeps_quaternion_keys_on_one_side_of_the_double_cover():
     view, body = _scene_with_body()
-    flipped = QS * np.where(np.arange(21) % 2, -1, 1)[:, None]   # same rotations, alternating signs
+    flipped = QS * np.where(np.arange(21) % 2, -1, 1)[:, None]  # same rotations, alternating signs
     baked = bake(lambda k: body.set_quaternion(flipped[k]), range(21))
     v = np.asarray(baked.actions[0].clip.tracks[0].values).reshape(-1, 4)
     assert np.all(np.sum(v[1:] * v[:-1], axis=1) > 0)
@@ -95,7 +97,7 @@ def test_bake_records_matrices_of_chain_bones_and_reports_geometry_it_cannot_rep
     # the one-mesh chain hides while the clip plays the per-object joints and bones it recorded
     assert list(tracks[f"{chain.mesh.name}.visible"].values) == [False] * 11
     assert list(tracks[f"{chain.objects.name}.visible"].values) == [True] * 11
-    assert chain.mesh.visible and not chain.objects.visible    # and the live view is the mesh again
+    assert chain.mesh.visible and not chain.objects.visible  # and the live view is the mesh again
     trail = view.add(viz.orientation_trail(QS))
     baked = bake(lambda k: trail.set_path(QS[: k + 2]), range(5))
     assert baked.unbakeable and "geometry" in baked.unbakeable[0]
@@ -116,10 +118,10 @@ def test_play_button_bakes_once_and_plays_the_clip_without_sending_frames(sent):
     play.button.value = True
     assert play.bakes == 1 and play._baked.actions
     assert ("jupyter-threejs", "AnimationActionModel", "custom", "play") in sent
-    assert not play.play.playing                     # the Python-driven fallback stays idle
+    assert not play.play.playing  # the Python-driven fallback stays idle
     play.button.value = False
     play.button.value = True
-    assert play.bakes == 1                            # nothing changed: the same recording plays again
+    assert play.bakes == 1  # nothing changed: the same recording plays again
 
 
 def test_pause_brings_the_slider_and_readout_to_the_frame_on_screen():
@@ -134,7 +136,7 @@ def test_pause_brings_the_slider_and_readout_to_the_frame_on_screen():
     viz.link([play], show)
     play.button.value = True
     play.button.value = False
-    play._baked.actions[0].time = 0.36            # what the browser sends back on pause
+    play._baked.actions[0].time = 0.36  # what the browser sends back on pause
     assert play.slider.value == 7 and "7.000" in out.value
 
 
@@ -153,7 +155,7 @@ def test_changing_another_control_makes_the_next_play_record_again():
     play.button.value = True
     assert play.bakes == 2
     v = np.asarray(play._baked.actions[0].clip.tracks[0].values).reshape(-1, 4)
-    assert abs(v[-1, 0]) > 0.5 and abs(v[-1, 2]) < 1e-6     # three.js (x, y, z, w): turning about x now
+    assert abs(v[-1, 0]) > 0.5 and abs(v[-1, 2]) < 1e-6  # three.js (x, y, z, w): turning about x now
 
 
 def test_geometry_changing_callback_plays_through_python_and_says_so():

@@ -83,19 +83,31 @@ _ws.KernelWebsocketHandler.open = _open_nodelay
 
 
 class LabServer:
-    def __init__(self, root: Path, port: int | None = None, log_path: Path | None = None, extra_env=None,
-                 nodelay: bool = True):
+    def __init__(
+        self,
+        root: Path,
+        port: int | None = None,
+        log_path: Path | None = None,
+        extra_env=None,
+        nodelay: bool = True,
+    ):
         self.root = Path(root)
         self.port = port or free_port(8200, 8299)
         self.token = secrets.token_hex(12)
         self.base = f"http://127.0.0.1:{self.port}"
         cfg = self.root.parent / (self.root.name + "-jupyter-config")
-        _write(cfg / "settings" / "@jupyterlab" / "notebook-extension" / "tracker.jupyterlab-settings",
-               {"windowingMode": "none"})
-        _write(cfg / "settings" / "@jupyterlab" / "apputils-extension" / "notification.jupyterlab-settings",
-               {"fetchNews": "false", "checkForUpdates": False})
-        _write(cfg / "config" / "labconfig" / "page_config.json",
-               {"disabledExtensions": {"@jupyterlite/pyodide-kernel-extension": True}})
+        _write(
+            cfg / "settings" / "@jupyterlab" / "notebook-extension" / "tracker.jupyterlab-settings",
+            {"windowingMode": "none"},
+        )
+        _write(
+            cfg / "settings" / "@jupyterlab" / "apputils-extension" / "notification.jupyterlab-settings",
+            {"fetchNews": "false", "checkForUpdates": False},
+        )
+        _write(
+            cfg / "config" / "labconfig" / "page_config.json",
+            {"disabledExtensions": {"@jupyterlite/pyodide-kernel-extension": True}},
+        )
         server_config = cfg / "config" / "jupyter_server_config.py"
         if nodelay:
             server_config.write_text(NODELAY_CONFIG)
@@ -114,17 +126,32 @@ class LabServer:
         self.log_path = log_path or (cfg / "server.log")
         self._log = open(self.log_path, "wb")
         cmd = [
-            sys.executable, "-m", "jupyterlab", "--no-browser", "--allow-root",
-            f"--port={self.port}", "--port-retries=0", "--ServerApp.ip=127.0.0.1",
-            f"--IdentityProvider.token={self.token}", f"--ServerApp.root_dir={self.root}",
+            sys.executable,
+            "-m",
+            "jupyterlab",
+            "--no-browser",
+            "--allow-root",
+            f"--port={self.port}",
+            "--port-retries=0",
+            "--ServerApp.ip=127.0.0.1",
+            f"--IdentityProvider.token={self.token}",
+            f"--ServerApp.root_dir={self.root}",
             "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
             "--ServerApp.shutdown_no_activity_timeout=1800",
         ]
-        self.proc = subprocess.Popen(cmd, env=env, stdout=self._log, stderr=subprocess.STDOUT, cwd=str(self.root),
-                                     start_new_session=True)
+        self.proc = subprocess.Popen(
+            cmd,
+            env=env,
+            stdout=self._log,
+            stderr=subprocess.STDOUT,
+            cwd=str(self.root),
+            start_new_session=True,
+        )
         try:
             wait_for_http(f"{self.base}/api/status?token={self.token}", timeout=120, proc=self.proc)
-            self.api("/api/status")   # our token: the server that answered is this one, not another on the port
+            self.api(
+                "/api/status"
+            )  # our token: the server that answered is this one, not another on the port
         except Exception:
             self.stop()
             raise
@@ -133,8 +160,9 @@ class LabServer:
         """Call the server's REST API. Retries server errors (a kernel list read while a
         kernel is being shut down can answer 500); a DELETE of something gone is fine."""
         for attempt in range(retries + 1):
-            req = urllib.request.Request(f"{self.base}{path}", method=method,
-                                         headers={"Authorization": f"token {self.token}"})
+            req = urllib.request.Request(
+                f"{self.base}{path}", method=method, headers={"Authorization": f"token {self.token}"}
+            )
             try:
                 with urllib.request.urlopen(req, timeout=10) as r:
                     body = r.read()
@@ -203,7 +231,9 @@ class LabNotebook:
         page = self.page
         page.locator(f"{PANEL} .jp-Notebook").first.click(position={"x": 5, "y": 5})
         page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
-        page.locator(".lm-Menu-item:not(.lm-mod-disabled) .lm-Menu-itemLabel", has_text="Run All Cells").first.click()
+        page.locator(
+            ".lm-Menu-item:not(.lm-mod-disabled) .lm-Menu-itemLabel", has_text="Run All Cells"
+        ).first.click()
         # Started: some prompt shows [*] or a number. Finished: none shows [*],
         # the kernel is idle, and that holds for a second.
         page.wait_for_function(
@@ -231,7 +261,8 @@ class LabNotebook:
     def output_problems(self):
         """Error texts in the outputs (widget failures, tracebacks, error outputs)."""
         texts = self.page.evaluate(
-            "PANEL => [...document.querySelectorAll(PANEL + ' .jp-OutputArea-output')].map(e => e.innerText)", PANEL
+            "PANEL => [...document.querySelectorAll(PANEL + ' .jp-OutputArea-output')].map(e => e.innerText)",
+            PANEL,
         )
         found = []
         for t in texts:
@@ -244,7 +275,8 @@ class LabNotebook:
     def stderr_outputs(self):
         return self.page.evaluate(
             "PANEL => [...document.querySelectorAll(PANEL + \" [data-mime-type='application/vnd.jupyter.stderr']\")]"
-            ".map(e => e.innerText.slice(0, 300))", PANEL
+            ".map(e => e.innerText.slice(0, 300))",
+            PANEL,
         )
 
     def views(self):
@@ -327,8 +359,12 @@ class LabNotebook:
             " return box.top + bottom + 40; }"
         )
         vp = page.viewport_size
-        page.set_viewport_size({"width": vp["width"], "height": int(min(max(height, vp["height"]), max_height))})
-        page.evaluate("() => { const o = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-WindowedPanel-outer'); if (o) o.scrollTop = 0; }")
+        page.set_viewport_size(
+            {"width": vp["width"], "height": int(min(max(height, vp["height"]), max_height))}
+        )
+        page.evaluate(
+            "() => { const o = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-WindowedPanel-outer'); if (o) o.scrollTop = 0; }"
+        )
         # the resized page drawn (two frames), before the picture is taken
         page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -340,7 +376,11 @@ def code_notebook(cells) -> nbformat.NotebookNode:
     """A notebook of code cells for the CPython kernel."""
     nb = nbformat.v4.new_notebook()
     nb.cells = [nbformat.v4.new_code_cell(c) for c in cells]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
+    nb.metadata["kernelspec"] = {
+        "name": "python3",
+        "display_name": "Python 3 (ipykernel)",
+        "language": "python",
+    }
     return nb
 
 
@@ -350,7 +390,7 @@ def sample_notebook() -> nbformat.NotebookNode:
         "import numpy as np\nimport rotlib\nfrom rotlib import viz",
         "view = viz.make_scene()\n"
         "body = view.add(viz.body_with_triad())\n"
-        "theta, out = viz.angle_slider(\"θ\", 30), viz.readout()\n"
+        'theta, out = viz.angle_slider("θ", 30), viz.readout()\n'
         "def update(deg):\n"
         "    q = rotlib.axis_angle_to_quat([0, 1, 0], np.radians(deg))\n"
         "    body.set_quaternion(q)\n"
@@ -358,21 +398,21 @@ def sample_notebook() -> nbformat.NotebookNode:
         "viz.link([theta], update)\n"
         "viz.layout(view, [theta], out)",
         "view2 = viz.make_scene()\n"
-        "g = view2.add(viz.gimbal(\"ZYX\"))\n"
-        "sl = [viz.angle_slider(n, v) for n, v in zip(\"abc\", (30, 60, 20))]\n"
+        'g = view2.add(viz.gimbal("ZYX"))\n'
+        'sl = [viz.angle_slider(n, v) for n, v in zip("abc", (30, 60, 20))]\n'
         "viz.link(sl, lambda a, b, c: g.set_angles(*np.radians([a, b, c])))\n"
         "viz.layout(view2, sl)",
         "view3 = viz.make_scene()\n"
         "qs = rotlib.axis_angle_to_quat([0, 0, 1], np.linspace(0, 2, 11))\n"
         "trail = view3.add(viz.orientation_trail(qs))\n"
         "cone = view3.add(viz.swing_cone([1, 0, 0], np.radians(40)))\n"
-        "ar = view3.add(viz.arrow([0, 0, 1.2], color=\"#9467bd\"))\n"
+        'ar = view3.add(viz.arrow([0, 0, 1.2], color="#9467bd"))\n'
         "p = viz.play_control(11)\n"
         "p.observe(lambda k: trail.set_current(qs[k]))\n"
         "viz.layout(view3, [p])",
         "view4 = viz.make_scene()\n"
         "ch = view4.add(viz.chain_view(3))\n"
-        "shear = viz.angle_slider(\"bend\", 20, -90, 90)\n"
+        'shear = viz.angle_slider("bend", 20, -90, 90)\n'
         "def bend(deg):\n"
         "    R = rotlib.axis_angle_to_matrix([0, 0, 1], np.radians(deg))\n"
         "    T = np.tile(np.eye(4), (3, 1, 1))\n"

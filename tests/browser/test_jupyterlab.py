@@ -134,7 +134,8 @@ def test_console_check_catches_light_children_created_in_javascript(lab, page):
     nb.wait_views_rendered(timeout=10)
     assert errors.matching(*CONSOLE_ERRORS), (
         "expected the widget-state error from Uninitialized light children; if it is gone, "
-        "the pythreejs/ipywidgets combination changed: review docs/instructors.md, 'pythreejs and its pins'\n" + errors.report()
+        "the pythreejs/ipywidgets combination changed: review docs/instructors.md, 'pythreejs and its pins'\n"
+        + errors.report()
     )
 
 
@@ -169,7 +170,9 @@ def wait_picture_changes(nb, changes, what, timeout=60):
     deadline = time.monotonic() + timeout
     while seen < changes:
         if time.monotonic() > deadline:
-            raise AssertionError(f"waited {timeout} s for {what}: the picture changed {seen} times, not {changes}")
+            raise AssertionError(
+                f"waited {timeout} s for {what}: the picture changed {seen} times, not {changes}"
+            )
         img = nb.view_images()[0]
         if images_differ(last, img):
             last, seen = img, seen + 1
@@ -179,8 +182,11 @@ def _count(page, button):
     page.locator(".jp-OutputArea-output button", has_text=button).first.click()
     label = page.locator(".rl-count").first
     expected = "marked" if button == "mark" else "sent:"
-    page.wait_for_function("([el, want]) => el.innerText.includes(want) && !el.innerText.includes('-')",
-                           arg=[label.element_handle(), expected], timeout=15000)
+    page.wait_for_function(
+        "([el, want]) => el.innerText.includes(want) && !el.innerText.includes('-')",
+        arg=[label.element_handle(), expected],
+        timeout=15000,
+    )
     return label.inner_text()
 
 
@@ -202,7 +208,7 @@ def test_play_runs_in_the_browser_while_the_kernel_sends_no_threejs_message(lab,
     sent = _count(page, "read")
     assert sent == "sent: 0", f"the kernel sent jupyter-threejs messages while Play ran: {sent}"
 
-    buttons.nth(0).click()                           # pause: the slider and readout catch up
+    buttons.nth(0).click()  # pause: the slider and readout catch up
     slider = nb.sliders()[0]
     # The slider may move more than once while the pause lands (the frame on screen when the
     # pause arrived, then the last one drawn): the readout must end up at the slider's own
@@ -211,11 +217,17 @@ def test_play_runs_in_the_browser_while_the_kernel_sends_no_threejs_message(lab,
         "el => { const f = parseFloat(el.getAttribute('aria-valuenow'));"
         " return f !== 0 && [...document.querySelectorAll('.jp-OutputArea-output')]"
         ".some(e => e.innerText.includes(f.toFixed(3))); }",
-        arg=slider.element_handle(), timeout=30000)
+        arg=slider.element_handle(),
+        timeout=30000,
+    )
 
     assert _count(page, "mark") == "marked"
-    buttons.nth(1).click()                           # the control case: Python-driven frames
-    wait_until(lambda: int(_count(page, "read").split(":")[1]), lambda n: n > 5, timeout=60,
-               what="the Python-driven control to send more than 5 jupyter-threejs messages (else the count is broken)")
+    buttons.nth(1).click()  # the control case: Python-driven frames
+    wait_until(
+        lambda: int(_count(page, "read").split(":")[1]),
+        lambda n: n > 5,
+        timeout=60,
+        what="the Python-driven control to send more than 5 jupyter-threejs messages (else the count is broken)",
+    )
     buttons.nth(1).click()
     assert not errors.page_errors, errors.report()

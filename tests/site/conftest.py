@@ -43,8 +43,9 @@ def server(site, tmp_path_factory):
 def new_context(browser, server):
     """A fresh profile: empty browser storage, service workers allowed (the kernel's
     /api/drive requests go through JupyterLite's service worker)."""
-    ctx = browser.new_context(viewport={"width": 1400, "height": 900}, service_workers="allow",
-                              accept_downloads=True)
+    ctx = browser.new_context(
+        viewport={"width": 1400, "height": 900}, service_workers="allow", accept_downloads=True
+    )
     ctx.set_default_timeout(60000)
     return ctx, NetLog(ctx, server.base.rstrip("/"))
 

@@ -47,7 +47,9 @@ def build_site(out, *extra):
     cmd = [sys.executable, str(BUILD_PY), "--output-dir", str(out), *extra]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
     if proc.returncode != 0:
-        raise RuntimeError(f"site build failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+        raise RuntimeError(
+            f"site build failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}"
+        )
     return json.loads((Path(out) / "site-build.json").read_text())
 
 
@@ -75,10 +77,20 @@ def derive_site(root, dest, contents):
     republishes a changed notebook (``site/build.py --contents-only``). ``dest`` links to root's
     files except those the step rewrites, so a derived build costs seconds and little disk."""
     linked_copy(root, dest, REPUBLISHED)
-    cmd = [sys.executable, str(BUILD_PY), "--contents-only", "--output-dir", str(dest), "--contents", str(contents)]
+    cmd = [
+        sys.executable,
+        str(BUILD_PY),
+        "--contents-only",
+        "--output-dir",
+        str(dest),
+        "--contents",
+        str(contents),
+    ]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     if proc.returncode != 0:
-        raise RuntimeError(f"--contents-only failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+        raise RuntimeError(
+            f"--contents-only failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}"
+        )
     return json.loads((dest / "site-build.json").read_text())
 
 
@@ -91,7 +103,8 @@ class SiteServer:
         self.log = open(log_path, "w")
         self.proc = subprocess.Popen(
             [sys.executable, str(SERVE_PY), "--dir", str(root), "--port", str(self.port)],
-            stdout=self.log, stderr=subprocess.STDOUT,
+            stdout=self.log,
+            stderr=subprocess.STDOUT,
         )
         try:
             wait_for_http(self.base + "index.html", timeout=30, proc=self.proc)
@@ -127,8 +140,8 @@ class NetLog:
 
     def __init__(self, context, origin):
         self.origin = origin
-        self.responses = []      # (status, url, bytes or None)
-        self.failed = []         # (url, failure)
+        self.responses = []  # (status, url, bytes or None)
+        self.failed = []  # (url, failure)
         context.on("response", self._on_response)
         context.on("requestfailed", lambda r: self.failed.append((r.url, r.failure)))
 
@@ -173,8 +186,9 @@ class DriveLog:
 def upload(page, name, text):
     """Upload a file into the file browser's current folder, as a student does (the upload
     button), and bring the launcher back to the front (JupyterLab opens the uploaded file)."""
-    button = page.locator('.jp-FileBrowser [data-command="filebrowser:upload"], '
-                          '.jp-FileBrowser [title^="Upload"]').first
+    button = page.locator(
+        '.jp-FileBrowser [data-command="filebrowser:upload"], .jp-FileBrowser [title^="Upload"]'
+    ).first
     with page.expect_file_chooser() as chooser:
         button.click()
     chooser.value.set_files(files=[{"name": name, "mimeType": "text/plain", "buffer": text.encode()}])
@@ -186,7 +200,7 @@ def upload(page, name, text):
 
 # jupyter-threejs driven from the kernel without the pythreejs package (which needs numpy):
 # raw widget models of its JavaScript classes, a box geometry shown by its PreviewView.
-THREE_WITHOUT_NUMPY = '''\
+THREE_WITHOUT_NUMPY = """\
 import ipywidgets as W, traitlets as T
 class _Three(W.Widget):
     _model_module = T.Unicode("jupyter-threejs").tag(sync=True)
@@ -214,7 +228,7 @@ class Preview(W.DOMWidget):
     _wire = T.Bool(False).tag(sync=True)
 box = Box(width=0.6, height=0.6, depth=0.6)
 preview = Preview(child=box, shadowMap=ShadowMap())
-preview'''
+preview"""
 
 
 NOTEBOOK = ".jp-NotebookPanel:not(.lm-mod-hidden)"
@@ -255,7 +269,8 @@ def notebook_text(page):
                       if (!cells) return null;
                       return Array.from({{length: cells.length}},
                                         (_, i) => cells.get(i).sharedModel.getSource()).join('\\n'); }}""",
-        NOTEBOOK)
+        NOTEBOOK,
+    )
     if text is None:
         raise AssertionError("no notebook is open in front")
     return text
@@ -291,11 +306,14 @@ class Lite:
         Save Error) fails at once with its text and the course's notices, not by a timeout."""
         self.page.wait_for_function(
             "() => !document.querySelector('.lm-TabBar-tab.jp-mod-dirty') || document.querySelector('.jp-Dialog')",
-            timeout=timeout * 1000)
+            timeout=timeout * 1000,
+        )
         dialog = self.page.locator(".jp-Dialog")
         if dialog.count():
             notices = self.page.locator("[data-course-notice]").all_inner_texts()
-            raise AssertionError(f"a dialog instead of a save: {dialog.first.inner_text()!r}; notices: {notices}")
+            raise AssertionError(
+                f"a dialog instead of a save: {dialog.first.inner_text()!r}; notices: {notices}"
+            )
 
     def wait_notebook_shown(self, timeout=120):
         """Wait until the open notebook's file is loaded and every cell of it is in the page.
@@ -307,7 +325,9 @@ class Lite:
             f"""(sel) => {{ {FRONT_PANEL}
                           const n = w && w.context && w.context.isReady && w.content.model.cells.length;
                           return !!n && node.querySelectorAll('.jp-Notebook .jp-Cell').length === n; }}""",
-            arg=NOTEBOOK, timeout=timeout * 1000)
+            arg=NOTEBOOK,
+            timeout=timeout * 1000,
+        )
 
     def open_notebook(self, path, kernel=False, same_page=False, timeout=120):
         """Open ``path`` in JupyterLab in a new page life and wait until all its cells are shown.
@@ -355,7 +375,8 @@ class Lite:
         self.page.wait_for_function(
             """(sel) => { const el = document.querySelector(sel + ' .jp-Notebook-ExecutionIndicator');
                           return el && el.getAttribute('data-status') === 'idle'; }""",
-            arg=NOTEBOOK, timeout=timeout * 1000,
+            arg=NOTEBOOK,
+            timeout=timeout * 1000,
         )
         return time.monotonic() - t0
 
@@ -381,12 +402,15 @@ class Lite:
                 break
             time.sleep(0.1)
         else:
-            raise AssertionError(f"cell did not finish within {timeout} s: {code!r} (prompt {text!r})\n"
-                                 + "\n".join(self.console[-30:]))
+            raise AssertionError(
+                f"cell did not finish within {timeout} s: {code!r} (prompt {text!r})\n"
+                + "\n".join(self.console[-30:])
+            )
         # the new empty cell that Shift+Enter appended
         self.page.wait_for_function(
             "([sel, n]) => document.querySelectorAll(sel + ' .jp-Notebook .jp-Cell').length > n",
-            arg=[NOTEBOOK, n], timeout=10000,
+            arg=[NOTEBOOK, n],
+            timeout=10000,
         )
         return cell
 

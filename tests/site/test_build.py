@@ -14,15 +14,23 @@ import pytest
 
 from lite_support import NOTEBOOKS, REPO
 
-sys.path.append(str(REPO / "site"))   # appended: site/build.py must not shadow PyPA's `build`
+sys.path.append(str(REPO / "site"))  # appended: site/build.py must not shadow PyPA's `build`
 import coursesite.pyodide  # noqa: E402
 import coursesite.startup  # noqa: E402
 
 KERNEL_PLUGIN = "@jupyterlite/pyodide-kernel-extension:kernel"
 CDN = "https://cdn.jsdelivr.net/pyodide/v{}/full/"
 NEEDS_NUMPY = {"rotlib", "pythreejs", "ipydatawidgets"}
-LECTURE_PACKAGES = {"rotlib", "ipywidgets", "pythreejs", "ipydatawidgets", "traittypes", "comm",
-                    "jupyterlab-widgets", "widgetsnbextension"}
+LECTURE_PACKAGES = {
+    "rotlib",
+    "ipywidgets",
+    "pythreejs",
+    "ipydatawidgets",
+    "traittypes",
+    "comm",
+    "jupyterlab-widgets",
+    "widgetsnbextension",
+}
 
 
 def sha256(path):
@@ -64,7 +72,10 @@ def test_piplite_index_holds_rotlib_and_the_widget_wheels_at_pinned_versions(sit
     index = json.loads((site.root / "pypi" / "all.json").read_text())
     assert LECTURE_PACKAGES <= set(index), sorted(index)
     for name in LECTURE_PACKAGES - {"rotlib"}:
-        assert importlib.metadata.version(name) in index[name]["releases"], (name, index[name]["releases"].keys())
+        assert importlib.metadata.version(name) in index[name]["releases"], (
+            name,
+            index[name]["releases"].keys(),
+        )
     for name, entry in index.items():
         for version, releases in entry["releases"].items():
             for release in releases:
@@ -115,7 +126,12 @@ def test_lock_preinstalls_the_lecture_packages_when_pyodide_starts(site):
             assert wheel.is_file(), f"{name}: {wheel} missing"
             assert sha256(wheel) == entry["sha256"], f"{name}: lock sha256 does not match {wheel.name}"
     assert lock["packages"]["rotlib"]["depends"] == ["numpy"]
-    assert set(lock["packages"]["pythreejs"]["depends"]) == {"ipywidgets", "ipydatawidgets", "numpy", "traitlets"}
+    assert set(lock["packages"]["pythreejs"]["depends"]) == {
+        "ipywidgets",
+        "ipydatawidgets",
+        "numpy",
+        "traitlets",
+    }
     if site.full:
         assert LECTURE_PACKAGES <= packages
         assert site.summary["not_preloaded"] == {}
@@ -135,8 +151,13 @@ def test_kernel_start_step_is_pyodides_stdlib_plus_our_sitecustomize(site):
     assert options["stdLibURL"] == "./static/pyodide-stdlib/python_stdlib.zip"
     assert options["env"] == {"PYTHONSAFEPATH": "1"}
     ours = site.root / "static" / "pyodide-stdlib" / "python_stdlib.zip"
-    original = zipfile.ZipFile(io.BytesIO(coursesite.pyodide.pyodide_stdlib_zip(
-        site.root / "static" / "pyodide", pyodide_version(), REPO / "site" / ".cache")))
+    original = zipfile.ZipFile(
+        io.BytesIO(
+            coursesite.pyodide.pyodide_stdlib_zip(
+                site.root / "static" / "pyodide", pyodide_version(), REPO / "site" / ".cache"
+            )
+        )
+    )
     with zipfile.ZipFile(ours) as z:
         added = set(z.namelist()) - set(original.namelist())
         # the bytecode step's .pyc sit beside their sources (test_the_kernels_start_up_modules_...)
@@ -169,8 +190,12 @@ def test_the_kernels_start_up_modules_ship_as_unchecked_bytecode_beside_their_so
             assert flags == 0b01, f"{name}: not an unchecked hash-based .pyc (flags {flags})"
     path, lock = lock_of(site.root)
     tag = "cpython-" + pyodide_python().replace(".", "")
-    for key, module in (("ipython", "IPython/__init__"), ("traitlets", "traitlets/__init__"),
-                        ("pyodide-kernel", "pyodide_kernel/__init__"), ("comm", "comm/__init__")):
+    for key, module in (
+        ("ipython", "IPython/__init__"),
+        ("traitlets", "traitlets/__init__"),
+        ("pyodide-kernel", "pyodide_kernel/__init__"),
+        ("comm", "comm/__init__"),
+    ):
         wheel = (path.parent / lock["packages"][key]["file_name"]).resolve()
         folder, _, stem = module.rpartition("/")
         with zipfile.ZipFile(wheel) as z:
@@ -202,8 +227,12 @@ def test_a_self_hosted_pyodide_is_served_from_the_site(site):
 
 def test_widget_and_threejs_extensions_are_in_the_build(site):
     exts = {e["name"]: e for e in lite_config(site.root)["federated_extensions"]}
-    for name in ("@jupyter-widgets/jupyterlab-manager", "jupyter-threejs", "jupyterlab-datawidgets",
-                 "@jupyterlite/pyodide-kernel-extension"):
+    for name in (
+        "@jupyter-widgets/jupyterlab-manager",
+        "jupyter-threejs",
+        "jupyterlab-datawidgets",
+        "@jupyterlite/pyodide-kernel-extension",
+    ):
         assert name in exts, sorted(exts)
         load = exts[name]["load"]
         assert "\\" not in load, f"{name}: {load}"
@@ -232,13 +261,16 @@ def test_root_page_opens_the_index_notebook_in_jupyterlab(site):
 
 # --- no npm needed to fetch Pyodide --------------------------
 
+
 def _registry_from_npm():
     import shutil
     import subprocess
 
     npm = shutil.which("npm")
     assert npm, "this test needs npm once, to learn the registry URL it then fetches from without npm"
-    return subprocess.run([npm, "config", "get", "registry"], capture_output=True, text=True, check=True).stdout.strip()
+    return subprocess.run(
+        [npm, "config", "get", "registry"], capture_output=True, text=True, check=True
+    ).stdout.strip()
 
 
 def test_pyodide_npm_package_is_fetched_without_npm_and_checked_against_its_integrity(tmp_path, monkeypatch):
@@ -261,7 +293,7 @@ def test_a_tampered_pyodide_tarball_is_refetched_and_a_wrong_pin_is_refused(tmp_
     version = pyodide_version()
     (tmp_path / "npm").mkdir()
     (tmp_path / "npm" / f"pyodide-{version}.tgz").write_bytes(b"not the package")
-    tgz = build.npm_pyodide_tarball(version, tmp_path)      # the bad cache entry is replaced
+    tgz = build.npm_pyodide_tarball(version, tmp_path)  # the bad cache entry is replaced
     assert build.integrity_ok(tgz, version)
     tgz.unlink()
     monkeypatch.setitem(build.NPM_INTEGRITY, version, "sha512-" + "A" * 86 + "==")

@@ -32,12 +32,12 @@ from browser_support import free_port
 from lite_support import NOTEBOOKS, REPO, STORED_RECORD, Lite, add_cell, derive_site, notebook_text, stored
 from conftest import new_context
 
-sys.path.append(str(REPO / "site"))     # appended: site/build.py must not shadow PyPA's `build`
+sys.path.append(str(REPO / "site"))  # appended: site/build.py must not shadow PyPA's `build`
 import serve  # noqa: E402  (site/serve.py: its MIME types)
 
 NB = "05-axis-angle.ipynb"
 OTHER = "03-rotation-matrices.ipynb"
-SAME = "00-index.ipynb"                        # unchanged between the versions
+SAME = "00-index.ipynb"  # unchanged between the versions
 FIX_2 = "Correction (version 2): the axis must be a unit vector."
 NEW_2 = "A cell new in version 2."
 NEW_3 = "A cell new in version 3."
@@ -45,6 +45,7 @@ FIX_OTHER = "Correction (version 2) to the rotation matrices."
 
 
 # --------------------------------------------------------------------------- the three versions
+
 
 def change_notebook(path, edit):
     nb = json.loads(path.read_text(encoding="utf-8"))
@@ -69,6 +70,7 @@ def version_2(folder):
     def nb(cells):
         append_to_cell(first_markdown(cells), FIX_2)
         cells.insert(2, markdown(NEW_2))
+
     change_notebook(folder / NB, nb)
     change_notebook(folder / OTHER, lambda cells: append_to_cell(first_markdown(cells), FIX_OTHER))
 
@@ -99,7 +101,7 @@ class Publisher:
         handler = functools.partial(serve.SiteHandler, directory=str(self.live))
         self.httpd = QuietServer(("127.0.0.1", port), handler)
         self.httpd.quiet = True
-        self.httpd.max_age = 600                      # GitHub Pages' caching
+        self.httpd.max_age = 600  # GitHub Pages' caching
         self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
         self.thread.start()
         self.base = f"http://127.0.0.1:{port}/"
@@ -147,13 +149,18 @@ def student(browser, published):
 
 # --------------------------------------------------------------------------- the student's actions
 
+
 def open_notebook(lite, path, same_page=False):
     """A new page life (or the same, ``same_page``) with ``path`` in front, without a kernel, once
     the update check has run for it."""
     lite.open_notebook(path, same_page=same_page)
-    lite.page.wait_for_function("() => window.courseSite && window.courseSite.updates && window.courseSite.storage")
-    lite.page.evaluate("() => Promise.all([window.courseSite.updates.ready, window.courseSite.storage.ready])"
-                       ".then(() => window.courseSite.updates.check())")
+    lite.page.wait_for_function(
+        "() => window.courseSite && window.courseSite.updates && window.courseSite.storage"
+    )
+    lite.page.evaluate(
+        "() => Promise.all([window.courseSite.updates.ready, window.courseSite.storage.ready])"
+        ".then(() => window.courseSite.updates.check())"
+    )
 
 
 def save(page):
@@ -190,7 +197,7 @@ def saved_on_v1_then_v2(lite, published):
         save(page)
     open_notebook(lite, SAME, same_page=True)
     save(page)
-    wait_stored(page, SAME)                 # saved unchanged: no dirty mark to see go
+    wait_stored(page, SAME)  # saved unchanged: no dirty mark to see go
     assert stored(page, NB)["course_version"]["sha256"] == version_of(published, 1, NB)["sha256"]
     published.publish(2)
     open_notebook(lite, NB)
@@ -203,6 +210,7 @@ def version_of(published, version, path):
 
 
 # --------------------------------------------------------------------------- what the build records
+
 
 def test_build_records_each_notebooks_version_in_the_index_and_the_manifest(published):
     v1, v2 = (json.loads((published.builds[v] / "static/course/versions.json").read_text()) for v in (1, 2))
@@ -238,12 +246,13 @@ def test_the_pages_cell_fingerprints_match_the_builds(student):
 
 # --------------------------------------------------------------------------- a notebook never saved
 
+
 def test_a_notebook_never_saved_shows_the_newest_version_after_a_reload(student, published):
     page = student.page
     open_notebook(student, NB)
     assert FIX_2 not in notebook_text(page)
     published.publish(2)
-    open_notebook(student, NB)                                # a new page life: as a reload
+    open_notebook(student, NB)  # a new page life: as a reload
     page.wait_for_function("(t) => document.body.innerText.includes(t)", arg=FIX_2, timeout=30000)
     assert NEW_2 in notebook_text(page)
     assert stored(page, NB) is None
@@ -252,6 +261,7 @@ def test_a_notebook_never_saved_shows_the_newest_version_after_a_reload(student,
 
 
 # --------------------------------------------------------------------------- a build published while open
+
 
 def test_a_build_published_while_the_page_is_open_asks_to_save_and_reload(student, published):
     """The contents index is read once per page life, so a build published while a student works
@@ -266,7 +276,7 @@ def test_a_build_published_while_the_page_is_open_asks_to_save_and_reload(studen
     reload_notice.wait_for(timeout=30000)
     assert "A new version of the course was published" in reload_notice.inner_text()
     assert "# working when the course changed 31" in json.dumps(stored(page, NB)["content"])
-    assert notice(page, f"course-update:{NB}").count() == 0   # the old index cannot tell yet
+    assert notice(page, f"course-update:{NB}").count() == 0  # the old index cannot tell yet
     with page.expect_navigation(timeout=60000):
         reload_notice.get_by_role("button", name="Reload now").click()
     student.wait_notebook_shown()
@@ -276,6 +286,7 @@ def test_a_build_published_while_the_page_is_open_asks_to_save_and_reload(studen
 
 
 # --------------------------------------------------------------------------- saved copies
+
 
 def test_outdated_saved_copies_are_announced_and_marked_and_not_replaced(student, published):
     page = student.page
@@ -295,7 +306,7 @@ def test_outdated_saved_copies_are_announced_and_marked_and_not_replaced(student
 def test_choice_open_the_new_version_keeps_mine_under_another_name(student, published):
     page = student.page
     saved_on_v1_then_v2(student, published)
-    add_cell(page, "# not saved yet 99")                      # an unsaved edit: must not be lost
+    add_cell(page, "# not saved yet 99")  # an unsaved edit: must not be lost
     notice(page, f"course-update:{NB}").get_by_role("button", name="Open the new version").click()
     switched = page.locator(f'[data-course-notice="course-update:{NB}"][data-course-state="switched"]')
     switched.wait_for(timeout=30000)
@@ -304,12 +315,12 @@ def test_choice_open_the_new_version_keeps_mine_under_another_name(student, publ
     assert copy == f"05-axis-angle (my copy, {day}).ipynb"
     page.wait_for_function("(t) => document.body.innerText.includes(t)", arg=FIX_2, timeout=30000)
     assert "# my answer 4242" not in notebook_text(page)
-    assert stored(page, NB) is None                           # the published file shows again
+    assert stored(page, NB) is None  # the published file shows again
     assert copy in student.listed_files()
     mine = json.dumps(stored(page, copy)["content"])
     assert "# my answer 4242" in mine and "# not saved yet 99" in mine and FIX_2 not in mine
     # after a reload: no question about 05 any more, the copy is not a course notebook
-    open_notebook(student, NB)                                # a new page life: as a reload
+    open_notebook(student, NB)  # a new page life: as a reload
     assert notice(page, f"course-update:{NB}").count() == 0
     assert marked(page) == [OTHER]
 
@@ -320,13 +331,13 @@ def test_choice_keep_mine_is_remembered_until_a_newer_version(student, published
     notice(page, f"course-update:{NB}").get_by_role("button", name="Keep mine").click()
     assert notice(page, f"course-update:{NB}").count() == 0
     assert "# my answer 4242" in notebook_text(page)
-    open_notebook(student, NB)                                # a new page life: as a reload
+    open_notebook(student, NB)  # a new page life: as a reload
     assert notice(page, f"course-update:{NB}").count() == 0
-    assert marked(page) == [OTHER]                    # a choice per notebook
+    assert marked(page) == [OTHER]  # a choice per notebook
     assert "# my answer 4242" in json.dumps(stored(page, NB)["content"])
     # a still newer version asks again
     published.publish(3)
-    open_notebook(student, NB)                                # a new page life: as a reload
+    open_notebook(student, NB)  # a new page life: as a reload
     notice(page, f"course-update:{NB}").wait_for(timeout=30000)
     assert NB in marked(page)
 
@@ -345,11 +356,14 @@ def test_choice_see_what_changed_shows_the_cells_without_changing_anything(stude
     assert len(rows["new"]) == 1 and NEW_2 in rows["new"][0]
     assert len(rows["yours"]) == 1 and "# my answer 4242" in rows["yours"][0]
     assert rows["removed"] == [] and rows["edited"] == []
-    assert "1 cell changed by the course, 1 new cell, 1 cell of yours." in panel.locator(".course-diff-summary").inner_text()
+    assert (
+        "1 cell changed by the course, 1 new cell, 1 cell of yours."
+        in panel.locator(".course-diff-summary").inner_text()
+    )
     panel.get_by_role("button", name="Close").click()
     assert panel.count() == 0
     assert stored(page, NB) == before
-    assert notice(page, f"course-update:{NB}").count() == 1   # the choice is still to make
+    assert notice(page, f"course-update:{NB}").count() == 1  # the choice is still to make
 
 
 def test_a_copy_saved_before_versions_were_recorded(student, published):
@@ -363,16 +377,21 @@ def test_a_copy_saved_before_versions_were_recorded(student, published):
     open_notebook(student, SAME, same_page=True)
     save(page)
     wait_stored(page, SAME)
-    page.evaluate("""async (paths) => {
+    page.evaluate(
+        """async (paths) => {
         const s = await window.jupyterapp.serviceManager.contents.defaultDrive.storage;
         for (const p of paths) { const r = await s.getItem(p); delete r.course_version; await s.setItem(p, r); } }""",
-                  [NB, SAME])
-    open_notebook(student, NB)                                # a new page life: as a reload
+        [NB, SAME],
+    )
+    open_notebook(student, NB)  # a new page life: as a reload
     text = notice(page, f"course-update:{NB}").inner_text()
     assert "saved before the course recorded versions" in text
     assert marked(page) == [NB]
     notice(page, f"course-update:{NB}").get_by_role("button", name="See what changed").click()
     page.locator("#course-diff").wait_for(timeout=10000)
-    assert "saved before the course recorded versions" in page.locator("#course-diff .course-diff-summary").inner_text()
+    assert (
+        "saved before the course recorded versions"
+        in page.locator("#course-diff .course-diff-summary").inner_text()
+    )
     kinds = page.locator("#course-diff .course-diff-row").evaluate_all("rs => rs.map(r => r.dataset.kind)")
     assert sorted(set(kinds) - {"same"}) == ["mine"]

@@ -11,8 +11,19 @@ import time
 import pytest
 
 from browser_support import canvas_is_nonblank, wait_until
-from lite_support import (NO_NUMPY_REASON, NOTEBOOK, NOTEBOOKS, STORED_RECORD, THREE_WITHOUT_NUMPY, DriveLog, Lite, add_cell,
-                          notebook_text, stored, upload)
+from lite_support import (
+    NO_NUMPY_REASON,
+    NOTEBOOK,
+    NOTEBOOKS,
+    STORED_RECORD,
+    THREE_WITHOUT_NUMPY,
+    DriveLog,
+    Lite,
+    add_cell,
+    notebook_text,
+    stored,
+    upload,
+)
 from conftest import new_context
 
 WIDGET_EXTENSIONS = ("@jupyter-widgets/jupyterlab-manager", "jupyter-threejs", "jupyterlab-datawidgets")
@@ -36,6 +47,7 @@ def navigation_noise(errors):
 
 # --------------------------------------------------------------------------- the application
 
+
 def test_app_loads_with_the_index_notebook_and_no_failed_request(fresh, server, site):
     lite, net = fresh
     lite.page.goto(server.base)
@@ -46,7 +58,7 @@ def test_app_loads_with_the_index_notebook_and_no_failed_request(fresh, server, 
         tab.wait_for()
         assert tab.inner_text().strip() == nb
         lite.wait_notebook_shown()
-    lite.page.wait_for_load_state("networkidle")   # late requests (settings, translations, icons) landed
+    lite.page.wait_for_load_state("networkidle")  # late requests (settings, translations, icons) landed
     # The root page replaces itself with the lab (window.location.replace): when that navigation
     # starts before the root document's request has settled, Chromium reports the root request as
     # aborted. That is the redirect working, not a failed resource; anything else still counts.
@@ -87,6 +99,7 @@ def test_widget_and_threejs_extensions_are_registered(fresh):
 
 # --------------------------------------------------------------------------- the kernel
 
+
 @pytest.fixture(scope="module")
 def kernel(browser, server):
     """A new notebook whose Pyodide kernel has executed its first cell; a student's module
@@ -105,7 +118,7 @@ def kernel(browser, server):
     lite.drive_at_start = drive.since(lite.drive_mark)
     first = lite.run_cell("import sys; print(sys.platform, 6 * 7)", timeout=KERNEL_BOOT_TIMEOUT)
     lite.boot_seconds = time.monotonic() - t0
-    lite.drive_first_cell = drive.since(lite.drive_mark)[len(lite.drive_at_start):]
+    lite.drive_first_cell = drive.since(lite.drive_mark)[len(lite.drive_at_start) :]
     lite.first_cell = first
     lite.net = net
     yield lite
@@ -115,8 +128,8 @@ def kernel(browser, server):
 def test_kernel_reaches_idle_and_executes_a_cell(kernel):
     assert kernel.output_text(kernel.first_cell) == "emscripten 42"
     kernel.page.wait_for_function(
-        "() => /\\|\\s*Idle/.test(document.querySelector('#jp-main-statusbar').innerText)",
-        timeout=30000)
+        "() => /\\|\\s*Idle/.test(document.querySelector('#jp-main-statusbar').innerText)", timeout=30000
+    )
     cell = kernel.run_cell("sum(range(10))")
     assert kernel.output_text(cell) == "45"
 
@@ -124,8 +137,11 @@ def test_kernel_reaches_idle_and_executes_a_cell(kernel):
 def test_lecture_packages_are_preinstalled_without_pip(kernel):
     cell = kernel.run_cell(
         "import importlib.metadata as md\n"
-        "print(*(md.version(p) for p in ('ipywidgets', 'comm', 'traittypes', 'jupyterlab_widgets')))")
-    expected = " ".join(importlib.metadata.version(p) for p in ("ipywidgets", "comm", "traittypes", "jupyterlab_widgets"))
+        "print(*(md.version(p) for p in ('ipywidgets', 'comm', 'traittypes', 'jupyterlab_widgets')))"
+    )
+    expected = " ".join(
+        importlib.metadata.version(p) for p in ("ipywidgets", "comm", "traittypes", "jupyterlab_widgets")
+    )
     assert kernel.output_text(cell) == expected
     # nothing came from PyPI or a CDN: this machine cannot reach them, and the site needs neither
     foreign = [u for s, u in kernel.net.responses if not kernel.net.own(u) and not u.startswith("data:")]
@@ -153,10 +169,11 @@ def test_slider_round_trips_a_value_between_browser_and_python(kernel):
     assert kernel.output_text(out) == "43"
     # Python -> browser
     kernel.run_cell("slider.value = 17")
-    page.wait_for_function("(el) => el.innerText.trim() === '17'", arg=readout.element_handle(), timeout=10000)
+    page.wait_for_function(
+        "(el) => el.innerText.trim() === '17'", arg=readout.element_handle(), timeout=10000
+    )
     # an observer in Python sees front-end changes
-    out = kernel.run_cell(
-        "seen = []\nslider.observe(lambda ch: seen.append(ch['new']), names='value')")
+    out = kernel.run_cell("seen = []\nslider.observe(lambda ch: seen.append(ch['new']), names='value')")
     readout.click()
     page.keyboard.press("Control+a")
     page.keyboard.type("64")
@@ -176,8 +193,11 @@ def test_threejs_front_end_renders_and_follows_the_kernel(kernel):
     wait_until(lambda: canvas_is_nonblank(canvas), timeout=30, what="the jupyter-threejs canvas to draw")
     width = canvas.bounding_box()["width"]
     kernel.run_cell("preview._width = 360")
-    kernel.page.wait_for_function("([el, w]) => el.getBoundingClientRect().width > w + 60",
-                                  arg=[canvas.element_handle(), width], timeout=15000)
+    kernel.page.wait_for_function(
+        "([el, w]) => el.getBoundingClientRect().width > w + 60",
+        arg=[canvas.element_handle(), width],
+        timeout=15000,
+    )
     # the preview renders on demand: a drag (its orbit controls) redraws it at the new size
     box = canvas.bounding_box()
     page = kernel.page
@@ -186,21 +206,25 @@ def test_threejs_front_end_renders_and_follows_the_kernel(kernel):
     page.mouse.move(box["x"] + box["width"] / 2 + 40, box["y"] + box["height"] / 2 + 10, steps=5)
     page.mouse.up()
     wait_until(lambda: canvas_is_nonblank(canvas), timeout=30, what="the resized canvas to draw after a drag")
-    assert not kernel.matching_console("Could not create a view", "can not be instantiated",
-                                       "Error displaying widget", "is not registered")
+    assert not kernel.matching_console(
+        "Could not create a view", "can not be instantiated", "Error displaying widget", "is not registered"
+    )
 
 
 def test_rotlib_and_pythreejs_import_and_render(kernel, site):
     if not site.full:
         pytest.skip(NO_NUMPY_REASON)
-    cell = kernel.run_cell("import rotlib, numpy as np\nprint(np.round(rotlib.rot_z(np.pi / 2) @ [1, 0, 0], 6))")
+    cell = kernel.run_cell(
+        "import rotlib, numpy as np\nprint(np.round(rotlib.rot_z(np.pi / 2) @ [1, 0, 0], 6))"
+    )
     assert kernel.output_text(cell) == "[0. 1. 0.]"
     cell = kernel.run_cell(
         "import pythreejs as p3\n"
         "cam = p3.PerspectiveCamera(position=[2, 2, 2], aspect=1.5)\n"
         "mesh = p3.Mesh(p3.BoxGeometry(1, 1, 1), p3.MeshBasicMaterial(color='orange'))\n"
         "scene = p3.Scene(children=[mesh, cam])\n"
-        "p3.Renderer(camera=cam, scene=scene, controls=[p3.OrbitControls(controlling=cam)], width=240, height=160)")
+        "p3.Renderer(camera=cam, scene=scene, controls=[p3.OrbitControls(controlling=cam)], width=240, height=160)"
+    )
     canvas = cell.locator(".jp-OutputArea-output canvas")
     canvas.wait_for(timeout=60000)
     wait_until(lambda: canvas_is_nonblank(canvas), timeout=30, what="the pythreejs canvas to draw")
@@ -217,16 +241,21 @@ def test_kernel_start_makes_no_drive_request_and_a_students_module_still_imports
     # the first cell: IPython's first run imports a few modules, and with '' first on sys.path
     # Python lists the folder once (then caches it), as it does for any first import there
     listings = [r for r in kernel.drive_first_cell if r[0] == "readdir"]
-    assert len(listings) <= 1, f"the first cell listed the folder {len(listings)} times: {kernel.drive_first_cell}"
-    cell = kernel.run_cell("import sys, my_answers\nprint(my_answers.ANSWER, my_answers.__file__, sys.path[0] == '')")
+    assert len(listings) <= 1, (
+        f"the first cell listed the folder {len(listings)} times: {kernel.drive_first_cell}"
+    )
+    cell = kernel.run_cell(
+        "import sys, my_answers\nprint(my_answers.ANSWER, my_answers.__file__, sys.path[0] == '')"
+    )
     assert kernel.output_text(cell) == "42 /drive/my_answers.py True"
     assert ("get", "/my_answers.py") in kernel.drive.since(kernel.drive_mark)
     # a module the student writes from Python, after the start, imports too
-    cell = kernel.run_cell("from pathlib import Path\nimport importlib\n"
-                           "Path('later.py').write_text('X = 5')\nimportlib.invalidate_caches()\n"
-                           "import later\nprint(later.X)")
+    cell = kernel.run_cell(
+        "from pathlib import Path\nimport importlib\n"
+        "Path('later.py').write_text('X = 5')\nimportlib.invalidate_caches()\n"
+        "import later\nprint(later.X)"
+    )
     assert kernel.output_text(cell) == "5"
-
 
 
 def test_the_kernel_imports_its_start_up_modules_from_bytecode_and_tracebacks_keep_their_source(kernel):
@@ -234,16 +263,17 @@ def test_the_kernel_imports_its_start_up_modules_from_bytecode_and_tracebacks_ke
     the standard library's modules load from them (zipimport names the .pyc as ``__file__``),
     IPython is one that does not import its terminal (prompt_toolkit), and a traceback through
     compiled code still shows each line of source."""
-    cell = kernel.run_cell("import sys, json, IPython\n"
-                           "print(json.decoder.__file__, IPython.__version__, 'prompt_toolkit' in sys.modules)")
+    cell = kernel.run_cell(
+        "import sys, json, IPython\n"
+        "print(json.decoder.__file__, IPython.__version__, 'prompt_toolkit' in sys.modules)"
+    )
     decoder, version, terminal = kernel.output_text(cell).split()
     assert re.fullmatch(r"/lib/python3\d+\.zip/json/decoder\.pyc", decoder), decoder
     assert version == importlib.metadata.version("ipython") and terminal == "False"
     cell = kernel.run_cell("json.loads('{')")
     text = kernel.output_text(cell)
     assert "JSONDecodeError" in text, text
-    assert "obj, end = self.raw_decode(s, idx=_w(s, 0).end())" in text, text   # json/decoder.py's line
-
+    assert "obj, end = self.raw_decode(s, idx=_w(s, 0).end())" in text, text  # json/decoder.py's line
 
 
 def test_magics_display_and_an_offline_pip_say_plainly_what_they_do(kernel):
@@ -264,6 +294,7 @@ def test_magics_display_and_an_offline_pip_say_plainly_what_they_do(kernel):
 
 # --------------------------------------------------------------------------- students' work
 
+
 def test_students_edit_survives_reload_download_and_reset(fresh):
     lite, _ = fresh
     page = lite.page
@@ -276,7 +307,7 @@ def test_students_edit_survives_reload_download_and_reset(fresh):
     page.keyboard.press("Control+s")
     lite.wait_saved()
 
-    lite.open_notebook(nb)                                  # a new page life
+    lite.open_notebook(nb)  # a new page life
     assert marker in notebook_text(page)
 
     # download: File > Download gives the student's version
@@ -295,7 +326,9 @@ def test_students_edit_survives_reload_download_and_reset(fresh):
     # the deleted notebook's tab closes once the browser copy is gone
     page.wait_for_function(
         "(n) => ![...document.querySelectorAll('.lm-DockPanel-tabBar .lm-TabBar-tabLabel')].some(e => e.innerText === n)",
-        arg=nb, timeout=30000)
+        arg=nb,
+        timeout=30000,
+    )
     page.wait_for_function(f"async (p) => !(await ({STORED_RECORD})(p))", arg=nb, timeout=30000)
     lite.open_notebook(nb)
     assert notebook_text(page) == original_text
@@ -334,11 +367,12 @@ def test_opening_a_notebook_does_not_mark_it_changed(fresh):
         return w && { dirty: w.model.dirty, spec: (w.model.getMetadata('kernelspec') || {}).name,
                       answered: !!(w.model.getMetadata('language_info') || {}).mimetype }; }"""
     # the kernel has answered: both writes have happened
-    page.wait_for_function(f"() => {{ const s = ({state})(); return s && s.answered; }}",
-                           timeout=KERNEL_BOOT_TIMEOUT * 1000)
-    lite.wait_kernel_idle()                     # and the kernel's start is over
+    page.wait_for_function(
+        f"() => {{ const s = ({state})(); return s && s.answered; }}", timeout=KERNEL_BOOT_TIMEOUT * 1000
+    )
+    lite.wait_kernel_idle()  # and the kernel's start is over
     now = page.evaluate(state)
-    assert now["spec"] == "python", now          # the site's kernel was written into the notebook
+    assert now["spec"] == "python", now  # the site's kernel was written into the notebook
     assert now["dirty"] is False, f"opening marked the notebook changed: {now}"
     assert page.locator(".lm-TabBar-tab.jp-mod-dirty").count() == 0
     add_cell(page, "# my edit 55")

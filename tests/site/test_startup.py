@@ -23,13 +23,18 @@ from browser_support import free_port
 from conftest import new_context
 from lite_support import REPO, Lite, SiteServer, linked_copy
 
-sys.path.append(str(REPO / "site"))     # appended: site/build.py must not shadow PyPA's `build`
+sys.path.append(str(REPO / "site"))  # appended: site/build.py must not shadow PyPA's `build`
 import serve  # noqa: E402  (site/serve.py's handler, for the holding server)
 
 KERNEL_PLUGIN = "@jupyterlite/pyodide-kernel-extension:kernel"
 START_TIMEOUT = 300  # s: a cold Pyodide start under a loaded 2-core machine
-STEP_TITLES = ["Loading the interface", "Loading Python", "Loading packages", "Starting the kernel",
-               "Python is ready"]
+STEP_TITLES = [
+    "Loading the interface",
+    "Loading Python",
+    "Loading packages",
+    "Starting the kernel",
+    "Python is ready",
+]
 
 #: Records every distinct state of the start-up notice: its text and data attributes.
 RECORDER = """
@@ -70,16 +75,23 @@ def visit(ctx, server):
     mark = len(server.requests())
     t0 = time.monotonic()
     page.goto(server.base)
-    page.wait_for_function("() => window.courseSite && courseSite.startup.history.some(h => h.step === 'ready')",
-                           timeout=START_TIMEOUT * 1000)
+    page.wait_for_function(
+        "() => window.courseSite && courseSite.startup.history.some(h => h.step === 'ready')",
+        timeout=START_TIMEOUT * 1000,
+    )
     seconds = time.monotonic() - t0
     # ready was said on 'idle'; the kernel may be busy a moment later (the page's first requests)
     page.wait_for_function(f"() => ({KERNEL_STATUS})() === 'idle'", timeout=30000)
     status = page.evaluate(KERNEL_STATUS)
     page.wait_for_selector(NOTICE, state="detached", timeout=10000)
-    result = dict(seconds=seconds, status=status, seen=page.evaluate("window.__startupSeen"),
-                  history=page.evaluate("courseSite.startup.history"),
-                  requests=server.requests()[mark:], errors=list(lite.page_errors))
+    result = dict(
+        seconds=seconds,
+        status=status,
+        seen=page.evaluate("window.__startupSeen"),
+        history=page.evaluate("courseSite.startup.history"),
+        requests=server.requests()[mark:],
+        errors=list(lite.page_errors),
+    )
     page.close()
     return result
 
@@ -100,6 +112,7 @@ def first_index(seen, needle):
 
 # --------------------------------------------------------------------------- progress
 
+
 def test_startup_names_each_step_in_order_until_the_kernel_is_idle(visits):
     cold, _ = visits
     seen = cold["seen"]
@@ -108,9 +121,11 @@ def test_startup_names_each_step_in_order_until_the_kernel_is_idle(visits):
     assert at == sorted(at), f"steps out of order: {dict(zip(STEP_TITLES, at))}"
     # each step is numbered and timed while it runs
     for title, index in zip(STEP_TITLES[:4], at):
-        assert re.search(rf"Step {STEP_TITLES.index(title) + 1} of 4 · \d+ s", seen[index]["text"]), seen[index]
+        assert re.search(rf"Step {STEP_TITLES.index(title) + 1} of 4 · \d+ s", seen[index]["text"]), seen[
+            index
+        ]
     assert cold["status"] == "idle"
-    assert seen[-1]["text"] is None          # then the notice goes
+    assert seen[-1]["text"] is None  # then the notice goes
     assert [s for s in seen if s.get("level") in ("warning", "error")] == []
     assert cold["errors"] == []
 
@@ -118,15 +133,18 @@ def test_startup_names_each_step_in_order_until_the_kernel_is_idle(visits):
 def test_startup_counts_the_package_files_up_to_all_of_them(visits, site):
     cold, _ = visits
     m = len(plan_of(site)["packages"])
-    assert m >= 10                           # the kernel's own packages at least (IPython, jedi, ...)
+    assert m >= 10  # the kernel's own packages at least (IPython, jedi, ...)
     counts = [(s["n"], s["m"]) for s in cold["seen"] if s.get("step") == "packages"]
-    shown = [tuple(map(int, re.search(r"Packages: (\d+) of (\d+)", s["text"]).groups()))
-             for s in cold["seen"] if s.get("step") == "packages"]
+    shown = [
+        tuple(map(int, re.search(r"Packages: (\d+) of (\d+)", s["text"]).groups()))
+        for s in cold["seen"]
+        if s.get("step") == "packages"
+    ]
     assert shown and {mm for _, mm in shown} == {m}, shown
     ns = [n for n, _ in shown]
-    assert ns == sorted(ns) and ns[-1] > ns[0], ns    # n grows
+    assert ns == sorted(ns) and ns[-1] > ns[0], ns  # n grows
     kernel = [s for s in cold["seen"] if s.get("step") == "kernel"]
-    assert kernel and kernel[0]["n"] == m == kernel[0]["m"], kernel[:1]   # all m in before step 4
+    assert kernel and kernel[0]["n"] == m == kernel[0]["m"], kernel[:1]  # all m in before step 4
     assert counts and counts[-1][0] <= m
 
 
@@ -136,20 +154,29 @@ def test_plan_lists_the_files_the_kernel_really_fetched(visits, site):
     cold, _ = visits
     plan = plan_of(site)
     planned = {"/" + p["url"] for p in plan["packages"]}
-    fetched = {path.split("?")[0] for _, path, status in cold["requests"] if path.split("?")[0].endswith(".whl")}
+    fetched = {
+        path.split("?")[0] for _, path, status in cold["requests"] if path.split("?")[0].endswith(".whl")
+    }
     assert planned - fetched == set()
     assert fetched - planned == set()
 
 
 # --------------------------------------------------------------------------- warm start
 
+
 def test_warm_start_reads_the_kernel_files_from_the_browser(visits, site):
     cold, warm = visits
     plan = plan_of(site)
     kept = {"/" + f["url"] for f in plan["core"] + plan["packages"] if not f["url"].startswith("pyodide:")}
-    kept |= {"/static/pyodide/" + f["url"].removeprefix("pyodide:") for f in plan["core"] if f["url"].startswith("pyodide:")}
+    kept |= {
+        "/static/pyodide/" + f["url"].removeprefix("pyodide:")
+        for f in plan["core"]
+        if f["url"].startswith("pyodide:")
+    }
     cold_paths = {path.split("?")[0] for _, path, _ in cold["requests"]}
-    assert "/static/pyodide/pyodide.asm.wasm" in kept and kept & cold_paths == kept   # the cold start fetched them all
+    assert (
+        "/static/pyodide/pyodide.asm.wasm" in kept and kept & cold_paths == kept
+    )  # the cold start fetched them all
     warm_paths = {path.split("?")[0] for _, path, _ in warm["requests"]}
     assert warm_paths & kept == set(), sorted(warm_paths & kept)
     ready = [h for h in warm["history"] if h["step"] == "ready"][-1]
@@ -159,6 +186,7 @@ def test_warm_start_reads_the_kernel_files_from_the_browser(visits, site):
 
 
 # --------------------------------------------------------------------------- pages without a kernel
+
 
 def test_file_list_page_shows_the_interface_step_only(fresh):
     lite, _ = fresh
@@ -174,11 +202,12 @@ def test_file_list_page_shows_the_interface_step_only(fresh):
 
 # --------------------------------------------------------------------------- Pyodide cannot load
 
+
 @pytest.fixture(scope="module")
 def blocked_site(site, tmp_path_factory):
     """The session site, its kernel's pyodideUrl at a port where nothing listens."""
     root = linked_copy(site.root, tmp_path_factory.mktemp("blocked") / "_output", ["jupyter-lite.json"])
-    port = free_port(8300, 8399)        # free: nothing listens, the connection is refused
+    port = free_port(8300, 8399)  # free: nothing listens, the connection is refused
     config = json.loads((site.root / "jupyter-lite.json").read_text())
     settings = config["jupyter-config-data"]["litePluginSettings"][KERNEL_PLUGIN]
     settings["pyodideUrl"] = f"http://127.0.0.1:{port}/pyodide/pyodide.mjs"
@@ -203,8 +232,13 @@ def test_pyodide_that_cannot_load_yields_a_message_with_what_to_do(browser, bloc
         assert error.get_attribute("role") == "alert"
         assert text.startswith("Python could not be loaded")
         assert f"could not load Python (Pyodide) from {host}" in text
-        for advice in ("reload the page", "school or company network", "self-hosted site",
-                       "File → Download", "Jupyter on your computer"):
+        for advice in (
+            "reload the page",
+            "school or company network",
+            "self-hosted site",
+            "File → Download",
+            "Jupyter on your computer",
+        ):
             assert advice in text, f"{advice!r} not in {text!r}"
         # a real failure, not a slow start taken for one: the kernel never became idle
         assert page.evaluate(KERNEL_STATUS) != "idle"
@@ -226,6 +260,7 @@ def test_pyodide_that_cannot_load_yields_a_message_with_what_to_do(browser, bloc
 
 
 # --------------------------------------------------------------------------- a slow start
+
 
 class HoldingServer:
     """site/serve.py's handler in this process, holding back one file until ``release()``: a
@@ -267,13 +302,17 @@ QUICK = {"quiet_s": 5, "stalled_s": 15}
 @pytest.fixture(scope="module")
 def quick_site(site, tmp_path_factory):
     """The session site, its start-up plan with the QUICK times."""
-    root = linked_copy(site.root, tmp_path_factory.mktemp("quick") / "_output", ["static/course/startup.json"])
+    root = linked_copy(
+        site.root, tmp_path_factory.mktemp("quick") / "_output", ["static/course/startup.json"]
+    )
     plan = {**plan_of(site), **QUICK}
     (root / "static" / "course" / "startup.json").write_text(json.dumps(plan))
     return root
 
 
-def test_a_stalled_download_says_still_loading_then_warns_and_the_start_then_completes(browser, site, quick_site):
+def test_a_stalled_download_says_still_loading_then_warns_and_the_start_then_completes(
+    browser, site, quick_site
+):
     """No file for quiet_s during a step: the notice says "Still loading" (an info), not before;
     after stalled_s it warns with what to check (never an error). Once the file arrives the
     warning goes and the start goes on to an idle kernel."""
@@ -287,10 +326,13 @@ def test_a_stalled_download_says_still_loading_then_warns_and_the_start_then_com
         page.add_init_script(RECORDER)
         page.goto(server.base)
         assert server.asked.wait(timeout=START_TIMEOUT), f"{held} was never requested"
-        still = page.wait_for_selector(f'{NOTICE}[data-step="packages"]:has-text("Still loading")', timeout=120000)
+        still = page.wait_for_selector(
+            f'{NOTICE}[data-step="packages"]:has-text("Still loading")', timeout=120000
+        )
         assert still.get_attribute("data-level") == "info"
-        stalled_notice = page.wait_for_selector(f'{NOTICE}[data-step="packages"]:has-text("Still not ready after")',
-                                                timeout=150000)
+        stalled_notice = page.wait_for_selector(
+            f'{NOTICE}[data-step="packages"]:has-text("Still not ready after")', timeout=150000
+        )
         assert stalled_notice.get_attribute("data-level") == "warning"
         # not before its time, on the page's own clock: counted from the last file the page got
         # (the time n of m last grew), which may be before the held file was even asked for.
@@ -300,12 +342,15 @@ def test_a_stalled_download_says_still_loading_then_warns_and_the_start_then_com
         for needle, after in (("Still loading", quiet), ("Still not ready after", stalled)):
             first = next(x for x in seen if x.get("step") == "packages" and needle in (x["text"] or ""))
             last_file = min(x["t"] for x in seen if x.get("step") == "packages" and x["n"] == first["n"])
-            assert first["t"] - last_file >= after - 0.5, f"{needle!r} {first['t'] - last_file:.1f} s after the last file"
+            assert first["t"] - last_file >= after - 0.5, (
+                f"{needle!r} {first['t'] - last_file:.1f} s after the last file"
+            )
         assert "check the connection and reload the page" in " ".join(stalled_notice.inner_text().split())
         released_at = page.evaluate("performance.now() / 1000")
         server.release()
-        page.wait_for_function("() => courseSite.startup.history.some(h => h.step === 'ready')",
-                               timeout=START_TIMEOUT * 1000)
+        page.wait_for_function(
+            "() => courseSite.startup.history.some(h => h.step === 'ready')", timeout=START_TIMEOUT * 1000
+        )
         page.wait_for_function(f"() => ({KERNEL_STATUS})() === 'idle'", timeout=30000)
         seen = page.evaluate("window.__startupSeen")
         assert [s for s in seen if s.get("level") == "error"] == [], seen

@@ -42,8 +42,9 @@ def full_storage_page(browser, server):
     """A page whose origin has a 1-byte quota, set before it loads (see the module's docstring)."""
     ctx, _ = new_context(browser, server)
     page = ctx.new_page()
-    ctx.new_cdp_session(page).send("Storage.overrideQuotaForOrigin",
-                                   {"origin": server.base.rstrip("/"), "quotaSize": 1})
+    ctx.new_cdp_session(page).send(
+        "Storage.overrideQuotaForOrigin", {"origin": server.base.rstrip("/"), "quotaSize": 1}
+    )
     return ctx, Lite(page, server.base)
 
 
@@ -71,7 +72,9 @@ def test_full_storage_is_said_at_start_and_notebooks_still_open(browser, server)
         page.wait_for_function(
             "(sel) => { const el = document.querySelector(sel + ' .jp-Notebook-ExecutionIndicator');"
             " return el && ['idle', 'busy', 'starting'].includes(el.getAttribute('data-status')); }",
-            arg=NOTEBOOK, timeout=120000)
+            arg=NOTEBOOK,
+            timeout=120000,
+        )
     finally:
         ctx.close()
 
@@ -84,7 +87,9 @@ def test_a_browser_without_indexeddb_is_told_saving_is_limited_and_saves_to_loca
     ctx, _ = new_context(browser, server)
     try:
         page = ctx.new_page()
-        page.add_init_script("Object.defineProperty(window, 'indexedDB', {value: undefined, configurable: true})")
+        page.add_init_script(
+            "Object.defineProperty(window, 'indexedDB', {value: undefined, configurable: true})"
+        )
         lite = Lite(page, server.base)
         open_notebook(lite)
         warning = notice(page, "course-storage")
@@ -98,7 +103,8 @@ def test_a_browser_without_indexeddb_is_told_saving_is_limited_and_saves_to_loca
         wait_saved(page)
         assert "# saved without IndexedDB 31" in stored_text(page)
         in_local_storage = page.evaluate(
-            "() => Object.keys(localStorage).filter(k => localStorage.getItem(k).includes('# saved without IndexedDB 31'))")
+            "() => Object.keys(localStorage).filter(k => localStorage.getItem(k).includes('# saved without IndexedDB 31'))"
+        )
         assert in_local_storage, "the save is not in localStorage"
     finally:
         ctx.close()
@@ -123,7 +129,7 @@ def test_a_failed_save_says_what_to_do_and_the_download_keeps_the_edits(browser,
         assert download.value.suggested_filename == NB
         saved = json.loads(open(download.value.path(), encoding="utf-8").read())
         assert any("# work that could not be saved 31" in "".join(c["source"]) for c in saved["cells"])
-        assert stored_text(page) is None                  # nothing was stored: the download is the work
+        assert stored_text(page) is None  # nothing was stored: the download is the work
     finally:
         ctx.close()
 
@@ -136,7 +142,7 @@ def test_two_tabs_warn_early_and_jupyterlab_asks_before_overwriting(browser, ser
     ctx, _ = new_context(browser, server)
     try:
         a, b = Lite(ctx.new_page(), server.base), Lite(ctx.new_page(), server.base)
-        for tab in (a, b):      # a tab in the background draws no frames, so its cells would not attach
+        for tab in (a, b):  # a tab in the background draws no frames, so its cells would not attach
             tab.page.bring_to_front()
             open_notebook(tab)
         for tab in (a, b):
@@ -163,7 +169,9 @@ def test_two_tabs_warn_early_and_jupyterlab_asks_before_overwriting(browser, ser
         assert "# saved in tab A" in stored_text(a.page) and "# saved in tab B" not in stored_text(a.page)
         notice(b.page, f"course-tab-saved:{NB}").wait_for(timeout=15000)
         # B loads A's version from its notice
-        notice(b.page, f"course-tab-saved:{NB}").get_by_role("button", name="Load the other tab’s version").click()
+        notice(b.page, f"course-tab-saved:{NB}").get_by_role(
+            "button", name="Load the other tab’s version"
+        ).click()
         b.page.wait_for_function("() => document.body.innerText.includes('# saved in tab A')", timeout=15000)
     finally:
         ctx.close()
