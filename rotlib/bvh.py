@@ -139,7 +139,9 @@ def _check_channels(channels, n_joints):
         ch = tuple(ch)
         for c in ch:
             if c not in CHANNEL_NAMES:
-                raise ValueError(f"Unknown channel {c!r} of joint {j}: expected one of {', '.join(CHANNEL_NAMES)}")
+                raise ValueError(
+                    f"Unknown channel {c!r} of joint {j}: expected one of {', '.join(CHANNEL_NAMES)}"
+                )
         if len(set(ch)) != len(ch):
             raise ValueError(f"Expected each channel at most once per joint, got {list(ch)} for joint {j}")
         order = channels_to_rotation_order(ch)
@@ -171,8 +173,9 @@ class Motion:
     The arrays are read-only; tools return new motions.
     """
 
-    def __init__(self, joint_names, parents, offsets, channels, frame_time, local_quaternions,
-                 local_translations=None):
+    def __init__(
+        self, joint_names, parents, offsets, channels, frame_time, local_quaternions, local_translations=None
+    ):
         names = tuple(str(n) for n in joint_names)
         J = len(names)
         if J == 0:
@@ -182,8 +185,10 @@ class Motion:
             raise ValueError(f"Expected unique joint names, got duplicates {dup}")
         par = np.asarray(parents, dtype=int).reshape(-1)
         if par.shape != (J,) or par[0] != -1 or np.any(par[1:] < 0) or np.any(par[1:] >= np.arange(1, J)):
-            raise ValueError(f"Expected parents with parents[0] = -1 and 0 <= parents[j] < j for the others "
-                             f"({J} joints), got {par.tolist()}")
+            raise ValueError(
+                f"Expected parents with parents[0] = -1 and 0 <= parents[j] < j for the others "
+                f"({J} joints), got {par.tolist()}"
+            )
         off = check_vector(offsets, "offsets")
         if off.shape != (J, 3):
             raise ValueError(f"Expected offsets with shape ({J}, 3), got {off.shape}")
@@ -199,7 +204,9 @@ class Motion:
         else:
             t = check_vector(local_translations, "local_translations")
             if t.shape != q.shape[:2] + (3,):
-                raise ValueError(f"Expected local_translations with shape {q.shape[:2] + (3,)}, got {t.shape}")
+                raise ValueError(
+                    f"Expected local_translations with shape {q.shape[:2] + (3,)}, got {t.shape}"
+                )
         self._init(names, par, off, ch, ft, q, t, None)
 
     def _init(self, names, parents, offsets, channels, frame_time, q, t, values):
@@ -219,8 +226,16 @@ class Motion:
     def _from_channel_values(cls, names, parents, offsets, channels, frame_time, values):
         """A motion whose poses are the file's channel values (F, C), read lazily."""
         m = cls.__new__(cls)
-        m._init(tuple(names), np.asarray(parents, dtype=int), np.asarray(offsets, dtype=float), tuple(channels),
-                float(frame_time), None, None, values)
+        m._init(
+            tuple(names),
+            np.asarray(parents, dtype=int),
+            np.asarray(offsets, dtype=float),
+            tuple(channels),
+            float(frame_time),
+            None,
+            None,
+            values,
+        )
         return m
 
     # -- bookkeeping -------------------------------------------------------------------------
@@ -247,8 +262,14 @@ class Motion:
             try:
                 return self.joint_names.index(joint)
             except ValueError:
-                raise ValueError(f"Unknown joint {joint!r}: expected one of {list(self.joint_names)}") from None
-        if isinstance(joint, (int, np.integer)) and not isinstance(joint, bool) and -self.n_joints <= joint < self.n_joints:
+                raise ValueError(
+                    f"Unknown joint {joint!r}: expected one of {list(self.joint_names)}"
+                ) from None
+        if (
+            isinstance(joint, (int, np.integer))
+            and not isinstance(joint, bool)
+            and -self.n_joints <= joint < self.n_joints
+        ):
             return int(joint) % self.n_joints
         raise ValueError(f"Expected a joint name or an index in [0, {self.n_joints}), got {joint!r}")
 
@@ -257,8 +278,10 @@ class Motion:
         return channels_to_rotation_order(self.channels[self.index(joint)])
 
     def __repr__(self) -> str:
-        return (f"Motion({self.n_joints} joints, {self.n_frames} frames at {1.0 / self.frame_time:.4g} Hz, "
-                f"{sum(map(len, self.channels))} channels)")
+        return (
+            f"Motion({self.n_joints} joints, {self.n_frames} frames at {1.0 / self.frame_time:.4g} Hz, "
+            f"{sum(map(len, self.channels))} channels)"
+        )
 
     def _columns(self):
         """Per joint: (rotation columns, [(position column, component)]) in the (F, C) value table."""
@@ -306,7 +329,7 @@ class Motion:
         order = self.rotation_order(j)
         if not order:
             return np.zeros((self.n_frames, 0))
-        a = quat_to_continuous_euler(self.local_quaternions[:, j], _padded_sequence(order))[:, :len(order)]
+        a = quat_to_continuous_euler(self.local_quaternions[:, j], _padded_sequence(order))[:, : len(order)]
         return np.degrees(a) if degrees else a
 
     # -- rotlib's KinematicChain: the one forward kinematics -----------------------------------------
@@ -321,11 +344,20 @@ class Motion:
         if self._chain is not None and not limits:
             return self._chain
         limits = dict(limits or {})
-        joints = [Joint(name, None if p < 0 else int(p), tuple(off), self.rotation_order(j).lower(),
-                        limits=limits.pop(name, None))
-                  for j, (name, p, off) in enumerate(zip(self.joint_names, self.parents.tolist(), self.offsets))]
+        joints = [
+            Joint(
+                name,
+                None if p < 0 else int(p),
+                tuple(off),
+                self.rotation_order(j).lower(),
+                limits=limits.pop(name, None),
+            )
+            for j, (name, p, off) in enumerate(zip(self.joint_names, self.parents.tolist(), self.offsets))
+        ]
         if limits:
-            raise ValueError(f"Unknown joint(s) {sorted(limits)} in limits: expected names of {list(self.joint_names)}")
+            raise ValueError(
+                f"Unknown joint(s) {sorted(limits)} in limits: expected names of {list(self.joint_names)}"
+            )
         chain = KinematicChain(joints, root_translation=False)
         if not any(j.limits is not None for j in joints):
             self._chain = chain
@@ -349,8 +381,12 @@ class Motion:
             if self._values is not None:
                 W = chain.forward_kinematics(None, self.chain_angles(), offsets=self.local_translations)
             else:
-                W = chain.forward_kinematics(None, None, offsets=self.local_translations,
-                                             rotations=quat_to_matrix(self.local_quaternions))
+                W = chain.forward_kinematics(
+                    None,
+                    None,
+                    offsets=self.local_translations,
+                    rotations=quat_to_matrix(self.local_quaternions),
+                )
             W.flags.writeable = False
             self._fk = W
         return self._fk
@@ -365,15 +401,26 @@ class Motion:
 
     # -- new motions ---------------------------------------------------------------------------
 
-    def replace(self, local_quaternions=None, local_translations=None, frame_time=None, channels=None) -> "Motion":
+    def replace(
+        self, local_quaternions=None, local_translations=None, frame_time=None, channels=None
+    ) -> "Motion":
         """A new motion with the same skeleton and some of the poses (or the frame time, channels) replaced."""
         q = self.local_quaternions if local_quaternions is None else local_quaternions
         t = self.local_translations if local_translations is None else local_translations
         if local_quaternions is not None and local_translations is None and np.shape(q)[0] != self.n_frames:
-            raise ValueError(f"Expected local_translations too when the frame count changes "
-                             f"({self.n_frames} -> {np.shape(q)[0]})")
-        return Motion(self.joint_names, self.parents, self.offsets, self.channels if channels is None else channels,
-                      self.frame_time if frame_time is None else frame_time, q, t)
+            raise ValueError(
+                f"Expected local_translations too when the frame count changes "
+                f"({self.n_frames} -> {np.shape(q)[0]})"
+            )
+        return Motion(
+            self.joint_names,
+            self.parents,
+            self.offsets,
+            self.channels if channels is None else channels,
+            self.frame_time if frame_time is None else frame_time,
+            q,
+            t,
+        )
 
     def frames(self, index) -> "Motion":
         """A new motion with a subset of the frames (a slice or indices), e.g. ``motion.frames(slice(0, None, 2))``."""
@@ -381,12 +428,22 @@ class Motion:
         if idx.ndim != 1:
             raise ValueError(f"Expected a slice or a 1-d index of frames, got shape {idx.shape}")
         step = np.diff(idx)
-        ft = self.frame_time * (float(step[0]) if step.size and np.all(step == step[0]) and step[0] > 0 else 1.0)
-        if self._values is not None:   # keep the file's numbers (its Euler angles, jumps and all)
-            return Motion._from_channel_values(self.joint_names, self.parents, self.offsets, self.channels, ft,
-                                               self._values[idx])
-        return Motion(self.joint_names, self.parents, self.offsets, self.channels, ft,
-                      self.local_quaternions[idx], self.local_translations[idx])
+        ft = self.frame_time * (
+            float(step[0]) if step.size and np.all(step == step[0]) and step[0] > 0 else 1.0
+        )
+        if self._values is not None:  # keep the file's numbers (its Euler angles, jumps and all)
+            return Motion._from_channel_values(
+                self.joint_names, self.parents, self.offsets, self.channels, ft, self._values[idx]
+            )
+        return Motion(
+            self.joint_names,
+            self.parents,
+            self.offsets,
+            self.channels,
+            ft,
+            self.local_quaternions[idx],
+            self.local_translations[idx],
+        )
 
     def resample(self, frame_time=None, fps=None, method="slerp") -> "Motion":
         """:func:`resample` of this motion."""
@@ -421,12 +478,13 @@ def channels_to_quaternions(values, channels, columns) -> np.ndarray:
         ang = np.zeros((F, len(joints), 3))
         for i, j in enumerate(joints):
             rot = columns[j][0]
-            ang[:, i, :len(rot)] = values[:, rot]
+            ang[:, i, : len(rot)] = values[:, rot]
         q[:, joints] = euler_to_quat(ang * _DEG, seq)
     return q
 
 
 # ---------------------------------------------------------------------- reading
+
 
 class _Lines:
     """The file's lines with 1-based numbers, for messages that name the line."""
@@ -478,27 +536,40 @@ def _unique_name(name, used):
 
 def _read_hierarchy(src: _Lines):
     """Joints (name, parent, offset, channels) in file order, and end sites (parent, offset); stops after MOTION."""
-    tokens, line = src.next_tokens("'HIERARCHY'") if src.lines and any(l.strip() for l in src.lines) else (None, 1)
+    tokens, line = (
+        src.next_tokens("'HIERARCHY'") if src.lines and any(l.strip() for l in src.lines) else (None, 1)
+    )
     if tokens is None:
         raise ValueError("line 1: the file is empty, expected 'HIERARCHY' followed by a ROOT joint")
     if tokens[0].upper() != "HIERARCHY":
         raise _error(line, f"expected 'HIERARCHY' at the start of a BVH file, got {' '.join(tokens)[:40]!r}")
-    joints, ends = [], []         # joints: [name, parent, offset, channels, line]; ends: [parent, offset, line]
-    stack = []                    # open blocks: (kind, index, line of '{')
-    pending = None                # a ROOT/JOINT/End Site header waiting for its '{'
+    joints, ends = [], []  # joints: [name, parent, offset, channels, line]; ends: [parent, offset, line]
+    stack = []  # open blocks: (kind, index, line of '{')
+    pending = None  # a ROOT/JOINT/End Site header waiting for its '{'
     names = set()
     while True:
-        tokens, line = src.next_tokens("'MOTION' after the hierarchy" if not stack else
-                                       f"'}}' closing {_block_name(stack[-1], joints)} (opened on line {stack[-1][2]})")
+        tokens, line = src.next_tokens(
+            "'MOTION' after the hierarchy"
+            if not stack
+            else f"'}}' closing {_block_name(stack[-1], joints)} (opened on line {stack[-1][2]})"
+        )
         key = tokens[0].upper()
         if pending is not None and key != "{":
-            raise _error(line, f"expected '{{' after {pending[0]} on line {pending[2]}, got {' '.join(tokens)[:40]!r}")
+            raise _error(
+                line, f"expected '{{' after {pending[0]} on line {pending[2]}, got {' '.join(tokens)[:40]!r}"
+            )
         if key in ("ROOT", "JOINT"):
             if key == "ROOT" and (joints or stack):
-                raise _error(line, "expected one ROOT per file (a second skeleton is not supported), got another ROOT")
+                raise _error(
+                    line, "expected one ROOT per file (a second skeleton is not supported), got another ROOT"
+                )
             if key == "JOINT" and not (stack and stack[-1][0] == "joint"):
-                raise _error(line, "expected a JOINT inside a ROOT or JOINT block" if stack else
-                             "expected 'ROOT' before the first JOINT")
+                raise _error(
+                    line,
+                    "expected a JOINT inside a ROOT or JOINT block"
+                    if stack
+                    else "expected 'ROOT' before the first JOINT",
+                )
             parts = src.lines[line - 1].strip().split(None, 1)
             if len(parts) < 2:
                 raise _error(line, f"expected a name after {tokens[0]}")
@@ -527,11 +598,16 @@ def _read_hierarchy(src: _Lines):
             continue
         elif key == "}":
             if not stack:
-                raise _error(line, "unbalanced braces: '}' without an open block (expected 'MOTION' after the ROOT's "
-                                   "closing '}')")
+                raise _error(
+                    line,
+                    "unbalanced braces: '}' without an open block (expected 'MOTION' after the ROOT's "
+                    "closing '}')",
+                )
             kind, idx, opened = stack.pop()
             if kind == "joint" and joints[idx][2] is None:
-                raise _error(line, f"expected an OFFSET in joint {joints[idx][0]!r} (opened on line {opened})")
+                raise _error(
+                    line, f"expected an OFFSET in joint {joints[idx][0]!r} (opened on line {opened})"
+                )
             if kind == "joint" and joints[idx][3] is None:
                 raise _error(line, f"expected CHANNELS in joint {joints[idx][0]!r} (opened on line {opened})")
             if kind == "end" and ends[idx][1] is None:
@@ -553,36 +629,54 @@ def _read_hierarchy(src: _Lines):
             try:
                 n = int(tokens[1]) if len(tokens) > 1 else -1
             except ValueError:
-                raise _error(line, f"expected the number of channels after CHANNELS, got {tokens[1]!r}") from None
+                raise _error(
+                    line, f"expected the number of channels after CHANNELS, got {tokens[1]!r}"
+                ) from None
             names_given = tokens[2:]
             if n < 0 or n != len(names_given):
-                raise _error(line, f"expected CHANNELS n followed by n channel names, got n = {tokens[1] if len(tokens) > 1 else 'nothing'} "
-                                   f"and {len(names_given)} name(s)")
+                raise _error(
+                    line,
+                    f"expected CHANNELS n followed by n channel names, got n = {tokens[1] if len(tokens) > 1 else 'nothing'} "
+                    f"and {len(names_given)} name(s)",
+                )
             chans = []
             for c in names_given:
                 canon = _CHANNEL_BY_LOWER.get(c.lower())
                 if canon is None:
-                    raise _error(line, f"unknown channel {c!r} of joint {joints[idx][0]!r}: expected one of "
-                                       f"{', '.join(CHANNEL_NAMES)}")
+                    raise _error(
+                        line,
+                        f"unknown channel {c!r} of joint {joints[idx][0]!r}: expected one of "
+                        f"{', '.join(CHANNEL_NAMES)}",
+                    )
                 if canon in chans:
-                    raise _error(line, f"channel {canon} twice in joint {joints[idx][0]!r}: expected each at most once")
+                    raise _error(
+                        line, f"channel {canon} twice in joint {joints[idx][0]!r}: expected each at most once"
+                    )
                 chans.append(canon)
             order = channels_to_rotation_order(chans)
             if any(a == b for a, b in zip(order, order[1:])):
-                raise _error(line, f"expected no rotation axis twice in a row in joint {joints[idx][0]!r}, got {order}")
+                raise _error(
+                    line, f"expected no rotation axis twice in a row in joint {joints[idx][0]!r}, got {order}"
+                )
             joints[idx][3] = tuple(chans)
             continue
         elif key == "MOTION":
             if pending is not None or stack:
                 kind, idx, opened = stack[-1] if stack else (pending[3], pending[1], pending[2])
-                raise _error(line, f"unbalanced braces: 'MOTION' while {_block_name((kind, idx, opened), joints)} "
-                                   f"(line {opened}) is still open, expected '}}' first")
+                raise _error(
+                    line,
+                    f"unbalanced braces: 'MOTION' while {_block_name((kind, idx, opened), joints)} "
+                    f"(line {opened}) is still open, expected '}}' first",
+                )
             if not joints:
                 raise _error(line, "expected a ROOT joint before MOTION")
             return joints, ends, line
         else:
-            raise _error(line, f"expected ROOT, JOINT, End Site, OFFSET, CHANNELS, braces or MOTION, got "
-                               f"{' '.join(tokens)[:40]!r}")
+            raise _error(
+                line,
+                f"expected ROOT, JOINT, End Site, OFFSET, CHANNELS, braces or MOTION, got "
+                f"{' '.join(tokens)[:40]!r}",
+            )
         if brace:  # 'JOINT name {' on one line
             stack.append((pending[3], pending[1], line))
             pending = None
@@ -598,7 +692,7 @@ def _read_header_value(src: _Lines, label):
     text = " ".join(tokens)
     if not text.lower().startswith(label.lower()):
         raise _error(line, f"expected '{label} ...' in the MOTION section, got {text[:40]!r}")
-    rest = text[len(label):].strip()
+    rest = text[len(label) :].strip()
     if not rest:
         raise _error(line, f"expected a number after '{label}'")
     return rest, line
@@ -636,15 +730,26 @@ def _read_motion_values(src: _Lines, n_frames, n_channels, frames_line):
         _numbers(tokens, line, f"frame {f + 1}")
         if len(tokens) != n_channels:
             if f == len(data) - 1 and len(tokens) < n_channels:
-                raise _error(line, f"the motion data is truncated: frame {f + 1} has {len(tokens)} values, expected "
-                                   f"{n_channels} (one per channel)")
-            raise _error(line, f"frame {f + 1} has {len(tokens)} values, expected {n_channels} (one per channel)")
+                raise _error(
+                    line,
+                    f"the motion data is truncated: frame {f + 1} has {len(tokens)} values, expected "
+                    f"{n_channels} (one per channel)",
+                )
+            raise _error(
+                line, f"frame {f + 1} has {len(tokens)} values, expected {n_channels} (one per channel)"
+            )
     if len(data) < n_frames:
         last = lines_of[-1] if lines_of else frames_line + 1
-        raise _error(last, f"the motion data is truncated: 'Frames: {n_frames}' (line {frames_line}) but the data has "
-                           f"{len(data)} frame line(s), expected {n_frames}")
-    raise _error(lines_of[n_frames], f"'Frames: {n_frames}' (line {frames_line}) disagrees with the data: "
-                                     f"{len(data)} frame lines, expected {n_frames}")
+        raise _error(
+            last,
+            f"the motion data is truncated: 'Frames: {n_frames}' (line {frames_line}) but the data has "
+            f"{len(data)} frame line(s), expected {n_frames}",
+        )
+    raise _error(
+        lines_of[n_frames],
+        f"'Frames: {n_frames}' (line {frames_line}) disagrees with the data: "
+        f"{len(data)} frame lines, expected {n_frames}",
+    )
 
 
 def text_to_motion(text: str) -> Motion:
@@ -659,7 +764,9 @@ def text_to_motion(text: str) -> Motion:
     try:
         n_frames = int(frames_text)
     except ValueError:
-        raise _error(frames_line, f"expected a whole number of frames after 'Frames:', got {frames_text!r}") from None
+        raise _error(
+            frames_line, f"expected a whole number of frames after 'Frames:', got {frames_text!r}"
+        ) from None
     if n_frames < 0:
         raise _error(frames_line, f"expected a non-negative number of frames, got {n_frames}")
     ft_text, ft_line = _read_header_value(src, "Frame Time:")
@@ -687,11 +794,14 @@ def read_bvh(source) -> Motion:
     Returns a :class:`Motion`; a malformed file raises ``ValueError`` naming
     the line and what was expected.
     """
-    if isinstance(source, str) and ("\n" in source or "\r" in source or not source.strip()
-                                    or source.lstrip().startswith("HIERARCHY")):
+    if isinstance(source, str) and (
+        "\n" in source or "\r" in source or not source.strip() or source.lstrip().startswith("HIERARCHY")
+    ):
         return text_to_motion(source)
     if not isinstance(source, (str, os.PathLike)):
-        raise ValueError(f"Expected a path (str or os.PathLike) or the text of a BVH file, got {type(source).__name__}")
+        raise ValueError(
+            f"Expected a path (str or os.PathLike) or the text of a BVH file, got {type(source).__name__}"
+        )
     path = os.fspath(source)
     if not os.path.isfile(path):
         raise ValueError(f"Expected a path to a BVH file or its text, got {path!r}, which is not a file")
@@ -708,6 +818,7 @@ def read_bvh(source) -> Motion:
 
 
 # ---------------------------------------------------------------------- writing
+
 
 def _wrap(x):
     return (x + np.pi) % (2.0 * np.pi) - np.pi
@@ -740,13 +851,15 @@ def quat_to_continuous_euler(q, seq: str) -> np.ndarray:
         warnings.simplefilter("ignore", GimbalLockWarning)
         e1 = quat_to_euler(qq, seq)
     proper = low[0] == low[2]
-    e2 = np.stack([e1[:, 0] + np.pi, (-e1[:, 1]) if proper else (np.pi - e1[:, 1]), e1[:, 2] + np.pi], axis=-1)
+    e2 = np.stack(
+        [e1[:, 0] + np.pi, (-e1[:, 1]) if proper else (np.pi - e1[:, 1]), e1[:, 2] + np.pi], axis=-1
+    )
     e2 = _wrap(e2)
-    cand = np.stack([e1, e2])                                          # (2, F, 3)
+    cand = np.stack([e1, e2])  # (2, F, 3)
     # cost[s, t, f]: distance from candidate s at frame f-1 to candidate t at frame f
     d = np.abs(_wrap(cand[None, :, 1:] - cand[:, None, :-1])).sum(-1)
     choice = [0]
-    costs = d.transpose(2, 0, 1).tolist()                              # per frame, 2 x 2
+    costs = d.transpose(2, 0, 1).tolist()  # per frame, 2 x 2
     for c in costs:
         row = c[choice[-1]]
         choice.append(0 if row[0] <= row[1] else 1)
@@ -760,11 +873,17 @@ def _orders_for(motion, order):
     if isinstance(order, dict):
         unknown = sorted(set(order) - set(motion.joint_names))
         if unknown:
-            raise ValueError(f"Unknown joint(s) {unknown} in order: expected names of {list(motion.joint_names)}")
-        return [_check_order(order[n], n) if n in order else motion.rotation_order(j)
-                for j, n in enumerate(motion.joint_names)]
+            raise ValueError(
+                f"Unknown joint(s) {unknown} in order: expected names of {list(motion.joint_names)}"
+            )
+        return [
+            _check_order(order[n], n) if n in order else motion.rotation_order(j)
+            for j, n in enumerate(motion.joint_names)
+        ]
     seq = _check_order(order, "every joint")
-    return [seq if motion.channels[j] or _joint_has_children(motion, j) else "" for j in range(motion.n_joints)]
+    return [
+        seq if motion.channels[j] or _joint_has_children(motion, j) else "" for j in range(motion.n_joints)
+    ]
 
 
 def _joint_has_children(motion, j):
@@ -790,15 +909,19 @@ def motion_to_text(motion: Motion, order=None) -> str:
         ang = None
         if seq:
             full = quat_to_continuous_euler(q[:, j], _padded_sequence(seq))
-            extra = full[:, len(seq):]
-            if extra.size and np.abs(_wrap(extra)).max() > 1e-9:   # the rotations need all three axes
+            extra = full[:, len(seq) :]
+            if extra.size and np.abs(_wrap(extra)).max() > 1e-9:  # the rotations need all three axes
                 seq = _padded_sequence(seq)
-            ang = np.degrees(full[:, :len(seq)])
+            ang = np.degrees(full[:, : len(seq)])
         elif np.abs(q[:, j, 1:]).max(initial=0.0) > 1e-12:
-            raise ValueError(f"Expected no rotation of joint {motion.joint_names[j]!r}, which has no rotation "
-                             "channels (End Site), but the motion rotates it")
+            raise ValueError(
+                f"Expected no rotation of joint {motion.joint_names[j]!r}, which has no rotation "
+                "channels (End Site), but the motion rotates it"
+            )
         pos = [c for c in own if c.endswith("position")]
-        moved = np.abs(t[:, j] - motion.offsets[j]).max(axis=0, initial=0.0) > 1e-12 * (1 + np.abs(motion.offsets[j]))
+        moved = np.abs(t[:, j] - motion.offsets[j]).max(axis=0, initial=0.0) > 1e-12 * (
+            1 + np.abs(motion.offsets[j])
+        )
         if any(moved[k] and f"{'XYZ'[k]}position" not in pos for k in range(3)):
             pos = ["Xposition", "Yposition", "Zposition"]
         rot = [f"{a}rotation" for a in seq]
@@ -849,8 +972,14 @@ def motion_to_text(motion: Motion, order=None) -> str:
 
 def _interleaved(own, pos, rot):
     """``own`` if it has exactly these position and rotation channels, in its own order; else []."""
-    return list(own) if ([c for c in own if c.endswith("position")] == pos
-                         and [c for c in own if c.endswith("rotation")] == rot) else []
+    return (
+        list(own)
+        if (
+            [c for c in own if c.endswith("position")] == pos
+            and [c for c in own if c.endswith("rotation")] == rot
+        )
+        else []
+    )
 
 
 def _check_writable_order(motion, channels, children):
@@ -865,8 +994,10 @@ def _check_writable_order(motion, channels, children):
 
     walk(0)
     if order != sorted(order):
-        raise ValueError("Expected the joints in depth-first file order (each joint's subtree before the next "
-                         f"sibling), got {[motion.joint_names[j] for j in order]}")
+        raise ValueError(
+            "Expected the joints in depth-first file order (each joint's subtree before the next "
+            f"sibling), got {[motion.joint_names[j] for j in order]}"
+        )
 
 
 def _fmt(v):
@@ -893,6 +1024,7 @@ def write_bvh(motion: Motion, path, order=None) -> None:
 
 
 # ---------------------------------------------------------------------- tools
+
 
 def hemisphere_align(q, axis: int = 0) -> np.ndarray:
     """``q`` with signs flipped so that neighbours along ``axis`` are on one hemisphere: ``q_i · q_{i-1} >= 0``.
@@ -933,7 +1065,7 @@ def _sample_times(motion, frame_time, fps):
         raise ValueError(f"Expected a positive frame time, got {ft!r}")
     duration = (motion.n_frames - 1) * motion.frame_time
     n = int(math.floor(duration / ft + 1e-9)) + 1
-    return ft, np.arange(n) * ft / motion.frame_time          # new sample times in units of old frames
+    return ft, np.arange(n) * ft / motion.frame_time  # new sample times in units of old frames
 
 
 def resample(motion: Motion, frame_time=None, fps=None, method: str = "slerp") -> Motion:
@@ -968,7 +1100,7 @@ def resample(motion: Motion, frame_time=None, fps=None, method: str = "slerp") -
             e = motion.euler_angles(j)
             lerped = (1.0 - h) * e[i] + h * e[i + 1]
             padded = np.zeros((len(s), 3))
-            padded[:, :len(order)] = lerped
+            padded[:, : len(order)] = lerped
             q[:, j] = euler_to_quat(padded, _padded_sequence(order))
     else:
         qa = hemisphere_align(motion.local_quaternions)
@@ -1007,11 +1139,15 @@ def bone_axis(motion: Motion, joint) -> np.ndarray:
     j = motion.index(joint)
     kids = np.flatnonzero(motion.parents == j)
     if kids.size == 0:
-        raise ValueError(f"Expected a joint with a child to define its bone, but {motion.joint_names[j]!r} has none")
+        raise ValueError(
+            f"Expected a joint with a child to define its bone, but {motion.joint_names[j]!r} has none"
+        )
     v = motion.offsets[kids[0]]
     n = float(np.linalg.norm(v))
     if n < 1e-12:
-        raise ValueError(f"Expected a non-zero bone from {motion.joint_names[j]!r} to its first child, got {v.tolist()}")
+        raise ValueError(
+            f"Expected a non-zero bone from {motion.joint_names[j]!r} to its first child, got {v.tolist()}"
+        )
     return v / n
 
 
@@ -1030,8 +1166,12 @@ def fit_cone_twist(motion: Motion, joint, axis=None, margin: float = 0.0) -> Con
     swing = cone_angle(q, a)
     twist = twist_angle(q, a)
     m = float(margin)
-    return ConeTwistLimit(tuple(np.asarray(a, dtype=float).tolist()), min(float(swing.max()) + m, np.pi),
-                          max(float(twist.min()) - m, -np.pi), min(float(twist.max()) + m, np.pi))
+    return ConeTwistLimit(
+        tuple(np.asarray(a, dtype=float).tolist()),
+        min(float(swing.max()) + m, np.pi),
+        max(float(twist.min()) - m, -np.pi),
+        min(float(twist.max()) + m, np.pi),
+    )
 
 
 def clamp_to_limits(motion: Motion, limits) -> Motion:
@@ -1043,7 +1183,9 @@ def clamp_to_limits(motion: Motion, limits) -> Motion:
     q = np.array(motion.local_quaternions)
     for joint, lim in dict(limits).items():
         if not isinstance(lim, ConeTwistLimit):
-            raise ValueError(f"Expected a rotlib.ConeTwistLimit for joint {joint!r}, got {type(lim).__name__}")
+            raise ValueError(
+                f"Expected a rotlib.ConeTwistLimit for joint {joint!r}, got {type(lim).__name__}"
+            )
         j = motion.index(joint)
         q[:, j] = clamp_swing_twist(q[:, j], lim.axis, lim.max_swing, lim.twist_min, lim.twist_max)
     return motion.replace(local_quaternions=q)

@@ -198,7 +198,9 @@ def twist_angle(q, axis):
 def _check_max_swing(max_angle, name):
     m = check_angle(max_angle, name)
     if ((m < 0) | (m > _PI)).any():
-        raise ValueError(f"Expected {name} in [0, pi] (a cone half-angle in radians), got {m.tolist() if m.size <= 8 else 'array'}")
+        raise ValueError(
+            f"Expected {name} in [0, pi] (a cone half-angle in radians), got {m.tolist() if m.size <= 8 else 'array'}"
+        )
     return m
 
 
@@ -206,9 +208,13 @@ def _check_twist_range(min_angle, max_angle, lo_name="min_angle", hi_name="max_a
     lo = check_angle(min_angle, lo_name)
     hi = check_angle(max_angle, hi_name)
     if ((lo < -_PI) | (lo > _PI)).any() or ((hi < -_PI) | (hi > _PI)).any():
-        raise ValueError(f"Expected twist limits {lo_name}, {hi_name} in [-pi, pi] radians, got {lo.tolist() if lo.size <= 8 else 'array'}, {hi.tolist() if hi.size <= 8 else 'array'}")
+        raise ValueError(
+            f"Expected twist limits {lo_name}, {hi_name} in [-pi, pi] radians, got {lo.tolist() if lo.size <= 8 else 'array'}, {hi.tolist() if hi.size <= 8 else 'array'}"
+        )
     if (lo > hi).any():
-        raise ValueError(f"Expected {lo_name} <= {hi_name} for the twist range, got {lo.tolist() if lo.size <= 8 else 'array'} > {hi.tolist() if hi.size <= 8 else 'array'}")
+        raise ValueError(
+            f"Expected {lo_name} <= {hi_name} for the twist range, got {lo.tolist() if lo.size <= 8 else 'array'} > {hi.tolist() if hi.size <= 8 else 'array'}"
+        )
     return lo, hi
 
 
@@ -251,8 +257,10 @@ def _nearest_twist(phi, lo, hi):
 def _clamp(q, axis, max_swing, lo, hi, names=("max_swing", "twist_min", "twist_max")):
     """Nearest rotation to q with swing <= max_swing and twist in [lo, hi] (see module docstring)."""
     q, w, p, perp, a = _components(q, axis)
-    broadcast_batch(("q and axis", p.shape),
-                    *((name, np.shape(v)) for name, v in zip(names, (max_swing, lo, hi)) if name is not None))
+    broadcast_batch(
+        ("q and axis", p.shape),
+        *((name, np.shape(v)) for name, v in zip(names, (max_swing, lo, hi)) if name is not None),
+    )
     n = np.hypot(w, p)
     b = np.linalg.norm(perp, axis=-1)
     phi = _twist_angle_from(w, p)

@@ -22,7 +22,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import _as_float_array, broadcast_batch, check_matrix, check_shape, check_transform, check_vector
+from ._validation import (
+    _as_float_array,
+    broadcast_batch,
+    check_matrix,
+    check_shape,
+    check_transform,
+    check_vector,
+)
 
 __all__ = ["translation", "scaling", "homogeneous", "transform_points"]
 
@@ -112,6 +119,8 @@ def transform_points(T, p) -> np.ndarray:
     if not (np.all(last[..., :3] == 0) and np.all(last[..., 3] == 1)):
         w = np.sum(last[..., :3] * x, axis=-1) + last[..., 3]
         if np.any(w == 0):
-            raise ValueError("Expected transform T to map points p to finite points, got homogeneous w = 0 (a point at infinity)")
+            raise ValueError(
+                "Expected transform T to map points p to finite points, got homogeneous w = 0 (a point at infinity)"
+            )
         out /= w[..., None]
     return out

@@ -110,7 +110,9 @@ class ConeTwistLimit:
         for name in ("max_swing", "twist_min", "twist_max"):
             v = check_angle(getattr(self, name), f"ConeTwistLimit.{name}")
             if v.ndim != 0:
-                raise ValueError(f"Expected ConeTwistLimit.{name} to be one number (radians), got shape {v.shape}")
+                raise ValueError(
+                    f"Expected ConeTwistLimit.{name} to be one number (radians), got shape {v.shape}"
+                )
             setattr(self, name, float(v))
         if not 0.0 <= self.max_swing <= _PI:
             raise ValueError(f"Expected ConeTwistLimit.max_swing in [0, pi], got {self.max_swing}")
@@ -122,13 +124,19 @@ class ConeTwistLimit:
 
 def _check_dofs(dofs, name: str) -> str:
     if not isinstance(dofs, str):
-        raise ValueError(f"Expected dofs of joint {name!r} to be an axis string such as 'x', 'zx' or 'zxy', got {dofs!r}")
+        raise ValueError(
+            f"Expected dofs of joint {name!r} to be an axis string such as 'x', 'zx' or 'zxy', got {dofs!r}"
+        )
     low = dofs.lower()
     bad = unknown_axis_letters(low)  # the rules of an Euler sequence (rotlib._validation), up to 3 letters
     if bad:
-        raise ValueError(f"Unknown rotation axis letter(s) {bad} in dofs {dofs!r} of joint {name!r}: expected letters from 'xyz'")
+        raise ValueError(
+            f"Unknown rotation axis letter(s) {bad} in dofs {dofs!r} of joint {name!r}: expected letters from 'xyz'"
+        )
     if len(low) > 3:
-        raise ValueError(f"Expected at most 3 rotational DOFs for joint {name!r}, got {len(low)} in dofs {dofs!r}")
+        raise ValueError(
+            f"Expected at most 3 rotational DOFs for joint {name!r}, got {len(low)} in dofs {dofs!r}"
+        )
     if repeats_an_axis(low):
         raise ValueError(
             f"Expected no axis twice in a row in dofs {dofs!r} of joint {name!r} (two rotations about one axis are one DOF)"
@@ -174,7 +182,9 @@ class Joint:
         self.dofs = _check_dofs(self.dofs, self.name)
         off = check_vector(self.offset, f"offset of joint {self.name!r}")
         if off.shape != (3,):
-            raise ValueError(f"Expected the offset of joint {self.name!r} to be one 3-vector, got shape {off.shape}")
+            raise ValueError(
+                f"Expected the offset of joint {self.name!r} to be one 3-vector, got shape {off.shape}"
+            )
         self.offset = tuple(off.tolist())
         n = len(self.dofs)
         if isinstance(self.limits, ConeTwistLimit):
@@ -191,15 +201,21 @@ class Joint:
                     f"{self.dofs!r}), got {lim.shape}"
                 )
             if (lim[:, 0] > lim[:, 1]).any():
-                raise ValueError(f"Expected min <= max in every Euler range of joint {self.name!r}, got {lim.tolist()}")
+                raise ValueError(
+                    f"Expected min <= max in every Euler range of joint {self.name!r}, got {lim.tolist()}"
+                )
             self.limits = lim
         if self.dof_labels is None:
-            self.dof_labels = tuple(f"{self.name}.{a}" if self.dofs.count(a) == 1 else f"{self.name}.{a}{k}"
-                                    for k, a in enumerate(self.dofs))
+            self.dof_labels = tuple(
+                f"{self.name}.{a}" if self.dofs.count(a) == 1 else f"{self.name}.{a}{k}"
+                for k, a in enumerate(self.dofs)
+            )
         else:
             self.dof_labels = tuple(str(s) for s in self.dof_labels)
             if len(self.dof_labels) != n:
-                raise ValueError(f"Expected {n} dof_labels for joint {self.name!r} ({self.dofs!r}), got {len(self.dof_labels)}")
+                raise ValueError(
+                    f"Expected {n} dof_labels for joint {self.name!r} ({self.dofs!r}), got {len(self.dof_labels)}"
+                )
 
     @property
     def n_dofs(self) -> int:
@@ -287,8 +303,8 @@ class KinematicChain:
             if isinstance(j.limits, ConeTwistLimit):
                 self._cone_joints.append(i)
             elif j.limits is not None:
-                lo[self._starts[i]:self._starts[i + 1]] = j.limits[:, 0]
-                hi[self._starts[i]:self._starts[i + 1]] = j.limits[:, 1]
+                lo[self._starts[i] : self._starts[i + 1]] = j.limits[:, 0]
+                hi[self._starts[i] : self._starts[i + 1]] = j.limits[:, 1]
         self._lo, self._hi = lo, hi
 
     # ------------------------------------------------------------------ bookkeeping
@@ -325,7 +341,10 @@ class KinematicChain:
 
     def dof_ranges(self) -> np.ndarray:
         """``(n_dofs, 2)`` slider ranges: the Euler limits where given, else ``[-pi, pi]``."""
-        return np.stack([np.where(np.isfinite(self._lo), self._lo, -_PI), np.where(np.isfinite(self._hi), self._hi, _PI)], -1)
+        return np.stack(
+            [np.where(np.isfinite(self._lo), self._lo, -_PI), np.where(np.isfinite(self._hi), self._hi, _PI)],
+            -1,
+        )
 
     def zero_angles(self, shape=()) -> np.ndarray:
         """The rest pose: all angles zero, shape ``(*shape, n_dofs)``."""
@@ -416,11 +435,15 @@ class KinematicChain:
             rbatch = ang.shape[:-1]
         else:
             if angles is not None:
-                raise ValueError("Expected angles=None when rotations are given (one source of joint rotations)")
+                raise ValueError(
+                    "Expected angles=None when rotations are given (one source of joint rotations)"
+                )
             Rm = check_shape(rotations, (3, 3), "rotations", "local rotation matrices")
             if Rm.ndim < 3 or Rm.shape[-3] != self.n_joints:
-                raise ValueError(f"Expected rotations with shape (..., {self.n_joints}, 3, 3) (one per joint), "
-                                 f"got {Rm.shape}")
+                raise ValueError(
+                    f"Expected rotations with shape (..., {self.n_joints}, 3, 3) (one per joint), "
+                    f"got {Rm.shape}"
+                )
             rbatch = Rm.shape[:-3]
             R = np.moveaxis(Rm, -3, 0)
         named = [("angles" if rotations is None else "rotations", rbatch)]
@@ -430,8 +453,10 @@ class KinematicChain:
         if offsets is not None:
             off = check_vector(offsets, "offsets")
             if off.ndim < 2 or off.shape[-2] != self.n_joints:
-                raise ValueError(f"Expected offsets with shape (..., {self.n_joints}, 3) (one bone per joint), "
-                                 f"got {off.shape}")
+                raise ValueError(
+                    f"Expected offsets with shape (..., {self.n_joints}, 3) (one bone per joint), "
+                    f"got {off.shape}"
+                )
             named.append(("offsets", off.shape[:-2]))
         batch = broadcast_batch(*named) if len(named) > 1 else rbatch
         # Joint-major local transforms L_j = T(offset_j) R_j, (n_joints, ..., 4, 4)
@@ -442,7 +467,9 @@ class KinematicChain:
             L[..., :3, 3] = self._offsets.reshape((self.n_joints,) + (1,) * len(batch) + (3,))
         else:
             off_jm = np.moveaxis(off, -2, 0)
-            L[..., :3, 3] = off_jm.reshape((self.n_joints,) + (1,) * (len(batch) - off.ndim + 2) + off_jm.shape[1:])
+            L[..., :3, 3] = off_jm.reshape(
+                (self.n_joints,) + (1,) * (len(batch) - off.ndim + 2) + off_jm.shape[1:]
+            )
         L[..., 3, :3] = 0.0
         L[..., 3, 3] = 1.0
         if root is not None:
@@ -522,7 +549,9 @@ class KinematicChain:
             sl = slice(int(self._starts[i]), int(self._starts[i + 1]))
             seq = j.dofs.upper()
             q = euler_to_quat(ang[..., sl], seq)
-            inside = within_cone(q, lim.axis, lim.max_swing, 0.0) & within_twist(q, lim.axis, lim.twist_min, lim.twist_max, 0.0)
+            inside = within_cone(q, lim.axis, lim.max_swing, 0.0) & within_twist(
+                q, lim.axis, lim.twist_min, lim.twist_max, 0.0
+            )
             if np.all(inside):
                 continue
             r = clamp_swing_twist(q, lim.axis, lim.max_swing, lim.twist_min, lim.twist_max)
@@ -553,7 +582,9 @@ def _parent_index(i: int, j: Joint, index: dict, names: list) -> int:
     p = j.parent
     if p is None:
         if i != 0:
-            raise ValueError(f"Expected only joint 0 to be the root, but joint {j.name!r} (index {i}) has no parent")
+            raise ValueError(
+                f"Expected only joint 0 to be the root, but joint {j.name!r} (index {i}) has no parent"
+            )
         return -1
     if i == 0:
         raise ValueError(f"Expected joint 0 ({j.name!r}) to be the root (parent=None), got parent {p!r}")

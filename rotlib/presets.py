@@ -53,13 +53,33 @@ def lecture_arm(h=(1.0, 0.8, 0.6, 0.25), limits: bool = True) -> KinematicChain:
     return KinematicChain(
         [
             Joint("root", None, (0, 0, 0), "zxy", dof_labels=("θ0", "φ0", "σ0")),
-            Joint("shoulder", "root", (0, h0, 0), "zxy",
-                  limits=ConeTwistLimit((0, 1, 0), d(100), -d(90), d(90)) if limits else None,
-                  dof_labels=("θ1", "φ1", "σ1"), offset_label="T(0, h0, 0)"),
-            Joint("elbow", "shoulder", (0, h1, 0), "z", limits=[[0, d(150)]] if limits else None,
-                  dof_labels=("θ2",), offset_label="T(0, h1, 0)"),
-            Joint("wrist", "elbow", (0, h2, 0), "zy", limits=[[-d(70), d(70)], [-d(30), d(30)]] if limits else None,
-                  dof_labels=("θ3", "φ3"), offset_label="T(0, h2, 0)"),
+            Joint(
+                "shoulder",
+                "root",
+                (0, h0, 0),
+                "zxy",
+                limits=ConeTwistLimit((0, 1, 0), d(100), -d(90), d(90)) if limits else None,
+                dof_labels=("θ1", "φ1", "σ1"),
+                offset_label="T(0, h0, 0)",
+            ),
+            Joint(
+                "elbow",
+                "shoulder",
+                (0, h1, 0),
+                "z",
+                limits=[[0, d(150)]] if limits else None,
+                dof_labels=("θ2",),
+                offset_label="T(0, h1, 0)",
+            ),
+            Joint(
+                "wrist",
+                "elbow",
+                (0, h2, 0),
+                "zy",
+                limits=[[-d(70), d(70)], [-d(30), d(30)]] if limits else None,
+                dof_labels=("θ3", "φ3"),
+                offset_label="T(0, h2, 0)",
+            ),
             Joint("tip", "wrist", (h3, 0, 0), "", offset_label="T(h3, 0, 0)"),
         ],
         root_translation=True,
@@ -112,17 +132,33 @@ def humanoid(limits: bool = True) -> KinematicChain:
         # mirrored ranges: a rotation that moves the left limb outward moves the right one inward
         elbow = (-150, 0) if sx > 0 else (0, 150)
         joints += [
-            Joint(f"clavicle_{side}", "spine_3", (0.02 * sx, 0.12, 0), "zy",
-                  L((-15, 30) if sx > 0 else (-30, 15), (-20, 20))),
+            Joint(
+                f"clavicle_{side}",
+                "spine_3",
+                (0.02 * sx, 0.12, 0),
+                "zy",
+                L((-15, 30) if sx > 0 else (-30, 15), (-20, 20)),
+            ),
             Joint(f"shoulder_{side}", f"clavicle_{side}", (0.16 * sx, 0, 0), "zyx", cone((sx, 0, 0))),
             Joint(f"elbow_{side}", f"shoulder_{side}", (0.28 * sx, 0, 0), "y", L(elbow)),
-            Joint(f"wrist_{side}", f"elbow_{side}", (0.25 * sx, 0, 0), "zy", L((-70, 70), (-25, 35) if sx > 0 else (-35, 25))),
+            Joint(
+                f"wrist_{side}",
+                f"elbow_{side}",
+                (0.25 * sx, 0, 0),
+                "zy",
+                L((-70, 70), (-25, 35) if sx > 0 else (-35, 25)),
+            ),
             Joint(f"hand_end_{side}", f"wrist_{side}", (0.18 * sx, 0, 0), ""),
         ]
     for side, sx in (("l", 1.0), ("r", -1.0)):
         joints += [
-            Joint(f"hip_{side}", "pelvis", (0.09 * sx, -0.05, 0), "xzy",
-                  L((-120, 30), (-20, 45) if sx > 0 else (-45, 20), (-40, 40))),
+            Joint(
+                f"hip_{side}",
+                "pelvis",
+                (0.09 * sx, -0.05, 0),
+                "xzy",
+                L((-120, 30), (-20, 45) if sx > 0 else (-45, 20), (-40, 40)),
+            ),
             Joint(f"knee_{side}", f"hip_{side}", (0, -0.42, 0), "x", L((0, 150))),
             Joint(f"ankle_{side}", f"knee_{side}", (0, -0.42, 0), "xz", L((-40, 30), (-20, 20))),
             Joint(f"toe_{side}", f"ankle_{side}", (0, -0.07, 0.13), "x", L((-50, 30))),

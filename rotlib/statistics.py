@@ -75,7 +75,9 @@ def angular_velocity(qs, dt, frame: str = "world") -> np.ndarray:
         raise ValueError(f"Expected qs with shape (..., N, 4) and N >= 2 samples, got {q.shape}")
     d = check_t(dt, "dt", "time step")
     if np.any(d <= 0):
-        raise ValueError(f"Expected dt > 0 (the time between samples), got {d.tolist() if d.size <= 8 else 'array'}")
+        raise ValueError(
+            f"Expected dt > 0 (the time between samples), got {d.tolist() if d.size <= 8 else 'array'}"
+        )
     if frame not in ("world", "body"):
         raise ValueError(f"Expected frame 'world' or 'body', got {frame!r}")
     prev, nxt = q[..., :-1, :], q[..., 1:, :]
@@ -84,7 +86,9 @@ def angular_velocity(qs, dt, frame: str = "world") -> np.ndarray:
     try:
         return quat_to_expmap(delta) / d[..., None]
     except ValueError:
-        raise ValueError(f"Expected dt to broadcast against the {q.shape[-2] - 1} intervals, got shape {d.shape}") from None
+        raise ValueError(
+            f"Expected dt to broadcast against the {q.shape[-2] - 1} intervals, got shape {d.shape}"
+        ) from None
 
 
 def _as_generator(rng):
@@ -155,7 +159,9 @@ def quat_mean(qs, weights=None) -> np.ndarray:
         try:
             w = np.broadcast_to(w, q.shape[:-1])
         except ValueError:
-            raise ValueError(f"Expected weights with shape {q.shape[:-1]} (one per quaternion), got {w.shape}") from None
+            raise ValueError(
+                f"Expected weights with shape {q.shape[:-1]} (one per quaternion), got {w.shape}"
+            ) from None
         if np.any(w < 0):
             raise ValueError("Expected non-negative weights, got a negative weight")
         if np.any(np.sum(w, axis=-1) <= 0):

@@ -54,6 +54,7 @@ def set_recorded(widget, name, value):
     widget._trait_values[name] = value
     widget._states_to_send.add(name)
 
+
 _VECTOR_PROPS = ("position", "scale")
 _MATERIAL_COLOURS = ("color", "emissive")
 
@@ -76,7 +77,7 @@ def _colour(value):
     """A three.js colour trait ('#rrggbb', 'red' is not supported here) as rgb floats."""
     s = str(value)
     if s.startswith("#") and len(s) == 7:
-        return tuple(int(s[i:i + 2], 16) / 255.0 for i in (1, 3, 5))
+        return tuple(int(s[i : i + 2], 16) / 255.0 for i in (1, 3, 5))
     return None
 
 
@@ -156,8 +157,11 @@ class Baked:
         self.duration, self.n_tracks = duration, n_tracks
 
     def __repr__(self):
-        return (f"Baked({len(self.actions)} action(s), {self.n_tracks} track(s), {self.duration:.2f} s"
-                + (f", unbakeable: {self.unbakeable}" if self.unbakeable else "") + ")")
+        return (
+            f"Baked({len(self.actions)} action(s), {self.n_tracks} track(s), {self.duration:.2f} s"
+            + (f", unbakeable: {self.unbakeable}" if self.unbakeable else "")
+            + ")"
+        )
 
     def play(self, start=0.0):
         for a in self.actions:
@@ -191,13 +195,17 @@ def _track(name, prop, times, values):
     if prop in _VECTOR_PROPS:
         return three.VectorKeyframeTrack(name=f"{name}.{prop}", times=times, values=v.ravel())
     if prop == "visible":
-        return three.BooleanKeyframeTrack(name=f"{name}.visible", times=times, values=[bool(x) for x in v.ravel()])
+        return three.BooleanKeyframeTrack(
+            name=f"{name}.visible", times=times, values=[bool(x) for x in v.ravel()]
+        )
     if prop.startswith("material.") and prop != "material.opacity":
-        return three.ColorKeyframeTrack(name=f"{name}.{prop}", times=times, values=v.ravel(),
-                                        interpolation="InterpolateDiscrete")
+        return three.ColorKeyframeTrack(
+            name=f"{name}.{prop}", times=times, values=v.ravel(), interpolation="InterpolateDiscrete"
+        )
     # matrix (16 per key) and opacity: no meaningful in-between, step from frame to frame
-    return three.NumberKeyframeTrack(name=f"{name}.{prop}", times=times, values=v.ravel(),
-                                     interpolation="InterpolateDiscrete")
+    return three.NumberKeyframeTrack(
+        name=f"{name}.{prop}", times=times, values=v.ravel(), interpolation="InterpolateDiscrete"
+    )
 
 
 def bake(fn, frames, interval_ms=40, loop=True, restore=None) -> Baked:
@@ -268,8 +276,15 @@ def bake(fn, frames, interval_ms=40, loop=True, restore=None) -> Baked:
     actions = []
     for scene, tracks in per_scene.values():
         clip = three.AnimationClip(tracks=tracks, duration=duration)
-        actions.append(three.AnimationAction(three.AnimationMixer(scene), clip, scene,
-                                             loop="LoopRepeat" if loop else "LoopOnce",
-                                             clampWhenFinished=not loop))
-    return Baked(actions, animated, sorted(set(unbakeable)),
-                 duration, sum(len(t) for _, t in per_scene.values()))
+        actions.append(
+            three.AnimationAction(
+                three.AnimationMixer(scene),
+                clip,
+                scene,
+                loop="LoopRepeat" if loop else "LoopOnce",
+                clampWhenFinished=not loop,
+            )
+        )
+    return Baked(
+        actions, animated, sorted(set(unbakeable)), duration, sum(len(t) for _, t in per_scene.values())
+    )

@@ -43,7 +43,11 @@ __all__ = [
 
 #: x red, y green, z blue (the same hues as rotlib.viz.plot.PALETTE).
 AXIS_COLORS = {"x": "#d62728", "y": "#2ca02c", "z": "#1f77b4"}
-AXIS_VECTORS = {"x": np.array([1.0, 0.0, 0.0]), "y": np.array([0.0, 1.0, 0.0]), "z": np.array([0.0, 0.0, 1.0])}
+AXIS_VECTORS = {
+    "x": np.array([1.0, 0.0, 0.0]),
+    "y": np.array([0.0, 1.0, 0.0]),
+    "z": np.array([0.0, 0.0, 1.0]),
+}
 
 
 def _unit(v, name):
@@ -109,16 +113,20 @@ def segment_matrices(p0, p1, radius=1.0) -> np.ndarray:
     length = np.linalg.norm(d, axis=-1)
     u = np.divide(d, length[..., None], out=np.zeros_like(d), where=length[..., None] > 1e-12)
     q = np.empty(a.shape[:-1] + (4,))
-    q[..., 0] = 1.0 + u[..., 1]                       # 1 + y·u
-    q[..., 1], q[..., 2], q[..., 3] = u[..., 2], 0.0, -u[..., 0]   # y × u
+    q[..., 0] = 1.0 + u[..., 1]  # 1 + y·u
+    q[..., 1], q[..., 2], q[..., 3] = u[..., 2], 0.0, -u[..., 0]  # y × u
     down = q[..., 0] < 1e-12
     q[down] = (0.0, 0.0, 0.0, -1.0)
     short = length <= 1e-12
     q[short] = (1.0, 0.0, 0.0, 0.0)
     q /= np.linalg.norm(q, axis=-1, keepdims=True)
     T = np.zeros(a.shape[:-1] + (4, 4))
-    T[..., :3, :3] = quat_to_matrix(q) * np.stack([np.full_like(length, radius), length,
-                                                    np.full_like(length, radius)], axis=-1)[..., None, :]
+    T[..., :3, :3] = (
+        quat_to_matrix(q)
+        * np.stack([np.full_like(length, radius), length, np.full_like(length, radius)], axis=-1)[
+            ..., None, :
+        ]
+    )
     T[..., :3, 3] = (a + b) / 2
     T[..., 3, 3] = 1.0
     return T
@@ -235,8 +243,9 @@ def twist_arc_points(axis, twist_min, twist_max, radius=0.5, offset=0.0, n=32, r
     return offset * a + radius * (np.cos(t) * u + np.sin(t) * w)
 
 
-def camera_distance_to_fit(points, direction, up=(0.0, 1.0, 0.0), fov=45.0, aspect=4 / 3, margin=1.1,
-                           target=(0.0, 0.0, 0.0)) -> float:
+def camera_distance_to_fit(
+    points, direction, up=(0.0, 1.0, 0.0), fov=45.0, aspect=4 / 3, margin=1.1, target=(0.0, 0.0, 0.0)
+) -> float:
     """Distance along ``direction`` from ``target`` (looking at it) at which every point is in view.
 
     ``fov`` is the vertical field of view in degrees (as three.js's
@@ -292,7 +301,9 @@ def tube_mesh(points, radius=0.01, sides=6):
         normals[i] = nrm
     binormals = np.cross(tangents, normals)
     ang = np.linspace(0.0, 2 * np.pi, sides, endpoint=False)
-    ring = np.cos(ang)[None, :, None] * normals[:, None, :] + np.sin(ang)[None, :, None] * binormals[:, None, :]
+    ring = (
+        np.cos(ang)[None, :, None] * normals[:, None, :] + np.sin(ang)[None, :, None] * binormals[:, None, :]
+    )
     verts = (pts[:, None, :] + radius * ring).reshape(-1, 3)
     i, k = np.meshgrid(np.arange(n - 1), np.arange(sides), indexing="ij")
     a = i * sides + k
@@ -304,11 +315,18 @@ def tube_mesh(points, radius=0.01, sides=6):
 
 # --- one buffer for a whole chain ------------------------------------------------------
 
+
 def _uv_sphere(rings=6, segments=8):
     th = np.linspace(0, np.pi, rings + 1)
     ph = np.linspace(0, 2 * np.pi, segments + 1)
-    v = np.stack([np.outer(np.sin(th), np.cos(ph)), np.outer(np.cos(th), np.ones_like(ph)),
-                  np.outer(np.sin(th), np.sin(ph))], axis=-1).reshape(-1, 3)
+    v = np.stack(
+        [
+            np.outer(np.sin(th), np.cos(ph)),
+            np.outer(np.cos(th), np.ones_like(ph)),
+            np.outer(np.sin(th), np.sin(ph)),
+        ],
+        axis=-1,
+    ).reshape(-1, 3)
     faces = []
     for i in range(rings):
         for j in range(segments):
@@ -328,8 +346,22 @@ def _open_cylinder(segments=8):
 
 def _unit_box():
     v = np.array([[x, y, z] for x in (-0.5, 0.5) for y in (-0.5, 0.5) for z in (-0.5, 0.5)])
-    faces = np.array([(0, 1, 3), (0, 3, 2), (4, 6, 7), (4, 7, 5), (0, 4, 5), (0, 5, 1),
-                      (2, 3, 7), (2, 7, 6), (0, 2, 6), (0, 6, 4), (1, 5, 7), (1, 7, 3)])
+    faces = np.array(
+        [
+            (0, 1, 3),
+            (0, 3, 2),
+            (4, 6, 7),
+            (4, 7, 5),
+            (0, 4, 5),
+            (0, 5, 1),
+            (2, 3, 7),
+            (2, 7, 6),
+            (0, 2, 6),
+            (0, 6, 4),
+            (1, 5, 7),
+            (1, 7, 3),
+        ]
+    )
     return v, faces
 
 
@@ -354,7 +386,7 @@ class ChainMesh:
         self._box, fb = _unit_box()
         parts = [(self._sphere, fs, n, [joint_rgb] * n), (self._cyl, fc, nb, [bone_rgb] * nb)]
         if self.frames:
-            rgb = [tuple(int(AXIS_COLORS[a][i:i + 2], 16) / 255 for i in (1, 3, 5)) for a in "xyz"]
+            rgb = [tuple(int(AXIS_COLORS[a][i : i + 2], 16) / 255 for i in (1, 3, 5)) for a in "xyz"]
             parts.append((self._box, fb, 3 * n, rgb * n))
         faces, colors, start = [], [], 0
         for verts, f, count, cols in parts:
@@ -382,7 +414,9 @@ class ChainMesh:
         S[:, :3, :3] *= self.joint_radius
         out = [np.einsum("nij,vj->nvi", S[:, :3, :3], self._sphere) + S[:, None, :3, 3]]
         if len(self.bone_idx):
-            B = segment_matrices(T[self.parents[self.bone_idx], :3, 3], T[self.bone_idx, :3, 3], self.bone_radius)
+            B = segment_matrices(
+                T[self.parents[self.bone_idx], :3, 3], T[self.bone_idx, :3, 3], self.bone_radius
+            )
             out.append(np.einsum("nij,vj->nvi", B[:, :3, :3], self._cyl) + B[:, None, :3, 3])
         if self.frames:
             F = np.einsum("nij,kjl->nkil", T, self._triad).reshape(-1, 4, 4)

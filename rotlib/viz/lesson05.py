@@ -42,11 +42,17 @@ class CompareView:
         self.lec_arrow = self.scene.add(arrow(color=LECTURE_COLOR, radius=0.03))
         self.slp_arrow = self.scene.add(arrow(color=SLERP_COLOR, radius=0.03))
         self.lec_trail = self.scene.add(orientation_trail(color=LECTURE_COLOR, marker_every=10, radius=1.25))
-        self.slp_trail = self.scene.add(orientation_trail(color=SLERP_COLOR, marker_every=10, radius=1.25,
-                                                          sphere=False))
-        self.plot = line_plot(self.k_grid, {"apart (deg)": np.zeros_like(self.k_grid)}, width=340,
-                              title="angle between the two rotations", xlabel="k",
-                              colors={"apart (deg)": "#444444"})
+        self.slp_trail = self.scene.add(
+            orientation_trail(color=SLERP_COLOR, marker_every=10, radius=1.25, sphere=False)
+        )
+        self.plot = line_plot(
+            self.k_grid,
+            {"apart (deg)": np.zeros_like(self.k_grid)},
+            width=340,
+            title="angle between the two rotations",
+            xlabel="k",
+            colors={"apart (deg)": "#444444"},
+        )
         self.out = readout()
         self._key = None
 

@@ -41,7 +41,9 @@ class HalfAngleView:
         self.axis = self.view.add(scene.arrow(color="#333333", radius=0.02))
         self.arrows, self.bars = {}, {}
         self.gauge_x = float(gauge_x)
-        self.view.add(scene.arrow((0, 2.1, 0), origin=(self.gauge_x, -1.05, -0.75), color="#cccccc", radius=0.008))
+        self.view.add(
+            scene.arrow((0, 2.1, 0), origin=(self.gauge_x, -1.05, -0.75), color="#cccccc", radius=0.008)
+        )
         for k, (name, colour) in enumerate(_COLOURS.items()):
             self.arrows[name] = self.view.add(scene.arrow(color=colour, radius=0.03))
             if name != "p":

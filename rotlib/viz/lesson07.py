@@ -47,20 +47,30 @@ def chord_arc_svg(chord, projected, arc, size: int = 340, labels=("q₀", "q₁"
         return cx + r * p[0], cy - r * p[1]
 
     h = int(cy + r + 70)
-    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{size}" height="{h}" viewBox="0 0 {size} {h}" '
-           'style="font:12px sans-serif;background:white">']
+    out = [
+        f'<svg xmlns="http://www.w3.org/2000/svg" width="{size}" height="{h}" viewBox="0 0 {size} {h}" '
+        'style="font:12px sans-serif;background:white">'
+    ]
     if title:
-        out.append(f'<text x="{size / 2:.1f}" y="16" text-anchor="middle" font-weight="bold">{html.escape(title)}</text>')
+        out.append(
+            f'<text x="{size / 2:.1f}" y="16" text-anchor="middle" font-weight="bold">{html.escape(title)}</text>'
+        )
     out.append(f'<circle cx="{cx:.1f}" cy="{cy:.1f}" r="{r:.1f}" fill="none" stroke="#999"/>')
     out.append(f'<circle cx="{cx:.1f}" cy="{cy:.1f}" r="2" fill="#444"/>')
     (x0, y0), (x1, y1) = sx(chord[0]), sx(chord[-1])
-    out.append(f'<line x1="{x0:.1f}" y1="{y0:.1f}" x2="{x1:.1f}" y2="{y1:.1f}" stroke="{LERP}" stroke-width="1.5"/>')
+    out.append(
+        f'<line x1="{x0:.1f}" y1="{y0:.1f}" x2="{x1:.1f}" y2="{y1:.1f}" stroke="{LERP}" stroke-width="1.5"/>'
+    )
     for p in projected:
         x, y = sx(p)
-        out.append(f'<line x1="{cx:.1f}" y1="{cy:.1f}" x2="{x:.1f}" y2="{y:.1f}" stroke="#bbb" stroke-width="0.8"/>')
+        out.append(
+            f'<line x1="{cx:.1f}" y1="{cy:.1f}" x2="{x:.1f}" y2="{y:.1f}" stroke="#bbb" stroke-width="0.8"/>'
+        )
     for p in chord:
         x, y = sx(p)
-        out.append(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="3.5" fill="white" stroke="{LERP}" stroke-width="1.5"/>')
+        out.append(
+            f'<circle cx="{x:.1f}" cy="{y:.1f}" r="3.5" fill="white" stroke="{LERP}" stroke-width="1.5"/>'
+        )
     for p in projected:
         x, y = sx(p)
         out.append(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="3.5" fill="{NLERP}"/>')
@@ -68,14 +78,19 @@ def chord_arc_svg(chord, projected, arc, size: int = 340, labels=("q₀", "q₁"
         x, y = sx(1.07 * p)
         out.append(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="3.5" fill="{SLERP}"/>')
     for p, name, side in zip((chord[0], chord[-1]), labels, (-1.0, 1.0)):
-        tangent = np.array([-p[1], p[0]])           # label beside the end point, away from the arc
+        tangent = np.array([-p[1], p[0]])  # label beside the end point, away from the arc
         x, y = sx(p + side * 0.13 * tangent)
         out.append(f'<text x="{x:.1f}" y="{y + 4:.1f}" text-anchor="middle">{html.escape(name)}</text>')
-    legend = [(LERP, "white", "lerp: equal steps on the chord"), (NLERP, NLERP, "nlerp: projected onto the circle"),
-              (SLERP, SLERP, "slerp: equal steps on the arc (drawn just outside)")]
+    legend = [
+        (LERP, "white", "lerp: equal steps on the chord"),
+        (NLERP, NLERP, "nlerp: projected onto the circle"),
+        (SLERP, SLERP, "slerp: equal steps on the arc (drawn just outside)"),
+    ]
     for i, (stroke, fill, text) in enumerate(legend):
         y = h - 8 - 15 * (len(legend) - 1 - i)
-        out.append(f'<circle cx="12" cy="{y - 4}" r="3.5" fill="{fill}" stroke="{stroke}" stroke-width="1.5"/>')
+        out.append(
+            f'<circle cx="12" cy="{y - 4}" r="3.5" fill="{fill}" stroke="{stroke}" stroke-width="1.5"/>'
+        )
         out.append(f'<text x="22" y="{y}">{html.escape(text)}</text>')
     out.append("</svg>")
     return "".join(out)
@@ -89,6 +104,7 @@ def chord_arc_picture(chord, projected, arc, **kw):
 
 
 # --- the belt trick ------------------------------------------------------------------------------
+
 
 def ribbon_centreline(qs, length=2.0):
     """Centres (n, 3) of n ribbon segments with orientations ``qs`` (n, 4), from the wall at 0 to the body at x = length.
@@ -134,8 +150,14 @@ class RibbonView:
 
         self._q3 = to_threejs_quaternion
         self.n, self.length = int(n), float(length)
-        self.view = scene.make_scene(width=view_width, height=view_height, axis_length=0.6, fit=1.0,
-                                     target=(self.length / 2, 0.0, 0.0), camera_direction=(0.9, 1.1, 2.6))
+        self.view = scene.make_scene(
+            width=view_width,
+            height=view_height,
+            axis_length=0.6,
+            fit=1.0,
+            target=(self.length / 2, 0.0, 0.0),
+            camera_direction=(0.9, 1.1, 2.6),
+        )
         seg = self.length / self.n * 1.06
         top, bottom = scene._lambert("#f4f4f4"), scene._lambert("#6b8fd6")
         edge = scene._lambert("#d62728")
@@ -143,13 +165,18 @@ class RibbonView:
         stripe = three.BoxBufferGeometry(seg, 0.03, 0.05)
         self.segments = []
         for _ in range(self.n):
-            kids = [three.Mesh(slab, top, position=(0.0, 0.004, 0.0)),
-                    three.Mesh(slab, bottom, position=(0.0, -0.004, 0.0)),
-                    three.Mesh(stripe, edge, position=(0.0, 0.0, width / 2))]
+            kids = [
+                three.Mesh(slab, top, position=(0.0, 0.004, 0.0)),
+                three.Mesh(slab, bottom, position=(0.0, -0.004, 0.0)),
+                three.Mesh(stripe, edge, position=(0.0, 0.0, width / 2)),
+            ]
             self.segments.append(three.Object3D(children=kids))
         self.view.add(*self.segments)
-        self.view.add(three.Mesh(three.BoxBufferGeometry(0.06, 0.9, 0.9), scene._lambert("#9a9a9a"),
-                                 position=(-0.03, 0.0, 0.0)))
+        self.view.add(
+            three.Mesh(
+                three.BoxBufferGeometry(0.06, 0.9, 0.9), scene._lambert("#9a9a9a"), position=(-0.03, 0.0, 0.0)
+            )
+        )
         self.body = self.view.add(scene.body_with_triad(shape="box", size=0.55))
         self.body.set_quaternion([1.0, 0, 0, 0], position=(self.length + 0.25, 0.0, 0.0))
 
@@ -163,11 +190,14 @@ class RibbonView:
         from ..quaternion import quat_rotate
 
         q_body = np.asarray(q_body, dtype=float)
-        self.body.set_quaternion(q_body, position=np.array([self.length, 0.0, 0.0])
-                                 + quat_rotate(q_body, np.array([0.25, 0.0, 0.0])))
+        self.body.set_quaternion(
+            q_body,
+            position=np.array([self.length, 0.0, 0.0]) + quat_rotate(q_body, np.array([0.25, 0.0, 0.0])),
+        )
 
 
 # --- a picture of S^3 ------------------------------------------------------------------------------
+
 
 class S3View:
     """A 3D view for points of S³ already projected to 3D: the unit sphere, curves, markers.
@@ -188,8 +218,12 @@ class S3View:
         self.clip = float(clip)
         self.view = scene.make_scene(width=width, height=height, axis_length=1.2, fit=1.6)
         self.view.add(three.Mesh(three.SphereBufferGeometry(1.0, 32, 16), scene._basic("#bbbbbb", 0.10)))
-        self.view.add(three.LineSegments(three.WireframeGeometry(three.SphereBufferGeometry(1.0, 16, 8)),
-                                         scene._line_material("#cccccc", 0.45)))
+        self.view.add(
+            three.LineSegments(
+                three.WireframeGeometry(three.SphereBufferGeometry(1.0, 16, 8)),
+                scene._line_material("#cccccc", 0.45),
+            )
+        )
 
     def curve(self, points, color, radius=0.012):
         from .geometry import tube_mesh
@@ -209,9 +243,12 @@ class S3View:
         meshes = []
         for piece in pieces:
             verts, faces = tube_mesh(piece, radius, 6)
-            geometry = three.BufferGeometry(attributes={
-                "position": three.BufferAttribute(np.ascontiguousarray(verts, dtype=np.float32)),
-                "index": three.BufferAttribute(np.ascontiguousarray(faces.ravel(), dtype=np.uint32))})
+            geometry = three.BufferGeometry(
+                attributes={
+                    "position": three.BufferAttribute(np.ascontiguousarray(verts, dtype=np.float32)),
+                    "index": three.BufferAttribute(np.ascontiguousarray(faces.ravel(), dtype=np.uint32)),
+                }
+            )
             meshes.append(three.Mesh(geometry, scene._basic(color)))
         if meshes:
             self.view.add(*meshes)

@@ -34,8 +34,9 @@ class ShoulderView:
     ``.view`` is the :class:`rotlib.viz.scene.Scene3D`; ``.draw(...)`` updates everything in place.
     """
 
-    def __init__(self, bone, half_angle, twist_min, twist_max, width=460, height=380,
-                 camera_position=(1.0, 1.5, 3.3)):
+    def __init__(
+        self, bone, half_angle, twist_min, twist_max, width=460, height=380, camera_position=(1.0, 1.5, 3.3)
+    ):
         from . import scene  # lazily: pythreejs
 
         self.bone = np.asarray(bone, dtype=float) / np.linalg.norm(bone)
@@ -44,8 +45,9 @@ class ShoulderView:
         self.cone = self.view.add(scene.swing_cone(self.bone, half_angle, twist_min, twist_max))
         self.raw_bone = self.view.add(scene.arrow(self.bone, color="#777777", radius=0.015))
         self.arm = self.view.add(scene.body_with_triad(shape="none", triad_length=1.0))
-        self.twist_mark = self.view.add(scene.arrow(0.3 * self.ref, origin=0.35 * self.bone, color="#ff7f0e",
-                                                    radius=0.01))
+        self.twist_mark = self.view.add(
+            scene.arrow(0.3 * self.ref, origin=0.35 * self.bone, color="#ff7f0e", radius=0.01)
+        )
 
     def draw(self, q_raw, q_clamped, half_angle, twist_min, twist_max):
         """Show the raw bone of ``q_raw``, the arm at ``q_clamped``, its twist, and the limits."""

@@ -30,8 +30,9 @@ def t_handle(size=1.0, color="#f2a541"):
     body = Body(shape="none", size=s, triad=True, triad_length=0.75 * s)
     mat = _lambert(color)
     bar = three.Mesh(three.BoxBufferGeometry(1.5 * s, 0.13 * s, 0.13 * s), mat, position=(0.0, 0.35 * s, 0.0))
-    stem = three.Mesh(three.CylinderBufferGeometry(0.06 * s, 0.06 * s, 0.95 * s, 12), mat,
-                      position=(0.0, -0.12 * s, 0.0))
+    stem = three.Mesh(
+        three.CylinderBufferGeometry(0.06 * s, 0.06 * s, 0.95 * s, 12), mat, position=(0.0, -0.12 * s, 0.0)
+    )
     body.parts = [bar, stem]
     body.root.children = tuple([bar, stem] + list(body.root.children))
     return body

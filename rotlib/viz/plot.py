@@ -62,7 +62,11 @@ def svg_line_plot(
             raise ValueError(f"Expected curve {label!r} with {x.size} samples like x, got {y.size}")
         ys[label] = y
     finite = np.concatenate([y[np.isfinite(y)] for y in ys.values()] or [np.zeros(1)])
-    y0, y1 = ylim if ylim is not None else _nice_range(float(finite.min(initial=0.0)), float(finite.max(initial=1.0)))
+    y0, y1 = (
+        ylim
+        if ylim is not None
+        else _nice_range(float(finite.min(initial=0.0)), float(finite.max(initial=1.0)))
+    )
     x0, x1 = float(x.min()), float(x.max())
     left, right, top, bottom = 52, 12, 26 if title else 10, 34
     pw, ph = width - left - right, height - top - bottom
@@ -78,7 +82,9 @@ def svg_line_plot(
         f'viewBox="0 0 {width} {height}" style="font:11px sans-serif;background:white">'
     ]
     if title:
-        out.append(f'<text x="{width / 2:.1f}" y="16" text-anchor="middle" font-weight="bold">{html.escape(title)}</text>')
+        out.append(
+            f'<text x="{width / 2:.1f}" y="16" text-anchor="middle" font-weight="bold">{html.escape(title)}</text>'
+        )
     out.append(f'<rect x="{left}" y="{top}" width="{pw}" height="{ph}" fill="none" stroke="#999"/>')
     for frac in (0.0, 0.5, 1.0):
         yv = y0 + frac * (y1 - y0)
@@ -86,7 +92,9 @@ def svg_line_plot(
         xv = x0 + frac * (x1 - x0)
         out.append(f'<text x="{sx(xv):.1f}" y="{top + ph + 14}" text-anchor="middle">{xv:.3g}</text>')
     if xlabel:
-        out.append(f'<text x="{left + pw / 2:.1f}" y="{height - 4}" text-anchor="middle">{html.escape(xlabel)}</text>')
+        out.append(
+            f'<text x="{left + pw / 2:.1f}" y="{height - 4}" text-anchor="middle">{html.escape(xlabel)}</text>'
+        )
     if ylabel:
         out.append(
             f'<text x="12" y="{top + ph / 2:.1f}" text-anchor="middle" '
@@ -110,7 +118,9 @@ def svg_line_plot(
             f'<text x="{left + 6}" y="{top + 14 + 13 * i}" fill="{colour}">{html.escape(str(label))}</text>'
         )
     if marker_x is not None and x0 <= marker_x <= x1:
-        out.append(f'<line x1="{sx(marker_x):.1f}" x2="{sx(marker_x):.1f}" y1="{top}" y2="{top + ph}" stroke="#444" stroke-dasharray="4 3"/>')
+        out.append(
+            f'<line x1="{sx(marker_x):.1f}" x2="{sx(marker_x):.1f}" y1="{top}" y2="{top + ph}" stroke="#444" stroke-dasharray="4 3"/>'
+        )
     out.append("</svg>")
     return "".join(out)
 

@@ -81,7 +81,10 @@ def _basic(color, opacity=1.0, double=False):
     return _cached(
         ("basic", color, opacity, double),
         lambda: three.MeshBasicMaterial(
-            color=color, transparent=opacity < 1.0, opacity=opacity, depthWrite=opacity >= 1.0,
+            color=color,
+            transparent=opacity < 1.0,
+            opacity=opacity,
+            depthWrite=opacity >= 1.0,
             side="DoubleSide" if double else "FrontSide",
         ),
     )
@@ -121,9 +124,13 @@ def _set_matrix(obj, M):
 
 
 def _label(text, color, position, size=0.2):
-    texture = three.TextTexture(string=text, color=color, size=64, squareTexture=True, minFilter="LinearFilter")
+    texture = three.TextTexture(
+        string=text, color=color, size=64, squareTexture=True, minFilter="LinearFilter"
+    )
     material = three.SpriteMaterial(map=texture, transparent=True, depthTest=False)
-    return three.Sprite(material=material, position=tuple(float(c) for c in position), scale=(size, size, 1.0))
+    return three.Sprite(
+        material=material, position=tuple(float(c) for c in position), scale=(size, size, 1.0)
+    )
 
 
 class _Displayable:
@@ -149,34 +156,57 @@ class Scene3D(_Displayable):
     scene and returns it.
     """
 
-    def __init__(self, width=420, height=320, axes=True, axis_length=1.5, camera_position=None,
-                 background="#ffffff", up=(0.0, 1.0, 0.0), fov=45.0, camera_direction=(2.3, 1.7, 2.8), fit=1.0,
-                 target=None):
+    def __init__(
+        self,
+        width=420,
+        height=320,
+        axes=True,
+        axis_length=1.5,
+        camera_position=None,
+        background="#ffffff",
+        up=(0.0, 1.0, 0.0),
+        fov=45.0,
+        camera_direction=(2.3, 1.7, 2.8),
+        fit=1.0,
+        target=None,
+    ):
         if camera_position is None:
             # Look at the middle of what is shown (the labelled axes and a ball of
             # radius ``fit`` around the origin, where bodies turn) from far enough
             # that all of it is in view, whatever the aspect ratio.
-            points = np.vstack([(axis_length + 0.25) * np.eye(3) if axes else np.zeros((1, 3)),
-                                float(fit) * np.vstack([np.eye(3), -np.eye(3)])])
+            points = np.vstack(
+                [
+                    (axis_length + 0.25) * np.eye(3) if axes else np.zeros((1, 3)),
+                    float(fit) * np.vstack([np.eye(3), -np.eye(3)]),
+                ]
+            )
             if target is None:
                 target = (points.max(axis=0) + points.min(axis=0)) / 2
             d = camera_distance_to_fit(points, camera_direction, up, fov, width / height, 1.05, target)
-            camera_position = np.asarray(target, float) + d * np.asarray(camera_direction, float) / np.linalg.norm(
-                camera_direction)
+            camera_position = np.asarray(target, float) + d * np.asarray(
+                camera_direction, float
+            ) / np.linalg.norm(camera_direction)
         target = (0.0, 0.0, 0.0) if target is None else target
         self.axes = Triad(length=axis_length, labels=True, radius=0.012, opacity=0.9) if axes else None
         # The light's target and shadow (with its camera) are passed explicitly
         # so jupyter-threejs creates no child model on the JavaScript side.
         key = three.DirectionalLight(
-            color="#ffffff", intensity=0.75, position=(3.0, 5.0, 4.0),
+            color="#ffffff",
+            intensity=0.75,
+            position=(3.0, 5.0, 4.0),
             target=three.Object3D(),
             shadow=three.DirectionalLightShadow(camera=three.OrthographicCamera(-5, 5, 5, -5, 0.5, 50)),
         )
         ambient = three.AmbientLight(color="#ffffff", intensity=0.55)
         self.lights = (key, ambient)
         self.camera = three.PerspectiveCamera(
-            position=tuple(float(c) for c in camera_position), up=tuple(float(c) for c in up),
-            fov=fov, aspect=width / height, near=0.05, far=100.0, children=[key],
+            position=tuple(float(c) for c in camera_position),
+            up=tuple(float(c) for c in up),
+            fov=fov,
+            aspect=width / height,
+            near=0.05,
+            far=100.0,
+            children=[key],
         )
         children = [self.camera, ambient]
         if self.axes is not None:
@@ -184,8 +214,12 @@ class Scene3D(_Displayable):
         self.scene = three.Scene(children=children, background=background)
         self.controls = three.OrbitControls(controlling=self.camera, target=tuple(float(c) for c in target))
         self.renderer = three.Renderer(
-            scene=self.scene, camera=self.camera, controls=[self.controls],
-            width=int(width), height=int(height), antialias=True,
+            scene=self.scene,
+            camera=self.camera,
+            controls=[self.controls],
+            width=int(width),
+            height=int(height),
+            antialias=True,
             layout={"border": "1px solid #e0e0e0", "margin": "2px"},
         )
         self.widget = self.renderer
@@ -216,8 +250,15 @@ class Arrow:
     hides the arrow.
     """
 
-    def __init__(self, vector=(1.0, 0.0, 0.0), origin=(0.0, 0.0, 0.0), color=NEUTRAL, radius=0.02,
-                 head_length=None, opacity=1.0):
+    def __init__(
+        self,
+        vector=(1.0, 0.0, 0.0),
+        origin=(0.0, 0.0, 0.0),
+        color=NEUTRAL,
+        radius=0.02,
+        head_length=None,
+        opacity=1.0,
+    ):
         self.radius = float(radius)
         self.head_length = float(head_length) if head_length is not None else 6.0 * self.radius
         material = _lambert(color, opacity)
@@ -285,11 +326,20 @@ class Body:
         if shape == "airplane":
             parts = [
                 three.Mesh(three.BoxBufferGeometry(1.0 * s, 0.14 * s, 0.14 * s), mat),
-                three.Mesh(three.BoxBufferGeometry(0.28 * s, 0.03 * s, 1.0 * s), mat, position=(0.05 * s, 0, 0)),
-                three.Mesh(three.BoxBufferGeometry(0.16 * s, 0.26 * s, 0.03 * s), mat,
-                           position=(-0.42 * s, 0.16 * s, 0)),
-                three.Mesh(three.CylinderBufferGeometry(0, 0.07 * s, 0.2 * s, 12), mat,
-                           position=(0.6 * s, 0, 0), quaternion=to_threejs_quaternion(quat_between([0, 1, 0], [1, 0, 0]))),
+                three.Mesh(
+                    three.BoxBufferGeometry(0.28 * s, 0.03 * s, 1.0 * s), mat, position=(0.05 * s, 0, 0)
+                ),
+                three.Mesh(
+                    three.BoxBufferGeometry(0.16 * s, 0.26 * s, 0.03 * s),
+                    mat,
+                    position=(-0.42 * s, 0.16 * s, 0),
+                ),
+                three.Mesh(
+                    three.CylinderBufferGeometry(0, 0.07 * s, 0.2 * s, 12),
+                    mat,
+                    position=(0.6 * s, 0, 0),
+                    quaternion=to_threejs_quaternion(quat_between([0, 1, 0], [1, 0, 0])),
+                ),
             ]
         elif shape == "box":
             parts = [three.Mesh(three.BoxBufferGeometry(0.9 * s, 0.5 * s, 0.3 * s), mat)]
@@ -351,15 +401,18 @@ class Gimbal:
             color = AXIS_COLORS[self.letters[i]]
             # Own material per ring (not the shared cache): it glows at gimbal lock.
             ring = three.Mesh(
-                three.TorusBufferGeometry(radii[i], tube, 12, 72), three.MeshLambertMaterial(color=color),
+                three.TorusBufferGeometry(radii[i], tube, 12, 72),
+                three.MeshLambertMaterial(color=color),
                 quaternion=to_threejs_quaternion(quat_between([0, 0, 1], normals[i])),
             )
             axle_len = 2 * radii[i] + 0.24 * radius
             axle = three.Mesh(
-                _cylinder(), _lambert(color),
+                _cylinder(),
+                _lambert(color),
                 matrixAutoUpdate=False,
-                matrix=matrix_to_threejs(segment_matrix(-axle_len / 2 * self.axes[i], axle_len / 2 * self.axes[i],
-                                                        0.4 * tube)),
+                matrix=matrix_to_threejs(
+                    segment_matrix(-axle_len / 2 * self.axes[i], axle_len / 2 * self.axes[i], 0.4 * tube)
+                ),
             )
             children = [ring, axle] + ([child] if child is not None else inner_children)
             frame = three.Object3D(children=children)
@@ -403,8 +456,17 @@ class Trail:
     ``set_current(q)`` moves the highlighted dot (e.g. from a Play control).
     """
 
-    def __init__(self, qs=None, vector=(1.0, 0.0, 0.0), color="#9467bd", radius=1.0, marker_every=1,
-                 marker_radius=0.03, sphere=True, width=0.008):
+    def __init__(
+        self,
+        qs=None,
+        vector=(1.0, 0.0, 0.0),
+        color="#9467bd",
+        radius=1.0,
+        marker_every=1,
+        marker_radius=0.03,
+        sphere=True,
+        width=0.008,
+    ):
         self.vector = check_vector(vector, "vector")
         self.radius = float(radius)
         self.marker_every = int(marker_every)
@@ -412,17 +474,26 @@ class Trail:
         self.color = color
         self.width = float(width)
         # The path: a thin tube (WebGL lines are 1 px whatever linewidth says), or a line if width=0.
-        self.line = (three.Mesh(self._path_geometry(np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 1e-6]])), _basic(color))
-                     if self.width > 0 else three.Line(self._path_geometry(np.zeros((2, 3))), _line_material(color)))
+        self.line = (
+            three.Mesh(self._path_geometry(np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 1e-6]])), _basic(color))
+            if self.width > 0
+            else three.Line(self._path_geometry(np.zeros((2, 3))), _line_material(color))
+        )
         self.line.visible = False  # until set_path
         self.markers = three.Object3D()
         self.current = three.Mesh(_sphere(), _lambert(color), scale=(2.2 * marker_radius,) * 3, visible=False)
         children = [self.line, self.markers, self.current]
         if sphere:
-            children.insert(0, three.Mesh(three.SphereBufferGeometry(self.radius, 32, 16),
-                                          _basic("#bbbbbb", 0.12)))
-            children.insert(1, three.LineSegments(three.WireframeGeometry(three.SphereBufferGeometry(self.radius, 16, 8)),
-                                                  _line_material("#cccccc", 0.5)))
+            children.insert(
+                0, three.Mesh(three.SphereBufferGeometry(self.radius, 32, 16), _basic("#bbbbbb", 0.12))
+            )
+            children.insert(
+                1,
+                three.LineSegments(
+                    three.WireframeGeometry(three.SphereBufferGeometry(self.radius, 16, 8)),
+                    _line_material("#cccccc", 0.5),
+                ),
+            )
         self.root = three.Object3D(children=children)
         self.points = np.zeros((0, 3))
         if qs is not None:
@@ -438,8 +509,9 @@ class Trail:
         verts, index = self._path_arrays(pts)
         if index is None:
             return three.BufferGeometry(attributes={"position": three.BufferAttribute(verts)})
-        return three.BufferGeometry(attributes={"position": three.BufferAttribute(verts)},
-                                    index=three.BufferAttribute(index))
+        return three.BufferGeometry(
+            attributes={"position": three.BufferAttribute(verts)}, index=three.BufferAttribute(index)
+        )
 
     def set_path(self, qs):
         """Redraw the path for the rotations ``qs`` (n, 4) (same objects; new vertex positions)."""
@@ -493,28 +565,46 @@ class SwingCone:
     right-handedly about ``axis``.
     """
 
-    def __init__(self, axis=(1.0, 0.0, 0.0), half_angle=np.pi / 4, twist_min=-np.pi / 4, twist_max=np.pi / 4,
-                 length=1.0, color="#17becf", twist_color="#ff7f0e", n=48):
+    def __init__(
+        self,
+        axis=(1.0, 0.0, 0.0),
+        half_angle=np.pi / 4,
+        twist_min=-np.pi / 4,
+        twist_max=np.pi / 4,
+        length=1.0,
+        color="#17becf",
+        twist_color="#ff7f0e",
+        n=48,
+    ):
         self.axis = check_vector(axis, "axis") / np.linalg.norm(check_vector(axis, "axis"))
         self.length = float(length)
         self.n = int(n)
-        self.half_angle, self.twist_min, self.twist_max = float(half_angle), float(twist_min), float(twist_max)
+        self.half_angle, self.twist_min, self.twist_max = (
+            float(half_angle),
+            float(twist_min),
+            float(twist_max),
+        )
         verts, faces = cone_mesh(self.axis, self.half_angle, self.length, self.n)
         self._cone_attr = three.BufferAttribute(_float32(verts))
         self.cone = three.Mesh(
-            three.BufferGeometry(attributes={"position": self._cone_attr},
-                                 index=three.BufferAttribute(np.ascontiguousarray(faces.ravel(), dtype=np.uint32))),
+            three.BufferGeometry(
+                attributes={"position": self._cone_attr},
+                index=three.BufferAttribute(np.ascontiguousarray(faces.ravel(), dtype=np.uint32)),
+            ),
             _basic(color, 0.28, double=True),
         )
         rim = np.vstack([verts[1:], verts[1:2]])
         self._rim_attr = three.BufferAttribute(_float32(rim))
-        self.rim = three.Line(three.BufferGeometry(attributes={"position": self._rim_attr}), _line_material(color))
+        self.rim = three.Line(
+            three.BufferGeometry(attributes={"position": self._rim_attr}), _line_material(color)
+        )
         # The twist range as a tube (a 1-pixel line is hard to see).
         verts, faces = self._arc_mesh()
         self._arc_attr = three.BufferAttribute(verts)
-        self.arc = three.Mesh(three.BufferGeometry(attributes={"position": self._arc_attr},
-                                                   index=three.BufferAttribute(faces)),
-                              _basic(twist_color))
+        self.arc = three.Mesh(
+            three.BufferGeometry(attributes={"position": self._arc_attr}, index=three.BufferAttribute(faces)),
+            _basic(twist_color),
+        )
         self.axis_arrow = Arrow(self.length * 1.15 * self.axis, color=NEUTRAL, radius=0.01)
         self.root = three.Object3D(children=[self.cone, self.rim, self.arc, self.axis_arrow.root])
 
@@ -530,16 +620,23 @@ class SwingCone:
             self._arc_attr.array = self._arc_mesh()[0]
 
     def _arc_mesh(self):
-        arc = twist_arc_points(self.axis, self.twist_min, self.twist_max, radius=0.3 * self.length,
-                               offset=0.35 * self.length, n=33)
+        arc = twist_arc_points(
+            self.axis,
+            self.twist_min,
+            self.twist_max,
+            radius=0.3 * self.length,
+            offset=0.35 * self.length,
+            n=33,
+        )
         if self.twist_max - self.twist_min < 1e-9:  # a zero range still shows as a short stub
             arc = arc + np.linspace(0, 1e-3, len(arc))[:, None] * self.axis
         verts, faces = tube_mesh(arc, 0.012 * self.length, 6)
         return _float32(verts), np.ascontiguousarray(faces.ravel(), dtype=np.uint32)
 
 
-def swing_cone(axis=(1.0, 0.0, 0.0), half_angle=np.pi / 4, twist_min=-np.pi / 4, twist_max=np.pi / 4,
-               **kw) -> SwingCone:
+def swing_cone(
+    axis=(1.0, 0.0, 0.0), half_angle=np.pi / 4, twist_min=-np.pi / 4, twist_max=np.pi / 4, **kw
+) -> SwingCone:
     """A :class:`SwingCone` (the lecture's cone constraint around the bone ``axis`` plus its twist limit)."""
     return SwingCone(axis, half_angle, twist_min, twist_max, **kw)
 
@@ -560,8 +657,18 @@ class ChainView:
     of the mesh; the clip swaps them back and forth as it plays.
     """
 
-    def __init__(self, n_joints=None, parents=None, bone_radius=0.035, joint_radius=0.06, frames=True,
-                 frame_length=0.25, color="#7f7f7f", joint_color=BODY_COLOR, batched=True):
+    def __init__(
+        self,
+        n_joints=None,
+        parents=None,
+        bone_radius=0.035,
+        joint_radius=0.06,
+        frames=True,
+        frame_length=0.25,
+        color="#7f7f7f",
+        joint_color=BODY_COLOR,
+        batched=True,
+    ):
         if parents is None:
             if n_joints is None:
                 raise ValueError("Expected n_joints or parents for chain_view")
@@ -571,7 +678,9 @@ class ChainView:
         if n_joints is not None and int(n_joints) != n:
             raise ValueError(f"Expected {n_joints} parents, got {n}")
         if any(not (-1 <= p < i) for i, p in enumerate(self.parents)):
-            raise ValueError(f"Expected parents[i] in [-1, i) (a parent before its child), got {self.parents}")
+            raise ValueError(
+                f"Expected parents[i] in [-1, i) (a parent before its child), got {self.parents}"
+            )
         self.bone_radius = float(bone_radius)
         self.batched = bool(batched)
         self.transforms = None
@@ -583,24 +692,33 @@ class ChainView:
                 kids.append(Triad(length=frame_length, radius=0.012).root)
             self.joints.append(three.Object3D(children=kids, matrixAutoUpdate=False))
         bmat = _lambert(color)
-        self.bones = {i: three.Mesh(_cylinder(), bmat, matrixAutoUpdate=False)
-                      for i, p in enumerate(self.parents) if p >= 0}
-        self.objects = three.Object3D(children=self.joints + list(self.bones.values()), visible=not self.batched)
+        self.bones = {
+            i: three.Mesh(_cylinder(), bmat, matrixAutoUpdate=False)
+            for i, p in enumerate(self.parents)
+            if p >= 0
+        }
+        self.objects = three.Object3D(
+            children=self.joints + list(self.bones.values()), visible=not self.batched
+        )
         children = [self.objects]
         self.mesh = None
         if self.batched:
-            rgb = lambda c: tuple(int(c[i:i + 2], 16) / 255 for i in (1, 3, 5))  # noqa: E731
-            self._geometry = ChainMesh(self.parents, bone_radius, joint_radius, frames, frame_length,
-                                       rgb(joint_color), rgb(color))
+            rgb = lambda c: tuple(int(c[i : i + 2], 16) / 255 for i in (1, 3, 5))  # noqa: E731
+            self._geometry = ChainMesh(
+                self.parents, bone_radius, joint_radius, frames, frame_length, rgb(joint_color), rgb(color)
+            )
             g = self._geometry
             self._positions = three.BufferAttribute(np.zeros((g.n_vertices, 3), np.float32))
-            geometry = three.BufferGeometry(attributes={
-                "position": self._positions,
-                "color": three.BufferAttribute(g.colors),
-                "index": three.BufferAttribute(g.faces.ravel()),
-            })
-            self.mesh = three.Mesh(geometry, three.MeshPhongMaterial(vertexColors="VertexColors", flatShading=True,
-                                                                     shininess=10))
+            geometry = three.BufferGeometry(
+                attributes={
+                    "position": self._positions,
+                    "color": three.BufferAttribute(g.colors),
+                    "index": three.BufferAttribute(g.faces.ravel()),
+                }
+            )
+            self.mesh = three.Mesh(
+                geometry, three.MeshPhongMaterial(vertexColors="VertexColors", flatShading=True, shininess=10)
+            )
             children.append(self.mesh)
         self.root = three.Object3D(children=children)
 
@@ -616,7 +734,9 @@ class ChainView:
 
         T = check_transform(T, "T")
         if T.shape != (len(self.parents), 4, 4):
-            raise ValueError(f"Expected T of shape ({len(self.parents)}, 4, 4), one transform per joint, got {T.shape}")
+            raise ValueError(
+                f"Expected T of shape ({len(self.parents)}, 4, 4), one transform per joint, got {T.shape}"
+            )
         self.transforms = T.copy()
         if self.batched and not recording():
             self._positions.array = self._geometry.positions(T)
@@ -667,9 +787,15 @@ def animate_quaternions(obj, times, qs, loop=True):
         if q[i] @ q[i - 1] < 0:
             q[i] = -q[i]
     xyzw = to_threejs_quaternion(q)
-    track = three.QuaternionKeyframeTrack(name=".quaternion", times=t.astype(np.float32),
-                                          values=xyzw.astype(np.float32).ravel())
+    track = three.QuaternionKeyframeTrack(
+        name=".quaternion", times=t.astype(np.float32), values=xyzw.astype(np.float32).ravel()
+    )
     clip = three.AnimationClip(tracks=[track], duration=float(t[-1]))
     root.matrixAutoUpdate = True
-    return three.AnimationAction(three.AnimationMixer(root), clip, root,
-                                 loop="LoopRepeat" if loop else "LoopOnce", clampWhenFinished=not loop)
+    return three.AnimationAction(
+        three.AnimationMixer(root),
+        clip,
+        root,
+        loop="LoopRepeat" if loop else "LoopOnce",
+        clampWhenFinished=not loop,
+    )

@@ -27,8 +27,16 @@ def angle_slider(description="θ", value=0.0, min=-180.0, max=180.0, step=1.0, *
     style = kw.pop("style", {"description_width": "initial"})
     layout_ = kw.pop("layout", widgets.Layout(width="320px"))
     return widgets.FloatSlider(
-        value=float(value), min=float(min), max=float(max), step=float(step), description=description,
-        continuous_update=True, readout_format=".0f", style=style, layout=layout_, **kw,
+        value=float(value),
+        min=float(min),
+        max=float(max),
+        step=float(step),
+        description=description,
+        continuous_update=True,
+        readout_format=".0f",
+        style=style,
+        layout=layout_,
+        **kw,
     )
 
 
@@ -39,22 +47,28 @@ def _num(v, digits):
     return f"{v:.{digits}f}"
 
 
-_TABLE = ("<table style='border-collapse:collapse;font-family:monospace;font-size:13px;"
-          "border-left:2px solid #444;border-right:2px solid #444;margin:2px 0'>{rows}</table>")
+_TABLE = (
+    "<table style='border-collapse:collapse;font-family:monospace;font-size:13px;"
+    "border-left:2px solid #444;border-right:2px solid #444;margin:2px 0'>{rows}</table>"
+)
 
 
 def _matrix_html(M, digits):
     rows = "".join(
-        "<tr>" + "".join(f"<td style='padding:1px 6px;text-align:right'>{_num(v, digits)}</td>" for v in row) + "</tr>"
+        "<tr>"
+        + "".join(f"<td style='padding:1px 6px;text-align:right'>{_num(v, digits)}</td>" for v in row)
+        + "</tr>"
         for row in np.atleast_2d(M)
     )
     return _TABLE.format(rows=rows)
 
 
 def _block(label, body):
-    return (f"<div style='display:flex;align-items:center;gap:6px;margin:3px 0'>"
-            f"<span style='font-family:serif;font-style:italic;white-space:nowrap'>{html.escape(label)} =</span>"
-            f"{body}</div>")
+    return (
+        f"<div style='display:flex;align-items:center;gap:6px;margin:3px 0'>"
+        f"<span style='font-family:serif;font-style:italic;white-space:nowrap'>{html.escape(label)} =</span>"
+        f"{body}</div>"
+    )
 
 
 class Readout:
@@ -84,11 +98,18 @@ class Readout:
         if a.ndim == 2:
             return _block(label, _matrix_html(a, self.digits))
         if a.ndim == 1 and a.shape[0] == 4 and label.lower().startswith("q"):
-            head = "".join(f"<td style='padding:0 6px;text-align:right;color:#888;font-size:11px'>{c}</td>"
-                           for c in "wxyz")
-            vals = "".join(f"<td style='padding:0 6px;text-align:right'>{_num(c, self.digits)}</td>" for c in a)
-            return _block(label, "<table style='border-collapse:collapse;font-family:monospace;font-size:13px'>"
-                                 f"<tr>{head}</tr><tr>{vals}</tr></table>")
+            head = "".join(
+                f"<td style='padding:0 6px;text-align:right;color:#888;font-size:11px'>{c}</td>"
+                for c in "wxyz"
+            )
+            vals = "".join(
+                f"<td style='padding:0 6px;text-align:right'>{_num(c, self.digits)}</td>" for c in a
+            )
+            return _block(
+                label,
+                "<table style='border-collapse:collapse;font-family:monospace;font-size:13px'>"
+                f"<tr>{head}</tr><tr>{vals}</tr></table>",
+            )
         if a.ndim == 1:
             return _block(label, "<code>[" + ", ".join(_num(c, self.digits) for c in a) + "]</code>")
         return _block(label, f"<code>{_num(a, self.digits)}</code>")
@@ -156,13 +177,23 @@ class PlayControl:
 
     def __init__(self, min=0, max=100, step=1, interval=40, value=0, description="t", loop=True):
         self.interval, self.loop = int(interval), bool(loop)
-        self.slider = widgets.IntSlider(value=value, min=min, max=max, step=step, description=description,
-                                        continuous_update=True)
-        self.play = widgets.Play(value=value, min=min, max=max, step=step, interval=interval, repeat=loop,
-                                 description=description, layout=widgets.Layout(display="none"))
+        self.slider = widgets.IntSlider(
+            value=value, min=min, max=max, step=step, description=description, continuous_update=True
+        )
+        self.play = widgets.Play(
+            value=value,
+            min=min,
+            max=max,
+            step=step,
+            interval=interval,
+            repeat=loop,
+            description=description,
+            layout=widgets.Layout(display="none"),
+        )
         self.link = widgets.jslink((self.play, "value"), (self.slider, "value"))
-        self.button = widgets.ToggleButton(value=False, icon="play", tooltip="play (in the browser)",
-                                           layout=widgets.Layout(width="44px"))
+        self.button = widgets.ToggleButton(
+            value=False, icon="play", tooltip="play (in the browser)", layout=widgets.Layout(width="44px")
+        )
         self.status = widgets.HTML("", layout=widgets.Layout(margin="0 0 0 6px"))
         self.widget = widgets.HBox([self.button, self.play, self.slider, self.status])
         self.button.observe(self._on_button, names="value")
@@ -202,8 +233,13 @@ class PlayControl:
             for a in self._baked.actions:
                 a.unobserve(self._on_time, names="time")
                 a.stop()
-        self._baked = bake(lambda f: handle.fn(*(f if s is slider else s.value for s in handle.sources)),
-                           self._frames(), self.interval, self.loop, restore=slider.value)
+        self._baked = bake(
+            lambda f: handle.fn(*(f if s is slider else s.value for s in handle.sources)),
+            self._frames(),
+            self.interval,
+            self.loop,
+            restore=slider.value,
+        )
         self.bakes += 1
         self._dirty = False
         if self._baked.actions:
@@ -312,8 +348,9 @@ def link(controls, fn, call_now=True) -> Link:
     sources = [c.slider if isinstance(c, PlayControl) else c for c in controls]
     for s in sources:
         if not isinstance(s, widgets.ValueWidget) and not hasattr(s, "value"):
-            raise ValueError(f"Expected controls with a .value (sliders, dropdowns, play_control), got "
-                             f"{type(s).__name__}")
+            raise ValueError(
+                f"Expected controls with a .value (sliders, dropdowns, play_control), got {type(s).__name__}"
+            )
         old = getattr(s, "_rotlib_link", None)
         if old is not None:
             old.unlink()
