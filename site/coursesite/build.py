@@ -44,14 +44,34 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .bytecode import compile_start
-from .common import (APPS, DEFAULT_CACHE, DEFAULT_OUTPUT, KERNEL_PLUGIN, LOCK_DIR, NOTEBOOKS, SITE,
-                     BuildError, installed_version, log, pyodide_cdn_url, pyodide_version, run)
+from .common import (
+    APPS,
+    DEFAULT_CACHE,
+    DEFAULT_OUTPUT,
+    KERNEL_PLUGIN,
+    LOCK_DIR,
+    NOTEBOOKS,
+    SITE,
+    BuildError,
+    installed_version,
+    log,
+    pyodide_cdn_url,
+    pyodide_version,
+    run,
+)
 from .course import add_course_pages
 from .lock import PRELOAD, make_lock, preload_list, verify_lock
 from .pages import fix_extension_paths, index_notebook, remove_source_maps, write_root_index
 from .progress import add_startup_plan
-from .pyodide import (check_distribution_version, extract_pyodide_tarball, find_pyodide_root,
-                      prepare_offline_pyodide, pyodide_core_dir, pyodide_stdlib_zip, read_npm_lock)
+from .pyodide import (
+    check_distribution_version,
+    extract_pyodide_tarball,
+    find_pyodide_root,
+    prepare_offline_pyodide,
+    pyodide_core_dir,
+    pyodide_stdlib_zip,
+    read_npm_lock,
+)
 from .startup import STARTUP_ENV, STDLIB_DIR, write_startup_stdlib
 from .versions import stamp_course_versions
 from .wheels import collect_kernel_wheels, kernel_extension_wheels
@@ -65,8 +85,10 @@ def republish(args):
     output = Path(args.output_dir).resolve()
     summary_path = output / "site-build.json"
     if not summary_path.is_file():
-        raise BuildError(f"--contents-only: {output} holds no built site (no site-build.json); "
-                         f"build the whole site there first")
+        raise BuildError(
+            f"--contents-only: {output} holds no built site (no site-build.json); "
+            f"build the whole site there first"
+        )
     replace_contents(output, contents, cache)
     notebook = index_notebook(contents)
     write_root_index(output, notebook, args.title)
@@ -82,8 +104,10 @@ def build(args):
     """The whole build: each line below is one step."""
     cache, contents, output = prepare_folders(args)
     version = pyodide_version()
-    log(f"jupyterlite-core {installed_version('jupyterlite-core')}, jupyterlite-pyodide-kernel "
-        f"{installed_version('jupyterlite-pyodide-kernel')} -> Pyodide {version}")
+    log(
+        f"jupyterlite-core {installed_version('jupyterlite-core')}, jupyterlite-pyodide-kernel "
+        f"{installed_version('jupyterlite-pyodide-kernel')} -> Pyodide {version}"
+    )
     with tempfile.TemporaryDirectory(prefix="lite-", dir=cache) as tmp:
         lite = Path(tmp)
         site_wheels = collect_kernel_wheels(cache, lite / "wheels")
@@ -93,8 +117,9 @@ def build(args):
         lock = make_lock(pyodide.base_lock, pyodide.base_url, site_wheels, sorted(ext_wheels.values()))
         packages, dropped = preload_plan(lock, pyodide, no_preload=args.no_preload)
         stdlib = startup_stdlib(args, pyodide, version, cache)
-        settings = kernel_settings(pyodide, packages, stdlib is not None,
-                                   no_preload=args.no_preload, allow_pypi=args.allow_pypi)
+        settings = kernel_settings(
+            pyodide, packages, stdlib is not None, no_preload=args.no_preload, allow_pypi=args.allow_pypi
+        )
         write_lite_config(lite, args.title, settings)
         run_jupyterlite(lite, output, contents)
     stdlib, bytecode = bytecode_step(args, output, lock, packages, stdlib, pyodide, version, cache)
@@ -103,16 +128,29 @@ def build(args):
     scripts = add_course_pages(output)
     add_startup_plan(output, lock, settings, version)
     versions = stamp_course_versions(output, contents)
-    write_summary(output, version=version, pyodide=pyodide, notebook=notebook, packages=packages,
-                  dropped=dropped, stdlib=stdlib is not None, wheels=site_wheels, scripts=scripts,
-                  versions=versions, bytecode=bytecode)
+    write_summary(
+        output,
+        version=version,
+        pyodide=pyodide,
+        notebook=notebook,
+        packages=packages,
+        dropped=dropped,
+        stdlib=stdlib is not None,
+        wheels=site_wheels,
+        scripts=scripts,
+        versions=versions,
+        bytecode=bytecode,
+    )
     size = sum(p.stat().st_size for p in output.rglob("*") if p.is_file())
-    log(f"built {output} ({size / 1e6:.1f} MB, {stray} stray source maps removed); "
-        f"index notebook: {notebook}; preloaded: {', '.join(packages)}")
+    log(
+        f"built {output} ({size / 1e6:.1f} MB, {stray} stray source maps removed); "
+        f"index notebook: {notebook}; preloaded: {', '.join(packages)}"
+    )
     return output
 
 
 # --------------------------------------------------------------------------- the steps
+
 
 def prepare_folders(args, empty_output=True):
     """(cache, contents, output) as absolute paths; the output emptied (only an earlier build),
@@ -140,10 +178,10 @@ class PyodideSource:
     ``static/pyodide``) or a remote one (the CDN, or ``--pyodide-url``)."""
 
     base_lock: dict
-    base_url: str                     # what relative file names of base_lock are relative to
+    base_url: str  # what relative file names of base_lock are relative to
     local_root: Path | None = None
-    url: str | None = None            # pyodide.mjs of a remote Pyodide
-    custom_url: bool = False          # the kernel setting pyodideUrl is needed (not the CDN default)
+    url: str | None = None  # pyodide.mjs of a remote Pyodide
+    custom_url: bool = False  # the kernel setting pyodideUrl is needed (not the CDN default)
     settings: dict = field(default_factory=dict)
 
     def available(self, entry):
@@ -173,8 +211,9 @@ def choose_pyodide(args, version, cache):
     if local_root:
         check_distribution_version(local_root, version)
         log(f"self-hosted Pyodide from {local_root}")
-        return PyodideSource(json.loads((local_root / "pyodide-lock.json").read_text()),
-                             "../pyodide/", local_root=local_root)
+        return PyodideSource(
+            json.loads((local_root / "pyodide-lock.json").read_text()), "../pyodide/", local_root=local_root
+        )
     return remote_pyodide(version, read_npm_lock(version, cache), args.pyodide_url)
 
 
@@ -214,8 +253,14 @@ def bytecode_step(args, output, lock, packages, stdlib, pyodide, version, cache)
     ``--no-bytecode`` or without the start-up step (the benchmark's comparison builds)."""
     if stdlib is None or args.no_bytecode:
         return stdlib, {"compiled": False, "why": "--no-bytecode" if args.no_bytecode else "no start-up step"}
-    return compile_start(output, lock, packages, stdlib, pyodide_core_dir(pyodide.local_root, version, cache),
-                         remote_cache=None if pyodide.local_root else cache)
+    return compile_start(
+        output,
+        lock,
+        packages,
+        stdlib,
+        pyodide_core_dir(pyodide.local_root, version, cache),
+        remote_cache=None if pyodide.local_root else cache,
+    )
 
 
 def kernel_settings(pyodide, packages, startup_step, no_preload=False, allow_pypi=False):
@@ -248,8 +293,22 @@ def write_lite_config(lite, title, settings):
 
 def jupyterlite_build(lite, output, contents, *options):
     """``jupyter lite build`` of the lite folder into output, with ``contents`` in the file browser."""
-    run([sys.executable, "-m", "jupyterlite_core", "build", "--lite-dir", lite, "--output-dir", output,
-         "--contents", contents, *options], cwd=lite)
+    run(
+        [
+            sys.executable,
+            "-m",
+            "jupyterlite_core",
+            "build",
+            "--lite-dir",
+            lite,
+            "--output-dir",
+            output,
+            "--contents",
+            contents,
+            *options,
+        ],
+        cwd=lite,
+    )
 
 
 def run_jupyterlite(lite, output, contents):
@@ -266,8 +325,9 @@ def run_jupyterlite(lite, output, contents):
 def replace_contents(output, contents, cache):
     """JupyterLite's contents step alone (its ``contents`` addon, every other addon disabled):
     ``files/`` and the contents index ``api/contents/`` of a built site made anew from ``contents``."""
-    others = sorted(e.name for e in importlib.metadata.entry_points(group="jupyterlite.addon.v0")
-                    if e.name != "contents")
+    others = sorted(
+        e.name for e in importlib.metadata.entry_points(group="jupyterlite.addon.v0") if e.name != "contents"
+    )
     for old in (output / "files", output / "api" / "contents"):
         shutil.rmtree(old, ignore_errors=True)
     with tempfile.TemporaryDirectory(prefix="lite-contents-", dir=cache) as tmp:
@@ -300,8 +360,20 @@ def version_summary(versions):
     return versions and {"id": versions["id"], "notebooks": len(versions["notebooks"])}
 
 
-def write_summary(output, *, version, pyodide, notebook, packages, dropped, stdlib, wheels, scripts,
-                  versions=None, bytecode=None):
+def write_summary(
+    output,
+    *,
+    version,
+    pyodide,
+    notebook,
+    packages,
+    dropped,
+    stdlib,
+    wheels,
+    scripts,
+    versions=None,
+    bytecode=None,
+):
     """site-build.json: what this build holds (read by the tests and the benchmark)."""
     summary = {
         "pyodide_version": version,
@@ -309,8 +381,9 @@ def write_summary(output, *, version, pyodide, notebook, packages, dropped, stdl
         "index_notebook": notebook,
         "preloaded": packages,
         "not_preloaded": dropped,
-        "stdlib": (f"{STDLIB_DIR}/python_stdlib.zip (with the start-up sitecustomize)"
-                   if stdlib else "Pyodide's own"),
+        "stdlib": (
+            f"{STDLIB_DIR}/python_stdlib.zip (with the start-up sitecustomize)" if stdlib else "Pyodide's own"
+        ),
         "wheels": [w.name for w in wheels],
         "course_scripts": scripts,
         "course_versions": version_summary(versions),
@@ -321,45 +394,76 @@ def write_summary(output, *, version, pyodide, notebook, packages, dropped, stdl
 
 # --------------------------------------------------------------------------- command line
 
+
 def parse_args(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = argparse.ArgumentParser(
+        description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     p.add_argument("--output-dir", default=DEFAULT_OUTPUT, help="where to build (default: site/_output)")
     p.add_argument("--cache-dir", default=DEFAULT_CACHE, help="download cache (default: site/.cache)")
-    p.add_argument("--contents", default=NOTEBOOKS, help="the folder shown in the file browser (default: notebooks/)")
+    p.add_argument(
+        "--contents", default=NOTEBOOKS, help="the folder shown in the file browser (default: notebooks/)"
+    )
     p.add_argument("--title", default="3D orientation", help="the application name")
-    p.add_argument("--contents-only", action="store_true",
-                   help="republish the notebooks into an existing build at --output-dir: only the "
-                        "contents, the root page and the course versions are made anew (seconds; "
-                        "the other options are not used)")
+    p.add_argument(
+        "--contents-only",
+        action="store_true",
+        help="republish the notebooks into an existing build at --output-dir: only the "
+        "contents, the root page and the course versions are made anew (seconds; "
+        "the other options are not used)",
+    )
     where = p.add_mutually_exclusive_group()
-    where.add_argument("--pyodide-url", metavar="URL_OR_PATH",
-                       help="Pyodide to use: a URL of pyodide.mjs (or of its folder) serving a full "
-                            "Pyodide distribution of the kernel's version; a local folder or "
-                            "tarball means --pyodide-dir / --pyodide-tarball. Default: the kernel's "
-                            "CDN (jsdelivr)")
-    where.add_argument("--pyodide-dir", metavar="DIR",
-                       help="self-host this Pyodide distribution folder (the one with pyodide.mjs "
-                            "and pyodide-lock.json) under static/pyodide")
-    where.add_argument("--pyodide-tarball", metavar="FILE",
-                       help="self-host the Pyodide distribution in this tarball "
-                            "(pyodide-<version>.tar.bz2 from the Pyodide releases)")
-    where.add_argument("--offline-test-pyodide", action="store_true",
-                       help="for tests on machines without the Pyodide CDN: the core files of the "
-                            "npm package 'pyodide' and the pure-Python wheels the kernel needs, "
-                            "from PyPI (no numpy: rotlib and pythreejs are then not preloaded)")
-    p.add_argument("--no-preload", action="store_true",
-                   help="do not preload anything at kernel start (plain JupyterLite; for the "
-                        "benchmark's comparison only: the lecture then needs %%pip install)")
-    p.add_argument("--plain-kernel-start", action="store_true",
-                   help="no start-up step: Pyodide's own standard library, whose imports search the "
-                        "browser's drive while the kernel starts (about 100 synchronous /api/drive "
-                        "requests; for the benchmark's comparison only)")
-    p.add_argument("--no-bytecode", action="store_true",
-                   help="ship the kernel's start-up modules as source only, as Pyodide does (each start "
-                        "compiles them; for the benchmark's comparison only)")
-    p.add_argument("--allow-pypi", action="store_true",
-                   help="let piplite fall back to PyPI for packages the site does not ship")
+    where.add_argument(
+        "--pyodide-url",
+        metavar="URL_OR_PATH",
+        help="Pyodide to use: a URL of pyodide.mjs (or of its folder) serving a full "
+        "Pyodide distribution of the kernel's version; a local folder or "
+        "tarball means --pyodide-dir / --pyodide-tarball. Default: the kernel's "
+        "CDN (jsdelivr)",
+    )
+    where.add_argument(
+        "--pyodide-dir",
+        metavar="DIR",
+        help="self-host this Pyodide distribution folder (the one with pyodide.mjs "
+        "and pyodide-lock.json) under static/pyodide",
+    )
+    where.add_argument(
+        "--pyodide-tarball",
+        metavar="FILE",
+        help="self-host the Pyodide distribution in this tarball "
+        "(pyodide-<version>.tar.bz2 from the Pyodide releases)",
+    )
+    where.add_argument(
+        "--offline-test-pyodide",
+        action="store_true",
+        help="for tests on machines without the Pyodide CDN: the core files of the "
+        "npm package 'pyodide' and the pure-Python wheels the kernel needs, "
+        "from PyPI (no numpy: rotlib and pythreejs are then not preloaded)",
+    )
+    p.add_argument(
+        "--no-preload",
+        action="store_true",
+        help="do not preload anything at kernel start (plain JupyterLite; for the "
+        "benchmark's comparison only: the lecture then needs %%pip install)",
+    )
+    p.add_argument(
+        "--plain-kernel-start",
+        action="store_true",
+        help="no start-up step: Pyodide's own standard library, whose imports search the "
+        "browser's drive while the kernel starts (about 100 synchronous /api/drive "
+        "requests; for the benchmark's comparison only)",
+    )
+    p.add_argument(
+        "--no-bytecode",
+        action="store_true",
+        help="ship the kernel's start-up modules as source only, as Pyodide does (each start "
+        "compiles them; for the benchmark's comparison only)",
+    )
+    p.add_argument(
+        "--allow-pypi",
+        action="store_true",
+        help="let piplite fall back to PyPI for packages the site does not ship",
+    )
     args = p.parse_args(argv)
     if args.pyodide_url and not re.match(r"^https?://", args.pyodide_url):
         local = Path(args.pyodide_url)
@@ -368,7 +472,9 @@ def parse_args(argv=None):
         elif local.is_file():
             args.pyodide_tarball, args.pyodide_url = str(local), None
         else:
-            p.error(f"--pyodide-url {args.pyodide_url}: neither an http(s) URL nor an existing folder or file")
+            p.error(
+                f"--pyodide-url {args.pyodide_url}: neither an http(s) URL nor an existing folder or file"
+            )
     return args
 
 
@@ -380,4 +486,3 @@ def main(argv=None):
         print(f"[site] build failed: {e}", file=sys.stderr)
         return 1
     return 0
-

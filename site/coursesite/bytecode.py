@@ -86,22 +86,33 @@ def compile_start(output, lock, packages, stdlib, core_dir, remote_cache=None):
     node = find_node()
     if node is not None and remote_cache is not None:
         hosted = self_host_start_wheels(output, lock, packages, remote_cache)
-        log(f"bytecode: {len(hosted)} start-up wheels of the remote Pyodide self-hosted in {START_WHEELS_DIR}")
+        log(
+            f"bytecode: {len(hosted)} start-up wheels of the remote Pyodide self-hosted in {START_WHEELS_DIR}"
+        )
     if node is None:
-        log(f"no Node.js {NODE_MAJOR}+ on the PATH: the site ships Python source only, and the "
-            f"kernel compiles it at every start (install Node.js for bytecode; Debian: nodejs)")
+        log(
+            f"no Node.js {NODE_MAJOR}+ on the PATH: the site ships Python source only, and the "
+            f"kernel compiles it at every start (install Node.js for bytecode; Debian: nodejs)"
+        )
         return stdlib, {"compiled": False, "why": f"no Node.js {NODE_MAJOR}+ at build time"}
     wheels = start_wheels(output, lock, packages)
     with tempfile.TemporaryDirectory(prefix="pyc-") as tmp:
         tmp = Path(tmp)
         (tmp / "stdlib.zip").write_bytes(stdlib)
         job = {
-            "core": str(core_dir), "stdlib_in": str(tmp / "stdlib.zip"),
-            "stdlib_out": str(tmp / "stdlib-pyc.zip"), "report": str(tmp / "report.json"),
+            "core": str(core_dir),
+            "stdlib_in": str(tmp / "stdlib.zip"),
+            "stdlib_out": str(tmp / "stdlib-pyc.zip"),
+            "report": str(tmp / "report.json"),
             "imports": sorted({i for key in packages for i in lock["packages"][key]["imports"]}),
-            "wheels": [{"src": str(path), "dst": str(tmp / f"{i}-{path.name}"),
-                        "imports": lock["packages"][key]["imports"]}
-                       for i, (key, path) in enumerate(wheels)],
+            "wheels": [
+                {
+                    "src": str(path),
+                    "dst": str(tmp / f"{i}-{path.name}"),
+                    "imports": lock["packages"][key]["imports"],
+                }
+                for i, (key, path) in enumerate(wheels)
+            ],
         }
         (tmp / "job.json").write_text(json.dumps(job))
         try:
@@ -119,10 +130,17 @@ def compile_start(output, lock, packages, stdlib, core_dir, remote_cache=None):
     pyc = sum(report["wheels"].values())
     for name, why in sorted(report["import_failed"].items()):
         log(f"bytecode: import {name} failed under Node ({why}); its wheel is compiled whole")
-    log(f"bytecode: {report['stdlib_pyc']} standard-library modules and {pyc} modules of "
-        f"{len(wheels)} wheels compiled for the kernel's start")
-    summary = {"compiled": True, "stdlib_pyc": report["stdlib_pyc"], "wheel_pyc": pyc,
-               "wheels": len(wheels), "import_failed": sorted(report["import_failed"])}
+    log(
+        f"bytecode: {report['stdlib_pyc']} standard-library modules and {pyc} modules of "
+        f"{len(wheels)} wheels compiled for the kernel's start"
+    )
+    summary = {
+        "compiled": True,
+        "stdlib_pyc": report["stdlib_pyc"],
+        "wheel_pyc": pyc,
+        "wheels": len(wheels),
+        "import_failed": sorted(report["import_failed"]),
+    }
     return compiled, summary
 
 
