@@ -105,7 +105,8 @@ def main(argv=None):
     ratio = best["rotlib"] / best["reference"]
     print(f"clip: {args.frames} frames, {args.joints} joints (+ end sites), {len(text) / 1e6:.1f} MB of text")
     print(
-        f"rotlib.read_bvh + world_positions: {best['rotlib'] * 1e3:7.1f} ms (best of {args.repeats}, CPU time)"
+        f"rotlib.read_bvh + world_positions: {best['rotlib'] * 1e3:7.1f} ms "
+        f"(best of {args.repeats}, CPU time)"
     )
     print(f"str.split + scipy from_euler + loop: {best['reference'] * 1e3:7.1f} ms")
     print(

@@ -78,20 +78,26 @@ ipywidgets.VBox([s3, preview])"""
 PAGE_HOOK = """([kind, el]) => {
   window.__key = 0; window.__seen = 0;
   if (!window.__keyHooked) {
-    document.addEventListener('keydown', e => { window.__key = performance.timeOrigin + e.timeStamp; window.__seen = 0; }, true);
+    document.addEventListener('keydown', e => {
+      window.__key = performance.timeOrigin + e.timeStamp; window.__seen = 0;
+    }, true);
     window.__keyHooked = true;
   }
   if (kind === 'echo') {
     const target = el.querySelector('.rl-echo');
-    new MutationObserver(() => { if (window.__key && !window.__seen) window.__seen = performance.timeOrigin + performance.now(); })
-      .observe(target, {subtree: true, childList: true, characterData: true});
+    new MutationObserver(() => {
+      if (window.__key && !window.__seen) window.__seen = performance.timeOrigin + performance.now();
+    }).observe(target, {subtree: true, childList: true, characterData: true});
   } else {
     for (const c of el.querySelectorAll('canvas')) {
       const gl = c.getContext('webgl2') || c.getContext('webgl');
       if (!gl || gl.__hooked) continue;
       for (const name of ['drawElements', 'drawArrays']) {
         const orig = gl[name].bind(gl);
-        gl[name] = (...a) => { if (window.__key && !window.__seen) window.__seen = performance.timeOrigin + performance.now(); return orig(...a); };
+        gl[name] = (...a) => {
+          if (window.__key && !window.__seen) window.__seen = performance.timeOrigin + performance.now();
+          return orig(...a);
+        };
       }
       gl.__hooked = true;
     }
@@ -174,7 +180,8 @@ def main(argv=None):
         f"JupyterLite Pyodide kernel (no numpy), {args.samples} spaced presses; medians in ms after keydown"
     )
     print(
-        f"{'round trip':34s} {'recv':>7s} {'cb_end':>7s} {'reply':>7s} {'seen/draw':>10s} {'min':>6s} {'max':>6s}"
+        f"{'round trip':34s} {'recv':>7s} {'cb_end':>7s} {'reply':>7s} "
+        f"{'seen/draw':>10s} {'min':>6s} {'max':>6s}"
     )
     for kind, label in (
         ("echo", "ipywidgets echo (label text)"),

@@ -169,7 +169,8 @@ def main(argv=None):
         shutil.rmtree(tmp, ignore_errors=True)
     print(f"While playing ({args.seconds:g} s per notebook, JupyterLab + CPython kernel, headless Chromium):")
     print(
-        f"{'notebook':40s} {'3js msgs/s':>11s} {'frames/s':>9s} | {'python-driven: msgs/s':>22s} {'frames/s':>9s}"
+        f"{'notebook':40s} {'3js msgs/s':>11s} {'frames/s':>9s} | "
+        f"{'python-driven: msgs/s':>22s} {'frames/s':>9s}"
     )
     for name in names:
         b, p = results.get((name, "browser")), results.get((name, "python"))

@@ -80,7 +80,8 @@ def fmt_time(t: float) -> str:
 
 
 def make_cases(n: int, rng: np.random.Generator):
-    """(name, rotlib callable or None with reason, scipy callable) for a batch of n (n == 1: single, unbatched)."""
+    """(name, rotlib callable or None with reason, scipy callable) for a batch of n
+    (n == 1: single, unbatched)."""
     shape = () if n == 1 else (n,)
     q = rng.normal(size=shape + (4,))
     q /= np.linalg.norm(q, axis=-1, keepdims=True)
@@ -175,7 +176,9 @@ def import_times(runs: int = 7) -> dict[str, float]:
         "rotlib (numpy already imported)": (
             "import numpy, time; t=time.process_time(); import rotlib; print(time.process_time()-t)"
         ),
-        "rotlib (incl. numpy)": "import time; t=time.process_time(); import rotlib; print(time.process_time()-t)",
+        "rotlib (incl. numpy)": (
+            "import time; t=time.process_time(); import rotlib; print(time.process_time()-t)"
+        ),
         "scipy.spatial.transform (incl. numpy)": (
             "import time; t=time.process_time(); import scipy.spatial.transform; print(time.process_time()-t)"
         ),
@@ -197,7 +200,8 @@ def import_times(runs: int = 7) -> dict[str, float]:
         [
             sys.executable,
             "-c",
-            "import sys, rotlib; print(sorted(m for m in ('scipy', 'pythreejs', 'ipywidgets') if m in sys.modules))",
+            "import sys, rotlib; "
+            "print(sorted(m for m in ('scipy', 'pythreejs', 'ipywidgets') if m in sys.modules))",
         ],
         capture_output=True,
         text=True,

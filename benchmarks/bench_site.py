@@ -61,13 +61,13 @@ sys.path.insert(0, str(REPO / "tests"))
 sys.path.insert(0, str(REPO / "tests" / "site"))
 
 from browser_support import launch_chromium  # noqa: E402
-from lite_support import (
+from lite_support import (  # noqa: E402
     THREE_WITHOUT_NUMPY,
     DriveLog,
     Lite,
     NetLog,
     SiteServer,
-    build_site,  # noqa: E402
+    build_site,
     full_pyodide_dir,
 )
 
@@ -321,7 +321,9 @@ class CachingSiteServer(SiteServer):
 #: The start-up notice's steps (site/course/startup.js), in order.
 START_STEPS = ("interface", "python", "packages", "kernel", "ready")
 EMPTY_COURSE_CACHE = """async () => {
-  for (const name of await caches.keys()) if (name.startsWith('course-kernel-files')) await caches.delete(name);
+  for (const name of await caches.keys()) {
+    if (name.startsWith('course-kernel-files')) await caches.delete(name);
+  }
 }"""
 
 
@@ -331,7 +333,9 @@ FIRST_RESULT = """async () => {
   const kernel = widget.context.sessionContext.session.kernel;
   let result = null;
   const future = kernel.requestExecute({ code: '1 + 1' });
-  future.onIOPub = (msg) => { if (msg.header.msg_type === 'execute_result') result = msg.content.data['text/plain']; };
+  future.onIOPub = (msg) => {
+    if (msg.header.msg_type === 'execute_result') result = msg.content.data['text/plain'];
+  };
   await future.done;
   return result;
 }"""
@@ -424,11 +428,13 @@ def cold_warm(args):
                                     results[label, kind].append(r)
                                     steps = ", ".join(f"{k} {v:.1f}" for k, v in r["steps"].items())
                                     print(
-                                        f"  run {i + 1} {label}, {kind}: first result {r['first_result']:.1f} s, "
+                                        f"  run {i + 1} {label}, {kind}: "
+                                        f"first result {r['first_result']:.1f} s, "
                                         f"kernel idle {r['seconds']:.1f} s ({steps}); "
                                         f"{r['served'][1] / 1e6:.1f} MB in {r['served'][0]} responses; "
                                         f"kernel files {r['from_cache']} from the course cache, "
-                                        f"{r['from_network']} from the network  (load {os.getloadavg()[0]:.1f})",
+                                        f"{r['from_network']} from the network  "
+                                        f"(load {os.getloadavg()[0]:.1f})",
                                         flush=True,
                                     )
                             finally:
@@ -563,7 +569,8 @@ def main(argv=None):
             + " |"
         )
     print(
-        f"| test build (with local Pyodide core): size, source maps | {test_total / 1e6:.1f} MB, {len(test_maps)} |"
+        f"| test build (with local Pyodide core): size, source maps "
+        f"| {test_total / 1e6:.1f} MB, {len(test_maps)} |"
     )
     print(f"| runs per variant (cold cache, new profile each, interleaved) | {args.runs} |")
 
@@ -601,7 +608,8 @@ def main(argv=None):
                 if vals:
                     v = statistics.median(vals)
                     print(
-                        f"| {label}: kernel start step: {what} (median) | {v:.2f} s ({100 * v / total:.0f} %) |"
+                        f"| {label}: kernel start step: {what} (median) "
+                        f"| {v:.2f} s ({100 * v / total:.0f} %) |"
                     )
         if label in imports:
             top = sorted(imports[label]["imports"].items(), key=lambda kv: -kv[1])

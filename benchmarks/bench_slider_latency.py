@@ -83,7 +83,8 @@ HOOK = """PANEL => {
   }
   if (!window.__keyHooked) {
     document.addEventListener('keydown', e => {
-      window.__key = e.timeStamp; window.__draw = 0; window.__frame = 0; window.__sent = 0; window.__recv = [];
+      window.__key = e.timeStamp; window.__draw = 0; window.__frame = 0;
+      window.__sent = 0; window.__recv = [];
     }, true);
     // When the slider's new value leaves for the kernel (the widget comm message).
     const send = WebSocket.prototype.send;
@@ -111,7 +112,8 @@ RECV_HOOK = """(() => {
       const n = Number(view.getBigUint64(0, true));
       const off = i => Number(view.getBigUint64(8 * (i + 1), true));
       const dec = new TextDecoder();
-      const part = i => dec.decode(new Uint8Array(data, off(i), (i + 1 < n ? off(i + 1) : data.byteLength) - off(i)));
+      const part = i => dec.decode(
+        new Uint8Array(data, off(i), (i + 1 < n ? off(i + 1) : data.byteLength) - off(i)));
       const header = JSON.parse(part(1));
       let method = undefined;
       if (header.msg_type === 'comm_msg') method = (JSON.parse(part(4)).data || {}).method;

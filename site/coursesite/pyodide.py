@@ -17,7 +17,7 @@ from .wheels import pip_download
 #: Subresource Integrity of the npm package ``pyodide`` per version (``npm view pyodide@V dist.integrity``).
 #: Every tarball, fetched by npm or by this script, must match before anything is read from it.
 NPM_INTEGRITY = {
-    "314.0.6": "sha512-BKDTJyIqFxC4BExLqeRS3f5xvXZIjOt8C3zGLN/Cc7tFxSwvKVhVkchQQ2AGLOtR4YrVOIFxbV8poyDOOmWwxQ==",
+    "314.0.6": "sha512-BKDTJyIqFxC4BExLqeRS3f5xvXZIjOt8C3zGLN/Cc7tFxSwvKVhVkchQQ2AGLOtR4YrVOIFxbV8poyDOOmWwxQ==",  # noqa: E501
 }
 
 
@@ -55,7 +55,8 @@ def npm_registry():
 
 
 def fetch_npm_tarball(name, version, dest, registry):
-    """Download ``name@version`` from an npm registry the way npm does (``<registry><name>/-/<name>-<v>.tgz``)."""
+    """Download ``name@version`` from an npm registry the way npm does
+    (``<registry><name>/-/<name>-<v>.tgz``)."""
     import urllib.parse
     import urllib.request
 
