@@ -12,16 +12,14 @@ Two kinds of helpers live here, so that each formula is written once:
   ``slerp_weight_series``), each in one place, with the threshold below which
   it replaces the exact ratio.
 
-and, for big batches, the chunked component-major machinery (``chunked``,
-``flat``) with the in-place twins of three component formulas, kept only
-because the benchmark shows their saved allocations pay (``quat_matrix_into``,
-``rotate_into``, ``rodrigues_into``; each says what it saves), Shepperd's
-pivot choice for floats (``shepperd_floats``, on ``shepperd_row``) and for
-arrays (``shepperd_into``, the same entries written out, which the benchmark
-shows pays), plus the canonical sign ``w >= 0``
-(``canonical``, ``canonical_floats``). ``tests/test_float_array_pairs.py``
-pins every float path to its array path, and every ``*_into`` kernel to its
-tuple formula.
+and, for big batches, the chunked component-major loop (``chunked``,
+``flat``; kept because the benchmark shows 2-3x at N = 10^5), the batched
+quaternion -> matrix as one BLAS product (``quat_matrix_rows``, on
+``QUAT_MATRIX``, which is ``quat_matrix_entries`` as a matrix), Shepperd's
+pivot choice for floats (``shepperd_floats``) and for arrays
+(``shepperd_columns``), both on ``shepperd_row``, plus the canonical sign
+``w >= 0`` (``canonical``, ``canonical_floats``).
+``tests/test_float_array_pairs.py`` pins every float path to its array path.
 
 Conventions: quaternions ``[w, x, y, z]`` (scalar first, Hamilton product),
 matrices for column vectors (``p' = R p``), entries row-major. Nothing here
@@ -48,22 +46,67 @@ def quat_product(w1, x1, y1, z1, w2, x2, y2, z2):
     )
 
 
-def quat_matrix_entries(w, x, y, z, s):
-    r"""The nine entries (row-major) of the rotation matrix of ``q``, with ``s = 2 / |q|^2``.
+def quat_products(w, x, y, z, s):
+    r"""The nine products ``q_a (s q_b)`` (``a <= b``, not ``ww``) of ``q = [w, x, y, z]``: ``wx, wy, wz, xx, xy, xz, yy, yz, zz``.
+
+    With ``s = 2 / |q|^2`` they are the terms of :func:`quat_matrix_entries`.
+    """
+    xs, ys, zs = x * s, y * s, z * s
+    return w * xs, w * ys, w * zs, x * xs, x * ys, x * zs, y * ys, y * zs, z * zs
+
+
+def quat_matrix_entries(wx, wy, wz, xx, xy, xz, yy, yz, zz):
+    r"""The nine entries (row-major) of the rotation matrix of ``q`` from its :func:`quat_products` with ``s = 2 / |q|^2``.
 
     ``R = I + 2w [v]_x + 2 [v]_x^2`` for unit q: ``R_00 = 1 - s (y^2 + z^2)``,
     ``R_01 = s (xy - wz)``, ...; scaling the products by ``s`` instead of
-    dividing ``q`` first normalizes non-unit input for free.
+    dividing ``q`` first normalizes non-unit input for free, and the diagonal
+    is 1 minus a small term near the identity (rounded once). Every entry is
+    the identity's plus a linear combination of the products: a batch
+    evaluates it as one matrix product (:data:`QUAT_MATRIX`).
     """
-    xs, ys, zs = x * s, y * s, z * s
-    wx, wy, wz = w * xs, w * ys, w * zs
-    xx, xy, xz = x * xs, x * ys, x * zs
-    yy, yz, zz = y * ys, y * zs, z * zs
     return (
         1.0 - (yy + zz), xy - wz, xz + wy,
         xy + wz, 1.0 - (xx + zz), yz - wx,
         xz - wy, yz + wx, 1.0 - (xx + yy),
     )
+
+
+def _quat_matrix() -> np.ndarray:
+    """:func:`quat_matrix_entries` as a (13, 9) matrix for :func:`quat_matrix_rows`.
+
+    Rows 0-11 are the products ``q_a (s q_b)``, ``a`` in ``w, x, y, z`` and
+    ``b`` in ``x, y, z`` (the three with ``a > b`` repeat others and get zero
+    rows), row 12 a constant 1 carrying the identity; each row holds the entries
+    for its product alone. The identity comes last: BLAS sums the small terms
+    first and adds 1 to their sum, as the formula does.
+    """
+    index = {(0, 1): 0, (0, 2): 1, (0, 3): 2, (1, 1): 3, (1, 2): 4, (1, 3): 5, (2, 2): 6, (2, 3): 7, (3, 3): 8}
+    zero = np.array(quat_matrix_entries(*[0.0] * 9))
+    M = np.zeros((13, 9))
+    for a in range(4):
+        for b in range(1, 4):
+            if (a, b) in index:
+                M[3 * a + b - 1] = np.array(quat_matrix_entries(*np.eye(9)[index[a, b]].tolist())) - zero
+    M[12] = zero
+    return M
+
+
+QUAT_MATRIX = _quat_matrix()
+
+
+def quat_matrix_rows(qT, s, out) -> None:
+    """The rotation matrices of the quaternions ``qT`` (4, m) into the rows of ``out`` (m, 9); ``s = 2 / |q|^2``.
+
+    The products of :func:`quat_products` (and three repeats) as one outer
+    product, a row of ones, then one BLAS product with :data:`QUAT_MATRIX`
+    written straight into ``out``: no numpy call per entry.
+    """
+    m = qT.shape[1]
+    P = np.empty((13, m))
+    np.multiply(qT[:, None], np.multiply(qT[1:], s)[None], out=P[:12].reshape(4, 3, m))
+    P[12] = 1.0
+    np.matmul(P.T, QUAT_MATRIX, out=out)
 
 
 def rotate_entries(w, x, y, z, px, py, pz):
@@ -84,9 +127,7 @@ def rodrigues_entries(x, y, z, A, B):
     ``K^2 = u u^T - |u|^2 I``, so ``R_00 = 1 - B (u_y^2 + u_z^2)`` (the sum of
     the other two squares, not ``|u|^2 - u_x^2``: no cancellation near the
     identity) and ``R_ij = B u_i u_j -+ A u_k``. Axis-angle: unit ``u``,
-    ``A = sin t``, ``B = 1 - cos t``; exponential map: ``u = v``,
-    ``A = sin t / t``, ``B = (1 - cos t) / t^2``. The batched kernels evaluate
-    the same expression in place (:func:`rodrigues_into`).
+    ``A = sin t``, ``B = 1 - cos t``.
     """
     Bx, By, Bz = B * x, B * y, B * z
     xx, yy, zz = Bx * x, By * y, Bz * z
@@ -223,28 +264,20 @@ def canonical_floats(w, x, y, z):
 CHUNK = 8192
 
 
-def chunked(kernel, inputs, width: int):
-    """Run ``kernel(cols, o)`` over chunks of the (n, k_i) ``inputs``; return the (n, width) result or None.
+def chunked(kernel, inputs, width: int) -> np.ndarray:
+    """Run ``kernel(*cols, out)`` over chunks of the (n, k_i) ``inputs``; return the (n, width) result.
 
     Each chunk is transposed to component-major order, so every component is
-    a contiguous row (fast, vectorized ufuncs); the kernel writes the
-    ``width`` component rows of its result into the contiguous buffer ``o``,
-    which is transposed into the output in one copy (cheaper than writing
-    every row with a stride). Working in chunks keeps the dozen temporaries
-    in cache instead of streaming each of them through main memory.
-    ``kernel`` returns False for invalid input (NaN, inf, zero norm), and the
-    caller then produces the precise error.
+    a contiguous row (fast, vectorized ufuncs), and the kernel fills its
+    (m, width) slice ``out`` of the result, given the (k_i, m) ``cols``. Chunks keep the dozen temporaries
+    in cache instead of streaming each of them through main memory: 2-3x at
+    N = 10^5 in ``benchmarks/bench_rotlib.py --quick`` (quaternion -> matrix,
+    matrix -> quaternion, rotate vectors) over the same kernel on the whole batch.
     """
     n = inputs[0].shape[0]
     out = np.empty((n, width))
-    buf = np.empty((width, min(n, CHUNK)))
-    with np.errstate(over="ignore", invalid="ignore"):  # overflow and NaN are detected, then reported
-        for i in range(0, n, CHUNK):
-            cols = [x[i:i + CHUNK].T.copy() for x in inputs]
-            o = buf[:, :cols[0].shape[1]]
-            if not kernel(cols, o):
-                return None
-            out[i:i + CHUNK] = o.T
+    for i in range(0, n, CHUNK):
+        kernel(*[x[i:i + CHUNK].T.copy() for x in inputs], out[i:i + CHUNK])
     return out
 
 
@@ -253,70 +286,6 @@ def flat(a: np.ndarray, shape: tuple, k: int) -> np.ndarray:
     if a.shape[:-1] != shape:
         a = np.broadcast_to(a, shape + (k,))
     return a.reshape(-1, k)
-
-
-def rodrigues_into(x, y, z, A, B, o) -> None:
-    """:func:`rodrigues_entries` evaluated in place into the rows of ``o`` (9, m).
-
-    The same expression, with the temporaries reused: at N = 10^3 the
-    allocations of the tuple form cost more than the arithmetic.
-    """
-    Bx, By, Bz = B * x, B * y, B * z
-    # B u_i^2 go into rows 1, 2, 3 for now (overwritten by the off-diagonal entries below): no allocation
-    xx, yy, zz = np.multiply(Bx, x, out=o[1]), np.multiply(By, y, out=o[2]), np.multiply(Bz, z, out=o[3])
-    for k, (p, r) in ((0, (yy, zz)), (4, (xx, zz)), (8, (xx, yy))):
-        np.add(p, r, out=o[k])
-        np.subtract(1.0, o[k], out=o[k])
-    Ax, Ay, Az = A * x, A * y, A * z
-    for ij, ji, p, r in ((1, 3, np.multiply(Bx, y, out=Bx), Az),
-                         (5, 7, np.multiply(By, z, out=By), Ax),
-                         (6, 2, np.multiply(Bz, x, out=Bz), Ay)):
-        np.subtract(p, r, out=o[ij])
-        np.add(p, r, out=o[ji])
-
-
-def quat_matrix_into(w, x, y, z, s, o) -> None:
-    """:func:`quat_matrix_entries` evaluated in place into the rows of ``o`` (9, m); ``s = 2 / |q|^2``.
-
-    The same expression with the temporaries reused: the tuple form's
-    allocations cost ~20% at N = 10^3 in ``bench_rotlib.py`` (quaternion -> matrix).
-    """
-    xs, ys, zs = x * s, y * s, z * s
-    xx, yy, zz = x * xs, y * ys, z * zs
-    np.subtract(1.0, np.add(yy, zz, out=o[0]), out=o[0])
-    np.subtract(1.0, np.add(xx, zz, out=o[4]), out=o[4])
-    np.subtract(1.0, np.add(xx, yy, out=o[8]), out=o[8])
-    # (i, j) flat index pairs of R[i, j] = p - r and R[j, i] = p + r
-    for ij, ji, p, r in ((1, 3, np.multiply(x, ys, out=xx), w * zs),
-                         (5, 7, np.multiply(y, zs, out=yy), w * xs),
-                         (6, 2, np.multiply(z, xs, out=zz), w * ys)):
-        np.subtract(p, r, out=o[ij])
-        np.add(p, r, out=o[ji])
-
-
-def rotate_into(w, x, y, z, px, py, pz, o) -> None:
-    """:func:`rotate_entries` (unit q) evaluated in place into the rows of ``o`` (3, m).
-
-    The same expression, ``p + w t + u x t`` with ``t = 2 u x p``, with
-    in-place updates: the tuple form's temporaries cost more than the
-    arithmetic at N = 10^3 in ``bench_rotlib.py`` (rotate vectors).
-    """
-    tx = y * pz
-    tx -= z * py
-    tx *= 2.0
-    ty = z * px
-    ty -= x * pz
-    ty *= 2.0
-    tz = x * py
-    tz -= y * px
-    tz *= 2.0
-    for k, (pk, tk, a1, b1, a2, b2) in enumerate(((px, tx, y, tz, z, ty), (py, ty, z, tx, x, tz),
-                                                   (pz, tz, x, ty, y, tx))):
-        ok = o[k]
-        np.multiply(w, tk, out=ok)
-        ok += pk
-        ok += a1 * b1
-        ok -= a2 * b2
 
 
 def shepperd_floats(rows):
@@ -337,46 +306,28 @@ def shepperd_floats(rows):
     return canonical_floats(w / n, x / n, y / n, z / n)
 
 
-def shepperd_into(C, o) -> None:
-    """Shepperd's matrix -> quaternion for the rotation matrices ``C`` (3, 3, m), into the rows of ``o`` (4, m).
+def shepperd_columns(r00, r01, r02, r10, r11, r12, r20, r21, r22):
+    """:func:`shepperd_floats` for arrays of the nine entries: the four components of the unit quaternions, ``w >= 0``.
 
-    The entries of ``K`` (:func:`shepperd_row`'s, written out here so that the
-    six off-diagonals are computed once), then per column the row of the
-    largest ``K_kk``, normalized with the sign that makes ``w >= 0`` (the
-    ``w = 0`` tie is left to :func:`canonical`).
+    The row of :func:`shepperd_row` of the largest ``K_kk``, picked per entry
+    with running comparisons (``np.argmax`` across rows and ``np.choose`` are
+    much slower); the ``w = 0`` tie is left to :func:`canonical`.
     """
-    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = C
     tr = r00 + r11
     tr += r22
-    # k = argmax of (tr, r00, r11, r22), as running comparisons: the pivot is 3 where m3, else 2 where m2,
-    # else 1 where m1, else 0 (np.argmax across rows and np.choose are much slower).
+    # the pivot is 3 where m3, else 2 where m2, else 1 where m1, else 0
     m1 = r00 > tr
     best = np.maximum(tr, r00)
     m2 = r11 > best
     np.maximum(best, r11, out=best)
     m3 = r22 > best
-    # The ten distinct entries of K (shepperd_row's formulas, each once: calling shepperd_row for the four rows
-    # computes the six off-diagonals twice, 7% slower at N = 10^3 in bench_rotlib.py's matrix -> quaternion).
-    k00 = 1.0 + tr
-    k11 = 2.0 * r00
-    k11 += 1.0 - tr
-    k22 = 2.0 * r11
-    k22 += 1.0 - tr
-    k33 = 2.0 * r22
-    k33 += 1.0 - tr
-    k01, k02, k03 = r21 - r12, r02 - r20, r10 - r01
-    k12, k13, k23 = r10 + r01, r02 + r20, r21 + r12
-    q0, q1, q2, q3 = (
-        np.where(m3, K3, np.where(m2, K2, np.where(m1, K1, K0)))
-        for K0, K1, K2, K3 in ((k00, k01, k02, k03), (k01, k11, k12, k13), (k02, k12, k22, k23), (k03, k13, k23, k33))
-    )
-    # Row k has the sign of q_k; fold the normalization and the w >= 0 sign into one scale.
-    n = q0 * q0
-    n += q1 * q1
-    n += q2 * q2
-    n += q3 * q3
+    K0, K1, K2, K3 = (shepperd_row(k, r00, r01, r02, r10, r11, r12, r20, r21, r22, tr) for k in range(4))
+    q = [np.where(m3, d, np.where(m2, c, np.where(m1, b, a))) for a, b, c, d in zip(K0, K1, K2, K3)]
+    # row k has the sign of q_k: fold the normalization and the w >= 0 sign into one scale
+    n = q[0] * q[0]
+    for qj in q[1:]:
+        n += qj * qj
     np.sqrt(n, out=n)
-    np.copysign(n, q0, out=n)
+    np.copysign(n, q[0], out=n)
     np.divide(1.0, n, out=n)
-    for j, qj in enumerate((q0, q1, q2, q3)):
-        np.multiply(qj, n, out=o[j])
+    return tuple(qj * n for qj in q)

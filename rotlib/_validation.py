@@ -27,6 +27,7 @@ PROJECT_TOL = 1e-13
 QUAT_ZERO_TOL = 1e-12
 
 _EULER_LETTERS = frozenset("xyz")
+_ONES4 = np.ones(4)
 _isfinite = math.isfinite
 
 
@@ -65,7 +66,9 @@ def _raise(exc):
 
 
 def _check_finite(a: np.ndarray, name: str, what: str) -> None:
-    if not np.isfinite(a).all():
+    # NaN and inf make the sum non-finite (one reduction, no boolean temporary); an overflowing sum of
+    # finite entries is told apart by the exact test
+    if not _isfinite(a.sum()) and not np.isfinite(a).all():
         raise ValueError(f"Expected finite {what} for {name}, got NaN or inf in {a.tolist() if a.size <= 16 else 'array'}")
 
 
@@ -180,17 +183,23 @@ def check_quat(q, name: str = "q", normalize: bool = True) -> np.ndarray:
     """
     if normalize:
         a, n2 = check_quat_norm2(q, name)
-        return a / np.sqrt(n2)
+        # |q|^2 summed in the order of the single-quaternion path (w^2 + x^2 + y^2 + z^2), which it must equal
+        return a / np.sqrt(np.sum(a * a, axis=-1, keepdims=True))
     return _quat_and_norm2(q, name)[0]
 
 
 def _quat_and_norm2(q, name: str):
     """The checked ``(..., 4)`` array and ``|q|^2`` ``(..., 1)``, which is inf where the squares overflow."""
-    a = check_shape(q, (4,), name, "quaternion")
-    with np.errstate(over="ignore"):
-        n2 = np.sum(a * a, axis=-1, keepdims=True)
-    if (n2 < QUAT_ZERO_TOL * QUAT_ZERO_TOL).any():
-        raise _zero_quat_error(name)
+    a = _as_float_array(q, name)
+    if a.ndim < 1 or a.shape[-1] != 4:
+        raise _shape_error(a, (4,), name, "quaternion")
+    with np.errstate(over="ignore", invalid="ignore"):
+        n2 = ((a * a) @ _ONES4)[..., None]  # (BLAS: several times faster than einsum or sum)
+    # one pass: NaN fails both tests, inf the second, a zero quaternion the first; then the precise error
+    if n2.size and not (n2.min() >= QUAT_ZERO_TOL * QUAT_ZERO_TOL and n2.max() < math.inf):
+        _check_finite(a, name, "quaternion")
+        if (n2 < QUAT_ZERO_TOL * QUAT_ZERO_TOL).any():
+            raise _zero_quat_error(name)
     return a, n2
 
 
@@ -209,7 +218,7 @@ def check_quat_norm2(q, name: str = "q", return_scale: bool = False):
     if not np.isfinite(n2).all():  # overflow of huge but finite entries: rescale first
         m = np.abs(a).max(axis=-1, keepdims=True)
         a = a / m
-        n2 = np.sum(a * a, axis=-1, keepdims=True)
+        n2 = ((a * a) @ _ONES4)[..., None]
     return (a, n2, m) if return_scale else (a, n2)
 
 

@@ -29,17 +29,8 @@ import math
 
 import numpy as np
 
-from ._validation import (
-    broadcast_batch,
-    QUAT_ZERO_TOL,
-    angle_float,
-    axis_floats,
-    check_angle,
-    check_axis,
-    check_vector_shape,
-    _as_float_array,
-)
-from ._kernels import canonical, canonical_floats, chunked, flat, rodrigues_entries, rodrigues_into, rotation_angle, vector_norm
+from ._validation import broadcast_batch, angle_float, axis_floats, check_angle, check_axis
+from ._kernels import canonical, canonical_floats, rodrigues_entries, rotation_angle, vector_norm
 from .quaternion import matrix_to_quat, quat_normalize
 
 __all__ = [
@@ -68,33 +59,13 @@ def axis_angle_to_matrix(axis, angle) -> np.ndarray:
     t = angle_float(angle, "angle") if r is not None else None
     if t is not None:
         return np.array(rodrigues_entries(*r, math.sin(t), 1.0 - math.cos(t))).reshape(3, 3)
-    u = check_vector_shape(axis, "axis")
-    t = _as_float_array(angle, "angle")
+    u = check_axis(axis, "axis")
+    t = check_angle(angle, "angle")
     shape = broadcast_batch(("axis", u.shape[:-1]), ("angle", t.shape))
-    inputs = [flat(u, shape, 3), flat(t[..., None], shape, 1)]
-    out = chunked(_axis_angle_kernel, inputs, 9)
-    if out is None:
-        u = check_axis(u, "axis")  # raises the precise error, or rescales huge axes
-        check_angle(t, "angle")
-        out = chunked(_axis_angle_kernel, [flat(u, shape, 3), inputs[1]], 9)
+    out = np.empty(shape + (9,))
+    for k, e in enumerate(rodrigues_entries(u[..., 0], u[..., 1], u[..., 2], np.sin(t), 1.0 - np.cos(t))):
+        out[..., k] = e
     return out.reshape(shape + (3, 3))
-
-
-def _axis_angle_kernel(cols, o):
-    (x, y, z), (t,) = cols
-    n2 = x * x
-    n2 += y * y
-    n2 += z * z
-    if not (n2.size == 0 or (n2.min() >= QUAT_ZERO_TOL * QUAT_ZERO_TOL and math.isfinite(n2.max() + t.sum()))):
-        return False
-    r = np.sqrt(n2, out=n2)
-    np.divide(1.0, r, out=r)
-    x, y, z = x * r, y * r, z * r
-    A = np.sin(t)
-    B = np.cos(t)
-    np.subtract(1.0, B, out=B)
-    rodrigues_into(x, y, z, A, B, o)
-    return True
 
 
 def axis_angle_to_quat(axis, angle) -> np.ndarray:

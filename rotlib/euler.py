@@ -57,7 +57,7 @@ import warnings
 
 import numpy as np
 
-from ._kernels import canonical, canonical_floats, quat_matrix_entries
+from ._kernels import canonical, canonical_floats, quat_matrix_entries, quat_products
 from ._validation import check_euler_seq, check_matrix, check_quat, check_shape, matrix_floats, quat_floats
 from .matrix import rot_x, rot_y, rot_z
 
@@ -389,7 +389,7 @@ def quat_to_euler(q, seq: str) -> np.ndarray:
     if f is None:
         f = np.moveaxis(check_quat(q, "q"), -1, 0)  # w, x, y, z: each the batch of that component
     # the matrix of the unit quaternion (s = 2 / |q|^2 = 2), as rows of entries: floats or arrays
-    r = quat_matrix_entries(*f, 2.0)
+    r = quat_matrix_entries(*quat_products(*f, 2.0))
     return _matrix_to_euler([list(r[0:3]), list(r[3:6]), list(r[6:9])], es, stacklevel=2)
 
 

@@ -33,18 +33,17 @@ import math
 
 import numpy as np
 
-from ._validation import MAX_ROTVEC_NORM, check_vector, check_vector_shape, quat_floats, rotvec_too_long_error, vector_floats
+from ._validation import MAX_ROTVEC_NORM, check_vector, quat_floats
 from ._kernels import (
     SMALL_ANGLE,
     canonical,
     canonical_floats,
     chunked,
-    cosc_series,
     half_sinc_series,
-    rodrigues_entries,
-    rodrigues_into,
+    quat_matrix_entries,
+    quat_matrix_rows,
+    quat_products,
     rotation_angle,
-    sinc_series,
     vector_norm,
 )
 from .quaternion import matrix_to_quat, quat_normalize
@@ -59,6 +58,68 @@ __all__ = [
 
 _TWO_PI = 2.0 * math.pi
 _MAX_T2 = MAX_ROTVEC_NORM * MAX_ROTVEC_NORM
+_ONES3 = np.ones(3)
+
+
+def _rotvec(v, name: str = "v"):
+    """The checked rotation vectors ``v`` (..., 3) and their squared angles ``|v|^2`` (...).
+
+    The one place the length rule of the exponential map is checked: vectors
+    longer than :data:`rotlib._validation.MAX_ROTVEC_NORM` are refused (their
+    angle modulo 2 pi is lost in round-off long before, and beyond ~1e154
+    ``|v|^2`` overflows). One vector gives ``|v|^2`` as a float.
+    """
+    a = check_vector(v, name)
+    if a.ndim == 1:
+        x, y, z = a.tolist()
+        t2 = x * x + y * y + z * z
+        longest = t2
+    else:
+        with np.errstate(over="ignore"):
+            t2 = (a * a) @ _ONES3  # (BLAS: several times faster than einsum or sum)
+        longest = t2.max() if t2.size else 0.0
+    if not longest <= _MAX_T2:
+        raise ValueError(f"Expected rotation vector {name} with |{name}| < 1e150 rad, got max "
+                         f"|{name}| = {float(np.abs(a).max()):.3g}")
+    return a, t2
+
+
+def _half_angle(t2):
+    """``(cos(theta/2), sin(theta/2)/theta)`` from ``theta^2``, floats or arrays.
+
+    The quaternion of the rotation vector ``v`` is ``[cos(theta/2), v sin(theta/2)/theta]``.
+    Both come from one tangent, ``tau = tan(theta/4)``: ``sin(theta/2) = 2 tau / (1 + tau^2)``
+    and ``cos(theta/2) = 1 - tau sin(theta/2)`` (a small correction to 1 near 0, so rounded
+    once there). numpy's tan is vectorized; its sin and cos cost 5x as much per call.
+    ``sin(theta/2)/theta`` uses its series below :data:`SMALL_ANGLE`.
+    """
+    if type(t2) is float:
+        t = math.sqrt(t2)
+        tau = math.tan(0.25 * t)
+        s = tau * (2.0 / (1.0 + tau * tau))
+        return 1.0 - tau * s, (half_sinc_series(t2) if t < SMALL_ANGLE else s / t)
+    t = np.sqrt(t2)
+    tau = np.tan(0.25 * t)
+    s = np.multiply(tau, tau)
+    s += 1.0
+    np.divide(2.0, s, out=s)
+    s *= tau
+    w = np.multiply(tau, s, out=tau)
+    np.subtract(1.0, w, out=w)
+    small = t < SMALL_ANGLE
+    if small.any():
+        return w, np.where(small, half_sinc_series(t2), s / np.where(small, 1.0, t))
+    s /= t
+    return w, s
+
+
+def _matrix_rows(vT, t2T, out):
+    """The rotation matrices of the rotation vectors ``vT`` (3, m), ``|v|^2`` ``t2T`` (1, m), into ``out`` (m, 9)."""
+    w, k = _half_angle(t2T[0])
+    qT = np.empty((4, vT.shape[1]))
+    qT[0] = w
+    np.multiply(k, vT, out=qT[1:])
+    quat_matrix_rows(qT, 2.0, out)
 
 
 def expmap_to_quat(v) -> np.ndarray:
@@ -69,28 +130,13 @@ def expmap_to_quat(v) -> np.ndarray:
     >>> np.round(expmap_to_quat([np.pi, 0, 0]), 12) + 0.0
     array([0., 1., 0., 0.])
     """
-    f = vector_floats(v, "v")
-    if f is not None:
-        x, y, z = f
-        t2 = x * x + y * y + z * z
-        if t2 > _MAX_T2:
-            raise rotvec_too_long_error(f, "v")
-        t = math.sqrt(t2)
-        k = half_sinc_series(t2) if t < SMALL_ANGLE else math.sin(0.5 * t) / t
-        return np.array(canonical_floats(math.cos(0.5 * t), k * x, k * y, k * z))
-    a = check_vector(v, "v")
-    with np.errstate(over="ignore"):
-        t2 = np.sum(a * a, axis=-1)
-    if t2.size and not t2.max() <= _MAX_T2:
-        raise rotvec_too_long_error(a, "v")
-    t = np.sqrt(t2)
-    small = t < SMALL_ANGLE
-    with np.errstate(invalid="ignore", divide="ignore"):
-        k = np.sin(0.5 * t) / t
-    if small.any():
-        k = np.where(small, half_sinc_series(t2), k)
+    a, t2 = _rotvec(v)
+    w, k = _half_angle(t2)
+    if a.ndim == 1:
+        x, y, z = a.tolist()
+        return np.array(canonical_floats(w, k * x, k * y, k * z))
     out = np.empty(a.shape[:-1] + (4,))
-    out[..., 0] = np.cos(0.5 * t)
+    out[..., 0] = w
     np.multiply(k[..., None], a, out=out[..., 1:])
     return canonical(out)
 
@@ -123,59 +169,26 @@ def quat_to_expmap(q) -> np.ndarray:
 
 
 def expmap_to_matrix(v) -> np.ndarray:
-    r"""Rodrigues' formula for the rotation vector ``v`` (..., 3), ``K = [v]_\times``:
+    r"""The rotation matrix (..., 3, 3) of the rotation vector ``v`` (..., 3), through its unit quaternion.
 
-    .. math:: R = I + \frac{\sin\theta}{\theta} K + \frac{1 - \cos\theta}{\theta^2} K^2
+    .. math:: R = I + \frac{\sin\theta}{\theta} K + \frac{1 - \cos\theta}{\theta^2} K^2, \quad K = [\mathbf v]_\times
 
-    ``(1 - cos theta)/theta^2`` is evaluated as ``2 sin^2(theta/2) / theta^2``
-    (no cancellation), and both factors by their series below ``1e-4``.
+    (Rodrigues' formula) is the matrix of ``q = [cos(theta/2), sin(theta/2) v / theta]``;
+    the entries come from the products of ``q``'s components
+    (:func:`rotlib.quat_to_matrix`), with ``sin(theta/2)/theta`` by its series
+    below ``1e-4``: exact at and near 0, and no cancellation near ``pi``.
 
     >>> np.round(expmap_to_matrix([0, 0, 0]), 12) + 0.0
     array([[1., 0., 0.],
            [0., 1., 0.],
            [0., 0., 1.]])
     """
-    f = vector_floats(v, "v")
-    if f is not None:
-        x, y, z = f
-        t2 = x * x + y * y + z * z
-        if t2 > _MAX_T2:
-            raise rotvec_too_long_error(f, "v")
-        t = math.sqrt(t2)
-        if t < SMALL_ANGLE:
-            A, B = sinc_series(t2), cosc_series(t2)
-        else:
-            h = math.sin(0.5 * t) / t
-            A, B = math.sin(t) / t, 2.0 * h * h
-        return np.array(rodrigues_entries(x, y, z, A, B)).reshape(3, 3)
-    a = check_vector_shape(v, "v")
-    out = chunked(_expmap_to_matrix_kernel, [a.reshape(-1, 3)], 9)
-    if out is None:
-        check_vector(a, "v")  # raises for NaN / inf
-        raise rotvec_too_long_error(a, "v")
-    return out.reshape(a.shape[:-1] + (3, 3))
-
-
-def _expmap_to_matrix_kernel(cols, o):
-    x, y, z = cols[0]
-    t2 = x * x
-    t2 += y * y
-    t2 += z * z
-    if t2.size and not t2.max() <= _MAX_T2:  # NaN, inf or too long: the caller raises the precise error
-        return False
-    t = np.sqrt(t2)
-    h = np.sin(0.5 * t)
-    A = np.sin(t)
-    A /= t
-    h /= t
-    B = np.multiply(h, h, out=h)
-    B *= 2.0
-    small = t < SMALL_ANGLE
-    if small.any():
-        A[small] = sinc_series(t2[small])
-        B[small] = cosc_series(t2[small])
-    rodrigues_into(x, y, z, A, B, o)
-    return True
+    a, t2 = _rotvec(v)
+    if a.ndim == 1:
+        w, k = _half_angle(t2)
+        x, y, z = a.tolist()
+        return np.array(quat_matrix_entries(*quat_products(w, k * x, k * y, k * z, 2.0))).reshape(3, 3)
+    return chunked(_matrix_rows, [a.reshape(-1, 3), t2.reshape(-1, 1)], 9).reshape(a.shape[:-1] + (3, 3))
 
 
 def matrix_to_expmap(R) -> np.ndarray:
@@ -202,11 +215,7 @@ def expmap_reparameterize(v) -> np.ndarray:
     >>> np.round(expmap_reparameterize([1.5 * np.pi, 0, 0]) / np.pi, 12) + 0.0
     array([-0.5,  0. ,  0. ])
     """
-    a = check_vector(v, "v")
-    with np.errstate(over="ignore"):
-        t2 = np.sum(a * a, axis=-1)
-    if t2.size and not t2.max() <= _MAX_T2:
-        raise rotvec_too_long_error(a, "v")
+    a, t2 = _rotvec(v)
     t = np.sqrt(t2)
     big = t > math.pi
     if not big.any():

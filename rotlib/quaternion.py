@@ -39,8 +39,6 @@ array([0., 1., 0.])
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from ._validation import (
@@ -48,16 +46,9 @@ from ._validation import (
     check_matrix,
     check_quat,
     check_quat_norm2,
-    check_quat_shape,
     check_shape,
     check_vector,
-    check_vector_shape,
-    PROJECT_TOL,
-    ROTATION_TOL,
     matrix_floats,
-    norm2_valid,
-    nearest_rotation,
-    rotation_defects,
     quat_floats,
     vector_floats,
 )
@@ -66,12 +57,12 @@ from ._kernels import (
     chunked as _chunked,
     flat as _flat,
     quat_matrix_entries,
-    quat_matrix_into,
+    quat_matrix_rows,
     quat_product,
+    quat_products,
     rotate_entries,
-    rotate_into,
+    shepperd_columns,
     shepperd_floats,
-    shepperd_into,
 )
 
 __all__ = [
@@ -201,39 +192,24 @@ def quat_rotate(q, v) -> np.ndarray:
     p = vector_floats(v, "v") if f is not None else None
     if p is not None:
         return np.array(rotate_entries(*f, *p))
-    a = check_quat_shape(q, "q")
-    b = check_vector_shape(v, "v")
+    a, _ = check_quat_norm2(q, "q")  # (rescaled where |q|^2 would overflow: the same rotation)
+    b = check_vector(v, "v")
     shape = broadcast_batch(("q", a.shape[:-1]), ("v", b.shape[:-1]))
-    if a.size == 4:
-        # One rotation, many vectors: p' = p R^T as one BLAS matrix product.
-        R = quat_to_matrix(a.reshape(4))
-        b = check_vector(b, "v")
-        return (b.reshape(-1, 3) @ R.T).reshape(shape + (3,))
-    out = _chunked(_rotate_kernel, [_flat(a, shape, 4), _flat(b, shape, 3)], 3)
-    if out is None:
-        a = check_quat(a, "q")  # raises the precise error, or rescales huge entries
-        b = check_vector(b, "v")
-        out = _chunked(_rotate_kernel_checked, [_flat(a, shape, 4), _flat(b, shape, 3)], 3)
-    return out.reshape(shape + (3,))
+    return _chunked(_rotate_rows, [_flat(a, shape, 4), _flat(b, shape, 3)], 3).reshape(shape + (3,))
 
 
-def _rotate_kernel(cols, o, checked=False):
-    (w, x, y, z), (px, py, pz) = cols
+def _rotate_rows(qT, vT, out):
+    w, x, y, z = qT
     n2 = w * w
     n2 += x * x
     n2 += y * y
     n2 += z * z
-    if not checked and not (norm2_valid(n2) and math.isfinite(float(cols[1].sum()))):
-        return False
     # unit q: scale u by 1/|q|, and w too (w appears linearly in rotate_entries)
     r = np.sqrt(n2, out=n2)
     np.divide(1.0, r, out=r)
-    rotate_into(w * r, x * r, y * r, z * r, px, py, pz, o)
-    return True
-
-
-def _rotate_kernel_checked(cols, o):
-    return _rotate_kernel(cols, o, checked=True)
+    qT *= r
+    for j, c in enumerate(rotate_entries(*qT, *vT)):
+        out[:, j] = c
 
 
 def quat_to_matrix(q) -> np.ndarray:
@@ -252,7 +228,9 @@ def quat_to_matrix(q) -> np.ndarray:
     :func:`quat_rotate`.
 
     Non-unit ``q`` is normalized: the products are scaled by ``2 / |q|^2``
-    instead of dividing ``q`` first, which saves a pass over the array.
+    instead of dividing ``q`` first, which saves a pass over the array. Every
+    entry is the identity's plus a linear combination of the nine products
+    ``q_a q_b``, so a batch takes its entries as one matrix product.
 
     >>> np.round(quat_to_matrix([1, 0, 0, 1]), 12) + 0.0       # 90 deg about z
     array([[ 0., -1.,  0.],
@@ -262,25 +240,14 @@ def quat_to_matrix(q) -> np.ndarray:
     f = quat_floats(q, "q", normalize=False)
     if f is not None:
         w, x, y, z = f
-        return np.array(quat_matrix_entries(w, x, y, z, 2.0 / (w * w + x * x + y * y + z * z))).reshape(3, 3)
-    a = check_quat_shape(q, "q")
-    out = _chunked(_to_matrix_kernel, [a.reshape(-1, 4)], 9)
-    if out is None:
-        a, _ = check_quat_norm2(a, "q")  # raises the precise error, or rescales huge entries
-        out = _chunked(_to_matrix_kernel, [a.reshape(-1, 4)], 9)
-    return out.reshape(a.shape[:-1] + (3, 3))
+        return np.array(quat_matrix_entries(*quat_products(w, x, y, z, 2.0 / (w * w + x * x + y * y + z * z)))).reshape(3, 3)
+    a, _ = check_quat_norm2(q, "q")  # (rescaled where |q|^2 would overflow: the same rotation)
+    return _chunked(_matrix_rows, [a.reshape(-1, 4)], 9).reshape(a.shape[:-1] + (3, 3))
 
 
-def _to_matrix_kernel(cols, o):
-    w, x, y, z = cols[0]
-    n2 = w * w
-    n2 += x * x
-    n2 += y * y
-    n2 += z * z
-    if not norm2_valid(n2):
-        return False
-    quat_matrix_into(w, x, y, z, np.divide(2.0, n2, out=n2), o)
-    return True
+def _matrix_rows(qT, out):
+    n2 = np.add.reduce(qT * qT)
+    quat_matrix_rows(qT, np.divide(2.0, n2, out=n2), out)
 
 
 def matrix_to_quat(R) -> np.ndarray:
@@ -303,23 +270,13 @@ def matrix_to_quat(R) -> np.ndarray:
     rows = matrix_floats(R, "R")
     if rows is not None:
         return np.array(shepperd_floats(rows))
-    a = np.asarray(R, dtype=float)  # shape checked by matrix_floats
-    out = _chunked(_from_matrix_kernel, [a.reshape(-1, 9)], 4)
-    if out is None:
-        check_matrix(a, "R")  # raises the precise error
-        raise AssertionError("unreachable: the chunk check and check_matrix disagree")
-    out = out.reshape(a.shape[:-2] + (4,))
+    a = check_matrix(R, "R")
+    out = _chunked(_shepperd_rows, [a.reshape(-1, 9)], 4).reshape(a.shape[:-2] + (4,))
     if (out[..., 0] == 0).any():
         _canonical(out)
     return out
 
 
-def _from_matrix_kernel(cols, o):
-    C = cols[0].reshape(3, 3, -1)
-    err, reflection = rotation_defects(C)
-    if not err <= ROTATION_TOL or reflection:
-        return False
-    if err > PROJECT_TOL:  # accepted but drifted: convert the nearest rotation, as check_matrix does
-        C = nearest_rotation(C.transpose(2, 0, 1)).transpose(1, 2, 0)
-    shepperd_into(C, o)
-    return True
+def _shepperd_rows(C, out):
+    for j, c in enumerate(shepperd_columns(*C)):
+        out[:, j] = c

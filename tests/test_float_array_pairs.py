@@ -12,8 +12,8 @@ kernels (AVX-512 on some processors) may round sin, cos or hypot an ulp away fro
 ``math``.
 
 To add a function with a float path, add one entry to PAIRS; a formula of
-rotlib._kernels evaluated on floats and on arrays, or an in-place ``*_into``
-kernel and its tuple formula, goes into KERNEL_PAIRS.
+rotlib._kernels evaluated on floats and on arrays, or a batched kernel and
+the formula it evaluates, goes into KERNEL_PAIRS.
 """
 
 from __future__ import annotations
@@ -146,26 +146,11 @@ def test_single_rotation_float_path_equals_the_batched_path(name, fn, inputs, at
 
 # ---------------------------------------------------------------------- the kernels' own pairs (rotlib._kernels)
 #
-# The same formula evaluated on Python floats (one rotation) and on numpy arrays (a batch), and every in-place
-# ``*_into`` kernel (kept where the benchmark shows its saved allocations pay) against the tuple formula it
-# evaluates. Entry: (name, per-item function of float components -> tuple, batched function of (n,) component
+# The same formula evaluated on Python floats (one rotation) and on numpy arrays (a batch), or by the batched
+# kernel that evaluates it another way (quat_matrix_rows: one matrix product). Entry: (name, per-item function of float components -> tuple, batched function of (n,) component
 # arrays -> tuple of (n,) arrays, () -> tuple of (n,) component arrays, atol).
 
 from rotlib import _kernels as K  # noqa: E402
-
-
-def _into(kernel, width):
-    def run(*cols):
-        o = np.empty((width, len(cols[0])))
-        kernel(*cols, o)
-        return tuple(o)
-    return run
-
-
-def _unit_cols():
-    q = quats()
-    q = q / np.linalg.norm(q, axis=1, keepdims=True)
-    return tuple(q.T.copy())
 
 
 def _matrix_cols():
@@ -173,9 +158,8 @@ def _matrix_cols():
 
 
 def _shepperd_batch(*r):
-    o = np.empty((4, len(r[0])))
-    K.shepperd_into(np.array(r).reshape(3, 3, -1), o)
-    return tuple(K.canonical(o.T.copy()).T)  # (the w = 0 tie is left to canonical, as matrix_to_quat does)
+    q = np.stack(K.shepperd_columns(*r), axis=-1)
+    return tuple(K.canonical(q).T)  # (the w = 0 tie is left to canonical, as matrix_to_quat does)
 
 
 def _slerp_weight_inputs():
@@ -189,16 +173,20 @@ def _rotation_angle_inputs():
     return q[:, 0], K.vector_norm(q[:, 1], q[:, 2], q[:, 3])
 
 
+def _quat_matrix_single(w, x, y, z):
+    return K.quat_matrix_entries(*K.quat_products(w, x, y, z, 2.0 / (w * w + x * x + y * y + z * z)))
+
+
+def _quat_matrix_batch(w, x, y, z):
+    out = np.empty((len(w), 9))
+    K.quat_matrix_rows(np.array([w, x, y, z]), 2.0 / (w * w + x * x + y * y + z * z), out)
+    return tuple(out.T)
+
+
 KERNEL_PAIRS = [
-    ("quat_matrix_entries / quat_matrix_into",
-     lambda w, x, y, z: K.quat_matrix_entries(w, x, y, z, 2.0 / (w * w + x * x + y * y + z * z)),
-     lambda w, x, y, z: _into(K.quat_matrix_into, 9)(w, x, y, z, 2.0 / (w * w + x * x + y * y + z * z)),
+    ("quat_matrix_entries / quat_matrix_rows", _quat_matrix_single, _quat_matrix_batch,
      lambda: tuple(quats().T.copy()), 0.0),
-    ("rotate_entries / rotate_into", K.rotate_entries, _into(K.rotate_into, 3),
-     lambda: _unit_cols() + tuple(RNG.standard_normal((3, len(quats())))), 1e-14),
-    ("rodrigues_entries / rodrigues_into", K.rodrigues_entries, _into(K.rodrigues_into, 9),
-     lambda: tuple(RNG.standard_normal((3, N_RANDOM))) + tuple(RNG.uniform(-1, 2, (2, N_RANDOM))), 0.0),
-    ("shepperd_floats / shepperd_into", lambda *r: K.shepperd_floats((r[0:3], r[3:6], r[6:9])), _shepperd_batch,
+    ("shepperd_floats / shepperd_columns", lambda *r: K.shepperd_floats((r[0:3], r[3:6], r[6:9])), _shepperd_batch,
      _matrix_cols, 0.0),
     ("vector_norm", K.vector_norm, K.vector_norm,
      lambda: tuple(np.concatenate([[[1e-200, 0, -3e-200], [0, 0, 0]], RNG.standard_normal((N_RANDOM, 3))]).T), 0.0),  # (math.hypot of three vs hypot of hypot: an ulp)
