@@ -69,7 +69,8 @@ def assert_close_ulps(actual, expected, ulps: float = 8, atol: float = 0.0, msg:
     if np.any(bad):
         worst = np.unravel_index(int(np.argmax(np.where(bad, err / tol, 0))), err.shape) if err.ndim else ()
         raise AssertionError(
-            f"differ by {float(err[worst]):.3g} > {float(tol[worst]):.3g} ({ulps:g} ulps scaled by the magnitude"
+            f"differ by {float(err[worst]):.3g} > {float(tol[worst]):.3g} "
+            f"({ulps:g} ulps scaled by the magnitude"
             f"{f', atol {atol:g}' if atol else ''}) at index {tuple(int(i) for i in worst)}: "
             f"{float(a[worst])!r} vs {float(b[worst])!r} {msg}"
         )
@@ -130,7 +131,8 @@ def unit(v) -> np.ndarray:
 
 
 def random_quats(n: int, rng=None) -> np.ndarray:
-    """``n`` random unit quaternions (n, 4), normalized Gaussians (uniform on S^3); ``rng`` a Generator or a seed."""
+    """``n`` random unit quaternions (n, 4), normalized Gaussians (uniform on S^3); ``rng`` a Generator
+    or a seed."""
     return unit(np.random.default_rng(rng).standard_normal((n, 4)))
 
 
@@ -156,7 +158,8 @@ def hat(v) -> np.ndarray:
 
 
 def aa_quat(axis, angle) -> np.ndarray:
-    """The quaternion [cos(θ/2), sin(θ/2) r] of a turn by ``angle`` about ``axis``, built by hand (not by rotlib)."""
+    """The quaternion [cos(θ/2), sin(θ/2) r] of a turn by ``angle`` about ``axis``, built by hand
+    (not by rotlib)."""
     axis = unit(axis)
     angle = np.asarray(angle, dtype=float)[..., None]
     vec = np.sin(angle / 2) * axis
@@ -175,8 +178,9 @@ def perpendicular(axis, beta) -> np.ndarray:
 
 
 def swing_twist_quat(axis, swing_angle, beta, twist):
-    """(swing ⊗ twist, swing, twist): a swing by ``swing_angle`` about the perpendicular axis at ``beta`` after a
-    twist by ``twist`` about ``axis``, built by hand (the Hamilton product written out, not rotlib's)."""
+    """(swing ⊗ twist, swing, twist): a swing by ``swing_angle`` about the perpendicular axis at ``beta``
+    after a twist by ``twist`` about ``axis``, built by hand (the Hamilton product written out, not
+    rotlib's)."""
     s = aa_quat(perpendicular(axis, beta), swing_angle)
     t = aa_quat(axis, twist)
     s, t = np.broadcast_arrays(s, t)
@@ -196,8 +200,8 @@ def rot_dist(q, r) -> np.ndarray:
 
 
 def keyframes(k: int = 6, seed=4) -> np.ndarray:
-    """``k`` animation keyframes (k, 4) a moderate step apart: each one a random turn (|v| ~ 0.8) after the last,
-    composed by scipy."""
+    """``k`` animation keyframes (k, 4) a moderate step apart: each one a random turn (|v| ~ 0.8) after
+    the last, composed by scipy."""
     from scipy.spatial.transform import Rotation
 
     steps = Rotation.from_rotvec(np.random.default_rng(seed).normal(scale=0.8, size=(k, 3)))

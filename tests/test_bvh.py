@@ -91,7 +91,7 @@ def _rel(a, b):
     return float(np.abs(np.asarray(a) - np.asarray(b)).max() / max(np.abs(b).max(), 1.0))
 
 
-# ============================================================================ reading: the contract
+# ========================================================================== reading: the contract
 
 
 def test_clip_has_the_documented_skeleton_and_members(clip):
@@ -176,7 +176,7 @@ def test_text_with_tabs_crlf_odd_names_and_mixed_3_and_6_channel_joints_is_read_
     assert m.euler_angles("left-fore/arm").shape == (40, 2)
 
 
-# ============================================================================ the independent reference
+# ========================================================================== the independent reference
 
 
 @pytest.mark.parametrize(
@@ -205,7 +205,7 @@ def test_world_positions_and_rotations_agree_with_a_scipy_reference(which, clip_
         assert_quat_close(W[:, j], np.roll(r.as_quat(), 1, axis=-1), atol=1e-9)
 
 
-# ============================================================================ one forward kinematics: the chain
+# ========================================================================== one forward kinematics: the chain
 
 
 def test_motion_poses_rotlibs_kinematic_chain_and_world_positions_come_from_it(clip):
@@ -244,7 +244,7 @@ def test_chain_forward_kinematics_without_the_new_keywords_is_unchanged():
         arm.forward_kinematics(None, a, offsets=np.zeros((5, 2, 3)))
 
 
-# ============================================================================ writing
+# ========================================================================== writing
 
 
 @pytest.mark.parametrize("order", [None, "XYZ", "yxz", {"LeftKnee": "YZX"}])
@@ -327,7 +327,7 @@ def test_written_file_adds_the_channels_a_new_motion_needs(tmp_path):
     assert _rel(back.world_positions(), m.world_positions()) < 1e-9
 
 
-# ============================================================================ bad files
+# ========================================================================== bad files
 
 GOOD = make_clip(n_frames=3, seed=1, eol="\n", indent="  ")
 
@@ -337,7 +337,7 @@ def _lines():
 
 
 def _line_of(prefix):
-    return next(i for i, l in enumerate(_lines()) if l.strip().startswith(prefix)) + 1
+    return next(i for i, line in enumerate(_lines()) if line.strip().startswith(prefix)) + 1
 
 
 def _replace(lineno, new):
@@ -384,7 +384,7 @@ BAD = {
         "unknown channel 'Yrot'",
     ),
     "unbalanced braces: one '}' missing": (
-        lambda: "\n".join(l for i, l in enumerate(_lines(), 1) if i != _line_of("MOTION") - 1),
+        lambda: "\n".join(line for i, line in enumerate(_lines(), 1) if i != _line_of("MOTION") - 1),
         lambda: _line_of("MOTION") - 1,
         "unbalanced braces",
     ),
@@ -452,7 +452,7 @@ def test_a_missing_path_is_a_value_error_that_says_so(tmp_path):
         rl.read_bvh(tmp_path / "nope.bvh")
 
 
-# ============================================================================ tools
+# ========================================================================== tools
 
 
 def test_hemisphere_align_removes_sign_flips_and_keeps_the_rotations():

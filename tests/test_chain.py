@@ -1,4 +1,5 @@
-"""Tests for rotlib.kinematics and rotlib.presets: the lecture's composite product, batching, limits, the humanoid preset, bad input."""
+"""Tests for rotlib.kinematics and rotlib.presets: the lecture's composite product, batching, limits,
+the humanoid preset, bad input."""
 
 from __future__ import annotations
 
@@ -17,7 +18,7 @@ from rotlib.presets import humanoid, lecture_arm
 PI = np.pi
 
 
-# ----------------------------------------------------------------------------- the lecture's matrices, by hand
+# --------------------------------------------------------------------------- the lecture's matrices, by hand
 
 
 def T(x, y, z):
@@ -41,7 +42,7 @@ def Rz(t):
     return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
 
 
-# ----------------------------------------------------------------------------- lecture formula
+# --------------------------------------------------------------------------- lecture formula
 # (forward kinematics = the lecture's product, prefix by prefix, on 50 random arms: test_public_api.py)
 
 
@@ -154,7 +155,7 @@ def test_bone_lengths_are_preserved_and_rotations_stay_orthonormal():
     np.testing.assert_array_equal(W[..., 3, :], np.broadcast_to([0, 0, 0, 1.0], W.shape[:-2] + (4,)))
 
 
-# ----------------------------------------------------------------------------- batching
+# --------------------------------------------------------------------------- batching
 
 
 def test_forward_kinematics_batches_and_broadcasts_root_and_angles():
@@ -192,8 +193,8 @@ def test_rest_pose_of_the_humanoid_is_a_symmetric_t_pose():
     P = hum.joint_positions([0, 1.0, 0], hum.zero_angles())
     for name in hum.joint_names:
         if name.endswith("_l"):
-            l, r = P[hum.index(name)], P[hum.index(name[:-2] + "_r")]
-            np.testing.assert_allclose(l * [-1, 1, 1], r, atol=1e-14, err_msg=name)
+            left, right = P[hum.index(name)], P[hum.index(name[:-2] + "_r")]
+            np.testing.assert_allclose(left * [-1, 1, 1], right, atol=1e-14, err_msg=name)
     assert (
         P[hum.index("head_end"), 1]
         > P[hum.index("neck"), 1]
@@ -204,7 +205,7 @@ def test_rest_pose_of_the_humanoid_is_a_symmetric_t_pose():
     assert P[hum.index("toe_end_l"), 2] > 0, "the figure faces +z"
 
 
-# ----------------------------------------------------------------------------- DOF counts
+# --------------------------------------------------------------------------- DOF counts
 
 
 def test_lecture_arm_has_the_formula_dofs():
@@ -216,7 +217,7 @@ def test_lecture_arm_has_the_formula_dofs():
     assert arm.parents == (-1, 0, 1, 2, 3)
 
 
-# ----------------------------------------------------------------------------- limits
+# --------------------------------------------------------------------------- limits
 # (Euler limits clamp each angle, allowed angles are kept, the cone-twist clamp is clamp_swing_twist's:
 # test_public_api.py)
 
@@ -233,7 +234,7 @@ def test_cone_clamp_at_gimbal_lock_is_finite_and_silent():
     assert hum.within_limits(out).all()
 
 
-# ----------------------------------------------------------------------------- bad input
+# --------------------------------------------------------------------------- bad input
 
 
 def test_wrong_shapes_and_root_translation_are_value_errors_naming_them():
@@ -279,7 +280,7 @@ def test_bad_chain_definitions_raise_value_errors_naming_the_defect(make, match)
         make()
 
 
-# ----------------------------------------------------------------------------- performance
+# --------------------------------------------------------------------------- performance
 
 
 def test_humanoid_forward_kinematics_at_one_pose_is_well_under_a_millisecond():

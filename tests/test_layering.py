@@ -33,7 +33,8 @@ FLOOR = {name: i for i, names in enumerate(FLOORS) for name in names}
 
 
 def intra_package_imports(path: Path) -> list:
-    """(imported module, enclosing function or None, line) for every ``from .x import`` / ``import rotlib.x``."""
+    """(imported module, enclosing function or None, line) for every ``from .x import`` /
+    ``import rotlib.x``."""
     tree = ast.parse(path.read_text())
     out = []
 

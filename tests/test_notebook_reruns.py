@@ -45,7 +45,8 @@ _report = []
 for _p in [o for o in _gc.get_objects() if isinstance(o, _PC) and o._link is not None]:
     _p.button.value = True
     _p.button.value = False
-    _report.append({"name": _p.slider.description, "unbakeable": _p._baked.unbakeable if _p._baked else ["no bake"],
+    _report.append({"name": _p.slider.description,
+                    "unbakeable": _p._baked.unbakeable if _p._baked else ["no bake"],
                     "actions": len(_p._baked.actions) if _p._baked else 0})
 print("ROTLIB-PROBE" + _json.dumps(_report))
 """

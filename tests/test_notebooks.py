@@ -206,7 +206,8 @@ def test_notebook_imports_in_one_cell_at_the_top(path):
         i for i, c in enumerate(cells[1:], 1) if re.search(r"^\s*(import|from \S+ import)\s", source(c), re.M)
     ]
     assert not later, (
-        f"{path.name}: code cells {later} import; keep every import (exercise modules too) in the first code cell"
+        f"{path.name}: code cells {later} import; "
+        "keep every import (exercise modules too) in the first code cell"
     )
 
 

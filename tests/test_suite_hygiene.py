@@ -52,7 +52,8 @@ def _called_names(fn: ast.AST) -> set:
 
 
 def assertion_free_tests(source: str) -> list:
-    """Names of the ``test*`` functions of ``source`` that assert nothing, directly or through a local helper."""
+    """Names of the ``test*`` functions of ``source`` that assert nothing, directly or through a local
+    helper."""
     tree = ast.parse(source)
     local = {n.name: n for n in tree.body if isinstance(n, ast.FunctionDef)}
     asserting = {name for name, fn in local.items() if _asserts_directly(fn)}

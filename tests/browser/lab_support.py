@@ -66,7 +66,8 @@ def _write(path: Path, obj) -> None:
 #: A jupyter_server config that turns Nagle's algorithm off on the kernel websockets. Stock
 #: jupyter_server leaves it on, and with the browser's delayed ACKs each small message that follows
 #: another (a widget update after a status message) can wait ~40 ms on loopback: measured by
-#: benchmarks/bench_slider_latency.py --stock-server (see benchmarks/RESULTS.md, "Slider latency in JupyterLab").
+#: benchmarks/bench_slider_latency.py --stock-server (see benchmarks/RESULTS.md, "Slider latency in
+#: JupyterLab").
 NODELAY_CONFIG = """\
 from jupyter_server.services.kernels import websocket as _ws
 
@@ -237,7 +238,8 @@ class LabNotebook:
         # Started: some prompt shows [*] or a number. Finished: none shows [*],
         # the kernel is idle, and that holds for a second.
         page.wait_for_function(
-            "PANEL => [...document.querySelectorAll(PANEL + ' .jp-CodeCell .jp-InputPrompt')].some(e => /\\[(\\*|\\d+)\\]/.test(e.textContent))",
+            "PANEL => [...document.querySelectorAll(PANEL + ' .jp-CodeCell .jp-InputPrompt')]"
+            ".some(e => /\\[(\\*|\\d+)\\]/.test(e.textContent))",
             arg=PANEL,
             timeout=timeout * 1000,
         )
@@ -245,7 +247,8 @@ class LabNotebook:
         calm_since = None
         while time.monotonic() < deadline:
             busy = page.evaluate(
-                "PANEL => [...document.querySelectorAll(PANEL + ' .jp-CodeCell .jp-InputPrompt')].some(e => e.textContent.includes('*'))",
+                "PANEL => [...document.querySelectorAll(PANEL + ' .jp-CodeCell .jp-InputPrompt')]"
+                ".some(e => e.textContent.includes('*'))",
                 PANEL,
             )
             idle = page.locator(".jp-Notebook-ExecutionIndicator[data-status='idle']").count() > 0
@@ -274,7 +277,8 @@ class LabNotebook:
 
     def stderr_outputs(self):
         return self.page.evaluate(
-            "PANEL => [...document.querySelectorAll(PANEL + \" [data-mime-type='application/vnd.jupyter.stderr']\")]"
+            "PANEL => [...document.querySelectorAll("
+            "PANEL + \" [data-mime-type='application/vnd.jupyter.stderr']\")]"
             ".map(e => e.innerText.slice(0, 300))",
             PANEL,
         )
@@ -351,11 +355,13 @@ class LabNotebook:
         page = self.page
         # Page height needed to show down to the last cell (not the scroll-past-end padding).
         height = page.evaluate(
-            "() => { const o = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-WindowedPanel-outer');"
+            "() => { const o = document.querySelector("
+            "'.jp-NotebookPanel:not(.lm-mod-hidden) .jp-WindowedPanel-outer');"
             " if (!o) return document.body.scrollHeight;"
             " const cells = o.querySelectorAll('.jp-Cell'); const last = cells[cells.length - 1];"
             " const box = o.getBoundingClientRect();"
-            " const bottom = last ? last.getBoundingClientRect().bottom - box.top + o.scrollTop : o.scrollHeight;"
+            " const bottom = last ? last.getBoundingClientRect().bottom - box.top + o.scrollTop"
+            " : o.scrollHeight;"
             " return box.top + bottom + 40; }"
         )
         vp = page.viewport_size
@@ -363,7 +369,8 @@ class LabNotebook:
             {"width": vp["width"], "height": int(min(max(height, vp["height"]), max_height))}
         )
         page.evaluate(
-            "() => { const o = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-WindowedPanel-outer'); if (o) o.scrollTop = 0; }"
+            "() => { const o = document.querySelector("
+            "'.jp-NotebookPanel:not(.lm-mod-hidden) .jp-WindowedPanel-outer'); if (o) o.scrollTop = 0; }"
         )
         # the resized page drawn (two frames), before the picture is taken
         page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
@@ -432,7 +439,8 @@ def bare_light_notebook() -> nbformat.NotebookNode:
         "cam = t.PerspectiveCamera(position=(0, 0, 3), children=[t.DirectionalLight(position=(1, 2, 3))])\n"
         "box = t.Mesh(t.BoxBufferGeometry(1, 1, 1), t.MeshLambertMaterial(color='red'))\n"
         "scene = t.Scene(children=[cam, box, t.AmbientLight(intensity=0.3)])\n"
-        "t.Renderer(scene=scene, camera=cam, controls=[t.OrbitControls(controlling=cam)], width=300, height=200)"
+        "t.Renderer(scene=scene, camera=cam, controls=[t.OrbitControls(controlling=cam)], "
+        "width=300, height=200)"
     )
     return code_notebook([code])
 

@@ -227,7 +227,8 @@ def test_play_runs_in_the_browser_while_the_kernel_sends_no_threejs_message(lab,
         lambda: int(_count(page, "read").split(":")[1]),
         lambda n: n > 5,
         timeout=60,
-        what="the Python-driven control to send more than 5 jupyter-threejs messages (else the count is broken)",
+        what="the Python-driven control to send more than 5 jupyter-threejs messages "
+        "(else the count is broken)",
     )
     buttons.nth(1).click()
     assert not errors.page_errors, errors.report()

@@ -240,8 +240,10 @@ FRONT_PANEL = """const node = document.querySelector(sel);
                            [...window.jupyterapp.shell.widgets('main')].find(w => w.node === node);"""
 
 #: JavaScript: a student's stored record of a path (what a save put in browser storage), or null.
-STORED_RECORD = """async (p) => { const s = await window.jupyterapp.serviceManager.contents.defaultDrive.storage;
-                                 return await s.getItem(p); }"""
+STORED_RECORD = (
+    "async (p) => { const s = await window.jupyterapp.serviceManager.contents.defaultDrive.storage;\n"
+    "                                 return await s.getItem(p); }"
+)
 
 #: Opens a notebook as JupyterLab's "Open With → Notebook (no kernel)" does. Returns nothing:
 #: Playwright would serialise the widget the command resolves to, its whole object graph.
@@ -305,7 +307,8 @@ class Lite:
         """Wait until no tab is dirty (the save landed). A dialog in the way (File Changed, File
         Save Error) fails at once with its text and the course's notices, not by a timeout."""
         self.page.wait_for_function(
-            "() => !document.querySelector('.lm-TabBar-tab.jp-mod-dirty') || document.querySelector('.jp-Dialog')",
+            "() => !document.querySelector('.lm-TabBar-tab.jp-mod-dirty')"
+            " || document.querySelector('.jp-Dialog')",
             timeout=timeout * 1000,
         )
         dialog = self.page.locator(".jp-Dialog")

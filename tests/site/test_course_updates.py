@@ -378,9 +378,10 @@ def test_a_copy_saved_before_versions_were_recorded(student, published):
     save(page)
     wait_stored(page, SAME)
     page.evaluate(
-        """async (paths) => {
-        const s = await window.jupyterapp.serviceManager.contents.defaultDrive.storage;
-        for (const p of paths) { const r = await s.getItem(p); delete r.course_version; await s.setItem(p, r); } }""",
+        "async (paths) => {\n"
+        "        const s = await window.jupyterapp.serviceManager.contents.defaultDrive.storage;\n"
+        "        for (const p of paths) { const r = await s.getItem(p); delete r.course_version; "
+        "await s.setItem(p, r); } }",
         [NB, SAME],
     )
     open_notebook(student, NB)  # a new page life: as a reload

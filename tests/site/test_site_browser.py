@@ -223,7 +223,8 @@ def test_rotlib_and_pythreejs_import_and_render(kernel, site):
         "cam = p3.PerspectiveCamera(position=[2, 2, 2], aspect=1.5)\n"
         "mesh = p3.Mesh(p3.BoxGeometry(1, 1, 1), p3.MeshBasicMaterial(color='orange'))\n"
         "scene = p3.Scene(children=[mesh, cam])\n"
-        "p3.Renderer(camera=cam, scene=scene, controls=[p3.OrbitControls(controlling=cam)], width=240, height=160)"
+        "p3.Renderer(camera=cam, scene=scene, controls=[p3.OrbitControls(controlling=cam)], "
+        "width=240, height=160)"
     )
     canvas = cell.locator(".jp-OutputArea-output canvas")
     canvas.wait_for(timeout=60000)
@@ -325,7 +326,8 @@ def test_students_edit_survives_reload_download_and_reset(fresh):
     page.locator(".jp-Dialog").wait_for(state="detached")
     # the deleted notebook's tab closes once the browser copy is gone
     page.wait_for_function(
-        "(n) => ![...document.querySelectorAll('.lm-DockPanel-tabBar .lm-TabBar-tabLabel')].some(e => e.innerText === n)",
+        "(n) => ![...document.querySelectorAll('.lm-DockPanel-tabBar .lm-TabBar-tabLabel')]"
+        ".some(e => e.innerText === n)",
         arg=nb,
         timeout=30000,
     )

@@ -103,7 +103,8 @@ def test_a_browser_without_indexeddb_is_told_saving_is_limited_and_saves_to_loca
         wait_saved(page)
         assert "# saved without IndexedDB 31" in stored_text(page)
         in_local_storage = page.evaluate(
-            "() => Object.keys(localStorage).filter(k => localStorage.getItem(k).includes('# saved without IndexedDB 31'))"
+            "() => Object.keys(localStorage).filter("
+            "k => localStorage.getItem(k).includes('# saved without IndexedDB 31'))"
         )
         assert in_local_storage, "the save is not in localStorage"
     finally:
