@@ -110,19 +110,23 @@ _DEG = math.pi / 180.0
 
 
 def channels_to_rotation_order(channels) -> str:
-    """The rotation channels of one joint as rotlib's moving-axis sequence: ``Zrotation Xrotation Yrotation`` -> ``"ZXY"``.
+    """The rotation channels of one joint as rotlib's moving-axis sequence:
+    ``Zrotation Xrotation Yrotation`` -> ``"ZXY"``.
 
     Position channels are skipped; fewer than three rotation channels give a
     shorter string (``"ZX"``), none gives ``""``.
 
-    >>> channels_to_rotation_order(["Xposition", "Yposition", "Zposition", "Zrotation", "Xrotation", "Yrotation"])
+    >>> channels_to_rotation_order(
+    ...     ["Xposition", "Yposition", "Zposition", "Zrotation", "Xrotation", "Yrotation"]
+    ... )
     'ZXY'
     """
     return "".join(c[0].upper() for c in channels if c.endswith("rotation"))
 
 
 def _padded_sequence(order: str) -> str:
-    """A 3-letter intrinsic sequence starting with ``order`` (the extra axes get angle 0): ``"ZX"`` -> ``"ZXY"``."""
+    """A 3-letter intrinsic sequence starting with ``order`` (the extra axes get angle 0):
+    ``"ZX"`` -> ``"ZXY"``."""
     seq = order.upper()
     while len(seq) < 3:
         seq += next(c for c in "XYZ" if c not in seq and (not seq or c != seq[-1]))
@@ -156,7 +160,8 @@ class Motion:
 
     Usually made by :func:`read_bvh`. Built directly from quaternions::
 
-        Motion(joint_names, parents, offsets, channels, frame_time, local_quaternions, local_translations=None)
+        Motion(joint_names, parents, offsets, channels, frame_time, local_quaternions,
+               local_translations=None)
 
     ``local_quaternions`` ``(F, J, 4)``; ``local_translations`` ``(F, J, 3)``
     (``None``: every joint at its offset). ``channels`` says what a written
@@ -308,7 +313,8 @@ class Motion:
 
     @property
     def local_quaternions(self) -> np.ndarray:
-        """``(F, J, 4)`` ``[w, x, y, z]``: each joint's rotation relative to its parent (canonical, w >= 0, when read)."""
+        """``(F, J, 4)`` ``[w, x, y, z]``: each joint's rotation relative to its parent
+        (canonical, w >= 0, when read)."""
         if self._q is None:
             self._q = channels_to_quaternions(self._values, self.channels, self._columns())
             self._q.flags.writeable = False
@@ -371,7 +377,8 @@ class Motion:
         return np.concatenate([self.euler_angles(j) for j in range(self.n_joints)], axis=-1)
 
     def forward_kinematics(self) -> np.ndarray:
-        """``(F, J, 4, 4)`` world transforms: :meth:`KinematicChain.forward_kinematics` with the per-frame bones.
+        """``(F, J, 4, 4)`` world transforms: :meth:`KinematicChain.forward_kinematics` with the
+        per-frame bones.
 
         For a motion read from a file the chain gets the file's angles; for one
         built from quaternions, their rotation matrices. Cached.
@@ -404,7 +411,8 @@ class Motion:
     def replace(
         self, local_quaternions=None, local_translations=None, frame_time=None, channels=None
     ) -> "Motion":
-        """A new motion with the same skeleton and some of the poses (or the frame time, channels) replaced."""
+        """A new motion with the same skeleton and some of the poses (or the frame time, channels)
+        replaced."""
         q = self.local_quaternions if local_quaternions is None else local_quaternions
         t = self.local_translations if local_translations is None else local_translations
         if local_quaternions is not None and local_translations is None and np.shape(q)[0] != self.n_frames:
@@ -423,7 +431,8 @@ class Motion:
         )
 
     def frames(self, index) -> "Motion":
-        """A new motion with a subset of the frames (a slice or indices), e.g. ``motion.frames(slice(0, None, 2))``."""
+        """A new motion with a subset of the frames (a slice or indices), e.g.
+        ``motion.frames(slice(0, None, 2))``."""
         idx = np.arange(self.n_frames)[index]
         if idx.ndim != 1:
             raise ValueError(f"Expected a slice or a 1-d index of frames, got shape {idx.shape}")
@@ -451,7 +460,8 @@ class Motion:
 
 
 def channels_to_translations(values, offsets, columns) -> np.ndarray:
-    """``(F, J, 3)`` bones per frame from the channel table ``values`` (F, C): position channels replace offsets."""
+    """``(F, J, 3)`` bones per frame from the channel table ``values`` (F, C): position channels
+    replace offsets."""
     F = values.shape[0]
     t = np.empty((F, len(offsets), 3))
     t[:] = offsets
@@ -535,9 +545,10 @@ def _unique_name(name, used):
 
 
 def _read_hierarchy(src: _Lines):
-    """Joints (name, parent, offset, channels) in file order, and end sites (parent, offset); stops after MOTION."""
+    """Joints (name, parent, offset, channels) in file order, and end sites (parent, offset);
+    stops after MOTION."""
     tokens, line = (
-        src.next_tokens("'HIERARCHY'") if src.lines and any(l.strip() for l in src.lines) else (None, 1)
+        src.next_tokens("'HIERARCHY'") if src.lines and any(text.strip() for text in src.lines) else (None, 1)
     )
     if tokens is None:
         raise ValueError("line 1: the file is empty, expected 'HIERARCHY' followed by a ROOT joint")
@@ -636,7 +647,8 @@ def _read_hierarchy(src: _Lines):
             if n < 0 or n != len(names_given):
                 raise _error(
                     line,
-                    f"expected CHANNELS n followed by n channel names, got n = {tokens[1] if len(tokens) > 1 else 'nothing'} "
+                    "expected CHANNELS n followed by n channel names, "
+                    f"got n = {tokens[1] if len(tokens) > 1 else 'nothing'} "
                     f"and {len(names_given)} name(s)",
                 )
             chans = []
@@ -1027,7 +1039,8 @@ def write_bvh(motion: Motion, path, order=None) -> None:
 
 
 def hemisphere_align(q, axis: int = 0) -> np.ndarray:
-    """``q`` with signs flipped so that neighbours along ``axis`` are on one hemisphere: ``q_i · q_{i-1} >= 0``.
+    """``q`` with signs flipped so that neighbours along ``axis`` are on one hemisphere:
+    ``q_i · q_{i-1} >= 0``.
 
     ``q`` and ``-q`` are the same rotation, so the motion is unchanged; the first
     frame keeps its sign. Each flip at frame i flips every later frame too
@@ -1152,7 +1165,8 @@ def bone_axis(motion: Motion, joint) -> np.ndarray:
 
 
 def fit_cone_twist(motion: Motion, joint, axis=None, margin: float = 0.0) -> ConeTwistLimit:
-    """The tightest :class:`~rotlib.ConeTwistLimit` that holds every frame of ``joint`` (plus ``margin`` radians).
+    """The tightest :class:`~rotlib.ConeTwistLimit` that holds every frame of ``joint``
+    (plus ``margin`` radians).
 
     ``axis``: the bone axis in the joint's frame (default :func:`bone_axis`).
     The cone's half-angle is the largest swing the clip uses, the twist range
@@ -1175,7 +1189,8 @@ def fit_cone_twist(motion: Motion, joint, axis=None, margin: float = 0.0) -> Con
 
 
 def clamp_to_limits(motion: Motion, limits) -> Motion:
-    """A new motion whose joints in ``limits`` (``{joint: ConeTwistLimit}``) are clamped to them, frame by frame.
+    """A new motion whose joints in ``limits`` (``{joint: ConeTwistLimit}``) are clamped to them,
+    frame by frame.
 
     Each rotation outside is replaced by the nearest allowed one
     (:func:`rotlib.clamp_swing_twist`); rotations inside are unchanged.

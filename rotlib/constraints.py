@@ -199,7 +199,8 @@ def _check_max_swing(max_angle, name):
     m = check_angle(max_angle, name)
     if ((m < 0) | (m > _PI)).any():
         raise ValueError(
-            f"Expected {name} in [0, pi] (a cone half-angle in radians), got {m.tolist() if m.size <= 8 else 'array'}"
+            f"Expected {name} in [0, pi] (a cone half-angle in radians), "
+            f"got {m.tolist() if m.size <= 8 else 'array'}"
         )
     return m
 
@@ -209,11 +210,13 @@ def _check_twist_range(min_angle, max_angle, lo_name="min_angle", hi_name="max_a
     hi = check_angle(max_angle, hi_name)
     if ((lo < -_PI) | (lo > _PI)).any() or ((hi < -_PI) | (hi > _PI)).any():
         raise ValueError(
-            f"Expected twist limits {lo_name}, {hi_name} in [-pi, pi] radians, got {lo.tolist() if lo.size <= 8 else 'array'}, {hi.tolist() if hi.size <= 8 else 'array'}"
+            f"Expected twist limits {lo_name}, {hi_name} in [-pi, pi] radians, "
+            f"got {lo.tolist() if lo.size <= 8 else 'array'}, {hi.tolist() if hi.size <= 8 else 'array'}"
         )
     if (lo > hi).any():
         raise ValueError(
-            f"Expected {lo_name} <= {hi_name} for the twist range, got {lo.tolist() if lo.size <= 8 else 'array'} > {hi.tolist() if hi.size <= 8 else 'array'}"
+            f"Expected {lo_name} <= {hi_name} for the twist range, "
+            f"got {lo.tolist() if lo.size <= 8 else 'array'} > {hi.tolist() if hi.size <= 8 else 'array'}"
         )
     return lo, hi
 

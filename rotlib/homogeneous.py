@@ -37,7 +37,9 @@ __all__ = ["translation", "scaling", "homogeneous", "transform_points"]
 def translation(t) -> np.ndarray:
     r"""The translation matrix ``T(t_x, t_y, t_z)`` (..., 4, 4) for ``t`` (..., 3).
 
-    .. math:: \begin{bmatrix} 1 & 0 & 0 & t_x \\ 0 & 1 & 0 & t_y \\ 0 & 0 & 1 & t_z \\ 0 & 0 & 0 & 1 \end{bmatrix}
+    .. math::
+
+        \begin{bmatrix} 1 & 0 & 0 & t_x \\ 0 & 1 & 0 & t_y \\ 0 & 0 & 1 & t_z \\ 0 & 0 & 0 & 1 \end{bmatrix}
 
     >>> translation([1, 2, 3])[:3, 3]
     array([1., 2., 3.])
@@ -120,7 +122,8 @@ def transform_points(T, p) -> np.ndarray:
         w = np.sum(last[..., :3] * x, axis=-1) + last[..., 3]
         if np.any(w == 0):
             raise ValueError(
-                "Expected transform T to map points p to finite points, got homogeneous w = 0 (a point at infinity)"
+                "Expected transform T to map points p to finite points, "
+                "got homogeneous w = 0 (a point at infinity)"
             )
         out /= w[..., None]
     return out

@@ -9,7 +9,8 @@ The lecture's composite transformation for an articulated arm,
 
     \mathbf{p} = \mathbf{T}(x_0, y_0, z_0)\,\mathbf{R}(\theta_0)\mathbf{R}(\phi_0)\mathbf{R}(\sigma_0)\,
     \mathbf{T}(0, h_0, 0)\,\mathbf{R}(\theta_1)\mathbf{R}(\phi_1)\mathbf{R}(\sigma_1)\,
-    \mathbf{T}(0, h_1, 0)\,\mathbf{R}(\theta_2)\,\mathbf{T}(0, h_2, 0)\,\mathbf{R}(\theta_3)\mathbf{R}(\phi_3)\,\mathbf{x},
+    \mathbf{T}(0, h_1, 0)\,\mathbf{R}(\theta_2)\,\mathbf{T}(0, h_2, 0)\,
+    \mathbf{R}(\theta_3)\mathbf{R}(\phi_3)\,\mathbf{x},
 
 is one product per joint: every joint contributes ``T(offset) R_a1(θ) R_a2(φ) R_a3(σ)``,
 where ``offset`` is the bone from the parent joint to this one, in the parent's
@@ -90,7 +91,8 @@ _PI = np.pi
 
 @dataclass
 class ConeTwistLimit:
-    """Quaternion joint limit: swing of ``axis`` at most ``max_swing``, twist about it in ``[twist_min, twist_max]``.
+    """Quaternion joint limit: swing of ``axis`` at most ``max_swing``, twist about it in
+    ``[twist_min, twist_max]``.
 
     ``axis`` is the bone axis in the joint's local frame (e.g. ``(0, 1, 0)`` for
     a bone along y). The cone test is the lecture's ``(1 - cos θ)/2 = |q_perp|²``,
@@ -118,7 +120,8 @@ class ConeTwistLimit:
             raise ValueError(f"Expected ConeTwistLimit.max_swing in [0, pi], got {self.max_swing}")
         if not -_PI <= self.twist_min <= self.twist_max <= _PI:
             raise ValueError(
-                f"Expected -pi <= twist_min <= twist_max <= pi for ConeTwistLimit, got [{self.twist_min}, {self.twist_max}]"
+                "Expected -pi <= twist_min <= twist_max <= pi for ConeTwistLimit, "
+                f"got [{self.twist_min}, {self.twist_max}]"
             )
 
 
@@ -131,7 +134,8 @@ def _check_dofs(dofs, name: str) -> str:
     bad = unknown_axis_letters(low)  # the rules of an Euler sequence (rotlib._validation), up to 3 letters
     if bad:
         raise ValueError(
-            f"Unknown rotation axis letter(s) {bad} in dofs {dofs!r} of joint {name!r}: expected letters from 'xyz'"
+            f"Unknown rotation axis letter(s) {bad} in dofs {dofs!r} of joint {name!r}: "
+            "expected letters from 'xyz'"
         )
     if len(low) > 3:
         raise ValueError(
@@ -139,7 +143,8 @@ def _check_dofs(dofs, name: str) -> str:
         )
     if repeats_an_axis(low):
         raise ValueError(
-            f"Expected no axis twice in a row in dofs {dofs!r} of joint {name!r} (two rotations about one axis are one DOF)"
+            f"Expected no axis twice in a row in dofs {dofs!r} of joint {name!r} "
+            "(two rotations about one axis are one DOF)"
         )
     return low
 
@@ -190,15 +195,15 @@ class Joint:
         if isinstance(self.limits, ConeTwistLimit):
             if n != 3:
                 raise ValueError(
-                    f"Expected a ConeTwistLimit only on a 3-DOF joint, but joint {self.name!r} has {n} DOF(s) "
-                    f"{self.dofs!r}; use Euler ranges (n_dof, 2) instead"
+                    f"Expected a ConeTwistLimit only on a 3-DOF joint, but joint {self.name!r} "
+                    f"has {n} DOF(s) {self.dofs!r}; use Euler ranges (n_dof, 2) instead"
                 )
         elif self.limits is not None:
             lim = check_shape(self.limits, (2,), f"limits of joint {self.name!r}", "Euler ranges")
             if lim.shape != (n, 2):
                 raise ValueError(
-                    f"Expected Euler limits of joint {self.name!r} with shape ({n}, 2) (one [min, max] per DOF of "
-                    f"{self.dofs!r}), got {lim.shape}"
+                    f"Expected Euler limits of joint {self.name!r} with shape ({n}, 2) "
+                    f"(one [min, max] per DOF of {self.dofs!r}), got {lim.shape}"
                 )
             if (lim[:, 0] > lim[:, 1]).any():
                 raise ValueError(
@@ -214,7 +219,8 @@ class Joint:
             self.dof_labels = tuple(str(s) for s in self.dof_labels)
             if len(self.dof_labels) != n:
                 raise ValueError(
-                    f"Expected {n} dof_labels for joint {self.name!r} ({self.dofs!r}), got {len(self.dof_labels)}"
+                    f"Expected {n} dof_labels for joint {self.name!r} ({self.dofs!r}), "
+                    f"got {len(self.dof_labels)}"
                 )
 
     @property
@@ -362,7 +368,10 @@ class KinematicChain:
 
     def __repr__(self) -> str:
         dofs = ", ".join(f"{j.name}:{j.dofs or '-'}" for j in self.joints)
-        return f"KinematicChain({self.n_translational_dofs} translational + {self.n_dofs} rotational DOFs; {dofs})"
+        return (
+            f"KinematicChain({self.n_translational_dofs} translational + {self.n_dofs} rotational DOFs; "
+            f"{dofs})"
+        )
 
     # ------------------------------------------------------------------ validation
 
@@ -370,8 +379,8 @@ class KinematicChain:
         a = _as_float_array(angles, "angles")
         if a.ndim < 1 or a.shape[-1] != self.n_dofs:
             raise ValueError(
-                f"Expected angles with shape (..., {self.n_dofs}) (one angle per rotational DOF of this chain), "
-                f"got shape {a.shape}"
+                f"Expected angles with shape (..., {self.n_dofs}) "
+                f"(one angle per rotational DOF of this chain), got shape {a.shape}"
             )
         return check_shape(a, (self.n_dofs,), "angles", "joint angles")
 
@@ -578,7 +587,8 @@ def _check_joints(joints) -> list:
 
 
 def _parent_index(i: int, j: Joint, index: dict, names: list) -> int:
-    """The parent of joint ``j`` (at index ``i``) as an index before ``i``, ``-1`` for the root (joint 0 only)."""
+    """The parent of joint ``j`` (at index ``i``) as an index before ``i``, ``-1`` for the root
+    (joint 0 only)."""
     p = j.parent
     if p is None:
         if i != 0:
@@ -598,13 +608,15 @@ def _parent_index(i: int, j: Joint, index: dict, names: list) -> int:
         raise ValueError(f"Expected the parent of joint {j.name!r} to be an index, a name or None, got {p!r}")
     if not 0 <= p < i:
         raise ValueError(
-            f"Expected the parent of joint {j.name!r} (index {i}) to come before it (index 0..{i - 1}), got {p}"
+            f"Expected the parent of joint {j.name!r} (index {i}) to come before it "
+            f"(index 0..{i - 1}), got {p}"
         )
     return p
 
 
 def _tree_levels(parents) -> list:
-    """``[(joints, their parents), ...]`` per tree depth >= 1: joints at one depth compose in one batched matmul."""
+    """``[(joints, their parents), ...]`` per tree depth >= 1: joints at one depth compose in one
+    batched matmul."""
     depth = [0] * len(parents)
     for i, p in enumerate(parents):
         if p >= 0:

@@ -86,7 +86,8 @@ def squad_control_points(keyframes, times=None) -> np.ndarray:
     if q.shape[0] > 2:
         qi, prev, nxt = q[1:-1], q[:-2], q[2:]
         inv = qi * _CONJ
-        # log(q) = rotation vector / 2 and exp(u) = expmap_to_quat(2 u), so the factors carry over to the vectors
+        # log(q) = rotation vector / 2 and exp(u) = expmap_to_quat(2 u), so the factors carry over to
+        # the vectors
         v_next = quat_to_expmap(quat_multiply(inv, nxt))
         v_prev = quat_to_expmap(quat_multiply(inv, prev))
         if times is None:

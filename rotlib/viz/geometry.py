@@ -200,7 +200,8 @@ def circle_points(normal, radius=1.0, n=64, center=(0.0, 0.0, 0.0)) -> np.ndarra
 
 
 def cone_rim_points(axis, half_angle, length=1.0, n=48) -> np.ndarray:
-    """Rim (n, 3) of the cone with apex at the origin around ``axis``: every point makes ``half_angle`` with it.
+    """Rim (n, 3) of the cone with apex at the origin around ``axis``: every point makes
+    ``half_angle`` with it.
 
     The points are at distance ``length`` from the apex (the slant height),
     so the cone is the set of directions the bone may swing to.

@@ -57,7 +57,8 @@ class CompareView:
         self._key = None
 
     def set_paths(self, key, q_lec, q_slp, gap_deg):
-        """Show the two whole paths (trails) and ``gap_deg`` (the angle between them) against k, once per ``key``."""
+        """Show the two whole paths (trails) and ``gap_deg`` (the angle between them) against k,
+        once per ``key``."""
         if key == self._key:
             return
         self._key = key

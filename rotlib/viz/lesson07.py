@@ -53,7 +53,8 @@ def chord_arc_svg(chord, projected, arc, size: int = 340, labels=("q₀", "q₁"
     ]
     if title:
         out.append(
-            f'<text x="{size / 2:.1f}" y="16" text-anchor="middle" font-weight="bold">{html.escape(title)}</text>'
+            f'<text x="{size / 2:.1f}" y="16" text-anchor="middle" font-weight="bold">'
+            f"{html.escape(title)}</text>"
         )
     out.append(f'<circle cx="{cx:.1f}" cy="{cy:.1f}" r="{r:.1f}" fill="none" stroke="#999"/>')
     out.append(f'<circle cx="{cx:.1f}" cy="{cy:.1f}" r="2" fill="#444"/>')
@@ -107,7 +108,8 @@ def chord_arc_picture(chord, projected, arc, **kw):
 
 
 def ribbon_centreline(qs, length=2.0):
-    """Centres (n, 3) of n ribbon segments with orientations ``qs`` (n, 4), from the wall at 0 to the body at x = length.
+    """Centres (n, 3) of n ribbon segments with orientations ``qs`` (n, 4), from the wall at 0 to the
+    body at x = length.
 
     Each segment runs along its own local x axis (the tangent is ``R(q) e_x``);
     summed up, the segments would end wherever the tangents lead, so the drift
@@ -132,7 +134,8 @@ def ribbon_centreline(qs, length=2.0):
 
 
 class RibbonView:
-    """A fixed frame (a grey plate with its triad) at the origin, a ribbon of ``n`` segments, a body at x = length.
+    """A fixed frame (a grey plate with its triad) at the origin, a ribbon of ``n`` segments, a body
+    at x = length.
 
     ``draw(qs, centres, q_body)``: segment ``k`` gets orientation ``qs[k]`` and
     centre ``centres[k]``; the body gets ``q_body`` at ``(length, 0, 0)``.

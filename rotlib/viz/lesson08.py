@@ -28,8 +28,9 @@ def perpendicular(axis) -> np.ndarray:
 
 
 class ShoulderView:
-    """A scene with the swing cone and twist arc, the raw bone (grey arrow), the clamped arm (a triad) and a
-    small orange arrow showing where the clamped arm's *twist* turns a reference direction perpendicular to the bone.
+    """A scene with the swing cone and twist arc, the raw bone (grey arrow), the clamped arm (a triad)
+    and a small orange arrow showing where the clamped arm's *twist* turns a reference direction
+    perpendicular to the bone.
 
     ``.view`` is the :class:`rotlib.viz.scene.Scene3D`; ``.draw(...)`` updates everything in place.
     """

@@ -83,7 +83,8 @@ def svg_line_plot(
     ]
     if title:
         out.append(
-            f'<text x="{width / 2:.1f}" y="16" text-anchor="middle" font-weight="bold">{html.escape(title)}</text>'
+            f'<text x="{width / 2:.1f}" y="16" text-anchor="middle" font-weight="bold">'
+            f"{html.escape(title)}</text>"
         )
     out.append(f'<rect x="{left}" y="{top}" width="{pw}" height="{ph}" fill="none" stroke="#999"/>')
     for frac in (0.0, 0.5, 1.0):
@@ -93,7 +94,8 @@ def svg_line_plot(
         out.append(f'<text x="{sx(xv):.1f}" y="{top + ph + 14}" text-anchor="middle">{xv:.3g}</text>')
     if xlabel:
         out.append(
-            f'<text x="{left + pw / 2:.1f}" y="{height - 4}" text-anchor="middle">{html.escape(xlabel)}</text>'
+            f'<text x="{left + pw / 2:.1f}" y="{height - 4}" text-anchor="middle">'
+            f"{html.escape(xlabel)}</text>"
         )
     if ylabel:
         out.append(
@@ -119,7 +121,8 @@ def svg_line_plot(
         )
     if marker_x is not None and x0 <= marker_x <= x1:
         out.append(
-            f'<line x1="{sx(marker_x):.1f}" x2="{sx(marker_x):.1f}" y1="{top}" y2="{top + ph}" stroke="#444" stroke-dasharray="4 3"/>'
+            f'<line x1="{sx(marker_x):.1f}" x2="{sx(marker_x):.1f}" y1="{top}" y2="{top + ph}" '
+            'stroke="#444" stroke-dasharray="4 3"/>'
         )
     out.append("</svg>")
     return "".join(out)
