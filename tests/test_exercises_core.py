@@ -21,14 +21,31 @@ MODULES = [f"nb{n:02d}" for n in range(1, 11)] + ["nb11", "nb12", "nb13"]
 
 def _own(mod, prefix):
     """The module's own functions starting with ``prefix`` (not the ones it imports from _core)."""
-    return sorted(k for k in dir(mod) if k.startswith(prefix) and callable(getattr(mod, k))
-                  and getattr(getattr(mod, k), "__module__", None) == mod.__name__)
+    return sorted(
+        k
+        for k in dir(mod)
+        if k.startswith(prefix)
+        and callable(getattr(mod, k))
+        and getattr(getattr(mod, k), "__module__", None) == mod.__name__
+    )
+
 
 R = rl.axis_angle_to_matrix([0.3, -0.5, 0.8], 1.1)
 
 
-@pytest.mark.parametrize("text, value", [("1", 1.0), (" -0.5 ", -0.5), ("90°", 90.0), ("pi/2", np.pi / 2),
-                                         ("2π", 2 * np.pi), ("-pi", -np.pi), ("1e-3", 1e-3), ("45 deg", 45.0)])
+@pytest.mark.parametrize(
+    "text, value",
+    [
+        ("1", 1.0),
+        (" -0.5 ", -0.5),
+        ("90°", 90.0),
+        ("pi/2", np.pi / 2),
+        ("2π", 2 * np.pi),
+        ("-pi", -np.pi),
+        ("1e-3", 1e-3),
+        ("45 deg", 45.0),
+    ],
+)
 def test_parse_scalar_reads_numbers_as_students_type_them(text, value):
     assert core.parse_scalar(text) == pytest.approx(value)
 
@@ -55,12 +72,15 @@ def test_check_array_accepts_a_string_one_for_one():
     assert core.check_array("1", 1, "n")
 
 
-@pytest.mark.parametrize("answer, words", [
-    (R.T, "transpose"),
-    (-R, "sign"),
-    (2 * R, "multiple"),
-    (R + np.diag([0, 0.3, 0]), "rows [1]"),
-])
+@pytest.mark.parametrize(
+    "answer, words",
+    [
+        (R.T, "transpose"),
+        (-R, "sign"),
+        (2 * R, "multiple"),
+        (R + np.diag([0, 0.3, 0]), "rows [1]"),
+    ],
+)
 def test_check_array_diagnoses_a_matrix_without_showing_it(answer, words):
     fb = core.check_array(answer, R, "R")
     assert words in fb.message
@@ -87,17 +107,29 @@ def test_check_rotation_accepts_minus_q():
 
 def test_repeated_wrong_answers_get_stronger_hints():
     key = "test-hints-grow"
-    msgs = [core.check_array(0.0, 1.5, "x", hint=["look again", "use the formula", "last hint"], key=key).message
-            for _ in range(4)]
-    assert "look again" in msgs[0] and "use the formula" in msgs[1] and "last hint" in msgs[2] and "last hint" in msgs[3]
+    msgs = [
+        core.check_array(0.0, 1.5, "x", hint=["look again", "use the formula", "last hint"], key=key).message
+        for _ in range(4)
+    ]
+    assert (
+        "look again" in msgs[0]
+        and "use the formula" in msgs[1]
+        and "last hint" in msgs[2]
+        and "last hint" in msgs[3]
+    )
     assert core.check_array(1.5, 1.5, "x", key=key)
     assert "look again" in core.check_array(0.0, 1.5, "x", hint=["look again", "b"], key=key).message
 
 
 def test_check_choice_reads_the_lectures_words_and_explains_a_wrong_option_without_naming_the_right_one():
     assert core.check_choice("Orientation Matrix", "rotation matrix", "what", "yes")
-    fb = core.check_choice("euler angles", "quaternion", "what", "right",
-                           wrong_explanations={"euler angle": "they lock at 90 degrees"})
+    fb = core.check_choice(
+        "euler angles",
+        "quaternion",
+        "what",
+        "right",
+        wrong_explanations={"euler angle": "they lock at 90 degrees"},
+    )
     assert "lock" in fb.message
     assert_no_leak(fb, "quaternion")
     fb = core.check_choice("banana", "middle", "where", "right", options=["start", "middle", "end"])
@@ -112,8 +144,13 @@ def test_lab_reports_first_failing_input_and_names_a_typical_mistake():
     inputs = [(1.0,), (2.0,), (3.0,)]
     ref = _double
     assert core.check_function(_double, ref, inputs, "f")
-    fb = core.check_function(lambda x: x + x if x < 2 else 3 * x, ref, inputs, "f",
-                             wrong_impls=[(lambda x: 3 * x, "you tripled it")])
+    fb = core.check_function(
+        lambda x: x + x if x < 2 else 3 * x,
+        ref,
+        inputs,
+        "f",
+        wrong_impls=[(lambda x: 3 * x, "you tripled it")],
+    )
     assert "input 2 of 3" in fb.message and "tripled" in fb.message
     fb = core.check_function(lambda x: x, ref, inputs, "f")
     assert "input 1 of 3" in fb.message and "returned 1;" in fb.message
@@ -130,7 +167,9 @@ def test_lab_reports_an_exception_with_its_input_and_rejects_a_forbidden_shortcu
     def shortcut(x):
         return rl.quat_identity() * 0 + 2 * x  # uses the library
 
-    fb = core.check_function(shortcut, _double, [(1.0,)], "f", forbidden=[(r"rl\.quat_identity", "no rotlib")])
+    fb = core.check_function(
+        shortcut, _double, [(1.0,)], "f", forbidden=[(r"rl\.quat_identity", "no rotlib")]
+    )
     assert not fb and fb.message == "no rotlib"
     assert "function" in core.check_function(3, _double, [(1.0,)], "f").message
 
@@ -166,7 +205,7 @@ def test_solution_is_shown_only_on_request_with_its_code():
 @pytest.mark.parametrize("name", MODULES)
 def test_every_exercise_module_has_a_solution_on_request_for_each_checker(name):
     mod = importlib.import_module(f"rotlib.exercises.{name}")
-    checks = [k[len("check_"):] for k in _own(mod, "check_")]
+    checks = [k[len("check_") :] for k in _own(mod, "check_")]
     assert checks, f"{name}: no checkers"
     missing = [c for c in checks if not hasattr(mod, f"solution_{c}")]
     assert not missing, f"{name}: checkers without a solution_: {missing}"
@@ -187,6 +226,7 @@ def test_every_checker_asks_for_an_answer_when_given_the_placeholder(name):
 def test_every_section_has_a_lab(name):
     mod = importlib.import_module(f"rotlib.exercises.{name}")
     import inspect
+
     labs = [k for k in _own(mod, "solution_") if inspect.signature(getattr(mod, k)).parameters]
     assert labs, f"{name}: no implement-it lab (a solution_ that takes arguments)"
 
@@ -205,8 +245,13 @@ _KEYS = itertools.count()
 
 def _exercise(**kw):
     """An exercise with hints counted apart from every other test's."""
-    spec = dict(key=f"core-test-{next(_KEYS)}", what="the angle", solution=lambda: 1.5, right="yes, 1.5 rad.",
-                hints=["first hint", "second hint"])
+    spec = dict(
+        key=f"core-test-{next(_KEYS)}",
+        what="the angle",
+        solution=lambda: 1.5,
+        right="yes, 1.5 rad.",
+        hints=["first hint", "second hint"],
+    )
     spec.update(kw)
     return core.Exercise(**spec)
 
@@ -224,8 +269,12 @@ def test_exercise_parse_message_names_what_it_expected():
 
 
 def test_exercise_names_a_known_mistake_given_as_a_value_or_a_predicate_without_the_answer():
-    ex = _exercise(mistakes=[core.Mistake(3.0, "that is twice it."),
-                             core.Mistake(lambda a: a < 0, lambda a: f"{a:g} is negative.")])
+    ex = _exercise(
+        mistakes=[
+            core.Mistake(3.0, "that is twice it."),
+            core.Mistake(lambda a: a < 0, lambda a: f"{a:g} is negative."),
+        ]
+    )
     fb = ex.check(3.0)
     assert not fb and "twice" in fb.message and "first hint" in fb.message
     assert "-2 is negative." in ex.check(-2).message
@@ -234,7 +283,9 @@ def test_exercise_names_a_known_mistake_given_as_a_value_or_a_predicate_without_
 
 
 def test_exercise_mistake_hints_replace_the_exercises_and_an_empty_tuple_gives_none():
-    ex = _exercise(mistakes=[core.Mistake(3.0, "twice.", hints="own hint"), core.Mistake(0.0, "zero.", hints=())])
+    ex = _exercise(
+        mistakes=[core.Mistake(3.0, "twice.", hints="own hint"), core.Mistake(0.0, "zero.", hints=())]
+    )
     assert ex.check(3.0).message == "twice. Hint: own hint"
     assert ex.check(0.0).message == "zero."
 
@@ -257,8 +308,9 @@ def test_exercise_fallback_diagnoses_an_unknown_wrong_answer_without_the_answer(
 
 def test_exercise_with_up_to_sign_comparison_accepts_minus_q():
     q = rl.matrix_to_quat(R)
-    ex = core.Exercise("q", lambda: q, "yes.", compare=core.close_up_to_sign,
-                       fallback=core.diagnosed_rotation)
+    ex = core.Exercise(
+        "q", lambda: q, "yes.", compare=core.close_up_to_sign, fallback=core.diagnosed_rotation
+    )
     assert ex.check(-q) and ex.check(list(q))
     assert_no_leak(ex.check(q[[0, 2, 1, 3]]), q)
 
@@ -273,15 +325,20 @@ def test_exercise_right_message_may_quote_the_answer():
 
 
 def test_lab_runs_its_typical_wrong_implementations_and_refuses_shortcuts():
-    lab = core.Lab("double(x)", _double, lambda: [(1.0,), (2.0,)],
-                   mistakes=[(lambda x: x * x, "you squared it")], forbidden=[(r"\*\*", "no powers")],
-                   hints="add x to itself")
+    lab = core.Lab(
+        "double(x)",
+        _double,
+        lambda: [(1.0,), (2.0,)],
+        mistakes=[(lambda x: x * x, "you squared it")],
+        forbidden=[(r"\*\*", "no powers")],
+        hints="add x to itself",
+    )
     assert lab.check(lambda x: x + x)
     fb = lab.check(lambda x: x * x)
     assert "input 1 of 2" in fb.message and "squared" in fb.message and "add x to itself" in fb.message
 
     def power(x):
-        return x ** 1 * 2
+        return x**1 * 2
 
     assert lab.check(power).message == "no powers"
     assert "placeholder" in lab.check(...).message
@@ -294,7 +351,9 @@ def test_exercise_decorator_keeps_the_checkers_name_and_docstring_and_counts_hin
 
     assert check_angle.__name__ == "check_angle" and check_angle.__doc__ == "The angle, in radians."
     assert check_angle.__module__ == __name__ and check_angle.spec.key.endswith(".check_angle")
-    assert check_angle(1.5) and "first hint" in check_angle(0.0).message and "second" in check_angle(0.0).message
+    assert (
+        check_angle(1.5) and "first hint" in check_angle(0.0).message and "second" in check_angle(0.0).message
+    )
 
     @core.lab("double(x)", _double, [(1.0,)])
     def check_double(fn):
@@ -338,8 +397,14 @@ def test_otherwise_catches_every_wrong_answer_left_with_the_exercises_hints():
 
 
 def test_lab_reads_every_output_alike_before_comparing():
-    lab = core.Lab("pair(x)", lambda x: (x, 2 * x), [(1.0,), (2.0,)], read=lambda out: np.hstack(out),
-                   mistakes=[(lambda x: (x, x), "the second is not doubled")], passing="pair itself")
+    lab = core.Lab(
+        "pair(x)",
+        lambda x: (x, 2 * x),
+        [(1.0,), (2.0,)],
+        read=lambda out: np.hstack(out),
+        mistakes=[(lambda x: (x, x), "the second is not doubled")],
+        passing="pair itself",
+    )
     assert lab.check(lambda x: [x, x + x])
     assert "not doubled" in lab.check(lambda x: (x, x)).message
     assert "pass pair itself" in lab.check(3).message

@@ -8,7 +8,12 @@ from helpers import assert_no_leak
 import rotlib as rl
 from rotlib.exercises import nb01
 
-CHECKS = [nb01.check_joint_dofs, nb01.check_arm_forward, nb01.check_formula_dofs, nb01.check_count_rotational_dofs]
+CHECKS = [
+    nb01.check_joint_dofs,
+    nb01.check_arm_forward,
+    nb01.check_formula_dofs,
+    nb01.check_count_rotational_dofs,
+]
 
 
 def test_solutions_pass_their_checks():
@@ -34,6 +39,7 @@ def test_solution_is_shown_only_on_request_and_lists_every_exercise():
 
 
 # --- 1. joint DOFs -------------------------------------------------------------------
+
 
 def test_joint_dofs_match_rotlibs_humanoid():
     body = rl.humanoid()
@@ -65,7 +71,7 @@ def test_joint_dofs_too_many_at_the_wrist_is_told_the_roll_is_the_forearm_withou
 
 
 def test_joint_dofs_too_few_at_the_shoulder_gets_a_stronger_hint_the_second_time():
-    assert nb01.check_joint_dofs(nb01.solution_joint_dofs())   # a right answer starts the hints afresh
+    assert nb01.check_joint_dofs(nb01.solution_joint_dofs())  # a right answer starts the hints afresh
     first = nb01.check_joint_dofs({"knee": 1, "wrist": 2, "shoulder": 2})
     second = nb01.check_joint_dofs({"knee": 1, "wrist": 2, "shoulder": 2})
     assert "own length" in first.message and "independent" in second.message
@@ -79,6 +85,7 @@ def test_joint_dofs_missing_key_is_named():
 
 
 # --- 2. point the arm forward -------------------------------------------------------------
+
 
 def test_arm_forward_accepts_any_z_and_x_once_y_is_right():
     assert nb01.check_arm_forward([45, -90, -30])
@@ -118,6 +125,7 @@ def test_arm_forward_wrong_shape_names_the_shape():
 
 # --- 3. DOFs of the arm formula -------------------------------------------------------
 
+
 def test_formula_dofs_is_3_translational_plus_9_rotational():
     arm = rl.lecture_arm()
     assert (arm.n_translational_dofs, arm.n_dofs, nb01.solution_formula_dofs()) == (3, 9, 12)
@@ -128,12 +136,15 @@ def test_formula_dofs_parses_a_string():
     assert nb01.check_formula_dofs(12.0)
 
 
-@pytest.mark.parametrize("answer, words", [
-    (9, "T(x0, y0, z0)"),       # only the rotations
-    (3, "every R(...)"),        # only the translations
-    (13, "counts factors"),     # factors, not numbers
-    (16, "bone lengths"),       # the h_i counted as DOFs
-])
+@pytest.mark.parametrize(
+    "answer, words",
+    [
+        (9, "T(x0, y0, z0)"),  # only the rotations
+        (3, "every R(...)"),  # only the translations
+        (13, "counts factors"),  # factors, not numbers
+        (16, "bone lengths"),  # the h_i counted as DOFs
+    ],
+)
 def test_formula_dofs_typical_mistakes_are_named_without_the_answer(answer, words):
     fb = nb01.check_formula_dofs(answer)
     assert words in fb.message
@@ -147,6 +158,7 @@ def test_formula_dofs_non_number_is_told_what_to_give():
 
 # --- 4. the lab: count_rotational_dofs ---------------------------------------------------
 
+
 def test_lab_runs_on_at_least_30_chains_with_edge_cases():
     chains = nb01.lab_chains()
     assert len(chains) >= 30
@@ -159,6 +171,7 @@ def test_lab_runs_on_at_least_30_chains_with_edge_cases():
 def test_lab_forbids_chain_n_dofs():
     def count_rotational_dofs(chain):
         return chain.n_dofs
+
     fb = nb01.check_count_rotational_dofs(count_rotational_dofs)
     assert not fb and "chain.n_dofs" in fb.message
 
@@ -166,8 +179,10 @@ def test_lab_forbids_chain_n_dofs():
 def test_lab_forbids_n_total_dofs_and_dof_names_whatever_the_parameter_is_called():
     def count_a(body):
         return body.n_total_dofs - body.n_translational_dofs
+
     def count_b(c):
         return len(c.dof_names)
+
     assert "n_total_dofs" in nb01.check_count_rotational_dofs(count_a).message
     assert "dof_names" in nb01.check_count_rotational_dofs(count_b).message
 
@@ -176,12 +191,14 @@ def test_lab_allows_joint_n_dofs_and_a_comment_naming_the_shortcut():
     def count_rotational_dofs(chain):
         # not chain.n_dofs: add up the joints
         return sum(len(joint.dofs) for joint in chain.joints)
+
     assert nb01.check_count_rotational_dofs(count_rotational_dofs)
 
 
 def test_lab_counting_joints_is_named():
     def count(chain):
         return len(chain.joints)
+
     fb = nb01.check_count_rotational_dofs(count)
     assert not fb and "number of joints" in fb.message and "fails on input" in fb.message
 
@@ -189,6 +206,7 @@ def test_lab_counting_joints_is_named():
 def test_lab_three_per_joint_is_named():
     def count(chain):
         return 3 * len(chain.joints)
+
     fb = nb01.check_count_rotational_dofs(count)
     assert not fb and "ball joints" in fb.message
 
@@ -196,6 +214,7 @@ def test_lab_three_per_joint_is_named():
 def test_lab_adding_the_translations_is_named():
     def count(chain):
         return sum(j.n_dofs for j in chain.joints) + chain.n_translational_dofs
+
     fb = nb01.check_count_rotational_dofs(count)
     assert not fb and "translational" in fb.message
 
@@ -203,6 +222,7 @@ def test_lab_adding_the_translations_is_named():
 def test_lab_skipping_the_root_is_named():
     def count(chain):
         return sum(j.n_dofs for j in chain.joints[1:])
+
     fb = nb01.check_count_rotational_dofs(count)
     assert not fb and "leaves out the root" in fb.message
 
@@ -210,6 +230,7 @@ def test_lab_skipping_the_root_is_named():
 def test_lab_skipping_the_last_joint_is_named():
     def count(chain):
         return sum(chain.joints[i].n_dofs for i in range(len(chain.joints) - 1))
+
     fb = nb01.check_count_rotational_dofs(count)
     assert not fb and "last joint" in fb.message
 
@@ -217,6 +238,7 @@ def test_lab_skipping_the_last_joint_is_named():
 def test_lab_counting_distinct_axes_is_named():
     def count(chain):
         return len(set("".join(j.dofs for j in chain.joints)))
+
     fb = nb01.check_count_rotational_dofs(count)
     assert not fb and "distinct axis letters" in fb.message
 
@@ -224,6 +246,7 @@ def test_lab_counting_distinct_axes_is_named():
 def test_lab_wrong_answer_never_shows_the_expected_count():
     def count(chain):
         return 7
+
     fb = nb01.check_count_rotational_dofs(count)
     assert not fb and "fails on input 1" in fb.message
     assert "expected" not in fb.message.lower()
@@ -234,6 +257,7 @@ def test_lab_wrong_answer_never_shows_the_expected_count():
 def test_lab_function_that_raises_is_reported():
     def count(chain):
         return chain.no_such_thing
+
     fb = nb01.check_count_rotational_dofs(count)
     assert not fb and "AttributeError" in fb.message
 
@@ -245,7 +269,8 @@ def test_lab_given_a_number_asks_for_the_function():
 
 def test_lab_with_unfinished_body_asks_to_finish_it():
     def count_rotational_dofs(chain):
-        return ...   # your code, using chain.joints
+        return ...  # your code, using chain.joints
+
     fb = nb01.check_count_rotational_dofs(count_rotational_dofs)
     assert not fb and "replace the placeholder" in fb.message
 

@@ -40,10 +40,11 @@ def test_solution_is_shown_only_on_request_and_lists_every_exercise():
 
 # --- 1. rotation about a pivot ------------------------------------------------------------
 
+
 def test_pivot_solution_keeps_c_and_turns_the_origin_about_it():
     M = nb02.solution_pivot_rotation()
     assert np.allclose(M @ [1, 0, 0, 1], [1, 0, 0, 1])
-    assert np.allclose(M @ [0, 0, 0, 1], [1, -1, 0, 1])      # the origin, turned 90° about c
+    assert np.allclose(M @ [0, 0, 0, 1], [1, -1, 0, 1])  # the origin, turned 90° about c
     assert np.allclose(M[:3, :3], rl.rot_z(np.pi / 2))
 
 
@@ -53,13 +54,16 @@ def test_pivot_accepts_a_nested_list_and_a_string():
     assert nb02.check_pivot_rotation(str(np.round(M, 6).tolist()))
 
 
-@pytest.mark.parametrize("answer, words", [
-    (_Rz(90), "about the origin"),
-    (rl.translation(-C) @ _Rz(90) @ rl.translation(C), "swapped"),
-    (rl.translation(C) @ _Rz(90), "missing"),
-    (_Rz(90) @ rl.translation(-C), "never moves it back"),
-    (rl.translation(C) @ _Rz(-90) @ rl.translation(-C), "wrong direction"),
-])
+@pytest.mark.parametrize(
+    "answer, words",
+    [
+        (_Rz(90), "about the origin"),
+        (rl.translation(-C) @ _Rz(90) @ rl.translation(C), "swapped"),
+        (rl.translation(C) @ _Rz(90), "missing"),
+        (_Rz(90) @ rl.translation(-C), "never moves it back"),
+        (rl.translation(C) @ _Rz(-90) @ rl.translation(-C), "wrong direction"),
+    ],
+)
 def test_pivot_typical_mistakes_are_named_without_the_answer(answer, words):
     fb = nb02.check_pivot_rotation(answer)
     assert words in fb.message
@@ -78,12 +82,15 @@ def test_pivot_wrong_shape_names_the_shape():
 
 # --- 2. the lab: invert_rigid -------------------------------------------------------------------
 
+
 def test_lab_inputs_are_36_rigid_transforms_with_edge_cases():
     Ms = nb02.rigid_transforms()
     assert len(Ms) >= 30
     assert any(np.allclose(M, np.eye(4)) for M in Ms)
-    assert any(np.allclose(M[:3, :3], np.eye(3)) and np.any(M[:3, 3]) for M in Ms)          # pure translation
-    assert any(np.allclose(M[:3, :3], M[:3, :3].T) and not np.allclose(M[:3, :3], np.eye(3)) for M in Ms)  # half turn
+    assert any(np.allclose(M[:3, :3], np.eye(3)) and np.any(M[:3, 3]) for M in Ms)  # pure translation
+    assert any(
+        np.allclose(M[:3, :3], M[:3, :3].T) and not np.allclose(M[:3, :3], np.eye(3)) for M in Ms
+    )  # half turn
     for M in Ms:
         assert np.allclose(M[3], [0, 0, 0, 1]) and np.allclose(M[:3, :3].T @ M[:3, :3], np.eye(3))
 
@@ -96,6 +103,7 @@ def test_lab_solution_is_the_inverse():
 def test_lab_forbids_np_linalg():
     def invert_rigid(M):
         return np.linalg.inv(M)
+
     fb = nb02.check_invert_rigid(invert_rigid)
     assert not fb and "np.linalg" in fb.message
 
@@ -107,17 +115,21 @@ def _with(rot, trans):
         out[:3, :3] = rot(R)
         out[:3, 3] = trans(R, t)
         return out
+
     return invert_rigid
 
 
-@pytest.mark.parametrize("fn, words", [
-    (lambda M: M.T, "transpose of the whole 4x4"),
-    (_with(lambda R: R.T, lambda R, t: -t), "only when R = I"),
-    (_with(lambda R: R.T, lambda R, t: R.T @ t), "wrong sign"),
-    (_with(lambda R: R.T, lambda R, t: -R @ t), "turned by R instead"),
-    (_with(lambda R: R, lambda R, t: -t), "keeps R"),
-    (_with(lambda R: R.T, lambda R, t: t), "keeps t"),
-])
+@pytest.mark.parametrize(
+    "fn, words",
+    [
+        (lambda M: M.T, "transpose of the whole 4x4"),
+        (_with(lambda R: R.T, lambda R, t: -t), "only when R = I"),
+        (_with(lambda R: R.T, lambda R, t: R.T @ t), "wrong sign"),
+        (_with(lambda R: R.T, lambda R, t: -R @ t), "turned by R instead"),
+        (_with(lambda R: R, lambda R, t: -t), "keeps R"),
+        (_with(lambda R: R.T, lambda R, t: t), "keeps t"),
+    ],
+)
 def test_lab_typical_wrong_inverses_are_named(fn, words):
     fb = nb02.check_invert_rigid(fn)
     assert not fb and words in fb.message and "fails on input" in fb.message
@@ -129,6 +141,7 @@ def test_lab_wrong_last_row_is_named():
         out[:3, :3] = M[:3, :3].T
         out[:3, 3] = -M[:3, :3].T @ M[:3, 3]
         return out
+
     fb = nb02.check_invert_rigid(invert_rigid)
     assert not fb and "[0, 0, 0, 1]" in fb.message
 
@@ -136,19 +149,24 @@ def test_lab_wrong_last_row_is_named():
 def test_lab_shows_the_students_output_not_the_reference():
     def invert_rigid(M):
         return M.T
+
     fb = nb02.check_invert_rigid(invert_rigid)
-    bad_input = next(M for M in nb02.rigid_transforms() if not np.allclose(M.T, nb02.solution_invert_rigid(M)))
+    bad_input = next(
+        M for M in nb02.rigid_transforms() if not np.allclose(M.T, nb02.solution_invert_rigid(M))
+    )
     assert_no_leak(fb, nb02.solution_invert_rigid(bad_input)[:3, 3])
 
 
 def test_lab_wrong_shape_is_named():
     def invert_rigid(M):
         return M[:3, :3].T
+
     fb = nb02.check_invert_rigid(invert_rigid)
     assert not fb and "shape (3, 3)" in fb.message
 
 
 # --- 3. level the fingertip ----------------------------------------------------------------------
+
 
 def test_level_elbow_solution_puts_the_tip_at_the_elbows_height():
     a = np.zeros(9)

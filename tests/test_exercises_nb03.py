@@ -8,8 +8,14 @@ from helpers import assert_no_leak
 import rotlib as rl
 from rotlib.exercises import nb03
 
-CHECKS = [nb03.check_is_rotation, nb03.check_elementary, nb03.check_quarter_matrix, nb03.check_det_half_general,
-          nb03.check_gram_schmidt, nb03.check_travelled_third]
+CHECKS = [
+    nb03.check_is_rotation,
+    nb03.check_elementary,
+    nb03.check_quarter_matrix,
+    nb03.check_det_half_general,
+    nb03.check_gram_schmidt,
+    nb03.check_travelled_third,
+]
 
 
 def test_solutions_pass_their_checks():
@@ -30,12 +36,20 @@ def test_placeholder_asks_to_replace_it(check, placeholder):
 
 def test_solution_on_request_lists_and_shows_every_exercise():
     listing = nb03.solution().message
-    for name in ("is_rotation", "elementary", "quarter_matrix", "det_half_general", "gram_schmidt", "travelled_third"):
+    for name in (
+        "is_rotation",
+        "elementary",
+        "quarter_matrix",
+        "det_half_general",
+        "gram_schmidt",
+        "travelled_third",
+    ):
         assert repr(name) in listing
     assert "np.cross" in nb03.solution("gram_schmidt").code
 
 
 # --- is_rotation ---------------------------------------------------------------
+
 
 def test_is_rotation_that_ignores_det_is_caught_by_the_mirror():
     fb = nb03.check_is_rotation(lambda M: np.allclose(M.T @ M, np.eye(3)))
@@ -60,6 +74,7 @@ def test_is_rotation_reports_an_exception_and_a_non_function():
 
 # --- lab 1: the elementary rotations ---------------------------------------------------
 
+
 def test_elementary_reference_solution_is_rotlibs_rot_xyz():
     for axis, rot in (("x", rl.rot_x), ("y", rl.rot_y), ("z", rl.rot_z)):
         for theta in (0.0, 0.3, -2.0, np.pi):
@@ -69,13 +84,18 @@ def test_elementary_reference_solution_is_rotlibs_rot_xyz():
 def test_elementary_lab_runs_at_least_30_inputs_with_the_edges():
     inputs = nb03._elementary_inputs()
     angles = {a for _, a in inputs}
-    assert len(inputs) >= 30 and {0.0, np.pi / 2, -np.pi / 2, np.pi} <= angles and min(map(abs, angles - {0.0})) < 1e-6
+    assert (
+        len(inputs) >= 30
+        and {0.0, np.pi / 2, -np.pi / 2, np.pi} <= angles
+        and min(map(abs, angles - {0.0})) < 1e-6
+    )
 
 
 def test_elementary_lab_names_the_y_axis_sign_mistake():
     def elementary(axis, theta):
         R = nb03.solution_elementary(axis, theta)
         return R.T if axis == "y" else R
+
     fb = nb03.check_elementary(elementary)
     assert not fb and "R_y has the signs of its sines swapped" in fb.message and "'y'" in fb.message
 
@@ -93,13 +113,16 @@ def test_elementary_lab_names_degrees_for_radians():
 def test_elementary_lab_names_cos_and_sin_swapped_and_the_wrong_axis():
     fb = nb03.check_elementary(nb03._swap)
     assert not fb and "cos and sin are swapped" in fb.message
-    fb = nb03.check_elementary(lambda axis, theta: nb03.solution_elementary({"x": "y", "y": "z", "z": "x"}[axis], theta))
+    fb = nb03.check_elementary(
+        lambda axis, theta: nb03.solution_elementary({"x": "y", "y": "z", "z": "x"}[axis], theta)
+    )
     assert not fb and "another axis" in fb.message
 
 
 def test_elementary_lab_rejects_calling_rotlib():
     def elementary(axis, theta):
         return {"x": rl.rot_x, "y": rl.rot_y, "z": rl.rot_z}[axis](theta)
+
     fb = nb03.check_elementary(elementary)
     assert not fb and "yourself" in fb.message
 
@@ -111,6 +134,7 @@ def test_elementary_lab_wrong_4x4_is_told_the_shape():
 
 # --- M(1/4) for the x pair -----------------------------------------------------------------
 
+
 def test_quarter_matrix_is_rx90_with_the_other_columns_halved():
     assert np.allclose(nb03.solution_quarter_matrix(), rl.rot_x(np.pi / 2) @ np.diag([1, 0.5, 0.5]))
     assert np.isclose(np.linalg.det(nb03.solution_quarter_matrix()), 0.25)
@@ -121,12 +145,15 @@ def test_quarter_matrix_parses_lists_and_text():
     assert nb03.check_quarter_matrix("[[1, 0, 0], [0, 0, -0.5], [0, 0.5, 0]]")
 
 
-@pytest.mark.parametrize("wrong, words", [
-    (0.25 * rl.rot_x(np.pi / 2) + 0.75 * rl.rot_x(-np.pi / 2), "M(3/4)"),
-    (rl.rot_x(np.pi / 4), "slerp"),
-    (np.diag([1.0, 0, 0]), "M(1/2)"),
-    (0.75 * rl.rot_y(np.pi / 2) + 0.25 * rl.rot_y(-np.pi / 2), "about x"),
-])
+@pytest.mark.parametrize(
+    "wrong, words",
+    [
+        (0.25 * rl.rot_x(np.pi / 2) + 0.75 * rl.rot_x(-np.pi / 2), "M(3/4)"),
+        (rl.rot_x(np.pi / 4), "slerp"),
+        (np.diag([1.0, 0, 0]), "M(1/2)"),
+        (0.75 * rl.rot_y(np.pi / 2) + 0.25 * rl.rot_y(-np.pi / 2), "about x"),
+    ],
+)
 def test_quarter_matrix_typical_mistakes_are_named_without_the_answer(wrong, words):
     fb = nb03.check_quarter_matrix(wrong)
     assert not fb and words in fb.message
@@ -146,6 +173,7 @@ def test_quarter_matrix_other_wrong_matrix_gets_which_entries_are_off():
 
 # --- det M(1/2), general pair --------------------------------------------------------------------
 
+
 def test_det_half_general_is_cos_squared_of_half_the_angle_and_three_sixteenths():
     Ra, Rb = nb03.GENERAL_PAIR
     assert np.isclose(nb03.solution_det_half_general(), np.linalg.det(rl.matrix_lerp(Ra, Rb, 0.5)))
@@ -156,8 +184,10 @@ def test_det_half_general_accepts_a_fraction_and_a_string():
     assert nb03.check_det_half_general("3/16") and nb03.check_det_half_general("0.1875")
 
 
-@pytest.mark.parametrize("wrong, words", [(1.0, "not a rotation"), (0, "half turn"), ("0.433", "squeeze factor"),
-                                          (0.5, "too large")])
+@pytest.mark.parametrize(
+    "wrong, words",
+    [(1.0, "not a rotation"), (0, "half turn"), ("0.433", "squeeze factor"), (0.5, "too large")],
+)
 def test_det_half_general_mistakes_are_diagnosed_without_the_value(wrong, words):
     fb = nb03.check_det_half_general(wrong)
     assert not fb and words in fb.message
@@ -165,13 +195,14 @@ def test_det_half_general_mistakes_are_diagnosed_without_the_value(wrong, words)
 
 
 def test_det_half_general_repeated_wrong_answer_gets_a_stronger_hint():
-    assert nb03.check_det_half_general(nb03.solution_det_half_general())   # a right answer resets the hints
+    assert nb03.check_det_half_general(nb03.solution_det_half_general())  # a right answer resets the hints
     first = nb03.check_det_half_general(0.9).message
     second = nb03.check_det_half_general(0.9).message
     assert first != second and "matrix_to_axis_angle" in second
 
 
 # --- lab 2: Gram-Schmidt --------------------------------------------------------------------------
+
 
 def test_gram_schmidt_reference_returns_rotations_keeping_the_first_column():
     for (M,) in nb03._gram_schmidt_inputs():
@@ -191,6 +222,7 @@ def test_gram_schmidt_lab_names_the_missing_second_normalization():
         x = M[:, 0] / np.linalg.norm(M[:, 0])
         y = M[:, 1] - (x @ M[:, 1]) * x
         return np.column_stack([x, y, np.cross(x, y)])
+
     fb = nb03.check_gram_schmidt(gram_schmidt)
     assert not fb and "not of length 1" in fb.message
 
@@ -219,6 +251,7 @@ def test_gram_schmidt_lab_rejects_the_svd_and_qr_shortcuts():
 def test_gram_schmidt_to_use_falls_back_to_the_reference_quietly():
     def unfinished(M):
         return ...
+
     assert nb03.gram_schmidt_to_use(unfinished) is nb03.solution_gram_schmidt
     assert nb03.gram_schmidt_to_use(nb03.solution_gram_schmidt) is nb03.solution_gram_schmidt
 
@@ -234,13 +267,16 @@ def test_notebook_claim_svd_is_nearer_but_gram_schmidt_keeps_the_first_column():
 
 # --- the repaired lerp at t = 1/3 -------------------------------------------------------------------
 
+
 def test_travelled_third_is_the_argument_of_the_chord_point():
     _, theta = rl.matrix_to_axis_angle(nb03.GENERAL_PAIR[1])
     t = 1 / 3
     assert np.isclose(nb03.solution_travelled_third(), np.degrees(np.angle((1 - t) + t * np.exp(1j * theta))))
 
 
-@pytest.mark.parametrize("wrong, words", [("slerp", "slerp's value"), ("radians", "radians"), (10.0, "too small")])
+@pytest.mark.parametrize(
+    "wrong, words", [("slerp", "slerp's value"), ("radians", "radians"), (10.0, "too small")]
+)
 def test_travelled_third_mistakes_are_named_without_the_value(wrong, words):
     e = nb03.solution_travelled_third()
     _, theta = rl.matrix_to_axis_angle(nb03.GENERAL_PAIR[1])
@@ -255,6 +291,7 @@ def test_travelled_third_accepts_a_string_with_a_degree_sign():
 
 
 # --- claims the notebook makes -------------------------------------------------------------------------
+
 
 def test_orthonormalized_slide_lerp_is_R0_before_half_and_R1_after():
     R0, R1 = rl.rot_y(np.pi / 2), rl.rot_y(-np.pi / 2)

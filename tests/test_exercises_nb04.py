@@ -36,6 +36,7 @@ def test_solution_on_request_lists_every_exercise():
 
 # --- exercise 1: moving axes equal to fixed 'zxy' -----------------------------------------------
 
+
 def test_moving_equivalent_solution_is_the_same_matrix():
     seq, angles = nb04.solution_moving_equivalent()
     R_fixed = rl.euler_to_matrix(np.radians(nb04.FIXED_ANGLES), nb04.FIXED_SEQ)
@@ -55,7 +56,7 @@ def test_moving_equivalent_letters_reversed_but_not_angles():
 
 
 def test_moving_equivalent_other_wrong_answer_gets_growing_hints_without_the_answer():
-    nb04.check_moving_equivalent(nb04.solution_moving_equivalent())          # resets the hints
+    nb04.check_moving_equivalent(nb04.solution_moving_equivalent())  # resets the hints
     first = nb04.check_moving_equivalent(("XYZ", [30, 20, 10]))
     second = nb04.check_moving_equivalent(("XYZ", [30, 20, 10]))
     assert not first and not second and first.message != second.message
@@ -84,15 +85,18 @@ def test_moving_equivalent_rejects_fixed_axes_and_bad_sequences():
 def test_reverse_order_rule_holds_for_all_12_orders(seq):
     """The fact exercise 1 teaches, for every order: fixed seq == moving reversed seq with reversed angles."""
     a = np.radians([10.0, 20.0, 30.0])
-    np.testing.assert_allclose(rl.euler_to_matrix(a, seq), rl.euler_to_matrix(a[::-1], seq[::-1].upper()), atol=1e-12)
+    np.testing.assert_allclose(
+        rl.euler_to_matrix(a, seq), rl.euler_to_matrix(a[::-1], seq[::-1].upper()), atol=1e-12
+    )
 
 
 # --- exercise 2: the lost degree of freedom ---------------------------------------------------------
 
+
 def test_lost_dof_solution_is_different_but_same_matrix():
     ans = nb04.solution_lost_dof()
     assert not np.allclose(ans, nb04.LOCKED_ANGLES)
-    assert nb04.check_lost_dof([30 - 70, 90, 10 - 70])     # any common shift of alpha and gamma works
+    assert nb04.check_lost_dof([30 - 70, 90, 10 - 70])  # any common shift of alpha and gamma works
     assert nb04.check_lost_dof("[0, 90, -20]")
 
 
@@ -124,6 +128,7 @@ def test_lost_dof_angles_in_radians_are_named():
 
 
 # --- lab: Euler angles from a matrix ------------------------------------------------------------------
+
 
 def _xyz_by_hand(R):
     """A student's formulas for R_x(a) R_y(b) R_z(c), the other order."""
@@ -179,6 +184,7 @@ def test_euler_zyx_lab_names_arctan_for_arctan2():
     def euler_zyx(R):
         with np.errstate(divide="ignore", invalid="ignore"):
             return np.array([np.arctan(R[1, 0] / R[0, 0]), np.arcsin(-R[2, 0]), np.arctan(R[2, 1] / R[2, 2])])
+
     fb = nb04.check_euler_zyx(euler_zyx)
     assert not fb and "arctan2" in fb.message
 
@@ -212,6 +218,7 @@ def test_euler_zyx_lab_emits_no_gimbal_lock_warning():
 
 
 # --- exercise 3: the lock angles of the 12 orders ----------------------------------------------------------
+
 
 def test_lock_angles_solution_is_where_sigma_min_vanishes():
     for seq, betas in nb04.solution_lock_angles().items():
@@ -264,12 +271,14 @@ def test_lock_angles_missing_and_unknown_orders():
 
 # --- claims the notebook makes ---------------------------------------------------------------------------------
 
+
 def test_zyx_singular_values_are_sqrt_1_plus_sin_1_sqrt_1_minus_sin():
     for b in np.radians([-80, -10, 0, 35, 89]):
         for a in (0.0, 1.3):
             s = abs(np.sin(b))
-            np.testing.assert_allclose(rl.euler_singular_values([a, b, 0.4], "ZYX"),
-                                       [np.sqrt(1 + s), 1, np.sqrt(1 - s)], atol=1e-12)
+            np.testing.assert_allclose(
+                rl.euler_singular_values([a, b, 0.4], "ZYX"), [np.sqrt(1 + s), 1, np.sqrt(1 - s)], atol=1e-12
+            )
 
 
 def test_clamping_is_not_the_nearest_allowed_pose_for_the_notebooks_request():
@@ -277,8 +286,9 @@ def test_clamping_is_not_the_nearest_allowed_pose_for_the_notebooks_request():
     clamped = np.radians(np.clip(np.degrees(requested), nb04.LIMITS_LO, nb04.LIMITS_HI))
     better = np.radians([75.0, 45.0, -30.0])
     q = rl.euler_to_quat(requested, "ZYX")
-    assert (rl.angular_distance(rl.euler_to_quat(better, "ZYX"), q)
-            < rl.angular_distance(rl.euler_to_quat(clamped, "ZYX"), q) - np.radians(3))
+    assert rl.angular_distance(rl.euler_to_quat(better, "ZYX"), q) < rl.angular_distance(
+        rl.euler_to_quat(clamped, "ZYX"), q
+    ) - np.radians(3)
 
 
 def test_tait_bryan_second_triple_is_the_same_pose():

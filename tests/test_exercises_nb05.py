@@ -10,18 +10,21 @@ from rotlib.exercises import nb05
 
 
 def test_placeholders_ask_to_be_replaced():
-    for check in (nb05.check_composition, nb05.check_rodrigues, nb05.check_lecture_interp, nb05.check_antiparallel,
-                  nb05.check_half_turn_singular):
+    for check in (
+        nb05.check_composition,
+        nb05.check_rodrigues,
+        nb05.check_lecture_interp,
+        nb05.check_antiparallel,
+        nb05.check_half_turn_singular,
+    ):
         fb = check(...)
         assert not fb and "placeholder" in fb.message
 
 
 def test_an_unfilled_lab_function_asks_for_its_body():
-    def rodrigues(axis, angle):
-        ...
+    def rodrigues(axis, angle): ...
 
-    def lecture_interp(A1, theta1, A2, theta2, k):
-        ...
+    def lecture_interp(A1, theta1, A2, theta2, k): ...
 
     for check, fn in ((nb05.check_rodrigues, rodrigues), (nb05.check_lecture_interp, lecture_interp)):
         fb = check(fn)
@@ -35,6 +38,7 @@ def test_every_solution_is_shown_on_request():
 
 
 # --- exercise 1: composition -----------------------------------------------------------------
+
 
 def _composition():
     sol = nb05.solution_composition()
@@ -92,6 +96,7 @@ def test_angles_in_radians_are_named():
 
 
 # --- exercise 2: the Rodrigues lab ------------------------------------------------------------
+
 
 def test_rodrigues_lab_accepts_the_solution_on_40_inputs_with_edge_cases():
     fb = nb05.check_rodrigues(nb05.solution_rodrigues)
@@ -166,6 +171,7 @@ def test_rodrigues_lab_reports_a_crash_with_its_input():
 
 # --- exercise 3: the lecture's interpolation lab ------------------------------------------------
 
+
 def test_lecture_interp_lab_accepts_the_solution_and_matches_rotlib():
     fb = nb05.check_lecture_interp(nb05.solution_lecture_interp)
     assert fb and "36 inputs" in fb.message
@@ -190,7 +196,9 @@ def _lecture(A1, t1, A2, t2, k, B_order=1, k_axis=None, unit=True, theta=None):
     if np.linalg.norm(B) < 1e-12:
         return A1n, th
     phi = np.arccos(np.clip(A1n @ A2n, -1, 1))
-    Ak = rl.axis_angle_to_matrix(B, (k if k_axis is None else k_axis) * phi) @ (A1n if unit else np.asarray(A1))
+    Ak = rl.axis_angle_to_matrix(B, (k if k_axis is None else k_axis) * phi) @ (
+        A1n if unit else np.asarray(A1)
+    )
     return (Ak / np.linalg.norm(Ak) * (1 if unit else np.linalg.norm(A1))), th
 
 
@@ -219,7 +227,9 @@ def test_lecture_interp_lab_names_slerp_and_a_linearly_interpolated_axis():
 def test_lecture_interp_lab_names_the_wrong_direction_swapped_k_and_a_non_unit_axis():
     fb = nb05.check_lecture_interp(lambda *a: _lecture(*a, B_order=-1))
     assert not fb and "turns away from A_2" in fb.message
-    fb = nb05.check_lecture_interp(lambda A1, t1, A2, t2, k: _lecture(A1, t1, A2, t2, k, theta=k * t1 + (1 - k) * t2))
+    fb = nb05.check_lecture_interp(
+        lambda A1, t1, A2, t2, k: _lecture(A1, t1, A2, t2, k, theta=k * t1 + (1 - k) * t2)
+    )
     assert not fb and "runs backwards" in fb.message
     fb = nb05.check_lecture_interp(lambda *a: _lecture(*a, unit=False))
     assert not fb and "unit axis" in fb.message
@@ -250,7 +260,9 @@ def test_lecture_interp_lab_rejects_rotlibs_interpolation():
 
 def test_lecture_interp_lab_never_prints_the_reference():
     def wrong_at_a_quarter(A1, t1, A2, t2, k):
-        return (np.array([0.0, 0, 1]), 0.123) if k == 0.25 else nb05.solution_lecture_interp(A1, t1, A2, t2, k)
+        return (
+            (np.array([0.0, 0, 1]), 0.123) if k == 0.25 else nb05.solution_lecture_interp(A1, t1, A2, t2, k)
+        )
 
     fb = nb05.check_lecture_interp(wrong_at_a_quarter)
     assert not fb and "input 3 of 36" in fb.message
@@ -259,6 +271,7 @@ def test_lecture_interp_lab_never_prints_the_reference():
 
 
 # --- exercise 4: antiparallel ------------------------------------------------------------------------
+
 
 def test_antiparallel_solution_its_wrap_and_text_pass():
     assert nb05.check_antiparallel(nb05.solution_antiparallel())
@@ -284,6 +297,7 @@ def test_antiparallel_typical_mistakes_are_named_without_the_answer():
 
 # --- exercise 5: ambiguity is not singularity ----------------------------------------------------------
 
+
 def _singular_values(az, el, th, h=1e-6):
     def R(x):
         a, e, t = x
@@ -295,9 +309,9 @@ def _singular_values(az, el, th, h=1e-6):
 
 
 def test_half_turn_is_regular_and_the_checker_says_so():
-    assert _singular_values(30, 30, 180).min() > 0.5      # the fact the exercise rests on
-    assert _singular_values(30, 90, 90).min() < 1e-8      # the pole: singular
-    assert _singular_values(30, 30, 0)[1:].max() < 1e-8   # theta = 0: rank 1
+    assert _singular_values(30, 30, 180).min() > 0.5  # the fact the exercise rests on
+    assert _singular_values(30, 90, 90).min() < 1e-8  # the pole: singular
+    assert _singular_values(30, 30, 0)[1:].max() < 1e-8  # theta = 0: rank 1
     assert nb05.check_half_turn_singular(nb05.solution_half_turn_singular())
     assert nb05.check_half_turn_singular("No")
 

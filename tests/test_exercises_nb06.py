@@ -9,18 +9,21 @@ from rotlib.exercises import nb06
 
 
 def test_placeholders_ask_to_be_replaced():
-    for check in (nb06.check_hamilton, nb06.check_inverse_of_product, nb06.check_composition, nb06.check_matrix_of,
-                  nb06.check_sum_norm):
+    for check in (
+        nb06.check_hamilton,
+        nb06.check_inverse_of_product,
+        nb06.check_composition,
+        nb06.check_matrix_of,
+        nb06.check_sum_norm,
+    ):
         fb = check(...)
         assert not fb and "placeholder" in fb.message
 
 
 def test_an_unfilled_lab_function_asks_for_its_body():
-    def hamilton(q1, q2):
-        ...
+    def hamilton(q1, q2): ...
 
-    def matrix_of(q):
-        ...
+    def matrix_of(q): ...
 
     assert "placeholder" in nb06.check_hamilton(hamilton).message
     assert "placeholder" in nb06.check_matrix_of(matrix_of).message
@@ -33,6 +36,7 @@ def test_every_solution_is_shown_on_request():
 
 
 # --- exercise 1: the Hamilton product lab ----------------------------------------------------------
+
 
 def test_hamilton_lab_accepts_the_slide_formula_on_40_pairs():
     fb = nb06.check_hamilton(nb06.solution_hamilton)
@@ -95,13 +99,14 @@ def test_hamilton_lab_rejects_rotlibs_product_and_never_prints_the_reference():
 
 # --- exercise 2: the inverse of a product ----------------------------------------------------------------
 
+
 def test_inverse_of_product_solution_gives_the_identity():
     inv = nb06.solution_inverse_of_product()
     assert nb06.check_inverse_of_product(inv)
     P = rl.quat_multiply(nb06.Q_A, nb06.Q_B)
     np.testing.assert_allclose(rl.quat_multiply(P, inv), [1, 0, 0, 0], atol=1e-12)
-    assert nb06.check_inverse_of_product("[0.1, -0.1, -0.2, -0.2]")      # text is read too
-    assert nb06.check_inverse_of_product(rl.Quaternion(*P).inverse())   # and the slides' notation
+    assert nb06.check_inverse_of_product("[0.1, -0.1, -0.2, -0.2]")  # text is read too
+    assert nb06.check_inverse_of_product(rl.Quaternion(*P).inverse())  # and the slides' notation
 
 
 def test_inverse_of_product_same_order_is_named_without_the_answer():
@@ -125,13 +130,14 @@ def test_inverse_of_product_slide_inverse_and_conjugate_are_named():
 
 
 def test_inverse_of_product_other_answers_get_a_diagnosis_and_growing_hints():
-    assert nb06.check_inverse_of_product(nb06.solution_inverse_of_product())   # starts the hints over
+    assert nb06.check_inverse_of_product(nb06.solution_inverse_of_product())  # starts the hints over
     msgs = [nb06.check_inverse_of_product([0.1, 0.3, 0.0, 0.2]).message for _ in range(2)]
     assert "components" in msgs[0] and msgs[0] != msgs[1]
     assert "shape" in nb06.check_inverse_of_product([1, 2, 3]).message
 
 
 # --- exercise 3: composition ----------------------------------------------------------------------------
+
 
 def test_composition_solution_and_its_negative_pass():
     q3 = nb06.solution_composition()
@@ -161,6 +167,7 @@ def test_answers_may_be_quaternion_objects():
 
 # --- exercise 4: the matrix of q, from the sandwich product ------------------------------------------------
 
+
 def test_matrix_of_lab_accepts_the_sandwich_solution_for_non_unit_q():
     fb = nb06.check_matrix_of(nb06.solution_matrix_of)
     assert fb and "40 inputs" in fb.message
@@ -170,9 +177,13 @@ def test_matrix_of_lab_accepts_the_sandwich_solution_for_non_unit_q():
 
 def _slide_matrix(q):
     w, x, y, z = np.asarray(q) / np.linalg.norm(q)
-    return np.array([[1 - 2*y**2 - 2*z**2, 2*x*y + 2*w*z, 2*x*z - 2*w*y],
-                     [2*x*y - 2*w*z, 1 - 2*x**2 - 2*z**2, 2*y*z + 2*w*x],
-                     [2*x*z + 2*w*y, 2*y*z - 2*w*x, 1 - 2*x**2 - 2*y**2]])
+    return np.array(
+        [
+            [1 - 2 * y**2 - 2 * z**2, 2 * x * y + 2 * w * z, 2 * x * z - 2 * w * y],
+            [2 * x * y - 2 * w * z, 1 - 2 * x**2 - 2 * z**2, 2 * y * z + 2 * w * x],
+            [2 * x * z + 2 * w * y, 2 * y * z - 2 * w * x, 1 - 2 * x**2 - 2 * y**2],
+        ]
+    )
 
 
 def _sandwich(q, left, right, rows=False):
@@ -195,7 +206,9 @@ def test_matrix_of_lab_the_slides_printed_matrix_is_the_punchline():
 def test_matrix_of_lab_names_the_conjugate_and_the_slides_inverse_for_non_unit_q():
     fb = nb06.check_matrix_of(lambda q: _sandwich(q, lambda q: q, rl.quat_conjugate))
     assert not fb and "only for unit q" in fb.message and "|q|^2" in fb.message
-    fb = nb06.check_matrix_of(lambda q: _sandwich(q, lambda q: q, lambda q: rl.quat_conjugate(q) / np.linalg.norm(q)))
+    fb = nb06.check_matrix_of(
+        lambda q: _sandwich(q, lambda q: q, lambda q: rl.quat_conjugate(q) / np.linalg.norm(q))
+    )
     assert not fb and "slide's inverse" in fb.message
 
 
@@ -211,16 +224,21 @@ def test_matrix_of_lab_never_prints_the_reference():
 def test_matrix_of_lab_names_an_unnormalized_closed_form_and_the_wrong_slice():
     def closed_form_raw(q):
         w, x, y, z = q
-        return np.array([[1 - 2*y**2 - 2*z**2, 2*x*y - 2*w*z, 2*x*z + 2*w*y],
-                         [2*x*y + 2*w*z, 1 - 2*x**2 - 2*z**2, 2*y*z - 2*w*x],
-                         [2*x*z - 2*w*y, 2*y*z + 2*w*x, 1 - 2*x**2 - 2*y**2]])
+        return np.array(
+            [
+                [1 - 2 * y**2 - 2 * z**2, 2 * x * y - 2 * w * z, 2 * x * z + 2 * w * y],
+                [2 * x * y + 2 * w * z, 1 - 2 * x**2 - 2 * z**2, 2 * y * z - 2 * w * x],
+                [2 * x * z - 2 * w * y, 2 * y * z + 2 * w * x, 1 - 2 * x**2 - 2 * y**2],
+            ]
+        )
 
     fb = nb06.check_matrix_of(closed_form_raw)
     assert not fb and "assume |q| = 1" in fb.message
 
     def wrong_slice(q):
-        return np.column_stack([rl.quat_multiply(rl.quat_multiply(q, np.r_[0.0, e]), rl.quat_inverse(q))[:3]
-                                for e in np.eye(3)])
+        return np.column_stack(
+            [rl.quat_multiply(rl.quat_multiply(q, np.r_[0.0, e]), rl.quat_inverse(q))[:3] for e in np.eye(3)]
+        )
 
     fb = nb06.check_matrix_of(wrong_slice)
     assert not fb and "[1:]" in fb.message
@@ -241,18 +259,26 @@ def test_matrix_of_lab_rejects_rotlibs_conversion():
 
 # --- exercise 5: the length of a sum ----------------------------------------------------------------------
 
+
 def test_sum_norm_solution_is_2_cos_of_the_quarter_angle():
     expected = nb06.solution_sum_norm()
     assert np.isclose(expected, 2 * np.cos(np.radians(22.5)))
     assert nb06.check_sum_norm(expected)
-    assert nb06.check_sum_norm(f"{expected:.4f}")       # a string, 4 digits
-    assert "one number" in nb06.check_sum_norm([expected]).message   # a list is not one number: said, not raised
+    assert nb06.check_sum_norm(f"{expected:.4f}")  # a string, 4 digits
+    assert (
+        "one number" in nb06.check_sum_norm([expected]).message
+    )  # a list is not one number: said, not raised
 
 
 def test_sum_norm_typical_wrong_answers_are_named_without_the_answer():
     expected = nb06.solution_sum_norm()
-    for answer, words in [(2, "only when q1 = q2"), (1, "not a unit quaternion"), ("1.4142", "half as far"),
-                          (expected ** 2, "square root"), (1.7, "too small")]:
+    for answer, words in [
+        (2, "only when q1 = q2"),
+        (1, "not a unit quaternion"),
+        ("1.4142", "half as far"),
+        (expected**2, "square root"),
+        (1.7, "too small"),
+    ]:
         fb = nb06.check_sum_norm(answer)
         assert not fb and words in fb.message, (answer, fb.message)
         assert_no_leak(fb, expected)
@@ -260,6 +286,7 @@ def test_sum_norm_typical_wrong_answers_are_named_without_the_answer():
 
 
 # --- exercise 6: why theta/2, the w components of the two halves of the sandwich ------------------------
+
 
 def test_half_w_solution_is_minus_and_plus_sin_half_theta_r_dot_p_and_the_sandwich_is_pure():
     q, p = np.array(nb06.Q_HALF), np.array(nb06.P_HALF)
@@ -270,7 +297,7 @@ def test_half_w_solution_is_minus_and_plus_sin_half_theta_r_dot_p_and_the_sandwi
     assert abs(rl.quat_multiply(rl.quat_multiply(q, q_p), rl.quat_inverse(q))[0]) < 1e-12
     fb = nb06.check_half_w(nb06.solution_half_w())
     assert fb and "cancel" in fb.message
-    assert nb06.check_half_w(str(nb06.solution_half_w().round(5).tolist()))        # a string with a list
+    assert nb06.check_half_w(str(nb06.solution_half_w().round(5).tolist()))  # a string with a list
     assert not nb06.check_half_w(...) and "placeholder" in nb06.check_half_w(...).message
     assert "2 finite numbers" in nb06.check_half_w([1.0]).message
 
@@ -278,12 +305,14 @@ def test_half_w_solution_is_minus_and_plus_sin_half_theta_r_dot_p_and_the_sandwi
 def test_half_w_names_typical_mistakes_without_the_answer():
     e = nb06.solution_half_w()
     half, full = np.radians(nb06.HALF_ANGLE_DEG / 2), np.radians(nb06.HALF_ANGLE_DEG)
-    cases = [(e[::-1], "swapped"),
-             (e * np.sin(full) / np.sin(half), "sin(θ/2)"),
-             (e / np.linalg.norm(nb06.P_HALF), "not a unit vector"),
-             (e * np.cos(half) / np.sin(half), "cos and sin"),
-             ([0.0, 0.0], "whole sandwich"),
-             ([0.5, -0.5], "size is off")]
+    cases = [
+        (e[::-1], "swapped"),
+        (e * np.sin(full) / np.sin(half), "sin(θ/2)"),
+        (e / np.linalg.norm(nb06.P_HALF), "not a unit vector"),
+        (e * np.cos(half) / np.sin(half), "cos and sin"),
+        ([0.0, 0.0], "whole sandwich"),
+        ([0.5, -0.5], "size is off"),
+    ]
     for wrong, words in cases:
         fb = nb06.check_half_w(list(wrong))
         assert not fb and words in fb.message, (wrong, fb.message)

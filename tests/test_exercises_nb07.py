@@ -21,11 +21,14 @@ def test_solution_passes_and_placeholder_asks_for_an_answer(name):
 
 
 def test_solutions_show_only_on_request():
-    assert "Solution of 'slerp'" in repr(nb07.solution("slerp")) and "def solution_slerp" in repr(nb07.solution("slerp"))
+    assert "Solution of 'slerp'" in repr(nb07.solution("slerp")) and "def solution_slerp" in repr(
+        nb07.solution("slerp")
+    )
     assert "slerp_quarter" in repr(nb07.solution())
 
 
 # --- the prediction: where equal chord pieces cover the most arc -----------------------------
+
 
 def test_fastest_part_is_the_middle_as_the_angular_velocity_shows():
     t = np.linspace(0, 1, 201)
@@ -49,6 +52,7 @@ def test_fastest_part_names_the_options_for_an_unknown_answer():
 
 # --- exercise 1: the nlerp time that matches slerp at 1/4 ------------------------------------
 
+
 def test_nlerp_time_solution_really_makes_nlerp_hit_slerp():
     t = nb07.solution_nlerp_time()
     assert_quat_close(rl.nlerp(nb07.Q0, nb07.Q1, t), rl.slerp(nb07.Q0, nb07.Q1, nb07.U), atol=1e-12)
@@ -58,19 +62,22 @@ def test_nlerp_time_solution_really_makes_nlerp_hit_slerp():
 def test_nlerp_time_parses_a_string_and_a_fraction():
     t = nb07.solution_nlerp_time()
     assert nb07.check_nlerp_time(f"{t:.6f}")
-    fb = nb07.check_nlerp_time("1/3")        # read as a number: the rotation angle mistake
+    fb = nb07.check_nlerp_time("1/3")  # read as a number: the rotation angle mistake
     assert not fb and "rotation angle" in fb.message
     assert "one number" in nb07.check_nlerp_time("abc").message
     assert "one number" in nb07.check_nlerp_time([0.2, 0.3]).message
 
 
-@pytest.mark.parametrize("wrong, words", [
-    (0.25, "constant speed"),
-    (1 / 3, "4D angle"),
-    (0.7320508, "swapped"),
-    (15.35, "between 0 and 1"),
-    (0.3, "too large"),
-])
+@pytest.mark.parametrize(
+    "wrong, words",
+    [
+        (0.25, "constant speed"),
+        (1 / 3, "4D angle"),
+        (0.7320508, "swapped"),
+        (15.35, "between 0 and 1"),
+        (0.3, "too large"),
+    ],
+)
 def test_nlerp_time_names_the_mistake_without_the_answer(wrong, words):
     fb = nb07.check_nlerp_time(wrong)
     assert not fb and words in fb.message
@@ -78,7 +85,7 @@ def test_nlerp_time_names_the_mistake_without_the_answer(wrong, words):
 
 
 def test_nlerp_time_hints_grow_on_repeated_wrong_answers():
-    assert nb07.check_nlerp_time(nb07.solution_nlerp_time())   # a right answer resets the count
+    assert nb07.check_nlerp_time(nb07.solution_nlerp_time())  # a right answer resets the count
     first = nb07.check_nlerp_time(0.2).message
     second = nb07.check_nlerp_time(0.2).message
     assert first != second and "Solve" in second
@@ -86,6 +93,7 @@ def test_nlerp_time_hints_grow_on_repeated_wrong_answers():
 
 
 # --- exercise 2: a quarter of the short way ----------------------------------------------------
+
 
 def test_slerp_quarter_is_a_quarter_of_the_short_arc():
     q = nb07.solution_slerp_quarter()
@@ -100,13 +108,16 @@ def test_slerp_quarter_accepts_minus_q_and_a_string():
     assert nb07.check_slerp_quarter("[" + ", ".join(f"{v:.9f}" for v in q) + "]")
 
 
-@pytest.mark.parametrize("make, words", [
-    (lambda: rl.slerp(nb07.Q0, nb07.Q_NEG, 0.25, shortest=False), "long"),
-    (lambda: rl.nlerp(nb07.Q0, nb07.Q_NEG, 0.25), "nlerp"),
-    (lambda: rl.quat_lerp(nb07.Q0, -nb07.Q_NEG, 0.25), "norm"),
-    (lambda: nb07._formula(nb07.Q0, nb07.Q_NEG, 0.25, angle="rotation"), "4D angle"),
-    (lambda: [1.0, 0, 0, 0], "off"),
-])
+@pytest.mark.parametrize(
+    "make, words",
+    [
+        (lambda: rl.slerp(nb07.Q0, nb07.Q_NEG, 0.25, shortest=False), "long"),
+        (lambda: rl.nlerp(nb07.Q0, nb07.Q_NEG, 0.25), "nlerp"),
+        (lambda: rl.quat_lerp(nb07.Q0, -nb07.Q_NEG, 0.25), "norm"),
+        (lambda: nb07._formula(nb07.Q0, nb07.Q_NEG, 0.25, angle="rotation"), "4D angle"),
+        (lambda: [1.0, 0, 0, 0], "off"),
+    ],
+)
 def test_slerp_quarter_names_the_mistake_without_the_answer(make, words):
     fb = nb07.check_slerp_quarter(make())
     assert not fb and words in fb.message
@@ -120,6 +131,7 @@ def test_slerp_quarter_names_a_wrong_shape():
 
 
 # --- the lab: slerp from the formula ------------------------------------------------------------
+
 
 def _flip_clip_formula(q0, q1, t):
     """The formula with the flip and the clip but no small-angle fallback."""
@@ -158,7 +170,9 @@ def test_slerp_lab_names_a_missing_short_arc_flip():
 
 
 def test_slerp_lab_names_nlerp():
-    fb = nb07.check_slerp(lambda q0, q1, t: rl.quat_normalize((1 - t) * q0 + t * (q1 if q0 @ q1 >= 0 else -q1)))
+    fb = nb07.check_slerp(
+        lambda q0, q1, t: rl.quat_normalize((1 - t) * q0 + t * (q1 if q0 @ q1 >= 0 else -q1))
+    )
     assert not fb and "nlerp" in fb.message and "constant" in fb.message
 
 
@@ -198,33 +212,43 @@ def test_slerp_lab_reports_the_students_output_not_rotlibs():
     assert not fb and "input 1 of" in fb.message
     expected = rl.slerp(nb07.Q0, nb07.Q1, 0.5)
     shown = set(re.findall(r"-?\d+\.\d+", fb.message))
-    assert f"{expected[3]:.4f}" not in shown           # the student's z (off by 0.01) is shown, not rotlib's
+    assert f"{expected[3]:.4f}" not in shown  # the student's z (off by 0.01) is shown, not rotlib's
 
 
 # --- the belt trick: the body end's quaternion, lifted along the ribbon -------------------------------
+
 
 def test_ribbon_end_is_the_continuous_lift_past_minus_one():
     alpha = np.radians(nb07.RIBBON_TURN_DEG)
     s = np.linspace(0, 1, 401)
     path = np.stack([np.cos(alpha * s / 2), np.sin(alpha * s / 2), 0 * s, 0 * s], axis=1)
-    assert np.sum(path[1:] * path[:-1], axis=1).min() > 0.99          # no sign jump along the ribbon
+    assert np.sum(path[1:] * path[:-1], axis=1).min() > 0.99  # no sign jump along the ribbon
     assert np.allclose(path[-1], nb07.solution_ribbon_end())
     assert_quat_close(nb07.solution_ribbon_end(), rl.axis_angle_to_quat([1, 0, 0], np.radians(90)))
     assert nb07.check_ribbon_end(nb07.solution_ribbon_end())
-    assert nb07.check_ribbon_end(str(np.round(nb07.solution_ribbon_end(), 6).tolist()))   # a string with a list
+    assert nb07.check_ribbon_end(
+        str(np.round(nb07.solution_ribbon_end(), 6).tolist())
+    )  # a string with a list
     fb = nb07.check_ribbon_end(...)
     assert not fb and "placeholder" in fb.message
 
 
-@pytest.mark.parametrize("wrong, words", [
-    ("minus", "other quaternion of it"),
-    ("full", "full angle"),
-    ("sign", "one sign is off"),
-    ([2.0, 0.0, 0.0, 0.0], "length 1"),
-])
+@pytest.mark.parametrize(
+    "wrong, words",
+    [
+        ("minus", "other quaternion of it"),
+        ("full", "full angle"),
+        ("sign", "one sign is off"),
+        ([2.0, 0.0, 0.0, 0.0], "length 1"),
+    ],
+)
 def test_ribbon_end_names_the_mistake_without_the_answer(wrong, words):
     e = nb07.solution_ribbon_end()
-    a = {"minus": -e, "full": [np.cos(2 * np.arccos(e[0]) * 1.0 + 0), 0, 0, 0]}.get(wrong) if isinstance(wrong, str) else wrong
+    a = (
+        {"minus": -e, "full": [np.cos(2 * np.arccos(e[0]) * 1.0 + 0), 0, 0, 0]}.get(wrong)
+        if isinstance(wrong, str)
+        else wrong
+    )
     if wrong == "full":
         alpha = np.radians(nb07.RIBBON_TURN_DEG)
         a = [np.cos(alpha), np.sin(alpha), 0.0, 0.0]
@@ -237,6 +261,7 @@ def test_ribbon_end_names_the_mistake_without_the_answer(wrong, words):
 
 # --- the picture of S^3: the inverse of the stereographic projection -----------------------------------
 
+
 def test_unproject_solution_projects_back_to_the_point():
     q = nb07.solution_unproject()
     assert np.isclose(np.linalg.norm(q), 1)
@@ -247,18 +272,24 @@ def test_unproject_solution_projects_back_to_the_point():
     assert "4 numbers" in nb07.check_unproject("abc").message
 
 
-@pytest.mark.parametrize("wrong, words", [
-    ("neg", "that is -q"),
-    ("w", "sign of w"),
-    ("central", "central projection"),
-    ([-3.0, 0.0, 0.0, 4.0], "length 1"),
-    ([-0.6, 0.0, 0.8, 0.0], "does not point along x"),
-])
+@pytest.mark.parametrize(
+    "wrong, words",
+    [
+        ("neg", "that is -q"),
+        ("w", "sign of w"),
+        ("central", "central projection"),
+        ([-3.0, 0.0, 0.0, 4.0], "length 1"),
+        ([-0.6, 0.0, 0.8, 0.0], "does not point along x"),
+    ],
+)
 def test_unproject_names_the_mistake_without_the_answer(wrong, words):
     e = nb07.solution_unproject()
     x = np.asarray(nb07.S3_POINT)
-    a = {"neg": -e, "w": np.r_[-e[0], e[1:]], "central": np.r_[1.0, x] / np.sqrt(1 + x @ x)}.get(wrong, wrong) \
-        if isinstance(wrong, str) else wrong
+    a = (
+        {"neg": -e, "w": np.r_[-e[0], e[1:]], "central": np.r_[1.0, x] / np.sqrt(1 + x @ x)}.get(wrong, wrong)
+        if isinstance(wrong, str)
+        else wrong
+    )
     fb = nb07.check_unproject(list(a))
     assert not fb and words in fb.message, fb.message
     assert_no_leak(fb, e)

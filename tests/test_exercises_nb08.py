@@ -27,8 +27,12 @@ def test_the_exercise_bone_is_not_a_coordinate_axis_and_q_has_w_below_zero():
 def test_solutions_use_the_adapted_lecture_formulas_and_agree_with_rotlib():
     assert nb08.solution_swing_angle() == pytest.approx(np.radians(50), abs=1e-12)
     assert nb08.solution_twist_angle() == pytest.approx(np.radians(40), abs=1e-12)
-    assert nb08.solution_swing_angle() == pytest.approx(float(rl.cone_angle(nb08.Q_EX, nb08.BONE_EX)), abs=1e-12)
-    assert nb08.solution_twist_angle() == pytest.approx(float(rl.twist_angle(nb08.Q_EX, nb08.BONE_EX)), abs=1e-12)
+    assert nb08.solution_swing_angle() == pytest.approx(
+        float(rl.cone_angle(nb08.Q_EX, nb08.BONE_EX)), abs=1e-12
+    )
+    assert nb08.solution_twist_angle() == pytest.approx(
+        float(rl.twist_angle(nb08.Q_EX, nb08.BONE_EX)), abs=1e-12
+    )
 
 
 def test_swing_angle_accepts_a_string():
@@ -40,13 +44,16 @@ def _bone_x_cone():
     return np.arccos(1 - 2 * (y * y + z * z))
 
 
-@pytest.mark.parametrize("make, words", [
-    (lambda: 2 * np.arccos(abs(nb08.Q_EX[0])), "includes the twist"),
-    (lambda: np.degrees(nb08.solution_swing_angle()), "degrees"),
-    (_bone_x_cone, "bone along x"),
-    (lambda: nb08.solution_swing_angle() / 2, "θ/2"),
-    (lambda: 1.2, "too large"),
-])
+@pytest.mark.parametrize(
+    "make, words",
+    [
+        (lambda: 2 * np.arccos(abs(nb08.Q_EX[0])), "includes the twist"),
+        (lambda: np.degrees(nb08.solution_swing_angle()), "degrees"),
+        (_bone_x_cone, "bone along x"),
+        (lambda: nb08.solution_swing_angle() / 2, "θ/2"),
+        (lambda: 1.2, "too large"),
+    ],
+)
 def test_swing_angle_names_the_mistake_without_the_answer(make, words):
     fb = nb08.check_swing_angle(make())
     assert not fb and words in fb.message
@@ -59,13 +66,16 @@ def _atan2_with_w_below_zero():
     return 2 * np.arctan2(p, nb08.Q_EX[0])
 
 
-@pytest.mark.parametrize("make, words", [
-    (lambda: 2 * np.arccos(abs(nb08.Q_EX[0])), "whole rotation angle"),
-    (lambda: np.degrees(nb08.solution_twist_angle()), "degrees"),
-    (lambda: nb08.solution_twist_angle() / 2, "ψ/2"),
-    (_atan2_with_w_below_zero, "full turn"),
-    (lambda: 2 * np.arctan(nb08.Q_EX[1] / nb08.Q_EX[0]), "along the bone"),
-])
+@pytest.mark.parametrize(
+    "make, words",
+    [
+        (lambda: 2 * np.arccos(abs(nb08.Q_EX[0])), "whole rotation angle"),
+        (lambda: np.degrees(nb08.solution_twist_angle()), "degrees"),
+        (lambda: nb08.solution_twist_angle() / 2, "ψ/2"),
+        (_atan2_with_w_below_zero, "full turn"),
+        (lambda: 2 * np.arctan(nb08.Q_EX[1] / nb08.Q_EX[0]), "along the bone"),
+    ],
+)
 def test_twist_angle_names_the_mistake_without_the_answer(make, words):
     fb = nb08.check_twist_angle(make())
     assert not fb and words in fb.message
@@ -79,24 +89,25 @@ def test_angles_explain_a_non_numeric_answer():
 
 
 def test_inside_limits_is_the_twist_and_wrong_choices_do_not_name_it():
-    assert nb08.solution_inside_limits() == "twist only"          # twist 40 > 30, swing 50 < 60
+    assert nb08.solution_inside_limits() == "twist only"  # twist 40 > 30, swing 50 < 60
     assert nb08.check_inside_limits("Twist Only")
     for wrong in ("both", "cone only", "neither"):
         fb = nb08.check_inside_limits(wrong)
         assert_no_leak(fb, "twist only")
-    assert "swing alone" in nb08.check_inside_limits("both").message   # the rotation-angle misconception
+    assert "swing alone" in nb08.check_inside_limits("both").message  # the rotation-angle misconception
     assert "options" in nb08.check_inside_limits("maybe").message
 
 
 # --- the lab: swing-twist ------------------------------------------------------------------------
 
+
 def test_swing_twist_lab_accepts_the_solution_on_enough_inputs_with_edge_cases():
     inputs = nb08.swing_twist_inputs()
     assert len(inputs) >= 30
-    assert any(np.hypot(q[0], q[1:] @ (a / np.linalg.norm(a))) < 1e-12 for q, a in inputs)   # a 180° swing
+    assert any(np.hypot(q[0], q[1:] @ (a / np.linalg.norm(a))) < 1e-12 for q, a in inputs)  # a 180° swing
     assert any(q[0] < 0 for q, _ in inputs)
     assert any(abs(np.linalg.norm(a) - 1) > 0.1 for _, a in inputs)
-    assert any(abs(a[0]) < 0.99 * np.linalg.norm(a) for _, a in inputs)                        # not along x
+    assert any(abs(a[0]) < 0.99 * np.linalg.norm(a) for _, a in inputs)  # not along x
     assert nb08.check_swing_twist(nb08.solution_swing_twist)
     fb = nb08.check_swing_twist(lambda q, a: ...)
     assert not fb and "placeholder" in fb.message
@@ -119,15 +130,18 @@ def test_swing_twist_lab_accepts_each_part_up_to_its_sign():
     assert nb08.check_swing_twist(flipped)
 
 
-@pytest.mark.parametrize("variant, words", [
-    (dict(normalize_twist=False), "not normalized"),
-    (dict(order="twist*swing"), "q = twist * swing"),
-    (dict(use_x=True), "projected onto x"),
-    (dict(normalize_axis=False), "axis is not normalized"),
-    (dict(sign="abs w"), "the sign"),
-    (dict(inverse=False), "inverse of the twist"),
-    (dict(swap=True), "swapped"),
-])
+@pytest.mark.parametrize(
+    "variant, words",
+    [
+        (dict(normalize_twist=False), "not normalized"),
+        (dict(order="twist*swing"), "q = twist * swing"),
+        (dict(use_x=True), "projected onto x"),
+        (dict(normalize_axis=False), "axis is not normalized"),
+        (dict(sign="abs w"), "the sign"),
+        (dict(inverse=False), "inverse of the twist"),
+        (dict(swap=True), "swapped"),
+    ],
+)
 def test_swing_twist_lab_names_each_typical_mistake(variant, words):
     fb = nb08.check_swing_twist(lambda q, a: nb08._variant(q, a, **variant))
     assert not fb and words in fb.message

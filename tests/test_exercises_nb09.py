@@ -24,6 +24,7 @@ def test_value_solutions_pass(name):
 
 # --- the lab ------------------------------------------------------------------------------
 
+
 def _naive(v):
     t = np.linalg.norm(v)
     return np.concatenate([[np.cos(t / 2)], np.sin(t / 2) * np.asarray(v) / t])
@@ -67,13 +68,16 @@ def test_expmap_lab_accepts_the_solution_and_a_student_series_and_has_30_inputs_
     assert any(abs(n - np.pi) < 1e-12 for n in norms) and any(abs(n - 2 * np.pi) < 1e-12 for n in norms)
 
 
-@pytest.mark.parametrize("impl, words", [
-    (_naive, "returns nan for v = 0"),
-    (_no_half_angle, "HALF angle"),
-    (_axis_not_normalized, "axis is r = v/θ"),
-    (_degrees, "treats |v| as degrees"),
-    (_identity_below_1e_3, "tiny rotation is not the identity"),
-])
+@pytest.mark.parametrize(
+    "impl, words",
+    [
+        (_naive, "returns nan for v = 0"),
+        (_no_half_angle, "HALF angle"),
+        (_axis_not_normalized, "axis is r = v/θ"),
+        (_degrees, "treats |v| as degrees"),
+        (_identity_below_1e_3, "tiny rotation is not the identity"),
+    ],
+)
 def test_expmap_lab_names_each_typical_mistake(impl, words):
     with np.errstate(all="ignore"):
         fb = nb09.check_expmap_lab(impl)
@@ -98,6 +102,7 @@ def test_expmap_lab_reports_a_crash_at_zero():
 
 # --- 1. log of Q ----------------------------------------------------------------------------
 
+
 def test_log_vector_solution_is_rotlibs_log():
     np.testing.assert_allclose(nb09.solution_log_vector(), rl.quat_to_expmap(nb09.Q), atol=1e-12)
     assert nb09.Q[0] < 0
@@ -105,18 +110,21 @@ def test_log_vector_solution_is_rotlibs_log():
 
 def test_log_vector_outside_the_ball_is_named_without_the_answer():
     e = nb09.solution_log_vector()
-    outside = e * (np.linalg.norm(e) - 2 * np.pi) / np.linalg.norm(e)     # 240 deg about the other way
+    outside = e * (np.linalg.norm(e) - 2 * np.pi) / np.linalg.norm(e)  # 240 deg about the other way
     fb = nb09.check_log_vector(outside)
     assert "same rotation" in fb.message and "> π" in fb.message
     assert_no_leak(fb, e)
 
 
-@pytest.mark.parametrize("answer, words", [
-    ("neg", "opposite axis"),
-    ("deg", "degrees"),
-    ("unit", "length of v is the angle"),
-    ("half", "not the angle"),
-])
+@pytest.mark.parametrize(
+    "answer, words",
+    [
+        ("neg", "opposite axis"),
+        ("deg", "degrees"),
+        ("unit", "length of v is the angle"),
+        ("half", "not the angle"),
+    ],
+)
 def test_log_vector_mistakes_are_named_without_the_answer(answer, words):
     e = nb09.solution_log_vector()
     a = {"neg": -e, "deg": np.degrees(e), "unit": e / np.linalg.norm(e), "half": e / 2}[answer]
@@ -134,19 +142,23 @@ def test_log_vector_reads_text_and_names_a_wrong_shape():
 
 # --- 2. the next layer out ---------------------------------------------------------------------
 
+
 def test_outer_representative_is_the_same_rotation_between_2pi_and_3pi():
     v = nb09.solution_outer_representative()
     assert 2 * np.pi < np.linalg.norm(v) <= 3 * np.pi
     np.testing.assert_allclose(rl.expmap_to_matrix(v), rl.expmap_to_matrix(nb09.V_LONG), atol=1e-12)
 
 
-@pytest.mark.parametrize("answer, words", [
-    ([0, 0, 2.5 * np.pi], "different rotation"),
-    (nb09.V_LONG, "not between 2π and 3π"),
-    ([0, 0, -0.5 * np.pi], "not between 2π and 3π"),
-    ([0, 0, 3.5 * np.pi], "one full turn too far"),
-    ([0, 0, -450.0], "degrees"),
-])
+@pytest.mark.parametrize(
+    "answer, words",
+    [
+        ([0, 0, 2.5 * np.pi], "different rotation"),
+        (nb09.V_LONG, "not between 2π and 3π"),
+        ([0, 0, -0.5 * np.pi], "not between 2π and 3π"),
+        ([0, 0, 3.5 * np.pi], "one full turn too far"),
+        ([0, 0, -450.0], "degrees"),
+    ],
+)
 def test_outer_representative_mistakes_are_named_without_the_answer(answer, words):
     fb = nb09.check_outer_representative(answer)
     assert words in fb.message
@@ -159,19 +171,23 @@ def test_outer_representative_reads_a_string():
 
 # --- 3. the safe radius ---------------------------------------------------------------------------
 
+
 def test_safe_radius_solves_the_singular_value_formula():
     r = nb09.solution_safe_radius()
     assert np.pi < r < 2 * np.pi and abs(2 * np.sin(r / 2) / r - 0.5) < 1e-12
 
 
-@pytest.mark.parametrize("answer, words", [
-    (217.2, "degrees"),
-    (np.pi, "2/π"),
-    (1.8955, "half angle"),
-    (5.0, "already below 1/2"),
-    (2.0, "larger |v|"),
-    (2 * np.pi - 3.790988534, "distance from the shell"),
-])
+@pytest.mark.parametrize(
+    "answer, words",
+    [
+        (217.2, "degrees"),
+        (np.pi, "2/π"),
+        (1.8955, "half angle"),
+        (5.0, "already below 1/2"),
+        (2.0, "larger |v|"),
+        (2 * np.pi - 3.790988534, "distance from the shell"),
+    ],
+)
 def test_safe_radius_mistakes_are_named_without_the_answer(answer, words):
     fb = nb09.check_safe_radius(answer)
     assert words in fb.message

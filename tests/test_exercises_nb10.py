@@ -24,6 +24,7 @@ def test_value_solutions_pass(name):
 
 # --- the Gram–Schmidt lab -------------------------------------------------------------------------
 
+
 def _placeholder_body(M):
     return ...
 
@@ -86,13 +87,16 @@ def test_gram_schmidt_equals_qr_with_positive_diagonal_as_the_notebook_says():
     np.testing.assert_allclose(Q * np.sign(np.diag(T)), nb10.solution_gram_schmidt_lab(R), atol=1e-12)
 
 
-@pytest.mark.parametrize("impl, words", [
-    (_no_normalization, "not unit length"),
-    (_no_projection, "not perpendicular"),
-    (_wrong_cross_order, "c2 x c1"),
-    (_third_by_projection, "det M < 0"),
-    (_rows, "ROWS"),
-])
+@pytest.mark.parametrize(
+    "impl, words",
+    [
+        (_no_normalization, "not unit length"),
+        (_no_projection, "not perpendicular"),
+        (_wrong_cross_order, "c2 x c1"),
+        (_third_by_projection, "det M < 0"),
+        (_rows, "ROWS"),
+    ],
+)
 def test_gram_schmidt_lab_names_each_typical_mistake(impl, words):
     with np.errstate(all="ignore"):
         fb = nb10.check_gram_schmidt_lab(impl)
@@ -112,6 +116,7 @@ def test_gram_schmidt_lab_reports_a_failing_property():
 
 # --- gimbal lock -----------------------------------------------------------------------------
 
+
 def test_gimbal_lock_wrong_option_is_explained_without_naming_the_right_one():
     fb = nb10.check_gimbal_lock("d")
     assert not fb and "still reached" in fb.message
@@ -127,8 +132,11 @@ def test_gimbal_lock_answer_matches_a_singular_jacobian():
 
 # --- singular points ----------------------------------------------------------------------------
 
+
 def test_singular_representations_accepts_the_lectures_words_and_text():
-    assert nb10.check_singular_representations(["Euler angles", "fixed angles", "axis angle", "exponential map"])
+    assert nb10.check_singular_representations(
+        ["Euler angles", "fixed angles", "axis angle", "exponential map"]
+    )
     assert nb10.check_singular_representations("Euler angles, fixed angles, axis-angle and exp map")
     assert nb10.check_singular_representations({"euler", "fixed", "axis_angle", "expmap"})
 
@@ -155,6 +163,7 @@ def test_singular_points_claimed_exist():
 
 # --- interpolation schemes ---------------------------------------------------------------------------
 
+
 def test_interpolation_schemes_wrong_letter_is_shown_with_its_own_meaning_only():
     answer = dict(nb10.solution_interpolation_schemes(), matrix="A")
     fb = nb10.check_interpolation_schemes(answer)
@@ -164,27 +173,42 @@ def test_interpolation_schemes_wrong_letter_is_shown_with_its_own_meaning_only()
 
 
 def test_interpolation_schemes_reads_the_lectures_words_as_keys():
-    answer = {"orientation matrix": "d", "fixed angles": "B", "Euler angles": "B", "axis angle": "C",
-              "quaternion": "A", "exponential map": "E"}
+    answer = {
+        "orientation matrix": "d",
+        "fixed angles": "B",
+        "Euler angles": "B",
+        "axis angle": "C",
+        "quaternion": "A",
+        "exponential map": "E",
+    }
     assert nb10.check_interpolation_schemes(answer)
 
 
 # --- which representation for the job ------------------------------------------------------------------
 
+
 def test_best_for_accepts_the_lectures_words_orientation_matrix_included():
-    answer = {"typing": "Euler angles", "limits": "fixed angles", "blending": "unit quaternion",
-              "accumulating": "orientation matrix", "drawing": "Orientation Matrix"}
+    answer = {
+        "typing": "Euler angles",
+        "limits": "fixed angles",
+        "blending": "unit quaternion",
+        "accumulating": "orientation matrix",
+        "drawing": "Orientation Matrix",
+    }
     assert nb10.check_best_for(answer)
 
 
-@pytest.mark.parametrize("job, given, right_one", [
-    ("drawing", "quaternion", "matrix"),
-    ("blending", "expmap", "quaternion"),
-    ("blending", "axis angle", "quaternion"),
-    ("typing", "matrix", "euler"),
-    ("limits", "quaternion", "euler"),
-    ("accumulating", "euler angles", "quaternion"),
-])
+@pytest.mark.parametrize(
+    "job, given, right_one",
+    [
+        ("drawing", "quaternion", "matrix"),
+        ("blending", "expmap", "quaternion"),
+        ("blending", "axis angle", "quaternion"),
+        ("typing", "matrix", "euler"),
+        ("limits", "quaternion", "euler"),
+        ("accumulating", "euler angles", "quaternion"),
+    ],
+)
 def test_best_for_wrong_choice_is_explained_without_naming_the_right_one(job, given, right_one):
     fb = nb10.check_best_for(dict(nb10.solution_best_for(), **{job: given}))
     assert not fb and job in fb.message

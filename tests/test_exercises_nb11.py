@@ -30,11 +30,20 @@ def test_the_clip_is_the_shipped_real_capture():
 
 # --- the lab ----------------------------------------------------------------------------------------
 
+
 def test_channels_lab_solution_passes_on_36_inputs_from_the_clip_and_other_orders():
     inputs = nb11.channels_to_quat_inputs()
     assert len(inputs) >= 30
-    assert any(len(c) == 6 for c, _ in inputs) and any(len([x for x in c if "rotation" in x]) < 3 for c, _ in inputs)
-    assert {"".join(x[0] for x in c if "rotation" in x) for c, _ in inputs} >= {"ZXY", "XYZ", "YXZ", "ZYX", "ZX"}
+    assert any(len(c) == 6 for c, _ in inputs) and any(
+        len([x for x in c if "rotation" in x]) < 3 for c, _ in inputs
+    )
+    assert {"".join(x[0] for x in c if "rotation" in x) for c, _ in inputs} >= {
+        "ZXY",
+        "XYZ",
+        "YXZ",
+        "ZYX",
+        "ZX",
+    }
     fb = nb11.check_channels_to_quat(nb11.solution_channels_to_quat)
     assert fb and "36 inputs" in fb.message
 
@@ -45,9 +54,15 @@ def test_channels_lab_reference_agrees_with_the_reader_on_the_clip():
         for f in (0, 123, 343):
             ch = m.channels[j]
             ang = iter(m.euler_angles(j, degrees=True)[f])
-            vals = [m.local_translations[f, j, "XYZ".index(c[0])] if c.endswith("position") else next(ang) for c in ch]
+            vals = [
+                m.local_translations[f, j, "XYZ".index(c[0])] if c.endswith("position") else next(ang)
+                for c in ch
+            ]
             q = nb11.solution_channels_to_quat(ch, vals)
-            assert min(np.abs(q - m.local_quaternions[f, j]).max(), np.abs(q + m.local_quaternions[f, j]).max()) < 1e-12
+            assert (
+                min(np.abs(q - m.local_quaternions[f, j]).max(), np.abs(q + m.local_quaternions[f, j]).max())
+                < 1e-12
+            )
 
 
 def _compose(channels, values, turn, right=True):
@@ -69,26 +84,32 @@ def no_radians(channels, values):
 
 def first_numbers(channels, values):
     rot = [c for c in channels if c.endswith("rotation")]
-    return _compose(rot, list(values)[:len(rot)], lambda a, v: rl.axis_angle_to_quat(E[a], np.radians(v)))
+    return _compose(rot, list(values)[: len(rot)], lambda a, v: rl.axis_angle_to_quat(E[a], np.radians(v)))
 
 
 def always_zxy(channels, values):
     ang = [v for c, v in zip(channels, values) if c.endswith("rotation")]
-    return _compose(["Zrotation", "Xrotation", "Yrotation"], ang,
-                    lambda a, v: rl.axis_angle_to_quat(E[a], np.radians(v)))
+    return _compose(
+        ["Zrotation", "Xrotation", "Yrotation"], ang, lambda a, v: rl.axis_angle_to_quat(E[a], np.radians(v))
+    )
 
 
 def full_angle(channels, values):
-    return _compose(channels, values, lambda a, v: np.r_[np.cos(np.radians(v)), np.sin(np.radians(v)) * np.array(E[a])])
+    return _compose(
+        channels, values, lambda a, v: np.r_[np.cos(np.radians(v)), np.sin(np.radians(v)) * np.array(E[a])]
+    )
 
 
-@pytest.mark.parametrize("impl, words", [
-    (fixed_axes, "fixed (parent's) axes"),
-    (no_radians, "degrees"),
-    (first_numbers, "lists its positions first"),
-    (always_zxy, "assumes every joint is Zrotation Xrotation Yrotation"),
-    (full_angle, "half angle"),
-])
+@pytest.mark.parametrize(
+    "impl, words",
+    [
+        (fixed_axes, "fixed (parent's) axes"),
+        (no_radians, "degrees"),
+        (first_numbers, "lists its positions first"),
+        (always_zxy, "assumes every joint is Zrotation Xrotation Yrotation"),
+        (full_angle, "half angle"),
+    ],
+)
 def test_channels_lab_names_each_typical_mistake(impl, words):
     fb = nb11.check_channels_to_quat(impl)
     assert not fb and words in fb.message, fb.message
@@ -121,6 +142,7 @@ def test_channels_lab_placeholder_body_asks_for_a_value():
 
 # --- the knee in XZY -------------------------------------------------------------------------------
 
+
 def _lock(joint, seq):
     m = nb11.clip()
     with warnings.catch_warnings():
@@ -136,14 +158,17 @@ def test_knee_in_xzy_is_far_from_lock_while_the_files_order_is_near_it():
     assert d.min() == pytest.approx(_lock("RightKnee", "ZXY"), abs=1e-9)
 
 
-@pytest.mark.parametrize("make, words", [
-    (lambda: _lock("RightKnee", "ZXY"), "file's own order"),
-    (lambda: np.radians(nb11.solution_knee_lock_in_xzy()), "radians"),
-    (lambda: _lock("LeftKnee", "XZY"), "left knee"),
-    (lambda: _lock("RightKnee", "xzy"), "fixed axes"),
-    (lambda: 90 - nb11.solution_knee_lock_in_xzy(), "90° minus"),
-    (lambda: 45.0, "too small"),
-])
+@pytest.mark.parametrize(
+    "make, words",
+    [
+        (lambda: _lock("RightKnee", "ZXY"), "file's own order"),
+        (lambda: np.radians(nb11.solution_knee_lock_in_xzy()), "radians"),
+        (lambda: _lock("LeftKnee", "XZY"), "left knee"),
+        (lambda: _lock("RightKnee", "xzy"), "fixed axes"),
+        (lambda: 90 - nb11.solution_knee_lock_in_xzy(), "90° minus"),
+        (lambda: 45.0, "too small"),
+    ],
+)
 def test_knee_in_xzy_names_the_mistake_without_the_answer(make, words):
     fb = nb11.check_knee_lock_in_xzy(make())
     assert not fb and words in fb.message, fb.message
@@ -156,6 +181,7 @@ def test_knee_in_xzy_accepts_a_string():
 
 
 # --- choices ------------------------------------------------------------------------------------------
+
 
 @pytest.mark.parametrize("answer", ["the pose jumps", "the file is corrupt"])
 def test_flip_meaning_explains_a_wrong_option_without_naming_the_right_one(answer):
@@ -185,10 +211,15 @@ def test_resample_method_claim_holds_squad_passes_through_frames_with_continuous
     for method in ("slerp", "squad"):
         r = m.resample(fps=8 / m.frame_time, method=method)
         q = bvh.hemisphere_align(r.local_quaternions[:, m.index("LeftElbow")])
-        assert np.allclose(np.abs(np.sum(q[::8] * bvh.hemisphere_align(
-            m.local_quaternions[:, m.index("LeftElbow")]), axis=1)), 1, atol=1e-9)
+        assert np.allclose(
+            np.abs(
+                np.sum(q[::8] * bvh.hemisphere_align(m.local_quaternions[:, m.index("LeftElbow")]), axis=1)
+            ),
+            1,
+            atol=1e-9,
+        )
         speed = rl.angular_distance(q[:-1], q[1:])
-        jump = np.abs(speed[8 * 3] - speed[8 * 3 - 1])           # the step before and after an original frame
+        jump = np.abs(speed[8 * 3] - speed[8 * 3 - 1])  # the step before and after an original frame
         if method == "slerp":
             slerp_jump = jump
         else:
@@ -196,6 +227,7 @@ def test_resample_method_claim_holds_squad_passes_through_frames_with_continuous
 
 
 # --- the right shoulder's cone ---------------------------------------------------------------------------
+
 
 def test_right_shoulder_cone_is_the_tightest_one():
     m = nb11.clip()
@@ -205,13 +237,33 @@ def test_right_shoulder_cone_is_the_tightest_one():
     assert rl.within_cone(m.local_quaternions[:, j], lim.axis, lim.max_swing).all()
 
 
-@pytest.mark.parametrize("make, words", [
-    (lambda: np.degrees(bvh.fit_cone_twist(nb11.clip(), "LeftShoulder").max_swing), "left shoulder"),
-    (lambda: np.radians(nb11.solution_right_shoulder_cone()), "radians"),
-    (lambda: float(np.degrees(np.max(2 * np.arccos(np.clip(np.abs(
-        nb11.clip().local_quaternions[:, nb11.clip().index("RightShoulder"), 0]), 0, 1))))), "swing and twist together"),
-    (lambda: 10.0, "too small"),
-])
+@pytest.mark.parametrize(
+    "make, words",
+    [
+        (lambda: np.degrees(bvh.fit_cone_twist(nb11.clip(), "LeftShoulder").max_swing), "left shoulder"),
+        (lambda: np.radians(nb11.solution_right_shoulder_cone()), "radians"),
+        (
+            lambda: float(
+                np.degrees(
+                    np.max(
+                        2
+                        * np.arccos(
+                            np.clip(
+                                np.abs(
+                                    nb11.clip().local_quaternions[:, nb11.clip().index("RightShoulder"), 0]
+                                ),
+                                0,
+                                1,
+                            )
+                        )
+                    )
+                )
+            ),
+            "swing and twist together",
+        ),
+        (lambda: 10.0, "too small"),
+    ],
+)
 def test_right_shoulder_cone_names_the_mistake_without_the_answer(make, words):
     fb = nb11.check_right_shoulder_cone(make())
     assert not fb and words in fb.message, fb.message
@@ -220,8 +272,17 @@ def test_right_shoulder_cone_names_the_mistake_without_the_answer(make, words):
 
 # --- storage ----------------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("answer, words", [(76, "root also moves"), (60, "3 Euler angles"), (99, "End Sites"),
-                                           (96, "End Sites"), (200, "too large")])
+
+@pytest.mark.parametrize(
+    "answer, words",
+    [
+        (76, "root also moves"),
+        (60, "3 Euler angles"),
+        (99, "End Sites"),
+        (96, "End Sites"),
+        (200, "too large"),
+    ],
+)
 def test_numbers_per_frame_names_the_mistake_without_the_answer(answer, words):
     fb = nb11.check_numbers_per_frame(answer)
     assert not fb and words in fb.message, fb.message

@@ -26,6 +26,7 @@ def test_value_solutions_pass(name):
 
 # --- the conventions, against scipy ----------------------------------------------------------------
 
+
 def test_scalar_last_is_scipys_as_quat_and_from_quat_reads_it():
     for q in QS:
         R = rl.quat_to_matrix(q)
@@ -38,13 +39,15 @@ def test_scalar_last_is_scipys_as_quat_and_from_quat_reads_it():
 def test_scipy_rotates_actively_like_rotlib():
     v = np.array([0.3, -1.2, 2.0])
     for q in QS:
-        np.testing.assert_allclose(Rotation.from_quat(nb12.scalar_last(q)).apply(v), rl.quat_rotate(q, v), atol=1e-12)
+        np.testing.assert_allclose(
+            Rotation.from_quat(nb12.scalar_last(q)).apply(v), rl.quat_rotate(q, v), atol=1e-12
+        )
 
 
 def test_jpl_product_is_the_reversed_hamilton_product_and_its_matrix_the_transpose():
     pairs = nb12.scalar_last(rl.random_quat((20, 2), rng=121))
     for p, q in pairs:
-        rev = (Rotation.from_quat(q) * Rotation.from_quat(p)).as_quat()        # scipy: Hamilton q ⊗ p
+        rev = (Rotation.from_quat(q) * Rotation.from_quat(p)).as_quat()  # scipy: Hamilton q ⊗ p
         assert_quat_close(nb12.jpl_multiply(p, q), rev, atol=1e-12)
         assert_rot_close(nb12.jpl_to_matrix(q), Rotation.from_quat(q).as_matrix().T, atol=1e-12)
     i, j, k = np.eye(4)[:3]
@@ -53,7 +56,7 @@ def test_jpl_product_is_the_reversed_hamilton_product_and_its_matrix_the_transpo
 
 @pytest.mark.parametrize("order", ["XYZ", "YXZ", "ZXY", "ZYX", "YZX", "XZY"])
 def test_threejs_euler_orders_are_scipys_intrinsic_sequences(order):
-    angles = np.radians([20.0, -35.0, 70.0])                                  # three.js: always (x, y, z)
+    angles = np.radians([20.0, -35.0, 70.0])  # three.js: always (x, y, z)
     by_letter = dict(zip("XYZ", angles))
     expected = Rotation.from_euler(order, [by_letter[c] for c in order]).as_matrix()
     assert_rot_close(nb12.threejs_euler_to_matrix(angles, order), expected, atol=1e-12)
@@ -61,26 +64,38 @@ def test_threejs_euler_orders_are_scipys_intrinsic_sequences(order):
 
 def test_ros_rpy_unity_and_blender_euler_against_scipy():
     r, p, y = np.radians([10.0, -25.0, 140.0])
-    assert_rot_close(nb12.ros_rpy_to_matrix(r, p, y), Rotation.from_euler("xyz", [r, p, y]).as_matrix(), atol=1e-12)
-    assert_rot_close(nb12.ros_rpy_to_matrix(r, p, y), Rotation.from_euler("ZYX", [y, p, r]).as_matrix(), atol=1e-12)
+    assert_rot_close(
+        nb12.ros_rpy_to_matrix(r, p, y), Rotation.from_euler("xyz", [r, p, y]).as_matrix(), atol=1e-12
+    )
+    assert_rot_close(
+        nb12.ros_rpy_to_matrix(r, p, y), Rotation.from_euler("ZYX", [y, p, r]).as_matrix(), atol=1e-12
+    )
     x, yy, z = np.radians(nb12.UNITY_EULER)
-    assert_rot_close(nb12.unity_euler_to_matrix(x, yy, z), Rotation.from_euler("zxy", [z, x, yy]).as_matrix(), atol=1e-12)
-    assert_rot_close(nb12.unity_euler_to_matrix(x, yy, z),
-                     rl.rot_y(yy) @ rl.rot_x(x) @ rl.rot_z(z), atol=1e-12)
-    assert_rot_close(nb12.blender_euler_to_matrix([r, p, y], "XYZ"), Rotation.from_euler("xyz", [r, p, y]).as_matrix(),
-                     atol=1e-12)
+    assert_rot_close(
+        nb12.unity_euler_to_matrix(x, yy, z), Rotation.from_euler("zxy", [z, x, yy]).as_matrix(), atol=1e-12
+    )
+    assert_rot_close(
+        nb12.unity_euler_to_matrix(x, yy, z), rl.rot_y(yy) @ rl.rot_x(x) @ rl.rot_z(z), atol=1e-12
+    )
+    assert_rot_close(
+        nb12.blender_euler_to_matrix([r, p, y], "XYZ"),
+        Rotation.from_euler("xyz", [r, p, y]).as_matrix(),
+        atol=1e-12,
+    )
 
 
 def test_unity_mirror_and_ros_to_gltf_relabelling():
     F = np.diag([1.0, 1.0, -1.0])
     M = nb12.ROS_TO_GLTF
     assert np.isclose(np.linalg.det(M), 1.0)
-    np.testing.assert_allclose(M @ [1, 0, 0], [0, 0, 1])       # ROS forward -> glTF +z (the front of an asset)
-    np.testing.assert_allclose(M @ [0, 0, 1], [0, 1, 0])       # ROS up -> glTF +y
-    np.testing.assert_allclose(M @ [0, 1, 0], [1, 0, 0])       # ROS left -> glTF +x (glTF's right is -x)
+    np.testing.assert_allclose(M @ [1, 0, 0], [0, 0, 1])  # ROS forward -> glTF +z (the front of an asset)
+    np.testing.assert_allclose(M @ [0, 0, 1], [0, 1, 0])  # ROS up -> glTF +y
+    np.testing.assert_allclose(M @ [0, 1, 0], [1, 0, 0])  # ROS left -> glTF +x (glTF's right is -x)
     for q in QS:
         R = Rotation.from_quat(nb12.scalar_last(q)).as_matrix()
-        assert_rot_close(F @ R @ F, rl.quat_to_matrix(nb12.unity_to_right_handed(nb12.scalar_last(q))), atol=1e-12)
+        assert_rot_close(
+            F @ R @ F, rl.quat_to_matrix(nb12.unity_to_right_handed(nb12.scalar_last(q))), atol=1e-12
+        )
 
 
 def test_as_stored_orders_and_the_jpl_attitude_keeps_its_numbers():
@@ -94,13 +109,21 @@ def test_as_stored_orders_and_the_jpl_attitude_keeps_its_numbers():
 
 # --- exercises --------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("make, words", [
-    (lambda: nb12.scalar_last(rl.quat_multiply(nb12.scalar_first(nb12.P_JPL), nb12.scalar_first(nb12.Q_JPL))),
-     "Hamilton product"),
-    (lambda: nb12.scalar_first(nb12.solution_jpl_product()), "order [w, x, y, z]"),
-    (lambda: rl.quat_multiply(nb12.P_JPL, nb12.Q_JPL), "took x for the scalar"),
-    (lambda: [0.1, 0.2, 0.3, 0.9], "components"),
-])
+
+@pytest.mark.parametrize(
+    "make, words",
+    [
+        (
+            lambda: nb12.scalar_last(
+                rl.quat_multiply(nb12.scalar_first(nb12.P_JPL), nb12.scalar_first(nb12.Q_JPL))
+            ),
+            "Hamilton product",
+        ),
+        (lambda: nb12.scalar_first(nb12.solution_jpl_product()), "order [w, x, y, z]"),
+        (lambda: rl.quat_multiply(nb12.P_JPL, nb12.Q_JPL), "took x for the scalar"),
+        (lambda: [0.1, 0.2, 0.3, 0.9], "components"),
+    ],
+)
 def test_jpl_product_names_the_mistake_without_the_answer(make, words):
     fb = nb12.check_jpl_product(make())
     assert not fb and words in fb.message
@@ -124,11 +147,14 @@ def test_passive_coords_names_the_active_reading_and_a_wrong_length():
     assert nb12.check_passive_coords(list(nb12.solution_passive_coords()))
 
 
-@pytest.mark.parametrize("make, words", [
-    (lambda: nb12.A_ROW @ nb12.B_ROW, "transpose"),
-    (lambda: nb12.A_ROW.T @ nb12.B_ROW.T, "wrong order"),
-    (lambda: nb12.B_ROW @ nb12.A_ROW, "without transposing"),
-])
+@pytest.mark.parametrize(
+    "make, words",
+    [
+        (lambda: nb12.A_ROW @ nb12.B_ROW, "transpose"),
+        (lambda: nb12.A_ROW.T @ nb12.B_ROW.T, "wrong order"),
+        (lambda: nb12.B_ROW @ nb12.A_ROW, "without transposing"),
+    ],
+)
 def test_row_vector_matrix_names_the_mistake_without_the_answer(make, words):
     fb = nb12.check_row_vector_matrix(make())
     assert not fb and words in fb.message
@@ -144,14 +170,17 @@ def test_unity_euler_accepts_both_kinds_of_axes_and_reads_degrees():
     assert not fb and "radians" in fb.message
 
 
-@pytest.mark.parametrize("answer, words", [
-    (("xyz", [30, 45, 60]), "turns about x first"),
-    (("ZXY", [60, 30, 45]), "turns about y first"),
-    (("zyx", [60, 45, 30]), "order of the others"),
-    (("XYZ", [30, 45, 60]), "order of the others"),
-    (("zxz", [60, 30, 60]), "repeats one"),
-    ("xyz", "expected"),
-])
+@pytest.mark.parametrize(
+    "answer, words",
+    [
+        (("xyz", [30, 45, 60]), "turns about x first"),
+        (("ZXY", [60, 30, 45]), "turns about y first"),
+        (("zyx", [60, 45, 30]), "order of the others"),
+        (("XYZ", [30, 45, 60]), "order of the others"),
+        (("zxz", [60, 30, 60]), "repeats one"),
+        ("xyz", "expected"),
+    ],
+)
 def test_unity_euler_names_the_mistake_without_the_sequence(answer, words):
     fb = nb12.check_unity_euler(answer)
     assert not fb and words in fb.message
@@ -161,26 +190,30 @@ def test_unity_euler_names_the_mistake_without_the_sequence(answer, words):
 
 # --- the lab ------------------------------------------------------------------------------------------
 
+
 def test_jpl_to_gltf_lab_solution_passes_and_matches_the_matrices():
     inputs = nb12.jpl_to_gltf_inputs()
     assert len(inputs) >= 30
     assert any(np.allclose(q, [0, 0, 0, 1]) for q in inputs) and any(q[3] < 0 for q in inputs)
     M = nb12.ROS_TO_GLTF
     for q in inputs:
-        R_world_body = nb12.jpl_to_matrix(q).T                       # JPL: p_B = C p_W
+        R_world_body = nb12.jpl_to_matrix(q).T  # JPL: p_B = C p_W
         expected = M @ R_world_body @ M.T
         assert_rot_close(Rotation.from_quat(nb12.solution_jpl_to_gltf(q)).as_matrix(), expected, atol=1e-9)
     assert nb12.check_jpl_to_gltf(nb12.solution_jpl_to_gltf)
 
 
-@pytest.mark.parametrize("fn, words", [
-    (lambda q: np.array([-q[1], -q[2], -q[0], q[3]]), "conjugated"),
-    (lambda q: np.array([q[3], q[1], q[2], q[0]]), "scalar is in front"),
-    (lambda q: np.array([q[2], q[3], q[1], q[0]]), "read the input as [w, x, y, z]"),
-    (lambda q: np.asarray(q), "no axis remap"),
-    (lambda q: np.array([q[2], q[0], q[1], q[3]]), "wrong way round"),
-    (lambda q: np.array([q[0], q[2], q[1], q[3]]), "mirror"),
-])
+@pytest.mark.parametrize(
+    "fn, words",
+    [
+        (lambda q: np.array([-q[1], -q[2], -q[0], q[3]]), "conjugated"),
+        (lambda q: np.array([q[3], q[1], q[2], q[0]]), "scalar is in front"),
+        (lambda q: np.array([q[2], q[3], q[1], q[0]]), "read the input as [w, x, y, z]"),
+        (lambda q: np.asarray(q), "no axis remap"),
+        (lambda q: np.array([q[2], q[0], q[1], q[3]]), "wrong way round"),
+        (lambda q: np.array([q[0], q[2], q[1], q[3]]), "mirror"),
+    ],
+)
 def test_jpl_to_gltf_lab_names_each_typical_mistake(fn, words):
     fb = nb12.check_jpl_to_gltf(fn)
     assert not fb and words in fb.message

@@ -25,17 +25,21 @@ def test_value_solutions_pass(name):
 
 # --- exercise 1: the world's ω ------------------------------------------------------------------------
 
+
 def test_world_omega_is_the_turned_body_axis_as_scipy_applies_it():
     R = Rotation.from_quat(np.r_[nb13.Q_SPIN[1:], nb13.Q_SPIN[0]])
     np.testing.assert_allclose(nb13.solution_world_omega(), R.apply(nb13.OMEGA_BODY), atol=1e-12)
     assert nb13.check_world_omega("[" + ", ".join(f"{v:.9f}" for v in nb13.solution_world_omega()) + "]")
 
 
-@pytest.mark.parametrize("make, words", [
-    (lambda: nb13.OMEGA_BODY, "body-frame components"),
-    (lambda: rl.quat_to_matrix(nb13.Q_SPIN).T @ nb13.OMEGA_BODY, "inverse rotation"),
-    (lambda: [1.0, 1.0, 1.0], "|ω| = 2 rad/s"),
-])
+@pytest.mark.parametrize(
+    "make, words",
+    [
+        (lambda: nb13.OMEGA_BODY, "body-frame components"),
+        (lambda: rl.quat_to_matrix(nb13.Q_SPIN).T @ nb13.OMEGA_BODY, "inverse rotation"),
+        (lambda: [1.0, 1.0, 1.0], "|ω| = 2 rad/s"),
+    ],
+)
 def test_world_omega_names_the_mistake_without_the_answer(make, words):
     fb = nb13.check_world_omega(make())
     assert not fb and words in fb.message
@@ -43,6 +47,7 @@ def test_world_omega_names_the_mistake_without_the_answer(make, words):
 
 
 # --- exercise 2: Euler's drift --------------------------------------------------------------------------
+
 
 def test_euler_norm_solution_is_what_the_steps_give():
     q = rl.axis_angle_to_quat([0.2, 0.9, -0.4], 1.0)
@@ -53,14 +58,17 @@ def test_euler_norm_solution_is_what_the_steps_give():
     assert nb13.check_euler_norm(f"{nb13.solution_euler_norm():.6f}")
 
 
-@pytest.mark.parametrize("wrong, words", [
-    (1.0, "stays unit only"),
-    ((1 + 0.3 ** 2) ** 25, "dropped the ½"),
-    ((1 + 0.15 ** 2) ** 50, "|q|²"),
-    (1.15 ** 50, "does not point along q"),
-    (1 + 50 * 0.15 ** 2, "multiplies the norm"),
-    (1.2, "too small"),
-])
+@pytest.mark.parametrize(
+    "wrong, words",
+    [
+        (1.0, "stays unit only"),
+        ((1 + 0.3**2) ** 25, "dropped the ½"),
+        ((1 + 0.15**2) ** 50, "|q|²"),
+        (1.15**50, "does not point along q"),
+        (1 + 50 * 0.15**2, "multiplies the norm"),
+        (1.2, "too small"),
+    ],
+)
 def test_euler_norm_names_the_mistake_without_the_answer(wrong, words):
     fb = nb13.check_euler_norm(wrong)
     assert not fb and words in fb.message
@@ -76,6 +84,7 @@ def test_euler_norm_hints_grow_and_bad_input_is_told():
 
 # --- exercise 3: stable axes ------------------------------------------------------------------------------
 
+
 def test_stable_axes_are_the_ends_of_the_order_by_simulation():
     """Spin about each body axis with a small wobble: only the middle moment's axis turns over."""
     I = nb13.INERTIA
@@ -83,8 +92,8 @@ def test_stable_axes_are_the_ends_of_the_order_by_simulation():
         w = np.full(3, 0.05)
         w[k] = 3.0
         flipped = False
-        for _ in range(1500):                                   # 15 s of explicit midpoint steps
-            f = lambda w: np.cross(I * w, w) / I                # noqa: E731
+        for _ in range(1500):  # 15 s of explicit midpoint steps
+            f = lambda w: np.cross(I * w, w) / I  # noqa: E731
             w = w + 0.01 * f(w + 0.005 * f(w))
             flipped |= w[k] < 0
         assert flipped == (axis not in nb13.solution_stable_axes()), axis
@@ -95,11 +104,14 @@ def test_stable_axes_reads_letters_forgivingly(answer):
     assert nb13.check_stable_axes(answer)
 
 
-@pytest.mark.parametrize("answer, words", [
-    ("x and z", "middle moment"),
-    ({"y", "z"}, "middle moment"),
-    ("x", "two stable axes"),
-])
+@pytest.mark.parametrize(
+    "answer, words",
+    [
+        ("x and z", "middle moment"),
+        ({"y", "z"}, "middle moment"),
+        ("x", "two stable axes"),
+    ],
+)
 def test_stable_axes_names_the_mistake_without_the_answer(answer, words):
     fb = nb13.check_stable_axes(answer)
     assert not fb and words in fb.message
@@ -112,6 +124,7 @@ def test_stable_axes_tells_the_format():
 
 
 # --- the lab: one exponential-map step ------------------------------------------------------------------
+
 
 def test_exp_step_lab_solution_passes_on_enough_inputs_with_edge_cases():
     inputs = nb13.exp_step_inputs()
@@ -142,18 +155,47 @@ def _step(q, w, dt, half=0.5):
     return np.r_[np.cos(half * n * dt), np.sin(half * n * dt) * w / n]
 
 
-@pytest.mark.parametrize("fn, words", [
-    (lambda q, w, dt, f: (rl.quat_multiply(_step(q, w, dt, 1.0), q) if f == "world"
-                          else rl.quat_multiply(q, _step(q, w, dt, 1.0))), "no half angle"),
-    (lambda q, w, dt, f: (rl.quat_multiply(_step(q, w, dt, 0.25), q) if f == "world"
-                          else rl.quat_multiply(q, _step(q, w, dt, 0.25))), "half is taken twice"),
-    (lambda q, w, dt, f: rl.quat_multiply(_step(q, w, dt), q), "wrong side"),
-    (lambda q, w, dt, f: rl.quat_multiply(q, _step(q, w, dt)), "wrong side"),
-    (lambda q, w, dt, f: q + 0.5 * dt * (rl.quat_multiply(np.r_[0, w], q) if f == "world"
-                                         else rl.quat_multiply(q, np.r_[0, w])), "plain Euler step"),
-    (lambda q, w, dt, f: rl.quat_normalize(q + 0.5 * dt * (rl.quat_multiply(np.r_[0, w], q) if f == "world"
-                                                            else rl.quat_multiply(q, np.r_[0, w]))), "renormalized"),
-])
+@pytest.mark.parametrize(
+    "fn, words",
+    [
+        (
+            lambda q, w, dt, f: (
+                rl.quat_multiply(_step(q, w, dt, 1.0), q)
+                if f == "world"
+                else rl.quat_multiply(q, _step(q, w, dt, 1.0))
+            ),
+            "no half angle",
+        ),
+        (
+            lambda q, w, dt, f: (
+                rl.quat_multiply(_step(q, w, dt, 0.25), q)
+                if f == "world"
+                else rl.quat_multiply(q, _step(q, w, dt, 0.25))
+            ),
+            "half is taken twice",
+        ),
+        (lambda q, w, dt, f: rl.quat_multiply(_step(q, w, dt), q), "wrong side"),
+        (lambda q, w, dt, f: rl.quat_multiply(q, _step(q, w, dt)), "wrong side"),
+        (
+            lambda q, w, dt, f: (
+                q
+                + 0.5
+                * dt
+                * (rl.quat_multiply(np.r_[0, w], q) if f == "world" else rl.quat_multiply(q, np.r_[0, w]))
+            ),
+            "plain Euler step",
+        ),
+        (
+            lambda q, w, dt, f: rl.quat_normalize(
+                q
+                + 0.5
+                * dt
+                * (rl.quat_multiply(np.r_[0, w], q) if f == "world" else rl.quat_multiply(q, np.r_[0, w]))
+            ),
+            "renormalized",
+        ),
+    ],
+)
 def test_exp_step_lab_names_each_typical_mistake(fn, words):
     fb = nb13.check_exp_step(fn)
     assert not fb and words in fb.message

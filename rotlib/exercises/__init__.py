@@ -16,6 +16,24 @@ rotlib`` does not load them.
 """
 
 from ._core import (  # noqa: F401
-    Exercise, Feedback, Lab, Mistake, Note, check_array, check_choice, check_function, check_rotation, diagnose,
-    not_answered, parse_number, parse_numbers, parse_scalar, refuse_lab_answer, predict, random_axis_angles, random_quaternions, solution_of, to_array,
+    Exercise,
+    Feedback,
+    Lab,
+    Mistake,
+    Note,
+    check_array,
+    check_choice,
+    check_function,
+    check_rotation,
+    diagnose,
+    not_answered,
+    parse_number,
+    parse_numbers,
+    parse_scalar,
+    refuse_lab_answer,
+    predict,
+    random_axis_angles,
+    random_quaternions,
+    solution_of,
+    to_array,
 )

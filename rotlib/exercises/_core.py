@@ -69,8 +69,10 @@ class Note:
 
     def _repr_html_(self) -> str:
         code = f"<pre style='margin:4px 0 0 0'>{html.escape(self.code)}</pre>" if self.code else ""
-        return (f'<div style="background:#e8f0fe;padding:6px 10px;border-radius:4px">'
-                f"<b>{html.escape(self.title)}:</b> {html.escape(self.message)}{code}</div>")
+        return (
+            f'<div style="background:#e8f0fe;padding:6px 10px;border-radius:4px">'
+            f"<b>{html.escape(self.title)}:</b> {html.escape(self.message)}{code}</div>"
+        )
 
 
 def not_answered(answer) -> bool:
@@ -116,10 +118,16 @@ def right(message: str, key=None) -> Feedback:
 def predict(answer, question: str = "your prediction") -> Note | Feedback:
     """Record a prediction before the view below is run (the view shows whether it holds)."""
     if not_answered(answer):
-        return Feedback(False, f"replace the placeholder (... or None) with your prediction ({question}), then run "
-                               "the cell again: any guess will do, the point is to commit before you look.")
-    return Note("Prediction noted", f"{question}: {answer!r}. Now run the view below and see whether it holds; "
-                                    "then open 'Why?' under it.")
+        return Feedback(
+            False,
+            f"replace the placeholder (... or None) with your prediction ({question}), then run "
+            "the cell again: any guess will do, the point is to commit before you look.",
+        )
+    return Note(
+        "Prediction noted",
+        f"{question}: {answer!r}. Now run the view below and see whether it holds; "
+        "then open 'Why?' under it.",
+    )
 
 
 def forget_attempts(key) -> None:
@@ -199,8 +207,10 @@ def parse_numbers(answer, n, what: str, hint: str = ""):
     try:
         a = to_array(answer)
     except (TypeError, ValueError):
-        return None, Feedback(False, f"expected {what} as {count} numbers{hint}, got {type(answer).__name__} "
-                                     f"{str(answer)[:40]!r}.")
+        return None, Feedback(
+            False,
+            f"expected {what} as {count} numbers{hint}, got {type(answer).__name__} {str(answer)[:40]!r}.",
+        )
     if a.shape != shape or not np.isfinite(a).all():
         why = "shape" if a.shape != shape else "non-finite values in shape"
         return None, Feedback(False, f"expected {what}: {count} finite numbers{hint}, got {why} {a.shape}.")
@@ -208,6 +218,7 @@ def parse_numbers(answer, n, what: str, hint: str = ""):
 
 
 # --- diagnosing a numeric answer ----------------------------------------------------
+
 
 def degrees_apart(a, b) -> float:
     """How far the angle ``a`` is from ``b``, both in degrees, up to whole turns (0 to 180)."""
@@ -226,13 +237,18 @@ def diagnose(a, e, atol=1e-6, angle=False, rotation=False) -> str:
     if a.shape != e.shape:
         return f"the shape is {a.shape}, but the answer has shape {e.shape}."
     if not np.isfinite(a).all():
-        return "it contains nan or inf: a division by zero (sin θ = 0? |v| = 0?) or an arccos outside [-1, 1]."
+        return (
+            "it contains nan or inf: a division by zero (sin θ = 0? |v| = 0?) or an arccos outside [-1, 1]."
+        )
     if a.ndim == 2 and a.shape[0] == a.shape[1] and close(a.T, e, atol):
-        return ("it is the transpose of the right matrix: rows and columns are swapped (the inverse rotation, "
-                "or the row-vector convention instead of the lecture's column vectors).")
+        return (
+            "it is the transpose of the right matrix: rows and columns are swapped (the inverse rotation, "
+            "or the row-vector convention instead of the lecture's column vectors)."
+        )
     if e.any() and close(-a, e, atol):
-        return "every sign is flipped" + (": for a rotation matrix that is not even a rotation (det -1)." if
-                                         a.ndim == 2 else ".")
+        return "every sign is flipped" + (
+            ": for a rotation matrix that is not even a rotation (det -1)." if a.ndim == 2 else "."
+        )
     if angle or a.ndim <= 1:
         if e.any() and close(np.radians(a), e, max(atol, 1e-4)):
             return "the numbers look like degrees; this answer is in radians (np.radians converts)."
@@ -243,8 +259,10 @@ def diagnose(a, e, atol=1e-6, angle=False, rotation=False) -> str:
     if e.any() and a.any():
         k = float(np.vdot(a, e) / np.vdot(e, e))
         if abs(k) > 1e-9 and abs(k - 1) > 1e-6 and close(a, k * e, atol * max(1.0, abs(k))):
-            return ("it is a multiple of the right answer, with the wrong length: check the normalization "
-                    "(divide by |q|^2, not |q|? a unit axis?).")
+            return (
+                "it is a multiple of the right answer, with the wrong length: check the normalization "
+                "(divide by |q|^2, not |q|? a unit axis?)."
+            )
     if rotation and a.ndim == 2 and a.shape == (3, 3):
         err_orth = float(np.abs(a.T @ a - np.eye(3)).max())
         if err_orth > 1e-6:
@@ -270,7 +288,9 @@ def check_array(answer, expected, what: str, hint="", atol: float = 1e-6, key=No
         try:
             a = to_array(answer)
         except (TypeError, ValueError):
-            return Feedback(False, f"expected {what} as one number, got {type(answer).__name__} {str(answer)[:40]!r}.")
+            return Feedback(
+                False, f"expected {what} as one number, got {type(answer).__name__} {str(answer)[:40]!r}."
+            )
         if a.shape != ():
             return Feedback(False, f"expected {what} as one number, got shape {a.shape}.")
     elif bad is not None:
@@ -320,8 +340,9 @@ def normalize_choice(s) -> str:
     return SYNONYMS.get(s, s)
 
 
-def check_choice(answer, expected, what: str, explanation: str, wrong_explanations=None, hint="",
-                 options=None, key=None) -> Feedback:
+def check_choice(
+    answer, expected, what: str, explanation: str, wrong_explanations=None, hint="", options=None, key=None
+) -> Feedback:
     """A multiple-choice / short-answer check.
 
     ``explanation`` is shown for the right answer. A wrong option gets its own
@@ -344,6 +365,7 @@ def check_choice(answer, expected, what: str, explanation: str, wrong_explanatio
 
 
 # --- labs: the student's function against rotlib's, on many inputs ---------------------
+
 
 def _fmt(x):
     """A value for a message: numbers and arrays rounded, anything else (a chain, a set, text) by repr."""
@@ -378,7 +400,9 @@ def refuse_lab_answer(fn, what: str, forbidden=(), passing: str = "it by name", 
     if not_answered(fn):
         return ask_for(placeholder or what)
     if not callable(fn):
-        return Feedback(False, f"expected a function (pass {passing}, without calling it), got {type(fn).__name__}.")
+        return Feedback(
+            False, f"expected a function (pass {passing}, without calling it), got {type(fn).__name__}."
+        )
     src = function_source(fn)
     for token, message in forbidden:
         if re.search(token, src):
@@ -386,8 +410,18 @@ def refuse_lab_answer(fn, what: str, forbidden=(), passing: str = "it by name", 
     return None
 
 
-def check_function(fn, reference, inputs, what: str, wrong_impls=(), forbidden=(), hint="",
-                   atol: float = 1e-6, up_to_sign: bool = False, key=None) -> Feedback:
+def check_function(
+    fn,
+    reference,
+    inputs,
+    what: str,
+    wrong_impls=(),
+    forbidden=(),
+    hint="",
+    atol: float = 1e-6,
+    up_to_sign: bool = False,
+    key=None,
+) -> Feedback:
     """Test the student's ``fn`` against ``reference`` on ``inputs`` (a list of argument tuples).
 
     The first input where they disagree is reported with the student's output
@@ -416,8 +450,10 @@ def check_function(fn, reference, inputs, what: str, wrong_impls=(), forbidden=(
         except (TypeError, ValueError):
             return Feedback(False, f"{what} returned {type(got).__name__}, expected numbers, for ({shown}).")
         if g.shape != expected.shape:
-            return Feedback(False, f"{what} returned shape {g.shape} for ({shown}); it should return shape "
-                                   f"{expected.shape}.")
+            return Feedback(
+                False,
+                f"{what} returned shape {g.shape} for ({shown}); it should return shape {expected.shape}.",
+            )
         if close(g, expected, atol) or (up_to_sign and close(-g, expected, atol)):
             continue
         for bad_fn, message in wrong_impls:
@@ -426,21 +462,35 @@ def check_function(fn, reference, inputs, what: str, wrong_impls=(), forbidden=(
             except Exception:  # a typical mistake that crashes on this input is simply not this one
                 continue
             if b.shape == g.shape and (close(g, b, atol) or (up_to_sign and close(-g, b, atol))):
-                return wrong(f"{what} fails on input {n + 1} of {len(inputs)}, ({shown}): {message}", hint, key=key)
-        return wrong(f"{what} fails on input {n + 1} of {len(inputs)}, ({shown}): it returned {_fmt(g)}; "
-                     f"{diagnose(g, expected, atol)}", hint, key=key)
-    return right(f"{what} agrees with the reference on all {len(inputs)} inputs, edge cases included.", key=key)
+                return wrong(
+                    f"{what} fails on input {n + 1} of {len(inputs)}, ({shown}): {message}", hint, key=key
+                )
+        return wrong(
+            f"{what} fails on input {n + 1} of {len(inputs)}, ({shown}): it returned {_fmt(g)}; "
+            f"{diagnose(g, expected, atol)}",
+            hint,
+            key=key,
+        )
+    return right(
+        f"{what} agrees with the reference on all {len(inputs)} inputs, edge cases included.", key=key
+    )
 
 
 # --- solutions on request -------------------------------------------------------------
 
+
 def solution_of(module_globals, name: str | None = None) -> Note:
     """``nbNN.solution("name")``: the reference solution of one exercise, shown only when asked for."""
-    names = sorted(k[len("solution_"):] for k, v in module_globals.items()
-                   if k.startswith("solution_") and callable(v) and getattr(v, "__module__", None) != __name__)
+    names = sorted(
+        k[len("solution_") :]
+        for k, v in module_globals.items()
+        if k.startswith("solution_") and callable(v) and getattr(v, "__module__", None) != __name__
+    )
     if name is None or name not in names:
         known = ", ".join(repr(n) for n in names)
-        return Note("Solutions", f"ask for one of {known}, e.g. solution({names[0]!r})." if names else "none here.")
+        return Note(
+            "Solutions", f"ask for one of {known}, e.g. solution({names[0]!r})." if names else "none here."
+        )
     fn = module_globals[f"solution_{name}"]
     code = function_source(fn)
     try:
@@ -456,11 +506,18 @@ def solution_of(module_globals, name: str | None = None) -> Note:
 
 # --- inputs for labs ----------------------------------------------------------------------
 
+
 def random_quaternions(n: int = 40, seed: int = 0) -> list:
     """Unit quaternions for a lab: the edges first (identity, half turns, tiny angles, w < 0), then random ones."""
     rng = np.random.default_rng(seed)
-    edges = [np.array([1.0, 0, 0, 0]), np.array([0.0, 1, 0, 0]), np.array([0.0, 0, 1, 0]), np.array([0.0, 0, 0, 1]),
-             np.array([np.cos(5e-7), np.sin(5e-7), 0, 0]), np.array([-0.5, 0.5, -0.5, 0.5])]
+    edges = [
+        np.array([1.0, 0, 0, 0]),
+        np.array([0.0, 1, 0, 0]),
+        np.array([0.0, 0, 1, 0]),
+        np.array([0.0, 0, 0, 1]),
+        np.array([np.cos(5e-7), np.sin(5e-7), 0, 0]),
+        np.array([-0.5, 0.5, -0.5, 0.5]),
+    ]
     rand = rng.normal(size=(max(n - len(edges), 0), 4))
     rand /= np.linalg.norm(rand, axis=1, keepdims=True)
     return edges + list(rand)
@@ -469,8 +526,13 @@ def random_quaternions(n: int = 40, seed: int = 0) -> list:
 def random_axis_angles(n: int = 40, seed: int = 0, unit_axis: bool = True) -> list:
     """``(axis, angle)`` pairs in radians: angle 0, tiny, pi and near pi first, then random axes and angles."""
     rng = np.random.default_rng(seed)
-    out = [(np.array([0.0, 0, 1]), 0.0), (np.array([1.0, 0, 0]), 1e-8), (np.array([0.0, 1, 0]), np.pi),
-           (np.array([0.6, 0, 0.8]), np.pi - 1e-6), (np.array([0.0, 0, 1]), -np.pi / 2)]
+    out = [
+        (np.array([0.0, 0, 1]), 0.0),
+        (np.array([1.0, 0, 0]), 1e-8),
+        (np.array([0.0, 1, 0]), np.pi),
+        (np.array([0.6, 0, 0.8]), np.pi - 1e-6),
+        (np.array([0.0, 0, 1]), -np.pi / 2),
+    ]
     for _ in range(max(n - len(out), 0)):
         a = rng.normal(size=3)
         a /= np.linalg.norm(a)
@@ -485,6 +547,7 @@ def random_axis_angles(n: int = 40, seed: int = 0, unit_axis: bool = True) -> li
 # A notebook's module declares each exercise as an Exercise (a value to give) or a Lab (a function
 # to write), so that the ladder of a check (placeholder, parse, right?, the known mistakes one by
 # one, a generic diagnosis) is written once, here, and a module holds only what is its own.
+
 
 def _text(message, value) -> str:
     """A message that may quote the answer: a string, or a function of the parsed answer."""
@@ -552,15 +615,19 @@ def read_with(read, how: str, width: int = 40):
     callable
         ``parse(answer, what) -> (value, None)`` or ``(None, Feedback)``, for :class:`Exercise`.
     """
+
     def parse(answer, what):
         value = read(answer)
         if value is None:
             return None, Feedback(False, f"expected {what}{how}; got {str(answer)[:width]!r}.")
         return value, None
+
     return parse
 
 
-def as_dict(keys, key_of=None, value_of=None, missing: str = "the dict needs the keys {keys}; missing {missing}."):
+def as_dict(
+    keys, key_of=None, value_of=None, missing: str = "the dict needs the keys {keys}; missing {missing}."
+):
     """A parser for a dict answer with an entry for each of ``keys``.
 
     Parameters
@@ -589,6 +656,7 @@ def as_dict(keys, key_of=None, value_of=None, missing: str = "the dict needs the
         if absent:
             return None, Feedback(False, missing.format(keys=list(keys), missing=absent))
         return given, None
+
     return parse
 
 
@@ -612,12 +680,16 @@ def otherwise(message, hints=None) -> Mistake:
 
 def diagnosed(exercise, value, expected) -> Feedback:
     """The fallback for an unknown wrong answer: :func:`diagnose` says what is off, and the hints follow."""
-    return check_array(value, expected, exercise.what, hint=exercise.hints, atol=exercise.atol, key=exercise.key)
+    return check_array(
+        value, expected, exercise.what, hint=exercise.hints, atol=exercise.atol, key=exercise.key
+    )
 
 
 def diagnosed_rotation(exercise, value, expected) -> Feedback:
     """:func:`diagnosed` for a quaternion, which may be given as ``-q``."""
-    return check_rotation(value, expected, exercise.what, hint=exercise.hints, atol=exercise.atol, key=exercise.key)
+    return check_rotation(
+        value, expected, exercise.what, hint=exercise.hints, atol=exercise.atol, key=exercise.key
+    )
 
 
 def sized(exercise, value, expected) -> Feedback:
@@ -664,8 +736,21 @@ class Exercise:
         its checker.
     """
 
-    def __init__(self, what, solution, right, parse=None, mistakes=(), hints=(), atol=1e-6,
-                 compare=close, accept=None, fallback=diagnosed, ask=None, key=None):
+    def __init__(
+        self,
+        what,
+        solution,
+        right,
+        parse=None,
+        mistakes=(),
+        hints=(),
+        atol=1e-6,
+        compare=close,
+        accept=None,
+        fallback=diagnosed,
+        ask=None,
+        key=None,
+    ):
         self.key, self.what, self.solution, self.right = key or what, what, solution, right
         self.parse, self.mistakes, self.hints, self.atol = parse, mistakes, hints, atol
         self.compare, self.accept, self.fallback, self.ask = compare, accept, fallback, ask
@@ -725,8 +810,21 @@ class Lab:
         As for :func:`refuse_lab_answer`: how to pass the function, what the placeholder asks for.
     """
 
-    def __init__(self, what, reference, inputs, mistakes=(), forbidden=(), hints=(), atol=1e-6,
-                 up_to_sign=False, key=None, read=None, passing="it by name", ask=None):
+    def __init__(
+        self,
+        what,
+        reference,
+        inputs,
+        mistakes=(),
+        forbidden=(),
+        hints=(),
+        atol=1e-6,
+        up_to_sign=False,
+        key=None,
+        read=None,
+        passing="it by name",
+        ask=None,
+    ):
         self.key, self.what, self.reference, self.inputs = key or what, what, reference, inputs
         self.mistakes, self.forbidden, self.hints = list(mistakes), list(forbidden), hints
         self.atol, self.up_to_sign, self.read = atol, up_to_sign, read
@@ -739,6 +837,7 @@ class Lab:
         def output(*args):
             got = fn(*args)
             return got if not_answered(got) else self.read(got)
+
         return output
 
     def check(self, fn) -> Feedback:
@@ -748,9 +847,17 @@ class Lab:
             return refused
         inputs = self.inputs() if callable(self.inputs) else self.inputs
         mistakes = [(self._reading(f), message) for f, message in self.mistakes]
-        return check_function(self._reading(fn), self._reading(self.reference), inputs, self.what,
-                              wrong_impls=mistakes, hint=self.hints, atol=self.atol, up_to_sign=self.up_to_sign,
-                              key=self.key)
+        return check_function(
+            self._reading(fn),
+            self._reading(self.reference),
+            inputs,
+            self.what,
+            wrong_impls=mistakes,
+            hint=self.hints,
+            atol=self.atol,
+            up_to_sign=self.up_to_sign,
+            key=self.key,
+        )
 
 
 def _checker(spec, stub):
@@ -807,7 +914,9 @@ def solutions(module_globals):
         ``solution(name=None)``: the :class:`Note` with the reference solution of one exercise,
         or the list of names when ``name`` is not one of them.
     """
+
     def solution(name=None):
         """The reference solution of one exercise, shown only when you ask: solution("name")."""
         return solution_of(module_globals, name)
+
     return solution

@@ -31,16 +31,52 @@ import numpy as np
 from ..axis_angle import axis_angle_to_matrix, axis_angle_to_quat
 from ..euler import euler_to_matrix
 from ..quaternion import quat_conjugate, quat_multiply, quat_to_matrix
-from ._core import (Feedback, Mistake, exercise, lab, otherwise, predict, random_quaternions, read_with, solutions,
-                    to_array)
+from ._core import (
+    Feedback,
+    Mistake,
+    exercise,
+    lab,
+    otherwise,
+    predict,
+    random_quaternions,
+    read_with,
+    solutions,
+    to_array,
+)
 
 __all__ = [
-    "scalar_last", "scalar_first", "jpl_multiply", "jpl_to_matrix", "ros_rpy_to_matrix", "threejs_euler_to_matrix",
-    "unity_euler_to_matrix", "blender_euler_to_matrix", "unity_to_right_handed", "ROS_TO_GLTF", "LIBRARIES",
-    "as_stored", "P_JPL", "Q_JPL", "Q_BODY", "P_WORLD", "A_ROW", "B_ROW", "UNITY_EULER", "check_jpl_product",
-    "solution_jpl_product", "check_passive_coords", "solution_passive_coords", "check_row_vector_matrix",
-    "solution_row_vector_matrix", "check_unity_euler", "solution_unity_euler", "check_jpl_to_gltf",
-    "solution_jpl_to_gltf", "jpl_to_gltf_inputs", "solution", "predict",
+    "scalar_last",
+    "scalar_first",
+    "jpl_multiply",
+    "jpl_to_matrix",
+    "ros_rpy_to_matrix",
+    "threejs_euler_to_matrix",
+    "unity_euler_to_matrix",
+    "blender_euler_to_matrix",
+    "unity_to_right_handed",
+    "ROS_TO_GLTF",
+    "LIBRARIES",
+    "as_stored",
+    "P_JPL",
+    "Q_JPL",
+    "Q_BODY",
+    "P_WORLD",
+    "A_ROW",
+    "B_ROW",
+    "UNITY_EULER",
+    "check_jpl_product",
+    "solution_jpl_product",
+    "check_passive_coords",
+    "solution_passive_coords",
+    "check_row_vector_matrix",
+    "solution_row_vector_matrix",
+    "check_unity_euler",
+    "solution_unity_euler",
+    "check_jpl_to_gltf",
+    "solution_jpl_to_gltf",
+    "jpl_to_gltf_inputs",
+    "solution",
+    "predict",
 ]
 
 
@@ -48,6 +84,7 @@ solution = solutions(globals())
 
 
 # --- the conventions, as numpy functions ---------------------------------------------------------
+
 
 def scalar_last(q):
     """rotlib's ``[w, x, y, z]`` -> ``[x, y, z, w]`` (scipy's as_quat, three.js, Unity, ROS, glTF, JPL)."""
@@ -133,32 +170,64 @@ def unity_to_right_handed(q_xyzw):
 
 
 #: glTF coordinates of a ROS vector: ROS x (forward) -> glTF +z, ROS y (left) -> glTF +x, ROS z (up) -> glTF +y.
-ROS_TO_GLTF = np.array([[0.0, 1.0, 0.0],
-                        [0.0, 0.0, 1.0],
-                        [1.0, 0.0, 0.0]])
+ROS_TO_GLTF = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]])
 
 #: What each library stores, and what is known about its frame. ``sure``: how sure this course is.
 LIBRARIES = {
-    "rotlib": dict(order="wxyz", product="Hamilton", frame="right-handed; the 3D views put y up",
-                   sure="this library's README"),
-    "scipy Rotation": dict(order="xyzw", product="Hamilton",
-                           frame="no world frame (a math library); as_quat(scalar_first=True) since 1.14",
-                           sure="checked against scipy in the tests"),
-    "three.js Quaternion": dict(order="xyzw", product="Hamilton", frame="right-handed, +y up",
-                                sure="three.js docs; rotlib.viz converts for it"),
-    "Unity Quaternion": dict(order="xyzw", product="Hamilton formula: (a * b) * v == a * (b * v)",
-                             frame="left-handed, +y up, +z forward", sure="Unity manual"),
-    "Eigen Quaternion": dict(order="wxyz in the constructor, xyzw in coeffs()", product="Hamilton",
-                             frame="no world frame (a math library)", sure="Eigen docs"),
-    "ROS geometry_msgs": dict(order="xyzw (fields x, y, z, w)", product="Hamilton",
-                              frame="REP 103: right-handed, x forward, y left, z up", sure="REP 103"),
-    "Blender mathutils": dict(order="wxyz", product="Hamilton", frame="right-handed, z up",
-                              sure="Blender API docs (forward axis: depends on the exporter)"),
-    "glTF 2.0 node.rotation": dict(order="xyzw", product="Hamilton",
-                                   frame="right-handed, +y up, +z forward (front of the asset), -x right",
-                                   sure="glTF 2.0 specification"),
-    "JPL (Trawny & Roumeliotis)": dict(order="xyzw (q4 is the scalar)", product="JPL: ij = -k",
-                                       frame="passive: q_LG, p_L = C(q) p_G", sure="their 2005 tech report"),
+    "rotlib": dict(
+        order="wxyz",
+        product="Hamilton",
+        frame="right-handed; the 3D views put y up",
+        sure="this library's README",
+    ),
+    "scipy Rotation": dict(
+        order="xyzw",
+        product="Hamilton",
+        frame="no world frame (a math library); as_quat(scalar_first=True) since 1.14",
+        sure="checked against scipy in the tests",
+    ),
+    "three.js Quaternion": dict(
+        order="xyzw",
+        product="Hamilton",
+        frame="right-handed, +y up",
+        sure="three.js docs; rotlib.viz converts for it",
+    ),
+    "Unity Quaternion": dict(
+        order="xyzw",
+        product="Hamilton formula: (a * b) * v == a * (b * v)",
+        frame="left-handed, +y up, +z forward",
+        sure="Unity manual",
+    ),
+    "Eigen Quaternion": dict(
+        order="wxyz in the constructor, xyzw in coeffs()",
+        product="Hamilton",
+        frame="no world frame (a math library)",
+        sure="Eigen docs",
+    ),
+    "ROS geometry_msgs": dict(
+        order="xyzw (fields x, y, z, w)",
+        product="Hamilton",
+        frame="REP 103: right-handed, x forward, y left, z up",
+        sure="REP 103",
+    ),
+    "Blender mathutils": dict(
+        order="wxyz",
+        product="Hamilton",
+        frame="right-handed, z up",
+        sure="Blender API docs (forward axis: depends on the exporter)",
+    ),
+    "glTF 2.0 node.rotation": dict(
+        order="xyzw",
+        product="Hamilton",
+        frame="right-handed, +y up, +z forward (front of the asset), -x right",
+        sure="glTF 2.0 specification",
+    ),
+    "JPL (Trawny & Roumeliotis)": dict(
+        order="xyzw (q4 is the scalar)",
+        product="JPL: ij = -k",
+        frame="passive: q_LG, p_L = C(q) p_G",
+        sure="their 2005 tech report",
+    ),
 }
 
 
@@ -170,7 +239,7 @@ def as_stored(q, library):
     q = np.asarray(q, dtype=float)
     order = LIBRARIES[library]["order"]
     if library.startswith("JPL"):
-        return scalar_last(q)          # JPL's q_LG has the same four numbers as Hamilton's q_GL
+        return scalar_last(q)  # JPL's q_LG has the same four numbers as Hamilton's q_GL
     return q.copy() if order.startswith("wxyz") else scalar_last(q)
 
 
@@ -186,31 +255,49 @@ def solution_jpl_product():
     return scalar_last(quat_multiply(scalar_first(Q_JPL), scalar_first(P_JPL)))
 
 
-_JPL_HINTS = ["which single term of the product changes sign when the factors swap?",
-              "Write both products out: p4 q_v + q4 p_v ± p_v × q_v. Which order of the Hamilton product gives JPL's "
-              "sign?"]
-_READ_AS_WXYZ = ("rl.quat_multiply read your scalar-last arrays as [w, x, y, z]: it took x for the scalar. Reorder "
-                 "first (nb12.scalar_first), then back.")
+_JPL_HINTS = [
+    "which single term of the product changes sign when the factors swap?",
+    "Write both products out: p4 q_v + q4 p_v ± p_v × q_v. Which order of the Hamilton product gives JPL's "
+    "sign?",
+]
+_READ_AS_WXYZ = (
+    "rl.quat_multiply read your scalar-last arrays as [w, x, y, z]: it took x for the scalar. Reorder "
+    "first (nb12.scalar_first), then back."
+)
 
 
 @exercise(
-    "P_JPL ⊗ Q_JPL (JPL), as [x, y, z, w]", solution_jpl_product,
+    "P_JPL ⊗ Q_JPL (JPL), as [x, y, z, w]",
+    solution_jpl_product,
     "P_JPL ⊗ Q_JPL (JPL), as [x, y, z, w]: yes. Swapping the factors flips the sign of the cross product, which is "
     "all that separates the two algebras: p ⊗_JPL q = q ⊗_Hamilton p.",
-    hints=["JPL and Hamilton differ in one sign: the cross product of the vector parts.",
-           "Try rl.quat_multiply on reordered arrays, with the factors in the other order."],
+    hints=[
+        "JPL and Hamilton differ in one sign: the cross product of the vector parts.",
+        "Try rl.quat_multiply on reordered arrays, with the factors in the other order.",
+    ],
     mistakes=[
-        Mistake(scalar_last(quat_multiply(scalar_first(P_JPL), scalar_first(Q_JPL))),
-                "that is the Hamilton product P ⊗ Q: the cross product p_v × q_v has the Hamilton sign. In JPL's "
-                "algebra ij = -k, so the cross product enters with the other sign.", _JPL_HINTS),
-        Mistake(scalar_first(jpl_multiply(P_JPL, Q_JPL)), "the numbers are right but in the order [w, x, y, z]; JPL "
-                                                          "(and this exercise) writes the scalar last.", _JPL_HINTS),
+        Mistake(
+            scalar_last(quat_multiply(scalar_first(P_JPL), scalar_first(Q_JPL))),
+            "that is the Hamilton product P ⊗ Q: the cross product p_v × q_v has the Hamilton sign. In JPL's "
+            "algebra ij = -k, so the cross product enters with the other sign.",
+            _JPL_HINTS,
+        ),
+        Mistake(
+            scalar_first(jpl_multiply(P_JPL, Q_JPL)),
+            "the numbers are right but in the order [w, x, y, z]; JPL "
+            "(and this exercise) writes the scalar last.",
+            _JPL_HINTS,
+        ),
         Mistake(quat_multiply(P_JPL, Q_JPL), _READ_AS_WXYZ, _JPL_HINTS),
         Mistake(quat_multiply(Q_JPL, P_JPL), _READ_AS_WXYZ, _JPL_HINTS),
-        Mistake(scalar_last(quat_conjugate(quat_multiply(scalar_first(P_JPL), scalar_first(Q_JPL)))),
-                "that is the conjugate of the Hamilton product: the scalar is right but the vector part is negated; "
-                "the JPL product differs from Hamilton's only in the sign of the cross product.", _JPL_HINTS),
-    ])
+        Mistake(
+            scalar_last(quat_conjugate(quat_multiply(scalar_first(P_JPL), scalar_first(Q_JPL)))),
+            "that is the conjugate of the Hamilton product: the scalar is right but the vector part is negated; "
+            "the JPL product differs from Hamilton's only in the sign of the cross product.",
+            _JPL_HINTS,
+        ),
+    ],
+)
 def check_jpl_product(answer) -> Feedback:
     """P_JPL ⊗ Q_JPL in JPL's algebra, as [x, y, z, w]."""
 
@@ -223,24 +310,36 @@ P_WORLD = np.array([1.0, 2.0, 0.5])
 
 
 def solution_passive_coords():
-    R = quat_to_matrix(Q_BODY)           # body -> world: p_world = R p_body
-    return R.T @ P_WORLD                 # so p_body = R^T p_world
+    R = quat_to_matrix(Q_BODY)  # body -> world: p_world = R p_body
+    return R.T @ P_WORLD  # so p_body = R^T p_world
 
 
 @exercise(
-    "the coordinates of P_WORLD in the body's frame", solution_passive_coords,
+    "the coordinates of P_WORLD in the body's frame",
+    solution_passive_coords,
     "the coordinates of P_WORLD in the body's frame: yes. The point stays put and the frame turns, so its "
     "coordinates turn the other way: R^T p (passive), not R p (active).",
-    hints=["p_world = R p_body with R = rl.quat_to_matrix(Q_BODY).", "Solve p_world = R p_body for p_body (R⁻¹ = Rᵀ)."],
+    hints=[
+        "p_world = R p_body with R = rl.quat_to_matrix(Q_BODY).",
+        "Solve p_world = R p_body for p_body (R⁻¹ = Rᵀ).",
+    ],
     mistakes=[
-        Mistake(quat_to_matrix(Q_BODY) @ P_WORLD,
-                "that is R p: the active reading, where the point is carried along by the body. Here the point stays "
-                "where it is and you describe it from the turned body.",
-                ["p_world = R p_body: solve for p_body.", "R is orthonormal: R⁻¹ = Rᵀ."]),
-        Mistake(lambda a: abs(np.linalg.norm(a) - np.linalg.norm(P_WORLD)) > 1e-4,
-                lambda a: f"a rotation keeps lengths: |P_WORLD| = {np.linalg.norm(P_WORLD):.4f}, yours has "
-                          f"{np.linalg.norm(a):.4f}.", "p_world = R p_body with R = rl.quat_to_matrix(Q_BODY)."),
-    ])
+        Mistake(
+            quat_to_matrix(Q_BODY) @ P_WORLD,
+            "that is R p: the active reading, where the point is carried along by the body. Here the point stays "
+            "where it is and you describe it from the turned body.",
+            ["p_world = R p_body: solve for p_body.", "R is orthonormal: R⁻¹ = Rᵀ."],
+        ),
+        Mistake(
+            lambda a: abs(np.linalg.norm(a) - np.linalg.norm(P_WORLD)) > 1e-4,
+            lambda a: (
+                f"a rotation keeps lengths: |P_WORLD| = {np.linalg.norm(P_WORLD):.4f}, yours has "
+                f"{np.linalg.norm(a):.4f}."
+            ),
+            "p_world = R p_body with R = rl.quat_to_matrix(Q_BODY).",
+        ),
+    ],
+)
 def check_passive_coords(answer) -> Feedback:
     """The coordinates of the world point P_WORLD in the frame of the body turned by Q_BODY."""
 
@@ -257,21 +356,28 @@ def solution_row_vector_matrix():
     return (A_ROW @ B_ROW).T
 
 
-_WRONG_ORDER = ("the two turns are in the wrong order: yours applies B_ROW's turn first. In column vectors the "
-                "first-applied matrix stands next to p, on the right.")
+_WRONG_ORDER = (
+    "the two turns are in the wrong order: yours applies B_ROW's turn first. In column vectors the "
+    "first-applied matrix stands next to p, on the right."
+)
 
 
 @exercise(
-    "the column-vector matrix of 'A_ROW, then B_ROW'", solution_row_vector_matrix,
+    "the column-vector matrix of 'A_ROW, then B_ROW'",
+    solution_row_vector_matrix,
     "the column-vector matrix of 'A_ROW, then B_ROW': yes. Transposing a product reverses it, so the row-vector "
     "p A B becomes Bᵀ Aᵀ p: the first-applied factor ends up on the right, next to p.",
     hints=["write p' = (p A) B, then transpose both sides to get a column vector.", "(A B)ᵀ = Bᵀ Aᵀ."],
     mistakes=[
         Mistake((B_ROW @ A_ROW).T, _WRONG_ORDER),
         Mistake(A_ROW.T @ B_ROW.T, _WRONG_ORDER),
-        Mistake(B_ROW @ A_ROW, "that is B_ROW A_ROW without transposing: those are row-vector matrices, each the "
-                               "transpose of its column-vector one."),
-    ])
+        Mistake(
+            B_ROW @ A_ROW,
+            "that is B_ROW A_ROW without transposing: those are row-vector matrices, each the "
+            "transpose of its column-vector one.",
+        ),
+    ],
+)
 def check_row_vector_matrix(answer) -> Feedback:
     """The column-vector matrix R (p' = R p) of: A_ROW applied first, then B_ROW (row vectors, p' = p M)."""
 
@@ -284,7 +390,7 @@ UNITY_EULER = np.array([30.0, 45.0, 60.0])
 
 def solution_unity_euler():
     x, y, z = UNITY_EULER
-    return ("zxy", [z, x, y])            # z first, then x, then y, about fixed axes (or "YXZ", [y, x, z])
+    return ("zxy", [z, x, y])  # z first, then x, then y, about fixed axes (or "YXZ", [y, x, z])
 
 
 def _parse_seq_angles(answer):
@@ -299,8 +405,12 @@ def _parse_seq_angles(answer):
         return None
     if ang.shape != (3,) or not np.isfinite(ang).all() or len(seq) != 3:
         return None
-    if not (seq.islower() or seq.isupper()) or any(c not in "xyz" for c in seq.lower()) \
-            or seq[0].lower() == seq[1].lower() or seq[1].lower() == seq[2].lower():
+    if (
+        not (seq.islower() or seq.isupper())
+        or any(c not in "xyz" for c in seq.lower())
+        or seq[0].lower() == seq[1].lower()
+        or seq[1].lower() == seq[2].lower()
+    ):
         return None
     return seq, ang
 
@@ -319,31 +429,53 @@ def _off_deg(seq, ang):
 
 
 @exercise(
-    "a rotlib Euler sequence and its angles in degrees, as (seq, [a, b, c])", solution_unity_euler,
+    "a rotlib Euler sequence and its angles in degrees, as (seq, [a, b, c])",
+    solution_unity_euler,
     "a rotlib Euler sequence and its angles in degrees, as (seq, [a, b, c]): yes. Unity turns about z, then x, then "
     "y, all about the fixed axes; moving axes read the same turns in the reverse order.",
-    parse=read_with(_parse_seq_angles, ": a sequence like 'xyz' (fixed axes) or 'XYZ' (moving axes) and three "
-                    'numbers, e.g. ("xyz", [10, 20, 30])', width=60),
+    parse=read_with(
+        _parse_seq_angles,
+        ": a sequence like 'xyz' (fixed axes) or 'XYZ' (moving axes) and three "
+        'numbers, e.g. ("xyz", [10, 20, 30])',
+        width=60,
+    ),
     accept=lambda sa: np.abs(euler_to_matrix(np.radians(sa[1]), sa[0]) - _UNITY).max() <= 1e-6,
-    hints=["which axis does Unity turn about first? Lowercase = fixed axes in the order turned.",
-           "rotlib's angles follow the letters of the sequence, not x, y, z."],
+    hints=[
+        "which axis does Unity turn about first? Lowercase = fixed axes in the order turned.",
+        "rotlib's angles follow the letters of the sequence, not x, y, z.",
+    ],
     mistakes=[
-        Mistake(lambda sa: np.allclose(euler_to_matrix(sa[1], sa[0]), _UNITY, atol=1e-6),
-                "the angles look like radians; this answer wants degrees."),
-        Mistake(lambda sa: _first_axis(sa[0]) != "z",
-                lambda sa: f"your sequence turns about {_first_axis(sa[0])} first; Unity turns about z first. Yours "
-                           f"is {_off_deg(*sa):.1f}° away from Unity's rotation."),
-        Mistake(lambda sa: sorted(sa[0].lower()) != ["x", "y", "z"],
-                lambda sa: f"Unity turns about three different axes; {sa[0]!r} repeats one ({_off_deg(*sa):.1f}° "
-                           "away)."),
-        otherwise(lambda sa: f"the first turn is right, but the order of the others or the angles' order is not: "
-                             f"{_off_deg(*sa):.1f}° away from Unity's rotation."),
-    ])
+        Mistake(
+            lambda sa: np.allclose(euler_to_matrix(sa[1], sa[0]), _UNITY, atol=1e-6),
+            "the angles look like radians; this answer wants degrees.",
+        ),
+        Mistake(
+            lambda sa: _first_axis(sa[0]) != "z",
+            lambda sa: (
+                f"your sequence turns about {_first_axis(sa[0])} first; Unity turns about z first. Yours "
+                f"is {_off_deg(*sa):.1f}° away from Unity's rotation."
+            ),
+        ),
+        Mistake(
+            lambda sa: sorted(sa[0].lower()) != ["x", "y", "z"],
+            lambda sa: (
+                f"Unity turns about three different axes; {sa[0]!r} repeats one ({_off_deg(*sa):.1f}° away)."
+            ),
+        ),
+        otherwise(
+            lambda sa: (
+                f"the first turn is right, but the order of the others or the angles' order is not: "
+                f"{_off_deg(*sa):.1f}° away from Unity's rotation."
+            )
+        ),
+    ],
+)
 def check_unity_euler(answer) -> Feedback:
     """A rotlib (seq, angles in degrees) with the same matrix as Unity's Quaternion.Euler(*UNITY_EULER)."""
 
 
 # --- the lab: a JPL attitude in a ROS world -> a glTF node rotation --------------------------------------
+
 
 def solution_jpl_to_gltf(q_jpl):
     """JPL q_BW [x, y, z, w] (ROS world) -> glTF node rotation [x, y, z, w] (glTF axes)."""
@@ -359,24 +491,38 @@ def _remap_vector(v):
 
 
 _GLTF_MISTAKES = [
-    (lambda q: np.array([-q[1], -q[2], -q[0], q[3]]),
-     "you conjugated: that is the inverse rotation. JPL's product flips the matrix (C = Rᵀ) and its passive "
-     "meaning (world to body) flips it again; the two cancel, so the body-to-world Hamilton quaternion has the "
-     "same four numbers."),
-    (lambda q: np.r_[q[3], _remap_vector(q[:3])],
-     "the scalar is in front: glTF stores [x, y, z, w], scalar last, like JPL."),
-    (lambda q: np.r_[_remap_vector(np.asarray(q)[[1, 2, 3]]), q[0]],
-     "you read the input as [w, x, y, z]; JPL stores the scalar last (q4)."),
-    (lambda q: np.asarray(q, dtype=float),
-     "no axis remap: those are the numbers in ROS's axes (z up); glTF's up is +y and its forward +z."),
-    (lambda q: np.array([q[2], q[0], q[1], q[3]]),
-     "the remap goes the wrong way round (glTF to ROS): ROS x (forward) must become glTF z."),
-    (lambda q: np.array([q[0], q[2], q[1], q[3]]),
-     "swapping y and z is a mirror (det -1), not a change to glTF's axes: the frame turns left-handed and "
-     "rotations change sense. glTF's axes are a cyclic relabelling of ROS's: forward x -> z, left y -> x, up z -> y."),
-    (lambda q: np.array([-q[0], -q[2], -q[1], q[3]]),
-     "swapping y and z is a mirror (det -1), not a change to glTF's axes: the frame turns left-handed and "
-     "rotations change sense. glTF's axes are a cyclic relabelling of ROS's: forward x -> z, left y -> x, up z -> y."),
+    (
+        lambda q: np.array([-q[1], -q[2], -q[0], q[3]]),
+        "you conjugated: that is the inverse rotation. JPL's product flips the matrix (C = Rᵀ) and its passive "
+        "meaning (world to body) flips it again; the two cancel, so the body-to-world Hamilton quaternion has the "
+        "same four numbers.",
+    ),
+    (
+        lambda q: np.r_[q[3], _remap_vector(q[:3])],
+        "the scalar is in front: glTF stores [x, y, z, w], scalar last, like JPL.",
+    ),
+    (
+        lambda q: np.r_[_remap_vector(np.asarray(q)[[1, 2, 3]]), q[0]],
+        "you read the input as [w, x, y, z]; JPL stores the scalar last (q4).",
+    ),
+    (
+        lambda q: np.asarray(q, dtype=float),
+        "no axis remap: those are the numbers in ROS's axes (z up); glTF's up is +y and its forward +z.",
+    ),
+    (
+        lambda q: np.array([q[2], q[0], q[1], q[3]]),
+        "the remap goes the wrong way round (glTF to ROS): ROS x (forward) must become glTF z.",
+    ),
+    (
+        lambda q: np.array([q[0], q[2], q[1], q[3]]),
+        "swapping y and z is a mirror (det -1), not a change to glTF's axes: the frame turns left-handed and "
+        "rotations change sense. glTF's axes are a cyclic relabelling of ROS's: forward x -> z, left y -> x, up z -> y.",
+    ),
+    (
+        lambda q: np.array([-q[0], -q[2], -q[1], q[3]]),
+        "swapping y and z is a mirror (det -1), not a change to glTF's axes: the frame turns left-handed and "
+        "rotations change sense. glTF's axes are a cyclic relabelling of ROS's: forward x -> z, left y -> x, up z -> y.",
+    ),
 ]
 
 
@@ -388,9 +534,14 @@ def _world_only(q):
     return scalar_last(quat_multiply(m, scalar_first(q)))
 
 
-_GLTF_MISTAKES.append((_world_only, "you remapped the world's axes but not the body's own: M R instead of "
-                                    "M R Mᵀ. The body's model is authored in ROS axes too (x forward) and becomes "
-                                    "a glTF asset facing +z."))
+_GLTF_MISTAKES.append(
+    (
+        _world_only,
+        "you remapped the world's axes but not the body's own: M R instead of "
+        "M R Mᵀ. The body's model is authored in ROS axes too (x forward) and becomes "
+        "a glTF asset facing +z.",
+    )
+)
 
 
 def jpl_to_gltf_inputs(n=36, seed=12):
@@ -402,12 +553,19 @@ def jpl_to_gltf_inputs(n=36, seed=12):
 
 
 @lab(
-    "your jpl_to_gltf(q_jpl)", solution_jpl_to_gltf, lambda: [(q,) for q in jpl_to_gltf_inputs()],
-    hints=["three steps: read JPL's numbers (scalar last), decide whether the attitude needs conjugating, remap the "
-           "axes.",
-           "Compare the matrices: C(q) from nb12.jpl_to_matrix against rl.quat_to_matrix of the same numbers; then "
-           "R' = M R Mᵀ with M = nb12.ROS_TO_GLTF."],
+    "your jpl_to_gltf(q_jpl)",
+    solution_jpl_to_gltf,
+    lambda: [(q,) for q in jpl_to_gltf_inputs()],
+    hints=[
+        "three steps: read JPL's numbers (scalar last), decide whether the attitude needs conjugating, remap the "
+        "axes.",
+        "Compare the matrices: C(q) from nb12.jpl_to_matrix against rl.quat_to_matrix of the same numbers; then "
+        "R' = M R Mᵀ with M = nb12.ROS_TO_GLTF.",
+    ],
     forbidden=[(r"\bnb12\s*\.\s*solution", "write the conversion yourself, not with the solution.")],
-    atol=1e-9, up_to_sign=True, mistakes=_GLTF_MISTAKES)
+    atol=1e-9,
+    up_to_sign=True,
+    mistakes=_GLTF_MISTAKES,
+)
 def check_jpl_to_gltf(fn) -> Feedback:
     """The lab: ``fn(q_jpl)`` -> the glTF node rotation [x, y, z, w] of the same attitude (q or -q)."""

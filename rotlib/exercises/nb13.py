@@ -17,13 +17,39 @@ import numpy as np
 
 from ..axis_angle import axis_angle_to_quat
 from ..quaternion import quat_multiply, quat_rotate
-from ._core import (Feedback, Mistake, ask_for, check_function, exercise, not_answered, otherwise, predict,
-                    random_quaternions, read_with, solutions, wrong)
+from ._core import (
+    Feedback,
+    Mistake,
+    ask_for,
+    check_function,
+    exercise,
+    not_answered,
+    otherwise,
+    predict,
+    random_quaternions,
+    read_with,
+    solutions,
+    wrong,
+)
 
 __all__ = [
-    "Q_SPIN", "OMEGA_BODY", "N_STEPS", "OMEGA_RATE", "DT", "INERTIA", "check_world_omega", "solution_world_omega",
-    "check_euler_norm", "solution_euler_norm", "check_stable_axes", "solution_stable_axes", "check_exp_step",
-    "solution_exp_step", "exp_step_inputs", "solution", "predict",
+    "Q_SPIN",
+    "OMEGA_BODY",
+    "N_STEPS",
+    "OMEGA_RATE",
+    "DT",
+    "INERTIA",
+    "check_world_omega",
+    "solution_world_omega",
+    "check_euler_norm",
+    "solution_euler_norm",
+    "check_stable_axes",
+    "solution_stable_axes",
+    "check_exp_step",
+    "solution_exp_step",
+    "exp_step_inputs",
+    "solution",
+    "predict",
 ]
 
 
@@ -38,23 +64,36 @@ OMEGA_BODY = np.array([0.0, 0.0, 2.0])
 
 
 def solution_world_omega():
-    return quat_rotate(Q_SPIN, OMEGA_BODY)          # ω_world = R ω_body
+    return quat_rotate(Q_SPIN, OMEGA_BODY)  # ω_world = R ω_body
 
 
 @exercise(
-    "the world-frame angular velocity (rad/s)", solution_world_omega,
+    "the world-frame angular velocity (rad/s)",
+    solution_world_omega,
     "the world-frame angular velocity (rad/s): yes. ω is a vector like any other: the body's z axis, turned into the "
     "world by R, times the rate.",
-    hints=["the body spins about its own z axis. Where does that axis point in the world?",
-           "ω_world = R ω_body, R = rl.quat_to_matrix(Q_SPIN)."],
+    hints=[
+        "the body spins about its own z axis. Where does that axis point in the world?",
+        "ω_world = R ω_body, R = rl.quat_to_matrix(Q_SPIN).",
+    ],
     mistakes=[
-        Mistake(OMEGA_BODY, "those are the body-frame components: the body's z axis is not the world's z axis once "
-                            "the body is turned."),
-        Mistake(quat_rotate([Q_SPIN[0], *-Q_SPIN[1:]], OMEGA_BODY),
-                "that is Rᵀ ω_body: the inverse rotation (world to body). R takes body coordinates to world ones."),
-        Mistake(lambda a: abs(np.linalg.norm(a) - 2.0) > 1e-4,
-                lambda a: f"the spin rate is |ω| = 2 rad/s in any frame; yours has |ω| = {np.linalg.norm(a):.4f}."),
-    ])
+        Mistake(
+            OMEGA_BODY,
+            "those are the body-frame components: the body's z axis is not the world's z axis once "
+            "the body is turned.",
+        ),
+        Mistake(
+            quat_rotate([Q_SPIN[0], *-Q_SPIN[1:]], OMEGA_BODY),
+            "that is Rᵀ ω_body: the inverse rotation (world to body). R takes body coordinates to world ones.",
+        ),
+        Mistake(
+            lambda a: abs(np.linalg.norm(a) - 2.0) > 1e-4,
+            lambda a: (
+                f"the spin rate is |ω| = 2 rad/s in any frame; yours has |ω| = {np.linalg.norm(a):.4f}."
+            ),
+        ),
+    ],
+)
 def check_world_omega(answer) -> Feedback:
     """The world-frame angular velocity of the body at Q_SPIN spinning with OMEGA_BODY (body frame)."""
 
@@ -80,24 +119,38 @@ def _near(*values):
 
 
 @exercise(
-    f"|q| after {N_STEPS} Euler steps", solution_euler_norm,
+    f"|q| after {N_STEPS} Euler steps",
+    solution_euler_norm,
     f"|q| after {N_STEPS} Euler steps: yes. Each step adds a piece orthogonal to q, so by Pythagoras the norm grows "
     "by the same factor every step: the drift compounds.",
     atol=1e-4 * solution_euler_norm(),
-    hints=["compare q and the increment ½ Δt [0, ω] q: what is their dot product?",
-           "The increment is orthogonal to q and has length ½ |ω| Δt |q|. Pythagoras, once per step."],
+    hints=[
+        "compare q and the increment ½ Δt [0, ω] q: what is their dot product?",
+        "The increment is orthogonal to q and has length ½ |ω| Δt |q|. Pythagoras, once per step.",
+    ],
     mistakes=[
-        Mistake(1.0, "a unit quaternion stays unit only under the exact update; the Euler step adds a straight piece "
-                     "tangent to the sphere, which points outward.", atol=1e-6),
-        Mistake(_near((1 + (2 * _H) ** 2) ** (N_STEPS / 2)), "you dropped the ½ of q' = ½ ω q: the increment is "
-                                                             "½ Δt [0, ω] q."),
+        Mistake(
+            1.0,
+            "a unit quaternion stays unit only under the exact update; the Euler step adds a straight piece "
+            "tangent to the sphere, which points outward.",
+            atol=1e-6,
+        ),
+        Mistake(
+            _near((1 + (2 * _H) ** 2) ** (N_STEPS / 2)),
+            "you dropped the ½ of q' = ½ ω q: the increment is ½ Δt [0, ω] q.",
+        ),
         Mistake(_near((1 + _H * _H) ** N_STEPS), "that is the growth of |q|², not of |q|."),
-        Mistake(_near((1 + _H) ** N_STEPS), "the increment does not point along q: adding its length to |q| "
-                                            "overestimates the growth."),
-        Mistake(_near(1 + N_STEPS * _H * _H, np.sqrt(1 + N_STEPS * _H * _H)),
-                "each step multiplies the norm (the increment is proportional to the current q), it does not add a "
-                "fixed amount."),
-    ])
+        Mistake(
+            _near((1 + _H) ** N_STEPS),
+            "the increment does not point along q: adding its length to |q| overestimates the growth.",
+        ),
+        Mistake(
+            _near(1 + N_STEPS * _H * _H, np.sqrt(1 + N_STEPS * _H * _H)),
+            "each step multiplies the norm (the increment is proportional to the current q), it does not add a "
+            "fixed amount.",
+        ),
+    ],
+)
 def check_euler_norm(answer) -> Feedback:
     """|q| after N_STEPS plain Euler steps (no renormalizing) from a unit quaternion."""
 
@@ -110,7 +163,7 @@ INERTIA = np.array([3.0, 1.0, 2.0])
 
 def solution_stable_axes():
     order = np.argsort(INERTIA)
-    return {"xyz"[order[0]], "xyz"[order[-1]]}     # the smallest and the largest moment are stable
+    return {"xyz"[order[0]], "xyz"[order[-1]]}  # the smallest and the largest moment are stable
 
 
 def _axes_of(answer):
@@ -124,32 +177,42 @@ def _axes_of(answer):
 
 
 @exercise(
-    "the body axes about which a spin is stable", solution_stable_axes,
+    "the body axes about which a spin is stable",
+    solution_stable_axes,
     "the body axes about which a spin is stable: yes, the axes of the smallest and of the largest moment; the middle "
     "one flips. Only the order of the moments matters, not the axis names.",
-    parse=read_with(_axes_of, ' as axis letters, e.g. {"x"} or "y and z"'), compare=lambda a, b, atol: a == b,
-    hints=["sort the three moments. Which one is in the middle?",
-           "In the notebook the middle moment was the unstable one, whichever axis carries it."],
+    parse=read_with(_axes_of, ' as axis letters, e.g. {"x"} or "y and z"'),
+    compare=lambda a, b, atol: a == b,
+    hints=[
+        "sort the three moments. Which one is in the middle?",
+        "In the notebook the middle moment was the unstable one, whichever axis carries it.",
+    ],
     mistakes=[
-        Mistake(lambda given: "xyz"[int(np.argsort(INERTIA)[1])] in given,
-                "your set contains the axis of the middle moment: a small wobble about that spin grows exponentially "
-                "(the T-handle's flip)."),
-        Mistake(lambda given: len(given) < 2, "there are two stable axes, one at each end of the order of the "
-                                              "moments."),
+        Mistake(
+            lambda given: "xyz"[int(np.argsort(INERTIA)[1])] in given,
+            "your set contains the axis of the middle moment: a small wobble about that spin grows exponentially "
+            "(the T-handle's flip).",
+        ),
+        Mistake(
+            lambda given: len(given) < 2,
+            "there are two stable axes, one at each end of the order of the moments.",
+        ),
         otherwise(lambda given: f"{sorted(given)} is not it."),
-    ])
+    ],
+)
 def check_stable_axes(answer) -> Feedback:
     """Which body axes (x, y, z) spin stably for the moments INERTIA: a set like {"x", "z"} or "x and z"."""
 
 
 # --- the lab: one exponential-map step --------------------------------------------------------------------
 
+
 def solution_exp_step(q, omega, dt, frame):
     """q <- exp(½ ω Δt) q (world ω) or q exp(½ ω Δt) (body ω), exp of a pure quaternion written out."""
     omega = np.asarray(omega, dtype=float)
-    angle = np.linalg.norm(omega) * dt               # the turn in this step, |ω| Δt
+    angle = np.linalg.norm(omega) * dt  # the turn in this step, |ω| Δt
     if angle < 1e-12:
-        return np.asarray(q, dtype=float).copy()     # no turn (and no axis to divide by)
+        return np.asarray(q, dtype=float).copy()  # no turn (and no axis to divide by)
     step = np.concatenate([[np.cos(angle / 2)], np.sin(angle / 2) * omega / np.linalg.norm(omega)])
     return quat_multiply(step, q) if frame == "world" else quat_multiply(q, step)
 
@@ -176,21 +239,31 @@ def _euler(q, omega, dt, frame, normalize=False):
 
 
 _EXP_MISTAKES = [
-    (lambda q, w, dt, f: _apply(q, _step_quat(w, dt, half=1.0), f),
-     "no half angle: [cos(|ω|Δt), sin(|ω|Δt) ω̂] turns by 2|ω|Δt, twice as far. The exponential of the pure "
-     "quaternion ½ ω Δt is [cos(|ω|Δt/2), sin(|ω|Δt/2) ω̂]."),
-    (lambda q, w, dt, f: _apply(q, _step_quat(w, dt, half=0.25), f),
-     "the half is taken twice: that step turns by |ω|Δt/2, half as far. exp(½ ω Δt) = [cos(|ω|Δt/2), ...] "
-     "already holds the half."),
-    (lambda q, w, dt, f: _apply(q, _step_quat(w, dt), f, swap=True),
-     "the step is multiplied on the wrong side. A world-frame ω turns about the fixed axes: exp(½ ω Δt) q, on the "
-     "left; a body-frame ω about the body's own axes: q exp(½ ω Δt), on the right."),
-    (lambda q, w, dt, f: _euler(q, w, dt, f),
-     "that is a plain Euler step, q + ½ Δt ω q: it leaves the unit sphere (|q| grows every step) and is only "
-     "first-order accurate. Use the exponential of ½ ω Δt."),
-    (lambda q, w, dt, f: _euler(q, w, dt, f, normalize=True),
-     "that is an Euler step renormalized: unit length again, but it turns by 2 atan(|ω|Δt/2), a little less than "
-     "|ω|Δt, so it lags behind. The exponential update is exact for constant ω."),
+    (
+        lambda q, w, dt, f: _apply(q, _step_quat(w, dt, half=1.0), f),
+        "no half angle: [cos(|ω|Δt), sin(|ω|Δt) ω̂] turns by 2|ω|Δt, twice as far. The exponential of the pure "
+        "quaternion ½ ω Δt is [cos(|ω|Δt/2), sin(|ω|Δt/2) ω̂].",
+    ),
+    (
+        lambda q, w, dt, f: _apply(q, _step_quat(w, dt, half=0.25), f),
+        "the half is taken twice: that step turns by |ω|Δt/2, half as far. exp(½ ω Δt) = [cos(|ω|Δt/2), ...] "
+        "already holds the half.",
+    ),
+    (
+        lambda q, w, dt, f: _apply(q, _step_quat(w, dt), f, swap=True),
+        "the step is multiplied on the wrong side. A world-frame ω turns about the fixed axes: exp(½ ω Δt) q, on the "
+        "left; a body-frame ω about the body's own axes: q exp(½ ω Δt), on the right.",
+    ),
+    (
+        lambda q, w, dt, f: _euler(q, w, dt, f),
+        "that is a plain Euler step, q + ½ Δt ω q: it leaves the unit sphere (|q| grows every step) and is only "
+        "first-order accurate. Use the exponential of ½ ω Δt.",
+    ),
+    (
+        lambda q, w, dt, f: _euler(q, w, dt, f, normalize=True),
+        "that is an Euler step renormalized: unit length again, but it turns by 2 atan(|ω|Δt/2), a little less than "
+        "|ω|Δt, so it lags behind. The exponential update is exact for constant ω.",
+    ),
 ]
 
 
@@ -201,15 +274,24 @@ def exp_step_inputs(n=40, seed=13):
     out = []
     for k in range(n - 8):
         omega = rng.normal(size=3) * rng.uniform(0.5, 4.0)
-        out.append((qs[6 + k % (len(qs) - 6)], omega, float(np.round(rng.uniform(0.05, 0.4), 3)),
-                    "world" if k % 2 == 0 else "body"))
+        out.append(
+            (
+                qs[6 + k % (len(qs) - 6)],
+                omega,
+                float(np.round(rng.uniform(0.05, 0.4), 3)),
+                "world" if k % 2 == 0 else "body",
+            )
+        )
     q0 = qs[6]
     out += [
-        (q0, np.zeros(3), 0.1, "world"), (q0, np.zeros(3), 0.1, "body"),         # no spin: no axis
-        (qs[0], np.array([1e-9, 0.0, 0.0]), 0.01, "world"),                      # a tiny turn
-        (qs[5], np.array([0.0, 12.0, 0.0]), 0.3, "body"),                        # 3.6 rad in one step (> π)
-        (qs[1], np.array([0.0, 0.0, 3.0]), 0.5, "world"), (qs[2], np.array([2.0, 0, 0]), 0.25, "body"),
-        (-qs[7], np.array([0.3, -0.2, 1.0]), 0.2, "world"), (qs[3], np.array([-1.0, 1.0, 1.0]), 0.2, "body"),
+        (q0, np.zeros(3), 0.1, "world"),
+        (q0, np.zeros(3), 0.1, "body"),  # no spin: no axis
+        (qs[0], np.array([1e-9, 0.0, 0.0]), 0.01, "world"),  # a tiny turn
+        (qs[5], np.array([0.0, 12.0, 0.0]), 0.3, "body"),  # 3.6 rad in one step (> π)
+        (qs[1], np.array([0.0, 0.0, 3.0]), 0.5, "world"),
+        (qs[2], np.array([2.0, 0, 0]), 0.25, "body"),
+        (-qs[7], np.array([0.3, -0.2, 1.0]), 0.2, "world"),
+        (qs[3], np.array([-1.0, 1.0, 1.0]), 0.2, "body"),
     ]
     return out
 
@@ -223,16 +305,32 @@ def check_exp_step(fn) -> Feedback:
     inputs = exp_step_inputs()
     with np.errstate(all="ignore"):
         fb = check_function(
-            fn, solution_exp_step, inputs, what, wrong_impls=_EXP_MISTAKES,
-            forbidden=[(r"\b(rl|rotlib|expmap)\s*\.\s*(expmap_to_quat|axis_angle_to_quat|from_expmap|"
-                        r"from_axis_angle|slerp)\b",
-                        "write the exponential yourself ([cos(|ω|Δt/2), sin(|ω|Δt/2) ω/|ω|]), without rotlib's "
-                        "conversions; rl.quat_multiply is fine."),
-                       (r"\bnb13\s*\.\s*solution", "write the step yourself, not with the solution.")],
-            hint=["exp(½ ω Δt) = [cos(|ω|Δt/2), sin(|ω|Δt/2) ω/|ω|]; then one quaternion product.",
-                  "World ω: step ⊗ q. Body ω: q ⊗ step. And ω = 0 has no axis: no turn."],
-            atol=1e-9, up_to_sign=True, key=key)
+            fn,
+            solution_exp_step,
+            inputs,
+            what,
+            wrong_impls=_EXP_MISTAKES,
+            forbidden=[
+                (
+                    r"\b(rl|rotlib|expmap)\s*\.\s*(expmap_to_quat|axis_angle_to_quat|from_expmap|"
+                    r"from_axis_angle|slerp)\b",
+                    "write the exponential yourself ([cos(|ω|Δt/2), sin(|ω|Δt/2) ω/|ω|]), without rotlib's "
+                    "conversions; rl.quat_multiply is fine.",
+                ),
+                (r"\bnb13\s*\.\s*solution", "write the step yourself, not with the solution."),
+            ],
+            hint=[
+                "exp(½ ω Δt) = [cos(|ω|Δt/2), sin(|ω|Δt/2) ω/|ω|]; then one quaternion product.",
+                "World ω: step ⊗ q. Body ω: q ⊗ step. And ω = 0 has no axis: no turn.",
+            ],
+            atol=1e-9,
+            up_to_sign=True,
+            key=key,
+        )
     if not fb and re.search(r"\bnan\b", fb.message, re.IGNORECASE) and "[0, 0, 0]" in fb.message:
-        return wrong(f"{what} gives nan for ω = [0, 0, 0]: with no spin there is no axis, and ω/|ω| is 0/0. "
-                     "No spin means no turn: return q when |ω| Δt is 0 (or tiny).", key=key)
+        return wrong(
+            f"{what} gives nan for ω = [0, 0, 0]: with no spin there is no axis, and ω/|ω| is 0/0. "
+            "No spin means no turn: return q when |ω| Δt is 0 (or tiny).",
+            key=key,
+        )
     return fb
