@@ -29,7 +29,7 @@ import math
 
 import numpy as np
 
-from ._validation import broadcast_batch, angle_float, axis_floats, check_angle, check_axis
+from ._validation import broadcast_batch, check_angle, check_axis
 from ._kernels import canonical, canonical_floats, rodrigues_entries, rotation_angle, vector_norm
 from .quaternion import matrix_to_quat, quat_normalize
 
@@ -55,12 +55,11 @@ def axis_angle_to_matrix(axis, angle) -> np.ndarray:
            [ 0.,  0., -1.],
            [ 0.,  1.,  0.]])
     """
-    r = axis_floats(axis, "axis")
-    t = angle_float(angle, "angle") if r is not None else None
-    if t is not None:
-        return np.array(rodrigues_entries(*r, math.sin(t), 1.0 - math.cos(t))).reshape(3, 3)
     u = check_axis(axis, "axis")
     t = check_angle(angle, "angle")
+    if u.ndim == 1 and t.ndim == 0:
+        t = float(t)
+        return np.array(rodrigues_entries(*u.tolist(), math.sin(t), 1.0 - math.cos(t))).reshape(3, 3)
     shape = broadcast_batch(("axis", u.shape[:-1]), ("angle", t.shape))
     out = np.empty(shape + (9,))
     for k, e in enumerate(rodrigues_entries(u[..., 0], u[..., 1], u[..., 2], np.sin(t), 1.0 - np.cos(t))):
@@ -78,13 +77,13 @@ def axis_angle_to_quat(axis, angle) -> np.ndarray:
     >>> np.round(axis_angle_to_quat([0, 0, 2], np.pi), 12) + 0.0
     array([0., 0., 0., 1.])
     """
-    r = axis_floats(axis, "axis")
-    t = angle_float(angle, "angle") if r is not None else None
-    if t is not None:
-        c, s = math.cos(0.5 * t), math.sin(0.5 * t)
-        return np.array(canonical_floats(c, s * r[0], s * r[1], s * r[2]))
     u = check_axis(axis, "axis")
     t = check_angle(angle, "angle")
+    if u.ndim == 1 and t.ndim == 0:
+        t = float(t)
+        x, y, z = u.tolist()
+        c, s = math.cos(0.5 * t), math.sin(0.5 * t)
+        return np.array(canonical_floats(c, s * x, s * y, s * z))
     half = 0.5 * t
     shape = broadcast_batch(("axis", u.shape[:-1]), ("angle", t.shape))
     out = np.empty(shape + (4,))

@@ -72,7 +72,7 @@ import warnings
 
 import numpy as np
 
-from ._validation import check_euler_seq, check_quat, check_shape, check_vector
+from ._validation import check_euler_seq, check_quat, check_vector
 from .kinematics import ConeTwistLimit, Joint, KinematicChain
 from .constraints import clamp_swing_twist, cone_angle, twist_angle
 from .euler import GimbalLockWarning, euler_to_quat, quat_to_euler
@@ -1051,7 +1051,7 @@ def hemisphere_align(q, axis: int = 0) -> np.ndarray:
            [ 0.6, -0.8,  0. ,  0. ],
            [ 0.6, -0.8,  0. ,  0. ]])
     """
-    a = check_shape(q, (4,), "q", "quaternion")
+    a = check_quat(q, "q", zero_ok=True)
     if a.ndim < 2:
         raise ValueError(f"Expected a sequence of quaternions (F, ..., 4), got {a.shape}")
     a = np.moveaxis(a, axis, 0)
@@ -1066,7 +1066,7 @@ def hemisphere_align(q, axis: int = 0) -> np.ndarray:
 
 def count_sign_flips(q, axis: int = 0) -> np.ndarray:
     """How often neighbours along ``axis`` are on opposite hemispheres (``q_i · q_{i-1} < 0``), per series."""
-    a = np.moveaxis(check_shape(q, (4,), "q", "quaternion"), axis, 0)
+    a = np.moveaxis(check_quat(q, "q", zero_ok=True), axis, 0)
     return np.sum(np.sum(a[1:] * a[:-1], axis=-1) < 0, axis=0)
 
 

@@ -58,7 +58,7 @@ import warnings
 import numpy as np
 
 from ._kernels import canonical, canonical_floats, quat_matrix_entries, quat_products
-from ._validation import check_euler_seq, check_matrix, check_quat, check_shape, matrix_floats, quat_floats
+from ._validation import check_euler_seq, check_matrix, check_quat, check_vector
 from .matrix import rot_x, rot_y, rot_z
 
 __all__ = [
@@ -161,7 +161,7 @@ def euler_to_matrix(angles, seq: str) -> np.ndarray:
     True
     """
     es = check_euler_seq(seq)
-    ang = check_shape(angles, (3,), "angles", "Euler angles")
+    ang = check_vector(angles, "angles", "Euler angles")
     frame = _FRAMES[es.moving]
     e, proper = frame[2], frame[1]
     order = _ORDERS[es.moving]
@@ -327,8 +327,8 @@ def matrix_to_euler(R, seq: str) -> np.ndarray:
     array([10., 20., 30.])
     """
     es = check_euler_seq(seq)
-    rows = matrix_floats(R, "R")
-    return _matrix_to_euler(rows if rows is not None else check_matrix(R, "R"), es, stacklevel=2)
+    a = check_matrix(R, "R")
+    return _matrix_to_euler(a.tolist() if a.ndim == 2 else a, es, stacklevel=2)
 
 
 def euler_to_quat(angles, seq: str) -> np.ndarray:
@@ -342,7 +342,7 @@ def euler_to_quat(angles, seq: str) -> np.ndarray:
     array([0.707107, 0.      , 0.      , 0.707107])
     """
     es = check_euler_seq(seq)
-    ang = check_shape(angles, (3,), "angles", "Euler angles")
+    ang = check_vector(angles, "angles", "Euler angles")
     idx, proper, e, sigma = _FRAMES[es.moving]
     half = 0.5 * (ang if es.intrinsic else ang[..., ::-1])
     single = ang.ndim == 1
@@ -385,9 +385,9 @@ def quat_to_euler(q, seq: str) -> np.ndarray:
     array([0. , 0. , 0.5])
     """
     es = check_euler_seq(seq)
-    f = quat_floats(q, "q")
-    if f is None:
-        f = np.moveaxis(check_quat(q, "q"), -1, 0)  # w, x, y, z: each the batch of that component
+    a = check_quat(q, "q")
+    # w, x, y, z: Python floats for one quaternion, else each the batch of that component
+    f = a.tolist() if a.ndim == 1 else np.moveaxis(a, -1, 0)
     # the matrix of the unit quaternion (s = 2 / |q|^2 = 2), as rows of entries: floats or arrays
     r = quat_matrix_entries(*quat_products(*f, 2.0))
     return _matrix_to_euler([list(r[0:3]), list(r[3:6]), list(r[6:9])], es, stacklevel=2)
@@ -412,7 +412,7 @@ def euler_jacobian(angles, seq: str) -> np.ndarray:
     0.0
     """
     es = check_euler_seq(seq)
-    ang = check_shape(angles, (3,), "angles", "Euler angles")
+    ang = check_vector(angles, "angles", "Euler angles")
     a, b, _ = _intrinsic_angles(ang, es)
     u1, u2, u3 = (_AXIS[ch] for ch in es.moving)
     R1 = _ELEMENTARY[u1](a)

@@ -33,7 +33,7 @@ import math
 
 import numpy as np
 
-from ._validation import MAX_ROTVEC_NORM, check_vector, quat_floats
+from ._validation import check_quat, check_vector
 from ._kernels import (
     SMALL_ANGLE,
     canonical,
@@ -46,7 +46,7 @@ from ._kernels import (
     rotation_angle,
     vector_norm,
 )
-from .quaternion import matrix_to_quat, quat_normalize
+from .quaternion import matrix_to_quat
 
 __all__ = [
     "expmap_to_quat",
@@ -57,6 +57,9 @@ __all__ = [
 ]
 
 _TWO_PI = 2.0 * math.pi
+#: Rotation vectors longer than this (radians) are refused: their angle modulo 2 pi is lost in round-off
+#: long before, and beyond ~1e154 |v|^2 overflows.
+MAX_ROTVEC_NORM = 1e150
 _MAX_T2 = MAX_ROTVEC_NORM * MAX_ROTVEC_NORM
 _ONES3 = np.ones(3)
 
@@ -65,9 +68,8 @@ def _rotvec(v, name: str = "v"):
     """The checked rotation vectors ``v`` (..., 3) and their squared angles ``|v|^2`` (...).
 
     The one place the length rule of the exponential map is checked: vectors
-    longer than :data:`rotlib._validation.MAX_ROTVEC_NORM` are refused (their
-    angle modulo 2 pi is lost in round-off long before, and beyond ~1e154
-    ``|v|^2`` overflows). One vector gives ``|v|^2`` as a float.
+    longer than :data:`MAX_ROTVEC_NORM` are refused. One vector gives ``|v|^2``
+    as a float.
     """
     a = check_vector(v, name)
     if a.ndim == 1:
@@ -151,13 +153,13 @@ def quat_to_expmap(q) -> np.ndarray:
     >>> np.round(quat_to_expmap([0, 0, 1, 0]), 12)   # 180 deg about y
     array([0.        , 3.14159265, 0.        ])
     """
-    f = quat_floats(q, "q")
-    if f is not None:
-        w, x, y, z = canonical_floats(*f)
+    a = check_quat(q, "q")
+    if a.ndim == 1:
+        w, x, y, z = canonical_floats(*a.tolist())
         s = vector_norm(x, y, z)
         k = rotation_angle(w, s) / s if s > 0 else 2.0 / w
         return np.array([k * x, k * y, k * z])
-    a = canonical(quat_normalize(q))
+    a = canonical(a.copy())
     w, u = a[..., 0], a[..., 1:]
     s = vector_norm(u[..., 0], u[..., 1], u[..., 2])
     zero = s == 0

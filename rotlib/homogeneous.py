@@ -23,10 +23,9 @@ from __future__ import annotations
 import numpy as np
 
 from ._validation import (
-    _as_float_array,
     broadcast_batch,
+    check_array,
     check_matrix,
-    check_shape,
     check_transform,
     check_vector,
 )
@@ -62,10 +61,10 @@ def scaling(s) -> np.ndarray:
     >>> np.diag(scaling(2))
     array([2., 2., 2., 1.])
     """
-    a = _as_float_array(s, "s")
+    a = check_array(s, (), "s", "scale factors")
     if a.ndim == 0:
         a = np.repeat(a[None], 3)
-    a = check_shape(a, (3,), "s", "scale factors")
+    a = check_array(a, (3,), "s", "scale factors")
     out = np.zeros(a.shape[:-1] + (4, 4))
     out[..., 0, 0] = a[..., 0]
     out[..., 1, 1] = a[..., 1]

@@ -33,19 +33,15 @@ import math
 import numpy as np
 
 from ._validation import (
-    _as_float_array,
     broadcast_batch,
-    angle_float,
-    axis_floats,
     check_angle,
+    check_array,
     check_axis,
     check_euler_seq,
     check_matrix,
     check_quat,
-    check_shape,
     check_t,
     check_vector,
-    quat_floats,
 )
 from ._kernels import slerp_weights
 from .axis_angle import axis_angle_to_matrix, matrix_to_axis_angle
@@ -82,10 +78,8 @@ def _batch_shape(t: np.ndarray, **batches) -> tuple:
         ) from None
 
 
-def _prepare_quats(q0, q1, t, shortest):
-    a = check_quat(q0, "q0")
-    b = check_quat(q1, "q1")
-    t = check_t(t)
+def _prepare_quats(a, b, t, shortest):
+    """The checked end points (the second flipped to the short arc with ``shortest``), their dot product, t, the batch shape."""
     shape = _batch_shape(t, q0=a.shape[:-1], q1=b.shape[:-1])
     dot = np.sum(a * b, axis=-1)
     if shortest:
@@ -94,25 +88,6 @@ def _prepare_quats(q0, q1, t, shortest):
             b = np.where(flip[..., None], -b, b)
             dot = np.abs(dot)
     return a, b, dot, t, shape
-
-
-def _float_path(q0, q1, t):
-    """Python floats for one pair and a scalar t (the slider path), else None."""
-    f0 = quat_floats(q0, "q0")
-    if f0 is None:
-        return None
-    f1 = quat_floats(q1, "q1")
-    if f1 is None:
-        return None
-    if type(t) is not float and type(t) is not int:
-        if isinstance(t, (np.ndarray, np.generic)) and t.ndim == 0:
-            t = float(t)
-        else:
-            return None
-    t = float(check_t(t)) if type(t) is int else float(t)  # check_t: a 10**400 int is a ValueError
-    if not math.isfinite(t):
-        check_t(t)
-    return f0, f1, t
 
 
 def slerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
@@ -138,9 +113,9 @@ def slerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
     >>> np.round(q, 6) + 0.0
     array([0.707107, 0.      , 0.      , 0.707107])
     """
-    fast = _float_path(q0, q1, t)
-    if fast is not None:
-        (w0, x0, y0, z0), (w1, x1, y1, z1), t = fast
+    a, b, t = check_quat(q0, "q0"), check_quat(q1, "q1"), check_t(t)
+    if a.ndim == 1 and b.ndim == 1 and t.ndim == 0:  # one pair: Python floats (the slider path)
+        (w0, x0, y0, z0), (w1, x1, y1, z1), tf = a.tolist(), b.tolist(), float(t)
         d = w0 * w1 + x0 * x1 + y0 * y1 + z0 * z1
         if shortest and d < 0:
             w1, x1, y1, z1 = -w1, -x1, -y1, -z1
@@ -149,11 +124,10 @@ def slerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
             m = math.sqrt((w0 - w1) ** 2 + (x0 - x1) ** 2 + (y0 - y1) ** 2 + (z0 - z1) ** 2)
             theta = 2.0 * math.atan2(m, p)
             if theta > 0.5 * math.pi:  # only with shortest=False: the sines cancel, use an orthonormal basis
-                return _slerp_wide(np.array([w0, x0, y0, z0]), np.array([w1, x1, y1, z1]), np.array(theta),
-                                   np.array(t))
-            s0, s1 = slerp_weights(t, theta)
+                return _slerp_wide(np.array([w0, x0, y0, z0]), np.array([w1, x1, y1, z1]), np.array(theta), t)
+            s0, s1 = slerp_weights(tf, theta)
             return np.array([s0 * w0 + s1 * w1, s0 * x0 + s1 * x1, s0 * y0 + s1 * y1, s0 * z0 + s1 * z1])
-    a, b, dot, t, shape = _prepare_quats(q0, q1, t, shortest)
+    a, b, dot, t, shape = _prepare_quats(a, b, t, shortest)
     m = np.sqrt(np.sum((a - b) ** 2, axis=-1))
     p = np.sqrt(np.sum((a + b) ** 2, axis=-1))
     theta = 2.0 * np.arctan2(m, p)
@@ -227,7 +201,7 @@ def quat_lerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
     >>> q, round(float(np.linalg.norm(q)), 6)
     (array([0.5, 0. , 0. , 0.5]), 0.707107)
     """
-    a, b, _, t, shape = _prepare_quats(q0, q1, t, shortest)
+    a, b, _, t, shape = _prepare_quats(check_quat(q0, "q0"), check_quat(q1, "q1"), check_t(t), shortest)
     t = np.broadcast_to(t, shape)[..., None]
     out = (1.0 - t) * a
     out += t * b
@@ -272,8 +246,8 @@ def euler_lerp(e0, e1, t, seq: str = "xyz") -> np.ndarray:
     array([ 0.25,  0.5 , -0.25])
     """
     check_euler_seq(seq)
-    a = check_shape(e0, (3,), "e0", "Euler angles")
-    b = check_shape(e1, (3,), "e1", "Euler angles")
+    a = check_vector(e0, "e0", "Euler angles")
+    b = check_vector(e1, "e1", "Euler angles")
     t = check_t(t)
     shape = _batch_shape(t, e0=a.shape[:-1], e1=b.shape[:-1])
     t = np.broadcast_to(t, shape)[..., None]
@@ -311,14 +285,13 @@ def axis_angle_interp(axis1, angle1, axis2, angle2, t):
     >>> np.round(axis, 6) + 0.0, round(float(angle), 6)
     (array([0.707107, 0.707107, 0.      ]), 1.570796)
     """
-    fast = _axis_angle_interp_floats(axis1, angle1, axis2, angle2, t)
-    if fast is not None:
-        return fast
     A1 = check_axis(axis1, "axis1")
     A2 = check_axis(axis2, "axis2")
     th1 = check_angle(angle1, "angle1")
     th2 = check_angle(angle2, "angle2")
     t = check_t(t)
+    if A1.ndim == 1 and A2.ndim == 1 and th1.ndim == 0 and th2.ndim == 0 and t.ndim == 0:
+        return _axis_angle_interp_floats(A1.tolist(), float(th1), A2.tolist(), float(th2), float(t))
     shape = _batch_shape(t, axis1=A1.shape[:-1], axis2=A2.shape[:-1], angle1=th1.shape, angle2=th2.shape)
     angle = (1.0 - t) * th1 + t * th2
     B = np.cross(A1, A2)
@@ -336,15 +309,8 @@ def axis_angle_interp(axis1, angle1, axis2, angle2, t):
     return axis / np.linalg.norm(axis, axis=-1, keepdims=True), np.broadcast_to(angle, shape)
 
 
-def _axis_angle_interp_floats(axis1, angle1, axis2, angle2, t):
-    """:func:`axis_angle_interp` on Python floats for single axes and a scalar t, else None."""
-    a = axis_floats(axis1, "axis1")
-    b = axis_floats(axis2, "axis2") if a is not None else None
-    th1 = angle_float(angle1, "angle1") if b is not None else None
-    th2 = angle_float(angle2, "angle2") if th1 is not None else None
-    k = angle_float(t, "t") if th2 is not None else None
-    if k is None:
-        return None
+def _axis_angle_interp_floats(a, th1, b, th2, k):
+    """:func:`axis_angle_interp` on Python floats: unit axes ``a``, ``b`` (three floats each), angles, parameter."""
     (x1, y1, z1), (x2, y2, z2) = a, b
     B = (y1 * z2 - z1 * y2, z1 * x2 - x1 * z2, x1 * y2 - y1 * x2)
     nB = math.sqrt(B[0] ** 2 + B[1] ** 2 + B[2] ** 2)
@@ -382,11 +348,15 @@ def expmap_lerp(v0, v1, t) -> np.ndarray:
 
 def _as_rotation(x, name):
     """('quat', q) or ('matrix', R) from a (..., 4) quaternion or (..., 3, 3) rotation matrix."""
-    a = _as_float_array(x, name)
-    if a.ndim >= 2 and a.shape[-2:] == (3, 3):
-        return "matrix", check_matrix(a, name)
-    if a.ndim >= 1 and a.shape[-1] == 4:
-        return "quat", check_quat(a, name)
+    try:
+        shape = np.shape(x)
+    except ValueError:  # ragged nesting: check_array below says so
+        shape = ()
+    if shape[-2:] == (3, 3):
+        return "matrix", check_matrix(x, name)
+    if shape[-1:] == (4,):
+        return "quat", check_quat(x, name)
+    a = check_array(x, (), name, "rotation")  # (non-numeric input gets that message first)
     raise ValueError(f"Expected rotation matrix {name} with shape (..., 3, 3) or a quaternion with shape (..., 4), got {a.shape}")
 
 

@@ -68,11 +68,10 @@ from functools import reduce
 import numpy as np
 
 from ._validation import (
-    _as_float_array,
     broadcast_batch,
     check_angle,
+    check_array,
     check_axis,
-    check_shape,
     check_vector,
     repeats_an_axis,
     unknown_axis_letters,
@@ -199,7 +198,7 @@ class Joint:
                     f"has {n} DOF(s) {self.dofs!r}; use Euler ranges (n_dof, 2) instead"
                 )
         elif self.limits is not None:
-            lim = check_shape(self.limits, (2,), f"limits of joint {self.name!r}", "Euler ranges")
+            lim = check_array(self.limits, (2,), f"limits of joint {self.name!r}", "Euler ranges")
             if lim.shape != (n, 2):
                 raise ValueError(
                     f"Expected Euler limits of joint {self.name!r} with shape ({n}, 2) "
@@ -376,13 +375,13 @@ class KinematicChain:
     # ------------------------------------------------------------------ validation
 
     def _check_angles(self, angles) -> np.ndarray:
-        a = _as_float_array(angles, "angles")
+        a = check_angle(angles, "angles", "joint angles")
         if a.ndim < 1 or a.shape[-1] != self.n_dofs:
             raise ValueError(
                 f"Expected angles with shape (..., {self.n_dofs}) "
                 f"(one angle per rotational DOF of this chain), got shape {a.shape}"
             )
-        return check_shape(a, (self.n_dofs,), "angles", "joint angles")
+        return a
 
     def _check_root(self, root_pos):
         if root_pos is None:
@@ -447,7 +446,7 @@ class KinematicChain:
                 raise ValueError(
                     "Expected angles=None when rotations are given (one source of joint rotations)"
                 )
-            Rm = check_shape(rotations, (3, 3), "rotations", "local rotation matrices")
+            Rm = check_array(rotations, (3, 3), "rotations", "local rotation matrices")
             if Rm.ndim < 3 or Rm.shape[-3] != self.n_joints:
                 raise ValueError(
                     f"Expected rotations with shape (..., {self.n_joints}, 3, 3) (one per joint), "

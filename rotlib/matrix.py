@@ -24,19 +24,19 @@ import math
 
 import numpy as np
 
-from ._validation import angle_float, check_angle, check_shape, nearest_rotation
+from ._validation import check_angle, check_array, nearest_rotation
 
 __all__ = ["rot_x", "rot_y", "rot_z", "orthonormality_error", "orthonormalize"]
 
 
 def _elementary(theta, i: int, j: int, name: str) -> np.ndarray:
     """Rotation in the (i, j) coordinate plane: R[i,i] = R[j,j] = cos, R[j,i] = sin, R[i,j] = -sin."""
-    t = angle_float(theta, name)
-    if t is not None:
+    a = check_angle(theta, name)
+    if a.ndim == 0:
         out = np.zeros((3, 3))
+        t = float(a)
         c, s = math.cos(t), math.sin(t)
     else:
-        a = check_angle(theta, name)
         out = np.zeros(a.shape + (3, 3))
         c, s = np.cos(a), np.sin(a)
     k = 3 - i - j
@@ -90,7 +90,7 @@ def orthonormality_error(M) -> np.ndarray:
     >>> float(orthonormality_error(np.diag([0.0, 1.0, 0.0])))   # the lecture's halfway matrix
     1.0
     """
-    a = check_shape(M, (3, 3), "M", "matrix")
+    a = check_array(M, (3, 3), "M", "matrix")
     return np.abs(np.swapaxes(a, -1, -2) @ a - np.eye(3)).max(axis=(-2, -1))
 
 
@@ -110,4 +110,4 @@ def orthonormalize(M) -> np.ndarray:
     >>> np.allclose(R, np.eye(3))
     True
     """
-    return nearest_rotation(check_shape(M, (3, 3), "M", "matrix"))
+    return nearest_rotation(check_array(M, (3, 3), "M", "matrix"))

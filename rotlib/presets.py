@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import check_shape
+from ._validation import check_array
 from .kinematics import ConeTwistLimit, Joint, KinematicChain
 
 __all__ = ["lecture_arm", "humanoid"]
@@ -45,7 +45,7 @@ def lecture_arm(h=(1.0, 0.8, 0.6, 0.25), limits: bool = True) -> KinematicChain:
     θ is about z, φ about x, σ about y (the bone axis, so σ is the twist); the
     lecture leaves the axes unnamed. ``h = (h0, h1, h2, h3)``.
     """
-    h = check_shape(h, (4,), "h", "bone lengths (h0, h1, h2, h3)")
+    h = check_array(h, (4,), "h", "bone lengths (h0, h1, h2, h3)")
     if h.shape != (4,):
         raise ValueError(f"Expected h = (h0, h1, h2, h3), 4 bone lengths, got shape {h.shape}")
     h0, h1, h2, h3 = h.tolist()

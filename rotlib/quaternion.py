@@ -39,19 +39,11 @@ array([0., 1., 0.])
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from ._validation import (
-    broadcast_batch,
-    check_matrix,
-    check_quat,
-    check_quat_norm2,
-    check_shape,
-    check_vector,
-    matrix_floats,
-    quat_floats,
-    vector_floats,
-)
+from ._validation import broadcast_batch, check_matrix, check_quat, check_vector
 from ._kernels import (
     canonical as _canonical,
     chunked as _chunked,
@@ -116,12 +108,10 @@ def quat_multiply(q1, q2) -> np.ndarray:
     >>> quat_multiply([0, 1, 0, 0], [0, 0, 1, 0])   # i j = k
     array([0., 0., 0., 1.])
     """
-    f1 = quat_floats(q1, "q1", normalize=False, allow_zero=True)
-    f2 = quat_floats(q2, "q2", normalize=False, allow_zero=True) if f1 is not None else None
-    if f2 is not None:
-        return np.array(quat_product(*f1, *f2))
-    a = check_shape(q1, (4,), "q1", "quaternion")
-    b = check_shape(q2, (4,), "q2", "quaternion")
+    a = check_quat(q1, "q1", zero_ok=True)
+    b = check_quat(q2, "q2", zero_ok=True)
+    if a.ndim == 1 and b.ndim == 1:
+        return np.array(quat_product(*a.tolist(), *b.tolist()))
     out = np.empty(broadcast_batch(("q1", a.shape[:-1]), ("q2", b.shape[:-1])) + (4,))
     for k, v in enumerate(quat_product(*np.moveaxis(a, -1, 0), *np.moveaxis(b, -1, 0))):
         out[..., k] = v
@@ -134,7 +124,7 @@ def quat_conjugate(q) -> np.ndarray:
     >>> quat_conjugate([1, 2, 3, 4])
     array([ 1., -2., -3., -4.])
     """
-    a = check_shape(q, (4,), "q", "quaternion")
+    a = check_quat(q, "q", zero_ok=True)
     out = -a
     out[..., 0] = a[..., 0]
     return out
@@ -150,8 +140,11 @@ def quat_inverse(q) -> np.ndarray:
     >>> quat_inverse([2, 0, 0, 0]) + 0.0
     array([0.5, 0. , 0. , 0. ])
     """
-    a, n2, m = check_quat_norm2(q, "q", return_scale=True)  # q = m a
-    out = a / (-n2 * m)
+    u = check_quat(q, "q")
+    a = np.asarray(q, dtype=float)  # (checked: finite, non-zero)
+    # q^{-1} = u* / |q|, with |q| by hypot: no overflow of the squares of huge entries
+    n = np.hypot(np.hypot(a[..., 0], a[..., 1]), np.hypot(a[..., 2], a[..., 3]))[..., None]
+    out = u / -n
     out[..., 0] *= -1.0
     return out
 
@@ -162,7 +155,7 @@ def quat_normalize(q) -> np.ndarray:
     >>> quat_normalize([0, 0, 0, 2])
     array([0., 0., 0., 1.])
     """
-    return check_quat(q, "q", normalize=True)
+    return check_quat(q, "q")
 
 
 def quat_canonical(q) -> np.ndarray:
@@ -173,8 +166,8 @@ def quat_canonical(q) -> np.ndarray:
     >>> quat_canonical([-1, 0, 0, 0]) + 0.0
     array([1., 0., 0., 0.])
     """
-    a = check_quat(q, "q", normalize=False)
-    return _canonical(a.copy())
+    check_quat(q, "q")  # (finite and non-zero; the value returned is rescaled where |q|^2 overflows)
+    return _canonical(np.array(q, dtype=float))
 
 
 def quat_rotate(q, v) -> np.ndarray:
@@ -188,12 +181,12 @@ def quat_rotate(q, v) -> np.ndarray:
     >>> np.round(quat_rotate([1, 1, 0, 0], [0, 1, 0]), 12) + 0.0   # 90 deg about x
     array([0., 0., 1.])
     """
-    f = quat_floats(q, "q")
-    p = vector_floats(v, "v") if f is not None else None
-    if p is not None:
-        return np.array(rotate_entries(*f, *p))
-    a, _ = check_quat_norm2(q, "q")  # (rescaled where |q|^2 would overflow: the same rotation)
+    a = check_quat(q, "q", unit=False)
     b = check_vector(v, "v")
+    if a.ndim == 1 and b.ndim == 1:
+        w, x, y, z = a.tolist()
+        n = math.sqrt(w * w + x * x + y * y + z * z)
+        return np.array(rotate_entries(w / n, x / n, y / n, z / n, *b.tolist()))
     shape = broadcast_batch(("q", a.shape[:-1]), ("v", b.shape[:-1]))
     return _chunked(_rotate_rows, [_flat(a, shape, 4), _flat(b, shape, 3)], 3).reshape(shape + (3,))
 
@@ -237,11 +230,10 @@ def quat_to_matrix(q) -> np.ndarray:
            [ 1.,  0.,  0.],
            [ 0.,  0.,  1.]])
     """
-    f = quat_floats(q, "q", normalize=False)
-    if f is not None:
-        w, x, y, z = f
+    a = check_quat(q, "q", unit=False)
+    if a.ndim == 1:
+        w, x, y, z = a.tolist()
         return np.array(quat_matrix_entries(*quat_products(w, x, y, z, 2.0 / (w * w + x * x + y * y + z * z)))).reshape(3, 3)
-    a, _ = check_quat_norm2(q, "q")  # (rescaled where |q|^2 would overflow: the same rotation)
     return _chunked(_matrix_rows, [a.reshape(-1, 4)], 9).reshape(a.shape[:-1] + (3, 3))
 
 
@@ -267,10 +259,9 @@ def matrix_to_quat(R) -> np.ndarray:
     >>> matrix_to_quat(np.diag([1.0, -1.0, -1.0]))   # 180 deg about x
     array([0., 1., 0., 0.])
     """
-    rows = matrix_floats(R, "R")
-    if rows is not None:
-        return np.array(shepperd_floats(rows))
     a = check_matrix(R, "R")
+    if a.ndim == 2:
+        return np.array(shepperd_floats(a.tolist()))
     out = _chunked(_shepperd_rows, [a.reshape(-1, 9)], 4).reshape(a.shape[:-2] + (4,))
     if (out[..., 0] == 0).any():
         _canonical(out)

@@ -19,7 +19,7 @@ import math
 import numpy as np
 
 from ._kernels import rotation_angle, vector_norm
-from ._validation import check_shape, check_vector
+from ._validation import check_quat, check_vector
 from .axis_angle import axis_angle_to_quat, quat_to_axis_angle
 from .expmap import expmap_to_quat, quat_to_expmap
 from .quaternion import (
@@ -68,12 +68,12 @@ class Quaternion:
             # Quaternion([w, x, y, z]) or Quaternion(q_array): what a student tries first
             self._q = Quaternion.from_array(w)._q
             return
-        self._q = check_shape([w, x, y, z], (4,), "Quaternion", "quaternion")
+        self._q = check_quat([w, x, y, z], "Quaternion", zero_ok=True)
 
     @classmethod
     def from_array(cls, q) -> "Quaternion":
         """Wrap a ``(4,)`` array ``[w, x, y, z]`` (not normalized; zero allowed, as in the algebra)."""
-        a = check_shape(q, (4,), "q", "quaternion")
+        a = check_quat(q, "q", zero_ok=True)
         if a.shape != (4,):
             raise ValueError(f"Expected a single quaternion q with shape (4,), got {a.shape}")
         return cls._wrap(a)

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import check_quat, check_t, quat_floats
+from ._validation import check_quat, check_t
 from .expmap import quat_to_expmap
 from ._kernels import canonical as _canonical, quat_product, rotation_angle, vector_norm
 from .quaternion import quat_multiply
@@ -37,14 +37,12 @@ def angular_distance(q1, q2) -> np.ndarray:
     >>> round(float(angular_distance([1, 0, 0, 0], [np.cos(0.3), np.sin(0.3), 0, 0])), 12)
     0.6
     """
-    f1 = quat_floats(q1, "q1")
-    f2 = quat_floats(q2, "q2") if f1 is not None else None
-    if f2 is not None:
-        w1, x1, y1, z1 = f1
-        w, x, y, z = quat_product(w1, -x1, -y1, -z1, *f2)  # conj(q1) q2, the product of quat_multiply
-        return np.float64(rotation_angle(w, vector_norm(x, y, z)))
     a = check_quat(q1, "q1")
     b = check_quat(q2, "q2")
+    if a.ndim == 1 and b.ndim == 1:
+        w1, x1, y1, z1 = a.tolist()
+        w, x, y, z = quat_product(w1, -x1, -y1, -z1, *b.tolist())  # conj(q1) q2, the product of quat_multiply
+        return np.float64(rotation_angle(w, vector_norm(x, y, z)))
     conj = a * np.array([1.0, -1.0, -1.0, -1.0])
     r = quat_multiply(conj, b)
     return rotation_angle(r[..., 0], vector_norm(r[..., 1], r[..., 2], r[..., 3]))

@@ -1,4 +1,4 @@
-"""The check_* helpers: every defect gives a ValueError naming the argument, the defect and what was expected."""
+"""The validators, one per kind: every defect gives a ValueError naming the argument, the defect and what was expected."""
 
 import numpy as np
 import pytest
@@ -7,20 +7,25 @@ import rotlib
 from rotlib import _validation as V
 
 
-def test_check_shape_returns_float_arrays_and_names_the_expected_shape():
-    a = V.check_shape([1, 2, 3], (3,), "v", "vector")
+def test_check_array_returns_float_arrays_and_names_the_expected_shape():
+    a = V.check_array([1, 2, 3], (3,), "v", "vector")
     assert a.dtype == float and a.shape == (3,)
     x = np.ones((2, 3))
-    assert V.check_shape(x, (3,), "v", "vector") is x          # no copy for float arrays
-    assert V.check_shape(np.ones((2, 3), int), (3,), "v", "vector").dtype == float
+    assert V.check_array(x, (3,), "v", "vector") is x          # no copy for float arrays
+    assert V.check_array(np.ones((2, 3), int), (3,), "v", "vector").dtype == float
     with pytest.raises(ValueError, match=r"Expected vector v with shape \(\.\.\., 3\), got \(4,\)"):
-        V.check_shape([1, 2, 3, 4], (3,), "v", "vector")
+        V.check_array([1, 2, 3, 4], (3,), "v", "vector")
     with pytest.raises(ValueError, match=r"Expected matrix M with shape \(\.\.\., 3, 3\), got \(3,\)"):
-        V.check_shape([1, 2, 3], (3, 3), "M", "matrix")
+        V.check_array([1, 2, 3], (3, 3), "M", "matrix")
     with pytest.raises(ValueError, match=r"got \(\)"):
-        V.check_shape(5.0, (3,), "v", "vector")
+        V.check_array(5.0, (3,), "v", "vector")
     with pytest.raises(ValueError, match="Expected finite vector for v, got NaN or inf"):
-        V.check_shape([1, np.nan, 3], (3,), "v", "vector")
+        V.check_array([1, np.nan, 3], (3,), "v", "vector")
+    big = np.ones((10, 3))
+    big[7, 1] = np.inf
+    with pytest.raises(ValueError, match="Expected finite vector for v, got NaN or inf in array"):
+        V.check_vector(big)
+    assert V.check_vector(np.full((10, 3), 1e308)).shape == (10, 3)   # (their sum overflows; they are finite)
 
 
 @pytest.mark.parametrize("bad", ["abc", "90", b"1", ["1", "2", "3"], [[1, 2], [3]], {1, 2, 3}, 1 + 2j])
@@ -34,72 +39,54 @@ def test_check_vector_and_check_angle():
     assert V.check_angle(1).shape == () and V.check_angle([1, 2]).shape == (2,)
     with pytest.raises(ValueError, match="finite angle for theta"):
         V.check_angle([0.0, np.inf], "theta")
-    assert V.angle_float(2) == 2.0 and V.angle_float(np.float32(0.5)) == 0.5
-    assert V.angle_float(np.array(0.25)) == 0.25 and V.angle_float([0.1, 0.2]) is None
+    assert V.check_angle(2) == 2.0 and V.check_angle(np.float32(0.5)) == 0.5 and V.check_angle(2).ndim == 0
     with pytest.raises(ValueError, match="finite angle for angle"):
-        V.angle_float(float("nan"))
+        V.check_angle(float("nan"))
     with pytest.raises(ValueError, match="numeric"):
-        V.angle_float("1.0")
+        V.check_angle("1.0")
+    with pytest.raises(ValueError, match="float range"):
+        V.check_angle(10**400)
 
 
 def test_check_axis_normalizes_and_rejects_zero_axes():
     np.testing.assert_allclose(V.check_axis([0, 3, 4]), [0, 0.6, 0.8])
     np.testing.assert_allclose(V.check_axis([[2, 0, 0], [0, 0, -5]]), [[1, 0, 0], [0, 0, -1]])
     np.testing.assert_allclose(V.check_axis([1e200, 1e200, 0]), [2**-0.5, 2**-0.5, 0])
-    np.testing.assert_allclose(V.axis_floats([1e200, 1e200, 0]), [2**-0.5, 2**-0.5, 0])
-    for f in (V.check_axis, V.axis_floats):
+    np.testing.assert_allclose(V.check_axis([[1e200, 1e200, 0]]), [[2**-0.5, 2**-0.5, 0]])
+    for bad in ([0, 0, 0], [[1, 0, 0], [0, 0, 0]]):
         with pytest.raises(ValueError, match="Expected non-zero rotation axis, got a zero vector"):
-            f([0, 0, 0])
-        with pytest.raises(ValueError, match="non-zero rotation axis"):
-            f([1e-13, 0, 0])
-    assert V.axis_floats(np.ones((2, 3))) is None
+            V.check_axis(bad)
+    with pytest.raises(ValueError, match="non-zero rotation axis"):
+        V.check_axis([1e-13, 0, 0])
 
 
 def test_check_quat_normalizes_unless_told_and_rejects_zero_and_non_finite():
     np.testing.assert_allclose(V.check_quat([2, 0, 0, 0]), [1, 0, 0, 0])
-    np.testing.assert_array_equal(V.check_quat([2, 0, 0, 0], normalize=False), [2, 0, 0, 0])
+    np.testing.assert_array_equal(V.check_quat([2, 0, 0, 0], unit=False), [2, 0, 0, 0])
     np.testing.assert_allclose(V.check_quat([[0, 0, 0, 3], [1, 1, 1, 1]]), [[0, 0, 0, 1], [0.5] * 4])
     np.testing.assert_allclose(V.check_quat([1e300, 0, 0, 1e300]), [2**-0.5, 0, 0, 2**-0.5])
-    a, n2 = V.check_quat_norm2([[3, 0, 0, 4]])
-    assert n2.shape == (1, 1) and n2[0, 0] == 25
+    np.testing.assert_allclose(V.check_quat([[1e300, 0, 0, 1e300]], unit=False), [[1, 0, 0, 1]])  # (the same rotation)
+    np.testing.assert_array_equal(V.check_quat([[0, 0, 0, 0]], zero_ok=True), [[0, 0, 0, 0]])
     for bad, msg in (([0, 0, 0, 0], "Expected non-zero quaternion q, got a zero quaternion"),
                      ([1, 0, np.nan, 0], "Expected finite quaternion for q, got NaN or inf"),
                      ([1, 0, 0], r"Expected quaternion q with shape \(\.\.\., 4\), got \(3,\)")):
         with pytest.raises(ValueError, match=msg):
             V.check_quat(bad)
-        with pytest.raises(ValueError, match=msg):
-            V.quat_floats(bad)
+        with pytest.raises(ValueError, match=msg.replace(r"\(3,\)", r"\(1, 3\)")):
+            V.check_quat([bad])
+    with pytest.raises(ValueError, match="finite quaternion for q"):
+        V.check_quat([np.inf, 0, 0, 0], zero_ok=True)
     with pytest.raises(ValueError, match="quaternion q0"):
         V.check_quat([[1, 0, 0, 0], [0, 0, 0, 0]], "q0")
 
 
-def test_float_fast_paths_agree_with_the_array_checks():
+def test_one_quaternion_and_a_batch_are_cleaned_alike():
     rng = np.random.default_rng(0)
-    for q in rng.normal(size=(20, 4)) * 3:
-        np.testing.assert_allclose(V.quat_floats(q), V.check_quat(q), rtol=1e-15)
-        assert V.quat_floats(q, normalize=False) == tuple(q.tolist())
-    assert V.quat_floats(np.ones((1, 4))) is None
-    assert V.quat_floats([0, 0, 0, 0], normalize=False, allow_zero=True) == (0, 0, 0, 0)
-    with pytest.raises(ValueError, match="finite"):
-        V.quat_floats([np.inf, 0, 0, 0], normalize=False, allow_zero=True)
-    np.testing.assert_allclose(V.quat_floats([1e200, 0, 1e200, 0]), [2**-0.5, 0, 2**-0.5, 0])
-    assert V.vector_floats([1, 2, 3]) == (1.0, 2.0, 3.0) and V.vector_floats(np.ones((2, 3))) is None
-    with pytest.raises(ValueError, match="finite vector for p"):
-        V.vector_floats([np.nan, 0, 0], "p")
-    R = rotlib.rot_x(0.4)
-    assert V.matrix_floats(R) == R.tolist() and V.matrix_floats(R[None]) is None
-
-
-def test_check_quat_shape_and_norm2_valid_for_the_chunked_kernels():
-    assert V.check_quat_shape([[np.nan, 0, 0, 0]]).shape == (1, 4)     # no finite check here ...
-    assert not V.norm2_valid(np.array([1.0, np.nan]))                 # ... it is done on |q|^2
-    assert not V.norm2_valid(np.array([1.0, np.inf]))
-    assert not V.norm2_valid(np.array([1.0, 0.0]))
-    assert V.norm2_valid(np.array([1.0, 1e-20])) and V.norm2_valid(np.array([]))
-    with pytest.raises(ValueError, match=r"got \(2, 3\)"):
-        V.check_quat_shape(np.ones((2, 3)))
-    with pytest.raises(ValueError, match=r"vector v with shape"):
-        V.check_vector_shape(np.ones(4))
+    q = rng.normal(size=(20, 4)) * 3
+    single = np.array([V.check_quat(qi) for qi in q])
+    np.testing.assert_allclose(single, V.check_quat(q), rtol=1e-15)
+    assert all(V.check_quat(qi, unit=False) is qi for qi in q)   # (a float array as given)
+    np.testing.assert_allclose(V.check_quat([1e200, 0, 1e200, 0]), [2**-0.5, 0, 2**-0.5, 0])
 
 
 @pytest.mark.parametrize("batched", [False, True])

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validation import check_quat, check_shape
+from .._validation import check_quat, check_array
 
 __all__ = ["to_threejs_quaternion", "from_threejs_quaternion", "matrix_to_threejs", "threejs_to_matrix"]
 
@@ -42,7 +42,7 @@ def to_threejs_quaternion(q):
 
 def from_threejs_quaternion(xyzw):
     """three.js ``(x, y, z, w)`` -> rotlib ``[w, x, y, z]`` (as an array)."""
-    a = check_shape(xyzw, (4,), "xyzw", "three.js quaternion (x, y, z, w)")
+    a = check_array(xyzw, (4,), "xyzw", "three.js quaternion (x, y, z, w)")
     return a[..., [3, 0, 1, 2]]
 
 
@@ -63,11 +63,11 @@ def matrix_to_threejs(M):
         T = a
     else:
         raise ValueError(f"Expected M as a (3, 3) or (4, 4) matrix, got shape {a.shape}")
-    check_shape(T, (4, 4), "M", "matrix")
+    check_array(T, (4, 4), "M", "matrix")
     return tuple(float(v) for v in T.T.ravel())
 
 
 def threejs_to_matrix(elements):
     """The 16 column-major ``elements`` of a three.js ``Matrix4`` -> a (4, 4) numpy matrix."""
-    a = check_shape(elements, (16,), "elements", "three.js Matrix4 elements (16 numbers)")
+    a = check_array(elements, (16,), "elements", "three.js Matrix4 elements (16 numbers)")
     return a.reshape(4, 4).T.copy()

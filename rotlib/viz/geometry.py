@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validation import check_axis, check_euler_seq, check_quat, check_shape, check_vector
+from .._validation import check_axis, check_euler_seq, check_quat, check_array, check_vector
 
 __all__ = [
     "AXIS_COLORS",
@@ -164,7 +164,7 @@ def gimbal_ring_rotations(angles, seq) -> np.ndarray:
     """
     from ..axis_angle import axis_angle_to_matrix
 
-    a = check_shape(angles, (3,), "angles", "Euler angles (3,)")
+    a = check_array(angles, (3,), "angles", "Euler angles (3,)")
     if a.shape != (3,):
         raise ValueError(f"Expected angles of shape (3,), got {a.shape}")
     _, index, axes, _ = gimbal_axes(seq)

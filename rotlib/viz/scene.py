@@ -19,7 +19,7 @@ import numpy as np
 import pythreejs as three
 
 from ..axis_angle import axis_angle_to_matrix, axis_angle_to_quat
-from .._validation import check_quat, check_shape, check_transform, check_vector
+from .._validation import check_quat, check_array, check_transform, check_vector
 from .convert import matrix_to_threejs, to_threejs_quaternion
 from .geometry import (
     AXIS_COLORS,
@@ -427,7 +427,7 @@ class Gimbal:
         Sets ``self.locked`` (the outer and inner axes within ``lock_margin``
         of parallel); the outer and inner rings then glow.
         """
-        angles = check_shape([a, b, c], (3,), "angles", "Euler angles")
+        angles = check_array([a, b, c], (3,), "angles", "Euler angles")
         for i, frame in enumerate(self.frames):
             theta = angles[self.index[i]]
             axis = self.axes[i]
@@ -774,7 +774,7 @@ def animate_quaternions(obj, times, qs, loop=True):
     ``.play()``. Python does nothing per frame.
     """
     root = _as_object3d(obj)
-    t = check_shape(times, (), "times", "key times").reshape(-1)
+    t = check_array(times, (), "times", "key times").reshape(-1)
     if t.size < 2 or np.any(np.diff(t) <= 0):
         raise ValueError(f"Expected at least 2 strictly increasing key times, got {t.tolist()}")
     q = check_quat(qs, "qs").reshape(-1, 4)
