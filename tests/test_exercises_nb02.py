@@ -1,5 +1,5 @@
-"""Notebook 02's exercise checks: the solutions pass, placeholders ask for an answer, typical mistakes are named
-and never answered with the expected value."""
+"""Notebook 02's exercise checks: the solutions pass, placeholders ask for an answer, typical mistakes are
+named and never answered with the expected value."""
 
 import numpy as np
 import pytest

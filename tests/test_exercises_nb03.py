@@ -1,5 +1,6 @@
-"""Notebook 03's exercise checks: solutions pass, placeholders ask for an answer, wrong answers get a diagnosis
-(never the expected value), the labs name the typical wrong implementations, and the notebook's claims hold."""
+"""Notebook 03's exercise checks: solutions pass, placeholders ask for an answer, wrong answers get a
+diagnosis (never the expected value), the labs name the typical wrong implementations, and the notebook's
+claims hold."""
 
 import numpy as np
 import pytest
@@ -305,7 +306,8 @@ def test_orthonormalized_slide_lerp_is_R0_before_half_and_R1_after():
 
 @pytest.mark.parametrize("t", [0.1, 0.25, 0.5, 0.8])
 def test_notebook_claim_lerp_singular_values_are_1_s_s_with_det_s_squared(t):
-    # notebook 03 explains M(t) = R0[(1-t) I + t R0^T R1]: singular values (1, s, s), s = |(1-t) + t e^{i theta}|
+    # notebook 03 explains M(t) = R0[(1-t) I + t R0^T R1]: singular values (1, s, s),
+    # s = |(1-t) + t e^{i theta}|
     Ra, Rb = rl.rot_x(0.3), rl.rot_z(np.radians(120)) @ rl.rot_x(np.radians(60))
     _, theta = rl.matrix_to_axis_angle(Ra.T @ Rb)
     s = abs((1 - t) + t * np.exp(1j * theta))

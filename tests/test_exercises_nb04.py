@@ -1,6 +1,6 @@
-"""Exercise checks of notebook 04 (Euler angles): solutions pass, placeholders ask for an answer, wrong answers get a
-diagnosis and never the expected answer, the lab names each typical wrong implementation, and the notebook's claims
-hold."""
+"""Exercise checks of notebook 04 (Euler angles): solutions pass, placeholders ask for an answer, wrong
+answers get a diagnosis and never the expected answer, the lab names each typical wrong implementation, and
+the notebook's claims hold."""
 
 import warnings
 
@@ -269,7 +269,7 @@ def test_lock_angles_missing_and_unknown_orders():
     assert "dict" in nb04.check_lock_angles([90, -90]).message
 
 
-# --- claims the notebook makes ---------------------------------------------------------------------------------
+# --- claims the notebook makes ------------------------------------------------------------------------------
 
 
 def test_zyx_singular_values_are_sqrt_1_plus_sin_1_sqrt_1_minus_sin():

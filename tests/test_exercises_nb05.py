@@ -1,5 +1,5 @@
-"""Exercise checks of notebook 05 (axis-angle): solutions pass, typical mistakes get a message naming the defect,
-and no wrong answer is told the expected one."""
+"""Exercise checks of notebook 05 (axis-angle): solutions pass, typical mistakes get a message naming the
+defect, and no wrong answer is told the expected one."""
 
 import numpy as np
 import pytest

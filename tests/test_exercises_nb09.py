@@ -1,4 +1,5 @@
-"""Notebook 09's exercises: solutions pass, placeholders ask, wrong answers are diagnosed without the answer."""
+"""Notebook 09's exercises: solutions pass, placeholders ask,
+wrong answers are diagnosed without the answer."""
 
 import numpy as np
 import pytest

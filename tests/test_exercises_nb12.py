@@ -1,4 +1,5 @@
-"""Notebook 12's conventions (against scipy) and exercises: solutions pass, wrong answers are named without the answer."""
+"""Notebook 12's conventions (against scipy) and exercises: solutions pass,
+wrong answers are named without the answer."""
 
 import numpy as np
 import pytest

@@ -87,13 +87,13 @@ def test_euler_norm_hints_grow_and_bad_input_is_told():
 
 def test_stable_axes_are_the_ends_of_the_order_by_simulation():
     """Spin about each body axis with a small wobble: only the middle moment's axis turns over."""
-    I = nb13.INERTIA
+    inertia = nb13.INERTIA
     for k, axis in enumerate("xyz"):
         w = np.full(3, 0.05)
         w[k] = 3.0
         flipped = False
         for _ in range(1500):  # 15 s of explicit midpoint steps
-            f = lambda w: np.cross(I * w, w) / I  # noqa: E731
+            f = lambda w: np.cross(inertia * w, w) / inertia  # noqa: E731
             w = w + 0.01 * f(w + 0.005 * f(w))
             flipped |= w[k] < 0
         assert flipped == (axis not in nb13.solution_stable_axes()), axis

@@ -109,7 +109,8 @@ def wrong(message: str, hints=(), key=None) -> Feedback:
 
 
 def right(message: str, key=None) -> Feedback:
-    """A right answer; it resets the attempts counted under ``key``, so the next wrong one starts from hint 1."""
+    """A right answer; it resets the attempts counted under ``key``,
+    so the next wrong one starts from hint 1."""
     if key is not None:
         _ATTEMPTS.pop(key, None)
     return Feedback(True, message)
@@ -145,7 +146,8 @@ _FRACTION = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+))\s*/\s*(\d+\.?\d*|\.\d+)\
 
 
 def parse_scalar(text: str) -> float:
-    """``"1"``, ``"-0.5"``, ``"1/4"``, ``"90°"``, ``"pi/2"``, ``"2π"``, ``"1e-3"`` as a float (``ValueError`` otherwise)."""
+    """``"1"``, ``"-0.5"``, ``"1/4"``, ``"90°"``, ``"pi/2"``, ``"2π"``, ``"1e-3"`` as a float
+    (``ValueError`` otherwise)."""
     s = _UNITS.sub("", str(text).strip()).replace("−", "-")
     try:
         return float(s)
@@ -163,7 +165,8 @@ def parse_scalar(text: str) -> float:
 
 
 def to_array(answer) -> np.ndarray:
-    """A numeric answer as a float array: numbers, numpy arrays, nested lists, or text like ``"[0, 1, 0]"``."""
+    """A numeric answer as a float array: numbers, numpy arrays, nested lists,
+    or text like ``"[0, 1, 0]"``."""
     if isinstance(answer, str):
         s = answer.strip()
         if s.startswith(("[", "(")):
@@ -192,7 +195,8 @@ def _one_number(answer):
 
 
 def parse_number(answer, what: str, unit: str = ""):
-    """``(float, None)`` for one finite number (also text: ``"0.87"``, ``"1/4"``, ``"pi/4"``), else ``(None, Feedback)``."""
+    """``(float, None)`` for one finite number (also text: ``"0.87"``, ``"1/4"``, ``"pi/4"``),
+    else ``(None, Feedback)``."""
     a = _one_number(answer)
     if a is None or a.shape != () or not np.isfinite(a):
         unit = f" ({unit})" if unit else ""
@@ -201,7 +205,8 @@ def parse_number(answer, what: str, unit: str = ""):
 
 
 def parse_numbers(answer, n, what: str, hint: str = ""):
-    """``(array, None)`` for an answer of ``n`` finite numbers (``n`` may be a shape), else ``(None, Feedback)``."""
+    """``(array, None)`` for an answer of ``n`` finite numbers
+    (``n`` may be a shape), else ``(None, Feedback)``."""
     shape = (n,) if isinstance(n, int) else tuple(n)
     count = " x ".join(map(str, shape)) if len(shape) > 1 else str(shape[0])
     try:
@@ -508,7 +513,8 @@ def solution_of(module_globals, name: str | None = None) -> Note:
 
 
 def random_quaternions(n: int = 40, seed: int = 0) -> list:
-    """Unit quaternions for a lab: the edges first (identity, half turns, tiny angles, w < 0), then random ones."""
+    """Unit quaternions for a lab: the edges first (identity, half turns, tiny angles, w < 0),
+    then random ones."""
     rng = np.random.default_rng(seed)
     edges = [
         np.array([1.0, 0, 0, 0]),
@@ -524,7 +530,8 @@ def random_quaternions(n: int = 40, seed: int = 0) -> list:
 
 
 def random_axis_angles(n: int = 40, seed: int = 0, unit_axis: bool = True) -> list:
-    """``(axis, angle)`` pairs in radians: angle 0, tiny, pi and near pi first, then random axes and angles."""
+    """``(axis, angle)`` pairs in radians: angle 0, tiny, pi and near pi first,
+    then random axes and angles."""
     rng = np.random.default_rng(seed)
     out = [
         (np.array([0.0, 0, 1]), 0.0),
@@ -768,7 +775,8 @@ class Exercise:
         return self.compare(value, expected, self.atol)
 
     def check(self, answer) -> Feedback:
-        """The feedback for the student's ``answer``: the explanation, a diagnosis with a hint, or what to give."""
+        """The feedback for the student's ``answer``: the explanation, a diagnosis with a hint,
+        or what to give."""
         if not_answered(answer):
             return ask_for(self.ask or self.what)
         expected = self.solution()
@@ -841,7 +849,8 @@ class Lab:
         return output
 
     def check(self, fn) -> Feedback:
-        """The feedback for the student's function ``fn``: all inputs pass, or the first that fails and why."""
+        """The feedback for the student's function ``fn``: all inputs pass,
+        or the first that fails and why."""
         refused = refuse_lab_answer(fn, self.what, self.forbidden, self.passing, self.ask)
         if refused is not None:
             return refused

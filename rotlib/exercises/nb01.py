@@ -81,8 +81,8 @@ _TOO_MANY = {
         "the knee is the lecture's example of a hinge, like a door: it bends and straightens, nothing else.",
     ],
     "wrist": [
-        "turning the hand over (palm up, palm down) is not done by the wrist joint: it happens in the forearm. "
-        "Count only what the wrist itself does.",
+        "turning the hand over (palm up, palm down) is not done by the wrist joint: it happens in the "
+        "forearm. Count only what the wrist itself does.",
         "the wrist bends the hand towards the palm and back, and towards the thumb and the little finger.",
     ],
     "shoulder": [
@@ -93,8 +93,8 @@ _TOO_MANY = {
 _TOO_FEW = {
     "knee": ["a joint with no DOF cannot move at all; your knee bends."],
     "wrist": [
-        "besides bending the hand towards the palm and back, can you also move it sideways, towards the thumb "
-        "and towards the little finger?"
+        "besides bending the hand towards the palm and back, can you also move it sideways, "
+        "towards the thumb and towards the little finger?"
     ],
     "shoulder": [
         "with the elbow bent, the upper arm can swing forward and back, and up and down, and it can also "
@@ -152,11 +152,11 @@ def check_joint_dofs(answer) -> Feedback:
     for k in expected:
         forget_attempts(f"joint_dofs:{k}")
     return right(
-        "knee 1 (a hinge), wrist 2, shoulder 3. No joint needs more than 3 rotational DOFs: the "
-        "orientations of a rigid body form a 3-dimensional space, so 3 angles are the fewest that can reach "
-        "every orientation, and 3 about suitable axes (such as the shoulder's z, y, x) do. A 4th angle reaches "
-        "no new orientation; it only adds redundancy, which is what keeps a direction of motion where 3 "
-        "angles lock (section 3).",
+        "knee 1 (a hinge), wrist 2, shoulder 3. No joint needs more than 3 rotational DOFs: "
+        "the orientations of a rigid body form a 3-dimensional space, so 3 angles are the fewest that "
+        "can reach every orientation, and 3 about suitable axes (such as the shoulder's z, y, x) do. "
+        "A 4th angle reaches no new orientation; it only adds redundancy, which is what keeps a direction of "
+        "motion where 3 angles lock (section 3).",
         key="joint_dofs",
     )
 
@@ -205,15 +205,15 @@ def _still_along_x(degrees):
 @exercise(
     "the shoulder_l angles [z, y, x] in degrees",
     solution_arm_forward,
-    "the upper arm points forward. Now, in this pose, drag the z slider and then the x slider: both only spin the arm "
-    "about itself. R_y(-90°) has turned the x axis onto the z axis, so two of the shoulder's three axes line up and "
-    "one direction of motion is gone: that is gimbal lock (section 3).",
+    "the upper arm points forward. Now, in this pose, drag the z slider and then the x slider: "
+    "both only spin the arm about itself. R_y(-90°) has turned the x axis onto the z axis, so two of the "
+    "shoulder's three axes line up and one direction of motion is gone: that is gimbal lock (section 3).",
     accept=_points_forward,
     hints=[
-        "the upper arm lies along the shoulder's local x axis. R_x spins it about itself, so only the z and y "
-        "sliders change where it points: which of the two can swing +x towards +z?",
-        "R_z(α) R_y(β) R_x(γ) applied to (1, 0, 0): R_x leaves it alone, R_y(β) makes it (cos β, 0, -sin β), and "
-        "R_z(α) then turns that about z. Which β makes the z component +1?",
+        "the upper arm lies along the shoulder's local x axis. R_x spins it about itself, so only the z and "
+        "y sliders change where it points: which of the two can swing +x towards +z?",
+        "R_z(α) R_y(β) R_x(γ) applied to (1, 0, 0): R_x leaves it alone, R_y(β) makes it (cos β, 0, -sin β), "
+        "and R_z(α) then turns that about z. Which β makes the z component +1?",
     ],
     mistakes=[
         Mistake(
@@ -243,11 +243,19 @@ def check_arm_forward(answer) -> Feedback:
 # --- 3. DOFs of the lecture's arm formula ------------------------------------------
 
 _FORMULA_WRONG = {
-    9: "9 are the rotations R(θ), R(φ), R(σ). The root's T(x0, y0, z0) holds free numbers too: where the arm stands.",
+    9: (
+        "9 are the rotations R(θ), R(φ), R(σ). The root's T(x0, y0, z0) holds free numbers "
+        "too: where the arm stands."
+    ),
     3: "3 are the translational DOFs of T(x0, y0, z0); every R(...) carries a free angle as well.",
-    13: "that counts factors. T(x0, y0, z0) is one factor but three free numbers, and the bones T(0, h_i, 0) are "
-    "factors without any free number.",
-    14: "that counts the factors and x. Count free numbers instead: T(x0, y0, z0) holds three, a bone T(0, h_i, 0) none.",
+    13: (
+        "that counts factors. T(x0, y0, z0) is one factor but three free numbers, and the bones T(0, h_i, 0) "
+        "are factors without any free number."
+    ),
+    14: (
+        "that counts the factors and x. Count free numbers instead: T(x0, y0, z0) holds three, "
+        "a bone T(0, h_i, 0) none."
+    ),
     10: "T(x0, y0, z0) is one factor but three free numbers: x0, y0 and z0 each move the arm on their own.",
 }
 
@@ -269,12 +277,12 @@ def _whole_number(answer, what):
 @exercise(
     "the number of DOFs of the arm formula",
     solution_formula_dofs,
-    "3 translational (x0, y0, z0) + 9 rotational (θ0 φ0 σ0, θ1 φ1 σ1, θ2, θ3 φ3). The h_i are bone lengths: fixed "
-    "numbers, not DOFs, because bones do not stretch; x = (h3, 0, 0) is a fixed point of the hand.",
+    "3 translational (x0, y0, z0) + 9 rotational (θ0 φ0 σ0, θ1 φ1 σ1, θ2, θ3 φ3). The h_i are bone lengths: "
+    "fixed numbers, not DOFs, because bones do not stretch; x = (h3, 0, 0) is a fixed point of the hand.",
     parse=_whole_number,
     hints=[
-        "a DOF is a number an animator can change: go through the product factor by factor and count the free "
-        "numbers in each.",
+        "a DOF is a number an animator can change: go through the product factor by factor and count "
+        "the free numbers in each.",
         "the h_i are lengths of rigid bones, and x is a fixed point in the hand's frame.",
     ],
     mistakes=[
@@ -295,7 +303,8 @@ def _whole_number(answer, what):
     ],
 )
 def check_formula_dofs(answer) -> Feedback:
-    """The total number of DOFs (translational + rotational) in the lecture's arm formula p = T(x0, y0, z0) R ... x."""
+    """The total number of DOFs (translational + rotational) in the lecture's arm formula p = T(x0, y0, z0) R
+    ... x."""
 
 
 # --- 4. lab: count the rotational DOFs of any chain ------------------------------------
@@ -441,7 +450,8 @@ def check_count_rotational_dofs(fn) -> Feedback:
         ),
         (
             on(lambda c: solution_count_rotational_dofs(c) + c.n_translational_dofs),
-            "that includes the root's 3 translational DOFs (this chain's root translates): count only the rotations.",
+            "that includes the root's 3 translational DOFs (this chain's root translates): "
+            "count only the rotations.",
         ),
         (
             on(lambda c: sum(j.n_dofs for j in c.joints[1:])),
@@ -453,8 +463,8 @@ def check_count_rotational_dofs(fn) -> Feedback:
         ),
         (
             on(lambda c: len(set("".join(j.dofs for j in c.joints)))),
-            "it counts the distinct axis letters. Every joint turns about its own axes: two joints rotating about their "
-            "own x are two DOFs.",
+            "it counts the distinct axis letters. Every joint turns about its own axes: two joints rotating "
+            "about their own x are two DOFs.",
         ),
     ]
     return check_function(

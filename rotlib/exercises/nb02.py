@@ -64,7 +64,8 @@ def _Rz(deg):
 
 
 def solution_pivot_rotation():
-    """R_z(90°) about the point c = (1, 0, 0): move c to the origin, rotate, move back: T(c) R_z(90°) T(-c)."""
+    """R_z(90°) about the point c = (1, 0, 0): move c to the origin, rotate, move back:
+    T(c) R_z(90°) T(-c)."""
     return translation(_C) @ _Rz(90) @ translation(-_C)
 
 
@@ -74,11 +75,11 @@ _T, _TM = translation(_C), translation(-_C)
 @exercise(
     "the 4x4 matrix of R_z(90°) about c = (1, 0, 0)",
     solution_pivot_rotation,
-    "c stays put and everything turns about it: T(c) R_z(90°) T(-c). Read right to left: move c to the origin, "
-    "rotate, move it back. Every joint of the lecture's arm is such a pivot.",
+    "c stays put and everything turns about it: T(c) R_z(90°) T(-c). Read right to left: move c to the "
+    "origin, rotate, move it back. Every joint of the lecture's arm is such a pivot.",
     hints=[
-        "check your matrix on two points: M @ [1, 0, 0, 1] must give c back, and M @ [0, 0, 0, 1] is where the "
-        "origin goes after turning 90° about c.",
+        "check your matrix on two points: M @ [1, 0, 0, 1] must give c back, and M @ [0, 0, 0, 1] is where "
+        "the origin goes after turning 90° about c.",
         "a product of three 4x4 matrices: a translation, the rotation R_z(90°), and another translation.",
     ],
     mistakes=[
@@ -132,7 +133,8 @@ def solution_invert_rigid(M):
 
 
 def rigid_transforms(n: int = 36, seed: int = 2) -> list:
-    """Rigid transforms [R t; 0 1] for the lab: generic ones early (they tell mistakes apart), then the edges."""
+    """Rigid transforms [R t; 0 1] for the lab: generic ones early
+    (they tell mistakes apart), then the edges."""
     rng = np.random.default_rng(seed)
     qs = random_quaternions(max(n, 12), seed)
     generic = [homogeneous(quat_to_matrix(q), rng.uniform(-2, 2, 3)) for q in qs[6:]]
@@ -160,8 +162,8 @@ def _rt(R, t):
     solution_invert_rigid,
     lambda: [(M,) for M in rigid_transforms()],
     hints=[
-        "undo the two steps of M = T(t) R in reverse order: first the translation, then the rotation. What is "
-        "the inverse of a rotation matrix?",
+        "undo the two steps of M = T(t) R in reverse order: first the translation, then the rotation. "
+        "What is the inverse of a rotation matrix?",
         "for a point, p = R x + t. Solve for x: that gives the inverse's rotation block and its last column.",
     ],
     forbidden=[
@@ -207,7 +209,8 @@ def _rt(R, t):
     ],
 )
 def check_invert_rigid(fn) -> Feedback:
-    """Lab: ``fn(M)`` returns the inverse of the rigid transform ``M = [R t; 0 1]``, without a general inverse."""
+    """Lab: ``fn(M)`` returns the inverse of the rigid transform ``M = [R t; 0 1]``,
+    without a general inverse."""
 
 
 # --- 3. the lecture's arm: level the fingertip ---------------------------------------------
@@ -223,7 +226,8 @@ def _tip(theta2_deg):
 
 
 def solution_level_elbow():
-    """tip = (0, h0 + h1, 0) + R_z(θ2) (h3, h2, 0): height h3 sin θ2 + h2 cos θ2 = 0, i.e. tan θ2 = -h2 / h3."""
+    """tip = (0, h0 + h1, 0) + R_z(θ2) (h3, h2, 0):
+    height h3 sin θ2 + h2 cos θ2 = 0, i.e. tan θ2 = -h2 / h3."""
     h0, h1, h2, h3 = _H
     return 180.0 - math.degrees(math.atan2(h2, h3))
 
@@ -238,7 +242,8 @@ def _degrees_answer(answer, what):
 
 
 def _level_outside_the_range(deg):
-    """Level with the elbow (a half turn from the solution, or a full one), but not a bend the elbow can make."""
+    """Level with the elbow (a half turn from the solution, or a full one),
+    but not a bend the elbow can make."""
     e = solution_level_elbow()
     level = any(degrees_apart(deg, x) <= 1.0 for x in (e, e - 180.0))
     return level and not _ELBOW[0] <= deg <= _ELBOW[1]
@@ -246,24 +251,27 @@ def _level_outside_the_range(deg):
 
 def _height_off(deg):
     dy = float(_tip(deg)[1] - (_H[0] + _H[1]))
-    return f"at θ2 = {deg:g}° the fingertip is {abs(dy):.3f} {'above' if dy > 0 else 'below'} the elbow's height."
+    return (
+        f"at θ2 = {deg:g}° the fingertip is {abs(dy):.3f} "
+        f"{'above' if dy > 0 else 'below'} the elbow's height."
+    )
 
 
 @exercise(
     "the elbow angle θ2 in degrees",
     solution_level_elbow,
     lambda deg: (
-        f"θ2 ≈ {solution_level_elbow():.1f}°: the fingertip is at the elbow's height. The point x = (h3, 0, 0) "
-        "sticks out of the hand sideways, so the forearm is not horizontal there (that is θ2 = 90°): it is "
-        "tipped past horizontal until h3 sin θ2 + h2 cos θ2 = 0."
+        f"θ2 ≈ {solution_level_elbow():.1f}°: the fingertip is at the elbow's height. "
+        "The point x = (h3, 0, 0) sticks out of the hand sideways, so the forearm is not horizontal there "
+        "(that is θ2 = 90°): it is tipped past horizontal until h3 sin θ2 + h2 cos θ2 = 0."
     ),
     parse=_degrees_answer,
     atol=1.0,
     hints=[
         "everything before R_z(θ2) is a translation up to the elbow, (0, h0 + h1, 0). After it comes R_z(θ2) "
         "applied to T(0, h2, 0) x = (h3, h2, 0). Write down the y component.",
-        "the y component of R_z(θ) (a, b, 0) is a sin θ + b cos θ; set it to 0 with a = h3, b = h2 and pick the "
-        "solution in the elbow's range.",
+        "the y component of R_z(θ) (a, b, 0) is a sin θ + b cos θ; set it to 0 with a = h3, "
+        "b = h2 and pick the solution in the elbow's range.",
     ],
     mistakes=[
         Mistake(
@@ -288,4 +296,5 @@ def _height_off(deg):
     ],
 )
 def check_level_elbow(answer) -> Feedback:
-    """The elbow angle θ2 in degrees, in [0°, 150°], that puts the fingertip at the elbow's height (others 0)."""
+    """The elbow angle θ2 in degrees, in [0°, 150°], that puts the fingertip at the elbow's height
+    (others 0)."""

@@ -272,7 +272,8 @@ def _swap(axis, theta):
     ],
 )
 def check_elementary(fn) -> Feedback:
-    """LAB: ``fn(axis, theta)`` with axis "x", "y" or "z" and theta in radians must return R_axis(theta), 3x3."""
+    """LAB: ``fn(axis, theta)`` with axis "x", "y" or "z" and theta in radians
+    must return R_axis(theta), 3x3."""
 
 
 # --- 3. M(1/4) for the x-axis pair -------------------------------------------------
@@ -301,8 +302,8 @@ def _block_3x3(answer, what):
 @exercise(
     "M(1/4) for R_x(+90°) → R_x(−90°)",
     solution_quarter_matrix,
-    "M(1/4) for R_x(+90°) → R_x(−90°) matches: the x column stays put, the other two are squeezed to half their "
-    "length and turned by 90°; det = 1/4, as for the y pair.",
+    "M(1/4) for R_x(+90°) → R_x(−90°) matches: the x column stays put, the other two are squeezed to half "
+    "their length and turned by 90°; det = 1/4, as for the y pair.",
     parse=_block_3x3,
     ask="M(1/4) for R_x(+90°) → R_x(−90°), a 3x3 array",
     mistakes=[
@@ -353,8 +354,8 @@ _, _THETA = matrix_to_axis_angle(GENERAL_PAIR[1])
 @exercise(
     "det M(1/2) for the general pair",
     solution_det_half_general,
-    "det M(1/2) for the general pair matches: halfway the two squeezed directions each shrink by cos(θ/2), so the "
-    "volume shrinks by its square; it is 0 only for a half turn (θ = 180°, the slide's pair).",
+    "det M(1/2) for the general pair matches: halfway the two squeezed directions each shrink by cos(θ/2), "
+    "so the volume shrinks by its square; it is 0 only for a half turn (θ = 180°, the slide's pair).",
     parse=as_number('0.5, "1/2" and "pi/4" all work'),
     ask="det M(1/2) for the general pair, one number",
     atol=1e-4,
@@ -364,7 +365,8 @@ _, _THETA = matrix_to_axis_angle(GENERAL_PAIR[1])
             1.0,
             "1 is the determinant of a rotation, but M(1/2) is not a rotation any more.",
             [
-                "the Why? above writes M(t) = R_0 [(1 − t) I + t R_0^T R_1]; what does the bracket do to volumes?"
+                "the Why? above writes M(t) = R_0 [(1 − t) I + t R_0^T R_1]; what does "
+                "the bracket do to volumes?"
             ],
             atol=1e-6,
         ),
@@ -522,7 +524,8 @@ def _gram_schmidt_inputs():
     ],
 )
 def check_gram_schmidt(fn) -> Feedback:
-    """LAB: ``fn(M)`` returns the rotation Gram–Schmidt makes of M's columns (first column's direction kept)."""
+    """LAB: ``fn(M)`` returns the rotation Gram–Schmidt makes of M's columns
+    (first column's direction kept)."""
 
 
 def gram_schmidt_to_use(fn):
@@ -540,7 +543,8 @@ def gram_schmidt_to_use(fn):
 
 
 def solution_travelled_third():
-    """Degrees turned from R_0 by orthonormalize(M(1/3)) for the general pair: arg((1 - t) + t e^{i theta})."""
+    """Degrees turned from R_0 by orthonormalize(M(1/3)) for the general pair:
+    arg((1 - t) + t e^{i theta})."""
     Ra, Rb = GENERAL_PAIR
     _, ang = matrix_to_axis_angle(Ra.T @ orthonormalize(matrix_lerp(Ra, Rb, 1 / 3)))
     return float(np.degrees(ang))
@@ -549,8 +553,8 @@ def solution_travelled_third():
 @exercise(
     "the angle turned at t = 1/3 (degrees)",
     solution_travelled_third,
-    "the angle turned at t = 1/3 (degrees) matches: less than slerp's θ/3, the repaired lerp lags behind at the "
-    "start and catches up in the middle.",
+    "the angle turned at t = 1/3 (degrees) matches: less than slerp's θ/3, the repaired lerp lags behind at "
+    "the start and catches up in the middle.",
     ask="the angle turned at t = 1/3 (degrees), one number",
     atol=0.05,
     fallback=sized,
@@ -568,8 +572,8 @@ def solution_travelled_third():
         ),
     ],
     hints=[
-        "in the plane perpendicular to the axis the bracket acts like the complex number (1 − t) + t e^{iθ}; its "
-        "argument is the angle turned.",
+        "in the plane perpendicular to the axis the bracket acts like the complex number (1 − t) + t e^{iθ}; "
+        "its argument is the angle turned.",
         "or numerically: rl.orthonormalize(rl.matrix_lerp(Ra, Rb, 1/3)), then the angle of Ra.T @ that "
         "(rl.matrix_to_axis_angle), in degrees.",
     ],

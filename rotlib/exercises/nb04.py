@@ -109,7 +109,8 @@ def _angles_deg(angles):
 
 
 def _parse_seq_angles(answer, what):
-    """``((seq, angles), None)`` from the student's ``("ABC", [a, b, c])``, or ``(None, Feedback)`` saying what is wrong."""
+    """``((seq, angles), None)`` from the student's ``("ABC", [a, b, c])``,
+    or ``(None, Feedback)`` saying what is wrong."""
     if not isinstance(answer, (tuple, list)) or len(answer) != 2:
         return None, Feedback(False, 'expected a pair (sequence, angles), e.g. ("XYZ", [1.0, 2.0, 3.0]).')
     seq, angles = answer
@@ -177,22 +178,23 @@ def _moving_and_the_same(seq_angles):
         ),
         Mistake(
             lambda sa: sa[0] == FIXED_SEQ[::-1].upper() and np.allclose(sa[1], FIXED_ANGLES),
-            "the letters are reversed, but the angles are not: each angle belongs to its axis, so it moves with "
-            "its letter.",
+            "the letters are reversed, but the angles are not: each angle belongs to its axis, "
+            "so it moves with its letter.",
         ),
         otherwise(
             lambda sa: f"{sa[0]} with {np.round(sa[1], 3).tolist()} deg is a different rotation.",
             [
-                "fixed 'zxy' means R = R_y(30) R_x(20) R_z(10) (z first, applied on the right); read that product "
-                "as turns about moving axes, left to right.",
-                "in a moving-axis sequence the matrices multiply in the order of the letters: 'ABC' with (a, b, c) "
-                "is R_A(a) R_B(b) R_C(c). Match that with R_y(30) R_x(20) R_z(10).",
+                "fixed 'zxy' means R = R_y(30) R_x(20) R_z(10) (z first, applied on the right); "
+                "read that product as turns about moving axes, left to right.",
+                "in a moving-axis sequence the matrices multiply in the order of the letters: "
+                "'ABC' with (a, b, c) is R_A(a) R_B(b) R_C(c). Match that with R_y(30) R_x(20) R_z(10).",
             ],
         ),
     ],
 )
 def check_moving_equivalent(answer) -> Feedback:
-    """``answer = (seq, angles_deg)``: moving axes (UPPERCASE) giving the same matrix as fixed 'zxy' (10, 20, 30)."""
+    """``answer = (seq, angles_deg)``: moving axes (UPPERCASE) giving the same matrix as fixed 'zxy'
+    (10, 20, 30)."""
 
 
 # --- 2. the lost degree of freedom -----------------------------------------------------------
@@ -225,8 +227,8 @@ def _original_triple(a):
     "three finite angles [alpha, beta, gamma] in degrees",
     solution_lost_dof,
     lambda a: (
-        f"{np.round(a, 3).tolist()} and {list(LOCKED_ANGLES)} give the same rotation: at beta = 90 deg only one "
-        "combination of alpha and gamma matters, one degree of freedom is gone."
+        f"{np.round(a, 3).tolist()} and {list(LOCKED_ANGLES)} give the same rotation: "
+        "at beta = 90 deg only one combination of alpha and gamma matters, one degree of freedom is gone."
     ),
     parse=_three_angles,
     accept=lambda a: _locked_rotation(a) and not _original_triple(a),
@@ -252,15 +254,15 @@ def _original_triple(a):
         ),
         Mistake(
             lambda a: degrees_apart(a[0] + a[2], LOCKED_ANGLES[0] + LOCKED_ANGLES[2]) <= 1e-6,
-            "you kept alpha + gamma. For 'ZYX' at beta = +90 deg it is the difference alpha - gamma that stays "
-            "fixed (compute R for both triples and compare).",
+            "you kept alpha + gamma. For 'ZYX' at beta = +90 deg it is the difference alpha - gamma that "
+            "stays fixed (compute R for both triples and compare).",
         ),
         otherwise(
-            "with beta = 90 deg the matrix depends on one combination of alpha and gamma only, and yours is not "
-            "the target's.",
+            "with beta = 90 deg the matrix depends on one combination of alpha and gamma only, "
+            "and yours is not the target's.",
             [
-                "the Why? under the gimbal writes R_z(α) R_y(90°) R_x(γ) as a single turn about z followed by "
-                "R_y(90°): which combination of α and γ is that turn?",
+                "the Why? under the gimbal writes R_z(α) R_y(90°) R_x(γ) as a single turn about z followed "
+                "by R_y(90°): which combination of α and γ is that turn?",
                 "change α and γ by the same amount.",
             ],
         ),
@@ -288,7 +290,8 @@ def _wrap(x):
 
 
 def _canonical(angles):
-    """The one triple the lab compares: first and third angle wrapped to (-pi, pi]; at lock (cos b ~ 0) a -+ c, b, 0.
+    """The one triple the lab compares: first and third angle wrapped to (-pi, pi];
+    at lock (cos b ~ 0) a -+ c, b, 0.
 
     At lock every triple with the same a -+ c is right; comparing that combination accepts them all.
     """
@@ -320,7 +323,8 @@ _YM = _YP.T  # R_y(-90°), exactly
 
 
 def _euler_zyx_inputs():
-    """Matrices: the identity, half turns, exact and rounded gimbal locks, near-lock, then random rotations."""
+    """Matrices: the identity, half turns, exact and rounded gimbal locks, near-lock,
+    then random rotations."""
     rng = np.random.default_rng(4)
     out = [
         np.eye(3),
@@ -442,7 +446,8 @@ def _silent(seq):
     ],
 )
 def check_euler_zyx(fn) -> Feedback:
-    """LAB: ``fn(R)`` returns (alpha, beta, gamma) in radians with R = R_z(alpha) R_y(beta) R_x(gamma) ("ZYX")."""
+    """LAB: ``fn(R)`` returns (alpha, beta, gamma) in radians with R = R_z(alpha) R_y(beta) R_x(gamma)
+    ("ZYX")."""
 
 
 # --- 4. the gimbal-lock angle of each of the 12 orders -------------------------------------------
@@ -481,7 +486,8 @@ def _sigma_min_deg(seq, beta_deg):
 
 
 def check_lock_angles(answer) -> Feedback:
-    """``answer`` = {order: [middle angles in degrees where that order is gimbal-locked]} for the 12 orders."""
+    """``answer`` = {order: [middle angles in degrees where that order is gimbal-locked]}
+    for the 12 orders."""
     key = "lock_angles"
     what = "a dict {order: [middle angles in degrees]} for the 12 orders"
     if not_answered(answer):

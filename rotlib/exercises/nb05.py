@@ -8,9 +8,11 @@ printing the expected one.
 
 - :func:`check_composition`: axis-angle of "first 90 deg about z, then 90 deg about x".
 - :func:`check_rodrigues` (lab): Rodrigues' formula as a function ``rodrigues(axis, angle)``.
-- :func:`check_lecture_interp` (lab): the lecture's interpolation ``lecture_interp(A1, theta1, A2, theta2, k)``.
+- :func:`check_lecture_interp` (lab): the lecture's interpolation
+  ``lecture_interp(A1, theta1, A2, theta2, k)``.
 - :func:`check_antiparallel`: rewrite (-z, 60 deg) with the axis +z, so that B = A1 x A2 causes no trouble.
-- :func:`check_half_turn_singular`: is the (azimuth, elevation, theta) description singular at theta = 180 deg?
+- :func:`check_half_turn_singular`: is the (azimuth, elevation, theta) description
+  singular at theta = 180 deg?
 """
 
 from __future__ import annotations
@@ -132,16 +134,17 @@ def _is(rotation):
 @exercise(
     "the combined rotation",
     solution_composition,
-    "found by converting to quaternions (or matrices), multiplying q3 = q2 q1 and converting back. Neither the axis "
-    "nor the angle is a sum of the inputs.",
+    "found by converting to quaternions (or matrices), multiplying q3 = q2 q1 and converting back. "
+    "Neither the axis nor the angle is a sum of the inputs.",
     parse=_axis_angle_pair,
     accept=_is(_TARGET),
     ask="a pair (axis, angle_in_degrees) for the combined rotation",
     hints=[
         "convert each rotation to a quaternion (or a matrix), multiply, and convert back.",
-        "rl.axis_angle_to_quat for each, then q3 = q2 q1 (first q1 stands on the right), then rl.quat_to_axis_angle.",
-        "follow the x axis by hand: 90 deg about z sends x to y, then 90 deg about x sends y to z. The combined "
-        "axis is the one direction that comes back to itself.",
+        "rl.axis_angle_to_quat for each, then q3 = q2 q1 (first q1 stands on the right), "
+        "then rl.quat_to_axis_angle.",
+        "follow the x axis by hand: 90 deg about z sends x to y, then 90 deg about x sends y to z. "
+        "The combined axis is the one direction that comes back to itself.",
     ],
     mistakes=[
         Mistake(
@@ -224,15 +227,16 @@ def rodrigues_inputs():
     axis_angle_to_matrix,
     rodrigues_inputs,
     hints=[
-        "test your function on a case you know: rodrigues([0, 0, 1], np.pi / 2) @ [1, 0, 0] must be [0, 1, 0].",
+        "test your function on a case you know: rodrigues([0, 0, 1], np.pi / 2) @ "
+        "[1, 0, 0] must be [0, 1, 0].",
         "[r]x is the matrix with [r]x @ p == np.cross(r, p); check that first, then sin and cos.",
     ],
     forbidden=[
         (
             r"\b(axis_angle_to_matrix|axis_angle_to_quat|quat_to_matrix|expmap_to_matrix|expmap_to_quat|from_axis_angle|"
             r"euler_to_matrix|rot_[xyz]|from_rotvec|expm)\b",
-            "build R from the formula itself (I, [r]x, sin, cos): rotlib's conversions are what your function is checked "
-            "against.",
+            "build R from the formula itself (I, [r]x, sin, cos): rotlib's conversions are what your "
+            "function is checked against.",
         ),
     ],
     mistakes=[
@@ -259,14 +263,16 @@ def rodrigues_inputs():
     ],
 )
 def check_rodrigues(fn) -> Feedback:
-    """Lab: ``fn(axis, angle)`` returns the 3x3 matrix of a rotation by ``angle`` (radians) about ``axis`` (any length)."""
+    """Lab: ``fn(axis, angle)`` returns the 3x3 matrix of a rotation by ``angle`` (radians) about ``axis``
+    (any length)."""
 
 
 # --- exercise 3 (lab): the lecture's interpolation -------------------------------------------------
 
 
 def solution_lecture_interp(A1, theta1, A2, theta2, k):
-    """The lecture's scheme: theta_k lerped, A_k = R_B(k phi) A1 with B = A1 x A2; returns (unit A_k, theta_k)."""
+    """The lecture's scheme: theta_k lerped, A_k = R_B(k phi) A1 with B = A1 x A2;
+    returns (unit A_k, theta_k)."""
     A1 = np.asarray(A1, dtype=float) / np.linalg.norm(A1)
     A2 = np.asarray(A2, dtype=float) / np.linalg.norm(A2)
     theta_k = (1 - k) * theta1 + k * theta2
@@ -323,7 +329,8 @@ def _interp_no_k(A1, t1, A2, t2, k):
 
 
 def lecture_interp_inputs():
-    """(A1, theta1, A2, theta2, k): k = 0 and 1, parallel axes (B = 0), axes of any length, then random ones."""
+    """(A1, theta1, A2, theta2, k): k = 0 and 1, parallel axes (B = 0),
+    axes of any length, then random ones."""
     rng = np.random.default_rng(55)
     z, x, y = np.array([0.0, 0, 1]), np.array([1.0, 0, 0]), np.array([0.0, 1, 0])
     out = [
@@ -359,15 +366,16 @@ def lecture_interp_inputs():
     read=_pair,
     ask="your function lecture_interp (pass it by name)",
     hints=[
-        "work the input it names by hand: B = A1 x A2, phi = the angle between the axes, A_k = R_B(k phi) A1.",
+        "work the input it names by hand: B = A1 x A2, phi = the angle between the axes, "
+        "A_k = R_B(k phi) A1.",
         "parallel axes give B = 0: there is nothing to rotate about and phi = 0, so the axis stays A_1 (test "
         "np.linalg.norm(B) against a tiny number before you build R_B).",
     ],
     forbidden=[
         (
             r"\b(axis_angle_interp|slerp|nlerp|interpolate|quat_lerp|expmap_lerp)\b",
-            "write the lecture's formulas yourself: rotlib's interpolation is what your function is checked against "
-            "(rl.axis_angle_to_matrix for R_B is fine).",
+            "write the lecture's formulas yourself: rotlib's interpolation is what your function is checked "
+            "against (rl.axis_angle_to_matrix for R_B is fine).",
         ),
     ],
     mistakes=[
@@ -396,7 +404,8 @@ def lecture_interp_inputs():
     ],
 )
 def check_lecture_interp(fn) -> Feedback:
-    """Lab: ``fn(A1, theta1, A2, theta2, k)`` returns ``(A_k, theta_k)``: a unit axis and an angle (radians)."""
+    """Lab: ``fn(A1, theta1, A2, theta2, k)`` returns ``(A_k, theta_k)``:
+    a unit axis and an angle (radians)."""
 
 
 # --- exercise 4: antiparallel endpoints ------------------------------------------------------------
@@ -456,21 +465,26 @@ def solution_half_turn_singular():
 
 
 def check_half_turn_singular(answer) -> Feedback:
-    """``answer`` = "yes" or "no": does (azimuth, elevation, theta) lose a direction at theta = 180 deg (elevation 30)?"""
+    """``answer`` = "yes" or "no": does (azimuth, elevation, theta) lose a direction at theta = 180 deg
+    (elevation 30)?"""
     return check_choice(
         answer,
         {"no", "not singular", "regular", "false"},
         "'yes' or 'no' (singular at theta = 180 deg?)",
-        "at theta = 180 deg the description is two-to-one ((A, 180) and (-A, 180) are one rotation), but each "
-        "point is regular: all three singular values stay away from 0. Ambiguity is not singularity; the chart "
-        "loses a direction only at theta = 0, 360 deg and at elevation +-90 deg.",
+        "at theta = 180 deg the description is two-to-one ((A, 180) and (-A, 180) are one rotation), but "
+        "each point is regular: all three singular values stay away from 0. Ambiguity is not singularity; "
+        "the chart loses a direction only at theta = 0, 360 deg and at elevation +-90 deg.",
         wrong_explanations={
-            "yes": "(A, 180 deg) and (-A, 180 deg) are the same rotation, so two settings of the sliders give one "
-            "rotation. But a singular point is one where some slider direction moves nothing. Compute the "
-            "singular values there with the cell of section 2b and look at the smallest one.",
+            "yes": (
+                "(A, 180 deg) and (-A, 180 deg) are the same rotation, so two settings of the sliders "
+                "give one rotation. But a singular point is one where some slider direction moves nothing. "
+                "Compute the singular values there with the cell of section 2b and look at the smallest one."
+            ),
         },
-        hint="a singular point is where a slider direction moves nothing (a singular value is 0), not where two "
-        "settings give the same rotation.",
+        hint=(
+            "a singular point is where a slider direction moves nothing (a singular value is 0), "
+            "not where two settings give the same rotation."
+        ),
         options=["yes", "no"],
         key="nb05.half_turn",
     )

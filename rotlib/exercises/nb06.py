@@ -9,11 +9,12 @@ the inverse of a product in the same order, composing as ``q1 q2`` instead of
 
 - :func:`check_hamilton` (lab): the slide's product formula as a function ``hamilton(q1, q2)``.
 - :func:`check_inverse_of_product`: the inverse of the product ``Q_A Q_B`` of two non-unit quaternions.
-- :func:`check_composition`: first ``Q_FIRST`` (90 deg about y), then ``Q_SECOND`` (180 deg about z), as one quaternion.
+- :func:`check_composition`: first ``Q_FIRST`` (90 deg about y), then ``Q_SECOND``
+  (180 deg about z), as one quaternion.
 - :func:`check_matrix_of` (lab): the 3x3 matrix of ``q`` built from the sandwich product ``q q_p q^-1``.
 - :func:`check_sum_norm`: ``|q1 + q2|`` for the identity and 90 deg about z.
-- :func:`check_half_w`: why theta/2: the w components of ``Q_HALF q_p`` and ``q_p Q_HALF^-1`` (each half of the
-  sandwich alone leaves the 3D subspace; together they cancel).
+- :func:`check_half_w`: why theta/2: the w components of ``Q_HALF q_p`` and ``q_p Q_HALF^-1`` (each half of
+  the sandwich alone leaves the 3D subspace; together they cancel).
 """
 
 from __future__ import annotations
@@ -68,7 +69,8 @@ Q_FIRST = tuple(axis_angle_to_quat([0, 1, 0], np.pi / 2).tolist())
 Q_SECOND = tuple(axis_angle_to_quat([0, 0, 1], np.pi).tolist())
 #: Exercise 5: the identity and 90 deg about z.
 SUM_PAIR = ((1.0, 0.0, 0.0, 0.0), tuple(axis_angle_to_quat([0, 0, 1], np.pi / 2).tolist()))
-#: Exercise 6 (why theta/2): 100 deg about the unit axis [2, -1, 2] / 3, and a point p that is not a unit vector.
+#: Exercise 6 (why theta/2): 100 deg about the unit axis [2, -1, 2] / 3,
+#: and a point p that is not a unit vector.
 HALF_AXIS = (2 / 3, -1 / 3, 2 / 3)
 HALF_ANGLE_DEG = 100.0
 Q_HALF = tuple(axis_angle_to_quat(HALF_AXIS, np.radians(HALF_ANGLE_DEG)).tolist())
@@ -122,7 +124,8 @@ def _ham_elementwise(q1, q2):
 
 
 def hamilton_inputs():
-    """Pairs (q1, q2): identity, i j and j i, parallel vector parts, q and q*, pure scalars, then random non-unit ones."""
+    """Pairs (q1, q2): identity, i j and j i, parallel vector parts, q and q*, pure scalars,
+    then random non-unit ones."""
     rng = np.random.default_rng(66)
     e = np.eye(4)
     out = [
@@ -143,14 +146,16 @@ def hamilton_inputs():
     quat_multiply,
     hamilton_inputs,
     hints=[
-        "split each quaternion into its scalar w = q[0] and vector v = q[1:], then follow the slide term by term.",
-        "check a case you know: hamilton([0, 1, 0, 0], [0, 0, 1, 0]) is i j = k = [0, 0, 0, 1], and j i = -k.",
+        "split each quaternion into its scalar w = q[0] and vector v = q[1:], "
+        "then follow the slide term by term.",
+        "check a case you know: hamilton([0, 1, 0, 0], [0, 0, 1, 0]) is i j = k = "
+        "[0, 0, 0, 1], and j i = -k.",
     ],
     forbidden=[
         (
             r"\b(quat_multiply|Quaternion|quat_rotate|quat_to_matrix)\b",
-            "write the slide's formula yourself (np.dot and np.cross are fine): rotlib's product is what your function "
-            "is checked against.",
+            "write the slide's formula yourself (np.dot and np.cross are fine): rotlib's product is what "
+            "your function is checked against.",
         ),
     ],
     mistakes=[
@@ -204,16 +209,16 @@ _SLIDES_INVERSE = (
 @exercise(
     "(Q_A Q_B)^-1",
     solution_inverse_of_product,
-    "(Q_A Q_B)^-1 = Q_B^-1 Q_A^-1 = (Q_A Q_B)* / |Q_A Q_B|^2: the order reverses, as for (q1 q2)* and for the "
-    "inverse of a matrix product.",
+    "(Q_A Q_B)^-1 = Q_B^-1 Q_A^-1 = (Q_A Q_B)* / |Q_A Q_B|^2: the order reverses, as for (q1 q2)* and for "
+    "the inverse of a matrix product.",
     parse=as_numbers(4, " [w, x, y, z]"),
     ask="the inverse of Q_A Q_B as [w, x, y, z]",
     hints=_INVERSE_HINTS,
     mistakes=[
         Mistake(
             quat_multiply(quat_inverse(Q_A), quat_inverse(Q_B)),
-            "that is Q_A^-1 Q_B^-1, the inverses in the same order. To undo 'Q_A after Q_B' you undo Q_A first: "
-            "the inverse of a product reverses the order, like (q1 q2)* = q2* q1*.",
+            "that is Q_A^-1 Q_B^-1, the inverses in the same order. To undo 'Q_A after Q_B' you undo Q_A "
+            "first: the inverse of a product reverses the order, like (q1 q2)* = q2* q1*.",
         ),
         Mistake(quat_conjugate(_P) / _N, _SLIDES_INVERSE, _INVERSE_HINTS[1:]),
         Mistake(
@@ -331,7 +336,8 @@ def _mat_wrong_slice(q):
 
 
 def matrix_of_inputs():
-    """Quaternions: unit edge cases first (identity, half turns, a small angle, w < 0), then random ones of any length."""
+    """Quaternions: unit edge cases first (identity, half turns, a small angle, w < 0),
+    then random ones of any length."""
     rng = np.random.default_rng(606)
     qs = random_quaternions(40, seed=6)
     qs[4] = np.array([np.cos(5e-4), np.sin(5e-4), 0.0, 0.0])  # 0.001 rad about x: small, but visible
@@ -350,32 +356,33 @@ def matrix_of_inputs():
         (
             r"\b(quat_to_matrix|quat_rotate|axis_angle_to_matrix|expmap_to_matrix|euler_to_matrix|quat_to_axis_angle|"
             r"from_quat|as_matrix)\b|\.to_matrix\(|\.rotate\(",
-            "build the matrix from the sandwich product q [0, p] q^-1 (rl.quat_multiply, rl.quat_inverse and numpy are "
-            "fine): rotlib's conversions are what your function is checked against.",
+            "build the matrix from the sandwich product q [0, p] q^-1 (rl.quat_multiply, rl.quat_inverse and "
+            "numpy are fine): rotlib's conversions are what your function is checked against.",
         ),
     ],
     mistakes=[
         (
             lambda q: quat_to_matrix(q).T,
-            "that is the TRANSPOSE of the matrix of q: applied to a column vector it rotates by -theta (it is the matrix "
-            "of q^-1). That is exactly what the slide's printed 'Matrix form' gives, and also what q^-1 q_p q (or q* q_p q) "
-            "gives, or "
-            "the images of e_x, e_y, e_z stacked as rows. For p' = M p the image of e_j is column j of M, and the "
-            "sandwich is q q_p q^-1.",
+            "that is the TRANSPOSE of the matrix of q: applied to a column vector it rotates by -theta "
+            "(it is the matrix of q^-1). That is exactly what the slide's printed 'Matrix form' gives, "
+            "and also what q^-1 q_p q (or q* q_p q) gives, or the images of e_x, e_y, e_z stacked as rows. "
+            "For p' = M p the image of e_j is column j of M, and the sandwich is q q_p q^-1.",
         ),
         (
             lambda q: _slide_matrix(q).T,
-            "that is the closed-form matrix applied to a non-unit q: its entries (1 - 2y^2 - 2z^2, 2xy - 2wz, ...) assume "
-            "|q| = 1. Normalize q first, or build the matrix from the sandwich product, which works for any non-zero q.",
+            "that is the closed-form matrix applied to a non-unit q: its entries "
+            "(1 - 2y^2 - 2z^2, 2xy - 2wz, ...) assume |q| = 1. Normalize q first, or build the matrix from "
+            "the sandwich product, which works for any non-zero q.",
         ),
         (
             _sandwich_matrix(_same, quat_conjugate),
-            "q* is the inverse only for unit q: this q is not a unit quaternion, and q q_p q* scales p by |q|^2. Use "
-            "q^-1 = q* / |q|^2 (or normalize q first).",
+            "q* is the inverse only for unit q: this q is not a unit quaternion, and q q_p q* scales p by "
+            "|q|^2. Use q^-1 = q* / |q|^2 (or normalize q first).",
         ),
         (
             _sandwich_matrix(_same, lambda q: quat_conjugate(q) / np.linalg.norm(q)),
-            "that uses the slide's inverse q*/|q|, which scales p by |q| for a non-unit q. The inverse is q* / |q|^2.",
+            "that uses the slide's inverse q*/|q|, which scales p by |q| for a non-unit q. "
+            "The inverse is q* / |q|^2.",
         ),
         (
             _mat_wrong_slice,
@@ -385,7 +392,8 @@ def matrix_of_inputs():
     ],
 )
 def check_matrix_of(fn) -> Feedback:
-    """Lab: ``fn(q)`` returns the 3x3 matrix M with M p = the vector part of q [0, p] q^-1, for any non-zero q."""
+    """Lab: ``fn(q)`` returns the 3x3 matrix M with M p = the vector part of q [0, p] q^-1,
+    for any non-zero q."""
 
 
 # --- exercise 5: the norm of a sum ---------------------------------------------------------------------
@@ -453,8 +461,8 @@ _HALF_W_HINTS = [
 @exercise(
     "[w of q q_p, w of q_p q^-1]",
     solution_half_w,
-    "both halves leave the 3D subspace of pure quaternions (w is not 0), by equal and opposite amounts: in the "
-    "sandwich q q_p q^-1 they cancel, and the result is pure again.",
+    "both halves leave the 3D subspace of pure quaternions (w is not 0), by equal and opposite amounts: "
+    "in the sandwich q q_p q^-1 they cancel, and the result is pure again.",
     parse=as_numbers(2, " [w_left, w_right]"),
     ask="[w of q q_p, w of q_p q^-1] (two numbers)",
     atol=1e-4,

@@ -7,8 +7,8 @@
   points differently).
 - :func:`check_slerp_quarter`: a quarter of the way from ``Q0`` to ``Q_NEG`` the
   *short* way (``Q0 . Q_NEG < 0``), without ``rl.slerp``.
-- :func:`check_ribbon_end`: the belt trick: the body's quaternion after 450 degrees about x, *lifted* along the
-  ribbon from the wall's [1, 0, 0, 0] (the sign matters: q and -q are two ends of the ribbon's path).
+- :func:`check_ribbon_end`: the belt trick: the body's quaternion after 450 degrees about x, *lifted* along
+  the ribbon from the wall's [1, 0, 0, 0] (the sign matters: q and -q are two ends of the ribbon's path).
 - :func:`check_unproject`: the picture of S^3: the unit quaternion that the stereographic projection from -1
   puts at a given point (the inverse of the projection; q and -q land at different points).
 - :func:`check_slerp`: the lab, slerp from the formula, tested on many pairs
@@ -102,7 +102,8 @@ def solution_fastest_part():
 
 
 def check_fastest_part(answer) -> Feedback:
-    """Equal pieces of the chord, projected onto the circle: longest arcs at the 'start', 'middle' or 'end'?"""
+    """Equal pieces of the chord, projected onto the circle:
+    longest arcs at the 'start', 'middle' or 'end'?"""
     why_ends = (
         "near the end points the chord runs almost along the circle, so a piece of chord there projects "
         "onto an arc barely longer than itself. Look for the place where the chord is farthest from the "
@@ -112,8 +113,9 @@ def check_fastest_part(answer) -> Feedback:
         answer,
         {"middle", "center", "centre", "the middle"},
         "where equal chord pieces cover the most arc ('start', 'middle' or 'end')",
-        "the middle of the chord is closest to the centre, so the rays from the centre through one chord piece "
-        "spread widest there: nlerp, which is this projection, turns fastest half way and slowest at the ends.",
+        "the middle of the chord is closest to the centre, so the rays from the centre through "
+        "one chord piece spread widest there: nlerp, which is this projection, turns fastest half "
+        "way and slowest at the ends.",
         wrong_explanations={
             "start": why_ends,
             "end": why_ends,
@@ -124,8 +126,10 @@ def check_fastest_part(answer) -> Feedback:
             "same": "that is what slerp does by construction; nlerp cuts the *chord* evenly, and "
             "the projection does not keep lengths.",
         },
-        hint="draw two rays from the centre through the two ends of one chord piece, once near an end and once "
-        "elsewhere: where are they farther apart when they reach the circle?",
+        hint=(
+            "draw two rays from the centre through the two ends of one chord piece, once near an end and "
+            "once elsewhere: where are they farther apart when they reach the circle?"
+        ),
         options=["start", "middle", "end"],
     )
 
@@ -152,16 +156,17 @@ _RATIO_HINT = (
 @exercise(
     "the t at which nlerp(Q0, Q1, t) = slerp(Q0, Q1, 1/4)",
     solution_nlerp_time,
-    "the t at which nlerp(Q0, Q1, t) = slerp(Q0, Q1, 1/4): yes. nlerp's weights (1-t) and t must be in the ratio of "
-    "slerp's weights sin((1-u)θ) : sin(uθ); the normalization then puts both on the same point of the sphere.",
+    "the t at which nlerp(Q0, Q1, t) = slerp(Q0, Q1, 1/4): yes. nlerp's weights (1-t) and t must be "
+    "in the ratio of slerp's weights sin((1-u)θ) : sin(uθ); the normalization then puts both on the "
+    "same point of the sphere.",
     parse=as_number('e.g. 0.3 or "0.3"'),
     atol=1e-4,
     hints=[_RATIO_HINT, "Solve t / (1 - t) = sin(uθ) / sin((1-u)θ) for t, with u = 1/4 and cos θ = Q0·Q1."],
     mistakes=[
         Mistake(
             U,
-            "t = u would be right only if nlerp moved at constant speed. It does not: it is slow near the end "
-            "points, so after a quarter of the time it has not yet turned a quarter of the way.",
+            "t = u would be right only if nlerp moved at constant speed. It does not: it is slow near the "
+            "end points, so after a quarter of the time it has not yet turned a quarter of the way.",
             _RATIO_HINT,
             atol=1e-9,
         ),
@@ -229,8 +234,8 @@ def _turns_about(exercise, a, expected):
         expected,
         exercise.what,
         [
-            f"yours turns {deg:.2f} degrees about {np.round(axis, 3).tolist()}. Slerp from the identity turns about the "
-            "end point's axis, by a fraction u of the angle of the short arc.",
+            f"yours turns {deg:.2f} degrees about {np.round(axis, 3).tolist()}. Slerp from the "
+            "identity turns about the end point's axis, by a fraction u of the angle of the short arc.",
             "Flip Q_NEG if Q0·Q_NEG < 0, then q0 sin((1-u)θ)/sin θ + q1 sin(uθ)/sin θ with cos θ = q0·q1.",
         ],
         key=exercise.key,
@@ -240,8 +245,8 @@ def _turns_about(exercise, a, expected):
 @exercise(
     "slerp(Q0, Q_NEG, 1/4), the short way, as [w, x, y, z]",
     solution_slerp_quarter,
-    "a quarter of the short way: flip Q_NEG to -Q_NEG (same rotation, on Q0's side), and slerp turns a quarter of "
-    "that arc's angle, at constant speed.",
+    "a quarter of the short way: flip Q_NEG to -Q_NEG (same rotation, on Q0's side), and slerp turns a "
+    "quarter of that arc's angle, at constant speed.",
     compare=close_up_to_sign,
     fallback=_turns_about,
     mistakes=[
@@ -369,13 +374,13 @@ def _nan_message(q0, q1):
 _SLERP_MISTAKES = [
     (
         lambda q0, q1, t: _formula(q0, q1, t, flip=False),
-        "no short-arc flip. q0·q1 < 0 here, so the formula heads for q1 across the far side of the 4D sphere and "
-        "the body turns the long way round. Use -q1 (the same rotation) when q0·q1 < 0.",
+        "no short-arc flip. q0·q1 < 0 here, so the formula heads for q1 across the far side of the 4D sphere "
+        "and the body turns the long way round. Use -q1 (the same rotation) when q0·q1 < 0.",
     ),
     (
         lambda q0, q1, t: nlerp(q0, q1, t),
-        "that is nlerp, the normalized chord: on the right great circle, but it does not turn at constant speed. "
-        "Use the sines.",
+        "that is nlerp, the normalized chord: on the right great circle, but it does not turn at "
+        "constant speed. Use the sines.",
     ),
     (
         lambda q0, q1, t: _formula(q0, q1, t, angle="rotation"),
@@ -444,7 +449,8 @@ def check_slerp(fn) -> Feedback:
 
 
 def solution_ribbon_end():
-    """[cos(alpha/2), sin(alpha/2) x] with alpha = 450 deg: the lift runs past -1 at 360 deg; no canonical sign."""
+    """[cos(alpha/2), sin(alpha/2) x] with alpha = 450 deg: the lift runs past -1 at 360 deg;
+    no canonical sign."""
     half = np.radians(RIBBON_TURN_DEG) / 2
     return np.array([np.cos(half), np.sin(half), 0.0, 0.0])
 
@@ -460,8 +466,8 @@ _RIBBON_HINTS = [
 @exercise(
     "the body end's lifted quaternion [w, x, y, z]",
     solution_ribbon_end,
-    "the ribbon's path on S^3 has gone past -1 (360 degrees) and a further 45 degrees: the same orientation as 90 "
-    "degrees about x, but the other of its two quaternions.",
+    "the ribbon's path on S^3 has gone past -1 (360 degrees) and a further 45 degrees: the same orientation "
+    "as 90 degrees about x, but the other of its two quaternions.",
     atol=1e-4,
     hints=_RIBBON_HINTS,
     mistakes=[
@@ -478,8 +484,8 @@ _RIBBON_HINTS = [
         ),
         Mistake(
             lambda a: close(np.abs(a), np.abs(_RIBBON), 1e-4),
-            "the sizes are right, one sign is off: w and x come from cos and sin of the same half angle; which "
-            "quadrant is that half angle in?",
+            "the sizes are right, one sign is off: w and x come from cos and sin of the same half angle; "
+            "which quadrant is that half angle in?",
             _RIBBON_HINTS[1:],
         ),
         Mistake(
@@ -489,14 +495,16 @@ _RIBBON_HINTS = [
     ],
 )
 def check_ribbon_end(answer) -> Feedback:
-    """``answer`` = the body end's quaternion after RIBBON_TURN_DEG about x, lifted along the ribbon (sign matters)."""
+    """``answer`` = the body end's quaternion after RIBBON_TURN_DEG about x, lifted along the ribbon
+    (sign matters)."""
 
 
 # --- the picture of S^3: undo the stereographic projection ------------------------------------------------
 
 
 def solution_unproject():
-    """x = v / (1 + w) undone: |x|^2 = (1 - w) / (1 + w), so w = (1 - |x|^2) / (1 + |x|^2), v = 2 x / (1 + |x|^2)."""
+    """x = v / (1 + w) undone: |x|^2 = (1 - w) / (1 + w), so w = (1 - |x|^2) / (1 + |x|^2),
+    v = 2 x / (1 + |x|^2)."""
     x = np.asarray(S3_POINT, dtype=float)
     n2 = x @ x
     return np.concatenate([[(1 - n2) / (1 + n2)], 2 * x / (1 + n2)])
@@ -519,8 +527,8 @@ _CENTRAL_PROJECTION = (
 @exercise(
     "the unit quaternion projected to S3_POINT",
     solution_unproject,
-    "w = (1 - |x|^2) / (1 + |x|^2) and v = 2x / (1 + |x|^2): a point outside the unit sphere is a quaternion with "
-    "w < 0, a rotation by more than 180 degrees written the long way.",
+    "w = (1 - |x|^2) / (1 + |x|^2) and v = 2x / (1 + |x|^2): a point outside the unit sphere is a quaternion "
+    "with w < 0, a rotation by more than 180 degrees written the long way.",
     ask="the unit quaternion projected to S3_POINT as [w, x, y, z]",
     atol=1e-4,
     hints=_UNPROJECT_HINTS,
@@ -553,4 +561,5 @@ _CENTRAL_PROJECTION = (
     ],
 )
 def check_unproject(answer) -> Feedback:
-    """``answer`` = the unit quaternion [w, x, y, z] that the projection from -1, v / (1 + w), sends to S3_POINT."""
+    """``answer`` = the unit quaternion [w, x, y, z] that the projection
+    from -1, v / (1 + w), sends to S3_POINT."""

@@ -62,7 +62,8 @@ BONE = np.array([1.0, 0.0, 0.0])
 #: The exercises' bone axis: not a coordinate axis.
 BONE_EX = np.array([2.0, 1.0, 2.0]) / 3.0
 _SWING_AXIS = np.array([1.0, -2.0, 0.0]) / np.sqrt(5.0)  # perpendicular to BONE_EX
-#: A swing of 50 degrees after a twist of 40 degrees about BONE_EX, written with w < 0 (-q: the same rotation).
+#: A swing of 50 degrees after a twist of 40 degrees about BONE_EX, written with w < 0
+#: (-q: the same rotation).
 Q_EX = -quat_multiply(
     axis_angle_to_quat(_SWING_AXIS, np.radians(50.0)), axis_angle_to_quat(BONE_EX, np.radians(40.0))
 )
@@ -95,8 +96,8 @@ _W, _X, _Y, _Z = Q_EX
 @exercise(
     "the swing angle θ of Q_EX about BONE_EX in radians",
     solution_swing_angle,
-    "the swing angle comes from the part of the vector perpendicular to the bone: (1 - cos θ)/2 = |v|² - (v·a)², "
-    "which is y² + z² only for a bone along x.",
+    "the swing angle comes from the part of the vector perpendicular to the bone: (1 - cos θ)/2 = |v|² - "
+    "(v·a)², which is y² + z² only for a bone along x.",
     parse=as_number("radians"),
     atol=1e-4,
     hints=[
@@ -119,8 +120,8 @@ _W, _X, _Y, _Z = Q_EX
         ),
         Mistake(
             float(np.arccos(1.0 - 2.0 * (_Y * _Y + _Z * _Z))),
-            "that is the cone formula for a bone along x (y² + z² are the components perpendicular to x). This "
-            "bone is BONE_EX: use the components perpendicular to it.",
+            "that is the cone formula for a bone along x (y² + z² are the components perpendicular to x). "
+            "This bone is BONE_EX: use the components perpendicular to it.",
             ["|v_perp|² = |v|² - (v·a)² with a = BONE_EX.", "θ = arccos(1 - 2(|v|² - (v·a)²))."],
         ),
         Mistake(
@@ -156,8 +157,8 @@ def _one_coordinate(a):
 @exercise(
     "the twist angle ψ of Q_EX about BONE_EX in radians",
     solution_twist_angle,
-    "ψ = 2 atan(q_axis / w) with q_axis = v·a: the ratio is the same for q and -q, so the sign of Q_EX does not "
-    "matter here.",
+    "ψ = 2 atan(q_axis / w) with q_axis = v·a: the ratio is the same for q and -q, so the sign of "
+    "Q_EX does not matter here.",
     parse=as_number("radians"),
     atol=1e-4,
     hints=["q_axis = v·a, the vector part of Q_EX projected onto BONE_EX.", "ψ = 2 atan(q_axis / w)."],
@@ -171,9 +172,9 @@ def _one_coordinate(a):
         Mistake(_TWIST / 2, "that is ψ/2: the formula is tan(ψ/2) = q_axis / w.", ()),
         Mistake(
             lambda a: _off_by_a_turn(a, _TWIST),
-            "that is the right twist plus or minus a full turn (2π): Q_EX has w < 0, and atan2(q_axis, w) then "
-            "lands in the other half plane. Flip to -Q_EX (the same rotation) first, or use the ratio "
-            "q_axis / w.",
+            "that is the right twist plus or minus a full turn (2π): Q_EX has w < 0, and atan2(q_axis, w) "
+            "then lands in the other half plane. Flip to -Q_EX (the same rotation) first, "
+            "or use the ratio q_axis / w.",
             (),
         ),
         Mistake(
@@ -212,8 +213,8 @@ def solution_inside_limits():
 
 
 def check_inside_limits(answer) -> Feedback:
-    """Which limit does Q_EX break (cone MAX_SWING, twist in [TWIST_MIN, TWIST_MAX]): 'cone only', 'twist only',
-    'both' or 'neither'?"""
+    """Which limit does Q_EX break (cone MAX_SWING, twist in [TWIST_MIN, TWIST_MAX]):
+    'cone only', 'twist only', 'both' or 'neither'?"""
     per_limit = "compare each of your two angles with its own limit, in the same unit (radians)."
     return check_choice(
         answer,
@@ -222,8 +223,11 @@ def check_inside_limits(answer) -> Feedback:
         "each limit tests its own angle: the swing θ against MAX_SWING and the twist ψ against "
         "[TWIST_MIN, TWIST_MAX]. The rotation angle of Q_EX plays no part.",
         wrong_explanations={
-            "both": "the rotation angle 2 acos|w| of Q_EX is above 60°, but a cone limits the swing alone, not the "
-            "whole rotation. " + per_limit,
+            "both": (
+                "the rotation angle 2 acos|w| of Q_EX is above 60°, but a cone limits the swing alone, "
+                "not the whole rotation. "
+            )
+            + per_limit,
             "cone only": per_limit + " Is your θ really above MAX_SWING?",
             "neither": "one of the two angles is outside its range: " + per_limit,
         },
@@ -237,7 +241,8 @@ def check_inside_limits(answer) -> Feedback:
 
 
 def solution_swing_twist(q, axis):
-    """q = swing * twist: the twist about the (unit) axis, applied first; the swing about a perpendicular axis."""
+    """q = swing * twist: the twist about the (unit) axis, applied first;
+    the swing about a perpendicular axis."""
     a = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
     w, v = q[0], np.asarray(q[1:], dtype=float)
     p = v @ a  # q_axis
@@ -327,36 +332,40 @@ _ST_MISTAKES = [
     ),
     (
         lambda q, a: _variant(q, a, normalize_twist=False),
-        "the twist is not normalized: [w, (v·a) a] has length sqrt(w² + (v·a)²), below 1 whenever there is a swing. "
-        "Divide it by that length (and the swing comes out unit too).",
+        "the twist is not normalized: [w, (v·a) a] has length sqrt(w² + (v·a)²), below 1 whenever there is a "
+        "swing. Divide it by that length (and the swing comes out unit too).",
     ),
     (
         lambda q, a: _variant(q, a, order="twist*swing"),
-        "that is the split q = twist * swing (swing = twist⁻¹ q). Here q = swing * twist: the twist is applied first, "
-        "so swing = q twist⁻¹. The swing angle is the same, but its axis is turned about the bone by the twist.",
+        "that is the split q = twist * swing (swing = twist⁻¹ q). Here q = swing * twist: "
+        "the twist is applied first, so swing = q twist⁻¹. The swing angle is the same, but its axis is "
+        "turned about the bone by the twist.",
     ),
     (
         lambda q, a: _variant(q, a, inverse=False),
-        "swing = q * twist: multiply by the inverse of the twist, q twist⁻¹ (for a unit twist, its conjugate).",
+        "swing = q * twist: multiply by the inverse of the twist, q twist⁻¹ "
+        "(for a unit twist, its conjugate).",
     ),
     (
         lambda q, a: _variant(q, a, normalize_twist=False, inverse=False),
-        "the twist is not normalized: [w, (v·a) a] has length sqrt(w² + (v·a)²), below 1 whenever there is a swing. "
-        "Divide it by that length.",
+        "the twist is not normalized: [w, (v·a) a] has length sqrt(w² + (v·a)²), below 1 whenever there is a "
+        "swing. Divide it by that length.",
     ),
     (
         lambda q, a: _variant(q, a, use_x=True),
-        "the twist must be about the given axis: you projected onto x. Project the vector part onto the axis: "
-        "(v·a) a.",
+        "the twist must be about the given axis: you projected onto x. Project the vector "
+        "part onto the axis: (v·a) a.",
     ),
     (
         lambda q, a: _variant(q, a, normalize_axis=False),
-        "the axis is not normalized: with |a| ≠ 1, v·a is not the component along the bone. Divide a by |a| first.",
+        "the axis is not normalized: with |a| ≠ 1, v·a is not the component along the "
+        "bone. Divide a by |a| first.",
     ),
     (
         lambda q, a: _variant(q, a, sign="abs w"),
-        "the sign: you made the twist's w positive but kept the sign of its vector part, which turns the twist the "
-        "other way when w < 0. Flip the whole quaternion (q and -q are the same rotation), or none of it.",
+        "the sign: you made the twist's w positive but kept the sign of its vector part, "
+        "which turns the twist the other way when w < 0. Flip the whole quaternion "
+        "(q and -q are the same rotation), or none of it.",
     ),
 ]
 
@@ -365,8 +374,8 @@ def _nan_message(q, axis):
     a = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
     if np.hypot(q[0], np.asarray(q[1:]) @ a) < 1e-12:
         return (
-            "nan for a 180° swing: w = q_axis = 0, so sqrt(w² + q_axis²) = 0 and the twist is 0/0. The twist is "
-            "undefined there (every split works): return the identity twist and swing = q."
+            "nan for a 180° swing: w = q_axis = 0, so sqrt(w² + q_axis²) = 0 and the twist is 0/0. "
+            "The twist is undefined there (every split works): return the identity twist and swing = q."
         )
     return "nan or inf: a division by zero? (Normalize by sqrt(w² + q_axis²), and the axis by |a|.)"
 
@@ -384,8 +393,8 @@ def check_swing_twist(fn) -> Feedback:
         [
             (
                 r"\b(rl|rotlib|constraints)\s*\.\s*(swing_twist|twist_angle|cone_angle|clamp_\w+)\b",
-                "write the split with numpy and rl.quat_multiply / rl.quat_conjugate, without rotlib's swing_twist, "
-                "twist_angle or cone_angle.",
+                "write the split with numpy and rl.quat_multiply / rl.quat_conjugate, without rotlib's "
+                "swing_twist, twist_angle or cone_angle.",
             )
         ],
     )
@@ -421,8 +430,8 @@ def check_swing_twist(fn) -> Feedback:
             wrong_impls=[(lambda q, a, f=f: _canon_pair(f(q, a)), m) for f, m in _ST_MISTAKES],
             hint=[
                 "twist = [w, (v·a) a] / sqrt(w² + (v·a)²) with a the unit axis; swing = q twist⁻¹.",
-                "Check the order (q = swing * twist), the normalization of the twist and of the axis, and the "
-                "case w = v·a = 0.",
+                "Check the order (q = swing * twist), the normalization of the twist and of the axis, "
+                "and the case w = v·a = 0.",
             ],
             atol=1e-7,
             key=key,

@@ -1,11 +1,13 @@
 """Exercises for notebook 09, the exponential map.
 
-- :func:`check_expmap_lab` (a lab): ``exp`` written by the student, rotation vector -> unit quaternion, including
-  the zero vector and tiny angles; tested on 40 vectors against ``rotlib.expmap_to_quat``.
-- :func:`check_log_vector`: the rotation vector (in the ball ``|v| <= pi``) of ``Q``, a quaternion with ``w < 0``.
-- :func:`check_outer_representative`: the equivalent of ``V_LONG`` on the next layer out, ``2 pi < |v| <= 3 pi``.
-- :func:`check_safe_radius`: the largest ``|v|`` below the shell where both cross-direction singular values of the
-  Jacobian are still at least ``1/2``.
+- :func:`check_expmap_lab` (a lab): ``exp`` written by the student, rotation vector -> unit quaternion,
+  including the zero vector and tiny angles; tested on 40 vectors against ``rotlib.expmap_to_quat``.
+- :func:`check_log_vector`: the rotation vector (in the ball ``|v| <= pi``) of ``Q``,
+  a quaternion with ``w < 0``.
+- :func:`check_outer_representative`: the equivalent of ``V_LONG`` on the next layer out,
+  ``2 pi < |v| <= 3 pi``.
+- :func:`check_safe_radius`: the largest ``|v|`` below the shell where both cross-direction singular values of
+  the Jacobian are still at least ``1/2``.
 
 Every wrong answer gets a diagnosis and a hint, never the expected value; ``solution("name")`` shows one.
 """
@@ -117,7 +119,8 @@ _LAB_WRONG = [
 
 
 def expmap_lab_inputs(n: int = 40, seed: int = 9) -> list:
-    """Rotation vectors for the lab: pi, beyond pi, 2 pi and random ones up to 3 pi, then tiny ones, then zero."""
+    """Rotation vectors for the lab: pi, beyond pi, 2 pi and random ones up to 3 pi, then tiny ones,
+    then zero."""
     rng = np.random.default_rng(seed)
     edges = [
         np.array([0.3, -0.2, 0.1]),
@@ -140,7 +143,8 @@ def expmap_lab_inputs(n: int = 40, seed: int = 9) -> list:
 
 
 def check_expmap_lab(fn) -> Feedback:
-    """Your ``fn(v)`` -> ``[w, x, y, z]`` against ``rotlib.expmap_to_quat`` on 40 vectors (q and -q both count).
+    """Your ``fn(v)`` -> ``[w, x, y, z]`` against ``rotlib.expmap_to_quat`` on 40 vectors
+    (q and -q both count).
 
     The non-zero vectors come first (so a wrong formula is named), then the tiny ones, then v = 0.
     """
@@ -158,8 +162,8 @@ def check_expmap_lab(fn) -> Feedback:
             (
                 r"expmap_to_quat|axis_angle_to_quat|expmap_to_matrix|matrix_to_quat|from_axis_angle|\bQuaternion\b"
                 r"|(?<!def )\bsolution_\w*\(",
-                "write exp from the formula: your function may not call rotlib's conversions (they are the reference it is "
-                "checked against).",
+                "write exp from the formula: your function may not call rotlib's conversions "
+                "(they are the reference it is checked against).",
             )
         ],
     )
@@ -224,8 +228,8 @@ def _direction_only(a):
 @exercise(
     "the rotation vector of Q, with |v| <= π",
     solution_log_vector,
-    "the canonical -Q = [0.5, -0.5, -0.5, -0.5] is 120 degrees about -(1, 1, 1)/√3; the log map answers inside "
-    "the ball.",
+    "the canonical -Q = [0.5, -0.5, -0.5, -0.5] is 120 degrees about -(1, 1, 1)/√3; the log "
+    "map answers inside the ball.",
     mistakes=[
         Mistake(
             lambda a: _same_rotation(a, _LOG) and np.linalg.norm(a) > np.pi + 1e-9,
@@ -288,8 +292,8 @@ def solution_outer_representative():
             lambda a: not _same_rotation(a, V_LONG),
             lambda a: f"that vector (|v| = {np.linalg.norm(a):.4f}) is a different rotation from V_LONG.",
             [
-                "adding a full turn 2π along the SAME axis line keeps the rotation; which way along the line is a "
-                "full turn from V_LONG?",
+                "adding a full turn 2π along the SAME axis line keeps the rotation; which way along the line "
+                "is a full turn from V_LONG?",
                 "V_LONG is 270° about +z; 270° - 360° = -90°; one more full turn the same way ...",
             ],
         ),
@@ -381,7 +385,8 @@ def _which_side(a):
     ],
     hints=[
         "solve 2 sin(θ/2)/θ = 1/2 between π and 2π (bisection, or read the plot and refine).",
-        "evaluate 2*np.sin(t/2)/t on np.linspace(np.pi, 2*np.pi, 100001) and take the last t where it is >= 0.5.",
+        "evaluate 2*np.sin(t/2)/t on np.linspace(np.pi, 2*np.pi, 100001) and take the "
+        "last t where it is >= 0.5.",
     ],
 )
 def check_safe_radius(answer) -> Feedback:

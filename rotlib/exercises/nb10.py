@@ -1,14 +1,14 @@
 """Exercises for notebook 10, choosing a representation.
 
 - :func:`check_gram_schmidt_lab` (a lab): re-orthonormalize a drifted matrix by Gram–Schmidt (no SVD), checked
-  by its properties on 36 matrices: R^T R = I, det R = +1, the first column along M's first column, the second in
-  the plane of M's first two.
+  by its properties on 36 matrices: R^T R = I, det R = +1, the first column along M's first column, the second
+  in the plane of M's first two.
 - :func:`check_gimbal_lock`: what gimbal lock is (a letter from ``GIMBAL_LOCK_OPTIONS``).
-- :func:`check_singular_representations`: which of ``REPRESENTATIONS`` have a configuration where a direction of
-  motion is lost (gimbal lock or any other singular point).
+- :func:`check_singular_representations`: which of ``REPRESENTATIONS`` have a configuration where a direction
+  of motion is lost (gimbal lock or any other singular point).
 - :func:`check_interpolation_schemes`: how interpolation works in each (letters from ``SCHEMES``).
-- :func:`check_best_for`: a representation for each job in ``JOBS`` (the lecture's "choose a representation" table,
-  applied). The lecture's own words count: "orientation matrix", "Euler angles", "exponential map", ...
+- :func:`check_best_for`: a representation for each job in ``JOBS`` (the lecture's "choose a representation"
+  table, applied). The lecture's own words count: "orientation matrix", "Euler angles", "exponential map", ...
 
 A wrong answer gets a diagnosis and a hint, never the expected answer or the right option;
 ``solution("name")`` shows one.
@@ -92,7 +92,8 @@ _CANONICAL = {
 
 
 def representation_name(text) -> str:
-    """One of REPRESENTATIONS for the lecture's words ("orientation matrix", "Euler angles", "exp map", ...)."""
+    """One of REPRESENTATIONS for the lecture's words
+    ("orientation matrix", "Euler angles", "exp map", ...)."""
     s = normalize_choice(text)
     return _CANONICAL.get(s, _CANONICAL.get(normalize_choice(s.replace("-", " ")), s.replace(" ", "_")))
 
@@ -234,7 +235,8 @@ def _property_failure(R, M):
 
 
 def check_gram_schmidt_lab(fn) -> Feedback:
-    """Your ``fn(M)`` -> the Gram–Schmidt rotation of M, on 36 matrices (drifted, scaled, sheared, det < 0)."""
+    """Your ``fn(M)`` -> the Gram–Schmidt rotation of M, on 36 matrices
+    (drifted, scaled, sheared, det < 0)."""
     what = "your gram_schmidt"
     key = "nb10-gram-schmidt"
     hints = [
@@ -248,8 +250,8 @@ def check_gram_schmidt_lab(fn) -> Feedback:
         [
             (
                 r"svd|\bqr\b|orthonormalize|polar|scipy|(?<!def )\bsolution_\w*\(|expm",
-                "do it with dot products, norms and one cross product: no SVD, QR, rl.orthonormalize or library shortcut "
-                "(Gram–Schmidt is the point: it needs none of them).",
+                "do it with dot products, norms and one cross product: no SVD, QR, rl.orthonormalize or "
+                "library shortcut (Gram–Schmidt is the point: it needs none of them).",
             )
         ],
         passing="gram_schmidt itself",
@@ -304,8 +306,10 @@ _GIMBAL_WHY = {
     "b": "every product of three elementary rotations is orthonormal; entry-wise interpolation breaks "
     "orthonormality (notebook 03), gimbal lock does not.",
     "c": "a unit quaternion never becomes zero; only a chord through the origin (nlerp of q to -q) does.",
-    "d": "every orientation is still reached (matrix_to_euler returns angles for it); look at the singular values "
-    "printed above: what does a zero singular value say about small changes of the angles?",
+    "d": (
+        "every orientation is still reached (matrix_to_euler returns angles for it); look at the singular "
+        "values printed above: what does a zero singular value say about small changes of the angles?"
+    ),
 }
 
 
@@ -367,14 +371,16 @@ def _what_is_off(names):
 @exercise(
     "a set of names from REPRESENTATIONS",
     solution_singular_representations,
-    "every 3-parameter description has singular points: fixed and Euler angles (gimbal lock, 04), axis-angle (at "
-    "θ = 0 the axis does nothing, 05), the exponential map (the 2π shell, 09). The matrix (9 numbers, 6 constraints) "
-    "and the quaternion (4 numbers, 1 constraint) have none.",
+    "every 3-parameter description has singular points: fixed and Euler angles (gimbal lock, 04), "
+    "axis-angle (at θ = 0 the axis does nothing, 05), the exponential map (the 2π shell, 09). "
+    "The matrix (9 numbers, 6 constraints) and the quaternion (4 numbers, 1 constraint) have none.",
     parse=_representation_set,
     accept=lambda names: names == _SINGULAR,
     mistakes=[otherwise(_what_is_off)],
-    hints="a 3-parameter description of the 3D space of rotations always has singular points somewhere (05): count "
-    "the parameters of each.",
+    hints=(
+        "a 3-parameter description of the 3D space of rotations always has singular points somewhere (05): "
+        "count the parameters of each."
+    ),
 )
 def check_singular_representations(answer) -> Feedback:
     """The names from REPRESENTATIONS with a configuration where a direction of motion is lost."""
@@ -412,8 +418,8 @@ def _schemes_off(got):
     accept=lambda got: not _not_its_scheme(got),
     mistakes=[otherwise(_schemes_off)],
     hints=[
-        "which numbers does each scheme change: angles, an axis and an angle, 4 numbers on a sphere, 9 entries, "
-        "or one 3-vector?"
+        "which numbers does each scheme change: angles, an axis and an angle, 4 numbers on a sphere, "
+        "9 entries, or one 3-vector?"
     ],
 )
 def check_interpolation_schemes(answer) -> Feedback:
@@ -427,7 +433,9 @@ JOBS = {
     "typing": "a level designer types a camera's heading, pitch and bank into three boxes",
     "limits": "an animator gives each joint a min and max for each of its three angles",
     "blending": "blend keyframe A into keyframe B along the shortest path at constant angular speed",
-    "accumulating": "apply 10 000 small rotation increments per second to a spinning body, renormalizing cheaply",
+    "accumulating": (
+        "apply 10 000 small rotation increments per second to a spinning body, renormalizing cheaply"
+    ),
     "drawing": "hand the body's orientation to the GPU's vertex shader",
 }
 _JOB_ANSWERS = {
@@ -443,8 +451,10 @@ _JOB_WHY = {
         "angle are not what a person types: which one is three independent, named angles?"
     },
     "limits": {
-        "quaternion": "possible (the cone and twist of 08) but the lecture calls it harder; the job hands you "
-        "one range per angle.",
+        "quaternion": (
+            "possible (the cone and twist of 08) but the lecture calls it harder; the job "
+            "hands you one range per angle."
+        ),
         "axis_angle": "the limits here are given per angle, one range each, not as an axis and an angle.",
         "expmap": "a box on v's components is not a box on three angles: v's components are angles only for "
         "rotations about one axis.",
@@ -523,4 +533,5 @@ def _jobs_off(got):
     mistakes=[otherwise(_jobs_off)],
 )
 def check_best_for(answer) -> Feedback:
-    """A dict {job: representation} for the jobs of JOBS; the lecture's words count ("orientation matrix", ...)."""
+    """A dict {job: representation} for the jobs of JOBS; the lecture's words count
+    ("orientation matrix", ...)."""

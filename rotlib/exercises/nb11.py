@@ -127,8 +127,8 @@ def _full_angle(channels, values):
 
 
 def channels_to_quat_inputs(n=36, seed=11):
-    """The lab's inputs: frames of the real clip (6- and 3-channel joints, the frames near gimbal lock and at the
-    file's ±180° wraps), then other channel orders and joints with fewer rotation channels."""
+    """The lab's inputs: frames of the real clip (6- and 3-channel joints, the frames near gimbal lock and at
+    the file's ±180° wraps), then other channel orders and joints with fewer rotation channels."""
     m = clip()
     rng = np.random.default_rng(seed)
     out = []
@@ -178,8 +178,10 @@ def channels_to_quat_inputs(n=36, seed=11):
     solution_channels_to_quat,
     channels_to_quat_inputs,
     hints=[
-        "Start from q = [1, 0, 0, 0]; for each rotation channel in order, multiply by the turn about its axis.",
-        "q = q ⊗ axis_angle_to_quat(axis, np.radians(value)) for each rotation channel; skip position channels.",
+        "Start from q = [1, 0, 0, 0]; for each rotation channel in order, multiply "
+        "by the turn about its axis.",
+        "q = q ⊗ axis_angle_to_quat(axis, np.radians(value)) for each rotation "
+        "channel; skip position channels.",
     ],
     forbidden=[
         (
@@ -274,8 +276,8 @@ def _knee_mistakes():
 @exercise(
     "the RightKnee's smallest distance to gimbal lock in XZY, in degrees",
     solution_knee_lock_in_xzy,
-    "with the hinge's axis (x) first, the knee's big bend is the first angle and the middle angle stays small: the "
-    "same rotations, far from lock. Gimbal lock belongs to the order chosen, not to the motion.",
+    "with the hinge's axis (x) first, the knee's big bend is the first angle and the middle angle stays "
+    "small: the same rotations, far from lock. Gimbal lock belongs to the order chosen, not to the motion.",
     mistakes=_knee_mistakes,
     atol=0.05,
     fallback=sized,
@@ -285,7 +287,8 @@ def _knee_mistakes():
     ],
 )
 def check_knee_lock_in_xzy(answer) -> Feedback:
-    """The RightKnee's rotations written as XZY Euler angles: their closest approach to gimbal lock, in degrees."""
+    """The RightKnee's rotations written as XZY Euler angles:
+    their closest approach to gimbal lock, in degrees."""
 
 
 # --- a sign flip ------------------------------------------------------------------------------------
@@ -303,13 +306,17 @@ def check_flip_meaning(answer) -> Feedback:
         answer,
         solution_flip_meaning(),
         f"what a sign flip means (one of {_FLIP_OPTIONS})",
-        "q and -q are the same rotation (the double cover): the joint barely moves, only the numbers jump. An "
-        "interpolator that does not check q0·q1 < 0 then turns the long way round.",
+        "q and -q are the same rotation (the double cover): the joint barely moves, only the numbers jump. "
+        "An interpolator that does not check q0·q1 < 0 then turns the long way round.",
         wrong_explanations={
-            "the pose jumps": "compare the rotations, not the numbers: the angle between q and -q as rotations is "
-            "2 acos|q·(-q)| = 0.",
-            "the file is corrupt": "the file stores Euler angles, and the angles there are fine (the wrap from +180° "
-            "to -180° is the same angle). The flip comes from the conversion.",
+            "the pose jumps": (
+                "compare the rotations, not the numbers: the angle between q and -q as "
+                "rotations is 2 acos|q·(-q)| = 0."
+            ),
+            "the file is corrupt": (
+                "the file stores Euler angles, and the angles there are fine "
+                "(the wrap from +180° to -180° is the same angle). The flip comes from the conversion."
+            ),
         },
         hint="what rotation does -q describe?",
         options=_FLIP_OPTIONS,
@@ -373,8 +380,8 @@ def _cone_mistakes():
         ),
         Mistake(
             _largest_rotation_deg(m, "RightShoulder"),
-            "that is the largest rotation angle of the joint, swing and "
-            "twist together; the cone limits the swing of the bone alone (rl.cone_angle about the bone axis).",
+            "that is the largest rotation angle of the joint, swing and twist together; the cone limits the "
+            "swing of the bone alone (rl.cone_angle about the bone axis).",
             (),
         ),
     ]
@@ -393,7 +400,8 @@ def _cone_mistakes():
     ],
 )
 def check_right_shoulder_cone(answer) -> Feedback:
-    """The half-angle (degrees) of the tightest cone about its bone that holds the RightShoulder in every frame."""
+    """The half-angle (degrees) of the tightest cone about its bone
+    that holds the RightShoulder in every frame."""
 
 
 # --- storage ----------------------------------------------------------------------------------------------
@@ -430,4 +438,5 @@ def _storage_mistakes():
     hints="count the joints that have rotation channels (not the End Sites), 4 numbers each, then the root.",
 )
 def check_numbers_per_frame(answer) -> Feedback:
-    """How many numbers per frame store this clip as unit quaternions (one per rotating joint) plus the root position?"""
+    """How many numbers per frame store this clip as unit quaternions
+    (one per rotating joint) plus the root position?"""

@@ -99,7 +99,8 @@ def scalar_first(q):
 
 
 def jpl_multiply(p, q):
-    """The JPL product of scalar-last quaternions ``[x, y, z, w]``: the vector parts multiply with ``ij = -k``.
+    """The JPL product of scalar-last quaternions ``[x, y, z, w]``:
+    the vector parts multiply with ``ij = -k``.
 
     ``p ⊗ q = [p4 q_v + q4 p_v - p_v × q_v,  p4 q4 - p_v · q_v]`` (Trawny & Roumeliotis 2005, eq. 8).
     """
@@ -128,12 +129,14 @@ def jpl_to_matrix(q):
 
 
 def ros_rpy_to_matrix(roll, pitch, yaw):
-    """ROS REP 103 roll, pitch, yaw (radians): about the fixed x, then y, then z: ``R_z(yaw) R_y(pitch) R_x(roll)``."""
+    """ROS REP 103 roll, pitch, yaw (radians): about the fixed x, then y, then z:
+    ``R_z(yaw) R_y(pitch) R_x(roll)``."""
     return euler_to_matrix([roll, pitch, yaw], "xyz")
 
 
 def threejs_euler_to_matrix(angles, order="XYZ"):
-    """three.js ``Euler(a, b, c, order)``: about the *moving* axes in the order's letters; 'XYZ' is R_x R_y R_z.
+    """three.js ``Euler(a, b, c, order)``: about the *moving* axes in the order's letters;
+    'XYZ' is R_x R_y R_z.
 
     three.js always takes the angles as (x, y, z) whatever the order; this function does too.
     """
@@ -169,7 +172,8 @@ def unity_to_right_handed(q_xyzw):
     return np.array([w, -x, -y, z])
 
 
-#: glTF coordinates of a ROS vector: ROS x (forward) -> glTF +z, ROS y (left) -> glTF +x, ROS z (up) -> glTF +y.
+#: glTF coordinates of a ROS vector: ROS x (forward) -> glTF +z, ROS y (left) -> glTF +x,
+#: ROS z (up) -> glTF +y.
 ROS_TO_GLTF = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]])
 
 #: What each library stores, and what is known about its frame. ``sure``: how sure this course is.
@@ -269,8 +273,8 @@ _READ_AS_WXYZ = (
 @exercise(
     "P_JPL ⊗ Q_JPL (JPL), as [x, y, z, w]",
     solution_jpl_product,
-    "P_JPL ⊗ Q_JPL (JPL), as [x, y, z, w]: yes. Swapping the factors flips the sign of the cross product, which is "
-    "all that separates the two algebras: p ⊗_JPL q = q ⊗_Hamilton p.",
+    "P_JPL ⊗ Q_JPL (JPL), as [x, y, z, w]: yes. Swapping the factors flips the sign of the cross product, "
+    "which is all that separates the two algebras: p ⊗_JPL q = q ⊗_Hamilton p.",
     hints=[
         "JPL and Hamilton differ in one sign: the cross product of the vector parts.",
         "Try rl.quat_multiply on reordered arrays, with the factors in the other order.",
@@ -292,8 +296,8 @@ _READ_AS_WXYZ = (
         Mistake(quat_multiply(Q_JPL, P_JPL), _READ_AS_WXYZ, _JPL_HINTS),
         Mistake(
             scalar_last(quat_conjugate(quat_multiply(scalar_first(P_JPL), scalar_first(Q_JPL)))),
-            "that is the conjugate of the Hamilton product: the scalar is right but the vector part is negated; "
-            "the JPL product differs from Hamilton's only in the sign of the cross product.",
+            "that is the conjugate of the Hamilton product: the scalar is right but the vector part is "
+            "negated; the JPL product differs from Hamilton's only in the sign of the cross product.",
             _JPL_HINTS,
         ),
     ],
@@ -326,8 +330,8 @@ def solution_passive_coords():
     mistakes=[
         Mistake(
             quat_to_matrix(Q_BODY) @ P_WORLD,
-            "that is R p: the active reading, where the point is carried along by the body. Here the point stays "
-            "where it is and you describe it from the turned body.",
+            "that is R p: the active reading, where the point is carried along by the body. "
+            "Here the point stays where it is and you describe it from the turned body.",
             ["p_world = R p_body: solve for p_body.", "R is orthonormal: R⁻¹ = Rᵀ."],
         ),
         Mistake(
@@ -365,8 +369,8 @@ _WRONG_ORDER = (
 @exercise(
     "the column-vector matrix of 'A_ROW, then B_ROW'",
     solution_row_vector_matrix,
-    "the column-vector matrix of 'A_ROW, then B_ROW': yes. Transposing a product reverses it, so the row-vector "
-    "p A B becomes Bᵀ Aᵀ p: the first-applied factor ends up on the right, next to p.",
+    "the column-vector matrix of 'A_ROW, then B_ROW': yes. Transposing a product reverses it, "
+    "so the row-vector p A B becomes Bᵀ Aᵀ p: the first-applied factor ends up on the right, next to p.",
     hints=["write p' = (p A) B, then transpose both sides to get a column vector.", "(A B)ᵀ = Bᵀ Aᵀ."],
     mistakes=[
         Mistake((B_ROW @ A_ROW).T, _WRONG_ORDER),
@@ -431,8 +435,8 @@ def _off_deg(seq, ang):
 @exercise(
     "a rotlib Euler sequence and its angles in degrees, as (seq, [a, b, c])",
     solution_unity_euler,
-    "a rotlib Euler sequence and its angles in degrees, as (seq, [a, b, c]): yes. Unity turns about z, then x, then "
-    "y, all about the fixed axes; moving axes read the same turns in the reverse order.",
+    "a rotlib Euler sequence and its angles in degrees, as (seq, [a, b, c]): yes. Unity turns about z, "
+    "then x, then y, all about the fixed axes; moving axes read the same turns in the reverse order.",
     parse=read_with(
         _parse_seq_angles,
         ": a sequence like 'xyz' (fixed axes) or 'XYZ' (moving axes) and three "
@@ -493,9 +497,9 @@ def _remap_vector(v):
 _GLTF_MISTAKES = [
     (
         lambda q: np.array([-q[1], -q[2], -q[0], q[3]]),
-        "you conjugated: that is the inverse rotation. JPL's product flips the matrix (C = Rᵀ) and its passive "
-        "meaning (world to body) flips it again; the two cancel, so the body-to-world Hamilton quaternion has the "
-        "same four numbers.",
+        "you conjugated: that is the inverse rotation. JPL's product flips the matrix (C = Rᵀ) and its "
+        "passive meaning (world to body) flips it again; the two cancel, so the body-to-world Hamilton "
+        "quaternion has the same four numbers.",
     ),
     (
         lambda q: np.r_[q[3], _remap_vector(q[:3])],
@@ -515,13 +519,15 @@ _GLTF_MISTAKES = [
     ),
     (
         lambda q: np.array([q[0], q[2], q[1], q[3]]),
-        "swapping y and z is a mirror (det -1), not a change to glTF's axes: the frame turns left-handed and "
-        "rotations change sense. glTF's axes are a cyclic relabelling of ROS's: forward x -> z, left y -> x, up z -> y.",
+        "swapping y and z is a mirror (det -1), not a change to glTF's axes: the frame turns "
+        "left-handed and rotations change sense. glTF's axes are a cyclic relabelling of ROS's: "
+        "forward x -> z, left y -> x, up z -> y.",
     ),
     (
         lambda q: np.array([-q[0], -q[2], -q[1], q[3]]),
-        "swapping y and z is a mirror (det -1), not a change to glTF's axes: the frame turns left-handed and "
-        "rotations change sense. glTF's axes are a cyclic relabelling of ROS's: forward x -> z, left y -> x, up z -> y.",
+        "swapping y and z is a mirror (det -1), not a change to glTF's axes: the frame turns "
+        "left-handed and rotations change sense. glTF's axes are a cyclic relabelling of ROS's: "
+        "forward x -> z, left y -> x, up z -> y.",
     ),
 ]
 
@@ -545,7 +551,8 @@ _GLTF_MISTAKES.append(
 
 
 def jpl_to_gltf_inputs(n=36, seed=12):
-    """JPL quaternions [x, y, z, w]: a few generic ones first, then the edges (identity, half turns, w < 0)."""
+    """JPL quaternions [x, y, z, w]: a few generic ones first, then the edges
+    (identity, half turns, w < 0)."""
     qs = [scalar_last(q) for q in random_quaternions(n, seed=seed)]
     edges, rest = qs[:6], qs[6:]
     gen = [np.array([0.1, 0.2, 0.3, np.sqrt(1 - 0.14)]), np.array([-0.3, 0.5, 0.1, -np.sqrt(1 - 0.35)])]
@@ -557,10 +564,10 @@ def jpl_to_gltf_inputs(n=36, seed=12):
     solution_jpl_to_gltf,
     lambda: [(q,) for q in jpl_to_gltf_inputs()],
     hints=[
-        "three steps: read JPL's numbers (scalar last), decide whether the attitude needs conjugating, remap the "
-        "axes.",
-        "Compare the matrices: C(q) from nb12.jpl_to_matrix against rl.quat_to_matrix of the same numbers; then "
-        "R' = M R Mᵀ with M = nb12.ROS_TO_GLTF.",
+        "three steps: read JPL's numbers (scalar last), decide whether the attitude needs "
+        "conjugating, remap the axes.",
+        "Compare the matrices: C(q) from nb12.jpl_to_matrix against rl.quat_to_matrix of the same numbers; "
+        "then R' = M R Mᵀ with M = nb12.ROS_TO_GLTF.",
     ],
     forbidden=[(r"\bnb12\s*\.\s*solution", "write the conversion yourself, not with the solution.")],
     atol=1e-9,

@@ -70,8 +70,8 @@ def solution_world_omega():
 @exercise(
     "the world-frame angular velocity (rad/s)",
     solution_world_omega,
-    "the world-frame angular velocity (rad/s): yes. ω is a vector like any other: the body's z axis, turned into the "
-    "world by R, times the rate.",
+    "the world-frame angular velocity (rad/s): yes. ω is a vector like any other: the body's z axis, "
+    "turned into the world by R, times the rate.",
     hints=[
         "the body spins about its own z axis. Where does that axis point in the world?",
         "ω_world = R ω_body, R = rl.quat_to_matrix(Q_SPIN).",
@@ -84,7 +84,8 @@ def solution_world_omega():
         ),
         Mistake(
             quat_rotate([Q_SPIN[0], *-Q_SPIN[1:]], OMEGA_BODY),
-            "that is Rᵀ ω_body: the inverse rotation (world to body). R takes body coordinates to world ones.",
+            "that is Rᵀ ω_body: the inverse rotation (world to body). R takes body "
+            "coordinates to world ones.",
         ),
         Mistake(
             lambda a: abs(np.linalg.norm(a) - 2.0) > 1e-4,
@@ -121,8 +122,8 @@ def _near(*values):
 @exercise(
     f"|q| after {N_STEPS} Euler steps",
     solution_euler_norm,
-    f"|q| after {N_STEPS} Euler steps: yes. Each step adds a piece orthogonal to q, so by Pythagoras the norm grows "
-    "by the same factor every step: the drift compounds.",
+    f"|q| after {N_STEPS} Euler steps: yes. Each step adds a piece orthogonal to q, so by Pythagoras the "
+    "norm grows by the same factor every step: the drift compounds.",
     atol=1e-4 * solution_euler_norm(),
     hints=[
         "compare q and the increment ½ Δt [0, ω] q: what is their dot product?",
@@ -146,8 +147,8 @@ def _near(*values):
         ),
         Mistake(
             _near(1 + N_STEPS * _H * _H, np.sqrt(1 + N_STEPS * _H * _H)),
-            "each step multiplies the norm (the increment is proportional to the current q), it does not add a "
-            "fixed amount.",
+            "each step multiplies the norm (the increment is proportional to the current q), "
+            "it does not add a fixed amount.",
         ),
     ],
 )
@@ -179,8 +180,8 @@ def _axes_of(answer):
 @exercise(
     "the body axes about which a spin is stable",
     solution_stable_axes,
-    "the body axes about which a spin is stable: yes, the axes of the smallest and of the largest moment; the middle "
-    "one flips. Only the order of the moments matters, not the axis names.",
+    "the body axes about which a spin is stable: yes, the axes of the smallest and of the largest moment; "
+    "the middle one flips. Only the order of the moments matters, not the axis names.",
     parse=read_with(_axes_of, ' as axis letters, e.g. {"x"} or "y and z"'),
     compare=lambda a, b, atol: a == b,
     hints=[
@@ -190,8 +191,8 @@ def _axes_of(answer):
     mistakes=[
         Mistake(
             lambda given: "xyz"[int(np.argsort(INERTIA)[1])] in given,
-            "your set contains the axis of the middle moment: a small wobble about that spin grows exponentially "
-            "(the T-handle's flip).",
+            "your set contains the axis of the middle moment: a small wobble about that spin grows "
+            "exponentially (the T-handle's flip).",
         ),
         Mistake(
             lambda given: len(given) < 2,
@@ -241,8 +242,8 @@ def _euler(q, omega, dt, frame, normalize=False):
 _EXP_MISTAKES = [
     (
         lambda q, w, dt, f: _apply(q, _step_quat(w, dt, half=1.0), f),
-        "no half angle: [cos(|ω|Δt), sin(|ω|Δt) ω̂] turns by 2|ω|Δt, twice as far. The exponential of the pure "
-        "quaternion ½ ω Δt is [cos(|ω|Δt/2), sin(|ω|Δt/2) ω̂].",
+        "no half angle: [cos(|ω|Δt), sin(|ω|Δt) ω̂] turns by 2|ω|Δt, twice as far. The exponential of the "
+        "pure quaternion ½ ω Δt is [cos(|ω|Δt/2), sin(|ω|Δt/2) ω̂].",
     ),
     (
         lambda q, w, dt, f: _apply(q, _step_quat(w, dt, half=0.25), f),
@@ -251,18 +252,18 @@ _EXP_MISTAKES = [
     ),
     (
         lambda q, w, dt, f: _apply(q, _step_quat(w, dt), f, swap=True),
-        "the step is multiplied on the wrong side. A world-frame ω turns about the fixed axes: exp(½ ω Δt) q, on the "
-        "left; a body-frame ω about the body's own axes: q exp(½ ω Δt), on the right.",
+        "the step is multiplied on the wrong side. A world-frame ω turns about the fixed axes: "
+        "exp(½ ω Δt) q, on the left; a body-frame ω about the body's own axes: q exp(½ ω Δt), on the right.",
     ),
     (
         lambda q, w, dt, f: _euler(q, w, dt, f),
-        "that is a plain Euler step, q + ½ Δt ω q: it leaves the unit sphere (|q| grows every step) and is only "
-        "first-order accurate. Use the exponential of ½ ω Δt.",
+        "that is a plain Euler step, q + ½ Δt ω q: it leaves the unit sphere (|q| grows every step) and is "
+        "only first-order accurate. Use the exponential of ½ ω Δt.",
     ),
     (
         lambda q, w, dt, f: _euler(q, w, dt, f, normalize=True),
-        "that is an Euler step renormalized: unit length again, but it turns by 2 atan(|ω|Δt/2), a little less than "
-        "|ω|Δt, so it lags behind. The exponential update is exact for constant ω.",
+        "that is an Euler step renormalized: unit length again, but it turns by 2 atan(|ω|Δt/2), "
+        "a little less than |ω|Δt, so it lags behind. The exponential update is exact for constant ω.",
     ),
 ]
 
@@ -297,7 +298,8 @@ def exp_step_inputs(n=40, seed=13):
 
 
 def check_exp_step(fn) -> Feedback:
-    """The lab: ``fn(q, omega, dt, frame)`` returns q after one exact step with constant ω (frame 'world'/'body')."""
+    """The lab: ``fn(q, omega, dt, frame)`` returns q after one exact step with constant ω
+    (frame 'world'/'body')."""
     what = "your exp_step(q, omega, dt, frame)"
     key = "nb13-exp-step-lab"
     if not_answered(fn):
