@@ -72,40 +72,35 @@ def quat_matrix_entries(wx, wy, wz, xx, xy, xz, yy, yz, zz):
     )
 
 
-def _quat_matrix() -> np.ndarray:
-    """:func:`quat_matrix_entries` as a (13, 9) matrix for :func:`quat_matrix_rows`.
-
-    Rows 0-11 are the products ``q_a (s q_b)``, ``a`` in ``w, x, y, z`` and
-    ``b`` in ``x, y, z`` (the three with ``a > b`` repeat others and get zero
-    rows), row 12 a constant 1 carrying the identity; each row holds the entries
-    for its product alone. The identity comes last: BLAS sums the small terms
-    first and adds 1 to their sum, as the formula does.
-    """
-    index = {(0, 1): 0, (0, 2): 1, (0, 3): 2, (1, 1): 3, (1, 2): 4, (1, 3): 5, (2, 2): 6, (2, 3): 7, (3, 3): 8}
-    zero = np.array(quat_matrix_entries(*[0.0] * 9))
-    M = np.zeros((13, 9))
-    for a in range(4):
-        for b in range(1, 4):
-            if (a, b) in index:
-                M[3 * a + b - 1] = np.array(quat_matrix_entries(*np.eye(9)[index[a, b]].tolist())) - zero
-    M[12] = zero
-    return M
-
-
-QUAT_MATRIX = _quat_matrix()
+#: :func:`quat_matrix_entries` as a (10, 9) matrix: row k < 9 holds the entries for product k alone, the last row
+#: the identity's, so the (m, 9) products of a batch and a column of ones times it are the (m, 9) entries, with no
+#: numpy call per entry (the identity comes last: BLAS sums the small terms first and adds 1 to their sum, as the
+#: formula does).
+QUAT_MATRIX = np.array([quat_matrix_entries(*row) for row in np.eye(9).tolist()] + [quat_matrix_entries(*[0.0] * 9)])
+QUAT_MATRIX[:9] -= QUAT_MATRIX[9]
 
 
 def quat_matrix_rows(qT, s, out) -> None:
-    """The rotation matrices of the quaternions ``qT`` (4, m) into the rows of ``out`` (m, 9); ``s = 2 / |q|^2``.
+    """The rotation matrices of the quaternions ``qT`` (4, m) into the rows of ``out`` (m, 9).
 
-    The products of :func:`quat_products` (and three repeats) as one outer
-    product, a row of ones, then one BLAS product with :data:`QUAT_MATRIX`
-    written straight into ``out``: no numpy call per entry.
+    Parameters
+    ----------
+    qT : ndarray, shape (4, m)
+        The components ``w, x, y, z``, each a row.
+    s : float or ndarray, shape (m,)
+        ``2 / |q|^2`` (2 for unit quaternions).
+    out : ndarray, shape (m, 9)
+        The entries, row-major: :func:`quat_products` by rows (no gathers) and
+        a row of ones, times :data:`QUAT_MATRIX` in one BLAS product.
     """
-    m = qT.shape[1]
-    P = np.empty((13, m))
-    np.multiply(qT[:, None], np.multiply(qT[1:], s)[None], out=P[:12].reshape(4, 3, m))
-    P[12] = 1.0
+    w, x, y, z = qT
+    sq = np.multiply(qT[1:], s)
+    P = np.empty((10, qT.shape[1]))
+    np.multiply(w, sq, out=P[0:3])
+    np.multiply(x, sq, out=P[3:6])
+    np.multiply(y, sq[1:], out=P[6:8])
+    np.multiply(z, sq[2], out=P[8])
+    P[9] = 1.0
     np.matmul(P.T, QUAT_MATRIX, out=out)
 
 
@@ -267,17 +262,25 @@ CHUNK = 8192
 def chunked(kernel, inputs, width: int) -> np.ndarray:
     """Run ``kernel(*cols, out)`` over chunks of the (n, k_i) ``inputs``; return the (n, width) result.
 
-    Each chunk is transposed to component-major order, so every component is
-    a contiguous row (fast, vectorized ufuncs), and the kernel fills its
-    (m, width) slice ``out`` of the result, given the (k_i, m) ``cols``. Chunks keep the dozen temporaries
-    in cache instead of streaming each of them through main memory: 2-3x at
-    N = 10^5 in ``benchmarks/bench_rotlib.py --quick`` (quaternion -> matrix,
-    matrix -> quaternion, rotate vectors) over the same kernel on the whole batch.
+    Each chunk is copied to component-major order (``cols``: (k_i, m), every
+    component a contiguous row, fast for ufuncs; scratch the kernel may
+    overwrite) in buffers reused from chunk to chunk, and the kernel fills its
+    (m, width) slice ``out`` of the result. Chunks keep the temporaries in
+    cache instead of streaming each through main memory: 2-3x at N = 10^5 in
+    ``benchmarks/bench_rotlib.py --quick`` (quaternion -> matrix, matrix ->
+    quaternion, rotate vectors) over the same kernel on the whole batch.
     """
     n = inputs[0].shape[0]
     out = np.empty((n, width))
+    bufs = [np.empty((x.shape[1], min(n, CHUNK))) for x in inputs]
     for i in range(0, n, CHUNK):
-        kernel(*[x[i:i + CHUNK].T.copy() for x in inputs], out[i:i + CHUNK])
+        cols = []
+        for x, b in zip(inputs, bufs):
+            c = x[i:i + CHUNK]
+            b = b[:, :c.shape[0]]
+            np.copyto(b, c.T)
+            cols.append(b)
+        kernel(*cols, out[i:i + CHUNK])
     return out
 
 

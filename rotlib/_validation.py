@@ -207,7 +207,7 @@ def check_t(t, name: str = "t", what: str = "interpolation parameter") -> np.nda
     return check_array(t, (), name, what)
 
 
-def check_quat(q, name: str = "q", *, unit: bool = True, zero_ok: bool = False) -> np.ndarray:
+def check_quat(q, name: str = "q", *, unit: bool = True, zero_ok: bool = False, norm2: bool = False):
     """Quaternions ``[w, x, y, z]``: finite, and non-zero where a rotation is meant.
 
     Parameters
@@ -223,10 +223,15 @@ def check_quat(q, name: str = "q", *, unit: bool = True, zero_ok: bool = False) 
         Accept any finite quaternion, zero included, returned as given (the
         algebra: the pure quaternion ``[0, p]`` of the origin is one); ``unit``
         is then ignored.
+    norm2 : bool
+        With ``unit=False``, also return ``|q|^2`` of the returned quaternions,
+        which the check computes anyway (the batched conversions scale by it).
 
     Returns
     -------
     ndarray, shape (..., 4)
+    ndarray, shape (...)
+        ``|q|^2``, with ``norm2=True`` only.
     """
     a = _float_array(q, name)
     _check_trailing(a, (4,), name, "quaternion")
@@ -238,7 +243,7 @@ def check_quat(q, name: str = "q", *, unit: bool = True, zero_ok: bool = False) 
         n2 = w * w + x * x + y * y + z * z
         if _ZERO2 <= n2 < math.inf:
             if not unit:
-                return a
+                return (a, n2) if norm2 else a
             n = math.sqrt(n2)
             return np.array((w / n, x / n, y / n, z / n))
     with np.errstate(over="ignore", invalid="ignore"):
@@ -250,10 +255,11 @@ def check_quat(q, name: str = "q", *, unit: bool = True, zero_ok: bool = False) 
             raise ValueError(f"Expected non-zero quaternion {name}, got a zero quaternion (it represents no rotation)")
         big = ~np.isfinite(n2)[..., None]
         a = np.where(big, a / np.abs(a).max(axis=-1, keepdims=True), a)
+        n2 = a * a @ _ONES4
     if unit:
         # |q|^2 summed in the order of the single-quaternion path (w^2 + x^2 + y^2 + z^2), which it must equal
         return a / np.sqrt(np.sum(a * a, axis=-1, keepdims=True))
-    return a
+    return (a, n2) if norm2 else a
 
 
 def rotation_defects(C: np.ndarray) -> tuple[float, bool]:

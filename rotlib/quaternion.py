@@ -181,26 +181,20 @@ def quat_rotate(q, v) -> np.ndarray:
     >>> np.round(quat_rotate([1, 1, 0, 0], [0, 1, 0]), 12) + 0.0   # 90 deg about x
     array([0., 0., 1.])
     """
-    a = check_quat(q, "q", unit=False)
+    a, n2 = check_quat(q, "q", unit=False, norm2=True)
     b = check_vector(v, "v")
     if a.ndim == 1 and b.ndim == 1:
         w, x, y, z = a.tolist()
-        n = math.sqrt(w * w + x * x + y * y + z * z)
+        n = math.sqrt(n2)
         return np.array(rotate_entries(w / n, x / n, y / n, z / n, *b.tolist()))
     shape = broadcast_batch(("q", a.shape[:-1]), ("v", b.shape[:-1]))
-    return _chunked(_rotate_rows, [_flat(a, shape, 4), _flat(b, shape, 3)], 3).reshape(shape + (3,))
+    r = np.asarray(1.0 / np.sqrt(n2))[..., None]
+    inputs = [_flat(a, shape, 4), _flat(b, shape, 3), _flat(r, shape, 1)]
+    return _chunked(_rotate_rows, inputs, 3).reshape(shape + (3,))
 
 
-def _rotate_rows(qT, vT, out):
-    w, x, y, z = qT
-    n2 = w * w
-    n2 += x * x
-    n2 += y * y
-    n2 += z * z
-    # unit q: scale u by 1/|q|, and w too (w appears linearly in rotate_entries)
-    r = np.sqrt(n2, out=n2)
-    np.divide(1.0, r, out=r)
-    qT *= r
+def _rotate_rows(qT, vT, rT, out):
+    qT *= rT  # unit q: u scaled by 1/|q|, and w too (w appears linearly in rotate_entries)
     for j, c in enumerate(rotate_entries(*qT, *vT)):
         out[:, j] = c
 
@@ -230,16 +224,12 @@ def quat_to_matrix(q) -> np.ndarray:
            [ 1.,  0.,  0.],
            [ 0.,  0.,  1.]])
     """
-    a = check_quat(q, "q", unit=False)
+    a, n2 = check_quat(q, "q", unit=False, norm2=True)
     if a.ndim == 1:
         w, x, y, z = a.tolist()
-        return np.array(quat_matrix_entries(*quat_products(w, x, y, z, 2.0 / (w * w + x * x + y * y + z * z)))).reshape(3, 3)
-    return _chunked(_matrix_rows, [a.reshape(-1, 4)], 9).reshape(a.shape[:-1] + (3, 3))
-
-
-def _matrix_rows(qT, out):
-    n2 = np.add.reduce(qT * qT)
-    quat_matrix_rows(qT, np.divide(2.0, n2, out=n2), out)
+        return np.array(quat_matrix_entries(*quat_products(w, x, y, z, 2.0 / n2))).reshape(3, 3)
+    s = 2.0 / n2
+    return _chunked(quat_matrix_rows, [a.reshape(-1, 4), s.reshape(-1, 1)], 9).reshape(a.shape[:-1] + (3, 3))
 
 
 def matrix_to_quat(R) -> np.ndarray:
