@@ -75,7 +75,7 @@ import numpy as np
 from ._validation import check_euler_seq, check_quat, check_vector
 from .kinematics import ConeTwistLimit, Joint, KinematicChain
 from .constraints import clamp_swing_twist, cone_angle, twist_angle
-from .euler import GimbalLockWarning, euler_to_quat, quat_to_euler
+from .euler import GimbalLockWarning, euler_to_quat, quat_to_euler, wrap_angle
 from .interpolation import nlerp, slerp
 from .quaternion import matrix_to_quat, quat_to_matrix
 from .spline import quat_spline
@@ -832,10 +832,6 @@ def read_bvh(source) -> Motion:
 # ---------------------------------------------------------------------- writing
 
 
-def _wrap(x):
-    return (x + np.pi) % (2.0 * np.pi) - np.pi
-
-
 def quat_to_continuous_euler(q, seq: str) -> np.ndarray:
     """``(F, 3)`` Euler angles of the rotations ``q`` ``(F, 4)`` that change continuously from frame to frame.
 
@@ -866,10 +862,10 @@ def quat_to_continuous_euler(q, seq: str) -> np.ndarray:
     e2 = np.stack(
         [e1[:, 0] + np.pi, (-e1[:, 1]) if proper else (np.pi - e1[:, 1]), e1[:, 2] + np.pi], axis=-1
     )
-    e2 = _wrap(e2)
+    e2 = wrap_angle(e2)
     cand = np.stack([e1, e2])  # (2, F, 3)
     # cost[s, t, f]: distance from candidate s at frame f-1 to candidate t at frame f
-    d = np.abs(_wrap(cand[None, :, 1:] - cand[:, None, :-1])).sum(-1)
+    d = np.abs(wrap_angle(cand[None, :, 1:] - cand[:, None, :-1])).sum(-1)
     choice = [0]
     costs = d.transpose(2, 0, 1).tolist()  # per frame, 2 x 2
     for c in costs:
@@ -922,7 +918,7 @@ def motion_to_text(motion: Motion, order=None) -> str:
         if seq:
             full = quat_to_continuous_euler(q[:, j], _padded_sequence(seq))
             extra = full[:, len(seq) :]
-            if extra.size and np.abs(_wrap(extra)).max() > 1e-9:  # the rotations need all three axes
+            if extra.size and np.abs(wrap_angle(extra)).max() > 1e-9:  # the rotations need all three axes
                 seq = _padded_sequence(seq)
             ang = np.degrees(full[:, : len(seq)])
         elif np.abs(q[:, j, 1:]).max(initial=0.0) > 1e-12:

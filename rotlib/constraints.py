@@ -87,6 +87,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._validation import broadcast_batch, check_angle, check_axis, check_quat
+from .euler import wrap_angle
 
 __all__ = [
     "swing_twist",
@@ -244,16 +245,11 @@ def within_twist(q, axis, min_angle, max_angle, tol=LIMIT_TOL):
     return (psi >= lo - tol) & (psi <= hi + tol)
 
 
-def _wrap(x):
-    """Wrap angles to [-π, π)."""
-    return (x + _PI) % (2.0 * _PI) - _PI
-
-
 def _nearest_twist(phi, lo, hi):
     """The angle in [lo, hi] nearest to phi on the circle."""
     inside = (phi >= lo) & (phi <= hi)
-    d_lo = np.abs(_wrap(phi - lo))
-    d_hi = np.abs(_wrap(phi - hi))
+    d_lo = np.abs(wrap_angle(phi - lo))
+    d_hi = np.abs(wrap_angle(phi - hi))
     return np.where(inside, phi, np.where(d_lo <= d_hi, lo, hi))
 
 

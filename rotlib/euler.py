@@ -71,6 +71,7 @@ __all__ = [
     "quat_to_euler",
     "euler_jacobian",
     "euler_singular_values",
+    "wrap_angle",
 ]
 
 #: Distance (radians) of the middle angle from its singular value below which
@@ -196,6 +197,32 @@ def _intrinsic_angles_floats(ang: np.ndarray, es):
     return (a, b, c) if es.intrinsic else (c, b, a)
 
 
+def wrap_angle(x):
+    """Angles mapped to ``(-pi, pi]`` (the range of the first and third Euler angle).
+
+    ``pi`` stays ``pi`` and ``-pi`` becomes ``pi``: one representative per direction.
+
+    Parameters
+    ----------
+    x : float or array_like
+        Angles in radians.
+
+    Returns
+    -------
+    float or ndarray
+        A float for a float, else an array of the shape of ``x``.
+
+    >>> wrap_angle(3 * math.pi / 2) / math.pi, wrap_angle(-math.pi) / math.pi
+    (-0.5, 1.0)
+    """
+    if type(x) is float:
+        y = math.pi - (math.pi - x) % (2.0 * math.pi)
+        return math.pi if y <= -math.pi else y
+    y = np.pi - np.mod(np.pi - np.asarray(x, dtype=float), 2.0 * np.pi)
+    # mod can round up to exactly 2 pi for an argument a hair below 0
+    return np.where(y <= -np.pi, np.pi, y)
+
+
 class _FloatOps:
     """The few functions :func:`_matrix_to_intrinsic` needs, on Python floats (one matrix, the slider path)."""
 
@@ -210,10 +237,7 @@ class _FloatOps:
     def where(cond, a, b):
         return a if cond else b
 
-    @staticmethod
-    def wrap(x):
-        y = math.pi - (math.pi - x) % (2.0 * math.pi)
-        return math.pi if y <= -math.pi else y
+    wrap = staticmethod(wrap_angle)
 
 
 class _ArrayOps:
@@ -227,12 +251,7 @@ class _ArrayOps:
     def clip1(v):
         return np.clip(v, -1.0, 1.0)
 
-    @staticmethod
-    def wrap(x):
-        """Map angles to (-pi, pi]."""
-        y = np.pi - np.mod(np.pi - x, 2.0 * np.pi)
-        # mod can round up to exactly 2 pi for an argument a hair below 0
-        return np.where(y <= -np.pi, np.pi, y)
+    wrap = staticmethod(wrap_angle)
 
 
 def _matrix_to_intrinsic(rows, moving: str, zero_first: bool, ops=_ArrayOps):
@@ -310,7 +329,7 @@ def _matrix_to_euler(R, seq, stacklevel: int) -> np.ndarray:
     return np.stack([a, b, c] if es.intrinsic else [c, b, a], axis=-1)
 
 
-def matrix_to_euler(R, seq: str) -> np.ndarray:
+def matrix_to_euler(R, seq: str, *, stacklevel: int = 1) -> np.ndarray:
     """Euler / fixed angles of a rotation matrix: ``(..., 3, 3)`` -> ``(..., 3)``.
 
     First and third angle in (-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan) or
@@ -322,13 +341,29 @@ def matrix_to_euler(R, seq: str) -> np.ndarray:
     setting the third angle to 0 moves the matrix by at most about the
     distance from lock (< 2e-9).
 
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices.
+    seq : str
+        The Euler sequence (scipy's convention: ``"xyz"`` fixed axes, ``"XYZ"`` moving axes).
+    stacklevel : int
+        As for :func:`warnings.warn`, counted from the caller of this function:
+        a function that calls it on its own caller's behalf passes 2, so that the
+        :class:`GimbalLockWarning` points at its caller.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        The angles (radians).
+
     >>> import numpy as np
     >>> np.round(np.rad2deg(matrix_to_euler(euler_to_matrix(np.deg2rad([10, 20, 30]), "ZYX"), "ZYX")), 9)
     array([10., 20., 30.])
     """
     es = check_euler_seq(seq)
     a = check_matrix(R, "R")
-    return _matrix_to_euler(a.tolist() if a.ndim == 2 else a, es, stacklevel=2)
+    return _matrix_to_euler(a.tolist() if a.ndim == 2 else a, es, stacklevel=stacklevel + 1)
 
 
 def euler_to_quat(angles, seq: str) -> np.ndarray:

@@ -45,7 +45,7 @@ from ._validation import (
 )
 from ._kernels import slerp_weights
 from .axis_angle import axis_angle_to_matrix, matrix_to_axis_angle
-from .euler import _matrix_to_euler, euler_to_matrix
+from .euler import euler_to_matrix, matrix_to_euler
 from .expmap import expmap_to_matrix, matrix_to_expmap
 from .quaternion import matrix_to_quat, quat_to_matrix
 
@@ -409,8 +409,8 @@ def interpolate(R0, R1, t, method: str = "slerp", seq: str = "xyz") -> np.ndarra
     if method == "matrix":
         return matrix_lerp(Ma, Mb, t)
     if method == "euler":
-        # (the internal call with the stack level of matrix_to_euler, so a GimbalLockWarning points at our caller)
-        e = euler_lerp(_matrix_to_euler(Ma, es, stacklevel=2), _matrix_to_euler(Mb, es, stacklevel=2), t, es)
+        # (a GimbalLockWarning points at our caller)
+        e = euler_lerp(matrix_to_euler(Ma, es, stacklevel=2), matrix_to_euler(Mb, es, stacklevel=2), t, es)
         return euler_to_matrix(e, es)
     if method == "axis_angle":
         axis, angle = axis_angle_interp(*matrix_to_axis_angle(Ma), *matrix_to_axis_angle(Mb), t)
