@@ -40,6 +40,23 @@ def translation(t) -> np.ndarray:
 
         \begin{bmatrix} 1 & 0 & 0 & t_x \\ 0 & 1 & 0 & t_y \\ 0 & 0 & 1 & t_z \\ 0 & 0 & 0 & 1 \end{bmatrix}
 
+    Parameters
+    ----------
+    t : array_like, shape (..., 3)
+        Translations ``(t_x, t_y, t_z)``.
+
+    Returns
+    -------
+    T : ndarray, shape (..., 4, 4)
+        One matrix per translation.
+
+    Raises
+    ------
+    ValueError
+        If ``t`` is not numeric, not finite, or its last dimension is not 3.
+
+    Examples
+    --------
     >>> translation([1, 2, 3])[:3, 3]
     array([1., 2., 3.])
     """
@@ -56,6 +73,24 @@ def scaling(s) -> np.ndarray:
     ``s`` is either a scalar (uniform scaling) or per-axis factors (..., 3).
     (A batch of uniform factors is ``np.repeat(s[..., None], 3, -1)``.)
 
+    Parameters
+    ----------
+    s : float or array_like, shape (..., 3)
+        One factor for all three axes, or ``(s_x, s_y, s_z)``. Zero and
+        negative factors are accepted (a projection, a mirror).
+
+    Returns
+    -------
+    S : ndarray, shape (4, 4) or (..., 4, 4)
+        ``(4, 4)`` for a scalar ``s``.
+
+    Raises
+    ------
+    ValueError
+        If ``s`` is not numeric, not finite, or neither a scalar nor of shape (..., 3).
+
+    Examples
+    --------
     >>> np.diag(scaling([2, 3, 4]))
     array([2., 3., 4., 1.])
     >>> np.diag(scaling(2))
@@ -79,6 +114,28 @@ def homogeneous(R, t=None) -> np.ndarray:
     ``R`` (..., 3, 3) must be a rotation matrix (``ValueError`` otherwise);
     ``t`` (..., 3) defaults to zero; batch shapes broadcast.
 
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices. One that is a rotation within ``1e-6`` but not to
+        round-off is replaced by the nearest rotation.
+    t : array_like, shape (..., 3), optional
+        Translations, applied after ``R``; ``None`` (the default) is zero.
+
+    Returns
+    -------
+    T : ndarray, shape (..., 4, 4)
+        The leading dimensions of ``R`` and ``t``, broadcast.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not a rotation (``max |R^T R - I| > 1e-6`` or ``det R = -1``),
+        an argument is not finite or has the wrong last dimensions, or the
+        leading dimensions do not broadcast.
+
+    Examples
+    --------
     >>> homogeneous(np.eye(3), [1, 2, 3])[:, 3]
     array([1., 2., 3., 1.])
     """
@@ -103,6 +160,27 @@ def transform_points(T, p) -> np.ndarray:
     result is divided by the homogeneous coordinate ``w``, which must not be
     zero. ``T`` and ``p`` broadcast.
 
+    Parameters
+    ----------
+    T : array_like, shape (..., 4, 4)
+        Homogeneous transforms, any finite 4x4 matrices.
+    p : array_like, shape (..., 3)
+        Points.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        The transformed points; the leading dimensions of ``T`` and ``p``, broadcast.
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or has the wrong last dimensions, the
+        leading dimensions do not broadcast, or a projective ``T`` gives
+        ``w = 0`` for a point.
+
+    Examples
+    --------
     >>> transform_points(translation([1, 2, 3]), [[0, 0, 0], [1, 1, 1]])
     array([[1., 2., 3.],
            [2., 3., 4.]])

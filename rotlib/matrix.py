@@ -51,8 +51,29 @@ def _elementary(theta, i: int, j: int, name: str) -> np.ndarray:
 def rot_x(theta) -> np.ndarray:
     r"""Rotation by ``theta`` about the x axis.
 
-    .. math:: R_x(\theta) = \begin{bmatrix} 1 & 0 & 0 \\ 0 & \cos\theta & -\sin\theta \\ 0 & \sin\theta & \cos\theta \end{bmatrix}
+    .. math::
 
+        R_x(\theta) = \begin{bmatrix} 1 & 0 & 0 \\
+                                      0 & \cos\theta & -\sin\theta \\
+                                      0 & \sin\theta & \cos\theta \end{bmatrix}
+
+    Parameters
+    ----------
+    theta : float or array_like, shape (...)
+        Angles in radians (counter-clockwise seen from the positive x axis).
+
+    Returns
+    -------
+    R : ndarray, shape (..., 3, 3)
+        One matrix per angle; ``(3, 3)`` for a scalar ``theta``.
+
+    Raises
+    ------
+    ValueError
+        If ``theta`` is not numeric or not finite.
+
+    Examples
+    --------
     >>> np.round(rot_x(np.pi / 2) @ [0, 1, 0], 12) + 0.0
     array([0., 0., 1.])
     """
@@ -62,8 +83,29 @@ def rot_x(theta) -> np.ndarray:
 def rot_y(theta) -> np.ndarray:
     r"""Rotation by ``theta`` about the y axis.
 
-    .. math:: R_y(\theta) = \begin{bmatrix} \cos\theta & 0 & \sin\theta \\ 0 & 1 & 0 \\ -\sin\theta & 0 & \cos\theta \end{bmatrix}
+    .. math::
 
+        R_y(\theta) = \begin{bmatrix} \cos\theta & 0 & \sin\theta \\
+                                      0 & 1 & 0 \\
+                                      -\sin\theta & 0 & \cos\theta \end{bmatrix}
+
+    Parameters
+    ----------
+    theta : float or array_like, shape (...)
+        Angles in radians (counter-clockwise seen from the positive y axis).
+
+    Returns
+    -------
+    R : ndarray, shape (..., 3, 3)
+        One matrix per angle; ``(3, 3)`` for a scalar ``theta``.
+
+    Raises
+    ------
+    ValueError
+        If ``theta`` is not numeric or not finite.
+
+    Examples
+    --------
     >>> np.round(rot_y(np.pi / 2) @ [0, 0, 1], 12) + 0.0
     array([1., 0., 0.])
     """
@@ -73,8 +115,29 @@ def rot_y(theta) -> np.ndarray:
 def rot_z(theta) -> np.ndarray:
     r"""Rotation by ``theta`` about the z axis.
 
-    .. math:: R_z(\theta) = \begin{bmatrix} \cos\theta & -\sin\theta & 0 \\ \sin\theta & \cos\theta & 0 \\ 0 & 0 & 1 \end{bmatrix}
+    .. math::
 
+        R_z(\theta) = \begin{bmatrix} \cos\theta & -\sin\theta & 0 \\
+                                      \sin\theta & \cos\theta & 0 \\
+                                      0 & 0 & 1 \end{bmatrix}
+
+    Parameters
+    ----------
+    theta : float or array_like, shape (...)
+        Angles in radians (counter-clockwise seen from the positive z axis).
+
+    Returns
+    -------
+    R : ndarray, shape (..., 3, 3)
+        One matrix per angle; ``(3, 3)`` for a scalar ``theta``.
+
+    Raises
+    ------
+    ValueError
+        If ``theta`` is not numeric or not finite.
+
+    Examples
+    --------
     >>> np.round(rot_z(np.pi / 2) @ [1, 0, 0], 12) + 0.0
     array([0., 1., 0.])
     """
@@ -87,6 +150,23 @@ def orthonormality_error(M) -> np.ndarray:
     Any finite 3x3 matrix is accepted (this is the diagnostic for matrices
     that are *not* rotations, such as entry-wise interpolated ones).
 
+    Parameters
+    ----------
+    M : array_like, shape (..., 3, 3)
+        Any finite matrices.
+
+    Returns
+    -------
+    err : float or ndarray, shape (...)
+        One error per matrix; a numpy float for a single matrix.
+
+    Raises
+    ------
+    ValueError
+        If ``M`` is not finite or its last two dimensions are not (3, 3).
+
+    Examples
+    --------
     >>> float(orthonormality_error(np.diag([0.0, 1.0, 0.0])))   # the lecture's halfway matrix
     1.0
     """
@@ -106,6 +186,23 @@ def orthonormalize(M) -> np.ndarray:
     ``diag(0, 1, 0)``) the nearest rotation is not unique and one of them is
     returned: re-orthonormalizing cannot recover the lost information.
 
+    Parameters
+    ----------
+    M : array_like, shape (..., 3, 3)
+        Any finite matrices (drifted rotations, reflections, singular matrices).
+
+    Returns
+    -------
+    R : ndarray, shape (..., 3, 3)
+        Rotation matrices, ``det R = +1``.
+
+    Raises
+    ------
+    ValueError
+        If ``M`` is not finite or its last two dimensions are not (3, 3).
+
+    Examples
+    --------
     >>> R = orthonormalize(np.diag([2.0, 0.5, 1.0]))
     >>> np.allclose(R, np.eye(3))
     True
