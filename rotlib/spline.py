@@ -57,6 +57,25 @@ def make_sign_consistent(keyframes) -> np.ndarray:
 
     The rotations are unchanged (``q`` and ``-q`` are the same); ``q_0`` keeps its sign.
 
+    Parameters
+    ----------
+    keyframes : array_like, shape (K, 4)
+        ``K >= 2`` quaternions ``[w, x, y, z]``, any non-zero norm (normalized
+        first). A single sequence: no leading batch dimensions.
+
+    Returns
+    -------
+    ndarray, shape (K, 4)
+        The normalized keyframes, signs flipped where needed.
+
+    Raises
+    ------
+    ValueError
+        If a keyframe is zero or not finite, or ``keyframes`` is not of shape
+        (K, 4) with ``K >= 2``.
+
+    Examples
+    --------
     >>> make_sign_consistent([[1, 0, 0, 0], [-1, 0, 0, 0]]) + 0.0
     array([[1., 0., 0., 0.],
            [1., 0., 0., 0.]])
@@ -76,6 +95,29 @@ def squad_control_points(keyframes, times=None) -> np.ndarray:
     ``times`` (strictly increasing, one per key) the two logs are weighted by
     the neighbouring intervals, as in the module docstring.
 
+    Parameters
+    ----------
+    keyframes : array_like, shape (K, 4)
+        ``K >= 2`` quaternions ``[w, x, y, z]``, any non-zero norm (normalized
+        first). A single sequence: no leading batch dimensions.
+    times : array_like, shape (K,), optional
+        Keyframe times, strictly increasing; ``None`` (the default) is equal
+        intervals (Shoemake's unweighted formula).
+
+    Returns
+    -------
+    s : ndarray, shape (K, 4)
+        Unit quaternions, with the signs of :func:`make_sign_consistent`'s keyframes.
+
+    Raises
+    ------
+    ValueError
+        If a keyframe is zero or not finite, or ``keyframes`` is not of shape
+        (K, 4) with ``K >= 2``; if ``times`` is not finite, not of shape (K,) or
+        not strictly increasing.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> squad_control_points([[1, 0, 0, 0], [0, 0, 0, 1]]) + 0.0     # two keys: s_i = q_i
     array([[1., 0., 0., 0.],
@@ -115,6 +157,28 @@ def squad_segment(q0, q1, s0, s1, h) -> np.ndarray:
     The quaternions are used with the signs given (no short-arc flip), as the
     spline needs after :func:`make_sign_consistent`.
 
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (..., 4)
+        The segment's keyframes, any non-zero norm (normalized first).
+    s0, s1 : array_like, shape (..., 4)
+        Their control points (:func:`squad_control_points`).
+    h : float or array_like, shape (...)
+        Local parameter, 0 at ``q0`` and 1 at ``q1``.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        Unit quaternions; the leading dimensions of all five arguments, broadcast.
+
+    Raises
+    ------
+    ValueError
+        If a quaternion is zero or not finite or its last dimension is not 4,
+        ``h`` is not finite, or the leading dimensions do not broadcast.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> q = squad_segment([1, 0, 0, 0], [0, 0, 0, 1], [1, 0, 0, 0], [0, 0, 0, 1], 0.5)  # = slerp
     >>> np.round(q, 6) + 0.0
@@ -139,6 +203,33 @@ def quat_spline(keyframes, times, t=None) -> np.ndarray:
     the control points are weighted by them (module docstring), so the angular
     velocity stays continuous in ``t``.
 
+    Parameters
+    ----------
+    keyframes : array_like, shape (K, 4)
+        ``K >= 2`` quaternions ``[w, x, y, z]``, any non-zero norm (normalized
+        first). A single sequence: no leading batch dimensions.
+    times : float or array_like
+        With ``t``: the keyframe times, shape (K,), strictly increasing.
+        Without ``t``: the evaluation parameters ``t`` themselves (keyframe
+        ``i`` at ``i``).
+    t : float or array_like, optional
+        Times to evaluate at, any shape.
+
+    Returns
+    -------
+    ndarray, shape t.shape + (4,)
+        Unit quaternions, with the signs of :func:`make_sign_consistent`'s
+        keyframes (continuous in ``t``, not canonical).
+
+    Raises
+    ------
+    ValueError
+        If a keyframe is zero or not finite, or ``keyframes`` is not of shape
+        (K, 4) with ``K >= 2``; if ``t`` is not finite; if the keyframe
+        ``times`` are not finite, not of shape (K,) or not strictly increasing.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> keys = [[1, 0, 0, 0], [np.cos(0.5), np.sin(0.5), 0, 0], [np.cos(0.5), 0, np.sin(0.5), 0]]
     >>> np.allclose(quat_spline(keys, 1.0), keys[1])
@@ -165,6 +256,27 @@ def squad(keyframes, t) -> np.ndarray:
 
     Same as ``quat_spline(keyframes, t)``.
 
+    Parameters
+    ----------
+    keyframes : array_like, shape (K, 4)
+        ``K >= 2`` quaternions ``[w, x, y, z]``, any non-zero norm (normalized
+        first). A single sequence: no leading batch dimensions.
+    t : float or array_like
+        Parameters, any shape; values outside [0, K-1] are clamped.
+
+    Returns
+    -------
+    ndarray, shape t.shape + (4,)
+        Unit quaternions, as :func:`quat_spline`.
+
+    Raises
+    ------
+    ValueError
+        If a keyframe is zero or not finite, or ``keyframes`` is not of shape
+        (K, 4) with ``K >= 2``, or ``t`` is not finite.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> squad([[1, 0, 0, 0], [0, 0, 0, 1]], np.linspace(0, 1, 3)).shape
     (3, 4)

@@ -33,6 +33,25 @@ def angular_distance(q1, q2) -> np.ndarray:
     ``atan2`` keeps full relative precision near 0, where
     ``2 arccos(|q1 . q2|)`` returns ~1e-8 for equal inputs. Broadcasts.
 
+    Parameters
+    ----------
+    q1, q2 : array_like, shape (..., 4)
+        Quaternions ``[w, x, y, z]``, any non-zero norm (normalized first);
+        leading dimensions broadcast.
+
+    Returns
+    -------
+    angle : numpy.float64 or ndarray, shape (...)
+        Radians in [0, pi]; a numpy float for two single quaternions.
+
+    Raises
+    ------
+    ValueError
+        If a quaternion is zero or not finite, a last dimension is not 4, or
+        the leading dimensions do not broadcast.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> round(float(angular_distance([1, 0, 0, 0], [np.cos(0.3), np.sin(0.3), 0, 0])), 12)
     0.6
@@ -63,6 +82,31 @@ def angular_velocity(qs, dt, frame: str = "world") -> np.ndarray:
     ``q_{k+1}`` in ``dt`` (exact for slerp samples). ``dt`` is a positive
     scalar or an array broadcasting against ``(..., N-1)``.
 
+    Parameters
+    ----------
+    qs : array_like, shape (..., N, 4)
+        ``N >= 2`` samples along the second-to-last axis, any non-zero norm
+        (normalized first); their signs do not matter.
+    dt : float or array_like
+        The time between consecutive samples, positive: a scalar or an array
+        that broadcasts against ``(..., N-1)``.
+    frame : {"world", "body"}, optional
+        The frame ``omega`` is expressed in (default ``"world"``).
+
+    Returns
+    -------
+    omega : ndarray, shape (..., N-1, 3)
+        Angular velocities in radians per unit of ``dt``, one per interval.
+
+    Raises
+    ------
+    ValueError
+        If ``qs`` has fewer than 2 samples, a zero or non-finite quaternion or
+        a last dimension other than 4; if some ``dt <= 0`` or ``dt`` does not
+        broadcast against the intervals; if ``frame`` is neither "world" nor "body".
+
+    Examples
+    --------
     >>> import numpy as np
     >>> qs = [[1, 0, 0, 0], [np.cos(0.05), 0, 0, np.sin(0.05)]]   # 0.1 rad about z
     >>> np.round(angular_velocity(qs, 0.1), 12) + 0.0
@@ -111,6 +155,27 @@ def random_quat(shape=(), rng=None) -> np.ndarray:
     ``shape`` is an int or tuple (result ``shape + (4,)``); ``rng`` is
     ``None``, an int seed, or a ``numpy.random.Generator``.
 
+    Parameters
+    ----------
+    shape : int or tuple of int, optional
+        The batch shape; ``()`` (the default) is one rotation.
+    rng : None, int or numpy.random.Generator, optional
+        ``None`` (the default) draws from a fresh ``numpy.random.default_rng()``;
+        an int is a seed (reproducible).
+
+    Returns
+    -------
+    q : ndarray, shape shape + (4,)
+        Unit quaternions, canonical (``w >= 0``).
+
+    Raises
+    ------
+    ValueError
+        If ``shape`` is not an int or a tuple of non-negative ints, or ``rng``
+        is not one of the accepted kinds.
+
+    Examples
+    --------
     >>> random_quat(3, rng=1).shape
     (3, 4)
     """
@@ -142,6 +207,29 @@ def quat_mean(qs, weights=None) -> np.ndarray:
     the mean does not depend on the signs. Returned canonical (``w >= 0``).
     ``weights`` ``(..., N)`` must be non-negative with a positive sum.
 
+    Parameters
+    ----------
+    qs : array_like, shape (..., N, 4)
+        ``N >= 1`` quaternions along the second-to-last axis, any non-zero
+        norm (normalized first), either sign.
+    weights : array_like, shape (..., N), optional
+        Non-negative weights with a positive sum over ``N``, broadcast to
+        ``qs.shape[:-1]``; ``None`` (the default) weighs all equally.
+
+    Returns
+    -------
+    q : ndarray, shape (..., 4)
+        The mean, a unit quaternion with ``w >= 0``.
+
+    Raises
+    ------
+    ValueError
+        If ``qs`` is not of shape (..., N, 4) with ``N >= 1`` or holds a zero or
+        non-finite quaternion; if ``weights`` does not broadcast to
+        ``qs.shape[:-1]``, has a negative entry or sums to zero.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> q = quat_mean([[1, 0, 0, 0], [np.cos(0.2), np.sin(0.2), 0, 0], [-np.cos(0.1), -np.sin(0.1), 0, 0]])
     >>> np.round(q, 6) + 0.0
