@@ -44,6 +44,32 @@ def lecture_arm(h=(1.0, 0.8, 0.6, 0.25), limits: bool = True) -> KinematicChain:
 
     θ is about z, φ about x, σ about y (the bone axis, so σ is the twist); the
     lecture leaves the axes unnamed. ``h = (h0, h1, h2, h3)``.
+
+    Parameters
+    ----------
+    h : array_like, shape (4,), optional
+        The bone lengths ``(h0, h1, h2, h3)``, default ``(1.0, 0.8, 0.6, 0.25)``.
+        Their signs are not checked (a negative length points the bone the
+        other way).
+    limits : bool, optional
+        Whether to attach the joint limits of the table (default ``True``);
+        ``False`` leaves every joint unlimited.
+
+    Returns
+    -------
+    KinematicChain
+        5 joints, 3 translational + 9 rotational DOFs (``angles`` has shape (..., 9)).
+
+    Raises
+    ------
+    ValueError
+        If ``h`` is not 4 finite numbers.
+
+    Examples
+    --------
+    >>> arm = lecture_arm()
+    >>> arm.dof_names
+    ('θ0', 'φ0', 'σ0', 'θ1', 'φ1', 'σ1', 'θ2', 'θ3', 'φ3')
     """
     h = check_array(h, (4,), "h", "bone lengths (h0, h1, h2, h3)")
     if h.shape != (4,):
@@ -110,6 +136,24 @@ def humanoid(limits: bool = True) -> KinematicChain:
     =====================================  =====  ====  ==============================
 
     3 + 9 + 6 + 4 + 6 + 2 + 4 + 6 + 2 + 4 + 2 = 48 rotational DOFs.
+
+    Parameters
+    ----------
+    limits : bool, optional
+        Whether to attach the joint limits (default ``True``): Euler ranges,
+        and cone/twist limits on the shoulders; ``False`` leaves every joint
+        unlimited.
+
+    Returns
+    -------
+    KinematicChain
+        27 joints, 3 translational + 48 rotational DOFs (``angles`` has shape (..., 48)).
+
+    Examples
+    --------
+    >>> body = humanoid()
+    >>> body.n_joints, body.n_dofs, body.n_total_dofs
+    (27, 48, 51)
     """
     d = np.deg2rad
 
