@@ -80,22 +80,22 @@ QUAT_MATRIX = np.array([quat_matrix_entries(*row) for row in np.eye(9).tolist()]
 QUAT_MATRIX[:9] -= QUAT_MATRIX[9]
 
 
-def quat_matrix_rows(qT, s, out) -> None:
-    """The rotation matrices of the quaternions ``qT`` (4, m) into the rows of ``out`` (m, 9).
+def quat_matrix_rows(w, u, su, out) -> None:
+    """The rotation matrices of the quaternions ``[w, u]`` into the rows of ``out`` (m, 9).
 
     Parameters
     ----------
-    qT : ndarray, shape (4, m)
-        The components ``w, x, y, z``, each a row.
-    s : float or ndarray, shape (m,)
-        ``2 / |q|^2`` (2 for unit quaternions).
+    w : ndarray, shape (m,)
+        The scalar parts.
+    u, su : ndarray, shape (3, m)
+        The vector parts ``x, y, z`` (each a row), and ``s u`` with ``s = 2 / |q|^2``.
     out : ndarray, shape (m, 9)
         The entries, row-major: :func:`quat_products` by rows (no gathers) and
         a row of ones, times :data:`QUAT_MATRIX` in one BLAS product.
     """
-    w, x, y, z = qT
-    sq = np.multiply(qT[1:], s)
-    P = np.empty((10, qT.shape[1]))
+    x, y, z = u
+    sq = su
+    P = np.empty((10, w.shape[0]))
     np.multiply(w, sq, out=P[0:3])
     np.multiply(x, sq, out=P[3:6])
     np.multiply(y, sq[1:], out=P[6:8])
@@ -272,7 +272,10 @@ def chunked(kernel, inputs, width: int) -> np.ndarray:
     """
     n = inputs[0].shape[0]
     out = np.empty((n, width))
-    bufs = [np.empty((x.shape[1], min(n, CHUNK))) for x in inputs]
+    if n <= CHUNK:
+        kernel(*[x.T.copy() for x in inputs], out)
+        return out
+    bufs = [np.empty((x.shape[1], CHUNK)) for x in inputs]
     for i in range(0, n, CHUNK):
         cols = []
         for x, b in zip(inputs, bufs):

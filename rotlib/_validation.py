@@ -15,6 +15,7 @@ kind                    validator
 quaternion              :func:`check_quat`
 vector                  :func:`check_vector`
 rotation axis           :func:`check_axis`
+rotation vector         :func:`check_rotvec`
 angle                   :func:`check_angle`
 rotation matrix         :func:`check_matrix`
 homogeneous transform   :func:`check_transform`
@@ -173,6 +174,43 @@ def check_axis(axis, name: str = "axis") -> np.ndarray:
         a = a / np.abs(a).max(axis=-1, keepdims=True)
         n = np.sqrt(a * a @ _ONES3)[..., None]
     return a / n
+
+
+#: Rotation vectors longer than this (radians) are refused: their angle modulo 2 pi is lost in round-off
+#: long before, and beyond ~1e154 |v|^2 overflows.
+MAX_ROTVEC_NORM = 1e150
+_MAX_ROTVEC2 = MAX_ROTVEC_NORM * MAX_ROTVEC_NORM
+
+
+def check_rotvec(v, name: str = "v"):
+    """Rotation vectors (exponential map): finite 3-vectors shorter than :data:`MAX_ROTVEC_NORM`.
+
+    Parameters
+    ----------
+    v : array_like, shape (..., 3)
+    name : str
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        The vectors.
+    float or ndarray, shape (...)
+        Their squared angles ``|v|^2``, which the length check computes (a float for one vector).
+    """
+    a = _float_array(v, name)
+    _check_trailing(a, (3,), name, "vector")
+    if a.ndim == 1:  # one vector: Python floats (the slider path)
+        x, y, z = a.tolist()
+        t2 = longest = x * x + y * y + z * z
+    else:
+        with np.errstate(over="ignore", invalid="ignore"):
+            t2 = a * a @ _ONES3  # (BLAS: several times faster than einsum or sum)
+        longest = t2.max() if t2.size else 0.0
+    if not longest <= _MAX_ROTVEC2:  # (NaN and inf fail it too)
+        _check_finite(a, name, "vector")
+        raise ValueError(f"Expected rotation vector {name} with |{name}| < 1e150 rad, got max "
+                         f"|{name}| = {float(np.abs(a).max()):.3g}")
+    return a, t2
 
 
 def check_angle(theta, name: str = "angle", what: str = "angle") -> np.ndarray:

@@ -33,7 +33,7 @@ import math
 
 import numpy as np
 
-from ._validation import check_quat, check_vector
+from ._validation import check_quat, check_rotvec
 from ._kernels import (
     SMALL_ANGLE,
     canonical,
@@ -57,33 +57,6 @@ __all__ = [
 ]
 
 _TWO_PI = 2.0 * math.pi
-#: Rotation vectors longer than this (radians) are refused: their angle modulo 2 pi is lost in round-off
-#: long before, and beyond ~1e154 |v|^2 overflows.
-MAX_ROTVEC_NORM = 1e150
-_MAX_T2 = MAX_ROTVEC_NORM * MAX_ROTVEC_NORM
-_ONES3 = np.ones(3)
-
-
-def _rotvec(v, name: str = "v"):
-    """The checked rotation vectors ``v`` (..., 3) and their squared angles ``|v|^2`` (...).
-
-    The one place the length rule of the exponential map is checked: vectors
-    longer than :data:`MAX_ROTVEC_NORM` are refused. One vector gives ``|v|^2``
-    as a float.
-    """
-    a = check_vector(v, name)
-    if a.ndim == 1:
-        x, y, z = a.tolist()
-        t2 = x * x + y * y + z * z
-        longest = t2
-    else:
-        with np.errstate(over="ignore"):
-            t2 = (a * a) @ _ONES3  # (BLAS: several times faster than einsum or sum)
-        longest = t2.max() if t2.size else 0.0
-    if not longest <= _MAX_T2:
-        raise ValueError(f"Expected rotation vector {name} with |{name}| < 1e150 rad, got max "
-                         f"|{name}| = {float(np.abs(a).max()):.3g}")
-    return a, t2
 
 
 def _half_angle(t2):
@@ -108,8 +81,8 @@ def _half_angle(t2):
     s *= tau
     w = np.multiply(tau, s, out=tau)
     np.subtract(1.0, w, out=w)
-    small = t < SMALL_ANGLE
-    if small.any():
+    if t2.size and t2.min() < SMALL_ANGLE * SMALL_ANGLE:
+        small = t < SMALL_ANGLE
         return w, np.where(small, half_sinc_series(t2), s / np.where(small, 1.0, t))
     s /= t
     return w, s
@@ -118,10 +91,8 @@ def _half_angle(t2):
 def _matrix_rows(vT, t2T, out):
     """The rotation matrices of the rotation vectors ``vT`` (3, m), ``|v|^2`` ``t2T`` (1, m), into ``out`` (m, 9)."""
     w, k = _half_angle(t2T[0])
-    qT = np.empty((4, vT.shape[1]))
-    qT[0] = w
-    np.multiply(k, vT, out=qT[1:])
-    quat_matrix_rows(qT, 2.0, out)
+    u = np.multiply(k, vT, out=vT)  # (vT is scratch)
+    quat_matrix_rows(w, u, u + u, out)
 
 
 def expmap_to_quat(v) -> np.ndarray:
@@ -132,7 +103,7 @@ def expmap_to_quat(v) -> np.ndarray:
     >>> np.round(expmap_to_quat([np.pi, 0, 0]), 12) + 0.0
     array([0., 1., 0., 0.])
     """
-    a, t2 = _rotvec(v)
+    a, t2 = check_rotvec(v, "v")
     w, k = _half_angle(t2)
     if a.ndim == 1:
         x, y, z = a.tolist()
@@ -185,7 +156,7 @@ def expmap_to_matrix(v) -> np.ndarray:
            [0., 1., 0.],
            [0., 0., 1.]])
     """
-    a, t2 = _rotvec(v)
+    a, t2 = check_rotvec(v, "v")
     if a.ndim == 1:
         w, k = _half_angle(t2)
         x, y, z = a.tolist()
@@ -217,7 +188,7 @@ def expmap_reparameterize(v) -> np.ndarray:
     >>> np.round(expmap_reparameterize([1.5 * np.pi, 0, 0]) / np.pi, 12) + 0.0
     array([-0.5,  0. ,  0. ])
     """
-    a, t2 = _rotvec(v)
+    a, t2 = check_rotvec(v, "v")
     t = np.sqrt(t2)
     big = t > math.pi
     if not big.any():

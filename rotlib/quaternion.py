@@ -229,7 +229,11 @@ def quat_to_matrix(q) -> np.ndarray:
         w, x, y, z = a.tolist()
         return np.array(quat_matrix_entries(*quat_products(w, x, y, z, 2.0 / n2))).reshape(3, 3)
     s = 2.0 / n2
-    return _chunked(quat_matrix_rows, [a.reshape(-1, 4), s.reshape(-1, 1)], 9).reshape(a.shape[:-1] + (3, 3))
+    return _chunked(_matrix_rows, [a.reshape(-1, 4), s.reshape(-1, 1)], 9).reshape(a.shape[:-1] + (3, 3))
+
+
+def _matrix_rows(qT, sT, out):
+    quat_matrix_rows(qT[0], qT[1:], np.multiply(qT[1:], sT), out)
 
 
 def matrix_to_quat(R) -> np.ndarray:

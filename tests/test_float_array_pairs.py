@@ -147,8 +147,9 @@ def test_single_rotation_float_path_equals_the_batched_path(name, fn, inputs, at
 # ---------------------------------------------------------------------- the kernels' own pairs (rotlib._kernels)
 #
 # The same formula evaluated on Python floats (one rotation) and on numpy arrays (a batch), or by the batched
-# kernel that evaluates it another way (quat_matrix_rows: one matrix product). Entry: (name, per-item function of float components -> tuple, batched function of (n,) component
-# arrays -> tuple of (n,) arrays, () -> tuple of (n,) component arrays, atol).
+# kernel that evaluates it another way (quat_matrix_rows: one matrix product). Entry: (name, per-item function
+# of float components -> tuple, batched function of (n,) component arrays -> tuple of (n,) arrays, () -> tuple
+# of (n,) component arrays, atol).
 
 from rotlib import _kernels as K  # noqa: E402
 
@@ -179,7 +180,8 @@ def _quat_matrix_single(w, x, y, z):
 
 def _quat_matrix_batch(w, x, y, z):
     out = np.empty((len(w), 9))
-    K.quat_matrix_rows(np.array([w, x, y, z]), 2.0 / (w * w + x * x + y * y + z * z), out)
+    u = np.array([x, y, z])
+    K.quat_matrix_rows(w, u, u * (2.0 / (w * w + x * x + y * y + z * z)), out)
     return tuple(out.T)
 
 
