@@ -51,6 +51,24 @@ class Quaternion:
     but different quaternions, and floats rarely compare equal. Use
     :meth:`isclose` (same rotation, up to sign) or compare ``.array``.
 
+    Parameters
+    ----------
+    w : float or array_like, shape (4,)
+        The scalar part, or the whole ``[w, x, y, z]`` (then ``x``, ``y``, ``z``
+        are left out).
+    x, y, z : float
+        The vector part (default 0).
+
+    The quaternion is kept as given: not normalized, zero allowed (as in the
+    algebra); the functions that need a rotation normalize it.
+
+    Raises
+    ------
+    ValueError
+        If a component is not a finite number, or an array ``w`` is not of shape (4,).
+
+    Examples
+    --------
     >>> q1 = Quaternion.from_axis_angle([0, 0, 1], np.pi / 2)
     >>> q2 = Quaternion.from_axis_angle([1, 0, 0], np.pi / 2)
     >>> q3 = q2 * q1                     # first q1, then q2
@@ -72,7 +90,23 @@ class Quaternion:
 
     @classmethod
     def from_array(cls, q) -> "Quaternion":
-        """Wrap a ``(4,)`` array ``[w, x, y, z]`` (not normalized; zero allowed, as in the algebra)."""
+        """Wrap a ``(4,)`` array ``[w, x, y, z]`` (not normalized; zero allowed, as in the algebra).
+
+        Parameters
+        ----------
+        q : array_like, shape (4,)
+            One quaternion. A float64 ndarray is wrapped without a copy: changing
+            it afterwards changes the Quaternion.
+
+        Returns
+        -------
+        Quaternion
+
+        Raises
+        ------
+        ValueError
+            If ``q`` is not finite or not of shape (4,).
+        """
         a = check_quat(q, "q", zero_ok=True)
         if a.shape != (4,):
             raise ValueError(f"Expected a single quaternion q with shape (4,), got {a.shape}")
@@ -86,7 +120,28 @@ class Quaternion:
 
     @classmethod
     def pure(cls, p) -> "Quaternion":
-        """The pure quaternion ``q_p = [0, p]`` of a point ``p`` (slide "Quaternion Rotation")."""
+        """The pure quaternion ``q_p = [0, p]`` of a point ``p`` (slide "Quaternion Rotation").
+
+        Parameters
+        ----------
+        p : array_like, shape (3,)
+            One point.
+
+        Returns
+        -------
+        Quaternion
+            ``[0, p_x, p_y, p_z]``, not normalized.
+
+        Raises
+        ------
+        ValueError
+            If ``p`` is not finite or not of shape (3,).
+
+        Examples
+        --------
+        >>> Quaternion.pure([1, 2, 3]).array
+        array([0., 1., 2., 3.])
+        """
         v = check_vector(p, "p")
         if v.shape != (3,):
             raise ValueError(f"Expected a single point p with shape (3,), got {v.shape}")
@@ -94,32 +149,95 @@ class Quaternion:
 
     @classmethod
     def identity(cls) -> "Quaternion":
+        """The identity rotation ``[1, 0, 0, 0]``.
+
+        Returns
+        -------
+        Quaternion
+        """
         return cls._wrap(quat_identity())
 
     @classmethod
     def from_axis_angle(cls, axis, angle) -> "Quaternion":
-        """``[cos(angle/2), sin(angle/2) r]`` for the unit axis ``r`` (canonical, ``w >= 0``)."""
+        """``[cos(angle/2), sin(angle/2) r]`` for the unit axis ``r`` (canonical, ``w >= 0``).
+
+        Parameters
+        ----------
+        axis : array_like, shape (3,)
+            The rotation axis, any non-zero length (normalized first).
+        angle : float
+            Radians, counter-clockwise about ``axis`` (right-hand rule).
+
+        Returns
+        -------
+        Quaternion
+            A unit quaternion.
+
+        Raises
+        ------
+        ValueError
+            If ``axis`` is zero or not finite, ``angle`` is not finite, or they
+            make a batch (:func:`rotlib.axis_angle_to_quat` converts batches).
+        """
         q = axis_angle_to_quat(axis, angle)
         if q.shape != (4,):
             raise ValueError(
-                f"Expected one axis with shape (3,) and one angle for a Quaternion, got a batch of shape {q.shape[:-1]} "
-                "(rotlib.axis_angle_to_quat converts batches)"
+                "Expected one axis with shape (3,) and one angle for a Quaternion, "
+                f"got a batch of shape {q.shape[:-1]} (rotlib.axis_angle_to_quat converts batches)"
             )
         return cls._wrap(q)
 
     @classmethod
     def from_matrix(cls, R) -> "Quaternion":
-        """The canonical quaternion of a rotation matrix (:func:`matrix_to_quat`)."""
+        """The canonical quaternion of a rotation matrix (:func:`matrix_to_quat`).
+
+        Parameters
+        ----------
+        R : array_like, shape (3, 3)
+            One rotation matrix (column vectors, ``p' = R p``).
+
+        Returns
+        -------
+        Quaternion
+            A unit quaternion with ``w >= 0``.
+
+        Raises
+        ------
+        ValueError
+            If ``R`` is not of shape (3, 3) or not a rotation
+            (``max |R^T R - I| > 1e-6`` or ``det R = -1``).
+        """
         return cls.from_array(matrix_to_quat(R))
 
     @classmethod
     def from_expmap(cls, v) -> "Quaternion":
-        """The quaternion of a rotation vector (:func:`rotlib.expmap_to_quat`)."""
+        """The quaternion of a rotation vector (:func:`rotlib.expmap_to_quat`).
+
+        Parameters
+        ----------
+        v : array_like, shape (3,)
+            The rotation vector ``theta r``: axis ``r`` times the angle in radians.
+
+        Returns
+        -------
+        Quaternion
+            A unit quaternion with ``w >= 0``.
+
+        Raises
+        ------
+        ValueError
+            If ``v`` is not finite or not of shape (3,).
+        """
         return cls.from_array(expmap_to_quat(v))
 
     @property
     def array(self) -> np.ndarray:
-        """A copy of ``[w, x, y, z]`` as a numpy array of shape (4,)."""
+        """A copy of ``[w, x, y, z]`` as a numpy array of shape (4,).
+
+        Returns
+        -------
+        ndarray, shape (4,)
+        """
         return self._q.copy()
 
     def __array__(self, dtype=None, copy=None):
@@ -133,14 +251,55 @@ class Quaternion:
     def __iter__(self):
         return iter(self._q.tolist())
 
-    w = property(lambda self: float(self._q[0]), doc="Scalar part.")
-    x = property(lambda self: float(self._q[1]), doc="First vector component.")
-    y = property(lambda self: float(self._q[2]), doc="Second vector component.")
-    z = property(lambda self: float(self._q[3]), doc="Third vector component.")
+    @property
+    def w(self) -> float:
+        """Scalar part.
+
+        Returns
+        -------
+        float
+        """
+        return float(self._q[0])
+
+    @property
+    def x(self) -> float:
+        """First vector component.
+
+        Returns
+        -------
+        float
+        """
+        return float(self._q[1])
+
+    @property
+    def y(self) -> float:
+        """Second vector component.
+
+        Returns
+        -------
+        float
+        """
+        return float(self._q[2])
+
+    @property
+    def z(self) -> float:
+        """Third vector component.
+
+        Returns
+        -------
+        float
+        """
+        return float(self._q[3])
 
     @property
     def vector(self) -> np.ndarray:
-        """The vector part ``v = [x, y, z]``."""
+        """The vector part ``v = [x, y, z]``.
+
+        Returns
+        -------
+        ndarray, shape (3,)
+            A copy.
+        """
         return self._q[1:].copy()
 
     def __mul__(self, other):
@@ -162,43 +321,162 @@ class Quaternion:
         return self.norm()
 
     def norm(self) -> float:
-        """``|q| = sqrt(w^2 + x^2 + y^2 + z^2)``."""
+        """``|q| = sqrt(w^2 + x^2 + y^2 + z^2)``.
+
+        Returns
+        -------
+        float
+        """
         return float(np.sqrt(np.dot(self._q, self._q)))
 
     def conjugate(self) -> "Quaternion":
-        """``q* = [w, -v]``."""
+        """``q* = [w, -v]``.
+
+        Returns
+        -------
+        Quaternion
+            Of the same norm as ``q``.
+        """
         return Quaternion._wrap(quat_conjugate(self._q))
 
     def inverse(self) -> "Quaternion":
-        """``q^{-1} = q* / |q|^2`` (not the slide's ``q* / |q|``, which fails for non-unit ``q``)."""
+        """``q^{-1} = q* / |q|^2`` (not the slide's ``q* / |q|``, which fails for non-unit ``q``).
+
+        Returns
+        -------
+        Quaternion
+            Of norm ``1 / |q|``, so that ``q * q.inverse()`` is the identity.
+
+        Raises
+        ------
+        ValueError
+            If ``q`` is zero (it has no inverse).
+        """
         return Quaternion._wrap(quat_inverse(self._q))
 
     def normalized(self) -> "Quaternion":
-        """``q / |q|``."""
+        """``q / |q|``.
+
+        Returns
+        -------
+        Quaternion
+            A unit quaternion.
+
+        Raises
+        ------
+        ValueError
+            If ``q`` is zero.
+        """
         return Quaternion._wrap(quat_normalize(self._q))
 
     def canonical(self) -> "Quaternion":
-        """The same rotation with ``w >= 0``."""
+        """The same rotation with ``w >= 0``.
+
+        ``-q`` where ``w < 0`` (at ``w = 0``, where the first non-zero of
+        ``x, y, z`` is negative), else ``q``; the norm is kept.
+
+        Returns
+        -------
+        Quaternion
+
+        Raises
+        ------
+        ValueError
+            If ``q`` is zero (it is no rotation).
+        """
         return Quaternion._wrap(quat_canonical(self._q))
 
     def rotate(self, v) -> np.ndarray:
-        """Rotate vector(s) ``v`` (..., 3): ``q [0, v] q^{-1}`` (normalizing ``q``)."""
+        """Rotate vector(s) ``v`` (..., 3): ``q [0, v] q^{-1}`` (normalizing ``q``).
+
+        Parameters
+        ----------
+        v : array_like, shape (..., 3)
+            Vectors; leading dimensions are kept.
+
+        Returns
+        -------
+        ndarray, shape (..., 3)
+
+        Raises
+        ------
+        ValueError
+            If ``q`` is zero, or ``v`` is not finite or its last dimension is not 3.
+        """
         return quat_rotate(self._q, v)
 
     def to_matrix(self) -> np.ndarray:
-        """The 3x3 rotation matrix for column vectors, ``p' = R p``."""
+        """The 3x3 rotation matrix for column vectors, ``p' = R p``.
+
+        Returns
+        -------
+        R : ndarray, shape (3, 3)
+            The rotation of ``q / |q|``.
+
+        Raises
+        ------
+        ValueError
+            If ``q`` is zero.
+        """
         return quat_to_matrix(self._q)
 
     def to_axis_angle(self):
-        """``(axis, angle)`` with angle in [0, pi] (:func:`rotlib.quat_to_axis_angle`)."""
+        """``(axis, angle)`` with angle in [0, pi] (:func:`rotlib.quat_to_axis_angle`).
+
+        Returns
+        -------
+        axis : ndarray, shape (3,)
+            Unit axis; ``[1, 0, 0]`` for the identity (any axis would do).
+        angle : numpy.float64
+            Radians in [0, pi].
+
+        Raises
+        ------
+        ValueError
+            If ``q`` is zero.
+        """
         return quat_to_axis_angle(self._q)
 
     def to_expmap(self) -> np.ndarray:
-        """The rotation vector (:func:`rotlib.quat_to_expmap`)."""
+        """The rotation vector (:func:`rotlib.quat_to_expmap`).
+
+        Returns
+        -------
+        v : ndarray, shape (3,)
+            ``angle * axis`` with the angle in [0, pi] radians.
+
+        Raises
+        ------
+        ValueError
+            If ``q`` is zero.
+        """
         return quat_to_expmap(self._q)
 
     def isclose(self, other, atol: float = 1e-9) -> bool:
-        """True if ``self`` and ``other`` are the same *rotation*: equal up to sign and normalization."""
+        """True if ``self`` and ``other`` are the same *rotation*: equal up to sign and normalization.
+
+        Parameters
+        ----------
+        other : Quaternion or array_like, shape (4,)
+            The quaternion to compare with, any non-zero norm.
+        atol : float, optional
+            Largest allowed component difference of the normalized quaternions
+            (default ``1e-9``).
+
+        Returns
+        -------
+        bool
+
+        Raises
+        ------
+        ValueError
+            If either quaternion is zero or not finite.
+
+        Examples
+        --------
+        >>> Quaternion(1, 0, 0, 0).isclose(Quaternion(-2, 0, 0, 0))
+        True
+        """
         a = quat_normalize(self._q)
         b = quat_normalize(other)
         return bool(min(np.abs(a - b).max(), np.abs(a + b).max()) <= atol)
