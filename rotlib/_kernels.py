@@ -8,9 +8,9 @@ Two kinds of helpers live here, so that each formula is written once:
   of a rotation as Python floats *or* numpy arrays and return components; the
   same expression serves the single-rotation fast path (plain floats, what a
   slider callback calls 60 times a second) and a batch (arrays broadcast).
-- **Small-angle series** (``sinc_series``, ``cosc_series``, ``half_sinc_series``,
-  ``slerp_weight_series``), each in one place, with the threshold below which
-  it replaces the exact ratio.
+- **Small-angle series** (``half_sinc_series``, ``slerp_weight_series``),
+  each in one place, with the threshold below which it replaces the exact
+  ratio.
 
 and, for big batches, the chunked component-major loop (``chunked``,
 ``flat``; kept because the benchmark shows 2-3x at N = 10^5), the batched
@@ -142,7 +142,7 @@ def shepperd_row(k, r00, r01, r02, r10, r11, r12, r20, r21, r22, tr):
     differences ``R_21 - R_12, R_02 - R_20, R_10 - R_01`` and ``K_ij`` (i, j >= 1)
     the sums ``R_10 + R_01, R_02 + R_20, R_21 + R_12``. Row ``k`` is ``4 q_k q``:
     the quaternion up to scale and sign, best conditioned for the largest
-    ``K_kk`` (:func:`shepperd_floats`, :func:`shepperd_into` pick it).
+    ``K_kk`` (:func:`shepperd_floats`, :func:`shepperd_columns` pick it).
     """
     if k == 0:
         return 1.0 + tr, r21 - r12, r02 - r20, r10 - r01
@@ -200,20 +200,10 @@ def slerp_weights(t, theta):
 
 # ---------------------------------------------------------------------- small-angle series
 
-#: Below this angle (radians) the exponential map's ratios use their series (first omitted term ~t^6/5040 < 1e-27).
+#: Below this angle (radians) the exponential map's ratio sin(t/2)/t uses its series (first omitted term < 1e-27).
 SMALL_ANGLE = 1e-4
 #: Below this angle between slerp's end points sin(k theta)/sin(theta) uses its series (next term ~theta^4 < 1e-24).
 SLERP_SMALL_ANGLE = 1e-6
-
-
-def sinc_series(t2):
-    """``sin t / t`` from ``t^2`` for small t: ``1 - t^2/6 + t^4/120``."""
-    return 1.0 - t2 / 6.0 + t2 * t2 / 120.0
-
-
-def cosc_series(t2):
-    """``(1 - cos t) / t^2`` from ``t^2`` for small t: ``1/2 - t^2/24 + t^4/720``."""
-    return 0.5 - t2 / 24.0 + t2 * t2 / 720.0
 
 
 def half_sinc_series(t2):
