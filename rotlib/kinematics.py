@@ -96,6 +96,22 @@ class ConeTwistLimit:
     ``axis`` is the bone axis in the joint's local frame (e.g. ``(0, 1, 0)`` for
     a bone along y). The cone test is the lecture's ``(1 - cos θ)/2 = |q_perp|²``,
     the twist test ``tan(ψ/2) = q_axis / w`` (see :mod:`rotlib.constraints`).
+
+    Parameters
+    ----------
+    axis : array_like, shape (3,)
+        The bone axis, any non-zero length; stored normalized, as a tuple.
+    max_swing : float
+        Largest swing angle of ``axis``, radians in [0, pi] (default pi: no limit).
+    twist_min, twist_max : float
+        The twist range about ``axis``, radians, ``-pi <= twist_min <= twist_max <= pi``
+        (default the whole circle).
+
+    Raises
+    ------
+    ValueError
+        If ``axis`` is not one finite non-zero 3-vector, an angle is not one
+        finite number, or an angle is outside the ranges above.
     """
 
     axis: tuple = (0.0, 1.0, 0.0)
@@ -170,6 +186,15 @@ class Joint:
         Symbols for :meth:`KinematicChain.product_terms`, e.g. ``("θ0", "φ0", "σ0")``.
     offset_label : str, optional
         Symbol of the bone translation, e.g. ``"T(0, h0, 0)"``.
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is empty; ``dofs`` has letters other than x, y, z (either
+        case), more than 3 letters or an axis twice in a row; ``offset`` is not
+        one finite 3-vector; ``limits`` is not of shape (n_dof, 2) with
+        min <= max, or is a ConeTwistLimit on a joint without 3 DOFs; or
+        ``dof_labels`` does not have one label per DOF.
     """
 
     name: str
@@ -224,6 +249,13 @@ class Joint:
 
     @property
     def n_dofs(self) -> int:
+        """The number of rotational DOFs, ``len(dofs)``.
+
+        Returns
+        -------
+        int
+            0 to 3.
+        """
         return len(self.dofs)
 
 
@@ -234,6 +266,18 @@ def _fmt(x: float) -> str:
 def compose_terms(terms):
     """The product of a list of ``(label, 4x4 matrix)`` terms, left to right.
 
+    Parameters
+    ----------
+    terms : sequence of (str, array_like, shape (..., 4, 4))
+        As :meth:`KinematicChain.product_terms` returns them; the labels are ignored.
+
+    Returns
+    -------
+    ndarray, shape (..., 4, 4)
+        The leading dimensions of the matrices, broadcast; ``np.eye(4)`` for no terms.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> from rotlib.presets import lecture_arm
     >>> arm = lecture_arm()
@@ -265,6 +309,13 @@ class KinematicChain:
     ``dof_names``, ``n_joints``, ``n_dofs`` (rotational, the length of
     ``angles``), ``n_translational_dofs`` (3 or 0), ``n_total_dofs``,
     ``bones`` (``(parent, child)`` index pairs, for drawing).
+
+    Raises
+    ------
+    ValueError
+        If ``joints`` is empty, holds something that is not a :class:`Joint` or
+        two joints with one name; if joint 0 has a parent or another joint has
+        none; or if a parent is unknown or does not come before its child.
     """
 
     def __init__(self, joints, root_translation: bool = True):
@@ -316,18 +367,52 @@ class KinematicChain:
 
     @property
     def n_joints(self) -> int:
+        """The number of joints, end sites included.
+
+        Returns
+        -------
+        int
+        """
         return len(self.joints)
 
     @property
     def n_translational_dofs(self) -> int:
+        """3 with ``root_translation``, else 0.
+
+        Returns
+        -------
+        int
+        """
         return 3 if self.root_translation else 0
 
     @property
     def n_total_dofs(self) -> int:
+        """``n_translational_dofs + n_dofs``.
+
+        Returns
+        -------
+        int
+        """
         return self.n_translational_dofs + self.n_dofs
 
     def index(self, joint) -> int:
-        """Index of a joint given by name or index (negative indices count from the end)."""
+        """Index of a joint given by name or index (negative indices count from the end).
+
+        Parameters
+        ----------
+        joint : int or str
+            Index (negative counts from the end) or name.
+
+        Returns
+        -------
+        int
+            In ``[0, n_joints)``.
+
+        Raises
+        ------
+        ValueError
+            If the name is unknown, the index out of range, or ``joint`` neither an int nor a str.
+        """
         if isinstance(joint, str):
             if joint not in self._index:
                 raise ValueError(f"Unknown joint {joint!r}: expected one of {list(self.joint_names)}")
@@ -340,24 +425,74 @@ class KinematicChain:
         raise ValueError(f"Expected a joint name or index, got {joint!r}")
 
     def dof_slice(self, joint) -> slice:
-        """The slice of ``angles`` that holds the DOFs of ``joint`` (name or index)."""
+        """The slice of ``angles`` that holds the DOFs of ``joint`` (name or index).
+
+        Parameters
+        ----------
+        joint : int or str
+            Index (negative counts from the end) or name.
+
+        Returns
+        -------
+        slice
+            Empty for an end site.
+
+        Raises
+        ------
+        ValueError
+            As :meth:`index`.
+        """
         i = self.index(joint)
         return slice(int(self._starts[i]), int(self._starts[i + 1]))
 
     def dof_ranges(self) -> np.ndarray:
-        """``(n_dofs, 2)`` slider ranges: the Euler limits where given, else ``[-pi, pi]``."""
+        """``(n_dofs, 2)`` slider ranges: the Euler limits where given, else ``[-pi, pi]``.
+
+        The DOFs of a :class:`ConeTwistLimit` joint get ``[-pi, pi]``.
+
+        Returns
+        -------
+        ndarray, shape (n_dofs, 2)
+            ``[min, max]`` per DOF, radians.
+        """
         return np.stack(
             [np.where(np.isfinite(self._lo), self._lo, -_PI), np.where(np.isfinite(self._hi), self._hi, _PI)],
             -1,
         )
 
     def zero_angles(self, shape=()) -> np.ndarray:
-        """The rest pose: all angles zero, shape ``(*shape, n_dofs)``."""
+        """The rest pose: all angles zero, shape ``(*shape, n_dofs)``.
+
+        Parameters
+        ----------
+        shape : int or tuple of int, optional
+            The batch shape (default ``()``: one pose).
+
+        Returns
+        -------
+        ndarray, shape shape + (n_dofs,)
+        """
         shape = (shape,) if np.isscalar(shape) else tuple(shape)
         return np.zeros(shape + (self.n_dofs,))
 
     def path(self, joint) -> list:
-        """Indices of the joints from the root to ``joint``, inclusive."""
+        """Indices of the joints from the root to ``joint``, inclusive.
+
+        Parameters
+        ----------
+        joint : int or str
+            Index (negative counts from the end) or name.
+
+        Returns
+        -------
+        list of int
+            Starting with 0.
+
+        Raises
+        ------
+        ValueError
+            As :meth:`index`.
+        """
         i = self.index(joint)
         out = []
         while i >= 0:
@@ -393,7 +528,23 @@ class KinematicChain:
     # ------------------------------------------------------------------ forward kinematics
 
     def local_rotations(self, angles) -> np.ndarray:
-        """Each joint's rotation ``R_a1(θ) R_a2(φ) R_a3(σ)``: ``(..., n_joints, 3, 3)``."""
+        """Each joint's rotation ``R_a1(θ) R_a2(φ) R_a3(σ)``: ``(..., n_joints, 3, 3)``.
+
+        Parameters
+        ----------
+        angles : array_like, shape (..., n_dofs)
+            Joint angles in radians, in the order of :attr:`dof_names`.
+
+        Returns
+        -------
+        ndarray, shape (..., n_joints, 3, 3)
+            The identity for joints without DOFs.
+
+        Raises
+        ------
+        ValueError
+            If ``angles`` is not finite or its last dimension is not ``n_dofs``.
+        """
         ang = self._check_angles(angles)
         return np.moveaxis(self._local_rotations_jm(ang), 0, -3)
 
@@ -435,6 +586,31 @@ class KinematicChain:
         - ``rotations`` ``(..., n_joints, 3, 3)``: the joints' local rotations
           ``R_j`` given directly (e.g. from quaternions), with ``angles=None``;
           they are used as given (not checked to be orthonormal).
+
+        Parameters
+        ----------
+        root_pos : array_like, shape (..., 3), or None
+            The root translation ``(x0, y0, z0)``; ``None`` is the origin (and the
+            only value accepted by a chain built with ``root_translation=False``).
+        angles : array_like, shape (..., n_dofs), or None
+            Joint angles in radians, in the order of :attr:`dof_names`; ``None``
+            with ``rotations``.
+        offsets : array_like, shape (..., n_joints, 3), optional
+            Per-pose bones replacing the joints' offsets.
+        rotations : array_like, shape (..., n_joints, 3, 3), optional
+            Local rotations replacing ``angles``.
+
+        Returns
+        -------
+        W : ndarray, shape (..., n_joints, 4, 4)
+            The leading dimensions of all arguments, broadcast.
+
+        Raises
+        ------
+        ValueError
+            If an argument is not finite or has the wrong trailing shape, the
+            leading dimensions do not broadcast, both ``angles`` and ``rotations``
+            are given, or ``root_pos`` is given to a chain without root translation.
         """
         root = self._check_root(root_pos)
         if rotations is None:
@@ -489,7 +665,22 @@ class KinematicChain:
         return np.moveaxis(W, 0, -3)
 
     def joint_positions(self, root_pos, angles, *, offsets=None, rotations=None) -> np.ndarray:
-        """World positions of every joint, ``(..., n_joints, 3)`` (see :meth:`forward_kinematics`)."""
+        """World positions of every joint, ``(..., n_joints, 3)`` (see :meth:`forward_kinematics`).
+
+        Parameters
+        ----------
+        root_pos, angles, offsets, rotations
+            As :meth:`forward_kinematics`.
+
+        Returns
+        -------
+        ndarray, shape (..., n_joints, 3)
+
+        Raises
+        ------
+        ValueError
+            As :meth:`forward_kinematics`.
+        """
         return self.forward_kinematics(root_pos, angles, offsets=offsets, rotations=rotations)[..., :3, 3]
 
     def product_terms(self, root_pos, angles, joint=-1) -> list:
@@ -502,6 +693,28 @@ class KinematicChain:
         :func:`rotlib.translation`, :func:`rotlib.homogeneous` and
         ``rot_x/rot_y/rot_z``, independently of :meth:`forward_kinematics`;
         ``compose_terms(terms) == forward_kinematics(...)[..., joint, :, :]``.
+
+        Parameters
+        ----------
+        root_pos : array_like, shape (..., 3), or None
+            As :meth:`forward_kinematics`.
+        angles : array_like, shape (..., n_dofs)
+            Joint angles in radians, in the order of :attr:`dof_names`.
+        joint : int or str, optional
+            The last joint of the product (default -1, the last joint).
+
+        Returns
+        -------
+        list of (str, ndarray)
+            Matrices of shape (4, 4), or (..., 4, 4) for the terms that depend
+            on a batched ``root_pos`` or ``angles``.
+
+        Raises
+        ------
+        ValueError
+            If ``angles`` is not finite or its last dimension is not ``n_dofs``,
+            ``root_pos`` is not finite or not (..., 3), or ``joint`` is not a
+            joint (:meth:`index`).
         """
         ang = self._check_angles(angles)
         root = self._check_root(root_pos)
@@ -522,7 +735,25 @@ class KinematicChain:
     # ------------------------------------------------------------------ limits
 
     def within_limits(self, angles, tol: float = 1e-9) -> np.ndarray:
-        """``(..., n_joints)`` booleans: each joint's angles inside its Euler ranges / cone-twist limit."""
+        """``(..., n_joints)`` booleans: each joint's angles inside its Euler ranges / cone-twist limit.
+
+        Parameters
+        ----------
+        angles : array_like, shape (..., n_dofs)
+            Joint angles in radians, in the order of :attr:`dof_names`.
+        tol : float, optional
+            Slack on every bound, radians (default ``1e-9``).
+
+        Returns
+        -------
+        ndarray of bool, shape (..., n_joints)
+            True for joints without limits.
+
+        Raises
+        ------
+        ValueError
+            If ``angles`` is not finite or its last dimension is not ``n_dofs``.
+        """
         ang = self._check_angles(angles)
         inside = (ang >= self._lo - tol) & (ang <= self._hi + tol)
         out = np.ones(ang.shape[:-1] + (self.n_joints,), dtype=bool)
@@ -548,6 +779,21 @@ class KinematicChain:
         Euler angles (``dofs.upper()``); at gimbal lock any angle triple that
         reproduces the rotation is returned. Joints already inside keep their
         angles unchanged.
+
+        Parameters
+        ----------
+        angles : array_like, shape (..., n_dofs)
+            Joint angles in radians, in the order of :attr:`dof_names`.
+
+        Returns
+        -------
+        ndarray, shape (..., n_dofs)
+            A new array.
+
+        Raises
+        ------
+        ValueError
+            If ``angles`` is not finite or its last dimension is not ``n_dofs``.
         """
         ang = self._check_angles(angles)
         out = np.clip(ang, self._lo, self._hi)
