@@ -226,7 +226,8 @@ class Quaternion:
         Raises
         ------
         ValueError
-            If ``v`` is not finite or not of shape (3,).
+            If ``v`` is not finite, not of shape (3,), or ``|v| >= 1e150`` (the
+            limit of :func:`rotlib.expmap_to_quat`).
         """
         return cls.from_array(expmap_to_quat(v))
 
