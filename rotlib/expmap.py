@@ -151,6 +151,15 @@ def expmap_to_matrix(v) -> np.ndarray:
     (:func:`rotlib.quat_to_matrix`), with ``sin(theta/2)/theta`` by its series
     below ``1e-4``: exact at and near 0, and no cancellation near ``pi``.
 
+    Parameters
+    ----------
+    v : array_like, shape (..., 3)
+        Rotation vectors (radians), ``|v| < 1e150``.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
     >>> np.round(expmap_to_matrix([0, 0, 0]), 12) + 0.0
     array([[1., 0., 0.],
            [0., 1., 0.],

@@ -219,6 +219,15 @@ def quat_to_matrix(q) -> np.ndarray:
     entry is the identity's plus a linear combination of the nine products
     ``q_a q_b``, so a batch takes its entries as one matrix product.
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]``.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
     >>> np.round(quat_to_matrix([1, 0, 0, 1]), 12) + 0.0       # 90 deg about z
     array([[ 0., -1.,  0.],
            [ 1.,  0.,  0.],
