@@ -1,4 +1,5 @@
-r"""Numeric kernels shared by the representations: the floor below quaternion.py, axis_angle.py, expmap.py, ...
+r"""Numeric kernels shared by the representations: the floor below quaternion.py, axis_angle.py,
+expmap.py, ...
 
 Two kinds of helpers live here, so that each formula is written once:
 
@@ -47,7 +48,8 @@ def quat_product(w1, x1, y1, z1, w2, x2, y2, z2):
 
 
 def quat_products(w, x, y, z, s):
-    r"""The nine products ``q_a (s q_b)`` (``a <= b``, not ``ww``) of ``q = [w, x, y, z]``: ``wx, wy, wz, xx, xy, xz, yy, yz, zz``.
+    r"""The nine products ``q_a (s q_b)`` (``a <= b``, not ``ww``) of ``q = [w, x, y, z]``:
+    ``wx, wy, wz, xx, xy, xz, yy, yz, zz``.
 
     With ``s = 2 / |q|^2`` they are the terms of :func:`quat_matrix_entries`.
     """
@@ -56,7 +58,8 @@ def quat_products(w, x, y, z, s):
 
 
 def quat_matrix_entries(wx, wy, wz, xx, xy, xz, yy, yz, zz):
-    r"""The nine entries (row-major) of the rotation matrix of ``q`` from its :func:`quat_products` with ``s = 2 / |q|^2``.
+    r"""The nine entries (row-major) of the rotation matrix of ``q`` from its :func:`quat_products` with
+    ``s = 2 / |q|^2``.
 
     ``R = I + 2w [v]_x + 2 [v]_x^2`` for unit q: ``R_00 = 1 - s (y^2 + z^2)``,
     ``R_01 = s (xy - wz)``, ...; scaling the products by ``s`` instead of
@@ -66,17 +69,25 @@ def quat_matrix_entries(wx, wy, wz, xx, xy, xz, yy, yz, zz):
     evaluates it as one matrix product (:data:`QUAT_MATRIX`).
     """
     return (
-        1.0 - (yy + zz), xy - wz, xz + wy,
-        xy + wz, 1.0 - (xx + zz), yz - wx,
-        xz - wy, yz + wx, 1.0 - (xx + yy),
+        1.0 - (yy + zz),
+        xy - wz,
+        xz + wy,
+        xy + wz,
+        1.0 - (xx + zz),
+        yz - wx,
+        xz - wy,
+        yz + wx,
+        1.0 - (xx + yy),
     )
 
 
-#: :func:`quat_matrix_entries` as a (10, 9) matrix: row k < 9 holds the entries for product k alone, the last row
-#: the identity's, so the (m, 9) products of a batch and a column of ones times it are the (m, 9) entries, with no
-#: numpy call per entry (the identity comes last: BLAS sums the small terms first and adds 1 to their sum, as the
-#: formula does).
-QUAT_MATRIX = np.array([quat_matrix_entries(*row) for row in np.eye(9).tolist()] + [quat_matrix_entries(*[0.0] * 9)])
+#: :func:`quat_matrix_entries` as a (10, 9) matrix: row k < 9 holds the entries for product k alone, the last
+#: row the identity's, so the (m, 9) products of a batch and a column of ones times it are the (m, 9) entries,
+#: with no numpy call per entry (the identity comes last: BLAS sums the small terms first and adds 1 to their
+#: sum, as the formula does).
+QUAT_MATRIX = np.array(
+    [quat_matrix_entries(*row) for row in np.eye(9).tolist()] + [quat_matrix_entries(*[0.0] * 9)]
+)
 QUAT_MATRIX[:9] -= QUAT_MATRIX[9]
 
 
@@ -129,9 +140,15 @@ def rodrigues_entries(x, y, z, A, B):
     Bxy, Byz, Bzx = Bx * y, By * z, Bz * x
     Ax, Ay, Az = A * x, A * y, A * z
     return (
-        1.0 - (yy + zz), Bxy - Az, Bzx + Ay,
-        Bxy + Az, 1.0 - (xx + zz), Byz - Ax,
-        Bzx - Ay, Byz + Ax, 1.0 - (xx + yy),
+        1.0 - (yy + zz),
+        Bxy - Az,
+        Bzx + Ay,
+        Bxy + Az,
+        1.0 - (xx + zz),
+        Byz - Ax,
+        Bzx - Ay,
+        Byz + Ax,
+        1.0 - (xx + yy),
     )
 
 
@@ -200,9 +217,11 @@ def slerp_weights(t, theta):
 
 # ---------------------------------------------------------------------- small-angle series
 
-#: Below this angle (radians) the exponential map's ratio sin(t/2)/t uses its series (first omitted term < 1e-27).
+#: Below this angle (radians) the exponential map's ratio sin(t/2)/t uses its series (first omitted
+#: term < 1e-27).
 SMALL_ANGLE = 1e-4
-#: Below this angle between slerp's end points sin(k theta)/sin(theta) uses its series (next term ~theta^4 < 1e-24).
+#: Below this angle between slerp's end points sin(k theta)/sin(theta) uses its series (next term
+#: ~theta^4 < 1e-24).
 SLERP_SMALL_ANGLE = 1e-6
 
 
@@ -220,7 +239,9 @@ def slerp_weight_series(k, theta):
 
 
 def canonical(a: np.ndarray) -> np.ndarray:
-    """Flip (in place) the quaternions of ``a`` that are not canonical (``w >= 0``; at ``w = 0`` the first non-zero of x, y, z > 0)."""
+    """Flip (in place) the quaternions of ``a`` that are not canonical (``w >= 0``; at ``w = 0`` the first
+    non-zero of x, y, z > 0).
+    """
     w = a[..., 0]
     flip = w < 0
     tie = w == 0
@@ -269,11 +290,11 @@ def chunked(kernel, inputs, width: int) -> np.ndarray:
     for i in range(0, n, CHUNK):
         cols = []
         for x, b in zip(inputs, bufs):
-            c = x[i:i + CHUNK]
-            b = b[:, :c.shape[0]]
+            c = x[i : i + CHUNK]
+            b = b[:, : c.shape[0]]
             np.copyto(b, c.T)
             cols.append(b)
-        kernel(*cols, out[i:i + CHUNK])
+        kernel(*cols, out[i : i + CHUNK])
     return out
 
 
@@ -285,7 +306,9 @@ def flat(a: np.ndarray, shape: tuple, k: int) -> np.ndarray:
 
 
 def shepperd_floats(rows):
-    """Shepperd's matrix -> quaternion for one matrix given as three rows of Python floats: the canonical unit quaternion, as four floats."""
+    """Shepperd's matrix -> quaternion for one matrix given as three rows of Python floats: the canonical unit
+    quaternion, as four floats.
+    """
     (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rows
     tr = r00 + r11 + r22
     # k = argmax of K[k, k] = argmax of (tr, r00, r11, r22)
@@ -303,7 +326,8 @@ def shepperd_floats(rows):
 
 
 def shepperd_columns(r00, r01, r02, r10, r11, r12, r20, r21, r22):
-    """:func:`shepperd_floats` for arrays of the nine entries: the four components of the unit quaternions, ``w >= 0``.
+    """:func:`shepperd_floats` for arrays of the nine entries: the four components of the unit quaternions,
+    ``w >= 0``.
 
     The row of :func:`shepperd_row` of the largest ``K_kk``, picked per entry
     with running comparisons (``np.argmax`` across rows and ``np.choose`` are

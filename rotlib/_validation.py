@@ -71,8 +71,10 @@ def _float_array(x, name: str) -> np.ndarray:
     try:
         return a.astype(float)
     except OverflowError:  # a Python int beyond the float range (10**400)
-        raise ValueError(f"Expected {name} within the float range (|x| < 1.8e308), got an integer too large "
-                         "to convert to float") from None
+        raise ValueError(
+            f"Expected {name} within the float range (|x| < 1.8e308), got an integer too large "
+            "to convert to float"
+        ) from None
     except (TypeError, ValueError) as exc:
         raise _not_numeric(x, name, exc) from None
 
@@ -83,7 +85,7 @@ def _not_numeric(x, name: str, detail) -> ValueError:
 
 def _check_trailing(a: np.ndarray, trailing: tuple, name: str, what: str) -> None:
     n = len(trailing)
-    if a.ndim < n or a.shape[a.ndim - n:] != trailing:
+    if a.ndim < n or a.shape[a.ndim - n :] != trailing:
         dims = ", ".join(str(d) for d in trailing)
         raise ValueError(f"Expected {what} {name} with shape (..., {dims}), got {a.shape}")
 
@@ -98,7 +100,9 @@ def _check_finite(a: np.ndarray, name: str, what: str) -> None:
         with np.errstate(over="ignore", invalid="ignore"):
             ok = _isfinite(a.sum()) or bool(np.isfinite(a).all())
     if not ok:
-        raise ValueError(f"Expected finite {what} for {name}, got NaN or inf in {a.tolist() if a.size <= 16 else 'array'}")
+        raise ValueError(
+            f"Expected finite {what} for {name}, got NaN or inf in {a.tolist() if a.size <= 16 else 'array'}"
+        )
 
 
 def check_array(x, trailing: tuple = (), name: str = "x", what: str = "array") -> np.ndarray:
@@ -169,7 +173,9 @@ def check_axis(axis, name: str = "axis") -> np.ndarray:
     with np.errstate(over="ignore"):
         n = np.sqrt(a * a @ _ONES3)[..., None]
     if (n < QUAT_ZERO_TOL).any():
-        raise ValueError(f"Expected non-zero rotation {name}, got a zero vector (a rotation axis needs a direction)")
+        raise ValueError(
+            f"Expected non-zero rotation {name}, got a zero vector (a rotation axis needs a direction)"
+        )
     if not np.isfinite(n).all():  # |axis|^2 of huge but finite entries overflowed: rescale first
         a = a / np.abs(a).max(axis=-1, keepdims=True)
         n = np.sqrt(a * a @ _ONES3)[..., None]
@@ -208,8 +214,10 @@ def check_rotvec(v, name: str = "v"):
         longest = t2.max() if t2.size else 0.0
     if not longest <= _MAX_ROTVEC2:  # (NaN and inf fail it too)
         _check_finite(a, name, "vector")
-        raise ValueError(f"Expected rotation vector {name} with |{name}| < 1e150 rad, got max "
-                         f"|{name}| = {float(np.abs(a).max()):.3g}")
+        raise ValueError(
+            f"Expected rotation vector {name} with |{name}| < 1e150 rad, got max "
+            f"|{name}| = {float(np.abs(a).max()):.3g}"
+        )
     return a, t2
 
 
@@ -230,7 +238,8 @@ def check_angle(theta, name: str = "angle", what: str = "angle") -> np.ndarray:
 
 
 def check_t(t, name: str = "t", what: str = "interpolation parameter") -> np.ndarray:
-    """Interpolation parameters: finite floats, usually in [0, 1], any shape; ``what`` names other scalars (times, weights).
+    """Interpolation parameters: finite floats, usually in [0, 1], any shape; ``what`` names other scalars
+    (times, weights).
 
     Parameters
     ----------
@@ -290,7 +299,9 @@ def check_quat(q, name: str = "q", *, unit: bool = True, zero_ok: bool = False, 
     if n2.size and not (n2.min() >= _ZERO2 and n2.max() < math.inf):
         _check_finite(a, name, "quaternion")
         if (n2 < _ZERO2).any():
-            raise ValueError(f"Expected non-zero quaternion {name}, got a zero quaternion (it represents no rotation)")
+            raise ValueError(
+                f"Expected non-zero quaternion {name}, got a zero quaternion (it represents no rotation)"
+            )
         big = ~np.isfinite(n2)[..., None]
         a = np.where(big, a / np.abs(a).max(axis=-1, keepdims=True), a)
         n2 = a * a @ _ONES4
@@ -381,7 +392,7 @@ def check_matrix(R, name: str = "R", tol: float = ROTATION_TOL) -> np.ndarray:
         worst, reflection, drifted = 0.0, False, []
         with np.errstate(over="ignore", invalid="ignore"):
             for i in range(0, flat.shape[0], MATRIX_CHUNK):
-                err, refl = rotation_defects(flat[i:i + MATRIX_CHUNK].T.reshape(3, 3, -1))
+                err, refl = rotation_defects(flat[i : i + MATRIX_CHUNK].T.reshape(3, 3, -1))
                 if not err <= worst:
                     worst = err
                 if err > PROJECT_TOL:
@@ -389,10 +400,14 @@ def check_matrix(R, name: str = "R", tol: float = ROTATION_TOL) -> np.ndarray:
                 reflection = reflection or refl
     if not worst <= tol:
         _check_finite(a, name, "rotation matrix")
-        raise ValueError(f"Expected rotation matrix {name} (orthonormal, R^T R = I), got max |R^T R - I| = "
-                         f"{worst:.3g} > {tol:g}")
+        raise ValueError(
+            f"Expected rotation matrix {name} (orthonormal, R^T R = I), got max |R^T R - I| = "
+            f"{worst:.3g} > {tol:g}"
+        )
     if reflection:
-        raise ValueError(f"Expected rotation matrix {name} with det = +1, got det = -1 (a reflection, not a rotation)")
+        raise ValueError(
+            f"Expected rotation matrix {name} with det = +1, got det = -1 (a reflection, not a rotation)"
+        )
     if not drifted:
         return a
     if a.ndim == 2:
@@ -400,7 +415,9 @@ def check_matrix(R, name: str = "R", tol: float = ROTATION_TOL) -> np.ndarray:
     # project the chunks that drifted (accepted, but not rotations to the last digit)
     out = flat.copy()
     for i in drifted:
-        out[i:i + MATRIX_CHUNK] = nearest_rotation(out[i:i + MATRIX_CHUNK].reshape(-1, 3, 3)).reshape(-1, 9)
+        out[i : i + MATRIX_CHUNK] = nearest_rotation(out[i : i + MATRIX_CHUNK].reshape(-1, 3, 3)).reshape(
+            -1, 9
+        )
     return out.reshape(a.shape)
 
 
@@ -532,4 +549,6 @@ def broadcast_batch(*named) -> tuple:
         return np.broadcast_shapes(*(shape for _, shape in named))
     except ValueError:
         got = ", ".join(f"{name} {tuple(shape)}" for name, shape in named)
-        raise ValueError(f"Expected batch shapes that broadcast against each other (numpy rules), got {got}") from None
+        raise ValueError(
+            f"Expected batch shapes that broadcast against each other (numpy rules), got {got}"
+        ) from None

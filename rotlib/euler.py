@@ -130,14 +130,26 @@ def _canonical_entries(ca, sa, cb, sb, cc, sc, proper):
     """The nine entries (row-major) of R_x(a) R_y(b) R_z(c) or R_x(a) R_y(b) R_x(c)."""
     if proper:
         return (
-            cb, sb * sc, sb * cc,
-            sa * sb, ca * cc - sa * cb * sc, -ca * sc - sa * cb * cc,
-            -ca * sb, sa * cc + ca * cb * sc, -sa * sc + ca * cb * cc,
+            cb,
+            sb * sc,
+            sb * cc,
+            sa * sb,
+            ca * cc - sa * cb * sc,
+            -ca * sc - sa * cb * cc,
+            -ca * sb,
+            sa * cc + ca * cb * sc,
+            -sa * sc + ca * cb * cc,
         )
     return (
-        cb * cc, -cb * sc, sb,
-        ca * sc + sa * sb * cc, ca * cc - sa * sb * sc, -sa * cb,
-        sa * sc - ca * sb * cc, sa * cc + ca * sb * sc, ca * cb,
+        cb * cc,
+        -cb * sc,
+        sb,
+        ca * sc + sa * sb * cc,
+        ca * cc - sa * sb * sc,
+        -sa * cb,
+        sa * sc - ca * sb * cc,
+        sa * cc + ca * sb * sc,
+        ca * cb,
     )
 
 
@@ -224,7 +236,9 @@ def wrap_angle(x):
 
 
 class _FloatOps:
-    """The few functions :func:`_matrix_to_intrinsic` needs, on Python floats (one matrix, the slider path)."""
+    """The few functions :func:`_matrix_to_intrinsic` needs, on Python floats (one matrix, the slider
+    path).
+    """
 
     atan2 = staticmethod(math.atan2)
     hypot = staticmethod(math.hypot)
@@ -306,15 +320,17 @@ def _warn_lock(lock, seq, stacklevel):
     if np.any(lock):
         n = int(np.count_nonzero(lock))
         warnings.warn(
-            f"Gimbal lock in Euler sequence {seq!r} ({n} rotation{'s' if n != 1 else ''}): the first and third "
-            "axes coincide, so only their combined angle is determined; the third angle was set to 0.",
+            f"Gimbal lock in Euler sequence {seq!r} ({n} rotation{'s' if n != 1 else ''}): the first and "
+            "third axes coincide, so only their combined angle is determined; the third angle was set to 0.",
             GimbalLockWarning,
             stacklevel=stacklevel + 1,
         )
 
 
 def _matrix_to_euler(R, seq, stacklevel: int) -> np.ndarray:
-    """``R`` is a checked (..., 3, 3) array or, for one matrix, a list of rows of floats (or of entry arrays)."""
+    """``R`` is a checked (..., 3, 3) array or, for one matrix, a list of rows of floats (or of entry
+    arrays).
+    """
     es = check_euler_seq(seq)
     if isinstance(R, list):
         single = not isinstance(R[0][0], np.ndarray)
@@ -322,7 +338,9 @@ def _matrix_to_euler(R, seq, stacklevel: int) -> np.ndarray:
     else:
         single = False
         rows = np.moveaxis(R, (-2, -1), (0, 1))  # rows[i][j]: the batch of entries R_ij (a view)
-    a, b, c, lock = _matrix_to_intrinsic(rows, es.moving, not es.intrinsic, _FloatOps if single else _ArrayOps)
+    a, b, c, lock = _matrix_to_intrinsic(
+        rows, es.moving, not es.intrinsic, _FloatOps if single else _ArrayOps
+    )
     _warn_lock(lock, es.seq, stacklevel + 1)
     if single:
         return np.array([a, b, c] if es.intrinsic else [c, b, a])
@@ -390,7 +408,12 @@ def euler_to_quat(angles, seq: str) -> np.ndarray:
         ca, cb, cc = cos[..., 0], cos[..., 1], cos[..., 2]
         sa, sb, sc = sin[..., 0], sin[..., 1], sin[..., 2]
     if proper:  # q_x(a) q_y(b) q_x(c)
-        w, x, y, z = cb * (ca * cc - sa * sc), cb * (ca * sc + sa * cc), sb * (ca * cc + sa * sc), sb * (sa * cc - ca * sc)
+        w, x, y, z = (
+            cb * (ca * cc - sa * sc),
+            cb * (ca * sc + sa * cc),
+            sb * (ca * cc + sa * sc),
+            sb * (sa * cc - ca * sc),
+        )
         sv = sigma
     else:  # q_x(a) q_y(b) q_z(c)
         w = ca * cb * cc - sa * sb * sc

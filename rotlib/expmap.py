@@ -89,7 +89,9 @@ def _half_angle(t2):
 
 
 def _matrix_rows(vT, t2T, out):
-    """The rotation matrices of the rotation vectors ``vT`` (3, m), ``|v|^2`` ``t2T`` (1, m), into ``out`` (m, 9)."""
+    """The rotation matrices of the rotation vectors ``vT`` (3, m), ``|v|^2`` ``t2T`` (1, m), into ``out``
+    (m, 9).
+    """
     w, k = _half_angle(t2T[0])
     u = np.multiply(k, vT, out=vT)  # (vT is scratch)
     quat_matrix_rows(w, u, u + u, out)
@@ -98,7 +100,10 @@ def _matrix_rows(vT, t2T, out):
 def expmap_to_quat(v) -> np.ndarray:
     r"""The canonical unit quaternion of the rotation vector ``v`` (..., 3).
 
-    .. math:: q = \left[\cos\tfrac{\theta}{2},\ \frac{\sin(\theta/2)}{\theta}\,\mathbf v\right], \quad \theta = |\mathbf v|
+    .. math::
+
+        q = \left[\cos\tfrac{\theta}{2},\ \frac{\sin(\theta/2)}{\theta}\,\mathbf v\right],
+        \quad \theta = |\mathbf v|
 
     >>> np.round(expmap_to_quat([np.pi, 0, 0]), 12) + 0.0
     array([0., 1., 0., 0.])
@@ -144,7 +149,10 @@ def quat_to_expmap(q) -> np.ndarray:
 def expmap_to_matrix(v) -> np.ndarray:
     r"""The rotation matrix (..., 3, 3) of the rotation vector ``v`` (..., 3), through its unit quaternion.
 
-    .. math:: R = I + \frac{\sin\theta}{\theta} K + \frac{1 - \cos\theta}{\theta^2} K^2, \quad K = [\mathbf v]_\times
+    .. math::
+
+        R = I + \frac{\sin\theta}{\theta} K + \frac{1 - \cos\theta}{\theta^2} K^2,
+        \quad K = [\mathbf v]_\times
 
     (Rodrigues' formula) is the matrix of ``q = [cos(theta/2), sin(theta/2) v / theta]``;
     the entries come from the products of ``q``'s components

@@ -79,7 +79,9 @@ def _batch_shape(t: np.ndarray, **batches) -> tuple:
 
 
 def _prepare_quats(a, b, t, shortest):
-    """The checked end points (the second flipped to the short arc with ``shortest``), their dot product, t, the batch shape."""
+    """The checked end points (the second flipped to the short arc with ``shortest``), their dot product, t,
+    the batch shape.
+    """
     shape = _batch_shape(t, q0=a.shape[:-1], q1=b.shape[:-1])
     dot = np.sum(a * b, axis=-1)
     if shortest:
@@ -145,9 +147,15 @@ def slerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
     out += s1 * b
     wide = (theta > 0.5 * np.pi) & ~antipodal  # only with shortest=False
     if np.any(wide):
-        with np.errstate(invalid="ignore", divide="ignore"):  # (evaluated for every pair; only the wide ones are kept)
-            alt = _slerp_wide(np.broadcast_to(a, shape + (4,)), np.broadcast_to(b, shape + (4,)),
-                              np.broadcast_to(theta, shape), np.broadcast_to(k, shape))
+        with np.errstate(
+            invalid="ignore", divide="ignore"
+        ):  # (evaluated for every pair; only the wide ones are kept)
+            alt = _slerp_wide(
+                np.broadcast_to(a, shape + (4,)),
+                np.broadcast_to(b, shape + (4,)),
+                np.broadcast_to(theta, shape),
+                np.broadcast_to(k, shape),
+            )
         out = np.where(np.broadcast_to(wide, shape)[..., None], alt, out)
     return out
 
@@ -182,8 +190,8 @@ def nlerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
     n = np.sqrt(np.sum(q * q, axis=-1, keepdims=True))
     if np.any(n < 1e-12):
         raise ValueError(
-            "Expected q0 and q1 not antipodal with shortest=False: for q1 = -q0 the chord passes through the zero "
-            "quaternion at t = 0.5 (no rotation); pass shortest=True (the default) for the short arc"
+            "Expected q0 and q1 not antipodal with shortest=False: for q1 = -q0 the chord passes through the "
+            "zero quaternion at t = 0.5 (no rotation); pass shortest=True (the default) for the short arc"
         )
     return q / n
 
@@ -255,7 +263,9 @@ def euler_lerp(e0, e1, t, seq: str = "xyz") -> np.ndarray:
 
 
 def _perpendicular(u: np.ndarray) -> np.ndarray:
-    """A unit vector perpendicular to each unit vector u (..., 3): u x e for the least aligned basis vector e."""
+    """A unit vector perpendicular to each unit vector u (..., 3): u x e for the least aligned basis vector
+    e.
+    """
     k = np.argmin(np.abs(u), axis=-1)
     e = np.eye(3)[k]
     p = np.cross(u, e)
@@ -303,14 +313,17 @@ def axis_angle_interp(axis1, angle1, axis2, angle2, t):
         Bhat = np.where(degenerate[..., None], _perpendicular(np.broadcast_to(A1, B.shape)), B / safe)
     else:
         Bhat = B / nB[..., None]
-    # Rodrigues' formula for R_B(k phi) A1; the (1 - cos) (B . A1) B term vanishes since B is perpendicular to A1.
+    # Rodrigues' formula for R_B(k phi) A1; the (1 - cos) (B . A1) B term vanishes since B is perpendicular to
+    # A1.
     kphi = np.broadcast_to(t * phi, shape)[..., None]
     axis = np.cos(kphi) * A1 + np.sin(kphi) * np.cross(Bhat, A1)
     return axis / np.linalg.norm(axis, axis=-1, keepdims=True), np.broadcast_to(angle, shape)
 
 
 def _axis_angle_interp_floats(a, th1, b, th2, k):
-    """:func:`axis_angle_interp` on Python floats: unit axes ``a``, ``b`` (three floats each), angles, parameter."""
+    """:func:`axis_angle_interp` on Python floats: unit axes ``a``, ``b`` (three floats each), angles,
+    parameter.
+    """
     (x1, y1, z1), (x2, y2, z2) = a, b
     B = (y1 * z2 - z1 * y2, z1 * x2 - x1 * z2, x1 * y2 - y1 * x2)
     nB = math.sqrt(B[0] ** 2 + B[1] ** 2 + B[2] ** 2)
@@ -357,7 +370,10 @@ def _as_rotation(x, name):
     if shape[-1:] == (4,):
         return "quat", check_quat(x, name)
     a = check_array(x, (), name, "rotation")  # (non-numeric input gets that message first)
-    raise ValueError(f"Expected rotation matrix {name} with shape (..., 3, 3) or a quaternion with shape (..., 4), got {a.shape}")
+    raise ValueError(
+        f"Expected rotation matrix {name} with shape (..., 3, 3) or a quaternion with shape (..., 4), "
+        f"got {a.shape}"
+    )
 
 
 def _sandwich_matrix(q: np.ndarray) -> np.ndarray:
@@ -395,8 +411,10 @@ def interpolate(R0, R1, t, method: str = "slerp", seq: str = "xyz") -> np.ndarra
     es = check_euler_seq(seq)  # a wrong seq fails for every method, not only for "euler"; parsed once
     kind0, a = _as_rotation(R0, "R0")
     kind1, b = _as_rotation(R1, "R1")
-    broadcast_batch(("R0", a.shape[:-2] if kind0 == "matrix" else a.shape[:-1]),
-                    ("R1", b.shape[:-2] if kind1 == "matrix" else b.shape[:-1]))
+    broadcast_batch(
+        ("R0", a.shape[:-2] if kind0 == "matrix" else a.shape[:-1]),
+        ("R1", b.shape[:-2] if kind1 == "matrix" else b.shape[:-1]),
+    )
     t = check_t(t)
     if method in ("quat_lerp", "nlerp", "slerp"):
         qa = a if kind0 == "quat" else matrix_to_quat(a)

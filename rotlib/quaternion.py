@@ -69,6 +69,7 @@ __all__ = [
     "quat_canonical",
 ]
 
+
 def quat_identity(shape=()) -> np.ndarray:
     """The identity quaternion ``[1, 0, 0, 0]``, repeated over ``shape``.
 
@@ -159,7 +160,8 @@ def quat_normalize(q) -> np.ndarray:
 
 
 def quat_canonical(q) -> np.ndarray:
-    """The sign of ``q`` (same rotation) with ``w >= 0``; at ``w == 0`` the first non-zero of x, y, z is positive.
+    """The sign of ``q`` (same rotation) with ``w >= 0``; at ``w == 0`` the first non-zero of x, y, z is
+    positive.
 
     Not normalized (use :func:`quat_normalize` for that).
 

@@ -11,7 +11,9 @@ import rotlib
 from helpers import assert_rot_close, unit
 
 SETTINGS = settings(deadline=None, max_examples=60)
-axes = arrays(float, 3, elements=st.floats(-1.0, 1.0, allow_nan=False)).filter(lambda a: np.linalg.norm(a) > 0.1)
+axes = arrays(float, 3, elements=st.floats(-1.0, 1.0, allow_nan=False)).filter(
+    lambda a: np.linalg.norm(a) > 0.1
+)
 angles = st.floats(-10.0, 10.0, allow_nan=False)
 
 

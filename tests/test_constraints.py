@@ -28,6 +28,7 @@ PI = np.pi
 
 # ----------------------------------------------------------------------------- helpers
 
+
 def random_axes(rng, n):
     return unit(rng.normal(size=(n, 3)))
 
@@ -42,12 +43,17 @@ def test_distance_helper_agrees_with_scipy():
     np.testing.assert_allclose(rot_dist(q, r), (scipy_quat(q).inv() * scipy_quat(r)).magnitude(), atol=1e-12)
 
 
-quat_st = st.lists(st.floats(-1, 1), min_size=4, max_size=4).map(np.array).filter(lambda q: np.linalg.norm(q) > 0.1)
-axis_st = st.lists(st.floats(-1, 1), min_size=3, max_size=3).map(np.array).filter(lambda a: np.linalg.norm(a) > 0.1)
+quat_st = (
+    st.lists(st.floats(-1, 1), min_size=4, max_size=4).map(np.array).filter(lambda q: np.linalg.norm(q) > 0.1)
+)
+axis_st = (
+    st.lists(st.floats(-1, 1), min_size=3, max_size=3).map(np.array).filter(lambda a: np.linalg.norm(a) > 0.1)
+)
 twist_range_st = st.tuples(st.floats(-PI, PI), st.floats(-PI, PI)).map(sorted)
 
 
 # ----------------------------------------------------------------------------- swing-twist
+
 
 def test_swing_twist_recovers_the_angles_it_was_built_from():
     rng = np.random.default_rng(4)
@@ -110,8 +116,8 @@ def test_non_unit_q_and_axis_are_normalized():
 
 def test_functions_broadcast_q_against_axis_and_limits():
     rng = np.random.default_rng(9)
-    q = random_quats(5, rng)[:, None, :]        # (5, 1, 4)
-    a = random_axes(rng, 3)                     # (3, 3)
+    q = random_quats(5, rng)[:, None, :]  # (5, 1, 4)
+    a = random_axes(rng, 3)  # (3, 3)
     swing, twist = swing_twist(q, a)
     assert swing.shape == twist.shape == (5, 3, 4)
     assert cone_angle(q, a).shape == (5, 3)
@@ -129,6 +135,7 @@ def test_functions_broadcast_q_against_axis_and_limits():
 
 # ----------------------------------------------------------------------------- clamps
 # (an allowed rotation is left as it is, the clamps are the nearest allowed rotation: test_public_api.py)
+
 
 @settings(max_examples=200, deadline=None)
 @given(quat_st, axis_st, st.floats(0, PI), twist_range_st)
@@ -193,10 +200,16 @@ def test_clamp_twist_goes_to_the_nearer_limit_across_pi():
 def test_clamps_treat_q_and_minus_q_as_the_same_rotation():
     rng = np.random.default_rng(16)
     q, a = random_quats(300, rng), random_axes(rng, 300)
-    assert_quat_close(clamp_swing_twist(q, a, 0.5, -0.3, 0.3), clamp_swing_twist(-q, a, 0.5, -0.3, 0.3), atol=1e-12)
+    assert_quat_close(
+        clamp_swing_twist(q, a, 0.5, -0.3, 0.3), clamp_swing_twist(-q, a, 0.5, -0.3, 0.3), atol=1e-12
+    )
     assert_quat_close(clamp_twist(q, a, -0.3, 0.3), clamp_twist(-q, a, -0.3, 0.3), atol=1e-12)
-    assert (np.sum(clamp_swing_twist(q, a, 0.5, -0.3, 0.3) * q, axis=-1) >= 0).all(), "result on q's hemisphere"
-    assert (np.sum(clamp_swing_twist(-q, a, 0.5, -0.3, 0.3) * -q, axis=-1) >= 0).all(), "result on q's hemisphere"
+    assert (np.sum(clamp_swing_twist(q, a, 0.5, -0.3, 0.3) * q, axis=-1) >= 0).all(), (
+        "result on q's hemisphere"
+    )
+    assert (np.sum(clamp_swing_twist(-q, a, 0.5, -0.3, 0.3) * -q, axis=-1) >= 0).all(), (
+        "result on q's hemisphere"
+    )
 
 
 def test_clamps_hold_tiny_cones_on_the_near_singular_family():
@@ -209,9 +222,17 @@ def test_clamps_hold_tiny_cones_on_the_near_singular_family():
     base = []
     for eps in tiny:
         for delta in tiny:
-            base += [[eps, 0, 1, delta], [eps, 1, 0, delta], [delta, 0, 1, eps], [eps, delta, 1, 0], [1, eps, 0, delta]]
+            base += [
+                [eps, 0, 1, delta],
+                [eps, 1, 0, delta],
+                [delta, 0, 1, eps],
+                [eps, delta, 1, 0],
+                [1, eps, 0, delta],
+            ]
     q = unit(np.array(base, dtype=float))
-    axes = unit(np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, -1], [1, 1, 0], [1, 1, 1], [0.3, -0.2, 0.9]], float))
+    axes = unit(
+        np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, -1], [1, 1, 0], [1, 1, 1], [0.3, -0.2, 0.9]], float)
+    )
     q, a = q[:, None, None, :], axes[None, :, None, :]
     for m in [0.0, 1e-12, 1e-9, 1e-8, 1e-6, 0.5, PI - 1e-9]:
         for lo, hi in [(-PI, PI), (-0.2, 0.2), (0.0, 0.0), (1.0, 2.0), (3.0, PI), (-PI, -3.0)]:
@@ -237,6 +258,7 @@ def test_clamp_of_the_singular_180_degree_swing_is_finite_and_allowed():
 
 # ----------------------------------------------------------------------------- bad input
 # (zero, non-finite and wrongly shaped q and axis: the tables in test_public_api.py)
+
 
 @pytest.mark.parametrize(
     "call, match",

@@ -1,4 +1,6 @@
-"""Euler / fixed angles beyond the contract (tests/test_public_api.py): moving axes left to right, next to gimbal lock, round trips."""
+"""Euler / fixed angles beyond the contract (tests/test_public_api.py): moving axes left to right, next to
+gimbal lock, round trips.
+"""
 
 import doctest
 import warnings
@@ -42,8 +44,12 @@ def test_there_are_24_sequences():
 
 def test_moving_axes_compose_left_to_right():
     a, b, c = 0.3, -0.7, 1.9
-    assert_rot_close(euler_to_matrix([a, b, c], "XYZ"), rotlib.rot_x(a) @ rotlib.rot_y(b) @ rotlib.rot_z(c), atol=1e-15)
-    assert_rot_close(euler_to_matrix([a, b, c], "zxz"), rotlib.rot_z(c) @ rotlib.rot_x(b) @ rotlib.rot_z(a), atol=1e-15)
+    assert_rot_close(
+        euler_to_matrix([a, b, c], "XYZ"), rotlib.rot_x(a) @ rotlib.rot_y(b) @ rotlib.rot_z(c), atol=1e-15
+    )
+    assert_rot_close(
+        euler_to_matrix([a, b, c], "zxz"), rotlib.rot_z(c) @ rotlib.rot_x(b) @ rotlib.rot_z(a), atol=1e-15
+    )
 
 
 @pytest.mark.parametrize("seq", EULER_SEQUENCES)
@@ -57,7 +63,9 @@ def test_near_gimbal_lock_is_exact_and_not_flagged(seq, offset):
             e = matrix_to_euler(R, seq)
         assert_rot_close(euler_to_matrix(e, seq), R, atol=2e-15)
         assert _middle_in_range(seq, e[1])
-        inside = (seq in PROPER and 0 < mid + offset < np.pi) or (seq in TAIT_BRYAN and abs(mid + offset) < np.pi / 2)
+        inside = (seq in PROPER and 0 < mid + offset < np.pi) or (
+            seq in TAIT_BRYAN and abs(mid + offset) < np.pi / 2
+        )
         if inside:
             # 1e-7 away from lock the angles are determined, to ~1e-16 / 1e-7
             np.testing.assert_allclose(e, angles, atol=1e-8)

@@ -13,7 +13,9 @@ from helpers import assert_is_rotation, assert_rot_close
 SETTINGS = settings(deadline=None, max_examples=60)
 vecs = arrays(float, 3, elements=st.floats(-3.0, 3.0, allow_nan=False))
 big_vecs = arrays(float, 3, elements=st.floats(-30.0, 30.0, allow_nan=False))
-quats = arrays(float, 4, elements=st.floats(-1.0, 1.0, allow_nan=False)).filter(lambda q: np.linalg.norm(q) > 0.1)
+quats = arrays(float, 4, elements=st.floats(-1.0, 1.0, allow_nan=False)).filter(
+    lambda q: np.linalg.norm(q) > 0.1
+)
 SMALL = getattr(__import__("rotlib.expmap", fromlist=["SMALL_ANGLE"]), "SMALL_ANGLE", 1e-4)
 
 
@@ -75,7 +77,9 @@ def test_log_near_pi(eps):
     np.testing.assert_allclose(rotlib.quat_to_expmap(rotlib.expmap_to_quat(v)), v, atol=1e-14)
     # just beyond pi: the log takes the short way, through the antipode
     w = (np.pi + eps) * r
-    np.testing.assert_allclose(rotlib.quat_to_expmap(rotlib.expmap_to_quat(w)), -(np.pi - eps) * r, atol=1e-14)
+    np.testing.assert_allclose(
+        rotlib.quat_to_expmap(rotlib.expmap_to_quat(w)), -(np.pi - eps) * r, atol=1e-14
+    )
 
 
 def test_the_2pi_shell_is_the_identity_in_every_direction():

@@ -1,4 +1,5 @@
-"""Every public function with a plain-float path for one rotation, pinned equal to its batched numpy path; every kernel too.
+"""Every public function with a plain-float path for one rotation, pinned equal to its batched numpy path;
+every kernel too.
 
 The single-rotation path (Python floats, what a slider callback calls 60 times
 a second) and the batched path evaluate the same formula (rotlib._kernels);
@@ -35,8 +36,15 @@ SEQS = rl.EULER_SEQUENCES
 
 
 EDGE_QUATS = [
-    [1.0, 0, 0, 0], [-1.0, 0, 0, 0], [0.0, 1, 0, 0], [0.0, 0, -1, 0], [0.0, 0, 0, 1],
-    [0.0, -0.6, 0.8, 0], [math.cos(1e-9), math.sin(1e-9), 0, 0], [3.0, -1, 2, 0.5], [-0.2, 0.1, 0.3, -0.9],
+    [1.0, 0, 0, 0],
+    [-1.0, 0, 0, 0],
+    [0.0, 1, 0, 0],
+    [0.0, 0, -1, 0],
+    [0.0, 0, 0, 1],
+    [0.0, -0.6, 0.8, 0],
+    [math.cos(1e-9), math.sin(1e-9), 0, 0],
+    [3.0, -1, 2, 0.5],
+    [-0.2, 0.1, 0.3, -0.9],
 ]
 
 
@@ -45,7 +53,9 @@ def quats():
 
 
 def angles():
-    return np.concatenate([[0.0, PI, -PI, 2 * PI, 1e-300, 1e-9, -0.5, 7.0, 1e3], RNG.uniform(-7, 7, N_RANDOM)])
+    return np.concatenate(
+        [[0.0, PI, -PI, 2 * PI, 1e-300, 1e-9, -0.5, 7.0, 1e3], RNG.uniform(-7, 7, N_RANDOM)]
+    )
 
 
 def axes():
@@ -56,18 +66,29 @@ def axes():
 def rotvecs():
     r = np.array([2.0, -3.0, 6.0]) / 7.0
     mags = [0.0, 1e-300, 1e-9, SMALL * (1 - 1e-9), SMALL, SMALL * (1 + 1e-9), 1.0, PI, 3 * PI]
-    return np.concatenate([np.outer(mags, r), [[0.0, 0, 0], [PI, 0, 0]], RNG.standard_normal((N_RANDOM, 3)) * 2])
+    return np.concatenate(
+        [np.outer(mags, r), [[0.0, 0, 0], [PI, 0, 0]], RNG.standard_normal((N_RANDOM, 3)) * 2]
+    )
 
 
 def matrices():
-    edge = [np.eye(3), np.diag([1.0, -1, -1]), np.diag([-1.0, 1, -1]), np.diag([-1.0, -1, 1]), rl.rot_x(PI / 2)]
+    edge = [
+        np.eye(3),
+        np.diag([1.0, -1, -1]),
+        np.diag([-1.0, 1, -1]),
+        np.diag([-1.0, -1, 1]),
+        rl.rot_x(PI / 2),
+    ]
     return np.concatenate([np.array(edge), rl.quat_to_matrix(random_quats(N_RANDOM, RNG))])
 
 
 def euler_angles(seq):
     proper = seq[0].lower() == seq[2].lower()
     locks = (0.0, PI) if proper else (PI / 2, -PI / 2)
-    edge = [[0.4, m + d, -1.3] for m in locks for d in (0.0, 1e-7, -1e-7, 1e-12)] + [[0.0, 0, 0], [PI, 0.3, -PI]]
+    edge = [[0.4, m + d, -1.3] for m in locks for d in (0.0, 1e-7, -1e-7, 1e-12)] + [
+        [0.0, 0, 0],
+        [PI, 0.3, -PI],
+    ]
     return np.concatenate([np.array(edge), RNG.uniform(-PI, PI, (N_RANDOM, 3))])
 
 
@@ -75,14 +96,14 @@ def slerp_inputs(shortest):
     q0 = quats()
     n = len(q0)
     q1 = random_quats(n, RNG)
-    q1[0] = q0[0]                                                       # equal
-    q1[1] = rl.quat_multiply(q0[1], rl.axis_angle_to_quat([1, 0, 0], 1e-9))   # nearly equal (series)
-    q1[2] = -q0[2]                                                      # antipodal
-    q1[3] = -q0[3] + [1e-9, 0, 0, 0]                                    # nearly antipodal
+    q1[0] = q0[0]  # equal
+    q1[1] = rl.quat_multiply(q0[1], rl.axis_angle_to_quat([1, 0, 0], 1e-9))  # nearly equal (series)
+    q1[2] = -q0[2]  # antipodal
+    q1[3] = -q0[3] + [1e-9, 0, 0, 0]  # nearly antipodal
     q1[4] = rl.quat_multiply(q0[4], rl.axis_angle_to_quat([0, 1, 0], 2 * 1e-6))  # at the series threshold
     t = np.concatenate([[0.3, 0.7, 0.5, 0.37, 0.2, 0.0, 1.0, 1.5, -0.5], RNG.uniform(-0.5, 1.5, n - 9)])
     if not shortest:
-        q1[2] = q0[2] + [1e-9, 0, 0, 0]                                 # (q1 = -q0 exactly is the long way's own branch)
+        q1[2] = q0[2] + [1e-9, 0, 0, 0]  # (q1 = -q0 exactly is the long way's own branch)
     return q0, q1, t
 
 
@@ -94,7 +115,10 @@ def axis_interp_inputs():
 
 
 def _seq_pairs(name, fn, inputs):
-    return [(f"{name}[{seq}]", (lambda s: (lambda *a: fn(*a, s)))(seq), (lambda s: (lambda: inputs(s)))(seq)) for seq in SEQS]
+    return [
+        (f"{name}[{seq}]", (lambda s: lambda *a: fn(*a, s))(seq), (lambda s: lambda: inputs(s))(seq))
+        for seq in SEQS
+    ]
 
 
 #: (name, function of per-item arguments, () -> tuple of batched arguments, atol: a floor for results
@@ -107,21 +131,40 @@ PAIRS = [
     ("quat_rotate", rl.quat_rotate, lambda: (quats(), RNG.standard_normal((len(quats()), 3))), 1e-14),
     ("quat_to_matrix", rl.quat_to_matrix, lambda: (quats(),), 0.0),
     ("matrix_to_quat", rl.matrix_to_quat, lambda: (matrices(),), 0.0),
-    ("axis_angle_to_matrix", rl.axis_angle_to_matrix, lambda: (axes(), angles()[:len(axes())]), 0.0),
-    ("axis_angle_to_quat", rl.axis_angle_to_quat, lambda: (axes(), angles()[:len(axes())]), 0.0),
+    ("axis_angle_to_matrix", rl.axis_angle_to_matrix, lambda: (axes(), angles()[: len(axes())]), 0.0),
+    ("axis_angle_to_quat", rl.axis_angle_to_quat, lambda: (axes(), angles()[: len(axes())]), 0.0),
     ("expmap_to_quat", rl.expmap_to_quat, lambda: (rotvecs(),), 0.0),
     ("expmap_to_matrix", rl.expmap_to_matrix, lambda: (rotvecs(),), 0.0),
     ("quat_to_expmap", rl.quat_to_expmap, lambda: (quats(),), 0.0),
     ("slerp", rl.slerp, lambda: slerp_inputs(True), 0.0),
-    ("slerp(shortest=False)", lambda a, b, t: rl.slerp(a, b, t, shortest=False), lambda: slerp_inputs(False), 1e-12),
+    (
+        "slerp(shortest=False)",
+        lambda a, b, t: rl.slerp(a, b, t, shortest=False),
+        lambda: slerp_inputs(False),
+        1e-12,
+    ),
     ("axis_angle_interp", rl.axis_angle_interp, axis_interp_inputs, 0.0),
     ("angular_distance", rl.angular_distance, lambda: (quats(), quats()[::-1]), 0.0),
-    *[(n, f, i, 0.0) for n, f, i in _seq_pairs("euler_to_matrix", rl.euler_to_matrix, lambda s: (euler_angles(s),))],
-    *[(n, f, i, 0.0) for n, f, i in _seq_pairs("euler_to_quat", rl.euler_to_quat, lambda s: (euler_angles(s),))],
-    *[(n, f, i, 0.0) for n, f, i in _seq_pairs("matrix_to_euler", rl.matrix_to_euler,
-                                                  lambda s: (rl.euler_to_matrix(euler_angles(s), s),))],
-    *[(n, f, i, 0.0) for n, f, i in _seq_pairs("quat_to_euler", rl.quat_to_euler,
-                                                  lambda s: (rl.euler_to_quat(euler_angles(s), s),))],
+    *[
+        (n, f, i, 0.0)
+        for n, f, i in _seq_pairs("euler_to_matrix", rl.euler_to_matrix, lambda s: (euler_angles(s),))
+    ],
+    *[
+        (n, f, i, 0.0)
+        for n, f, i in _seq_pairs("euler_to_quat", rl.euler_to_quat, lambda s: (euler_angles(s),))
+    ],
+    *[
+        (n, f, i, 0.0)
+        for n, f, i in _seq_pairs(
+            "matrix_to_euler", rl.matrix_to_euler, lambda s: (rl.euler_to_matrix(euler_angles(s), s),)
+        )
+    ],
+    *[
+        (n, f, i, 0.0)
+        for n, f, i in _seq_pairs(
+            "quat_to_euler", rl.quat_to_euler, lambda s: (rl.euler_to_quat(euler_angles(s), s),)
+        )
+    ],
 ]
 
 
@@ -144,7 +187,7 @@ def test_single_rotation_float_path_equals_the_batched_path(name, fn, inputs, at
                 assert_close_ulps(s, b[i], atol=atol, msg=f"{name}, item {i}: {[a[i] for a in args]}")
 
 
-# ---------------------------------------------------------------------- the kernels' own pairs (rotlib._kernels)
+# ------------------------------------------------------------------- the kernels' own pairs (rotlib._kernels)
 #
 # The same formula evaluated on Python floats (one rotation) and on numpy arrays (a batch), or by the batched
 # kernel that evaluates it another way (quat_matrix_rows: one matrix product). Entry: (name, per-item function
@@ -164,8 +207,12 @@ def _shepperd_batch(*r):
 
 
 def _slerp_weight_inputs():
-    theta = np.concatenate([[0.0, 1e-9, K.SLERP_SMALL_ANGLE * (1 - 1e-9), K.SLERP_SMALL_ANGLE, 0.3, PI / 2],
-                            RNG.uniform(0, PI / 2, N_RANDOM)])
+    theta = np.concatenate(
+        [
+            [0.0, 1e-9, K.SLERP_SMALL_ANGLE * (1 - 1e-9), K.SLERP_SMALL_ANGLE, 0.3, PI / 2],
+            RNG.uniform(0, PI / 2, N_RANDOM),
+        ]
+    )
     return RNG.uniform(-0.5, 1.5, len(theta)), theta
 
 
@@ -186,14 +233,36 @@ def _quat_matrix_batch(w, x, y, z):
 
 
 KERNEL_PAIRS = [
-    ("quat_matrix_entries / quat_matrix_rows", _quat_matrix_single, _quat_matrix_batch,
-     lambda: tuple(quats().T.copy()), 0.0),
-    ("shepperd_floats / shepperd_columns", lambda *r: K.shepperd_floats((r[0:3], r[3:6], r[6:9])), _shepperd_batch,
-     _matrix_cols, 0.0),
-    ("vector_norm", K.vector_norm, K.vector_norm,
-     lambda: tuple(np.concatenate([[[1e-200, 0, -3e-200], [0, 0, 0]], RNG.standard_normal((N_RANDOM, 3))]).T), 0.0),  # (math.hypot of three vs hypot of hypot: an ulp)
-    ("rotation_angle", lambda w, v: (K.rotation_angle(w, v),), lambda w, v: (K.rotation_angle(w, v),),
-     _rotation_angle_inputs, 0.0),
+    (
+        "quat_matrix_entries / quat_matrix_rows",
+        _quat_matrix_single,
+        _quat_matrix_batch,
+        lambda: tuple(quats().T.copy()),
+        0.0,
+    ),
+    (
+        "shepperd_floats / shepperd_columns",
+        lambda *r: K.shepperd_floats((r[0:3], r[3:6], r[6:9])),
+        _shepperd_batch,
+        _matrix_cols,
+        0.0,
+    ),
+    (
+        "vector_norm",
+        K.vector_norm,
+        K.vector_norm,
+        lambda: tuple(
+            np.concatenate([[[1e-200, 0, -3e-200], [0, 0, 0]], RNG.standard_normal((N_RANDOM, 3))]).T
+        ),
+        0.0,
+    ),  # (math.hypot of three vs hypot of hypot: an ulp)
+    (
+        "rotation_angle",
+        lambda w, v: (K.rotation_angle(w, v),),
+        lambda w, v: (K.rotation_angle(w, v),),
+        _rotation_angle_inputs,
+        0.0,
+    ),
     ("slerp_weights", K.slerp_weights, K.slerp_weights, _slerp_weight_inputs, 0.0),
 ]
 
@@ -207,15 +276,19 @@ def test_kernel_float_formula_equals_its_array_twin(name, single, batch, inputs,
         items = [float(c[i]) for c in cols]
         s = single(*items)
         s = (s,) if isinstance(s, float) else tuple(s)
-        assert all(type(v) is float for v in s), (name, i, [type(v) for v in s])  # the float path stayed on floats
+        assert all(type(v) is float for v in s), (
+            name,
+            i,
+            [type(v) for v in s],
+        )  # the float path stayed on floats
         assert_close_ulps(s, [b[i] for b in out], atol=atol, msg=f"{name}, item {i}: {items}")
 
 
 def test_the_ulp_comparison_passes_rounding_and_fails_a_real_difference():
     """The control for the two tests above: a few ulps pass, a formula that differs does not."""
     x = np.array([PI, 1.0, 1e-3, 0.0])
-    assert_close_ulps(x + 2 * np.spacing(x), x)                 # two ulps: rounding
+    assert_close_ulps(x + 2 * np.spacing(x), x)  # two ulps: rounding
     with pytest.raises(AssertionError, match="ulps"):
-        assert_close_ulps(x * (1 + 1e-13), x)                   # ~450 ulps: another formula
+        assert_close_ulps(x * (1 + 1e-13), x)  # ~450 ulps: another formula
     with pytest.raises(AssertionError):
-        assert_close_ulps([np.nan], [0.0])                      # NaN never passes
+        assert_close_ulps([np.nan], [0.0])  # NaN never passes

@@ -1,6 +1,6 @@
-"""Interpolation beyond the contract: extrapolation, the t broadcasting rule, the lecture's axis-angle scheme at
-parallel axes, mixed batches and the doctests. The public promises (slerp's short arc, end points,
-constant angular velocity, the lecture's failing examples, one uniform entry point) are in test_public_api.py.
+"""Interpolation beyond the contract: extrapolation, the t broadcasting rule, the lecture's axis-angle scheme
+at parallel axes, mixed batches and the doctests. The public promises (slerp's short arc, end points, constant
+angular velocity, the lecture's failing examples, one uniform entry point) are in test_public_api.py.
 """
 
 import doctest

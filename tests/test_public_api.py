@@ -18,9 +18,21 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from helpers import (aa_quat, assert_close_ulps, assert_is_rotation, assert_quat_close, assert_rot_close, hat, keyframes, random_quats,
-                     rot_dist,
-                     scipy_matrix, scipy_quats, swing_twist_quat, unit)
+from helpers import (
+    aa_quat,
+    assert_close_ulps,
+    assert_is_rotation,
+    assert_quat_close,
+    assert_rot_close,
+    hat,
+    keyframes,
+    random_quats,
+    rot_dist,
+    scipy_matrix,
+    scipy_quats,
+    swing_twist_quat,
+    unit,
+)
 
 import rotlib
 
@@ -49,8 +61,10 @@ def _lecture_rz(t):
     return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
 
-unit_quats = st.lists(st.floats(-1, 1), min_size=4, max_size=4).filter(lambda v: sum(x * x for x in v) > 1e-3).map(
-    lambda v: np.array(v) / np.linalg.norm(v)
+unit_quats = (
+    st.lists(st.floats(-1, 1), min_size=4, max_size=4)
+    .filter(lambda v: sum(x * x for x in v) > 1e-3)
+    .map(lambda v: np.array(v) / np.linalg.norm(v))
 )
 
 
@@ -59,19 +73,63 @@ unit_quats = st.lists(st.floats(-1, 1), min_size=4, max_size=4).filter(lambda v:
 PUBLIC_NAMES = {
     "matrix": ["rot_x", "rot_y", "rot_z", "orthonormality_error", "orthonormalize"],
     "homogeneous": ["translation", "scaling", "homogeneous", "transform_points"],
-    "quaternion": ["quat_multiply", "quat_conjugate", "quat_inverse", "quat_normalize", "quat_rotate",
-                   "quat_to_matrix", "matrix_to_quat", "quat_identity", "quat_canonical"],
+    "quaternion": [
+        "quat_multiply",
+        "quat_conjugate",
+        "quat_inverse",
+        "quat_normalize",
+        "quat_rotate",
+        "quat_to_matrix",
+        "matrix_to_quat",
+        "quat_identity",
+        "quat_canonical",
+    ],
     "quaternion_class": ["Quaternion"],
-    "axis_angle": ["axis_angle_to_matrix", "matrix_to_axis_angle", "axis_angle_to_quat", "quat_to_axis_angle"],
-    "expmap": ["expmap_to_quat", "quat_to_expmap", "expmap_to_matrix", "matrix_to_expmap", "expmap_reparameterize"],
-    "euler": ["euler_to_matrix", "matrix_to_euler", "GimbalLockWarning", "euler_jacobian", "euler_singular_values",
-              "euler_to_quat", "quat_to_euler"],
-    "interpolation": ["slerp", "nlerp", "quat_lerp", "matrix_lerp", "euler_lerp", "axis_angle_interp", "expmap_lerp",
-                      "interpolate", "INTERPOLATION_METHODS"],
+    "axis_angle": [
+        "axis_angle_to_matrix",
+        "matrix_to_axis_angle",
+        "axis_angle_to_quat",
+        "quat_to_axis_angle",
+    ],
+    "expmap": [
+        "expmap_to_quat",
+        "quat_to_expmap",
+        "expmap_to_matrix",
+        "matrix_to_expmap",
+        "expmap_reparameterize",
+    ],
+    "euler": [
+        "euler_to_matrix",
+        "matrix_to_euler",
+        "GimbalLockWarning",
+        "euler_jacobian",
+        "euler_singular_values",
+        "euler_to_quat",
+        "quat_to_euler",
+    ],
+    "interpolation": [
+        "slerp",
+        "nlerp",
+        "quat_lerp",
+        "matrix_lerp",
+        "euler_lerp",
+        "axis_angle_interp",
+        "expmap_lerp",
+        "interpolate",
+        "INTERPOLATION_METHODS",
+    ],
     "spline": ["squad", "squad_control_points", "quat_spline"],
     "statistics": ["angular_distance", "angular_velocity", "random_quat", "quat_mean"],
-    "constraints": ["swing_twist", "cone_angle", "twist_angle", "within_cone", "within_twist", "clamp_cone",
-                    "clamp_twist", "clamp_swing_twist"],
+    "constraints": [
+        "swing_twist",
+        "cone_angle",
+        "twist_angle",
+        "within_cone",
+        "within_twist",
+        "clamp_cone",
+        "clamp_twist",
+        "clamp_swing_twist",
+    ],
     "kinematics": ["Joint", "KinematicChain"],
     "presets": ["humanoid"],
 }
@@ -85,9 +143,24 @@ def test_every_contract_name_is_exported_from_top_level_and_its_module_all(modul
     assert getattr(rotlib, name) is getattr(mod, name)
 
 
-@pytest.mark.parametrize("module", ["matrix", "homogeneous", "quaternion", "axis_angle", "expmap", "euler",
-                                    "interpolation", "spline", "statistics", "constraints", "kinematics", "presets",
-                                    "quaternion_class"])
+@pytest.mark.parametrize(
+    "module",
+    [
+        "matrix",
+        "homogeneous",
+        "quaternion",
+        "axis_angle",
+        "expmap",
+        "euler",
+        "interpolation",
+        "spline",
+        "statistics",
+        "constraints",
+        "kinematics",
+        "presets",
+        "quaternion_class",
+    ],
+)
 def test_every_name_of_every_module_all_is_the_top_level_object(module):
     mod = sys.modules[f"rotlib.{module}"]
     assert mod.__all__
@@ -104,6 +177,7 @@ def test_import_rotlib_loads_neither_scipy_nor_the_viz_stack():
 
 
 # ============================================================================ matrix, homogeneous
+
 
 @pytest.mark.parametrize("fn,ref", [("rot_x", _lecture_rx), ("rot_y", _lecture_ry), ("rot_z", _lecture_rz)])
 def test_elementary_rotations_are_the_lectures_matrices_and_broadcast(fn, ref):
@@ -207,8 +281,9 @@ def test_translation_scaling_homogeneous_are_4x4_and_broadcast():
     assert S.shape == (5, 4, 4)
     np.testing.assert_array_equal(S[4], np.diag([5.0, 5, 5, 1]))
     c, s = math.cos(0.6), math.sin(0.6)
-    np.testing.assert_array_equal(rotlib.homogeneous(rotlib.rot_x(0.6)),
-                                  [[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]])
+    np.testing.assert_array_equal(
+        rotlib.homogeneous(rotlib.rot_x(0.6)), [[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]]
+    )
     H1 = rotlib.homogeneous(rotlib.rot_z(0.6), [1, 2, 3])
     np.testing.assert_array_equal(H1[:3, :3], rotlib.rot_z(0.6))
     np.testing.assert_array_equal(H1[:, 3], [1, 2, 3, 1])
@@ -253,6 +328,7 @@ def test_transform_points_applies_rotation_then_translation_to_batches_of_points
 
 # ============================================================================ Euler angles
 
+
 def _random_matrices(n=200):
     return rotlib.quat_to_matrix(random_quats(n, RNG))
 
@@ -285,8 +361,12 @@ def test_euler_to_matrix_is_scipys_from_euler_for_all_24_sequences(seq):
     ref = Rotation.from_euler(seq, ang).as_matrix()
     assert_rot_close(rotlib.euler_to_matrix(ang, seq), ref, atol=1e-14)
     assert_rot_close(rotlib.euler_to_matrix(ang.reshape(5, 10, 3), seq), ref.reshape(5, 10, 3, 3), atol=1e-14)
-    assert_rot_close(rotlib.euler_to_matrix(ang[0], seq), Rotation.from_euler(seq, ang[0]).as_matrix(), atol=1e-13)
-    assert_quat_close(rotlib.euler_to_quat(ang, seq), Rotation.from_euler(seq, ang).as_quat()[:, [3, 0, 1, 2]], atol=1e-13)
+    assert_rot_close(
+        rotlib.euler_to_matrix(ang[0], seq), Rotation.from_euler(seq, ang[0]).as_matrix(), atol=1e-13
+    )
+    assert_quat_close(
+        rotlib.euler_to_quat(ang, seq), Rotation.from_euler(seq, ang).as_quat()[:, [3, 0, 1, 2]], atol=1e-13
+    )
 
 
 @pytest.mark.parametrize("seq", ALL_SEQS)
@@ -311,8 +391,11 @@ def test_lecture_identity_fixed_xyz_equals_moving_zyx_in_reverse_order():
     # and in general: any sequence reversed with reversed angles, lower <-> upper case
     ang = RNG.uniform(-PI, PI, (20, 3))
     for seq in ALL_SEQS:
-        assert_rot_close(rotlib.euler_to_matrix(ang, seq), rotlib.euler_to_matrix(ang[:, ::-1], seq[::-1].swapcase()),
-                         atol=1e-14)
+        assert_rot_close(
+            rotlib.euler_to_matrix(ang, seq),
+            rotlib.euler_to_matrix(ang[:, ::-1], seq[::-1].swapcase()),
+            atol=1e-14,
+        )
 
 
 def test_gimbal_lock_warning_is_a_user_warning_subclass():
@@ -332,7 +415,9 @@ def test_matrix_to_euler_at_gimbal_lock_warns_once_zeroes_third_angle_and_reprod
         for inp in (R, batch):
             with pytest.warns(rotlib.GimbalLockWarning) as record:
                 out = rotlib.matrix_to_euler(inp, seq)
-            assert len([w for w in record if issubclass(w.category, rotlib.GimbalLockWarning)]) == 1  # once per call
+            assert (
+                len([w for w in record if issubclass(w.category, rotlib.GimbalLockWarning)]) == 1
+            )  # once per call
             out = np.reshape(out, (-1, 3))
             assert np.all(out[:, 2] == 0.0), out
             np.testing.assert_allclose(out[:, 1], b, atol=1e-12)
@@ -410,8 +495,14 @@ def test_euler_singular_values_lose_one_dof_as_middle_angle_nears_lock(seq):
 
 # ============================================================================ axis-angle, quaternions, expmap
 
+
 def test_matrix_to_axis_angle_angle_in_0_pi_unit_axis_and_reproduces_r():
-    q = np.concatenate([random_quats(300, RNG), [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, 1], [0, 0.6, 0.8, 0], [1e-9, 1, 0, 0]]])
+    q = np.concatenate(
+        [
+            random_quats(300, RNG),
+            [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, 1], [0, 0.6, 0.8, 0], [1e-9, 1, 0, 0]],
+        ]
+    )
     q /= np.linalg.norm(q, axis=-1, keepdims=True)
     R = rotlib.quat_to_matrix(q)
     axis, angle = rotlib.matrix_to_axis_angle(R)
@@ -433,7 +524,9 @@ def test_axis_angle_to_matrix_is_rodrigues_and_axis_is_normalized():
         ref = np.eye(3) + math.sin(th) * K + (1 - math.cos(th)) * K @ K
         assert_rot_close(rotlib.axis_angle_to_matrix(r, th), ref, atol=1e-14)
         assert_rot_close(rotlib.axis_angle_to_matrix(5 * r, th), ref, atol=1e-14)
-        assert_rot_close(rotlib.axis_angle_to_matrix(r, th), Rotation.from_rotvec(u * th).as_matrix(), atol=1e-13)
+        assert_rot_close(
+            rotlib.axis_angle_to_matrix(r, th), Rotation.from_rotvec(u * th).as_matrix(), atol=1e-13
+        )
         q = rotlib.axis_angle_to_quat(r, th)
         assert_quat_close(q, [math.cos(th / 2), *(math.sin(th / 2) * u)], atol=1e-15)
         assert_rot_close(rotlib.quat_to_matrix(q), ref, atol=1e-13)  # the quaternion is the same rotation
@@ -458,19 +551,23 @@ CONVERSIONS_TO_QUAT = {
     "matrix_to_quat": lambda q: rotlib.matrix_to_quat(rotlib.quat_to_matrix(q)),
     "axis_angle_to_quat": lambda q: rotlib.axis_angle_to_quat(*rotlib.quat_to_axis_angle(q)),
     "axis_angle_to_quat(-axis, -angle)": lambda q: rotlib.axis_angle_to_quat(
-        -rotlib.quat_to_axis_angle(q)[0], -rotlib.quat_to_axis_angle(q)[1]),
+        -rotlib.quat_to_axis_angle(q)[0], -rotlib.quat_to_axis_angle(q)[1]
+    ),
     "expmap_to_quat": lambda q: rotlib.expmap_to_quat(rotlib.quat_to_expmap(q)),
     "euler_to_quat": lambda q: rotlib.euler_to_quat(rotlib.quat_to_euler(q, "ZYX"), "ZYX"),
     "quat_canonical": lambda q: rotlib.quat_canonical(q),
-    "Quaternion.from_matrix": lambda q: np.array([rotlib.Quaternion.from_matrix(rotlib.quat_to_matrix(x)).array
-                                                  for x in np.reshape(q, (-1, 4))]).reshape(np.shape(q)),
+    "Quaternion.from_matrix": lambda q: np.array(
+        [rotlib.Quaternion.from_matrix(rotlib.quat_to_matrix(x)).array for x in np.reshape(q, (-1, 4))]
+    ).reshape(np.shape(q)),
 }
 
 
 @pytest.mark.parametrize("name", CONVERSIONS_TO_QUAT)
 def test_conversions_to_quaternions_return_the_canonical_sign_w_nonnegative(name):
     f = CONVERSIONS_TO_QUAT[name]
-    q = np.concatenate([random_quats(100, RNG), [[0, 1, 0, 0], [0, 0, -1, 0], [-1, 0, 0, 0], [-0.1, 0.9, 0.3, 0.3]]])
+    q = np.concatenate(
+        [random_quats(100, RNG), [[0, 1, 0, 0], [0, 0, -1, 0], [-1, 0, 0, 0], [-0.1, 0.9, 0.3, 0.3]]]
+    )
     q /= np.linalg.norm(q, axis=-1, keepdims=True)
     qs = np.concatenate([q, -q])
     with warnings.catch_warnings():
@@ -497,7 +594,9 @@ def test_quat_inverse_is_conjugate_over_norm_squared_for_non_unit_quaternions():
     assert np.allclose(rotlib.quat_multiply(q, inv), ident, atol=1e-13)
     assert np.allclose(rotlib.quat_multiply(inv, q), ident, atol=1e-13)
     assert np.allclose(rotlib.quat_inverse([2.0, 0, 0, 0]), [0.5, 0, 0, 0])
-    assert np.allclose(rotlib.quat_multiply([0, 0, 0, 3.0], rotlib.quat_inverse([0, 0, 0, 3.0])), [1, 0, 0, 0])
+    assert np.allclose(
+        rotlib.quat_multiply([0, 0, 0, 3.0], rotlib.quat_inverse([0, 0, 0, 3.0])), [1, 0, 0, 0]
+    )
 
 
 def test_quat_multiply_is_the_hamilton_product_and_composes_first_q1_then_q2():
@@ -505,21 +604,31 @@ def test_quat_multiply_is_the_hamilton_product_and_composes_first_q1_then_q2():
     assert np.array_equal(rotlib.quat_multiply([0, 0, 1, 0], [0, 1, 0, 0]), [0, 0, 0, -1.0])  # ji = -k
     assert np.array_equal(rotlib.quat_multiply([0, 1, 0, 0], [0, 1, 0, 0]), [-1, 0, 0, 0.0])  # i^2 = -1
     q1, q2 = random_quats(30, RNG), random_quats(30, RNG)
-    assert_rot_close(rotlib.quat_to_matrix(rotlib.quat_multiply(q2, q1)),
-                     rotlib.quat_to_matrix(q2) @ rotlib.quat_to_matrix(q1), atol=1e-13)
-    ref = (Rotation.from_quat(q2[:, [1, 2, 3, 0]]) * Rotation.from_quat(q1[:, [1, 2, 3, 0]])).as_quat()[:, [3, 0, 1, 2]]
+    assert_rot_close(
+        rotlib.quat_to_matrix(rotlib.quat_multiply(q2, q1)),
+        rotlib.quat_to_matrix(q2) @ rotlib.quat_to_matrix(q1),
+        atol=1e-13,
+    )
+    ref = (Rotation.from_quat(q2[:, [1, 2, 3, 0]]) * Rotation.from_quat(q1[:, [1, 2, 3, 0]])).as_quat()[
+        :, [3, 0, 1, 2]
+    ]
     assert_quat_close(rotlib.quat_multiply(q2, q1), ref, atol=1e-14)
     assert rotlib.quat_multiply(q1[:, None], q2[None, :5]).shape == (30, 5, 4)
     v = RNG.standard_normal((30, 3))  # first q1, then q2, applied step by step
-    np.testing.assert_allclose(rotlib.quat_rotate(rotlib.quat_multiply(q2, q1), v),
-                               rotlib.quat_rotate(q2, rotlib.quat_rotate(q1, v)), atol=1e-13)
+    np.testing.assert_allclose(
+        rotlib.quat_rotate(rotlib.quat_multiply(q2, q1), v),
+        rotlib.quat_rotate(q2, rotlib.quat_rotate(q1, v)),
+        atol=1e-13,
+    )
 
 
 def test_quat_conjugate_normalize_identity_canonical_do_what_they_say():
     q = RNG.standard_normal((7, 4))
     assert np.array_equal(rotlib.quat_conjugate(q), q * [1, -1, -1, -1])
     n = rotlib.quat_normalize(q)
-    assert np.allclose(np.linalg.norm(n, axis=-1), 1, atol=1e-15) and np.allclose(n * np.linalg.norm(q, axis=-1)[:, None], q)
+    assert np.allclose(np.linalg.norm(n, axis=-1), 1, atol=1e-15) and np.allclose(
+        n * np.linalg.norm(q, axis=-1)[:, None], q
+    )
     np.testing.assert_allclose(rotlib.quat_normalize([0, 3, 0, 4]), [0, 0.6, 0, 0.8], rtol=1e-15)
     np.testing.assert_allclose(np.linalg.norm(rotlib.quat_normalize(50 * q), axis=-1), 1.0, rtol=1e-15)
     assert np.array_equal(rotlib.quat_identity(), [1.0, 0, 0, 0])
@@ -539,11 +648,14 @@ def test_quat_conjugate_normalize_identity_canonical_do_what_they_say():
 def test_quat_rotate_and_quat_to_matrix_agree_with_the_sandwich_product_and_scipy():
     q = random_quats(40, RNG)
     v = RNG.standard_normal((40, 3))
-    sandwich = rotlib.quat_multiply(rotlib.quat_multiply(q, np.concatenate([np.zeros((40, 1)), v], -1)),
-                                    rotlib.quat_inverse(q))
+    sandwich = rotlib.quat_multiply(
+        rotlib.quat_multiply(q, np.concatenate([np.zeros((40, 1)), v], -1)), rotlib.quat_inverse(q)
+    )
     assert np.allclose(sandwich[:, 0], 0, atol=1e-14)
     assert np.allclose(rotlib.quat_rotate(q, v), sandwich[:, 1:], atol=1e-14)
-    np.testing.assert_allclose(np.linalg.norm(rotlib.quat_rotate(q, v), axis=-1), np.linalg.norm(v, axis=-1), rtol=1e-14)
+    np.testing.assert_allclose(
+        np.linalg.norm(rotlib.quat_rotate(q, v), axis=-1), np.linalg.norm(v, axis=-1), rtol=1e-14
+    )
     rot = Rotation.from_quat(q, scalar_first=True)
     np.testing.assert_allclose(rotlib.quat_rotate(q, v), rot.apply(v), atol=1e-14)
     np.testing.assert_allclose(rotlib.quat_rotate(q, v[0]), rot.apply(v[0]), atol=1e-14)  # many q, one v
@@ -569,7 +681,9 @@ def test_non_unit_quaternions_are_normalized_where_a_rotation_is_meant():
     assert np.allclose(rotlib.quat_to_axis_angle(s * q)[1], rotlib.quat_to_axis_angle(q)[1], atol=1e-13)
     assert np.allclose(rotlib.angular_distance(s * q, q), 0, atol=1e-7)
     assert abs(rotlib.angular_distance([2, 0, 0, 0], [0, 0, 0, 3]) - PI) < 1e-15
-    np.testing.assert_allclose(rotlib.slerp(3 * q[0], 0.2 * q[1], 0.4), rotlib.slerp(q[0], q[1], 0.4), atol=1e-15)
+    np.testing.assert_allclose(
+        rotlib.slerp(3 * q[0], 0.2 * q[1], 0.4), rotlib.slerp(q[0], q[1], 0.4), atol=1e-15
+    )
     qs = rotlib.slerp(scipy_quats(100, 1), scipy_quats(100, 2), RNG.uniform(-1, 2, 100))
     np.testing.assert_allclose(np.linalg.norm(qs, axis=-1), 1, atol=1e-15)
     with warnings.catch_warnings():
@@ -583,17 +697,25 @@ def test_non_unit_quaternions_are_normalized_where_a_rotation_is_meant():
 @given(unit_quats, unit_quats)
 @settings(max_examples=150, deadline=None)
 def test_property_quaternion_identities_hold_for_any_rotations(a, b):
-    assert_rot_close(rotlib.quat_to_matrix(rotlib.quat_multiply(a, b)),
-                     rotlib.quat_to_matrix(a) @ rotlib.quat_to_matrix(b), atol=1e-12)
+    assert_rot_close(
+        rotlib.quat_to_matrix(rotlib.quat_multiply(a, b)),
+        rotlib.quat_to_matrix(a) @ rotlib.quat_to_matrix(b),
+        atol=1e-12,
+    )
     assert_quat_close(rotlib.matrix_to_quat(rotlib.quat_to_matrix(a)), a, atol=1e-12)
     assert_quat_close(rotlib.expmap_to_quat(rotlib.quat_to_expmap(a)), a, atol=1e-12)
-    assert_quat_close(rotlib.quat_conjugate(rotlib.quat_multiply(a, b)),
-                      rotlib.quat_multiply(rotlib.quat_conjugate(b), rotlib.quat_conjugate(a)), atol=1e-15)
+    assert_quat_close(
+        rotlib.quat_conjugate(rotlib.quat_multiply(a, b)),
+        rotlib.quat_multiply(rotlib.quat_conjugate(b), rotlib.quat_conjugate(a)),
+        atol=1e-15,
+    )
     assert abs(float(rotlib.angular_distance(a, b)) - float(rotlib.angular_distance(b, -a))) < 1e-9
 
 
 def test_quat_to_expmap_lies_in_the_ball_of_radius_pi_and_inverts_expmap_to_quat():
-    q = np.concatenate([random_quats(500, RNG), -random_quats(500, RNG), [[0, 1, 0, 0], [0, 0, 0, -1], [-1e-17, 0, 1, 0]]])
+    q = np.concatenate(
+        [random_quats(500, RNG), -random_quats(500, RNG), [[0, 1, 0, 0], [0, 0, 0, -1], [-1e-17, 0, 1, 0]]]
+    )
     v = rotlib.quat_to_expmap(q)
     assert np.all(np.linalg.norm(v, axis=-1) <= PI)
     assert_quat_close(rotlib.expmap_to_quat(v), q / np.linalg.norm(q, axis=-1, keepdims=True), atol=1e-12)
@@ -607,7 +729,9 @@ def test_quat_to_expmap_lies_in_the_ball_of_radius_pi_and_inverts_expmap_to_quat
 
 
 def test_matrix_to_expmap_lies_in_the_ball_and_expmap_to_matrix_is_scipys_from_rotvec():
-    v = RNG.standard_normal((300, 3)) * np.repeat([2.0, 10.0], 150)[:, None]  # inside and far beyond the pi ball
+    v = (
+        RNG.standard_normal((300, 3)) * np.repeat([2.0, 10.0], 150)[:, None]
+    )  # inside and far beyond the pi ball
     assert_rot_close(rotlib.expmap_to_matrix(v), Rotation.from_rotvec(v).as_matrix(), atol=1e-12)
     q = rotlib.expmap_to_quat(v)
     assert np.all(q[:, 0] >= 0)
@@ -629,6 +753,7 @@ def test_expmap_reparameterize_maps_long_vectors_into_the_ball_same_rotation():
 
 
 # ============================================================================ Quaternion class
+
 
 def test_quaternion_class_has_the_slides_notation_over_the_functions():
     Q = rotlib.Quaternion
@@ -672,6 +797,7 @@ def test_quaternion_repr_is_readable_components_and_rotation():
 
 # ============================================================================ interpolation
 
+
 def test_slerp_takes_the_short_arc_for_either_sign_of_q1():
     q0, q1 = random_quats(2, np.random.default_rng(11))
     q1 = q1 if q0 @ q1 < 0 else -q1  # force the long-way sign
@@ -708,14 +834,19 @@ def test_slerp_has_constant_angular_velocity():
         steps = rotlib.angular_distance(q[:-1], q[1:])
         assert np.allclose(steps, steps.mean(), rtol=1e-9)
         # the angle from q0 grows linearly in t
-        np.testing.assert_allclose(rotlib.angular_distance(q0, q), t * rotlib.angular_distance(q0, q1), atol=1e-12)
+        np.testing.assert_allclose(
+            rotlib.angular_distance(q0, q), t * rotlib.angular_distance(q0, q1), atol=1e-12
+        )
         w = rotlib.angular_velocity(q, t[1] - t[0])
         assert np.allclose(w, w[0], atol=1e-9)
         ref = Rotation.from_quat(np.stack([q0, q1])[:, [1, 2, 3, 0]])
         assert_quat_close(q, Slerp([0, 1], ref)(t).as_quat()[:, [3, 0, 1, 2]], atol=1e-14)
         # interpolate's default method is slerp, on matrices too
-        assert_rot_close(rotlib.interpolate(rotlib.quat_to_matrix(q0), rotlib.quat_to_matrix(q1), t),
-                         Slerp([0, 1], ref)(t).as_matrix(), atol=1e-14)
+        assert_rot_close(
+            rotlib.interpolate(rotlib.quat_to_matrix(q0), rotlib.quat_to_matrix(q1), t),
+            Slerp([0, 1], ref)(t).as_matrix(),
+            atol=1e-14,
+        )
 
 
 @given(st.integers(0, 10**6), st.floats(0, 1), st.floats(0, 1))
@@ -759,7 +890,8 @@ def test_slerp_stays_finite_and_exact_as_endpoints_coincide_and_at_antipodes():
     out = rotlib.slerp(q0, -q0, np.linspace(0, 1, 5))  # antipodal: same rotation, short arc = no motion
     assert_quat_close(out, np.broadcast_to(q0, (5, 4)), atol=1e-15)
     assert_quat_close(rotlib.slerp(q0, -q0, 0.5), q0, atol=1e-15)
-    # the long way from q to -q is a full turn about the fixed x axis (any axis would do; this one is documented)
+    # the long way from q to -q is a full turn about the fixed x axis (any axis would do; this one is
+    # documented)
     q = scipy_quats(1, 9)[0]
     assert_quat_close(rotlib.slerp(q, -q, np.linspace(0, 1, 5)), np.broadcast_to(q, (5, 4)), atol=1e-15)
     full = rotlib.slerp(q, -q, np.linspace(0, 1, 5), shortest=False)
@@ -796,13 +928,17 @@ def test_nlerp_follows_slerps_path_with_nonconstant_speed():
 
 
 def _methods():
-    return ("matrix", "euler", "axis_angle", "expmap", "slerp", "nlerp", "lerp") + tuple(rotlib.INTERPOLATION_METHODS)
+    return ("matrix", "euler", "axis_angle", "expmap", "slerp", "nlerp", "lerp") + tuple(
+        rotlib.INTERPOLATION_METHODS
+    )
 
 
 @pytest.mark.parametrize("method", sorted(set(_methods())))
 def test_interpolate_uniform_entry_point_returns_matrices_and_hits_both_end_points(method):
-    for q0, q1 in ((np.array([1.0, 0, 0, 0]), rotlib.euler_to_quat([0.4, -0.3, 1.1], "xyz")),
-                   rotlib.expmap_to_quat([[0.3, -0.5, 0.2], [-0.4, 0.9, 0.6]])):
+    for q0, q1 in (
+        (np.array([1.0, 0, 0, 0]), rotlib.euler_to_quat([0.4, -0.3, 1.1], "xyz")),
+        rotlib.expmap_to_quat([[0.3, -0.5, 0.2], [-0.4, 0.9, 0.6]]),
+    ):
         _check_interpolate_end_points(method, q0, q1)
     with pytest.raises(ValueError, match=r"Expected method to be one of .*got 'squad'"):
         rotlib.interpolate(E, E, 0.5, method="squad")
@@ -821,7 +957,11 @@ def _check_interpolate_end_points(method, q0, q1):
     if method not in ("matrix", "quat_lerp", "lerp"):
         assert_is_rotation(Rs, atol=1e-12)
     assert rotlib.interpolate(R0, R1, 0.5, method=method).shape == (3, 3)
-    assert rotlib.interpolate(rotlib.quat_to_matrix(random_quats(4, RNG)), R1, 0.5, method=method).shape == (4, 3, 3)
+    assert rotlib.interpolate(rotlib.quat_to_matrix(random_quats(4, RNG)), R1, 0.5, method=method).shape == (
+        4,
+        3,
+        3,
+    )
 
 
 def test_interpolate_covers_each_of_the_lectures_schemes():
@@ -840,9 +980,12 @@ def test_interpolate_covers_each_of_the_lectures_schemes():
     half = rotlib.matrix_lerp(Ry(PI / 2), Ry(-PI / 2), 0.5)
     assert_rot_close(half, np.diag([0.0, 1, 0]), atol=1e-15)
     assert abs(np.linalg.det(half)) < 1e-15
-    assert_rot_close(rotlib.interpolate(Ry(PI / 2), Ry(-PI / 2), 0.5, method="matrix"), np.diag([0.0, 1, 0]), atol=1e-15)
+    assert_rot_close(
+        rotlib.interpolate(Ry(PI / 2), Ry(-PI / 2), 0.5, method="matrix"), np.diag([0.0, 1, 0]), atol=1e-15
+    )
     assert_rot_close(rotlib.interpolate(Ry(PI / 2), Ry(-PI / 2), 0.5, method="slerp"), E, atol=1e-15)
-    # quat_lerp (alias lerp) is not a rotation either: its matrix is |q|^2 R, a uniform shrink by cos^2(theta / 4)
+    # quat_lerp (alias lerp) is not a rotation either: its matrix is |q|^2 R, a uniform shrink by cos^2(theta
+    # / 4)
     Q = rotlib.interpolate(rotlib.rot_z(0.0), rotlib.rot_z(2.5), 0.5, method="quat_lerp")
     assert rotlib.orthonormality_error(Q) > 0.1
     assert rotlib.orthonormality_error(rotlib.interpolate(rotlib.rot_z(0.0), rotlib.rot_z(2.5), 0.5)) < 1e-15
@@ -851,8 +994,11 @@ def test_interpolate_covers_each_of_the_lectures_schemes():
     # Euler lerp in the given sequence
     for seq in ("xyz", "ZXZ"):
         e0, e1 = rotlib.matrix_to_euler(R0, seq), rotlib.matrix_to_euler(R1, seq)
-        assert_rot_close(rotlib.interpolate(R0, R1, t, method="euler", seq=seq),
-                         rotlib.euler_to_matrix((1 - t[:, None]) * e0 + t[:, None] * e1, seq), atol=1e-13)
+        assert_rot_close(
+            rotlib.interpolate(R0, R1, t, method="euler", seq=seq),
+            rotlib.euler_to_matrix((1 - t[:, None]) * e0 + t[:, None] * e1, seq),
+            atol=1e-13,
+        )
     # the in-between rotation depends on the sequence, and fixed xyz = moving ZYX reversed
     Ra, Rb = rotlib.euler_to_matrix([0.2, 0.3, 0.4], "ZYX"), rotlib.euler_to_matrix([1.2, -0.5, 0.9], "ZYX")
     Rm = rotlib.interpolate(Ra, Rb, 0.5, method="euler", seq="ZYX")
@@ -863,20 +1009,36 @@ def test_interpolate_covers_each_of_the_lectures_schemes():
     (A1, th1), (A2, th2) = rotlib.matrix_to_axis_angle(R0), rotlib.matrix_to_axis_angle(R1)
     B = np.cross(A1, A2)
     phi = math.acos(np.clip(A1 @ A2, -1, 1))
-    ref = np.array([rotlib.axis_angle_to_matrix(rotlib.axis_angle_to_matrix(B, k * phi) @ A1, (1 - k) * th1 + k * th2)
-                    for k in t])
+    ref = np.array(
+        [
+            rotlib.axis_angle_to_matrix(rotlib.axis_angle_to_matrix(B, k * phi) @ A1, (1 - k) * th1 + k * th2)
+            for k in t
+        ]
+    )
     assert_rot_close(rotlib.interpolate(R0, R1, t, method="axis_angle"), ref, atol=1e-12)
     # expmap lerp
     v0, v1 = rotlib.matrix_to_expmap(R0), rotlib.matrix_to_expmap(R1)
-    assert_rot_close(rotlib.interpolate(R0, R1, t, method="expmap"),
-                     rotlib.expmap_to_matrix((1 - t[:, None]) * v0 + t[:, None] * v1), atol=1e-13)
+    assert_rot_close(
+        rotlib.interpolate(R0, R1, t, method="expmap"),
+        rotlib.expmap_to_matrix((1 - t[:, None]) * v0 + t[:, None] * v1),
+        atol=1e-13,
+    )
     # slerp and nlerp
-    assert_rot_close(rotlib.interpolate(R0, R1, t, method="slerp"), rotlib.quat_to_matrix(rotlib.slerp(q0, q1, t)),
-                     atol=1e-13)
-    assert_rot_close(rotlib.interpolate(R0, R1, t, method="nlerp"), rotlib.quat_to_matrix(rotlib.nlerp(q0, q1, t)),
-                     atol=1e-13)
+    assert_rot_close(
+        rotlib.interpolate(R0, R1, t, method="slerp"),
+        rotlib.quat_to_matrix(rotlib.slerp(q0, q1, t)),
+        atol=1e-13,
+    )
+    assert_rot_close(
+        rotlib.interpolate(R0, R1, t, method="nlerp"),
+        rotlib.quat_to_matrix(rotlib.nlerp(q0, q1, t)),
+        atol=1e-13,
+    )
     # the schemes really differ in between (so a notebook has something to compare)
-    mids = {m: rotlib.interpolate(R0, R1, 0.5, method=m) for m in ("matrix", "euler", "axis_angle", "expmap", "slerp")}
+    mids = {
+        m: rotlib.interpolate(R0, R1, 0.5, method=m)
+        for m in ("matrix", "euler", "axis_angle", "expmap", "slerp")
+    }
     keys = list(mids)
     for i in range(len(keys)):
         for j in range(i + 1, len(keys)):
@@ -908,22 +1070,30 @@ def test_axis_angle_interp_is_the_lectures_formula():
     axis, angle = rotlib.axis_angle_interp(A1, th1, A2, th2, 0.5)
     q_slerp = rotlib.slerp(rotlib.axis_angle_to_quat(A1, th1), rotlib.axis_angle_to_quat(A2, th2), 0.5)
     assert rotlib.angular_distance(rotlib.axis_angle_to_quat(axis, angle), q_slerp) > 0.05
-    R = rotlib.interpolate(rotlib.axis_angle_to_matrix(A1, th1), rotlib.axis_angle_to_matrix(A2, th2), 0.5,
-                           method="axis_angle")
+    R = rotlib.interpolate(
+        rotlib.axis_angle_to_matrix(A1, th1), rotlib.axis_angle_to_matrix(A2, th2), 0.5, method="axis_angle"
+    )
     assert_rot_close(R, rotlib.axis_angle_to_matrix(axis, angle), atol=1e-14)
 
 
 def test_euler_lerp_and_expmap_lerp_and_matrix_lerp_are_componentwise():
-    assert np.allclose(rotlib.euler_lerp([0, 0, 0], [1, 2, -1], 0.25, "ZYX"), [0.25, 0.5, -0.25], rtol=0, atol=1e-15)
+    assert np.allclose(
+        rotlib.euler_lerp([0, 0, 0], [1, 2, -1], 0.25, "ZYX"), [0.25, 0.5, -0.25], rtol=0, atol=1e-15
+    )
     e = rotlib.euler_lerp([0.1, 0.2, 0.3], [1.1, -0.8, 0.3], np.array([0.0, 0.5, 1.0]), "ZYX")
     np.testing.assert_allclose(e, [[0.1, 0.2, 0.3], [0.6, -0.3, 0.3], [1.1, -0.8, 0.3]], atol=1e-15)
     assert np.allclose(rotlib.expmap_lerp([0, 0, 0], [0, 0, 1], 0.5), [0, 0, 0.5], rtol=0, atol=1e-15)
-    np.testing.assert_allclose(rotlib.expmap_lerp([0, 0, 0], [0, 0, 2.0], np.array([0.25, 1.0])),
-                               [[0, 0, 0.5], [0, 0, 2.0]], rtol=0, atol=1e-15)
+    np.testing.assert_allclose(
+        rotlib.expmap_lerp([0, 0, 0], [0, 0, 2.0], np.array([0.25, 1.0])),
+        [[0, 0, 0.5], [0, 0, 2.0]],
+        rtol=0,
+        atol=1e-15,
+    )
     assert np.allclose(rotlib.matrix_lerp(E, rotlib.rot_z(PI), 0.5), np.diag([0, 0, 1.0]))
 
 
 # ============================================================================ swing-twist, cone and twist
+
 
 def _random_axes(n):
     a = RNG.standard_normal((n, 3))
@@ -934,8 +1104,10 @@ def test_swing_twist_multiplies_back_twist_about_axis_and_swing_axis_perpendicul
     q = random_quats(2000, RNG)
     axis = _random_axes(2000)
     swing, twist = rotlib.swing_twist(q, axis)
-    np.testing.assert_allclose(rotlib.quat_multiply(swing, twist), q, rtol=0, atol=1e-14)  # q = swing ⊗ twist, sign too
-    composed = (Rotation.from_quat(swing, scalar_first=True) * Rotation.from_quat(twist, scalar_first=True))
+    np.testing.assert_allclose(
+        rotlib.quat_multiply(swing, twist), q, rtol=0, atol=1e-14
+    )  # q = swing ⊗ twist, sign too
+    composed = Rotation.from_quat(swing, scalar_first=True) * Rotation.from_quat(twist, scalar_first=True)
     assert_quat_close(composed.as_quat(scalar_first=True), q, atol=1e-12)  # scipy composes the same way
     tv = twist[:, 1:]
     assert np.abs(np.cross(tv, axis)).max() < 1e-14  # twist about the axis
@@ -993,11 +1165,17 @@ def test_twist_constraint_tan_half_angle_equals_q_axis_over_w():
 
 def test_within_cone_and_within_twist_check_the_limits():
     d = np.deg2rad
-    q = rotlib.quat_multiply(rotlib.axis_angle_to_quat([0, 0, 1], d(40)), rotlib.axis_angle_to_quat([1, 0, 0], d(20)))
+    q = rotlib.quat_multiply(
+        rotlib.axis_angle_to_quat([0, 0, 1], d(40)), rotlib.axis_angle_to_quat([1, 0, 0], d(20))
+    )
     assert rotlib.within_cone(q, [1, 0, 0], d(45)) and not rotlib.within_cone(q, [1, 0, 0], d(35))
-    assert rotlib.within_twist(q, [1, 0, 0], d(-30), d(30)) and not rotlib.within_twist(q, [1, 0, 0], d(-10), d(10))
+    assert rotlib.within_twist(q, [1, 0, 0], d(-30), d(30)) and not rotlib.within_twist(
+        q, [1, 0, 0], d(-10), d(10)
+    )
     qs = random_quats(100, RNG)
-    assert np.array_equal(rotlib.within_cone(qs, [0, 1, 0], 1.0), rotlib.cone_angle(qs, [0, 1, 0]) <= 1.0 + 1e-9)
+    assert np.array_equal(
+        rotlib.within_cone(qs, [0, 1, 0], 1.0), rotlib.cone_angle(qs, [0, 1, 0]) <= 1.0 + 1e-9
+    )
     # rotations built from known swing and twist angles, away from the limits by more than the tolerance
     n = 400
     a = _random_axes(n)
@@ -1006,7 +1184,9 @@ def test_within_cone_and_within_twist_check_the_limits():
     far = np.abs(theta - 1.0) > 1e-6
     np.testing.assert_array_equal(rotlib.within_cone(q, a, 1.0)[far], theta[far] <= 1.0)
     far = (np.abs(psi + 0.5) > 1e-6) & (np.abs(psi - 0.8) > 1e-6)
-    np.testing.assert_array_equal(rotlib.within_twist(q, a, -0.5, 0.8)[far], ((psi >= -0.5) & (psi <= 0.8))[far])
+    np.testing.assert_array_equal(
+        rotlib.within_twist(q, a, -0.5, 0.8)[far], ((psi >= -0.5) & (psi <= 0.8))[far]
+    )
     # the lecture's inequality, with tol = 0: inside the cone of half-angle m iff y^2 + z^2 <= (1 - cos m) / 2
     q = random_quats(2000, RNG)
     lecture = q[:, 2] ** 2 + q[:, 3] ** 2 <= (1 - np.cos(0.9)) / 2
@@ -1023,11 +1203,16 @@ def test_clamps_return_an_allowed_rotation_no_farther_than_any_other_allowed_one
     rng = np.random.default_rng(7)
     y = axis[0] == 0
     axis = unit(axis)
-    m, lo, hi = {"cone": (0.6 if y else 0.7, -PI, PI), "twist": (PI, -0.4, 0.7 if y else 0.9),
-                 "swing_twist": (0.6, -0.4, 0.7) if y else (0.7, -0.4, 0.9)}[which]
-    clamp = {"cone": lambda q: rotlib.clamp_cone(q, axis, m),
-             "twist": lambda q: rotlib.clamp_twist(q, axis, lo, hi),
-             "swing_twist": lambda q: rotlib.clamp_swing_twist(q, axis, m, lo, hi)}[which]
+    m, lo, hi = {
+        "cone": (0.6 if y else 0.7, -PI, PI),
+        "twist": (PI, -0.4, 0.7 if y else 0.9),
+        "swing_twist": (0.6, -0.4, 0.7) if y else (0.7, -0.4, 0.9),
+    }[which]
+    clamp = {
+        "cone": lambda q: rotlib.clamp_cone(q, axis, m),
+        "twist": lambda q: rotlib.clamp_twist(q, axis, lo, hi),
+        "swing_twist": lambda q: rotlib.clamp_swing_twist(q, axis, m, lo, hi),
+    }[which]
     q = random_quats(60, rng)
     r = clamp(q)
     assert np.all(_allowed(r, axis, m, lo, hi))
@@ -1036,8 +1221,10 @@ def test_clamps_return_an_allowed_rotation_no_farther_than_any_other_allowed_one
     n = 4000
     sw_axis = np.cross(axis, _random_axes(n))
     sw_axis /= np.linalg.norm(sw_axis, axis=-1, keepdims=True)
-    cand = rotlib.quat_multiply(rotlib.axis_angle_to_quat(sw_axis, rng.uniform(0, m, n)),
-                                rotlib.axis_angle_to_quat(axis, rng.uniform(lo, hi, n)))
+    cand = rotlib.quat_multiply(
+        rotlib.axis_angle_to_quat(sw_axis, rng.uniform(0, m, n)),
+        rotlib.axis_angle_to_quat(axis, rng.uniform(lo, hi, n)),
+    )
     dist = rot_dist(q[:, None], cand[None])
     assert np.all(d <= dist.min(axis=1) + 1e-12)
     inside = _allowed(q, axis, m, lo, hi)
@@ -1045,9 +1232,16 @@ def test_clamps_return_an_allowed_rotation_no_farther_than_any_other_allowed_one
 
 
 @settings(max_examples=200, deadline=None)
-@given(st.lists(st.floats(-1, 1), min_size=3, max_size=3).map(np.array).filter(lambda a: np.linalg.norm(a) > 0.1),
-       st.floats(0, PI), st.floats(0, 2 * PI), st.floats(-PI, PI), st.floats(0.05, PI),
-       st.tuples(st.floats(-PI, PI), st.floats(-PI, PI)).map(sorted))
+@given(
+    st.lists(st.floats(-1, 1), min_size=3, max_size=3)
+    .map(np.array)
+    .filter(lambda a: np.linalg.norm(a) > 0.1),
+    st.floats(0, PI),
+    st.floats(0, 2 * PI),
+    st.floats(-PI, PI),
+    st.floats(0.05, PI),
+    st.tuples(st.floats(-PI, PI), st.floats(-PI, PI)).map(sorted),
+)
 def test_property_clamps_leave_an_allowed_rotation_as_it_is(a, theta, beta, psi, m, twist_range):
     lo, hi = twist_range
     q = unit(swing_twist_quat(a, min(theta, m), beta, min(max(psi, lo), hi))[0])
@@ -1059,13 +1253,21 @@ def test_property_clamps_leave_an_allowed_rotation_as_it_is(a, theta, beta, psi,
 
 def test_clamp_twist_example_raises_the_swing_to_the_nearest_rotation():
     d = np.deg2rad
-    q = rotlib.quat_multiply(rotlib.axis_angle_to_quat([0, 0, 1], d(40)), rotlib.axis_angle_to_quat([1, 0, 0], d(90)))
-    for r in (rotlib.clamp_twist(q, [1, 0, 0], d(-30), d(30)), rotlib.clamp_swing_twist(q, [1, 0, 0], PI, d(-30), d(30))):
+    q = rotlib.quat_multiply(
+        rotlib.axis_angle_to_quat([0, 0, 1], d(40)), rotlib.axis_angle_to_quat([1, 0, 0], d(90))
+    )
+    for r in (
+        rotlib.clamp_twist(q, [1, 0, 0], d(-30), d(30)),
+        rotlib.clamp_swing_twist(q, [1, 0, 0], PI, d(-30), d(30)),
+    ):
         assert math.isclose(np.rad2deg(float(rotlib.twist_angle(r, [1, 0, 0]))), 30.0, abs_tol=1e-9)
         assert math.isclose(np.rad2deg(float(rotlib.cone_angle(r, [1, 0, 0]))), 45.59, abs_tol=0.01)
-        keep = rotlib.quat_multiply(rotlib.axis_angle_to_quat([0, 0, 1], d(40)), rotlib.axis_angle_to_quat([1, 0, 0], d(30)))
+        keep = rotlib.quat_multiply(
+            rotlib.axis_angle_to_quat([0, 0, 1], d(40)), rotlib.axis_angle_to_quat([1, 0, 0], d(30))
+        )
         assert rotlib.angular_distance(q, r) < rotlib.angular_distance(q, keep)
-    # keeping the swing and clamping only the twist is the obvious answer, not the nearest; for a pure twist the two agree
+    # keeping the swing and clamping only the twist is the obvious answer, not the nearest; for a pure twist
+    # the two agree
     a = np.array([1.0, 0, 0])
     q, s, _ = swing_twist_quat(a, 1.2, 0.4, 2.0)
     r = rotlib.clamp_twist(q, a, -0.5, 0.5)
@@ -1075,11 +1277,14 @@ def test_clamp_twist_example_raises_the_swing_to_the_nearest_rotation():
 
 
 def test_clamp_cone_scales_the_swing_down_and_keeps_the_twist():
-    q = rotlib.quat_multiply(rotlib.axis_angle_to_quat([0, 0, 1], 1.2), rotlib.axis_angle_to_quat([1, 0, 0], 0.5))
+    q = rotlib.quat_multiply(
+        rotlib.axis_angle_to_quat([0, 0, 1], 1.2), rotlib.axis_angle_to_quat([1, 0, 0], 0.5)
+    )
     r = rotlib.clamp_cone(q, [1, 0, 0], 0.4)
     assert math.isclose(float(rotlib.cone_angle(r, [1, 0, 0])), 0.4, abs_tol=1e-12)
     assert math.isclose(float(rotlib.twist_angle(r, [1, 0, 0])), 0.5, abs_tol=1e-12)
-    # 300 rotations built from known angles: the clamp is the same swing direction at the limit, the same twist
+    # 300 rotations built from known angles: the clamp is the same swing direction at the limit, the same
+    # twist
     n = 300
     a, beta, psi = _random_axes(n), RNG.uniform(0, 2 * PI, n), RNG.uniform(-3, 3, n)
     q, _, _ = swing_twist_quat(a, RNG.uniform(0.6, 3.1, n), beta, psi)
@@ -1092,8 +1297,11 @@ def test_clamp_cone_scales_the_swing_down_and_keeps_the_twist():
 
 # ============================================================================ splines, statistics
 
+
 def _keys():
-    return rotlib.euler_to_quat(np.array([[0, 0, 0], [0.6, 0.2, -0.3], [1.2, -0.5, 0.4], [0.3, 0.9, 1.5]]), "xyz")
+    return rotlib.euler_to_quat(
+        np.array([[0, 0, 0], [0.6, 0.2, -0.3], [1.2, -0.5, 0.4], [0.3, 0.9, 1.5]]), "xyz"
+    )
 
 
 def test_squad_passes_through_every_keyframe_with_unit_quaternions():
@@ -1104,8 +1312,9 @@ def test_squad_passes_through_every_keyframe_with_unit_quaternions():
     q = rotlib.squad(k, t)
     assert q.shape == (301, 4)
     assert np.allclose(np.linalg.norm(q, axis=-1), 1, atol=1e-14)
-    assert_quat_close(rotlib.squad(k[:2], np.linspace(0, 1, 9)), rotlib.slerp(k[0], k[1], np.linspace(0, 1, 9)),
-                      atol=1e-14)
+    assert_quat_close(
+        rotlib.squad(k[:2], np.linspace(0, 1, 9)), rotlib.slerp(k[0], k[1], np.linspace(0, 1, 9)), atol=1e-14
+    )
     # six animation keys, at unit and at given times; 2001 samples unit and without sign jumps
     k = keyframes()
     assert_quat_close(rotlib.quat_spline(k, np.arange(6.0)), k, atol=1e-14)
@@ -1120,14 +1329,17 @@ def test_squad_passes_through_every_keyframe_with_unit_quaternions():
     t = np.linspace(0, 1, 17)
     assert_quat_close(rotlib.quat_spline(np.stack([q0, q1]), t), rotlib.slerp(q0, q1, t), atol=1e-14)
     assert_quat_close(rotlib.squad(np.stack([q0, q1]), t), rotlib.slerp(q0, q1, t), atol=1e-14)
-    assert_quat_close(rotlib.quat_spline(np.stack([q0, q1]), [2.0, 4.0], 2 + 2 * t), rotlib.slerp(q0, q1, t),
-                      atol=1e-14)
+    assert_quat_close(
+        rotlib.quat_spline(np.stack([q0, q1]), [2.0, 4.0], 2 + 2 * t), rotlib.slerp(q0, q1, t), atol=1e-14
+    )
 
 
 def _one_sided_velocities(keys, i, h, times=None):
     t0 = float(i) if times is None else times[i]
     tt = np.array([t0 - h, t0, t0 + h])
-    w = rotlib.angular_velocity(rotlib.quat_spline(keys, tt) if times is None else rotlib.quat_spline(keys, times, tt), h)
+    w = rotlib.angular_velocity(
+        rotlib.quat_spline(keys, tt) if times is None else rotlib.quat_spline(keys, times, tt), h
+    )
     return w[0], w[1]
 
 
@@ -1142,7 +1354,8 @@ def test_squad_angular_velocity_is_continuous_at_interior_keyframes():
     s_before = rotlib.angular_velocity(np.stack([rotlib.slerp(k[0], k[1], 1 - h), k[1]]), h)[0]
     s_after = rotlib.angular_velocity(np.stack([k[1], rotlib.slerp(k[1], k[2], h)]), h)[0]
     assert not np.allclose(s_before, s_after, atol=1e-2)
-    # six animation keys: the one-sided difference quotients converge to the same value (the jump shrinks with h)
+    # six animation keys: the one-sided difference quotients converge to the same value (the jump shrinks with
+    # h)
     k = keyframes()
     for i in range(1, 5):
         jumps = []
@@ -1152,7 +1365,9 @@ def test_squad_angular_velocity_is_continuous_at_interior_keyframes():
         assert jumps[1] < 2e-3 * max(1.0, np.linalg.norm(left)), (i, jumps)
         assert jumps[1] < 0.2 * jumps[0] + 1e-9, (i, jumps)
     h = 1e-4  # the same check sees piecewise slerp's corner
-    q = np.concatenate([rotlib.slerp(k[1], k[2], np.array([1 - h, 1.0])), rotlib.slerp(k[2], k[3], np.array([h]))])
+    q = np.concatenate(
+        [rotlib.slerp(k[1], k[2], np.array([1 - h, 1.0])), rotlib.slerp(k[2], k[3], np.array([h]))]
+    )
     w = rotlib.angular_velocity(q, h)
     assert np.linalg.norm(w[0] - w[1]) > 0.1
     left, right = _one_sided_velocities(k, 2, h)
@@ -1189,7 +1404,8 @@ def test_angular_distance_is_the_rotation_angle_between_sign_invariant_in_0_pi()
     np.testing.assert_allclose(rotlib.angular_distance(a, -b), d, rtol=0, atol=1e-15)
     np.testing.assert_allclose(rotlib.angular_distance(-a, b), d, rtol=0, atol=1e-15)
     np.testing.assert_allclose(rotlib.angular_distance(b, a), d, rtol=0, atol=1e-15)  # symmetric
-    # equal inputs: round-off of the product only (~1e-17), not arccos's ~1e-8 (exactly 0 only for some inputs)
+    # equal inputs: round-off of the product only (~1e-17), not arccos's ~1e-8 (exactly 0 only for some
+    # inputs)
     assert all(float(rotlib.angular_distance(x, x)) < 1e-15 for x in a[:20])
     tiny = rotlib.axis_angle_to_quat([0, 1, 0], 1e-10)
     assert math.isclose(float(rotlib.angular_distance([1, 0, 0, 0], tiny)), 1e-10, rel_tol=1e-6)
@@ -1198,7 +1414,9 @@ def test_angular_distance_is_the_rotation_angle_between_sign_invariant_in_0_pi()
     for eps in [1e-15, 1e-12, 1e-9, 1e-6]:
         r = rotlib.quat_multiply(q, rotlib.axis_angle_to_quat([1, -1, 2], eps))
         assert abs(rotlib.angular_distance(q, r) - eps) < 1e-15 + 1e-9 * eps, eps
-    assert rotlib.angular_distance(q, q) == 0.0  # (this q; others give the product's round-off, < 1e-15 above)
+    assert (
+        rotlib.angular_distance(q, q) == 0.0
+    )  # (this q; others give the product's round-off, < 1e-15 above)
     flip = rotlib.quat_multiply(q, rotlib.axis_angle_to_quat([0, 1, 0], PI))
     assert abs(rotlib.angular_distance(q, flip) - PI) < 1e-15
     near = rotlib.quat_multiply(q, rotlib.axis_angle_to_quat([0, 1, 0], PI - 1e-9))
@@ -1225,8 +1443,12 @@ def test_angular_velocity_recovers_a_constant_rate_in_world_and_body_frames():
     w, wb = rotlib.angular_velocity(qs, dt), rotlib.angular_velocity(qs, dt, frame="body")
     assert w.shape == wb.shape == (10, 3)
     r0, r1 = Rotation.from_quat(q0, scalar_first=True), Rotation.from_quat(q1, scalar_first=True)
-    np.testing.assert_allclose(w, np.broadcast_to((r1 * r0.inv()).as_rotvec() / (10 * dt), w.shape), atol=1e-12)
-    np.testing.assert_allclose(wb, np.broadcast_to((r0.inv() * r1).as_rotvec() / (10 * dt), wb.shape), atol=1e-12)
+    np.testing.assert_allclose(
+        w, np.broadcast_to((r1 * r0.inv()).as_rotvec() / (10 * dt), w.shape), atol=1e-12
+    )
+    np.testing.assert_allclose(
+        wb, np.broadcast_to((r0.inv() * r1).as_rotvec() / (10 * dt), wb.shape), atol=1e-12
+    )
     np.testing.assert_allclose(w[0], r0.apply(wb[0]), atol=1e-12)
     flipped = qs * np.where(np.arange(11) % 2 == 0, 1.0, -1.0)[:, None]
     np.testing.assert_allclose(rotlib.angular_velocity(flipped, dt), w, atol=1e-12)
@@ -1294,7 +1516,9 @@ def test_quat_mean_of_symmetric_spread_is_the_centre_and_sign_invariant():
     signs = np.where(rng.random(50) < 0.5, -1.0, 1.0)[:, None]
     m = rotlib.quat_mean(qs * signs)
     assert m.shape == (4,) and m[0] >= 0
-    assert_quat_close(m, Rotation.from_quat(qs, scalar_first=True).mean().as_quat(scalar_first=True), atol=1e-12)
+    assert_quat_close(
+        m, Rotation.from_quat(qs, scalar_first=True).mean().as_quat(scalar_first=True), atol=1e-12
+    )
     assert rotlib.angular_distance(m, centre) < 0.15
     w = rng.random(50)
     ref = Rotation.from_quat(qs, scalar_first=True).mean(weights=w).as_quat(scalar_first=True)
@@ -1312,6 +1536,7 @@ def test_quat_mean_of_symmetric_spread_is_the_centre_and_sign_invariant():
 
 
 # ============================================================================ kinematic chain
+
 
 def test_joints_have_1_2_or_3_rotational_dofs_with_euler_limits_clamped():
     knee = rotlib.Joint("knee", None, (0, 0, 0), "x", limits=[[0.0, 2.5]])
@@ -1366,7 +1591,9 @@ def test_cone_twist_joint_limits_clamp_to_an_allowed_rotation():
     assert out.shape == ang.shape and arm.within_limits(out).all()
     sl = arm.dof_slice("shoulder")
     q = rotlib.matrix_to_quat(rotlib.euler_to_matrix(ang[:, sl], "ZXY"))
-    expected = rotlib.quat_to_matrix(rotlib.clamp_swing_twist(q, lim.axis, lim.max_swing, lim.twist_min, lim.twist_max))
+    expected = rotlib.quat_to_matrix(
+        rotlib.clamp_swing_twist(q, lim.axis, lim.max_swing, lim.twist_min, lim.twist_max)
+    )
     assert_rot_close(rotlib.euler_to_matrix(out[:, sl], "ZXY"), expected, atol=1e-9)
     inside = arm.within_limits(ang)[:, 1]
     assert 0 < inside.sum() < len(ang)
@@ -1409,8 +1636,21 @@ def test_lecture_arm_product_matches_the_lecture_formula_term_by_term():
     a = RNG.uniform(-1, 1, 9)
     th0, ph0, si0, th1, ph1, si1, th2, th3, ph3 = a
     T, Rx, Ry, Rz, H = rotlib.translation, rotlib.rot_x, rotlib.rot_y, rotlib.rot_z, rotlib.homogeneous
-    p = (T(x0) @ H(Rz(th0)) @ H(Rx(ph0)) @ H(Ry(si0)) @ T([0, h0, 0]) @ H(Rz(th1)) @ H(Rx(ph1)) @ H(Ry(si1))
-         @ T([0, h1, 0]) @ H(Rz(th2)) @ T([0, h2, 0]) @ H(Rz(th3)) @ H(Ry(ph3)))
+    p = (
+        T(x0)
+        @ H(Rz(th0))
+        @ H(Rx(ph0))
+        @ H(Ry(si0))
+        @ T([0, h0, 0])
+        @ H(Rz(th1))
+        @ H(Rx(ph1))
+        @ H(Ry(si1))
+        @ T([0, h1, 0])
+        @ H(Rz(th2))
+        @ T([0, h2, 0])
+        @ H(Rz(th3))
+        @ H(Ry(ph3))
+    )
     tip = p @ [h3, 0, 0, 1]
     assert np.allclose(arm.joint_positions(x0, a)[-1], tip[:3], atol=1e-13)
     # 50 random arms (lengths h, root, angles): every joint's W is the product's prefix up to that joint
@@ -1440,9 +1680,9 @@ def test_humanoid_has_3_translational_and_48_rotational_dofs():
     counts = sorted({j.n_dofs for j in h.joints} - {0})
     assert counts == [1, 2, 3]
     per_joint = {j.name: j.n_dofs for j in h.joints}
-    assert per_joint["knee_l"] == per_joint["knee_r"] == per_joint["elbow_l"] == 1     # the lecture's 1-DOF knee
-    assert per_joint["wrist_l"] == per_joint["wrist_r"] == 2                          # 2-DOF wrist
-    assert per_joint["shoulder_l"] == per_joint["shoulder_r"] == 3                    # 3-DOF arm
+    assert per_joint["knee_l"] == per_joint["knee_r"] == per_joint["elbow_l"] == 1  # the lecture's 1-DOF knee
+    assert per_joint["wrist_l"] == per_joint["wrist_r"] == 2  # 2-DOF wrist
+    assert per_joint["shoulder_l"] == per_joint["shoulder_r"] == 3  # 3-DOF arm
     assert sorted(per_joint.values()).count(3) == 10 and sum(per_joint.values()) == 48
     assert len(h.dof_names) == len(set(h.dof_names)) == 48
     assert h.zero_angles((2, 5)).shape == (2, 5, 48)
@@ -1465,7 +1705,8 @@ def _pair(q):
 _presets = sys.modules["rotlib.presets"]
 _kinematics = sys.modules["rotlib.kinematics"]
 
-#: Functions taking a quaternion where a *rotation* is meant: name -> (call with the bad quaternion, argument name)
+#: Functions taking a quaternion where a *rotation* is meant: name -> (call with the bad quaternion,
+#: argument name)
 QUAT_ARGS = {
     "quat_inverse": (lambda q: rotlib.quat_inverse(q), "q"),
     "quat_normalize": (lambda q: rotlib.quat_normalize(q), "q"),
@@ -1549,14 +1790,18 @@ def test_quaternion_algebra_rejects_non_finite_but_accepts_zero(func, defect):
     assert np.array_equal(fn([0.0, 0, 0, 0]), np.zeros(4))
 
 
-@pytest.mark.parametrize("func", [f for f in QUAT_ARGS if f not in _STACKED and not f.startswith("Quaternion")])
+@pytest.mark.parametrize(
+    "func", [f for f in QUAT_ARGS if f not in _STACKED and not f.startswith("Quaternion")]
+)
 def test_zero_quaternion_inside_a_batch_is_caught(func):
     fn, name = QUAT_ARGS[func]
     _raises_naming(fn, np.array([[1.0, 0, 0, 0], [0.5, 0.5, 0.5, 0.5], [0, 0, 0, 0]]), name, "zero")
     _raises_naming(fn, np.array([[1.0, 0, 0, 0], [np.nan, 0.5, 0.5, 0.5]]), name, "finite|NaN")
 
 
-@pytest.mark.parametrize("func", [f for f in {**QUAT_ARGS, **QUAT_ALGEBRA_ARGS} if not f.startswith("Quaternion")])
+@pytest.mark.parametrize(
+    "func", [f for f in {**QUAT_ARGS, **QUAT_ALGEBRA_ARGS} if not f.startswith("Quaternion")]
+)
 def test_wrong_quaternion_shape_raises_expected_shape_message(func):
     fn, name = {**QUAT_ARGS, **QUAT_ALGEBRA_ARGS}[func]
     for bad in ([1.0, 0, 0], np.ones((2, 3)), np.ones((2, 5))):
@@ -1564,14 +1809,22 @@ def test_wrong_quaternion_shape_raises_expected_shape_message(func):
         msg = _raises_naming(fn, bad, name, re.escape("(..., 4)"))
         assert f"got {got}" in msg or f"got shape {got}" in msg, msg
         if not func.startswith("interpolate"):  # interpolate takes matrices or quaternions, and says so
-            assert re.search(rf"Expected quaternions? {re.escape(name)} with shape \(\.\.\., 4\)", msg) or \
-                re.search(rf"Expected {re.escape(name)} with shape \(K, 4\)", msg), msg
+            assert re.search(
+                rf"Expected quaternions? {re.escape(name)} with shape \(\.\.\., 4\)", msg
+            ) or re.search(rf"Expected {re.escape(name)} with shape \(K, 4\)", msg), msg
 
 
 def test_string_and_object_input_is_a_value_error_not_a_crash():
-    for fn in (rotlib.quat_to_matrix, rotlib.matrix_to_quat, rotlib.expmap_to_quat, rotlib.rot_x, rotlib.translation,
-               lambda a: rotlib.interpolate(a, ID, 0.5), lambda a: rotlib.scaling(a),
-               lambda a: rotlib.euler_to_matrix(a, "xyz")):
+    for fn in (
+        rotlib.quat_to_matrix,
+        rotlib.matrix_to_quat,
+        rotlib.expmap_to_quat,
+        rotlib.rot_x,
+        rotlib.translation,
+        lambda a: rotlib.interpolate(a, ID, 0.5),
+        lambda a: rotlib.scaling(a),
+        lambda a: rotlib.euler_to_matrix(a, "xyz"),
+    ):
         for bad in ("abc", ["1", "0", "0", "0"], {"w": 1}, object()):
             with pytest.raises(ValueError):
                 fn(bad)
@@ -1687,18 +1940,23 @@ def test_matrices_within_the_1e_6_tolerance_are_accepted_as_their_nearest_rotati
         batch = np.stack([E, rotlib.rot_x(0.4)])
         for got, exact in zip(values(fn(batch * (1 - 4e-7))), values(fn(batch))):
             np.testing.assert_allclose(got, exact, atol=1e-15)
-    # a generic rotation with random drift of 4e-7 per entry is taken as its nearest rotation (orthonormalize's)
+    # a generic rotation with random drift of 4e-7 per entry is taken as its nearest rotation
+    # (orthonormalize's)
     R = rotlib.axis_angle_to_matrix([0.3, 0.4, 0.5], 1.0)
     for seed in (0, 1):
         Rd = R + 4e-7 * np.random.default_rng(seed).normal(size=(3, 3))
         assert 1e-7 < np.abs(Rd.T @ Rd - E).max() < 1e-6
         Rn = rotlib.orthonormalize(Rd)
-        pairs = [(Rd, Rn)] + ([] if func == "Quaternion.from_matrix" else [(np.stack([Rd, Rd]), np.stack([Rn, Rn]))])
+        pairs = [(Rd, Rn)] + (
+            [] if func == "Quaternion.from_matrix" else [(np.stack([Rd, Rd]), np.stack([Rn, Rn]))]
+        )
         for drifted, nearest in pairs:
             for got, exact in zip(values(fn(drifted)), values(fn(nearest))):
                 np.testing.assert_allclose(got, exact, atol=1e-12)
     # and 1e-6 is the limit
-    _raises_naming(fn, R * (1 + 1e-6), MATRIX_ARGS[func][1], r"got max \|R\^T R - I\| = 2(\.\d+)?e-06 > 1e-06")
+    _raises_naming(
+        fn, R * (1 + 1e-6), MATRIX_ARGS[func][1], r"got max \|R\^T R - I\| = 2(\.\d+)?e-06 > 1e-06"
+    )
 
 
 def test_a_drifted_matrix_gives_the_quaternion_scipy_gives():
@@ -1713,7 +1971,9 @@ def test_a_drifted_matrix_gives_the_quaternion_scipy_gives():
 def test_wrong_matrix_shape_raises_expected_shape_message(func):
     fn, name = MATRIX_ARGS[func]
     # (interpolate also takes quaternions, so a (3, 4) array is three of them there)
-    for bad in (np.eye(2), np.ones(3)) if func.startswith("interpolate") else (np.eye(2), np.eye(4)[:3], np.ones(3)):
+    for bad in (
+        (np.eye(2), np.ones(3)) if func.startswith("interpolate") else (np.eye(2), np.eye(4)[:3], np.ones(3))
+    ):
         msg = _raises_naming(fn, bad, name, re.escape("(..., 3, 3)"))
         assert f"got {bad.shape}" in msg or f"got shape {bad.shape}" in msg, msg
         assert msg.startswith(f"Expected rotation matrix {name} with shape (..., 3, 3)"), msg
@@ -1786,13 +2046,15 @@ ANGLE_ARGS = {
 def test_non_finite_angle_or_parameter_raises_naming_it(func):
     fn, name = ANGLE_ARGS[func]
     what = {"t": "interpolation parameter", "axis_angle_interp.t": "(angle|interpolation parameter)"}.get(
-        func if func == "axis_angle_interp.t" else name, "angle")
+        func if func == "axis_angle_interp.t" else name, "angle"
+    )
     for bad in (np.nan, np.inf, [0.1, np.nan]):
         _raises_naming(fn, bad, name, rf"finite {what} for {name}")
     _raises_naming(fn, "ninety degrees", name, "numeric")
 
 
 # ============================================================================ numerics
+
 
 def test_matrix_to_quat_is_stable_near_and_at_180_degrees_against_scipy():
     axes = _random_axes(200)
@@ -1809,14 +2071,26 @@ def test_matrix_to_quat_is_stable_near_and_at_180_degrees_against_scipy():
 
 
 def test_log_map_is_right_at_exactly_pi():
-    for axis in (X, Y, Z, np.array([1.0, 1, 0]) / math.sqrt(2), _random_axes(1)[0], unit([1.0, 1, 1]), unit([-3.0, 1, 2])):
+    for axis in (
+        X,
+        Y,
+        Z,
+        np.array([1.0, 1, 0]) / math.sqrt(2),
+        _random_axes(1)[0],
+        unit([1.0, 1, 1]),
+        unit([-3.0, 1, 2]),
+    ):
         R = rotlib.axis_angle_to_matrix(axis, PI)
         v = rotlib.matrix_to_expmap(R)
         assert math.isclose(float(np.linalg.norm(v)), PI, rel_tol=1e-14)
         assert np.allclose(np.abs(v), PI * np.abs(axis), atol=1e-13)
         assert_rot_close(rotlib.expmap_to_matrix(v), R, atol=1e-14)
-        assert np.allclose(rotlib.matrix_to_expmap(R[None])[0], v, atol=1e-15)  # the batch gives the same sign
-        R2 = 2 * np.outer(axis, axis) - np.eye(3)  # exactly pi about the axis, not through axis_angle_to_matrix
+        assert np.allclose(
+            rotlib.matrix_to_expmap(R[None])[0], v, atol=1e-15
+        )  # the batch gives the same sign
+        R2 = 2 * np.outer(axis, axis) - np.eye(
+            3
+        )  # exactly pi about the axis, not through axis_angle_to_matrix
         v2 = rotlib.matrix_to_expmap(R2)
         assert min(np.abs(v2 - PI * axis).max(), np.abs(v2 + PI * axis).max()) < 1e-14
         assert_rot_close(rotlib.expmap_to_matrix(v2), R2, atol=1e-15)
@@ -1824,7 +2098,9 @@ def test_log_map_is_right_at_exactly_pi():
         assert np.allclose(v0, PI * rotlib.quat_canonical(np.concatenate([[0.0], axis]))[1:], atol=1e-15)
         axis_out, angle = rotlib.matrix_to_axis_angle(R)
         assert float(angle) == pytest.approx(PI, abs=1e-15)
-        assert min(np.abs(axis_out - axis).max(), np.abs(axis_out + axis).max()) < 1e-15  # the axis up to sign
+        assert (
+            min(np.abs(axis_out - axis).max(), np.abs(axis_out + axis).max()) < 1e-15
+        )  # the axis up to sign
         assert_rot_close(rotlib.axis_angle_to_matrix(axis_out, angle), R, atol=1e-15)
     assert np.array_equal(rotlib.quat_to_expmap([0.0, 1, 0, 0]), [PI, 0, 0])
     assert np.array_equal(rotlib.quat_to_expmap([0.0, 0, -1, 0]), [0, PI, 0])  # canonical sign at w = 0
@@ -1851,7 +2127,9 @@ def test_tiny_rotation_angle_keeps_full_relative_accuracy():
         q = rotlib.axis_angle_to_quat([0, 0, 1], th)
         assert math.isclose(float(rotlib.quat_to_axis_angle(q)[1]), th, rel_tol=1e-12)
         assert math.isclose(float(rotlib.angular_distance(ID, q)), th, rel_tol=1e-12)
-        assert math.isclose(float(np.linalg.norm(rotlib.matrix_to_expmap(rotlib.rot_z(th)))), th, rel_tol=1e-9)
+        assert math.isclose(
+            float(np.linalg.norm(rotlib.matrix_to_expmap(rotlib.rot_z(th)))), th, rel_tol=1e-9
+        )
 
 
 def test_antipodal_quaternions_are_the_same_rotation_everywhere():
@@ -1930,7 +2208,10 @@ MISMATCHED = {
     "slerp": (lambda: rotlib.slerp(_Q2, _Q3, 0.5), ("q0", "q1")),
     "nlerp": (lambda: rotlib.nlerp(_Q2, _Q3, 0.5), ("q0", "q1")),
     "slerp.t": (lambda: rotlib.slerp(_Q2, _Q2, np.ones(3) / 2), ("t",)),
-    "matrix_lerp": (lambda: rotlib.matrix_lerp(rotlib.quat_to_matrix(_Q2), rotlib.quat_to_matrix(_Q3), 0.5), ("R0", "R1")),
+    "matrix_lerp": (
+        lambda: rotlib.matrix_lerp(rotlib.quat_to_matrix(_Q2), rotlib.quat_to_matrix(_Q3), 0.5),
+        ("R0", "R1"),
+    ),
     "euler_lerp": (lambda: rotlib.euler_lerp(_A2, _V3, 0.5), ("e0", "e1")),
     "expmap_lerp": (lambda: rotlib.expmap_lerp(_A2, _V3, 0.5), ("v0", "v1")),
     "axis_angle_interp": (lambda: rotlib.axis_angle_interp(_A2, 0.1, _V3, 0.2, 0.5), ("axis1", "axis2")),
@@ -1944,8 +2225,10 @@ MISMATCHED = {
     "clamp_swing_twist": (lambda: rotlib.clamp_swing_twist(_Q2, X, 1.0, -np.ones(3), 1.0), ("twist_min",)),
     "homogeneous": (lambda: rotlib.homogeneous(rotlib.quat_to_matrix(_Q2), _V3), ("R", "t")),
     "transform_points": (lambda: rotlib.transform_points(rotlib.translation(_A2), _V3), ("T", "p")),
-    "forward_kinematics": (lambda: rotlib.humanoid().forward_kinematics(np.zeros((3, 3)), np.zeros((2, 48))),
-                           ("angles", "root_pos")),
+    "forward_kinematics": (
+        lambda: rotlib.humanoid().forward_kinematics(np.zeros((3, 3)), np.zeros((2, 48))),
+        ("angles", "root_pos"),
+    ),
 }
 
 
@@ -1984,12 +2267,15 @@ def test_quat_spline_with_unequal_times_keeps_angular_velocity_continuous_in_tim
     assert np.linalg.norm(rotlib.angular_velocity(left, h)[0] - rotlib.angular_velocity(right, h)[0]) > 0.1
 
 
-@pytest.mark.parametrize("name,call", [
-    ("dt", lambda bad: rotlib.angular_velocity(random_quats(3, RNG), bad)),
-    ("weights", lambda bad: rotlib.quat_mean(random_quats(3, RNG), [1.0, bad, 1.0])),
-    ("times", lambda bad: rotlib.quat_spline(random_quats(3, RNG), [0.0, bad, 2.0], 1.0)),
-    ("h", lambda bad: rotlib.squad_segment(ID, ID, ID, ID, bad)),
-])
+@pytest.mark.parametrize(
+    "name,call",
+    [
+        ("dt", lambda bad: rotlib.angular_velocity(random_quats(3, RNG), bad)),
+        ("weights", lambda bad: rotlib.quat_mean(random_quats(3, RNG), [1.0, bad, 1.0])),
+        ("times", lambda bad: rotlib.quat_spline(random_quats(3, RNG), [0.0, bad, 2.0], 1.0)),
+        ("h", lambda bad: rotlib.squad_segment(ID, ID, ID, ID, bad)),
+    ],
+)
 def test_non_finite_times_steps_and_weights_raise_naming_them(name, call):
     for bad in (np.nan, np.inf):
         msg = _raises_naming(call, bad, name, "finite")
@@ -2021,7 +2307,9 @@ def test_huge_quaternions_keep_their_magnitude_where_it_matters():
     assert np.allclose(rotlib.quat_inverse(q[0]), inv[0], rtol=1e-14, atol=0)
     assert np.array_equal(rotlib.quat_canonical(-q), q)  # not normalized, not rescaled
     assert_rot_close(rotlib.quat_to_matrix(q[0]), rotlib.rot_z(PI / 2), atol=1e-15)
-    assert_rot_close(rotlib.quat_to_matrix(q), rotlib.quat_to_matrix(q / np.abs(q).max(-1, keepdims=True)), atol=1e-15)
+    assert_rot_close(
+        rotlib.quat_to_matrix(q), rotlib.quat_to_matrix(q / np.abs(q).max(-1, keepdims=True)), atol=1e-15
+    )
 
 
 @pytest.mark.parametrize("func", ["expmap_to_quat", "expmap_to_matrix", "expmap_reparameterize"])

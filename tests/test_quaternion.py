@@ -21,23 +21,23 @@ quats = arrays(float, 4, elements=finite).filter(lambda q: np.linalg.norm(q) > 0
 vecs = arrays(float, 3, elements=st.floats(-10.0, 10.0, allow_nan=False))
 scales = st.floats(0.01, 100.0)
 
-I, J, K, ONE = (np.array(x, float) for x in ([0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], [1, 0, 0, 0]))
+QI, QJ, QK, ONE = (np.array(x, float) for x in ([0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], [1, 0, 0, 0]))
 
 
 # --- the algebra ---------------------------------------------------------------------------------
 
 
 def test_hamilton_units_satisfy_i2_j2_k2_ijk_minus_one():
-    for u in (I, J, K):
+    for u in (QI, QJ, QK):
         np.testing.assert_array_equal(rotlib.quat_multiply(u, u), -ONE)
-    np.testing.assert_array_equal(rotlib.quat_multiply(rotlib.quat_multiply(I, J), K), -ONE)
-    np.testing.assert_array_equal(rotlib.quat_multiply(I, J), K)
-    np.testing.assert_array_equal(rotlib.quat_multiply(J, K), I)
-    np.testing.assert_array_equal(rotlib.quat_multiply(K, I), J)
+    np.testing.assert_array_equal(rotlib.quat_multiply(rotlib.quat_multiply(QI, QJ), QK), -ONE)
+    np.testing.assert_array_equal(rotlib.quat_multiply(QI, QJ), QK)
+    np.testing.assert_array_equal(rotlib.quat_multiply(QJ, QK), QI)
+    np.testing.assert_array_equal(rotlib.quat_multiply(QK, QI), QJ)
 
 
 def test_product_is_not_commutative():
-    np.testing.assert_array_equal(rotlib.quat_multiply(J, I), -K)
+    np.testing.assert_array_equal(rotlib.quat_multiply(QJ, QI), -QK)
     q1 = rotlib.axis_angle_to_quat([1, 0, 0], 0.7)
     q2 = rotlib.axis_angle_to_quat([0, 1, 0], 0.4)
     assert np.abs(rotlib.quat_multiply(q1, q2) - rotlib.quat_multiply(q2, q1)).max() > 0.05
@@ -98,11 +98,13 @@ def test_rotate_90_degrees_about_z_takes_x_to_y():
 
 def test_quat_to_matrix_is_the_column_vector_matrix_and_the_slides_matrix_is_its_transpose():
     w, x, y, z = q = unit([0.3, -0.5, 0.7, 0.4])
-    slide = np.array([
-        [1 - 2 * y**2 - 2 * z**2, 2 * x * y + 2 * w * z, 2 * x * z - 2 * w * y],
-        [2 * x * y - 2 * w * z, 1 - 2 * x**2 - 2 * z**2, 2 * y * z + 2 * w * x],
-        [2 * x * z + 2 * w * y, 2 * y * z - 2 * w * x, 1 - 2 * x**2 - 2 * y**2],
-    ])
+    slide = np.array(
+        [
+            [1 - 2 * y**2 - 2 * z**2, 2 * x * y + 2 * w * z, 2 * x * z - 2 * w * y],
+            [2 * x * y - 2 * w * z, 1 - 2 * x**2 - 2 * z**2, 2 * y * z + 2 * w * x],
+            [2 * x * z + 2 * w * y, 2 * y * z - 2 * w * x, 1 - 2 * x**2 - 2 * y**2],
+        ]
+    )
     R = rotlib.quat_to_matrix(q)
     assert_rot_close(R, slide.T, atol=1e-15)
     p = np.array([1.0, 2.0, 3.0])
@@ -120,7 +122,7 @@ def test_antipodal_and_scaled_quaternions_give_the_same_matrix():
 
 
 def test_huge_but_finite_quaternions_are_rescaled_not_overflowed():
-    q = np.array([1e200, 1e200, 0.0, 0.0])   # 90 deg about x
+    q = np.array([1e200, 1e200, 0.0, 0.0])  # 90 deg about x
     assert_rot_close(rotlib.quat_to_matrix(q), rotlib.rot_x(np.pi / 2), atol=1e-15)
     assert_rot_close(rotlib.quat_to_matrix(q[None]), rotlib.rot_x(np.pi / 2)[None], atol=1e-15)
     np.testing.assert_allclose(rotlib.quat_rotate(q[None], [[0, 1, 0]]), [[0, 0, 1]], atol=1e-15)
@@ -154,13 +156,15 @@ def test_matrix_to_quat_is_accurate_whichever_component_is_largest(largest):
     q = unit(q)
     R = rotlib.quat_to_matrix(q)
     np.testing.assert_allclose(rotlib.matrix_to_quat(R), q, atol=2e-16)
-    np.testing.assert_allclose(rotlib.matrix_to_quat(np.stack([R, R.T])), [q, rotlib.quat_conjugate(q)], atol=2e-16)
+    np.testing.assert_allclose(
+        rotlib.matrix_to_quat(np.stack([R, R.T])), [q, rotlib.quat_conjugate(q)], atol=2e-16
+    )
 
 
 @pytest.mark.parametrize("axis", [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, -2, 3], [-1, -1, -1]])
 def test_matrix_to_quat_at_exactly_180_degrees(axis):
     r = unit(axis)
-    R = 2 * np.outer(r, r) - np.eye(3)          # rotation by pi about r
+    R = 2 * np.outer(r, r) - np.eye(3)  # rotation by pi about r
     q = rotlib.matrix_to_quat(R)
     assert abs(q[0]) < 1e-16
     assert_quat_close(q, np.concatenate([[0.0], r]), atol=1e-15)
@@ -195,10 +199,12 @@ def test_batched_kernels_span_several_chunks():
     v = np.random.default_rng(6).normal(size=(n, 3))
     R = rotlib.quat_to_matrix(q)
     assert_rot_close(R, scipy_matrix(q), atol=1e-14)
-    np.testing.assert_allclose(rotlib.quat_rotate(q, v), Rotation.from_quat(q, scalar_first=True).apply(v), atol=1e-13)
+    np.testing.assert_allclose(
+        rotlib.quat_rotate(q, v), Rotation.from_quat(q, scalar_first=True).apply(v), atol=1e-13
+    )
     assert_quat_close(rotlib.matrix_to_quat(R), q, atol=1e-14)
     bad = q.copy()
-    bad[-1] = np.nan          # only the last chunk is bad
+    bad[-1] = np.nan  # only the last chunk is bad
     with pytest.raises(ValueError, match="finite quaternion for q"):
         rotlib.quat_to_matrix(bad)
     Rbad = R.copy()
@@ -216,10 +222,20 @@ def test_empty_batches():
 # --- bad input -----------------------------------------------------------------------------------
 
 
-ROTATION_FNS = [rotlib.quat_to_matrix, rotlib.quat_normalize, rotlib.quat_inverse, rotlib.quat_canonical,
-                lambda q: rotlib.quat_rotate(q, [1, 0, 0]), rotlib.quat_to_axis_angle, rotlib.quat_to_expmap]
-ALGEBRA_FNS = [rotlib.quat_conjugate, lambda q: rotlib.quat_multiply(q, [1, 0, 0, 0]),
-               lambda q: rotlib.quat_multiply([1, 0, 0, 0], q)]
+ROTATION_FNS = [
+    rotlib.quat_to_matrix,
+    rotlib.quat_normalize,
+    rotlib.quat_inverse,
+    rotlib.quat_canonical,
+    lambda q: rotlib.quat_rotate(q, [1, 0, 0]),
+    rotlib.quat_to_axis_angle,
+    rotlib.quat_to_expmap,
+]
+ALGEBRA_FNS = [
+    rotlib.quat_conjugate,
+    lambda q: rotlib.quat_multiply(q, [1, 0, 0, 0]),
+    lambda q: rotlib.quat_multiply([1, 0, 0, 0], q),
+]
 
 
 @pytest.mark.parametrize("fn", ROTATION_FNS)
@@ -279,7 +295,9 @@ def test_bad_second_arguments_are_named():
 @pytest.mark.parametrize("batched", [False, True])
 def test_matrix_to_quat_rejects_non_rotations(batched):
     wrap = (lambda M: np.stack([np.eye(3), M])) if batched else np.asarray
-    with pytest.raises(ValueError, match=r"rotation matrix R \(orthonormal.*got max \|R\^T R - I\| = 3 > 1e-06"):
+    with pytest.raises(
+        ValueError, match=r"rotation matrix R \(orthonormal.*got max \|R\^T R - I\| = 3 > 1e-06"
+    ):
         rotlib.matrix_to_quat(wrap(2 * np.eye(3)))
     with pytest.raises(ValueError, match="det = \\+1, got det = -1 \\(a reflection"):
         rotlib.matrix_to_quat(wrap(np.diag([1.0, -1.0, 1.0])))
@@ -342,7 +360,7 @@ def test_quaternion_is_accepted_by_the_functional_api_and_numpy():
     assert q.w != 99.0
     assert list(q) == q.array.tolist() and len(q) == 4
     with pytest.raises(TypeError):
-        np.ones(4) * q   # not an element-wise product
+        np.ones(4) * q  # not an element-wise product
 
 
 def test_quaternion_has_no_exact_equality_and_validates():

@@ -1,7 +1,8 @@
-"""Squad splines beyond the contract: sign-flipped keys, segment end points and clamped t, the weighted control
-points at equal intervals, the argument checks, the doctests. The public promises (through the keys, unit,
-C1 at interior keys with equal and unequal times, slerp for two keys, Shoemake's control points) are in
-test_public_api.py."""
+"""Squad splines beyond the contract: sign-flipped keys, segment end points and clamped t, the weighted
+control points at equal intervals, the argument checks, the doctests. The public promises (through the keys,
+unit, C1 at interior keys with equal and unequal times, slerp for two keys, Shoemake's control points) are in
+test_public_api.py.
+"""
 
 import doctest
 
@@ -55,4 +56,6 @@ def test_docstring_examples_run():
 
 def test_weighted_control_points_equal_shoemakes_for_equal_intervals():
     keys = keyframes()
-    assert_quat_close(squad_control_points(keys, 3.0 + 0.5 * np.arange(6)), squad_control_points(keys), atol=1e-15)
+    assert_quat_close(
+        squad_control_points(keys, 3.0 + 0.5 * np.arange(6)), squad_control_points(keys), atol=1e-15
+    )

@@ -1,7 +1,8 @@
-"""Statistics beyond the contract: angular velocity's batches and per-interval steps, its and quat_mean's argument
-checks, the distance's left invariance, the doctests. The public promises (the distance against scipy, sign
-invariance and accuracy, angular velocity in both frames, uniform random rotations, the mean against scipy) are
-in test_public_api.py."""
+"""Statistics beyond the contract: angular velocity's batches and per-interval steps, its and quat_mean's
+argument checks, the distance's left invariance, the doctests. The public promises (the distance against
+scipy, sign invariance and accuracy, angular velocity in both frames, uniform random rotations, the mean
+against scipy) are in test_public_api.py.
+"""
 
 import math
 
@@ -57,7 +58,13 @@ def test_angular_distance_property_left_invariant(seed, angle):
     expected = abs(math.remainder(angle, 2 * math.pi))
     assert abs(angular_distance(q, rotlib.quat_multiply(q, r)) - expected) < 1e-12
     # the distance is invariant under a common rotation on the left
-    assert abs(angular_distance(rotlib.quat_multiply(p, q), rotlib.quat_multiply(p, rotlib.quat_multiply(q, r))) - expected) < 1e-12
+    assert (
+        abs(
+            angular_distance(rotlib.quat_multiply(p, q), rotlib.quat_multiply(p, rotlib.quat_multiply(q, r)))
+            - expected
+        )
+        < 1e-12
+    )
 
 
 def test_docstring_examples_run():
@@ -65,5 +72,3 @@ def test_docstring_examples_run():
 
     result = doctest.testmod(rotlib.statistics)
     assert result.attempted > 0 and result.failed == 0
-
-

@@ -1,4 +1,6 @@
-"""The validators, one per kind: every defect gives a ValueError naming the argument, the defect and what was expected."""
+"""The validators, one per kind: every defect gives a ValueError naming the argument, the defect and what was
+expected.
+"""
 
 import numpy as np
 import pytest
@@ -11,7 +13,7 @@ def test_check_array_returns_float_arrays_and_names_the_expected_shape():
     a = V.check_array([1, 2, 3], (3,), "v", "vector")
     assert a.dtype == float and a.shape == (3,)
     x = np.ones((2, 3))
-    assert V.check_array(x, (3,), "v", "vector") is x          # no copy for float arrays
+    assert V.check_array(x, (3,), "v", "vector") is x  # no copy for float arrays
     assert V.check_array(np.ones((2, 3), int), (3,), "v", "vector").dtype == float
     with pytest.raises(ValueError, match=r"Expected vector v with shape \(\.\.\., 3\), got \(4,\)"):
         V.check_array([1, 2, 3, 4], (3,), "v", "vector")
@@ -25,7 +27,7 @@ def test_check_array_returns_float_arrays_and_names_the_expected_shape():
     big[7, 1] = np.inf
     with pytest.raises(ValueError, match="Expected finite vector for v, got NaN or inf in array"):
         V.check_vector(big)
-    assert V.check_vector(np.full((10, 3), 1e308)).shape == (10, 3)   # (their sum overflows; they are finite)
+    assert V.check_vector(np.full((10, 3), 1e308)).shape == (10, 3)  # (their sum overflows; they are finite)
 
 
 @pytest.mark.parametrize("bad", ["abc", "90", b"1", ["1", "2", "3"], [[1, 2], [3]], {1, 2, 3}, 1 + 2j])
@@ -65,11 +67,15 @@ def test_check_quat_normalizes_unless_told_and_rejects_zero_and_non_finite():
     np.testing.assert_array_equal(V.check_quat([2, 0, 0, 0], unit=False), [2, 0, 0, 0])
     np.testing.assert_allclose(V.check_quat([[0, 0, 0, 3], [1, 1, 1, 1]]), [[0, 0, 0, 1], [0.5] * 4])
     np.testing.assert_allclose(V.check_quat([1e300, 0, 0, 1e300]), [2**-0.5, 0, 0, 2**-0.5])
-    np.testing.assert_allclose(V.check_quat([[1e300, 0, 0, 1e300]], unit=False), [[1, 0, 0, 1]])  # (the same rotation)
+    np.testing.assert_allclose(
+        V.check_quat([[1e300, 0, 0, 1e300]], unit=False), [[1, 0, 0, 1]]
+    )  # (the same rotation)
     np.testing.assert_array_equal(V.check_quat([[0, 0, 0, 0]], zero_ok=True), [[0, 0, 0, 0]])
-    for bad, msg in (([0, 0, 0, 0], "Expected non-zero quaternion q, got a zero quaternion"),
-                     ([1, 0, np.nan, 0], "Expected finite quaternion for q, got NaN or inf"),
-                     ([1, 0, 0], r"Expected quaternion q with shape \(\.\.\., 4\), got \(3,\)")):
+    for bad, msg in (
+        ([0, 0, 0, 0], "Expected non-zero quaternion q, got a zero quaternion"),
+        ([1, 0, np.nan, 0], "Expected finite quaternion for q, got NaN or inf"),
+        ([1, 0, 0], r"Expected quaternion q with shape \(\.\.\., 4\), got \(3,\)"),
+    ):
         with pytest.raises(ValueError, match=msg):
             V.check_quat(bad)
         with pytest.raises(ValueError, match=msg.replace(r"\(3,\)", r"\(1, 3\)")):
@@ -85,7 +91,7 @@ def test_one_quaternion_and_a_batch_are_cleaned_alike():
     q = rng.normal(size=(20, 4)) * 3
     single = np.array([V.check_quat(qi) for qi in q])
     np.testing.assert_allclose(single, V.check_quat(q), rtol=1e-15)
-    assert all(V.check_quat(qi, unit=False) is qi for qi in q)   # (a float array as given)
+    assert all(V.check_quat(qi, unit=False) is qi for qi in q)  # (a float array as given)
     np.testing.assert_allclose(V.check_quat([1e200, 0, 1e200, 0]), [2**-0.5, 0, 2**-0.5, 0])
 
 
@@ -133,15 +139,29 @@ def test_check_transform_and_check_t():
         V.check_t([0.5, np.nan])
 
 
-@pytest.mark.parametrize("seq, expected", [("xyz", ("xyz", False)), ("ZYX", ("zyx", True)),
-                                           ("zxz", ("zxz", False)), ("YXY", ("yxy", True))])
+@pytest.mark.parametrize(
+    "seq, expected",
+    [("xyz", ("xyz", False)), ("ZYX", ("zyx", True)), ("zxz", ("zxz", False)), ("YXY", ("yxy", True))],
+)
 def test_check_euler_seq_accepts_scipy_sequences(seq, expected):
     # (bad sequences: test_public_api.py's BAD_SEQS, through every public function taking seq)
     assert V.check_euler_seq(seq) == expected
 
 
-@pytest.mark.parametrize("module", ["_validation", "matrix", "homogeneous", "quaternion", "quaternion_class", "axis_angle",
-                                    "expmap", "kinematics", "presets"])
+@pytest.mark.parametrize(
+    "module",
+    [
+        "_validation",
+        "matrix",
+        "homogeneous",
+        "quaternion",
+        "quaternion_class",
+        "axis_angle",
+        "expmap",
+        "kinematics",
+        "presets",
+    ],
+)
 def test_docstring_examples_run(module):
     import doctest
     import importlib
