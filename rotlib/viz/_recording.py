@@ -5,9 +5,10 @@ A flag of its own, with no pythreejs import, so that the ipywidgets-only parts
 they are drawn again when the recording ends.
 """
 
-_RECORDING = [False]
+#: The flag, true while bake records; a list so that animation.py's assignment reaches every reader.
+RECORDING = [False]
 
 
 def recording() -> bool:
     """True while :func:`rotlib.viz.animation.bake` records frames."""
-    return _RECORDING[0]
+    return RECORDING[0]

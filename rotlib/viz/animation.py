@@ -36,7 +36,7 @@ from ipywidgets.widgets.widget import _instances
 
 __all__ = ["Baked", "bake", "recording", "set_recorded"]
 
-from ._recording import _RECORDING, recording  # noqa: F401  (views that batch geometry read it)
+from ._recording import RECORDING, recording  # noqa: F401  (views that batch geometry read it)
 
 
 def set_recorded(widget, name, value):
@@ -48,7 +48,7 @@ def set_recorded(widget, name, value):
     would leave behind for a valid value; outside a recording it is a plain
     assignment. For values rotlib.viz computed itself (tuples of floats).
     """
-    if not _RECORDING[0] or not getattr(widget, "_holding_sync", False):
+    if not RECORDING[0] or not getattr(widget, "_holding_sync", False):
         setattr(widget, name, value)
         return
     widget._trait_values[name] = value
@@ -231,7 +231,7 @@ def bake(fn, frames, interval_ms=40, loop=True, restore=None) -> Baked:
         held = list(_instances.values())
         for w in held:
             stack.enter_context(w.hold_sync())
-        _RECORDING[0] = True
+        RECORDING[0] = True
         try:
             for f in frames:
                 fn(f)
@@ -242,7 +242,7 @@ def bake(fn, frames, interval_ms=40, loop=True, restore=None) -> Baked:
                         touched.update(owners.get(w.model_id, ()))
                 records.append({key: _props(objects[key][1]) for key in touched})
         finally:
-            _RECORDING[0] = False
+            RECORDING[0] = False
         fn(frames[0] if restore is None else restore)
         live = {key: _props(objects[key][1]) for key in touched}
     times = (np.arange(len(frames)) * (interval_ms / 1000.0)).astype(np.float32)

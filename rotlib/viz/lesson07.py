@@ -162,8 +162,8 @@ class RibbonView:
             camera_direction=(0.9, 1.1, 2.6),
         )
         seg = self.length / self.n * 1.06
-        top, bottom = scene._lambert("#f4f4f4"), scene._lambert("#6b8fd6")
-        edge = scene._lambert("#d62728")
+        top, bottom = scene.lambert_material("#f4f4f4"), scene.lambert_material("#6b8fd6")
+        edge = scene.lambert_material("#d62728")
         slab = three.BoxBufferGeometry(seg, 0.012, width)
         stripe = three.BoxBufferGeometry(seg, 0.03, 0.05)
         self.segments = []
@@ -177,7 +177,9 @@ class RibbonView:
         self.view.add(*self.segments)
         self.view.add(
             three.Mesh(
-                three.BoxBufferGeometry(0.06, 0.9, 0.9), scene._lambert("#9a9a9a"), position=(-0.03, 0.0, 0.0)
+                three.BoxBufferGeometry(0.06, 0.9, 0.9),
+                scene.lambert_material("#9a9a9a"),
+                position=(-0.03, 0.0, 0.0),
             )
         )
         self.body = self.view.add(scene.body_with_triad(shape="box", size=0.55))
@@ -220,11 +222,13 @@ class S3View:
         self._three, self._scene = three, scene
         self.clip = float(clip)
         self.view = scene.make_scene(width=width, height=height, axis_length=1.2, fit=1.6)
-        self.view.add(three.Mesh(three.SphereBufferGeometry(1.0, 32, 16), scene._basic("#bbbbbb", 0.10)))
+        self.view.add(
+            three.Mesh(three.SphereBufferGeometry(1.0, 32, 16), scene.basic_material("#bbbbbb", 0.10))
+        )
         self.view.add(
             three.LineSegments(
                 three.WireframeGeometry(three.SphereBufferGeometry(1.0, 16, 8)),
-                scene._line_material("#cccccc", 0.45),
+                scene.line_material("#cccccc", 0.45),
             )
         )
 
@@ -252,14 +256,16 @@ class S3View:
                     "index": three.BufferAttribute(np.ascontiguousarray(faces.ravel(), dtype=np.uint32)),
                 }
             )
-            meshes.append(three.Mesh(geometry, scene._basic(color)))
+            meshes.append(three.Mesh(geometry, scene.basic_material(color)))
         if meshes:
             self.view.add(*meshes)
         return meshes
 
     def marker(self, color, size=0.05):
         three, scene = self._three, self._scene
-        return self.view.add(three.Mesh(scene._sphere(), scene._lambert(color), scale=(size,) * 3))
+        return self.view.add(
+            three.Mesh(scene.sphere_geometry(), scene.lambert_material(color), scale=(size,) * 3)
+        )
 
     def move(self, marker, point):
         p = np.asarray(point, dtype=float).reshape(3)

@@ -24,11 +24,11 @@ def t_handle(size=1.0, color="#f2a541"):
     """A :class:`rotlib.viz.Body` shaped like a T-handle (crossbar along x, stem along y) with its triad."""
     import pythreejs as three
 
-    from .scene import Body, _lambert
+    from .scene import Body, lambert_material
 
     s = float(size)
     body = Body(shape="none", size=s, triad=True, triad_length=0.75 * s)
-    mat = _lambert(color)
+    mat = lambert_material(color)
     bar = three.Mesh(three.BoxBufferGeometry(1.5 * s, 0.13 * s, 0.13 * s), mat, position=(0.0, 0.35 * s, 0.0))
     stem = three.Mesh(
         three.CylinderBufferGeometry(0.06 * s, 0.06 * s, 0.95 * s, 12), mat, position=(0.0, -0.12 * s, 0.0)

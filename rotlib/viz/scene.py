@@ -70,14 +70,16 @@ def _cached(key, factory):
     return obj
 
 
-def _lambert(color, opacity=1.0):
+def lambert_material(color, opacity=1.0):
+    """The shared shaded material of a colour and opacity, for solid meshes."""
     return _cached(
         ("lambert", color, opacity),
         lambda: three.MeshLambertMaterial(color=color, transparent=opacity < 1.0, opacity=opacity),
     )
 
 
-def _basic(color, opacity=1.0, double=False):
+def basic_material(color, opacity=1.0, double=False):
+    """The shared unlit material of a colour and opacity, for flat or see-through surfaces."""
     return _cached(
         ("basic", color, opacity, double),
         lambda: three.MeshBasicMaterial(
@@ -90,7 +92,8 @@ def _basic(color, opacity=1.0, double=False):
     )
 
 
-def _line_material(color, opacity=1.0):
+def line_material(color, opacity=1.0):
+    """The shared material of a colour and opacity for lines."""
     return _cached(
         ("line", color, opacity),
         lambda: three.LineBasicMaterial(color=color, linewidth=2, transparent=opacity < 1.0, opacity=opacity),
@@ -105,7 +108,8 @@ def _cone():
     return _cached("cone", lambda: three.CylinderBufferGeometry(0, 1, 1, 16, 1))
 
 
-def _sphere():
+def sphere_geometry():
+    """The shared unit-radius sphere geometry (scaled per mesh), for markers and joints."""
     return _cached("sphere", lambda: three.SphereBufferGeometry(1, 16, 12))
 
 
@@ -261,7 +265,7 @@ class Arrow:
     ):
         self.radius = float(radius)
         self.head_length = float(head_length) if head_length is not None else 6.0 * self.radius
-        material = _lambert(color, opacity)
+        material = lambert_material(color, opacity)
         self.shaft = three.Mesh(_cylinder(), material, scale=(self.radius, 1.0, self.radius))
         hr = 2.2 * self.radius
         self.head = three.Mesh(_cone(), material, scale=(hr, self.head_length, hr))
@@ -321,7 +325,7 @@ class Body:
 
     def __init__(self, shape="airplane", size=1.0, triad=True, color=BODY_COLOR, triad_length=None):
         parts = []
-        mat = _lambert(color)
+        mat = lambert_material(color)
         s = float(size)
         if shape == "airplane":
             parts = [
@@ -408,7 +412,7 @@ class Gimbal:
             axle_len = 2 * radii[i] + 0.24 * radius
             axle = three.Mesh(
                 _cylinder(),
-                _lambert(color),
+                lambert_material(color),
                 matrixAutoUpdate=False,
                 matrix=matrix_to_threejs(
                     segment_matrix(-axle_len / 2 * self.axes[i], axle_len / 2 * self.axes[i], 0.4 * tube)
@@ -475,23 +479,28 @@ class Trail:
         self.width = float(width)
         # The path: a thin tube (WebGL lines are 1 px whatever linewidth says), or a line if width=0.
         self.line = (
-            three.Mesh(self._path_geometry(np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 1e-6]])), _basic(color))
+            three.Mesh(
+                self._path_geometry(np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 1e-6]])), basic_material(color)
+            )
             if self.width > 0
-            else three.Line(self._path_geometry(np.zeros((2, 3))), _line_material(color))
+            else three.Line(self._path_geometry(np.zeros((2, 3))), line_material(color))
         )
         self.line.visible = False  # until set_path
         self.markers = three.Object3D()
-        self.current = three.Mesh(_sphere(), _lambert(color), scale=(2.2 * marker_radius,) * 3, visible=False)
+        self.current = three.Mesh(
+            sphere_geometry(), lambert_material(color), scale=(2.2 * marker_radius,) * 3, visible=False
+        )
         children = [self.line, self.markers, self.current]
         if sphere:
             children.insert(
-                0, three.Mesh(three.SphereBufferGeometry(self.radius, 32, 16), _basic("#bbbbbb", 0.12))
+                0,
+                three.Mesh(three.SphereBufferGeometry(self.radius, 32, 16), basic_material("#bbbbbb", 0.12)),
             )
             children.insert(
                 1,
                 three.LineSegments(
                     three.WireframeGeometry(three.SphereBufferGeometry(self.radius, 16, 8)),
-                    _line_material("#cccccc", 0.5),
+                    line_material("#cccccc", 0.5),
                 ),
             )
         self.root = three.Object3D(children=children)
@@ -535,8 +544,8 @@ class Trail:
             marks = np.vstack([marks, pts[-1:]])
         meshes = list(self.markers.children)
         if len(meshes) != len(marks):
-            mat = _lambert(self.color)
-            meshes = [three.Mesh(_sphere(), mat, scale=(self.marker_radius,) * 3) for _ in marks]
+            mat = lambert_material(self.color)
+            meshes = [three.Mesh(sphere_geometry(), mat, scale=(self.marker_radius,) * 3) for _ in marks]
             self.markers.children = meshes
         for m, p in zip(meshes, marks):
             m.position = tuple(float(c) for c in p)
@@ -591,19 +600,19 @@ class SwingCone:
                 attributes={"position": self._cone_attr},
                 index=three.BufferAttribute(np.ascontiguousarray(faces.ravel(), dtype=np.uint32)),
             ),
-            _basic(color, 0.28, double=True),
+            basic_material(color, 0.28, double=True),
         )
         rim = np.vstack([verts[1:], verts[1:2]])
         self._rim_attr = three.BufferAttribute(_float32(rim))
         self.rim = three.Line(
-            three.BufferGeometry(attributes={"position": self._rim_attr}), _line_material(color)
+            three.BufferGeometry(attributes={"position": self._rim_attr}), line_material(color)
         )
         # The twist range as a tube (a 1-pixel line is hard to see).
         verts, faces = self._arc_mesh()
         self._arc_attr = three.BufferAttribute(verts)
         self.arc = three.Mesh(
             three.BufferGeometry(attributes={"position": self._arc_attr}, index=three.BufferAttribute(faces)),
-            _basic(twist_color),
+            basic_material(twist_color),
         )
         self.axis_arrow = Arrow(self.length * 1.15 * self.axis, color=NEUTRAL, radius=0.01)
         self.root = three.Object3D(children=[self.cone, self.rim, self.arc, self.axis_arrow.root])
@@ -685,13 +694,13 @@ class ChainView:
         self.batched = bool(batched)
         self.transforms = None
         self.joints = []
-        jmat = _lambert(joint_color)
+        jmat = lambert_material(joint_color)
         for _ in range(n):
-            kids = [three.Mesh(_sphere(), jmat, scale=(joint_radius,) * 3)]
+            kids = [three.Mesh(sphere_geometry(), jmat, scale=(joint_radius,) * 3)]
             if frames:
                 kids.append(Triad(length=frame_length, radius=0.012).root)
             self.joints.append(three.Object3D(children=kids, matrixAutoUpdate=False))
-        bmat = _lambert(color)
+        bmat = lambert_material(color)
         self.bones = {
             i: three.Mesh(_cylinder(), bmat, matrixAutoUpdate=False)
             for i, p in enumerate(self.parents)
