@@ -32,6 +32,7 @@ from ..euler import (
     euler_singular_values,
     euler_to_matrix,
     matrix_to_euler,
+    wrap_angle,
 )
 from ..matrix import rot_x, rot_y, rot_z
 from ._core import (
@@ -220,7 +221,7 @@ def _locked_rotation(a):
 
 
 def _original_triple(a):
-    return np.allclose(np.mod(a - np.asarray(LOCKED_ANGLES) + 180.0, 360.0) - 180.0, 0.0, atol=1e-6)
+    return np.allclose(np.degrees(wrap_angle(np.radians(a - np.asarray(LOCKED_ANGLES)))), 0.0, atol=1e-6)
 
 
 @exercise(
@@ -285,7 +286,7 @@ def solution_euler_zyx(R):
 
 
 def _wrap(x):
-    y = math.pi - (math.pi - float(x)) % (2 * math.pi)
+    y = wrap_angle(x)
     return math.pi if abs(y + math.pi) < 1e-9 else y
 
 
