@@ -25,6 +25,7 @@ from .._validation import check_axis, check_euler_seq, check_quat, check_array, 
 
 __all__ = [
     "AXIS_COLORS",
+    "BODY_COLOR",
     "AXIS_VECTORS",
     "quat_between",
     "perpendicular",
@@ -43,6 +44,8 @@ __all__ = [
 
 #: x red, y green, z blue (the same hues as rotlib.viz.plot.PALETTE).
 AXIS_COLORS = {"x": "#d62728", "y": "#2ca02c", "z": "#1f77b4"}
+#: The bodies' orange; here, with no pythreejs import, so that nb13 can default to it.
+BODY_COLOR = "#f2a541"
 AXIS_VECTORS = {
     "x": np.array([1.0, 0.0, 0.0]),
     "y": np.array([0.0, 1.0, 0.0]),

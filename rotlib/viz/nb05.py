@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .geometry import BODY_COLOR
 from .plot import line_plot
 from .scene import arrow, body_with_triad, make_scene, orientation_trail
 from .widgets import layout, readout
@@ -37,7 +38,7 @@ class CompareView:
     def __init__(self, k_grid, width=440, height=360):
         self.k_grid = np.asarray(k_grid, dtype=float)
         self.scene = make_scene(width=width, height=height)
-        self.lec_body = self.scene.add(body_with_triad(color="#f2a541"))
+        self.lec_body = self.scene.add(body_with_triad(color=BODY_COLOR))
         self.slp_body = self.scene.add(body_with_triad(color="#6baed6", triad=False))
         self.lec_arrow = self.scene.add(arrow(color=LECTURE_COLOR, radius=0.03))
         self.slp_arrow = self.scene.add(arrow(color=SLERP_COLOR, radius=0.03))

@@ -16,11 +16,12 @@ from __future__ import annotations
 import numpy as np
 
 from ..quaternion import quat_to_matrix
+from .geometry import BODY_COLOR
 
 __all__ = ["t_handle", "pose_matrix", "update_plot"]
 
 
-def t_handle(size=1.0, color="#f2a541"):
+def t_handle(size=1.0, color=BODY_COLOR):
     """A :class:`rotlib.viz.Body` shaped like a T-handle (crossbar along x, stem along y) with its triad."""
     import pythreejs as three
 

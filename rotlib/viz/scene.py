@@ -23,6 +23,7 @@ from .._validation import check_quat, check_array, check_transform, check_vector
 from .convert import matrix_to_threejs, to_threejs_quaternion
 from .geometry import (
     AXIS_COLORS,
+    BODY_COLOR,
     ChainMesh,
     camera_distance_to_fit,
     cone_mesh,
@@ -54,7 +55,6 @@ __all__ = [
     "animate_quaternions",
 ]
 
-BODY_COLOR = "#f2a541"
 NEUTRAL = "#888888"
 
 # Shared geometries and materials (one model each per kernel, however many
