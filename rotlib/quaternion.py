@@ -73,6 +73,25 @@ __all__ = [
 def quat_identity(shape=()) -> np.ndarray:
     """The identity quaternion ``[1, 0, 0, 0]``, repeated over ``shape``.
 
+    Parameters
+    ----------
+    shape : int or tuple of int, optional
+        The batch shape; ``()`` (the default) gives a single quaternion. Each
+        size of a tuple goes through ``int()`` (so ``(2.7,)`` counts as ``(2,)``).
+
+    Returns
+    -------
+    q : ndarray, shape (*shape, 4)
+        A new array of identity quaternions.
+
+    Raises
+    ------
+    ValueError
+        If ``shape`` is neither an int nor an iterable of sizes that ``int()`` accepts (a string is
+        rejected), or a size is negative.
+
+    Examples
+    --------
     >>> quat_identity()
     array([1., 0., 0., 0.])
     >>> quat_identity(2).shape
@@ -106,6 +125,25 @@ def quat_multiply(q1, q2) -> np.ndarray:
     normalized and may be zero (this is the algebra); for unit quaternions ``quat_multiply(q2, q1)``
     is "first q1, then q2". Broadcasts over leading dimensions.
 
+    Parameters
+    ----------
+    q1, q2 : array_like, shape (..., 4)
+        Any finite quaternions ``[w, x, y, z]``, zero included; leading
+        dimensions broadcast.
+
+    Returns
+    -------
+    q : ndarray, shape (..., 4)
+        The products, over the broadcast batch shape.
+
+    Raises
+    ------
+    ValueError
+        If an input's last dimension is not 4, an entry is not finite, or the
+        batch shapes do not broadcast.
+
+    Examples
+    --------
     >>> quat_multiply([0, 1, 0, 0], [0, 0, 1, 0])   # i j = k
     array([0., 0., 0., 1.])
     """
@@ -122,6 +160,23 @@ def quat_multiply(q1, q2) -> np.ndarray:
 def quat_conjugate(q) -> np.ndarray:
     r"""The conjugate ``q* = [w, -v]`` (slide "Conjugate"); ``(q1 q2)* = q2* q1*``.
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Any finite quaternions, zero included (not normalized).
+
+    Returns
+    -------
+    q_conj : ndarray, shape (..., 4)
+        A new array; same shape as ``q``.
+
+    Raises
+    ------
+    ValueError
+        If the last dimension of ``q`` is not 4 or an entry is not finite.
+
+    Examples
+    --------
     >>> quat_conjugate([1, 2, 3, 4])
     array([ 1., -2., -3., -4.])
     """
@@ -138,6 +193,24 @@ def quat_inverse(q) -> np.ndarray:
     for unit quaternions (where it equals ``q*``); for ``|q| != 1`` it gives
     ``q q^{-1} = [|q|, 0, 0, 0]``. The correct denominator is ``|q|^2``.
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero finite quaternions (not necessarily unit).
+
+    Returns
+    -------
+    q_inv : ndarray, shape (..., 4)
+        Same shape as ``q``; equals ``quat_conjugate(q)`` for unit ``q``.
+
+    Raises
+    ------
+    ValueError
+        If the last dimension of ``q`` is not 4, an entry is not finite, or a
+        quaternion is zero (``|q| < 1e-12``).
+
+    Examples
+    --------
     >>> quat_inverse([2, 0, 0, 0]) + 0.0
     array([0.5, 0. , 0. , 0. ])
     """
@@ -153,6 +226,24 @@ def quat_inverse(q) -> np.ndarray:
 def quat_normalize(q) -> np.ndarray:
     """``q / |q|``, the unit quaternion of the same rotation. Zero quaternions raise ``ValueError``.
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero finite quaternions.
+
+    Returns
+    -------
+    q_unit : ndarray, shape (..., 4)
+        Unit quaternions, same shape as ``q`` (the sign is kept: no canonicalization).
+
+    Raises
+    ------
+    ValueError
+        If the last dimension of ``q`` is not 4, an entry is not finite, or a
+        quaternion is zero (``|q| < 1e-12``).
+
+    Examples
+    --------
     >>> quat_normalize([0, 0, 0, 2])
     array([0., 0., 0., 1.])
     """
@@ -165,6 +256,24 @@ def quat_canonical(q) -> np.ndarray:
 
     Not normalized (use :func:`quat_normalize` for that).
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero finite quaternions.
+
+    Returns
+    -------
+    q_canon : ndarray, shape (..., 4)
+        ``q`` or ``-q``, per quaternion, same shape as ``q``.
+
+    Raises
+    ------
+    ValueError
+        If the last dimension of ``q`` is not 4, an entry is not finite, or a
+        quaternion is zero (``|q| < 1e-12``).
+
+    Examples
+    --------
     >>> quat_canonical([-1, 0, 0, 0]) + 0.0
     array([1., 0., 0., 0.])
     """
@@ -180,6 +289,26 @@ def quat_rotate(q, v) -> np.ndarray:
     ``quat_to_matrix(q) @ v``. ``q`` and ``v`` broadcast against each other;
     a single ``q`` applied to many vectors goes through its matrix.
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions (normalized here).
+    v : array_like, shape (..., 3)
+        Vectors to rotate; the leading dimensions of ``q`` and ``v`` broadcast.
+
+    Returns
+    -------
+    v_rot : ndarray, shape (..., 3)
+        The rotated vectors, over the broadcast batch shape.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not end in 4 or ``v`` in 3, an entry is not finite, a
+        quaternion is zero, or the batch shapes do not broadcast.
+
+    Examples
+    --------
     >>> np.round(quat_rotate([1, 1, 0, 0], [0, 1, 0]), 12) + 0.0   # 90 deg about x
     array([0., 0., 1.])
     """
@@ -228,8 +357,17 @@ def quat_to_matrix(q) -> np.ndarray:
 
     Returns
     -------
-    ndarray, shape (..., 3, 3)
+    R : ndarray, shape (..., 3, 3)
+        One rotation matrix per quaternion.
 
+    Raises
+    ------
+    ValueError
+        If the last dimension of ``q`` is not 4, an entry is not finite, or a
+        quaternion is zero (``|q| < 1e-12``).
+
+    Examples
+    --------
     >>> np.round(quat_to_matrix([1, 0, 0, 1]), 12) + 0.0       # 90 deg about z
     array([[ 0., -1.,  0.],
            [ 1.,  0.,  0.],
@@ -261,6 +399,26 @@ def matrix_to_quat(R) -> np.ndarray:
     ``R`` must be a rotation (``|R^T R - I| <= 1e-6``, ``det R = +1``), or
     ``ValueError`` is raised.
 
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices; one within the tolerance but not exact is first
+        replaced by its nearest rotation.
+
+    Returns
+    -------
+    q : ndarray, shape (..., 4)
+        Canonical unit quaternions (``w >= 0``).
+
+    Raises
+    ------
+    ValueError
+        If the last two dimensions are not (3, 3), an entry is not finite, a
+        matrix has ``max |R^T R - I| > 1e-6``, or a matrix is a reflection
+        (``det R = -1``).
+
+    Examples
+    --------
     >>> matrix_to_quat(np.diag([1.0, -1.0, -1.0]))   # 180 deg about x
     array([0., 1., 0., 0.])
     """

@@ -18,6 +18,7 @@ DOCUMENTED = [
     "kinematics",
     "matrix",
     "presets",
+    "quaternion",
     "quaternion_class",
     "spline",
     "statistics",
