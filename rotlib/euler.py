@@ -91,6 +91,11 @@ class GimbalLockWarning(UserWarning):
     """The Euler angles are not unique: two rotation axes coincide (gimbal lock).
 
     The returned angles still reproduce the rotation; the third one was set to 0.
+
+    Parameters
+    ----------
+    *args
+        As for any :class:`Warning`: the message.
     """
 
 
@@ -168,6 +173,26 @@ def euler_to_matrix(angles, seq: str) -> np.ndarray:
     ``"xyz"`` (fixed axes): R = R_z(c) R_y(b) R_x(a);
     ``"XYZ"`` (moving axes): R = R_x(a) R_y(b) R_z(c).
 
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        The angles in radians, in the order of the letters of ``seq``.
+    seq : str or EulerSeq
+        The sequence: three letters from ``xyz``, no letter twice in a row; lowercase for fixed axes
+        (``"xyz"``), uppercase for moving axes (``"XYZ"``); one of :data:`EULER_SEQUENCES`.
+
+    Returns
+    -------
+    R : ndarray, shape (..., 3, 3)
+        One rotation matrix per triple of angles.
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not one of the 24 sequences, or ``angles`` does not end in 3 or is not finite.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> R = euler_to_matrix(np.deg2rad([30, 60, 90]), "xyz")   # R_z(90) R_y(60) R_x(30)
     >>> np.allclose(R, euler_to_matrix(np.deg2rad([90, 60, 30]), "ZYX"))  # E_x(30) E_y(60) E_z(90)
@@ -222,8 +247,11 @@ def wrap_angle(x):
     Returns
     -------
     float or ndarray
-        A float for a float, else an array of the shape of ``x``.
+        A float for a float, else an array of the shape of ``x`` (a 0-d array for an int or a
+        numpy scalar). Not validated: NaN stays NaN.
 
+    Examples
+    --------
     >>> wrap_angle(3 * math.pi / 2) / math.pi, wrap_angle(-math.pi) / math.pi
     (-0.5, 1.0)
     """
@@ -363,18 +391,32 @@ def matrix_to_euler(R, seq: str, *, stacklevel: int = 1) -> np.ndarray:
     ----------
     R : array_like, shape (..., 3, 3)
         Rotation matrices.
-    seq : str
-        The Euler sequence (scipy's convention: ``"xyz"`` fixed axes, ``"XYZ"`` moving axes).
-    stacklevel : int
-        As for :func:`warnings.warn`, counted from the caller of this function:
+    seq : str or EulerSeq
+        The sequence: three letters from ``xyz``, no letter twice in a row; lowercase for fixed axes
+        (``"xyz"``), uppercase for moving axes (``"XYZ"``); one of :data:`EULER_SEQUENCES`.
+    stacklevel : int, optional
+        Keyword only, default 1. As for :func:`warnings.warn`, counted from the caller of this function:
         a function that calls it on its own caller's behalf passes 2, so that the
         :class:`GimbalLockWarning` points at its caller.
 
     Returns
     -------
-    ndarray, shape (..., 3)
-        The angles (radians).
+    angles : ndarray, shape (..., 3)
+        The angles (radians), in the order of the letters of ``seq``.
 
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not one of the 24 sequences, or ``R`` is not a stack of rotation matrices
+        (last two dimensions (3, 3), finite, ``max |R^T R - I| <= 1e-6``, ``det R = +1``).
+
+    Warns
+    -----
+    GimbalLockWarning
+        Once per call, if any matrix of the batch is at gimbal lock.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> np.round(np.rad2deg(matrix_to_euler(euler_to_matrix(np.deg2rad([10, 20, 30]), "ZYX"), "ZYX")), 9)
     array([10., 20., 30.])
@@ -390,6 +432,26 @@ def euler_to_quat(angles, seq: str) -> np.ndarray:
     The product of the three elementary quaternions [cos(t/2), sin(t/2) e_axis],
     in the same order as the matrices of :func:`euler_to_matrix`.
 
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        The angles in radians, in the order of the letters of ``seq``.
+    seq : str or EulerSeq
+        The sequence: three letters from ``xyz``, no letter twice in a row; lowercase for fixed axes
+        (``"xyz"``), uppercase for moving axes (``"XYZ"``); one of :data:`EULER_SEQUENCES`.
+
+    Returns
+    -------
+    q : ndarray, shape (..., 4)
+        Canonical unit quaternions (``w >= 0``).
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not one of the 24 sequences, or ``angles`` does not end in 3 or is not finite.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> np.round(euler_to_quat([0, 0, np.pi / 2], "xyz"), 6) + 0.0   # 90 deg about z
     array([0.707107, 0.      , 0.      , 0.707107])
@@ -438,6 +500,32 @@ def quat_to_euler(q, seq: str) -> np.ndarray:
 
     Same ranges and gimbal-lock rule as :func:`matrix_to_euler`.
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]``.
+    seq : str or EulerSeq
+        The sequence: three letters from ``xyz``, no letter twice in a row; lowercase for fixed axes
+        (``"xyz"``), uppercase for moving axes (``"XYZ"``); one of :data:`EULER_SEQUENCES`.
+
+    Returns
+    -------
+    angles : ndarray, shape (..., 3)
+        The angles (radians), in the order of the letters of ``seq``.
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not one of the 24 sequences, or ``q`` does not end in 4, is not finite or
+        has a zero quaternion (``|q| < 1e-12``).
+
+    Warns
+    -----
+    GimbalLockWarning
+        Once per call, if any quaternion of the batch is at gimbal lock.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> np.round(quat_to_euler([np.cos(0.25), 0, 0, np.sin(0.25)], "xyz"), 12) + 0.0
     array([0. , 0. , 0.5])
@@ -465,6 +553,26 @@ def euler_jacobian(angles, seq: str) -> np.ndarray:
     R_z(c) R_y(b) e_x, R_z(c) e_y, e_z. det J = +-cos(b) (Tait-Bryan) or +-sin(b)
     (proper Euler), so J is singular exactly at gimbal lock.
 
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        The angles in radians, in the order of the letters of ``seq``.
+    seq : str or EulerSeq
+        The sequence: three letters from ``xyz``, no letter twice in a row; lowercase for fixed axes
+        (``"xyz"``), uppercase for moving axes (``"XYZ"``); one of :data:`EULER_SEQUENCES`.
+
+    Returns
+    -------
+    J : ndarray, shape (..., 3, 3)
+        One matrix per triple of angles; column ``k`` belongs to the ``k``-th angle.
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not one of the 24 sequences, or ``angles`` does not end in 3 or is not finite.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> abs(round(float(np.linalg.det(euler_jacobian([0.3, np.pi / 2, 0.2], "XYZ"))), 12))
     0.0
@@ -491,6 +599,26 @@ def euler_singular_values(angles, seq: str) -> np.ndarray:
     The smallest one falls to 0 as the middle angle approaches +-pi/2
     (Tait-Bryan) or 0/pi (proper Euler): a degree of freedom is lost.
 
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        The angles in radians, in the order of the letters of ``seq``.
+    seq : str or EulerSeq
+        The sequence: three letters from ``xyz``, no letter twice in a row; lowercase for fixed axes
+        (``"xyz"``), uppercase for moving axes (``"XYZ"``); one of :data:`EULER_SEQUENCES`.
+
+    Returns
+    -------
+    s : ndarray, shape (..., 3)
+        The singular values, largest first.
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not one of the 24 sequences, or ``angles`` does not end in 3 or is not finite.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> np.round(euler_singular_values([0.0, 0.0, 0.0], "xyz"), 12)
     array([1., 1., 1.])

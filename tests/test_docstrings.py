@@ -14,6 +14,7 @@ import textwrap
 import pytest
 
 DOCUMENTED = [
+    "euler",
     "homogeneous",
     "kinematics",
     "matrix",
