@@ -110,6 +110,31 @@ def slerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
     the one taken is a full 360 degree turn about the fixed x axis,
     ``[cos(pi t), sin(pi t), 0, 0] q0``.
 
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]`` (normalized here); their leading dimensions
+        broadcast.
+    t : float or array_like, shape (...)
+        Interpolation parameters (0: the first end point, 1: the second; outside [0, 1]
+        extrapolates); broadcasts against the end points' batch dimensions (the module's rule).
+    shortest : bool, optional
+        Default True: replace ``q1`` by ``-q1`` where ``q0 . q1 < 0`` (the short arc). False
+        follows the given signs.
+
+    Returns
+    -------
+    q : ndarray, shape (..., 4)
+        Unit quaternions over the broadcast of ``t`` and the batch shapes; not made canonical.
+
+    Raises
+    ------
+    ValueError
+        If ``q0`` or ``q1`` does not end in 4, is not finite or has a zero quaternion
+        (``|q| < 1e-12``), ``t`` is not finite, or the batch shapes and ``t`` do not broadcast.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> q = slerp([1, 0, 0, 0], [0, 0, 0, 1], 0.5)   # halfway to 180 deg about z
     >>> np.round(q, 6) + 0.0
@@ -182,6 +207,33 @@ def nlerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
     not). With ``shortest=False`` and ``q1 = -q0`` the chord passes through
     zero at ``t = 0.5`` and ``ValueError`` is raised there.
 
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]`` (normalized here); their leading dimensions
+        broadcast.
+    t : float or array_like, shape (...)
+        Interpolation parameters (0: the first end point, 1: the second; outside [0, 1]
+        extrapolates); broadcasts against the end points' batch dimensions (the module's rule).
+    shortest : bool, optional
+        Default True: replace ``q1`` by ``-q1`` where ``q0 . q1 < 0`` (the short arc). False
+        follows the given signs.
+
+    Returns
+    -------
+    q : ndarray, shape (..., 4)
+        Unit quaternions over the broadcast of ``t`` and the batch shapes; not made canonical.
+
+    Raises
+    ------
+    ValueError
+        If ``q0`` or ``q1`` does not end in 4, is not finite or has a zero quaternion
+        (``|q| < 1e-12``), ``t`` is not finite, or the batch shapes and ``t`` do not broadcast.
+        Also if an interpolated quaternion is zero (``|q| < 1e-12``: antipodal end points with
+        ``shortest=False`` at ``t = 0.5``).
+
+    Examples
+    --------
     >>> import numpy as np
     >>> np.round(nlerp([1, 0, 0, 0], [0, 0, 0, 1], 0.5), 6) + 0.0
     array([0.707107, 0.      , 0.      , 0.707107])
@@ -204,6 +256,31 @@ def quat_lerp(q0, q1, t, shortest: bool = True) -> np.ndarray:
     sphere, unevenly spaced: the lecture's "direct linear interpolation does
     not work". See :func:`nlerp` for the normalized version.
 
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]`` (normalized here); their leading dimensions
+        broadcast.
+    t : float or array_like, shape (...)
+        Interpolation parameters (0: the first end point, 1: the second; outside [0, 1]
+        extrapolates); broadcasts against the end points' batch dimensions (the module's rule).
+    shortest : bool, optional
+        Default True: replace ``q1`` by ``-q1`` where ``q0 . q1 < 0`` (the short arc). False
+        follows the given signs.
+
+    Returns
+    -------
+    q : ndarray, shape (..., 4)
+        Quaternions (not unit in between) over the broadcast of ``t`` and the batch shapes.
+
+    Raises
+    ------
+    ValueError
+        If ``q0`` or ``q1`` does not end in 4, is not finite or has a zero quaternion
+        (``|q| < 1e-12``), ``t`` is not finite, or the batch shapes and ``t`` do not broadcast.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> q = quat_lerp([1, 0, 0, 0], [0, 0, 0, 1], 0.5)
     >>> q, round(float(np.linalg.norm(q)), 6)
@@ -223,6 +300,29 @@ def matrix_lerp(R0, R1, t) -> np.ndarray:
     det != 1). The lecture's example, +90 deg to -90 deg about y, gives
     diag(0, 1, 0) halfway: every point is flattened onto the y axis.
 
+    Parameters
+    ----------
+    R0, R1 : array_like, shape (..., 3, 3)
+        Rotation matrices (checked as such); their leading dimensions broadcast.
+    t : float or array_like, shape (...)
+        Interpolation parameters (0: the first end point, 1: the second; outside [0, 1]
+        extrapolates); broadcasts against the end points' batch dimensions (the module's rule).
+
+    Returns
+    -------
+    M : ndarray, shape (..., 3, 3)
+        The interpolated matrices over the broadcast of ``t`` and the batch shapes (in general
+        not rotations).
+
+    Raises
+    ------
+    ValueError
+        If ``R0`` or ``R1`` is not a stack of rotation matrices (last two dimensions (3, 3),
+        finite, ``max |R^T R - I| <= 1e-6``, ``det R = +1``), ``t`` is not finite, or the batch
+        shapes and ``t`` do not broadcast.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> Ry = lambda a: np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
     >>> np.round(matrix_lerp(Ry(np.pi / 2), Ry(-np.pi / 2), 0.5), 12) + 0.0
@@ -250,6 +350,30 @@ def euler_lerp(e0, e1, t, seq: str = "xyz") -> np.ndarray:
     the lecture's "interpolate? sometimes". ``seq`` is checked so that a wrong
     sequence fails here, not later.
 
+    Parameters
+    ----------
+    e0, e1 : array_like, shape (..., 3)
+        Angles in radians, in the order of the letters of ``seq``; their leading dimensions
+        broadcast.
+    t : float or array_like, shape (...)
+        Interpolation parameters (0: the first end point, 1: the second; outside [0, 1]
+        extrapolates); broadcasts against the end points' batch dimensions (the module's rule).
+    seq : str or EulerSeq, optional
+        Default ``"xyz"``. Only validated: the interpolation is the same for every sequence.
+
+    Returns
+    -------
+    angles : ndarray, shape (..., 3)
+        The interpolated angles over the broadcast of ``t`` and the batch shapes.
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not one of the 24 sequences, ``e0`` or ``e1`` does not end in 3 or is not
+        finite, ``t`` is not finite, or the batch shapes and ``t`` do not broadcast.
+
+    Examples
+    --------
     >>> euler_lerp([0.0, 0.0, 0.0], [1.0, 2.0, -1.0], 0.25)
     array([ 0.25,  0.5 , -0.25])
     """
@@ -290,6 +414,33 @@ def axis_angle_interp(axis1, angle1, axis2, angle2, t):
     separately, so the in-between rotations differ from slerp's, and the
     result depends on the signs chosen for ``(A, theta)`` vs ``(-A, -theta)``.
 
+    Parameters
+    ----------
+    axis1, axis2 : array_like, shape (..., 3)
+        Non-zero rotation axes (normalized here).
+    angle1, angle2 : float or array_like, shape (...)
+        Rotation angles in radians.
+    t : float or array_like, shape (...)
+        Interpolation parameters (0: the first end point, 1: the second; outside [0, 1]
+        extrapolates); broadcasts against the end points' batch dimensions (the module's rule).
+        The leading dimensions of the axes, the angles and ``t`` all broadcast.
+
+    Returns
+    -------
+    axis : ndarray, shape (..., 3)
+        Unit axes over the broadcast shape.
+    angle : numpy.float64 or ndarray, shape (...)
+        The interpolated angles: a ``numpy.float64`` for scalar input, else a read-only
+        broadcast view (copy it before writing to it).
+
+    Raises
+    ------
+    ValueError
+        If an axis does not end in 3, is not finite or is zero (``|axis| < 1e-12``), an angle
+        or ``t`` is not finite, or the shapes do not broadcast.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> axis, angle = axis_angle_interp([1, 0, 0], 0.0, [0, 1, 0], np.pi, 0.5)
     >>> np.round(axis, 6) + 0.0, round(float(angle), 6)
@@ -348,6 +499,27 @@ def expmap_lerp(v0, v1, t) -> np.ndarray:
     angle in general, and near the ``|v| = pi`` boundary two nearby rotations
     can have very different vectors (``v`` and ``-v`` at ``pi``).
 
+    Parameters
+    ----------
+    v0, v1 : array_like, shape (..., 3)
+        Rotation vectors (axis times angle in radians); their leading dimensions broadcast.
+    t : float or array_like, shape (...)
+        Interpolation parameters (0: the first end point, 1: the second; outside [0, 1]
+        extrapolates); broadcasts against the end points' batch dimensions (the module's rule).
+
+    Returns
+    -------
+    v : ndarray, shape (..., 3)
+        The interpolated vectors over the broadcast of ``t`` and the batch shapes.
+
+    Raises
+    ------
+    ValueError
+        If ``v0`` or ``v1`` does not end in 3 or is not finite, ``t`` is not finite, or the batch
+        shapes and ``t`` do not broadcast.
+
+    Examples
+    --------
     >>> expmap_lerp([0.0, 0.0, 0.0], [0.0, 0.0, 1.0], 0.5)
     array([0. , 0. , 0.5])
     """
@@ -399,6 +571,39 @@ def interpolate(R0, R1, t, method: str = "slerp", seq: str = "xyz") -> np.ndarra
     - ``"nlerp"``, ``"slerp"``: shortest-arc quaternion interpolation;
     - ``"expmap"``: lerp of the rotation vectors ``matrix_to_expmap(R)``.
 
+    Parameters
+    ----------
+    R0, R1 : array_like, shape (..., 3, 3) or (..., 4)
+        Rotation matrices or non-zero quaternions (each may be either); their leading
+        dimensions broadcast.
+    t : float or array_like, shape (...)
+        Interpolation parameters (0: the first end point, 1: the second; outside [0, 1]
+        extrapolates); broadcasts against the end points' batch dimensions (the module's rule).
+    method : str, optional
+        Default ``"slerp"``; one of :data:`INTERPOLATION_METHODS` or ``"lerp"``.
+    seq : str or EulerSeq, optional
+        Default ``"xyz"``: the sequence of ``method="euler"``, validated for every method.
+
+    Returns
+    -------
+    R : ndarray, shape (..., 3, 3)
+        One matrix per sample, over the broadcast of ``t`` and the batch shapes (not rotations
+        for ``"matrix"`` and ``"quat_lerp"`` in between).
+
+    Raises
+    ------
+    ValueError
+        If ``method`` or ``seq`` is unknown, ``R0`` or ``R1`` is neither a stack of rotation
+        matrices nor of non-zero quaternions (shape, finiteness, orthonormality within 1e-6,
+        ``det = +1``), ``t`` is not finite, or the batch shapes and ``t`` do not broadcast.
+
+    Warns
+    -----
+    GimbalLockWarning
+        With ``method="euler"``, when an end point is at gimbal lock in ``seq``.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> Rs = interpolate(np.eye(3), np.diag([1.0, -1.0, -1.0]), np.linspace(0, 1, 5), method="slerp")
     >>> Rs.shape

@@ -16,6 +16,7 @@ import pytest
 DOCUMENTED = [
     "euler",
     "homogeneous",
+    "interpolation",
     "kinematics",
     "matrix",
     "presets",
