@@ -50,6 +50,27 @@ def axis_angle_to_matrix(axis, angle) -> np.ndarray:
     Equivalently ``R = cos(theta) I + sin(theta) [r]_x + (1 - cos(theta)) r r^T``.
     ``axis`` (..., 3) is normalized; ``angle`` broadcasts against its batch shape.
 
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+        Non-zero rotation axes (normalized here).
+    angle : float or array_like, shape (...)
+        Angles in radians (right-hand rule); the leading dimensions of ``axis`` broadcast
+        against the shape of ``angle``.
+
+    Returns
+    -------
+    R : ndarray, shape (..., 3, 3)
+        Rotation matrices over the broadcast batch shape.
+
+    Raises
+    ------
+    ValueError
+        If ``axis`` does not end in 3, is not finite or is zero (``|axis| < 1e-12``), ``angle`` is
+        not finite, or their batch shapes do not broadcast.
+
+    Examples
+    --------
     >>> np.round(axis_angle_to_matrix([1, 0, 0], np.pi / 2), 12) + 0.0
     array([[ 1.,  0.,  0.],
            [ 0.,  0., -1.],
@@ -74,6 +95,27 @@ def axis_angle_to_quat(axis, angle) -> np.ndarray:
     representative in that range; the canonical sign makes e.g. the
     quaternion of ``(r, 3pi/2)`` equal that of ``(-r, pi/2)``.
 
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+        Non-zero rotation axes (normalized here).
+    angle : float or array_like, shape (...)
+        Angles in radians (right-hand rule); the leading dimensions of ``axis`` broadcast
+        against the shape of ``angle``.
+
+    Returns
+    -------
+    q : ndarray, shape (..., 4)
+        Canonical unit quaternions (``w >= 0``) over the broadcast batch shape.
+
+    Raises
+    ------
+    ValueError
+        If ``axis`` does not end in 3, is not finite or is zero (``|axis| < 1e-12``), ``angle`` is
+        not finite, or their batch shapes do not broadcast.
+
+    Examples
+    --------
     >>> np.round(axis_angle_to_quat([0, 0, 2], np.pi), 12) + 0.0
     array([0., 0., 0., 1.])
     """
@@ -99,6 +141,25 @@ def quat_to_axis_angle(q):
     accurate at every angle (``arccos(w)`` loses half the digits near 0).
     ``axis = v / |v|``, or ``[1, 0, 0]`` for the identity.
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]``.
+
+    Returns
+    -------
+    axis : ndarray, shape (..., 3)
+        Unit axes; ``[1, 0, 0]`` for the identity.
+    angle : numpy.float64 or ndarray, shape (...)
+        Angles in radians, in ``[0, pi]``; a ``numpy.float64`` for a single rotation.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not end in 4, is not finite or has a zero quaternion (``|q| < 1e-12``).
+
+    Examples
+    --------
     >>> axis, angle = quat_to_axis_angle([0, 0, 0, 1])
     >>> axis, float(angle) == np.pi
     (array([0., 0., 1.]), True)
@@ -121,6 +182,26 @@ def matrix_to_axis_angle(R):
     stays accurate near ``pi``, where the classic ``cos(theta) = (tr R - 1)/2``
     and ``r = (R - R^T)^\vee / (2 sin(theta))`` break down.
 
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices.
+
+    Returns
+    -------
+    axis : ndarray, shape (..., 3)
+        Unit axes; ``[1, 0, 0]`` for the identity.
+    angle : numpy.float64 or ndarray, shape (...)
+        Angles in radians, in ``[0, pi]``; a ``numpy.float64`` for a single rotation.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not a stack of rotation matrices (last two dimensions (3, 3), finite,
+        ``max |R^T R - I| <= 1e-6``, ``det R = +1``).
+
+    Examples
+    --------
     >>> axis, angle = matrix_to_axis_angle(np.diag([-1.0, 1.0, -1.0]))   # 180 deg about y
     >>> axis, float(angle) == np.pi
     (array([0., 1., 0.]), True)

@@ -14,6 +14,7 @@ import textwrap
 import pytest
 
 DOCUMENTED = [
+    "axis_angle",
     "euler",
     "homogeneous",
     "interpolation",
