@@ -105,6 +105,23 @@ def expmap_to_quat(v) -> np.ndarray:
         q = \left[\cos\tfrac{\theta}{2},\ \frac{\sin(\theta/2)}{\theta}\,\mathbf v\right],
         \quad \theta = |\mathbf v|
 
+    Parameters
+    ----------
+    v : array_like, shape (..., 3)
+        Rotation vectors (axis times angle in radians), ``|v|`` up to ``1e150``.
+
+    Returns
+    -------
+    q : ndarray, shape (..., 4)
+        Canonical unit quaternions (``w >= 0``).
+
+    Raises
+    ------
+    ValueError
+        If ``v`` does not end in 3, is not finite, or has ``|v| > 1e150``.
+
+    Examples
+    --------
     >>> np.round(expmap_to_quat([np.pi, 0, 0]), 12) + 0.0
     array([0., 1., 0., 0.])
     """
@@ -126,6 +143,23 @@ def quat_to_expmap(q) -> np.ndarray:
     in ``[0, pi]`` and ``v = theta u / |u|``; ``v = 2 u / w`` when ``u = 0``.
     ``atan2`` keeps full relative accuracy at tiny angles and at ``pi``.
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]``.
+
+    Returns
+    -------
+    v : ndarray, shape (..., 3)
+        Rotation vectors with ``|v| <= pi``.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not end in 4, is not finite or has a zero quaternion (``|q| < 1e-12``).
+
+    Examples
+    --------
     >>> np.round(quat_to_expmap([0, 0, 1, 0]), 12)   # 180 deg about y
     array([0.        , 3.14159265, 0.        ])
     """
@@ -162,12 +196,20 @@ def expmap_to_matrix(v) -> np.ndarray:
     Parameters
     ----------
     v : array_like, shape (..., 3)
-        Rotation vectors (radians), ``|v| < 1e150``.
+        Rotation vectors (axis times angle in radians), ``|v|`` up to ``1e150``.
 
     Returns
     -------
-    ndarray, shape (..., 3, 3)
+    R : ndarray, shape (..., 3, 3)
+        One rotation matrix per vector.
 
+    Raises
+    ------
+    ValueError
+        If ``v`` does not end in 3, is not finite, or has ``|v| > 1e150``.
+
+    Examples
+    --------
     >>> np.round(expmap_to_matrix([0, 0, 0]), 12) + 0.0
     array([[1., 0., 0.],
            [0., 1., 0.],
@@ -188,6 +230,24 @@ def matrix_to_expmap(R) -> np.ndarray:
     where ``R - R^T = 0`` carries no axis information and the textbook
     formula ``v = theta (R - R^T)^\vee / (2 sin theta)`` is 0/0.
 
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices.
+
+    Returns
+    -------
+    v : ndarray, shape (..., 3)
+        Rotation vectors with ``|v| <= pi``.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not a stack of rotation matrices (last two dimensions (3, 3), finite,
+        ``max |R^T R - I| <= 1e-6``, ``det R = +1``).
+
+    Examples
+    --------
     >>> np.round(matrix_to_expmap(np.diag([-1.0, -1.0, 1.0])), 12) + 0.0   # 180 deg about z
     array([0.        , 0.        , 3.14159265])
     """
@@ -202,6 +262,23 @@ def expmap_reparameterize(v) -> np.ndarray:
     rotation, pointing the other way, away from the singular shell
     ``|v| = 2 pi``.
 
+    Parameters
+    ----------
+    v : array_like, shape (..., 3)
+        Rotation vectors (axis times angle in radians), ``|v|`` up to ``1e150``.
+
+    Returns
+    -------
+    v_ball : ndarray, shape (..., 3)
+        A new array of the same shape, every vector with ``|v| <= pi``.
+
+    Raises
+    ------
+    ValueError
+        If ``v`` does not end in 3, is not finite, or has ``|v| > 1e150``.
+
+    Examples
+    --------
     >>> np.round(expmap_reparameterize([1.5 * np.pi, 0, 0]) / np.pi, 12) + 0.0
     array([-0.5,  0. ,  0. ])
     """

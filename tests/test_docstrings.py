@@ -16,6 +16,7 @@ import pytest
 DOCUMENTED = [
     "axis_angle",
     "euler",
+    "expmap",
     "homogeneous",
     "interpolation",
     "kinematics",
