@@ -147,6 +147,30 @@ def swing_twist(q, axis):
     normalized ``q``. If the swing is 180° (``n`` below ``SINGULAR_TOL``) the
     twist is undefined and the identity twist is returned, with ``swing = q``.
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]`` (normalized here).
+    axis : array_like, shape (..., 3)
+        The bone axis in the joint's local frame, non-zero (normalized here); its leading
+        dimensions broadcast against those of ``q``.
+
+    Returns
+    -------
+    swing : ndarray, shape (..., 4)
+        Canonical unit quaternions (``w >= 0``), over the broadcast batch shape.
+    twist : ndarray, shape (..., 4)
+        Unit quaternions about ``axis``, with the sign of ``q``'s ``w``.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not end in 4, is not finite or has a zero quaternion (``|q| < 1e-12``),
+        ``axis`` does not end in 3, is not finite or is zero (``|axis| < 1e-12``), or their batch
+        shapes do not broadcast.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> s, t = swing_twist([np.cos(0.3), np.sin(0.3), 0, 0], [1, 0, 0])   # pure twist about x
     >>> np.round(s, 12) + 0.0, float(np.round(twist_angle(t, [1, 0, 0]), 12))
@@ -175,6 +199,29 @@ def cone_angle(q, axis):
     Satisfies the lecture's cone constraint ``(1 - cos θ)/2 = |v_perp|²``
     (``= y² + z²`` for the x axis), computed stably as ``2 atan2(|v_perp|, n)``.
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]`` (normalized here).
+    axis : array_like, shape (..., 3)
+        The bone axis in the joint's local frame, non-zero (normalized here); its leading
+        dimensions broadcast against those of ``q``.
+
+    Returns
+    -------
+    theta : numpy.float64 or ndarray, shape (...)
+        Swing angles in radians, in ``[0, pi]``, over the broadcast batch shape; a
+        ``numpy.float64`` for a single rotation.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not end in 4, is not finite or has a zero quaternion (``|q| < 1e-12``),
+        ``axis`` does not end in 3, is not finite or is zero (``|axis| < 1e-12``), or their batch
+        shapes do not broadcast.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> float(np.round(cone_angle([np.cos(0.4), 0, 0, np.sin(0.4)], [1, 0, 0]), 12))
     0.8
@@ -188,6 +235,29 @@ def twist_angle(q, axis):
 
     ``q_axis = q_vec · axis``. Returns 0 in the singular case (swing of 180°).
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]`` (normalized here).
+    axis : array_like, shape (..., 3)
+        The bone axis in the joint's local frame, non-zero (normalized here); its leading
+        dimensions broadcast against those of ``q``.
+
+    Returns
+    -------
+    psi : ndarray, shape (...)
+        Twist angles in radians, in ``(-pi, pi]``, over the broadcast batch shape (a 0-d array
+        for a single rotation).
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not end in 4, is not finite or has a zero quaternion (``|q| < 1e-12``),
+        ``axis`` does not end in 3, is not finite or is zero (``|axis| < 1e-12``), or their batch
+        shapes do not broadcast.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> float(np.round(twist_angle([np.cos(-0.25), 0, np.sin(-0.25), 0], [0, 1, 0]), 12))
     -0.5
@@ -226,6 +296,32 @@ def within_cone(q, axis, max_angle, tol=LIMIT_TOL):
     """True where the swing angle of ``q`` about ``axis`` is at most ``max_angle`` (+ ``tol``).
 
     Equivalent to the lecture's cone test ``|v_perp|² <= (1 - cos max_angle)/2``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]`` (normalized here).
+    axis : array_like, shape (..., 3)
+        The bone axis in the joint's local frame, non-zero (normalized here); its leading
+        dimensions broadcast against those of ``q``.
+    max_angle : float or array_like, shape (...)
+        The cone half-angle in radians, in ``[0, pi]``.
+        Broadcasts against the batch shape of ``q`` and ``axis``.
+    tol : float, optional
+        Slack added to the limit(s), default ``LIMIT_TOL = 1e-9`` (not validated).
+
+    Returns
+    -------
+    inside : numpy.bool or ndarray of bool, shape (...)
+        Over the broadcast batch shape; a ``numpy.bool`` for a single rotation and limit.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not end in 4, is not finite or has a zero quaternion (``|q| < 1e-12``);
+        ``axis`` does not end in 3, is not finite or is zero (``|axis| < 1e-12``);
+        ``max_angle`` is not finite or outside ``[0, pi]``; or the batch shapes of ``q``,
+        ``axis`` and ``max_angle`` do not broadcast.
     """
     m = _check_max_swing(max_angle, "max_angle")
     theta = cone_angle(q, axis)
@@ -238,6 +334,32 @@ def within_twist(q, axis, min_angle, max_angle, tol=LIMIT_TOL):
 
     The twist angle is in (-π, π] (see :func:`twist_angle`); the range must
     satisfy ``-π <= min_angle <= max_angle <= π``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]`` (normalized here).
+    axis : array_like, shape (..., 3)
+        The bone axis in the joint's local frame, non-zero (normalized here); its leading
+        dimensions broadcast against those of ``q``.
+    min_angle, max_angle : float or array_like, shape (...)
+        The twist range in radians, ``-pi <= min_angle <= max_angle <= pi``.
+        Broadcast against the batch shape of ``q`` and ``axis``.
+    tol : float, optional
+        Slack added to the limit(s), default ``LIMIT_TOL = 1e-9`` (not validated).
+
+    Returns
+    -------
+    inside : numpy.bool or ndarray of bool, shape (...)
+        Over the broadcast batch shape; a ``numpy.bool`` for a single rotation and range.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not end in 4, is not finite or has a zero quaternion (``|q| < 1e-12``);
+        ``axis`` does not end in 3, is not finite or is zero (``|axis| < 1e-12``);
+        a limit is not finite or outside ``[-pi, pi]``, or ``min_angle > max_angle``; or the
+        batch shapes of ``q``, ``axis`` and the limits do not broadcast.
     """
     lo, hi = _check_twist_range(min_angle, max_angle)
     psi = twist_angle(q, axis)
@@ -305,6 +427,34 @@ def clamp_cone(q, axis, max_angle):
     turns by at least ``θ - max_angle``, which this one achieves. An allowed
     ``q`` is returned unchanged.
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]`` (normalized here).
+    axis : array_like, shape (..., 3)
+        The bone axis in the joint's local frame, non-zero (normalized here); its leading
+        dimensions broadcast against those of ``q``.
+    max_angle : float or array_like, shape (...)
+        The cone half-angle in radians, in ``[0, pi]``.
+
+    Returns
+    -------
+    r : ndarray, shape (..., 4)
+        Unit quaternions over the batch shape of ``q`` and ``axis``: ``q`` normalized where
+        allowed, else the clamped rotation on ``q``'s hemisphere (``q · r >= 0``).
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not end in 4, is not finite or has a zero quaternion (``|q| < 1e-12``);
+        ``axis`` does not end in 3, is not finite or is zero (``|axis| < 1e-12``);
+        ``max_angle`` is not finite or outside ``[0, pi]``; or the batch shapes of ``q``,
+        ``axis`` and ``max_angle`` do not broadcast. A limit array may not extend the batch
+        shape of ``q`` and ``axis`` (more or larger dimensions): that raises numpy's own
+        "could not broadcast" ``ValueError``.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> q = [np.cos(1.0), 0, np.sin(1.0), 0]                    # 2 rad swing about y
     >>> np.round(clamp_cone(q, [1, 0, 0], 0.5), 6)
@@ -324,6 +474,34 @@ def clamp_twist(q, axis, min_angle, max_angle):
     swing 40° ⊗ twist 30° (see the module docstring). A pure twist is simply
     clamped; an allowed ``q`` is returned unchanged.
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]`` (normalized here).
+    axis : array_like, shape (..., 3)
+        The bone axis in the joint's local frame, non-zero (normalized here); its leading
+        dimensions broadcast against those of ``q``.
+    min_angle, max_angle : float or array_like, shape (...)
+        The twist range in radians, ``-pi <= min_angle <= max_angle <= pi``.
+
+    Returns
+    -------
+    r : ndarray, shape (..., 4)
+        Unit quaternions over the batch shape of ``q`` and ``axis``: ``q`` normalized where
+        allowed, else the clamped rotation on ``q``'s hemisphere (``q · r >= 0``).
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not end in 4, is not finite or has a zero quaternion (``|q| < 1e-12``);
+        ``axis`` does not end in 3, is not finite or is zero (``|axis| < 1e-12``);
+        a limit is not finite or outside ``[-pi, pi]``, or ``min_angle > max_angle``; or the
+        batch shapes of ``q``, ``axis`` and the limits do not broadcast. A limit array may not
+        extend the batch shape of ``q`` and ``axis`` (more or larger dimensions): that raises
+        numpy's own "could not broadcast" ``ValueError``.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> q = [np.cos(1.0), np.sin(1.0), 0, 0]                    # 2 rad twist about x
     >>> float(np.round(twist_angle(clamp_twist(q, [1, 0, 0], -0.5, 0.5), [1, 0, 0]), 12))
@@ -344,6 +522,37 @@ def clamp_swing_twist(q, axis, max_swing, twist_min, twist_max):
     twist limits ±30° and no tighter cone gives swing ≈ 45.6°. An allowed
     ``q`` is returned unchanged.
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]`` (normalized here).
+    axis : array_like, shape (..., 3)
+        The bone axis in the joint's local frame, non-zero (normalized here); its leading
+        dimensions broadcast against those of ``q``.
+    max_swing : float or array_like, shape (...)
+        The cone half-angle in radians, in ``[0, pi]``.
+    twist_min, twist_max : float or array_like, shape (...)
+        The twist range in radians, ``-pi <= twist_min <= twist_max <= pi``.
+
+    Returns
+    -------
+    r : ndarray, shape (..., 4)
+        Unit quaternions over the batch shape of ``q`` and ``axis``: ``q`` normalized where
+        allowed, else the clamped rotation on ``q``'s hemisphere (``q · r >= 0``).
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not end in 4, is not finite or has a zero quaternion (``|q| < 1e-12``);
+        ``axis`` does not end in 3, is not finite or is zero (``|axis| < 1e-12``);
+        ``max_swing`` is not finite or outside ``[0, pi]``; a twist limit is not finite or
+        outside ``[-pi, pi]``, or ``twist_min > twist_max``; or the batch shapes of ``q``,
+        ``axis`` and the limits do not broadcast. A limit array may not extend the batch
+        shape of ``q`` and ``axis`` (more or larger dimensions): that raises numpy's own
+        "could not broadcast" ``ValueError``.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> r = clamp_swing_twist([0.5, 0.5, 0.5, 0.5], [1, 0, 0], 0.3, -0.2, 0.2)
     >>> bool(within_cone(r, [1, 0, 0], 0.3) and within_twist(r, [1, 0, 0], -0.2, 0.2))
