@@ -116,6 +116,20 @@ def channels_to_rotation_order(channels) -> str:
     Position channels are skipped; fewer than three rotation channels give a
     shorter string (``"ZX"``), none gives ``""``.
 
+    Parameters
+    ----------
+    channels : sequence of str
+        One joint's channel names, e.g. ``("Xposition", ..., "Yrotation")``. Not validated:
+        any name ending in ``rotation`` counts, by its first letter; a single string is
+        iterated letter by letter and gives ``""``.
+
+    Returns
+    -------
+    str
+        Uppercase letters, one per rotation channel, in channel order.
+
+    Examples
+    --------
     >>> channels_to_rotation_order(
     ...     ["Xposition", "Yposition", "Zposition", "Zrotation", "Xrotation", "Yrotation"]
     ... )
@@ -176,6 +190,35 @@ class Motion:
     :class:`~rotlib.KinematicChain`: :meth:`to_chain`, :meth:`chain_angles`,
     :meth:`forward_kinematics` (the chain's, the one code path).
     The arrays are read-only; tools return new motions.
+
+    Parameters
+    ----------
+    joint_names : sequence of str, length J
+        Unique names (each passed through ``str``); at least one joint.
+    parents : sequence of int, length J
+        ``parents[0] = -1`` (the root) and ``0 <= parents[j] < j`` for the others.
+    offsets : array_like, shape (J, 3)
+        Each joint's bone from its parent, in the parent's frame.
+    channels : sequence of J channel lists
+        Per joint a sequence of names from ``CHANNEL_NAMES`` (or one whitespace-separated
+        string), each at most once, no rotation axis twice in a row; empty for an End Site.
+    frame_time : float
+        Seconds per frame, finite and positive.
+    local_quaternions : array_like, shape (F, J, 4)
+        Non-zero quaternions, stored normalized (their sign is kept).
+    local_translations : array_like, shape (F, J, 3), optional
+        Each joint's bone per frame; ``None`` (the default) puts every joint at its offset.
+
+    Raises
+    ------
+    ValueError
+        If there are no joints or two with one name; ``parents`` breaks the rule above;
+        ``offsets`` is not finite or not ``(J, 3)``; ``channels`` has not one entry per joint,
+        an unknown or repeated channel, or a rotation axis twice in a row; ``frame_time`` is
+        not positive and finite; ``local_quaternions`` is not ``(F, J, 4)``, not finite or has
+        a zero quaternion; ``local_translations`` is not finite or not ``(F, J, 3)``. (A
+        ``frame_time`` that ``float()`` cannot convert raises ``float``'s own error: a
+        ``TypeError`` for ``None``.)
     """
 
     def __init__(
@@ -247,22 +290,57 @@ class Motion:
 
     @property
     def n_joints(self) -> int:
+        """The number of joints ``J``, End Sites included.
+
+        Returns
+        -------
+        int
+        """
         return len(self.joint_names)
 
     @property
     def n_frames(self) -> int:
+        """The number of frames ``F``.
+
+        Returns
+        -------
+        int
+        """
         return (self._values if self._values is not None else self._q).shape[0]
 
     @property
     def is_end_site(self) -> np.ndarray:
-        """``(J,)`` True for the End Sites (no channels, named after their parent)."""
+        """``(J,)`` True for the End Sites (no channels, named after their parent).
+
+        Returns
+        -------
+        ndarray of bool, shape (J,)
+            A new array: True where a joint has no channels and no children.
+        """
         return np.array([not c and not self._has_children(j) for j, c in enumerate(self.channels)])
 
     def _has_children(self, j):
         return bool(np.any(self.parents == j))
 
     def index(self, joint) -> int:
-        """The index of a joint given by name or index."""
+        """The index of a joint given by name or index.
+
+        Parameters
+        ----------
+        joint : str or int
+            A joint name, or an index (negative ones count from the end).
+
+        Returns
+        -------
+        int
+            In ``[0, J)``.
+
+        Raises
+        ------
+        ValueError
+            For an unknown joint name, or an index that is not an int (a bool is not) in
+            ``[-J, J)``.
+        """
         if isinstance(joint, str):
             try:
                 return self.joint_names.index(joint)
@@ -279,7 +357,23 @@ class Motion:
         raise ValueError(f"Expected a joint name or an index in [0, {self.n_joints}), got {joint!r}")
 
     def rotation_order(self, joint) -> str:
-        """The joint's rotation channels as rotlib's moving-axis sequence (``"ZXY"``); ``""`` for none."""
+        """The joint's rotation channels as rotlib's moving-axis sequence (``"ZXY"``); ``""`` for none.
+
+        Parameters
+        ----------
+        joint : str or int
+            A joint name or index (see :meth:`index`).
+
+        Returns
+        -------
+        str
+            Zero to three uppercase letters (:func:`channels_to_rotation_order`).
+
+        Raises
+        ------
+        ValueError
+            For an unknown joint (:meth:`index`).
+        """
         return channels_to_rotation_order(self.channels[self.index(joint)])
 
     def __repr__(self) -> str:
@@ -305,7 +399,13 @@ class Motion:
 
     @property
     def local_translations(self) -> np.ndarray:
-        """``(F, J, 3)``: each joint's bone per frame; position channels replace the OFFSET."""
+        """``(F, J, 3)``: each joint's bone per frame; position channels replace the OFFSET.
+
+        Returns
+        -------
+        ndarray, shape (F, J, 3)
+            Read-only (computed once from the file's channels, when read).
+        """
         if self._t is None:
             self._t = channels_to_translations(self._values, self.offsets, self._columns())
             self._t.flags.writeable = False
@@ -314,7 +414,13 @@ class Motion:
     @property
     def local_quaternions(self) -> np.ndarray:
         """``(F, J, 4)`` ``[w, x, y, z]``: each joint's rotation relative to its parent
-        (canonical, w >= 0, when read)."""
+        (canonical, w >= 0, when read).
+
+        Returns
+        -------
+        ndarray, shape (F, J, 4)
+            Read-only unit quaternions (computed once from the file's channels, when read).
+        """
         if self._q is None:
             self._q = channels_to_quaternions(self._values, self.channels, self._columns())
             self._q.flags.writeable = False
@@ -326,6 +432,23 @@ class Motion:
         For a motion read from a file these are the file's numbers (in radians, or
         degrees with ``degrees=True``), jumps and all; otherwise they are converted
         from the quaternions by :func:`quat_to_continuous_euler`.
+
+        Parameters
+        ----------
+        joint : str or int
+            A joint name or index (see :meth:`index`).
+        degrees : bool, optional
+            Default False (radians); True gives degrees.
+
+        Returns
+        -------
+        ndarray, shape (F, k)
+            ``k`` = the number of the joint's rotation channels (0 for an End Site).
+
+        Raises
+        ------
+        ValueError
+            For an unknown joint (:meth:`index`).
         """
         j = self.index(joint)
         rot = self._columns()[j][0]
@@ -346,6 +469,23 @@ class Motion:
         Joint ``j`` has ``dofs`` = its rotation channels in file order
         (``"zxy"``), the chain's moving-axis convention, which is BVH's.
         ``limits``: optional ``{joint name: limits}`` passed to the joints.
+
+        Parameters
+        ----------
+        limits : dict, optional
+            ``{joint name: limits}``, each passed as :class:`~rotlib.Joint`'s ``limits``;
+            ``None`` (the default) or empty: no limits (that chain is built once and cached).
+
+        Returns
+        -------
+        KinematicChain
+            One joint per motion joint, ``root_translation=False``.
+
+        Raises
+        ------
+        ValueError
+            If ``limits`` names a joint the motion does not have (or :class:`~rotlib.Joint`
+            rejects a limit).
         """
         if self._chain is not None and not limits:
             return self._chain
@@ -370,7 +510,13 @@ class Motion:
         return chain
 
     def chain_angles(self) -> np.ndarray:
-        """``(F, n_dofs)`` radians: the chain's joint angles, each joint's rotation channels in file order."""
+        """``(F, n_dofs)`` radians: the chain's joint angles, each joint's rotation channels in file order.
+
+        Returns
+        -------
+        ndarray, shape (F, n_dofs)
+            ``n_dofs`` = the total number of rotation channels (:meth:`to_chain`'s ``n_dofs``).
+        """
         if self._values is not None:
             rot = [k for r, _ in self._columns() for k in r]
             return self._values[:, rot] * _DEG
@@ -382,6 +528,11 @@ class Motion:
 
         For a motion read from a file the chain gets the file's angles; for one
         built from quaternions, their rotation matrices. Cached.
+
+        Returns
+        -------
+        ndarray, shape (F, J, 4, 4)
+            Read-only (the cache itself).
         """
         if self._fk is None:
             chain = self.to_chain()
@@ -399,11 +550,23 @@ class Motion:
         return self._fk
 
     def world_positions(self) -> np.ndarray:
-        """``(F, J, 3)``: every joint's position in the world, per frame."""
+        """``(F, J, 3)``: every joint's position in the world, per frame.
+
+        Returns
+        -------
+        ndarray, shape (F, J, 3)
+            A read-only view of :meth:`forward_kinematics`.
+        """
         return self.forward_kinematics()[..., :3, 3]
 
     def world_quaternions(self) -> np.ndarray:
-        """``(F, J, 4)``: every joint's orientation in the world (canonical, w >= 0)."""
+        """``(F, J, 4)``: every joint's orientation in the world (canonical, w >= 0).
+
+        Returns
+        -------
+        ndarray, shape (F, J, 4)
+            Unit quaternions, a new array.
+        """
         return matrix_to_quat(self.forward_kinematics()[..., :3, :3])
 
     # -- new motions ---------------------------------------------------------------------------
@@ -412,7 +575,29 @@ class Motion:
         self, local_quaternions=None, local_translations=None, frame_time=None, channels=None
     ) -> "Motion":
         """A new motion with the same skeleton and some of the poses (or the frame time, channels)
-        replaced."""
+        replaced.
+
+        The new motion is built from quaternions (not from a file's channel values), so its
+        :meth:`euler_angles` are converted by :func:`quat_to_continuous_euler`.
+
+        Parameters
+        ----------
+        local_quaternions : array_like, shape (F', J, 4), optional
+        local_translations : array_like, shape (F', J, 3), optional
+        frame_time : float, optional
+        channels : sequence of J channel lists, optional
+            Each ``None`` (the default) keeps this motion's value; see :class:`Motion`.
+
+        Returns
+        -------
+        Motion
+
+        Raises
+        ------
+        ValueError
+            If ``local_quaternions`` changes the frame count without ``local_translations``, or
+            :class:`Motion` rejects the new values.
+        """
         q = self.local_quaternions if local_quaternions is None else local_quaternions
         t = self.local_translations if local_translations is None else local_translations
         if local_quaternions is not None and local_translations is None and np.shape(q)[0] != self.n_frames:
@@ -432,7 +617,24 @@ class Motion:
 
     def frames(self, index) -> "Motion":
         """A new motion with a subset of the frames (a slice or indices), e.g.
-        ``motion.frames(slice(0, None, 2))``."""
+        ``motion.frames(slice(0, None, 2))``.
+
+        Parameters
+        ----------
+        index : slice or array_like of int
+            Anything that indexes ``np.arange(n_frames)`` to a 1-d result.
+
+        Returns
+        -------
+        Motion
+            The frame time is multiplied by the step when the indices are evenly spaced and
+            increasing, else kept. A motion read from a file keeps the file's channel values.
+
+        Raises
+        ------
+        ValueError
+            If ``index`` selects a single frame (0-d) or a multi-dimensional array of them.
+        """
         idx = np.arange(self.n_frames)[index]
         if idx.ndim != 1:
             raise ValueError(f"Expected a slice or a 1-d index of frames, got shape {idx.shape}")
@@ -455,7 +657,17 @@ class Motion:
         )
 
     def resample(self, frame_time=None, fps=None, method="slerp") -> "Motion":
-        """:func:`resample` of this motion."""
+        """:func:`resample` of this motion.
+
+        Parameters
+        ----------
+        frame_time, fps, method
+            As for :func:`resample`.
+
+        Returns
+        -------
+        Motion
+        """
         return resample(self, frame_time=frame_time, fps=fps, method=method)
 
 
@@ -765,7 +977,22 @@ def _read_motion_values(src: _Lines, n_frames, n_channels, frames_line):
 
 
 def text_to_motion(text: str) -> Motion:
-    """Parse the text of a BVH file into a :class:`Motion` (see the module docstring for the rules)."""
+    """Parse the text of a BVH file into a :class:`Motion` (see the module docstring for the rules).
+
+    Parameters
+    ----------
+    text : str
+        The whole file (a leading byte-order mark is skipped).
+
+    Returns
+    -------
+    Motion
+
+    Raises
+    ------
+    ValueError
+        If ``text`` is not a str, or the file is malformed (the message names the line).
+    """
     if not isinstance(text, str):
         raise ValueError(f"Expected the text of a BVH file as str, got {type(text).__name__}")
     if text.startswith("\ufeff"):
@@ -805,6 +1032,22 @@ def read_bvh(source) -> Motion:
     (and so is an empty one: an empty file).
     Returns a :class:`Motion`; a malformed file raises ``ValueError`` naming
     the line and what was expected.
+
+    Parameters
+    ----------
+    source : str or os.PathLike
+        A path, or the file's text. A file is decoded as UTF-8 (with or without a BOM), else
+        as Latin-1.
+
+    Returns
+    -------
+    Motion
+
+    Raises
+    ------
+    ValueError
+        If ``source`` is neither a str nor an os.PathLike, the path is not a file, or the file
+        is malformed (the message then starts with the path).
     """
     if isinstance(source, str) and (
         "\n" in source or "\r" in source or not source.strip() or source.lstrip().startswith("HIERARCHY")
@@ -843,6 +1086,28 @@ def quat_to_continuous_euler(q, seq: str) -> np.ndarray:
     :func:`rotlib.quat_to_euler`). Near gimbal lock only the sum of the first
     and third angles is determined, and they may still move fast there.
 
+    Parameters
+    ----------
+    q : array_like, shape (F, 4)
+        One non-zero quaternion per frame.
+    seq : str or EulerSeq
+        The Euler sequence (as :func:`rotlib.euler_to_quat`: ``"xyz"`` fixed axes, ``"XYZ"``
+        moving axes).
+
+    Returns
+    -------
+    angles : ndarray, shape (F, 3)
+        Radians, in the order of the letters of ``seq``; not wrapped to any range. Gimbal-lock
+        warnings are suppressed.
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not one of the 24 sequences, or ``q`` is not ``(F, 4)``, not finite or
+        has a zero quaternion.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> q = euler_to_quat(np.radians([[170, 10, 0], [190, 10, 0]]), "ZXY")
     >>> np.degrees(quat_to_continuous_euler(q, "ZXY")).round(6) + 0.0
@@ -904,7 +1169,24 @@ def _check_order(order, who):
 
 
 def motion_to_text(motion: Motion, order=None) -> str:
-    """The BVH text of ``motion`` (see :func:`write_bvh`)."""
+    """The BVH text of ``motion`` (see :func:`write_bvh`).
+
+    Parameters
+    ----------
+    motion : Motion
+    order : str or dict, optional
+        As for :func:`write_bvh`.
+
+    Returns
+    -------
+    str
+        The file's text, ``"\n"`` line ends, ending with a newline.
+
+    Raises
+    ------
+    ValueError
+        As :func:`write_bvh` (except for the path).
+    """
     if not isinstance(motion, Motion):
         raise ValueError(f"Expected a rotlib.Motion, got {type(motion).__name__}")
     orders = _orders_for(motion, order)
@@ -1023,6 +1305,22 @@ def write_bvh(motion: Motion, path, order=None) -> None:
     away from its OFFSET gains position channels; one whose rotations need
     more axes than it has gains the missing rotation channels. Values are
     written with 10 significant digits.
+
+    Parameters
+    ----------
+    motion : Motion
+    path : str or os.PathLike
+        The file to write (UTF-8, ``"\n"`` line ends); an existing file is overwritten.
+    order : str, EulerSeq or dict, optional
+        ``None`` (the default), one Euler sequence, or ``{joint name: sequence}``.
+
+    Raises
+    ------
+    ValueError
+        If ``motion`` is not a :class:`Motion`; ``order`` has an invalid sequence or an unknown
+        joint name; an End Site (no rotation channels) is rotated; the joints are not in
+        depth-first file order; or ``path`` is not a str or os.PathLike (checked after the
+        text is made).
     """
     text = motion_to_text(motion, order)
     if not isinstance(path, (str, os.PathLike)):
@@ -1042,6 +1340,25 @@ def hemisphere_align(q, axis: int = 0) -> np.ndarray:
     frame keeps its sign. Each flip at frame i flips every later frame too
     (a running product of the signs of the neighbours' dot products).
 
+    Parameters
+    ----------
+    q : array_like, shape (F, ..., 4)
+        Any finite quaternions (zero ones included), at least 2-d; not normalized.
+    axis : int, optional
+        The frame axis, default 0.
+
+    Returns
+    -------
+    ndarray
+        A new array of the shape of ``q``.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not end in 4, is not finite, or is a single quaternion (1-d).
+
+    Examples
+    --------
     >>> hemisphere_align([[1, 0, 0, 0], [-0.6, 0.8, 0, 0], [0.6, -0.8, 0, 0]]) + 0.0
     array([[ 1. ,  0. ,  0. ,  0. ],
            [ 0.6, -0.8,  0. ,  0. ],
@@ -1061,7 +1378,26 @@ def hemisphere_align(q, axis: int = 0) -> np.ndarray:
 
 
 def count_sign_flips(q, axis: int = 0) -> np.ndarray:
-    """How often neighbours along ``axis`` are on opposite hemispheres (``q_i · q_{i-1} < 0``), per series."""
+    """How often neighbours along ``axis`` are on opposite hemispheres (``q_i · q_{i-1} < 0``), per series.
+
+    Parameters
+    ----------
+    q : array_like, shape (F, ..., 4)
+        Any finite quaternions, not normalized. The dimension count is not checked: a single
+        quaternion (1-d) is read as a series of its components.
+    axis : int, optional
+        The frame axis, default 0.
+
+    Returns
+    -------
+    numpy.int64 or ndarray of int, shape (...)
+        One count per series: the shape of ``q`` without ``axis`` and the last dimension.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not end in 4 or is not finite.
+    """
     a = np.moveaxis(check_quat(q, "q", zero_ok=True), axis, 0)
     return np.sum(np.sum(a[1:] * a[:-1], axis=-1) < 0, axis=0)
 
@@ -1087,6 +1423,30 @@ def resample(motion: Motion, frame_time=None, fps=None, method: str = "slerp") -
     :meth:`Motion.euler_angles` gives them, lerped and converted back: what
     a naive tool does). Translations are lerped. The new motion keeps the
     channels.
+
+    Parameters
+    ----------
+    motion : Motion
+        At least 2 frames.
+    frame_time : float, optional
+        The new seconds per frame; give exactly one of ``frame_time`` and ``fps``.
+    fps : float, optional
+        The new frames per second.
+    method : str, optional
+        One of :data:`RESAMPLE_METHODS`, default ``"slerp"``.
+
+    Returns
+    -------
+    Motion
+        ``floor(duration / frame_time + 1e-9) + 1`` frames from time 0, ``duration`` being
+        ``(n_frames - 1) * motion.frame_time``; built from quaternions.
+
+    Raises
+    ------
+    ValueError
+        If ``motion`` is not a :class:`Motion`, ``method`` is unknown, the motion has fewer than
+        2 frames, not exactly one of ``frame_time`` and ``fps`` is given, or the new frame time
+        is not positive and finite. (``fps=0`` raises ``ZeroDivisionError``.)
     """
     if not isinstance(motion, Motion):
         raise ValueError(f"Expected a rotlib.Motion, got {type(motion).__name__}")
@@ -1129,6 +1489,17 @@ def gimbal_lock_distance(motion: Motion, degrees: bool = False) -> np.ndarray:
     distance is ``arcsin|cos b|`` (= 90° - |b| for |b| <= 90°; this also reads
     raw angles outside that range right). NaN for joints with fewer than three
     rotation channels (two axes cannot lock) and for End Sites.
+
+    Parameters
+    ----------
+    motion : Motion
+    degrees : bool, optional
+        Default False (radians); True gives degrees.
+
+    Returns
+    -------
+    ndarray, shape (F, J)
+        Distances in ``[0, pi/2]`` (or degrees), NaN where there is no three-axis joint.
     """
     out = np.full((motion.n_frames, motion.n_joints), np.nan)
     for j in range(motion.n_joints):
@@ -1144,6 +1515,22 @@ def bone_axis(motion: Motion, joint) -> np.ndarray:
     """The unit direction of the joint's bone in its own frame: toward its first child (End Sites count).
 
     That is the axis a cone limit is centred on and the twist is measured about.
+
+    Parameters
+    ----------
+    motion : Motion
+    joint : str or int
+        A joint name or index (see :meth:`Motion.index`).
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        The first child's offset, normalized.
+
+    Raises
+    ------
+    ValueError
+        For an unknown joint, a joint without children, or a zero offset of its first child.
     """
     j = motion.index(joint)
     kids = np.flatnonzero(motion.parents == j)
@@ -1169,6 +1556,28 @@ def fit_cone_twist(motion: Motion, joint, axis=None, margin: float = 0.0) -> Con
     the smallest and largest twist (``rotlib.cone_angle`` / ``rotlib.twist_angle``
     of the local quaternions). A twist range that wraps through ±180° is not
     detected (the fit then spans the whole circle).
+
+    Parameters
+    ----------
+    motion : Motion
+    joint : str or int
+        A joint name or index (see :meth:`Motion.index`).
+    axis : array_like, shape (3,), optional
+        The bone axis, any non-zero length; default :func:`bone_axis`.
+    margin : float, optional
+        Radians added to the swing limit and to both ends of the twist range, default 0.
+        The results are capped at ``pi`` and ``-pi``.
+
+    Returns
+    -------
+    ConeTwistLimit
+        Its ``axis`` is the given (or the bone's) axis, normalized.
+
+    Raises
+    ------
+    ValueError
+        For an unknown joint, a joint without a bone when ``axis`` is None (:func:`bone_axis`),
+        or an ``axis`` that is not finite, not a 3-vector or zero.
     """
     j = motion.index(joint)
     a = bone_axis(motion, j) if axis is None else check_vector(axis, "axis")
@@ -1190,6 +1599,23 @@ def clamp_to_limits(motion: Motion, limits) -> Motion:
 
     Each rotation outside is replaced by the nearest allowed one
     (:func:`rotlib.clamp_swing_twist`); rotations inside are unchanged.
+
+    Parameters
+    ----------
+    motion : Motion
+    limits : dict or iterable of pairs
+        ``{joint name or index: ConeTwistLimit}`` (anything ``dict()`` accepts).
+
+    Returns
+    -------
+    Motion
+        A new motion built from quaternions (:meth:`Motion.replace`); the other joints'
+        quaternions are those of ``motion``.
+
+    Raises
+    ------
+    ValueError
+        If a value is not a :class:`~rotlib.ConeTwistLimit` or a joint is unknown.
     """
     q = np.array(motion.local_quaternions)
     for joint, lim in dict(limits).items():

@@ -15,6 +15,7 @@ import pytest
 
 DOCUMENTED = [
     "axis_angle",
+    "bvh",
     "constraints",
     "euler",
     "expmap",
