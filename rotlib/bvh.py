@@ -1180,7 +1180,7 @@ def motion_to_text(motion: Motion, order=None) -> str:
     Returns
     -------
     str
-        The file's text, ``"\n"`` line ends, ending with a newline.
+        The file's text, ``"\\n"`` line ends, ending with a newline.
 
     Raises
     ------
@@ -1310,7 +1310,7 @@ def write_bvh(motion: Motion, path, order=None) -> None:
     ----------
     motion : Motion
     path : str or os.PathLike
-        The file to write (UTF-8, ``"\n"`` line ends); an existing file is overwritten.
+        The file to write (UTF-8, ``"\\n"`` line ends); an existing file is overwritten.
     order : str, EulerSeq or dict, optional
         ``None`` (the default), one Euler sequence, or ``{joint name: sequence}``.
 
