@@ -198,28 +198,7 @@ def test_make_lock_refuses_a_wheel_whose_dependency_pyodide_lacks(tmp_path):
 
 
 def test_preload_list_keeps_order_and_says_why_a_package_waits():
-    made = {
-        "packages": {
-            canon: {"depends": [], "file_name": canon}
-            for canon in (
-                "micropip",
-                "piplite",
-                "pyodide-kernel",
-                "ipykernel",
-                "comm",
-                "ipython",
-                "jedi",
-                "widgetsnbextension",
-                "jupyterlab-widgets",
-                "ipywidgets",
-                "traittypes",
-                "ipydatawidgets",
-                "pythreejs",
-                "rotlib",
-                "numpy",
-            )
-        }
-    }
+    made = {"packages": {canon: {"depends": [], "file_name": canon} for canon in (*lock.PRELOAD, "numpy")}}
     made["packages"]["rotlib"]["depends"] = ["numpy"]
     made["packages"]["pythreejs"]["depends"] = ["numpy", "ipywidgets"]
     keep, dropped = lock.preload_list(made, lambda entry: entry["file_name"] != "numpy")
