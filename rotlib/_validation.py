@@ -21,6 +21,7 @@ rotation matrix         :func:`check_matrix`
 homogeneous transform   :func:`check_transform`
 Euler sequence          :func:`check_euler_seq`
 interpolation parameter :func:`check_t`
+batch shape             :func:`check_shape`
 ======================  ===========================================
 
 They share :func:`check_array` (a finite float array whose shape ends with
@@ -31,6 +32,7 @@ writes the conversion, shape and finiteness messages once for every kind.
 from __future__ import annotations
 
 import math
+import operator
 
 import numpy as np
 
@@ -452,6 +454,38 @@ def check_transform(T, name: str = "T") -> np.ndarray:
     ndarray, shape (..., 4, 4)
     """
     return check_array(T, (4, 4), name, "homogeneous transform")
+
+
+def check_shape(shape, name: str = "shape") -> tuple:
+    """A batch shape: an int or a sequence of ints, each non-negative.
+
+    Sizes must be integers (``int``, ``numpy.integer``): a float such as ``2.7``
+    or ``2.0`` is refused rather than truncated, and so are ``bool`` and a string.
+
+    Parameters
+    ----------
+    shape : int or sequence of int
+    name : str
+
+    Returns
+    -------
+    tuple of int
+
+    >>> check_shape(3), check_shape((2, 5))
+    ((3,), (2, 5))
+    """
+    sizes = (shape,) if isinstance(shape, (int, np.integer)) else shape
+    try:
+        if isinstance(sizes, (str, bytes)) or any(isinstance(s, (bool, np.bool_)) for s in sizes):
+            raise TypeError
+        out = tuple(operator.index(s) for s in sizes)
+    except TypeError:
+        raise ValueError(
+            f"Expected {name} to be an int or a tuple of ints (integer sizes), got {shape!r}"
+        ) from None
+    if any(s < 0 for s in out):
+        raise ValueError(f"Expected non-negative sizes in {name}, got {out}")
+    return out
 
 
 class EulerSeq(tuple):

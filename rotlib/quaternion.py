@@ -43,7 +43,7 @@ import math
 
 import numpy as np
 
-from ._validation import broadcast_batch, check_matrix, check_quat, check_vector
+from ._validation import broadcast_batch, check_matrix, check_quat, check_shape, check_vector
 from ._kernels import (
     canonical as _canonical,
     chunked as _chunked,
@@ -76,8 +76,8 @@ def quat_identity(shape=()) -> np.ndarray:
     Parameters
     ----------
     shape : int or tuple of int, optional
-        The batch shape; ``()`` (the default) gives a single quaternion. Each
-        size of a tuple goes through ``int()`` (so ``(2.7,)`` counts as ``(2,)``).
+        The batch shape; ``()`` (the default) gives a single quaternion. Sizes
+        must be integers: ``(2.7,)`` (or ``(2.0,)``) is refused, not truncated.
 
     Returns
     -------
@@ -87,8 +87,8 @@ def quat_identity(shape=()) -> np.ndarray:
     Raises
     ------
     ValueError
-        If ``shape`` is neither an int nor an iterable of sizes that ``int()`` accepts (a string is
-        rejected), or a size is negative.
+        If ``shape`` is neither an int nor a sequence of ints (a string, a bool or a non-integer size
+        such as ``2.7`` is rejected), or a size is negative.
 
     Examples
     --------
@@ -97,16 +97,7 @@ def quat_identity(shape=()) -> np.ndarray:
     >>> quat_identity(2).shape
     (2, 4)
     """
-    if isinstance(shape, (int, np.integer)):
-        shape = (int(shape),)
-    try:
-        if isinstance(shape, str):
-            raise TypeError
-        shape = tuple(int(s) for s in shape)
-    except (TypeError, ValueError):
-        raise ValueError(f"Expected shape to be an int or a tuple of ints, got {shape!r}") from None
-    if any(s < 0 for s in shape):
-        raise ValueError(f"Expected non-negative sizes in shape, got {shape}")
+    shape = check_shape(shape)
     q = np.zeros(shape + (4,))
     q[..., 0] = 1.0
     return q

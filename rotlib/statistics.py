@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import check_quat, check_t
+from ._validation import check_quat, check_shape, check_t
 from .expmap import quat_to_expmap
 from ._kernels import canonical as _canonical, quat_product, rotation_angle, vector_norm
 from .quaternion import quat_multiply
@@ -171,22 +171,16 @@ def random_quat(shape=(), rng=None) -> np.ndarray:
     Raises
     ------
     ValueError
-        If ``shape`` is not an int or a tuple of non-negative ints, or ``rng``
-        is not one of the accepted kinds.
+        If ``shape`` is not an int or a tuple of non-negative ints (a string
+        such as ``"a"`` or a non-integer size such as ``2.7`` is rejected), or
+        ``rng`` is not one of the accepted kinds.
 
     Examples
     --------
     >>> random_quat(3, rng=1).shape
     (3, 4)
     """
-    if isinstance(shape, (int, np.integer)):
-        shape = (int(shape),)
-    try:
-        shape = tuple(int(s) for s in shape)
-    except TypeError:
-        raise ValueError(f"Expected shape to be an int or a tuple of ints, got {shape!r}") from None
-    if any(s < 0 for s in shape):
-        raise ValueError(f"Expected non-negative sizes in shape, got {shape}")
+    shape = check_shape(shape)
     gen = _as_generator(rng)
     g = gen.standard_normal(shape + (4,))
     n = np.sqrt(np.sum(g * g, axis=-1, keepdims=True))

@@ -394,3 +394,10 @@ def test_quaternion_constructor_accepts_one_array_as_well_as_four_numbers():
     assert np.array_equal(Quaternion(np.array([1.0, 0, 0, 0])).array, [1, 0, 0, 0])
     with pytest.raises(ValueError, match=r"shape \(\.\.\., 4\), got \(3,\)"):
         Quaternion([1.0, 0, 0])
+
+
+def test_quat_identity_rejects_a_non_integer_size_with_a_value_error():
+    for bad in ((2.7,), (2.0,), 2.5, (True,)):
+        with pytest.raises(ValueError, match=r"Expected shape to be an int or a tuple of ints"):
+            rotlib.quat_identity(bad)
+    assert rotlib.quat_identity((np.int64(2), 3)).shape == (2, 3, 4)

@@ -72,3 +72,11 @@ def test_docstring_examples_run():
 
     result = doctest.testmod(rotlib.statistics)
     assert result.attempted > 0 and result.failed == 0
+
+
+def test_random_quat_rejects_a_shape_that_is_not_integer_sizes_with_a_value_error():
+    for bad in ("a", (2.7,), [1, "b"], 2.0):
+        with pytest.raises(ValueError, match=r"Expected shape to be an int or a tuple of ints"):
+            random_quat(bad, rng=0)
+    with pytest.raises(ValueError, match=r"Expected non-negative sizes in shape, got \(-1,\)"):
+        random_quat(-1, rng=0)

@@ -169,3 +169,12 @@ def test_docstring_examples_run(module):
     mod = importlib.import_module(f"rotlib.{module}")
     result = doctest.testmod(mod, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.attempted > 0 and result.failed == 0, result
+
+
+def test_check_shape_accepts_integer_sizes_and_rejects_others():
+    assert V.check_shape(3) == (3,) and V.check_shape(()) == () and V.check_shape([np.int32(2), 1]) == (2, 1)
+    for bad in ("ab", (2.7,), 1.0, None, True):
+        with pytest.raises(ValueError, match=r"Expected shape to be an int or a tuple of ints"):
+            V.check_shape(bad)
+    with pytest.raises(ValueError, match=r"Expected non-negative sizes in n, got \(2, -1\)"):
+        V.check_shape((2, -1), "n")
