@@ -22,6 +22,8 @@ homogeneous transform   :func:`check_transform`
 Euler sequence          :func:`check_euler_seq`
 interpolation parameter :func:`check_t`
 batch shape             :func:`check_shape`
+positive number         :func:`check_positive`
+quaternion series       :func:`check_quat_series`
 ======================  ===========================================
 
 They share :func:`check_array` (a finite float array whose shape ends with
@@ -32,6 +34,7 @@ writes the conversion, shape and finiteness messages once for every kind.
 from __future__ import annotations
 
 import math
+import numbers
 import operator
 
 import numpy as np
@@ -313,6 +316,28 @@ def check_quat(q, name: str = "q", *, unit: bool = True, zero_ok: bool = False, 
     return (a, n2) if norm2 else a
 
 
+def check_quat_series(q, name: str = "q") -> np.ndarray:
+    """A series of quaternions ``(F, ..., 4)``: any finite quaternions (zero ones included), at least 2-d.
+
+    Parameters
+    ----------
+    q : array_like, shape (F, ..., 4)
+    name : str
+
+    Returns
+    -------
+    ndarray, shape (F, ..., 4)
+        Not normalized.
+    """
+    a = check_quat(q, name, zero_ok=True)
+    if a.ndim < 2:
+        raise ValueError(
+            f"Expected a sequence of quaternions {name} with shape (F, ..., 4), got {a.shape} "
+            "(a single quaternion)"
+        )
+    return a
+
+
 def rotation_defects(C: np.ndarray) -> tuple[float, bool]:
     """The defects of component-major matrices as a rotation: ``(max |R^T R - I|, any det < 0)``.
 
@@ -454,6 +479,37 @@ def check_transform(T, name: str = "T") -> np.ndarray:
     ndarray, shape (..., 4, 4)
     """
     return check_array(T, (4, 4), name, "homogeneous transform")
+
+
+def check_positive(x, name: str, unit: str = "") -> float:
+    """A positive finite real number (a time step, a rate), returned as a Python float.
+
+    Strings, bools and arrays of more than one number are refused (0-d arrays are accepted).
+
+    Parameters
+    ----------
+    x : float
+    name : str
+    unit : str
+        What it counts, for the message (``"seconds"``: "a positive number of seconds").
+
+    Returns
+    -------
+    float
+
+    >>> check_positive(0.5, "frame_time", "seconds")
+    0.5
+    """
+    v = x[()] if type(x) is np.ndarray and x.ndim == 0 else x
+    if isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_)):
+        try:
+            v = float(v)
+        except OverflowError:  # a Python int beyond the float range
+            v = math.inf
+        if _isfinite(v) and v > 0:
+            return v
+    of = f" of {unit}" if unit else ""
+    raise ValueError(f"Expected {name} to be a positive finite number{of}, got {x!r}")
 
 
 def check_shape(shape, name: str = "shape") -> tuple:

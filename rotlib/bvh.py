@@ -72,7 +72,7 @@ import warnings
 
 import numpy as np
 
-from ._validation import check_euler_seq, check_quat, check_vector
+from ._validation import check_euler_seq, check_positive, check_quat, check_quat_series, check_vector
 from .kinematics import ConeTwistLimit, Joint, KinematicChain
 from .constraints import clamp_swing_twist, cone_angle, twist_angle
 from .euler import GimbalLockWarning, euler_to_quat, quat_to_euler, wrap_angle
@@ -118,10 +118,10 @@ def channels_to_rotation_order(channels) -> str:
 
     Parameters
     ----------
-    channels : sequence of str
-        One joint's channel names, e.g. ``("Xposition", ..., "Yrotation")``. Not validated:
-        any name ending in ``rotation`` counts, by its first letter; a single string is
-        iterated letter by letter and gives ``""``.
+    channels : sequence of str, or str
+        One joint's channel names, e.g. ``("Xposition", ..., "Yrotation")``, or one
+        whitespace-separated string of them (``"Zrotation Xrotation"``), as :class:`Motion`
+        accepts. Not validated: any name ending in ``rotation`` counts, by its first letter.
 
     Returns
     -------
@@ -134,7 +134,11 @@ def channels_to_rotation_order(channels) -> str:
     ...     ["Xposition", "Yposition", "Zposition", "Zrotation", "Xrotation", "Yrotation"]
     ... )
     'ZXY'
+    >>> channels_to_rotation_order("Zrotation Xrotation")
+    'ZX'
     """
+    if isinstance(channels, str):
+        channels = channels.split()
     return "".join(c[0].upper() for c in channels if c.endswith("rotation"))
 
 
@@ -215,10 +219,9 @@ class Motion:
         If there are no joints or two with one name; ``parents`` breaks the rule above;
         ``offsets`` is not finite or not ``(J, 3)``; ``channels`` has not one entry per joint,
         an unknown or repeated channel, or a rotation axis twice in a row; ``frame_time`` is
-        not positive and finite; ``local_quaternions`` is not ``(F, J, 4)``, not finite or has
-        a zero quaternion; ``local_translations`` is not finite or not ``(F, J, 3)``. (A
-        ``frame_time`` that ``float()`` cannot convert raises ``float``'s own error: a
-        ``TypeError`` for ``None``.)
+        not a positive finite number (``0``, negative, ``None``, a string); ``local_quaternions``
+        is not ``(F, J, 4)``, not finite or has a zero quaternion; ``local_translations`` is not
+        finite or not ``(F, J, 3)``.
     """
 
     def __init__(
@@ -241,9 +244,7 @@ class Motion:
         if off.shape != (J, 3):
             raise ValueError(f"Expected offsets with shape ({J}, 3), got {off.shape}")
         ch = _check_channels(channels, J)
-        ft = float(frame_time)
-        if not (math.isfinite(ft) and ft > 0):
-            raise ValueError(f"Expected a positive frame_time in seconds, got {frame_time!r}")
+        ft = check_positive(frame_time, "frame_time", "seconds")
         q = check_quat(local_quaternions, "local_quaternions")
         if q.ndim != 3 or q.shape[1] != J:
             raise ValueError(f"Expected local_quaternions with shape (F, {J}, 4), got {q.shape}")
@@ -1364,10 +1365,7 @@ def hemisphere_align(q, axis: int = 0) -> np.ndarray:
            [ 0.6, -0.8,  0. ,  0. ],
            [ 0.6, -0.8,  0. ,  0. ]])
     """
-    a = check_quat(q, "q", zero_ok=True)
-    if a.ndim < 2:
-        raise ValueError(f"Expected a sequence of quaternions (F, ..., 4), got {a.shape}")
-    a = np.moveaxis(a, axis, 0)
+    a = np.moveaxis(check_quat_series(q, "q"), axis, 0)
     if a.shape[0] < 2:
         return np.moveaxis(a.copy(), 0, axis)
     dots = np.sum(a[1:] * a[:-1], axis=-1)
@@ -1383,8 +1381,7 @@ def count_sign_flips(q, axis: int = 0) -> np.ndarray:
     Parameters
     ----------
     q : array_like, shape (F, ..., 4)
-        Any finite quaternions, not normalized. The dimension count is not checked: a single
-        quaternion (1-d) is read as a series of its components.
+        Any finite quaternions (zero ones included), at least 2-d; not normalized.
     axis : int, optional
         The frame axis, default 0.
 
@@ -1396,18 +1393,20 @@ def count_sign_flips(q, axis: int = 0) -> np.ndarray:
     Raises
     ------
     ValueError
-        If ``q`` does not end in 4 or is not finite.
+        If ``q`` does not end in 4, is not finite, or is a single quaternion (1-d).
     """
-    a = np.moveaxis(check_quat(q, "q", zero_ok=True), axis, 0)
+    a = np.moveaxis(check_quat_series(q, "q"), axis, 0)
     return np.sum(np.sum(a[1:] * a[:-1], axis=-1) < 0, axis=0)
 
 
 def _sample_times(motion, frame_time, fps):
     if (frame_time is None) == (fps is None):
         raise ValueError("Expected exactly one of frame_time (seconds) or fps (frames per second)")
-    ft = float(frame_time) if frame_time is not None else 1.0 / float(fps)
-    if not (math.isfinite(ft) and ft > 0):
-        raise ValueError(f"Expected a positive frame time, got {ft!r}")
+    if frame_time is not None:
+        ft = check_positive(frame_time, "frame_time", "seconds")
+    else:
+        # (an fps below ~1e-308 is positive, but its frame time overflows to inf)
+        ft = check_positive(1.0 / check_positive(fps, "fps", "frames per second"), "1 / fps", "seconds")
     duration = (motion.n_frames - 1) * motion.frame_time
     n = int(math.floor(duration / ft + 1e-9)) + 1
     return ft, np.arange(n) * ft / motion.frame_time  # new sample times in units of old frames
@@ -1445,8 +1444,8 @@ def resample(motion: Motion, frame_time=None, fps=None, method: str = "slerp") -
     ------
     ValueError
         If ``motion`` is not a :class:`Motion`, ``method`` is unknown, the motion has fewer than
-        2 frames, not exactly one of ``frame_time`` and ``fps`` is given, or the new frame time
-        is not positive and finite. (``fps=0`` raises ``ZeroDivisionError``.)
+        2 frames, not exactly one of ``frame_time`` and ``fps`` is given, or the one given is
+        not a positive finite number (``fps=0`` included).
     """
     if not isinstance(motion, Motion):
         raise ValueError(f"Expected a rotlib.Motion, got {type(motion).__name__}")

@@ -567,3 +567,51 @@ def test_module_docstring_examples_run():
 
     result = doctest.testmod(bvh)
     assert result.failed == 0 and result.attempted >= 4
+
+
+def _two_frame_motion(frame_time=0.1):
+    q = np.zeros((2, 2, 4))
+    q[..., 0] = 1
+    return rl.Motion(["r", "r_end"], [-1, 0], [[0, 0, 0], [0, 1, 0]], [("Zrotation",), ()], frame_time, q)
+
+
+def test_resample_rejects_a_non_positive_fps_with_a_value_error():
+    m = _two_frame_motion()
+    for bad in (0, -30, float("nan"), float("inf"), "30", [30]):
+        with pytest.raises(
+            ValueError, match=r"Expected fps to be a positive finite number of frames per second"
+        ):
+            bvh.resample(m, fps=bad)
+    with pytest.raises(ValueError, match=r"Expected frame_time to be a positive finite number of seconds"):
+        m.resample(frame_time=0)
+    with pytest.raises(ValueError, match=r"Expected 1 / fps to be a positive finite number of seconds"):
+        m.resample(fps=1e-320)
+    assert m.resample(fps=20).n_frames == 3
+
+
+def test_motion_rejects_a_frame_time_that_is_not_a_positive_number_of_seconds_with_a_value_error():
+    for bad in (None, 0, 0.0, -0.1, float("nan"), float("inf"), "0.1", [0.1], True):
+        with pytest.raises(
+            ValueError, match=r"Expected frame_time to be a positive finite number of seconds"
+        ):
+            _two_frame_motion(bad)
+    assert _two_frame_motion(np.float32(0.5)).frame_time == 0.5
+    assert type(_two_frame_motion(np.array(2)).frame_time) is float
+
+
+def test_channels_to_rotation_order_reads_a_whitespace_separated_string_as_motion_does():
+    assert bvh.channels_to_rotation_order("Zrotation Xrotation") == "ZX"
+    assert (
+        bvh.channels_to_rotation_order("Xposition Yposition Zposition\tZrotation  Xrotation Yrotation")
+        == "ZXY"
+    )
+    assert bvh.channels_to_rotation_order("") == ""
+
+
+def test_count_sign_flips_rejects_a_single_quaternion_with_a_value_error():
+    for f in (bvh.count_sign_flips, bvh.hemisphere_align):
+        with pytest.raises(
+            ValueError, match=r"Expected a sequence of quaternions q with shape \(F, \.\.\., 4\)"
+        ):
+            f([1, -1, 0, 0])
+    assert bvh.count_sign_flips([[1, 0, 0, 0], [-1, 0, 0, 0], [1, 0, 0, 0]]) == 2
