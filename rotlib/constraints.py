@@ -378,10 +378,13 @@ def _nearest_twist(phi, lo, hi):
 def _clamp(q, axis, max_swing, lo, hi, names=("max_swing", "twist_min", "twist_max")):
     """Nearest rotation to q with swing <= max_swing and twist in [lo, hi] (see module docstring)."""
     q, w, p, perp, a = _components(q, axis)
-    broadcast_batch(
+    shape = broadcast_batch(
         ("q and axis", p.shape),
         *((name, np.shape(v)) for name, v in zip(names, (max_swing, lo, hi)) if name is not None),
     )
+    if shape != p.shape:  # limit arrays that extend the batch: one rotation per limit
+        q, w, p = np.broadcast_to(q, shape + (4,)), np.broadcast_to(w, shape), np.broadcast_to(p, shape)
+        perp, a = np.broadcast_to(perp, shape + (3,)), np.broadcast_to(a, shape + (3,))
     n = np.hypot(w, p)
     b = np.linalg.norm(perp, axis=-1)
     phi = _twist_angle_from(w, p)
@@ -436,11 +439,12 @@ def clamp_cone(q, axis, max_angle):
         dimensions broadcast against those of ``q``.
     max_angle : float or array_like, shape (...)
         The cone half-angle in radians, in ``[0, pi]``.
+        Broadcasts against the batch shape of ``q`` and ``axis``.
 
     Returns
     -------
     r : ndarray, shape (..., 4)
-        Unit quaternions over the batch shape of ``q`` and ``axis``: ``q`` normalized where
+        Unit quaternions over the broadcast batch shape: ``q`` normalized where
         allowed, else the clamped rotation on ``q``'s hemisphere (``q · r >= 0``).
 
     Raises
@@ -449,9 +453,7 @@ def clamp_cone(q, axis, max_angle):
         If ``q`` does not end in 4, is not finite or has a zero quaternion (``|q| < 1e-12``);
         ``axis`` does not end in 3, is not finite or is zero (``|axis| < 1e-12``);
         ``max_angle`` is not finite or outside ``[0, pi]``; or the batch shapes of ``q``,
-        ``axis`` and ``max_angle`` do not broadcast. A limit array may not extend the batch
-        shape of ``q`` and ``axis`` (more or larger dimensions): that raises numpy's own
-        "could not broadcast" ``ValueError``.
+        ``axis`` and ``max_angle`` do not broadcast.
 
     Examples
     --------
@@ -483,11 +485,12 @@ def clamp_twist(q, axis, min_angle, max_angle):
         dimensions broadcast against those of ``q``.
     min_angle, max_angle : float or array_like, shape (...)
         The twist range in radians, ``-pi <= min_angle <= max_angle <= pi``.
+        Broadcast against the batch shape of ``q`` and ``axis``.
 
     Returns
     -------
     r : ndarray, shape (..., 4)
-        Unit quaternions over the batch shape of ``q`` and ``axis``: ``q`` normalized where
+        Unit quaternions over the broadcast batch shape: ``q`` normalized where
         allowed, else the clamped rotation on ``q``'s hemisphere (``q · r >= 0``).
 
     Raises
@@ -496,9 +499,7 @@ def clamp_twist(q, axis, min_angle, max_angle):
         If ``q`` does not end in 4, is not finite or has a zero quaternion (``|q| < 1e-12``);
         ``axis`` does not end in 3, is not finite or is zero (``|axis| < 1e-12``);
         a limit is not finite or outside ``[-pi, pi]``, or ``min_angle > max_angle``; or the
-        batch shapes of ``q``, ``axis`` and the limits do not broadcast. A limit array may not
-        extend the batch shape of ``q`` and ``axis`` (more or larger dimensions): that raises
-        numpy's own "could not broadcast" ``ValueError``.
+        batch shapes of ``q``, ``axis`` and the limits do not broadcast.
 
     Examples
     --------
@@ -533,11 +534,12 @@ def clamp_swing_twist(q, axis, max_swing, twist_min, twist_max):
         The cone half-angle in radians, in ``[0, pi]``.
     twist_min, twist_max : float or array_like, shape (...)
         The twist range in radians, ``-pi <= twist_min <= twist_max <= pi``.
+        The limits broadcast against the batch shape of ``q`` and ``axis``.
 
     Returns
     -------
     r : ndarray, shape (..., 4)
-        Unit quaternions over the batch shape of ``q`` and ``axis``: ``q`` normalized where
+        Unit quaternions over the broadcast batch shape: ``q`` normalized where
         allowed, else the clamped rotation on ``q``'s hemisphere (``q · r >= 0``).
 
     Raises
@@ -547,9 +549,7 @@ def clamp_swing_twist(q, axis, max_swing, twist_min, twist_max):
         ``axis`` does not end in 3, is not finite or is zero (``|axis| < 1e-12``);
         ``max_swing`` is not finite or outside ``[0, pi]``; a twist limit is not finite or
         outside ``[-pi, pi]``, or ``twist_min > twist_max``; or the batch shapes of ``q``,
-        ``axis`` and the limits do not broadcast. A limit array may not extend the batch
-        shape of ``q`` and ``axis`` (more or larger dimensions): that raises numpy's own
-        "could not broadcast" ``ValueError``.
+        ``axis`` and the limits do not broadcast.
 
     Examples
     --------

@@ -274,3 +274,37 @@ def test_clamp_of_the_singular_180_degree_swing_is_finite_and_allowed():
 def test_bad_input_raises_value_error_naming_the_defect(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_clamps_broadcast_limit_arrays_that_extend_the_batch_like_within():
+    x = [1, 0, 0]
+    q = build(x, 1.2, 0.0, 0.8)[0]  # one rotation: swing 1.2, twist 0.8
+    m = np.array([0.3, 0.6, 1.5])
+    r = clamp_cone(q, x, m)
+    assert r.shape == (3, 4)
+    np.testing.assert_allclose(cone_angle(r, x), [0.3, 0.6, 1.2], atol=1e-9)
+    assert within_cone(r, x, m).all()
+    lo, hi = np.array([[-0.2], [-0.5]]), np.array([[0.2], [0.5]])  # (2, 1) against q (3, 4): (2, 3)
+    qs = np.stack([q, q, q])
+    r = clamp_twist(qs, x, lo, hi)
+    assert r.shape == (2, 3, 4) and within_twist(r, x, lo, hi).all()
+    np.testing.assert_allclose(twist_angle(r, x), np.broadcast_to([[0.2], [0.5]], (2, 3)), atol=1e-9)
+    r = clamp_swing_twist(q, x, m[:, None], lo[:, 0], hi[:, 0])
+    assert r.shape == (3, 2, 4)
+    assert within_cone(r, x, m[:, None]).all() and within_twist(r, x, lo[:, 0], hi[:, 0]).all()
+    for i in range(3):
+        for j in range(2):
+            assert_quat_close(r[i, j], clamp_swing_twist(q, x, m[i], lo[j, 0], hi[j, 0]), atol=1e-12)
+
+
+def test_clamps_reject_limits_that_do_not_broadcast_with_a_value_error():
+    x = [1, 0, 0]
+    qs = np.stack([build(x, 1.2, 0.0, 0.8)[0]] * 3)
+    with pytest.raises(
+        ValueError, match=r"Expected batch shapes that broadcast.*q and axis \(3,\), max_angle \(2,\)"
+    ):
+        clamp_cone(qs, x, [0.1, 0.2])
+    with pytest.raises(ValueError, match=r"Expected batch shapes that broadcast.*min_angle \(4,\)"):
+        clamp_twist(qs, x, np.full(4, -0.1), 0.1)
+    with pytest.raises(ValueError, match=r"Expected batch shapes that broadcast.*twist_max \(2, 2\)"):
+        clamp_swing_twist(qs, x, 0.5, -0.1, np.full((2, 2), 0.1))
