@@ -37,6 +37,14 @@ from .quaternion import (
 __all__ = ["Quaternion"]
 
 
+def _single_quat(q, name: str) -> np.ndarray:
+    """One finite quaternion ``(4,)`` (zero allowed), as check_quat returns it."""
+    a = check_quat(q, name, zero_ok=True)
+    if a.shape != (4,):
+        raise ValueError(f"Expected a single quaternion {name} with shape (4,), got {a.shape}")
+    return a
+
+
 class Quaternion:
     r"""A quaternion ``[w, x, y, z]`` with the notation of the slides, a thin layer over the functions.
 
@@ -55,7 +63,7 @@ class Quaternion:
     ----------
     w : float or array_like, shape (4,)
         The scalar part, or the whole ``[w, x, y, z]`` (then ``x``, ``y``, ``z``
-        are left out).
+        are left out; an array is copied, as by :meth:`from_array`).
     x, y, z : float
         The vector part (default 0).
 
@@ -95,8 +103,8 @@ class Quaternion:
         Parameters
         ----------
         q : array_like, shape (4,)
-            One quaternion. A float64 ndarray is wrapped without a copy: changing
-            it afterwards changes the Quaternion.
+            One quaternion; it is copied (changing the input afterwards does not change the
+            Quaternion).
 
         Returns
         -------
@@ -107,10 +115,8 @@ class Quaternion:
         ValueError
             If ``q`` is not finite or not of shape (4,).
         """
-        a = check_quat(q, "q", zero_ok=True)
-        if a.shape != (4,):
-            raise ValueError(f"Expected a single quaternion q with shape (4,), got {a.shape}")
-        return cls._wrap(a)
+        a = _single_quat(q, "q")
+        return cls._wrap(a.copy() if a is q else a)
 
     @classmethod
     def _wrap(cls, a) -> "Quaternion":
@@ -459,7 +465,8 @@ class Quaternion:
         Parameters
         ----------
         other : Quaternion or array_like, shape (4,)
-            The quaternion to compare with, any non-zero norm.
+            The quaternion to compare with, any non-zero norm; one quaternion only (compare
+            batches with :func:`rotlib.angular_distance`).
         atol : float, optional
             Largest allowed component difference of the normalized quaternions
             (default ``1e-9``).
@@ -471,7 +478,8 @@ class Quaternion:
         Raises
         ------
         ValueError
-            If either quaternion is zero or not finite.
+            If either quaternion is zero or not finite, or ``other`` is not of shape (4,) (a
+            batch such as (N, 4) is refused, not reduced to one bool).
 
         Examples
         --------
@@ -479,7 +487,7 @@ class Quaternion:
         True
         """
         a = quat_normalize(self._q)
-        b = quat_normalize(other)
+        b = quat_normalize(_single_quat(other, "other"))
         return bool(min(np.abs(a - b).max(), np.abs(a + b).max()) <= atol)
 
     def __eq__(self, other):

@@ -401,3 +401,23 @@ def test_quat_identity_rejects_a_non_integer_size_with_a_value_error():
         with pytest.raises(ValueError, match=r"Expected shape to be an int or a tuple of ints"):
             rotlib.quat_identity(bad)
     assert rotlib.quat_identity((np.int64(2), 3)).shape == (2, 3, 4)
+
+
+def test_quaternion_copies_its_input_array():
+    a = np.array([1.0, 0.0, 0.0, 0.0])
+    q1, q2 = Quaternion.from_array(a), Quaternion(a)
+    a[:] = [0.0, 1.0, 0.0, 0.0]
+    np.testing.assert_array_equal(q1.array, [1, 0, 0, 0])
+    np.testing.assert_array_equal(q2.array, [1, 0, 0, 0])
+
+
+def test_quaternion_isclose_rejects_anything_but_one_quaternion_with_a_value_error():
+    q = Quaternion(1, 0, 0, 0)
+    for bad in (np.tile([1.0, 0, 0, 0], (3, 1)), [[1, 0, 0, 0]], [1, 0, 0]):
+        with pytest.raises(ValueError, match=r"Expected (a single )?quaternion other with shape"):
+            q.isclose(bad)
+    with pytest.raises(
+        ValueError, match=r"Expected a single quaternion other with shape \(4,\), got \(3, 4\)"
+    ):
+        q.isclose(np.tile([1.0, 0, 0, 0], (3, 1)))
+    assert q.isclose(np.array([-1.0, 0, 0, 0]))
