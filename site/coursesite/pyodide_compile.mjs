@@ -11,7 +11,7 @@ const pyodide = await loadPyodide({
   indexURL: job.core + path.sep,
   stdLibURL: job.stdlib_in,
   packages: [],
-  // no column ranges in the bytecode: a third smaller; tracebacks keep their lines, not their ^^^
+  // no column ranges in the bytecode: a fifth smaller; tracebacks keep their lines, not their ^^^
   env: { PYTHONNODEBUGRANGES: "1" },
   stdout: (line) => console.log(line),
   stderr: (line) => console.error(line),
