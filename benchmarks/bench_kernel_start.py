@@ -26,7 +26,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tests"))
 sys.path.insert(0, str(REPO / "tests" / "site"))
 
-from lite_support import build_site  # noqa: E402
+from lite_support import build_site, labelled_site  # noqa: E402
 
 SCRIPT = Path(__file__).with_name("kernel_start.mjs")
 STEPS = ("boot", "packages", "imports", "total")
@@ -51,20 +51,16 @@ def main(argv=None):
     node = shutil.which("node")
     if node is None:
         raise SystemExit("needs Node.js on the PATH (Debian: apt-get install nodejs)")
+    others = [labelled_site(spec) for spec in args.site]  # checked before the builds
     load0 = os.getloadavg()
     with tempfile.TemporaryDirectory(prefix="bench-kernel-") as tmp:
-        sites = [
-            ("this build (.pyc)", Path(tmp) / "pyc", []),
-            ("--no-bytecode (source)", Path(tmp) / "src", ["--no-bytecode"]),
-        ]
-        for _, root, extra in sites:
+        sites = [("this build (.pyc)", Path(tmp) / "pyc"), ("--no-bytecode (source)", Path(tmp) / "src")]
+        for (_, root), extra in zip(sites, ([], ["--no-bytecode"])):
             build_site(root, "--offline-test-pyodide", *extra)
-        for spec in args.site:
-            label, _, folder = spec.rpartition("=")
-            sites.append((label or folder, Path(folder).resolve(), None))
-        results = {label: [] for label, _, _ in sites}
+        sites += others
+        results = {label: [] for label, _ in sites}
         for i in range(args.runs):
-            for label, root, _ in sites:
+            for label, root in sites:
                 r = start_once(node, root)
                 results[label].append(r)
                 print(

@@ -69,6 +69,7 @@ from lite_support import (  # noqa: E402
     SiteServer,
     build_site,
     full_pyodide_dir,
+    labelled_site,
 )
 
 SLIDER = "import ipywidgets as w\nslider = w.IntSlider(value=5)\nslider"
@@ -382,19 +383,15 @@ def start_visit(ctx, server, served, empty_course_cache=False):
 def cold_warm_sites(args, tmp):
     """[(label, built site)] to compare: this build and, unless --no-compare, the same with its
     start-up modules as source only (--no-bytecode); then every --site LABEL=DIR."""
+    others = [labelled_site(spec) for spec in args.site]  # checked before the builds
     full = full_pyodide_dir()
     flavour = ["--pyodide-dir", str(full)] if full else ["--offline-test-pyodide"]
-    sites = [("this build", tmp / "test" / "_output", [])]
+    builds = [("this build", tmp / "test" / "_output", [])]
     if not args.no_compare:
-        sites.append(("source only (--no-bytecode)", tmp / "source" / "_output", ["--no-bytecode"]))
-    for label, root, extra in sites:
+        builds.append(("source only (--no-bytecode)", tmp / "source" / "_output", ["--no-bytecode"]))
+    for _, root, extra in builds:
         build_site(root, *flavour, *extra)
-    for spec in args.site:
-        label, _, folder = spec.rpartition("=")
-        if not (Path(folder) / "site-build.json").is_file():
-            raise SystemExit(f"--site {spec}: {folder} holds no built site (no site-build.json)")
-        sites.append((label or folder, Path(folder).resolve(), None))
-    return [(label, root) for label, root, *_ in sites], ("full" if full else "offline-test")
+    return [(label, root) for label, root, _ in builds] + others, ("full" if full else "offline-test")
 
 
 def cold_warm(args):

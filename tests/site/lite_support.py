@@ -42,6 +42,15 @@ def full_pyodide_dir():
     return Path(value) if value else None
 
 
+def labelled_site(spec):
+    """(label, folder) of a benchmark's ``--site LABEL=DIR`` (the label defaults to the folder);
+    exits with a message when the folder holds no built site."""
+    label, _, folder = spec.rpartition("=")
+    if not (Path(folder) / "site-build.json").is_file():
+        raise SystemExit(f"--site {spec}: {folder} holds no built site (no site-build.json)")
+    return label or folder, Path(folder).resolve()
+
+
 def build_site(out, *extra):
     """Build the site into ``out`` with site/build.py; returns its site-build.json summary."""
     cmd = [sys.executable, str(BUILD_PY), "--output-dir", str(out), *extra]
