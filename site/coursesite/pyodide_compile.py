@@ -11,6 +11,8 @@ still show their lines. A ``.pyc`` of another Python is ignored by the import sy
 then compiles the source as before.
 """
 
+import base64
+import hashlib
 import importlib
 import importlib.util
 import json
@@ -50,9 +52,6 @@ def wheel_pyc_name(name):
 
 
 def record_row(name, data):
-    import base64
-    import hashlib
-
     digest = base64.urlsafe_b64encode(hashlib.sha256(data).digest()).rstrip(b"=").decode()
     return f"{name},sha256={digest},{len(data)}\n"
 
@@ -89,7 +88,7 @@ def rewrite(src, dst, prefix, wanted, pyc_name):
 def main(job_json):
     job = json.loads(job_json)
     loaded, failed = probe(job["imports"])
-    report = {"import_failed": failed, "stdlib_pyc": 0, "wheels": {}}
+    report = {"import_failed": failed, "wheels": {}}
     stdlib_loaded = {f[len(STDLIB) :] for f in loaded if f.startswith(STDLIB)}
     report["stdlib_pyc"] = rewrite(
         job["stdlib_in"], job["stdlib_out"], STDLIB, stdlib_loaded.__contains__, stdlib_pyc_name
